@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.22)
+project(icosa VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(ICOSA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ICOSA_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(IcosaWarnings)
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(idl)
+add_subdirectory(components)
+add_subdirectory(apps)
+
+if(ICOSA_BUILD_TESTS)
+  enable_testing()
+  include(IcosaTesting)
+  add_subdirectory(tests)
+endif()
+if(ICOSA_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,26 @@
+# The component framework over Fast DDS: participant, QoS presets, typed
+# publishers/subscriptions, executor and clocks, lifecycle, parameters, the
+# registry and the container.
+add_library(icosa_runtime STATIC
+  clock.cpp
+  component.cpp
+  component_registry.cpp
+  config_error.cpp
+  container.cpp
+  container_config.cpp
+  executor.cpp
+  lifecycle.cpp
+  message_time.cpp
+  parameters.cpp
+  participant.cpp
+  qos_preset.cpp
+  sim_clock_feed.cpp
+  status_announcer.cpp
+  subscription.cpp
+  termination_signal.cpp
+  topics.cpp
+  yaml_field.cpp)
+add_library(icosa::runtime ALIAS icosa_runtime)
+target_include_directories(icosa_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(icosa_runtime PUBLIC icosa::idl yaml-cpp fmt::fmt Threads::Threads)
+icosa_strict(icosa_runtime)

@@ -1,0 +1,126 @@
+#include "components/runtime/component.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+
+#include "components/runtime/status_announcer.hpp"
+
+namespace icosa::runtime {
+
+Component::Component(ComponentContext context)
+    : context_(std::move(context)),
+      executor_(std::make_unique<Executor>(context_.clock, context_.name)) {
+  if (!context_.participant || !context_.clock) {
+    throw std::invalid_argument("component '" + context_.name + "' needs a participant and a clock");
+  }
+}
+
+Component::~Component() { release_entities(); }
+
+void Component::require_state(LifecycleState expected, const char* transition) const {
+  if (state() != expected) {
+    throw LifecycleError("component '" + name() + "': cannot " + transition + " while " +
+                         std::string(to_string(state())) + " (needs " +
+                         std::string(to_string(expected)) + ")");
+  }
+  if (executor_->in_callback()) {
+    throw LifecycleError("component '" + name() + "': cannot " + transition +
+                         " from inside its own callback");
+  }
+}
+
+void Component::set_state(LifecycleState state) {
+  state_.store(state, std::memory_order_release);
+  participant().status_announcer().announce(name(), type(), state);
+}
+
+void Component::configure() {
+  Parameters none;
+  configure(none);
+}
+
+void Component::configure(Parameters& params) {
+  require_state(LifecycleState::unconfigured, "configure");
+  executor_->run_exclusive([&] { on_configure(params); });
+  params.reject_unread();
+  set_state(LifecycleState::inactive);
+}
+
+void Component::activate() {
+  require_state(LifecycleState::inactive, "activate");
+  active_->store(true, std::memory_order_release);
+  executor_->set_enabled(true);
+  try {
+    executor_->run_exclusive([&] { on_activate(); });
+  } catch (...) {
+    executor_->set_enabled(false);
+    active_->store(false, std::memory_order_release);
+    throw;
+  }
+  set_state(LifecycleState::active);
+}
+
+void Component::deactivate() {
+  require_state(LifecycleState::active, "deactivate");
+  active_->store(false, std::memory_order_release);
+  executor_->set_enabled(false);
+  executor_->run_exclusive([&] { on_deactivate(); });
+  set_state(LifecycleState::inactive);
+}
+
+void Component::shutdown() {
+  if (state() == LifecycleState::finalized) return;
+  if (executor_->in_callback()) {
+    throw LifecycleError("component '" + name() + "': cannot shut down from its own callback");
+  }
+  if (state() == LifecycleState::active) deactivate();
+  if (state() == LifecycleState::inactive) executor_->run_exclusive([&] { on_shutdown(); });
+  release_entities();
+  set_state(LifecycleState::finalized);
+}
+
+void Component::release_entities() {
+  active_->store(false, std::memory_order_release);
+  executor_->stop();
+  subscriptions_.clear();
+  for (auto* writer : writers_) participant().publisher()->delete_datawriter(writer);
+  writers_.clear();
+}
+
+eprosima::fastdds::dds::DataWriter* Component::make_writer(eprosima::fastdds::dds::Topic* topic,
+                                                           QosPreset qos) {
+  auto* writer = participant().publisher()->create_datawriter(topic, writer_qos(qos));
+  if (writer == nullptr) {
+    throw std::runtime_error("component '" + name() + "': cannot create a writer on topic '" +
+                             topic->get_name() + "'");
+  }
+  writers_.push_back(writer);
+  return writer;
+}
+
+void Component::create_timer(Timestamp period, std::function<void()> callback) {
+  executor_->add_timer(period, std::move(callback));
+}
+
+void Component::create_timer_hz(double rate_hz, std::function<void()> callback) {
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
+    throw std::invalid_argument("component '" + name() + "': timer rate must be positive");
+  }
+  create_timer(from_seconds(1.0 / rate_hz), std::move(callback));
+}
+
+void Component::log(const std::string& message) const {
+  fmt::print(stderr, "[{}] {}\n", name(), message);
+}
+
+void ShutdownThenDelete::operator()(Component* component) const noexcept {
+  try {
+    component->shutdown();
+  } catch (const std::exception& error) {
+    fmt::print(stderr, "[{}] shutdown failed: {}\n", component->name(), error.what());
+  }
+  delete component;
+}
+
+}  // namespace icosa::runtime

@@ -1,0 +1,117 @@
+#pragma once
+
+#include <atomic>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "components/runtime/clock.hpp"
+#include "components/runtime/executor.hpp"
+#include "components/runtime/lifecycle.hpp"
+#include "components/runtime/parameters.hpp"
+#include "components/runtime/participant.hpp"
+#include "components/runtime/publisher.hpp"
+#include "components/runtime/subscription.hpp"
+#include "components/runtime/topics.hpp"
+
+namespace icosa::runtime {
+
+// What a component is given by whoever hosts it.
+struct ComponentContext {
+  std::string name;  // unique within its container
+  std::string type;  // registered type name, e.g. "demo_robot"
+  std::shared_ptr<Participant> participant;
+  std::shared_ptr<Clock> clock;
+};
+
+// The contract every component implements. A component creates its
+// publishers, subscriptions and timers in on_configure() and does its work in
+// their callbacks, which run one at a time (see Executor) and only while the
+// component is active. Override only the hooks you need.
+//
+// Lifecycle (see LifecycleState): configure() reads parameters and creates
+// entities; activate() opens publishers, subscriptions and timers;
+// deactivate() closes them again; shutdown() releases everything. Each
+// transition is announced on component_status.
+class Component {
+ public:
+  explicit Component(ComponentContext context);
+  virtual ~Component();
+  Component(const Component&) = delete;
+  Component& operator=(const Component&) = delete;
+
+  // unconfigured -> inactive. Unread parameters are an error (typos).
+  void configure(Parameters& params);
+  void configure();  // with no parameters
+  // inactive -> active
+  void activate();
+  // active -> inactive
+  void deactivate();
+  // any -> finalized (deactivates first). Safe to call twice.
+  void shutdown();
+
+  LifecycleState state() const { return state_.load(std::memory_order_acquire); }
+  const std::string& name() const { return context_.name; }
+  const std::string& type() const { return context_.type; }
+
+ protected:
+  virtual void on_configure(Parameters& /*params*/) {}
+  virtual void on_activate() {}
+  virtual void on_deactivate() {}
+  virtual void on_shutdown() {}
+
+  template <class Message>
+  Publisher<Message> create_publisher(const TopicSpec<Message>& spec) {
+    return Publisher<Message>(make_writer(participant().topic(spec), spec.qos), active_);
+  }
+
+  template <class Message, class Callback>
+  void create_subscription(const TopicSpec<Message>& spec, Callback&& callback,
+                           const SubscriptionOptions& options = {}) {
+    if (options.robot_id && !MessageTraits<Message>::has_robot_id) {
+      throw std::logic_error("topic '" + std::string(spec.name) + "' has no robot_id to filter on");
+    }
+    subscriptions_.push_back(std::make_unique<Subscription<Message>>(
+        participant(), *executor_, participant().topic(spec), spec.qos, options,
+        std::function<void(const Message&)>(std::forward<Callback>(callback))));
+  }
+
+  // Calls `callback` every `period` of this component's clock while active.
+  void create_timer(Timestamp period, std::function<void()> callback);
+  void create_timer_hz(double rate_hz, std::function<void()> callback);
+
+  Timestamp now() const { return context_.clock->now(); }
+  Clock& clock() const { return *context_.clock; }
+  Participant& participant() const { return *context_.participant; }
+  // Prints "[name] message" to stderr.
+  void log(const std::string& message) const;
+
+ private:
+  void require_state(LifecycleState expected, const char* transition) const;
+  void set_state(LifecycleState state);
+  eprosima::fastdds::dds::DataWriter* make_writer(eprosima::fastdds::dds::Topic* topic,
+                                                  QosPreset qos);
+  void release_entities();
+
+  ComponentContext context_;
+  std::atomic<LifecycleState> state_{LifecycleState::unconfigured};
+  std::shared_ptr<std::atomic<bool>> active_ = std::make_shared<std::atomic<bool>>(false);
+  std::unique_ptr<Executor> executor_;
+  std::vector<std::unique_ptr<SubscriptionBase>> subscriptions_;
+  std::vector<eprosima::fastdds::dds::DataWriter*> writers_;
+};
+
+// Components are owned through this pointer: it shuts the component down
+// before deleting it, so no callback runs into a half-destroyed object.
+struct ShutdownThenDelete {
+  void operator()(Component* component) const noexcept;
+};
+using ComponentPtr = std::unique_ptr<Component, ShutdownThenDelete>;
+
+template <class ComponentType, class... Args>
+ComponentPtr make_component(ComponentContext context, Args&&... args) {
+  return ComponentPtr(new ComponentType(std::move(context), std::forward<Args>(args)...));
+}
+
+}  // namespace icosa::runtime

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "components/runtime/component.hpp"
+#include "components/runtime/component_registry.hpp"
+#include "components/runtime/container_config.hpp"
+#include "components/runtime/sim_clock_feed.hpp"
+
+namespace icosa::runtime {
+
+// Hosts the components a container file names, on the process's participant.
+// Construction checks every type name first (an unknown one fails before any
+// DDS entity exists), then creates the components unconfigured.
+class Container {
+ public:
+  Container(const ContainerConfig& config, const ComponentRegistry& registry);
+  ~Container();
+
+  // Configures every component in file order; a ConfigError names the entry.
+  void configure();
+  void activate();
+  void deactivate();
+  // Shuts every component down in reverse order; safe to call twice.
+  void shutdown();
+
+  const std::vector<ComponentPtr>& components() const { return components_; }
+  Participant& participant() { return *participant_; }
+  Clock& clock() { return *clock_; }
+
+ private:
+  ContainerConfig config_;
+  std::shared_ptr<Participant> participant_;
+  std::shared_ptr<Clock> clock_;
+  std::unique_ptr<SimClockFeed> clock_feed_;
+  std::vector<ComponentPtr> components_;
+};
+
+}  // namespace icosa::runtime

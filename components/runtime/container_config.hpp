@@ -1,0 +1,43 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "components/runtime/participant.hpp"
+#include "components/runtime/yaml_field.hpp"
+
+namespace icosa::runtime {
+
+enum class ClockSource { wall, sim };
+
+struct ComponentEntry {
+  std::string type;
+  std::string name;
+  YamlField type_field;  // where the type was written, for errors
+  YamlField params;  // the entry's `params:` mapping (may be undefined)
+};
+
+// A container file:
+//   domain_id: 0            # optional; ICOSA_DOMAIN_ID overrides
+//   partitions: [fleet_a]   # optional; ICOSA_PARTITIONS overrides
+//   clock: wall             # wall | sim (timers follow the clock topic)
+//   components:
+//     - type: demo_robot    # a registered component type
+//       name: robots        # unique; defaults to the type
+//       params: {...}       # the component's parameters
+struct ContainerConfig {
+  std::string file;
+  ParticipantConfig participant;
+  ClockSource clock = ClockSource::wall;
+  std::vector<ComponentEntry> components;
+};
+
+// Parses and checks a container file (structure, unique names, domain id);
+// the parameters themselves are checked by each component's configure().
+// Every problem is a ConfigError naming file, line and field.
+ContainerConfig load_container_config(const std::filesystem::path& file);
+ContainerConfig parse_container_config(const YamlField& root);
+
+}  // namespace icosa::runtime

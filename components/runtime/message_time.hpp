@@ -1,0 +1,12 @@
+#pragma once
+
+#include "components/runtime/clock.hpp"
+#include "icosa/msg/common.h"
+
+namespace icosa::runtime {
+
+// Conversions between our Timestamp and the Time carried by every message.
+msg::Time to_message_time(Timestamp time);
+Timestamp from_message_time(const msg::Time& time);
+
+}  // namespace icosa::runtime

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <set>
+#include <string>
+
+#include "components/runtime/yaml_field.hpp"
+
+namespace icosa::runtime {
+
+// A component's typed parameters, read from the `params:` mapping of its
+// entry in a container file. Every read is checked: a value of the wrong type
+// or out of range names the file, line and field; keys the component never
+// read are reported by reject_unread() (they are almost always typos).
+class Parameters {
+ public:
+  // An empty parameter set (every get() returns its default).
+  Parameters();
+  explicit Parameters(YamlField params);
+
+  template <class T>
+  T get(const std::string& key, T default_value) {
+    const YamlField field = lookup(key);
+    return field.defined() ? field.as<T>() : default_value;
+  }
+
+  // Like get(), for numbers that must lie in [min, max].
+  double get_in_range(const std::string& key, double default_value, double min, double max);
+
+  template <class T>
+  T require(const std::string& key) {
+    const YamlField field = lookup(key);
+    if (!field.defined()) fields_.fail("missing required parameter '" + key + "'");
+    return field.as<T>();
+  }
+
+  bool has(const std::string& key) const;
+
+  // Throws ConfigError naming the first key that no get()/require() asked for.
+  void reject_unread() const;
+
+  const YamlField& fields() const { return fields_; }
+
+ private:
+  YamlField lookup(const std::string& key);
+
+  YamlField fields_;
+  std::set<std::string> read_;
+};
+
+}  // namespace icosa::runtime

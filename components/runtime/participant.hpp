@@ -1,0 +1,114 @@
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "components/runtime/topics.hpp"
+
+namespace icosa::runtime {
+
+class StatusAnnouncer;
+
+// Domain ids above this make Fast DDS compute UDP ports beyond 65535.
+inline constexpr int kMaxDomainId = 232;
+
+struct ParticipantConfig {
+  int domain_id = 0;
+  // Publisher/subscriber partitions; empty is the default partition.
+  std::vector<std::string> partitions;
+  // Participant name seen by other tools (the process id is appended).
+  std::string name = "icosa";
+  // Where domain_id came from, for error messages ("default", a file, ...).
+  std::string domain_id_source = "default";
+};
+
+// Applies ICOSA_DOMAIN_ID and ICOSA_PARTITIONS (comma separated) over `config`.
+// Throws ConfigError for a value that is not a domain id.
+ParticipantConfig apply_environment(ParticipantConfig config);
+// Throws ConfigError when the domain id is outside 0..kMaxDomainId.
+void validate(const ParticipantConfig& config);
+
+// The process's one DomainParticipant, shared by every component it hosts,
+// with one DDS publisher and one subscriber carrying the configured
+// partitions. Creating a participant is slow (tens of ms, ~9 threads), so a
+// process makes one and reuses it; topics and types are registered once.
+class Participant {
+ public:
+  // The process's participant: created on first use; later calls must ask
+  // for the same domain and partitions (else std::logic_error).
+  static std::shared_ptr<Participant> get_or_create(const ParticipantConfig& config);
+  // Creates the process's participant with a discovery listener (tools such
+  // as `icosa topic list`); std::logic_error if one exists already.
+  static std::shared_ptr<Participant> create_with_listener(
+      const ParticipantConfig& config, eprosima::fastdds::dds::DomainParticipantListener* listener);
+
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  const ParticipantConfig& config() const { return config_; }
+  eprosima::fastdds::dds::DomainParticipant* native() { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+
+  // The topic for `spec`, registering its type on first use.
+  template <class Message>
+  eprosima::fastdds::dds::Topic* topic(const TopicSpec<Message>& spec) {
+    using Traits = MessageTraits<Message>;
+    std::lock_guard lock(mutex_);
+    if (!registered_types_.count(typename Traits::PubSubType().getName())) {
+      Traits::register_type_object();
+      register_type_locked(eprosima::fastdds::dds::TypeSupport(new typename Traits::PubSubType()));
+    }
+    return topic_locked(std::string(spec.name), typename Traits::PubSubType().getName());
+  }
+
+  // Registers a type support (e.g. a dynamic type) once; a second support of
+  // the same name is ignored.
+  void register_type(eprosima::fastdds::dds::TypeSupport type);
+  // The topic `name` of a registered type.
+  eprosima::fastdds::dds::Topic* topic(const std::string& name, const std::string& type_name);
+
+  // A content-filtered view of `topic` that passes only `robot_id`.
+  eprosima::fastdds::dds::ContentFilteredTopic* robot_filter(eprosima::fastdds::dds::Topic* topic,
+                                                             std::uint32_t robot_id);
+  void delete_filter(eprosima::fastdds::dds::ContentFilteredTopic* filter);
+
+  // Publishes this process's component lifecycle states (topic component_status).
+  StatusAnnouncer& status_announcer();
+
+  // "<host>/<pid>": how tools name this process.
+  const std::string& node_id() const { return node_id_; }
+
+ private:
+  Participant(const ParticipantConfig& config,
+              eprosima::fastdds::dds::DomainParticipantListener* listener);
+  static std::shared_ptr<Participant> make(const ParticipantConfig& config,
+                                           eprosima::fastdds::dds::DomainParticipantListener* listener);
+  void register_type_locked(eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::Topic* topic_locked(const std::string& name, const std::string& type_name);
+
+  ParticipantConfig config_;
+  std::string node_id_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, eprosima::fastdds::dds::TypeSupport> registered_types_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  int filter_count_ = 0;
+  std::once_flag announcer_once_;
+  std::unique_ptr<StatusAnnouncer> announcer_;
+};
+
+}  // namespace icosa::runtime

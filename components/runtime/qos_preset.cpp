@@ -1,0 +1,54 @@
+#include "components/runtime/qos_preset.hpp"
+
+namespace icosa::runtime {
+namespace dds = eprosima::fastdds::dds;
+namespace {
+
+struct PresetPolicies {
+  dds::ReliabilityQosPolicyKind reliability;
+  dds::DurabilityQosPolicyKind durability;
+  int32_t depth;
+};
+
+PresetPolicies policies(QosPreset preset) {
+  switch (preset) {
+    case QosPreset::sensor_data:
+      return {dds::BEST_EFFORT_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 5};
+    case QosPreset::command:
+      return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 10};
+    case QosPreset::latched:
+      return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1};
+  }
+  return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 10};
+}
+
+template <class Qos>
+Qos apply(Qos qos, QosPreset preset) {
+  const PresetPolicies p = policies(preset);
+  qos.reliability().kind = p.reliability;
+  qos.durability().kind = p.durability;
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = p.depth;
+  return qos;
+}
+
+}  // namespace
+
+std::string_view to_string(QosPreset preset) {
+  switch (preset) {
+    case QosPreset::sensor_data: return "sensor_data";
+    case QosPreset::command: return "command";
+    case QosPreset::latched: return "latched";
+  }
+  return "unknown";
+}
+
+dds::DataWriterQos writer_qos(QosPreset preset) {
+  return apply(dds::DataWriterQos(dds::DATAWRITER_QOS_DEFAULT), preset);
+}
+
+dds::DataReaderQos reader_qos(QosPreset preset) {
+  return apply(dds::DataReaderQos(dds::DATAREADER_QOS_DEFAULT), preset);
+}
+
+}  // namespace icosa::runtime

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <string_view>
+
+namespace icosa::runtime {
+
+// Named QoS presets. Every topic has one; its writers and readers both use it,
+// so they always match.
+enum class QosPreset {
+  // Streams of measurements: best effort, keep last 5 per robot, volatile.
+  // A late or lost sample is superseded by the next one.
+  sensor_data,
+  // Commands and decisions: reliable, keep last 10 per robot, volatile.
+  command,
+  // Configuration that late joiners must still get (POIs, component status):
+  // reliable, transient local, keep last 1 per instance.
+  latched,
+};
+
+std::string_view to_string(QosPreset preset);
+
+eprosima::fastdds::dds::DataWriterQos writer_qos(QosPreset preset);
+eprosima::fastdds::dds::DataReaderQos reader_qos(QosPreset preset);
+
+}  // namespace icosa::runtime

@@ -1,0 +1,58 @@
+#include "components/runtime/status_announcer.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <stdexcept>
+
+#include "components/runtime/message_time.hpp"
+#include "components/runtime/participant.hpp"
+
+namespace icosa::runtime {
+namespace {
+
+std::string current_process_name() {
+  std::ifstream comm("/proc/self/comm");
+  std::string name;
+  std::getline(comm, name);
+  return name.empty() ? "unknown" : name;
+}
+
+msg::LifecycleState to_message(LifecycleState state) {
+  switch (state) {
+    case LifecycleState::unconfigured: return msg::LifecycleState::UNCONFIGURED;
+    case LifecycleState::inactive: return msg::LifecycleState::INACTIVE;
+    case LifecycleState::active: return msg::LifecycleState::ACTIVE;
+    case LifecycleState::finalized: return msg::LifecycleState::FINALIZED;
+  }
+  return msg::LifecycleState::UNCONFIGURED;
+}
+
+}  // namespace
+
+StatusAnnouncer::StatusAnnouncer(Participant& participant)
+    : participant_(participant), process_name_(current_process_name()) {
+  auto* topic = participant_.topic(topics::component_status);
+  writer_ = participant_.publisher()->create_datawriter(topic,
+                                                        writer_qos(topics::component_status.qos));
+  if (writer_ == nullptr) throw std::runtime_error("cannot create the component_status writer");
+}
+
+StatusAnnouncer::~StatusAnnouncer() { participant_.publisher()->delete_datawriter(writer_); }
+
+void StatusAnnouncer::announce(const std::string& component_name,
+                               const std::string& component_type, LifecycleState state) {
+  msg::ComponentStatus status;
+  status.node(participant_.node_id());
+  status.component_name(component_name);
+  status.component_type(component_type);
+  status.process_name(process_name_);
+  status.pid(static_cast<uint32_t>(getpid()));
+  status.state(to_message(state));
+  status.stamp(to_message_time(WallClock().now()));
+  std::lock_guard lock(mutex_);
+  writer_->write(&status);
+  if (state == LifecycleState::finalized) writer_->dispose(&status, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
+}
+
+}  // namespace icosa::runtime

@@ -1,0 +1,70 @@
+#pragma once
+
+#include <cstdint>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+#include <functional>
+#include <optional>
+
+#include "components/runtime/executor.hpp"
+#include "components/runtime/qos_preset.hpp"
+
+namespace icosa::runtime {
+
+class Participant;
+
+struct SubscriptionOptions {
+  // Deliver only this robot's samples (a DDS content filter on robot_id, so
+  // other robots' samples are dropped before they reach the callback).
+  std::optional<std::uint32_t> robot_id;
+};
+
+// Owns one DataReader and hands its samples to a component's executor.
+class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  ~SubscriptionBase() override;
+  SubscriptionBase(const SubscriptionBase&) = delete;
+  SubscriptionBase& operator=(const SubscriptionBase&) = delete;
+
+  int matched_publications() const;
+
+ protected:
+  SubscriptionBase(Participant& participant, Executor& executor);
+  // Creates the reader on `topic` (or its robot filter) with this as listener.
+  void attach(eprosima::fastdds::dds::Topic* topic, QosPreset qos,
+              const SubscriptionOptions& options);
+
+  Participant& participant_;
+  Executor& executor_;
+
+ private:
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  eprosima::fastdds::dds::ContentFilteredTopic* filter_ = nullptr;
+};
+
+template <class Message>
+class Subscription final : public SubscriptionBase {
+ public:
+  Subscription(Participant& participant, Executor& executor, eprosima::fastdds::dds::Topic* topic,
+               QosPreset qos, const SubscriptionOptions& options,
+               std::function<void(const Message&)> callback)
+      : SubscriptionBase(participant, executor), callback_(std::move(callback)) {
+    attach(topic, qos, options);
+  }
+
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    Message sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;  // Disposals and unregistrations.
+      executor_.dispatch([this, received = std::move(sample)] { callback_(received); });
+    }
+  }
+
+ private:
+  std::function<void(const Message&)> callback_;
+};
+
+}  // namespace icosa::runtime
