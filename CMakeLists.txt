@@ -24,6 +24,7 @@ find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(idl)
+add_subdirectory(sim)
 add_subdirectory(components)
 add_subdirectory(apps)
 

@@ -1,1 +1,31 @@
+include(GoogleTest)
+find_package(GTest REQUIRED)
 
+# icosa_add_gtest(NAME SOURCES s.cpp... [LIBS lib...] [SERIAL])
+# One GoogleTest binary; every case becomes a CTest test. Each binary gets a
+# DDS domain id of its own (ICOSA_DOMAIN_ID, from 100 up) and a resource lock
+# on it, so `ctest -j` never lets two tests share a domain at the same time.
+# SERIAL: run with no other test at all (for tests that look at /dev/shm).
+function(icosa_add_gtest name)
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS" ${ARGN})
+  get_property(domain GLOBAL PROPERTY ICOSA_NEXT_TEST_DOMAIN)
+  if(NOT domain)
+    set(domain 100)
+  endif()
+  if(domain GREATER 232)
+    message(FATAL_ERROR "out of DDS domain ids for tests (Fast DDS fails above 232)")
+  endif()
+  math(EXPR next "${domain} + 1")
+  set_property(GLOBAL PROPERTY ICOSA_NEXT_TEST_DOMAIN ${next})
+
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main icosa_test_support ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE ICOSA_TEST_DOMAIN_ID=${domain})
+  icosa_strict(${name})
+  set(properties ENVIRONMENT "ICOSA_DOMAIN_ID=${domain}" RESOURCE_LOCK "dds_domain_${domain}"
+                 TIMEOUT 120)
+  if(ARG_SERIAL)
+    list(APPEND properties RUN_SERIAL TRUE)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES ${properties})
+endfunction()

@@ -1,1 +1,15 @@
 add_subdirectory(runtime)
+
+# Components that ship with icosa, and their registration by name.
+add_library(icosa_components STATIC
+  builtin_components.cpp
+  demo/clock_source.cpp
+  demo/demo_commander.cpp
+  demo/demo_robot.cpp
+  demo/flow_monitor.cpp)
+add_library(icosa::components ALIAS icosa_components)
+target_link_libraries(icosa_components PUBLIC icosa::runtime icosa::sim_geometry
+                                       PRIVATE nlohmann_json::nlohmann_json)
+icosa_strict(icosa_components)
+
+add_subdirectory(introspection)

@@ -24,7 +24,9 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
   COMMAND ${FASTDDSGEN} -replace -typeobject -d ${gen_dir}
           -I ${CMAKE_CURRENT_SOURCE_DIR} ${idl_paths} > ${gen_dir}/fastddsgen.log
-  DEPENDS ${idl_paths}
+  COMMAND ${CMAKE_COMMAND} -DGENERATED_DIR=${gen_dir} "-DIDL_NAMES=${ICOSA_IDL_FILES}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/StripTypeRegistration.cmake
+  DEPENDS ${idl_paths} ${PROJECT_SOURCE_DIR}/cmake/StripTypeRegistration.cmake
   COMMENT "Generating topic types from IDL with fastddsgen"
   VERBATIM)
 

@@ -31,16 +31,24 @@ class Executor {
   Executor(const Executor&) = delete;
   Executor& operator=(const Executor&) = delete;
 
+  // Runs `callback` on this thread if the component is idle and nothing is
+  // queued; returns false when it must be queued instead (nothing ran). Lets
+  // a caller pass the sample by reference and copy it only when queuing.
+  template <class Callback>
+  bool try_run_inline(Callback& callback) {
+    if (!enabled_.load(std::memory_order_acquire)) return true;  // dropped
+    if (in_callback() || pending_.load(std::memory_order_acquire) != 0 || !strand_.try_lock()) {
+      return false;
+    }
+    run_in_strand(callback);
+    strand_.unlock();
+    return true;
+  }
+
   // Runs `callback` now when possible, else queues it (see above).
   template <class Callback>
   void dispatch(Callback&& callback) {
-    if (!enabled_.load(std::memory_order_acquire)) return;
-    if (!in_callback() && pending_.load(std::memory_order_acquire) == 0 && strand_.try_lock()) {
-      run_in_strand(callback);
-      strand_.unlock();
-      return;
-    }
-    post(std::function<void()>(std::forward<Callback>(callback)));
+    if (!try_run_inline(callback)) post(std::function<void()>(std::forward<Callback>(callback)));
   }
 
   // Queues `task` for the executor thread.

@@ -139,6 +139,9 @@ void Participant::register_type_locked(dds::TypeSupport type) {
   // Type information in discovery makes some other vendors' writers refuse
   // our readers (see FACTS.md); matching by type name is enough for us.
   type->auto_fill_type_information(false);
+  // Nor type objects: a discovery listener receiving them makes Fast DDS 2.9
+  // build dynamic types on its receive thread, which crashed `topic list`.
+  type->auto_fill_type_object(false);
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("Fast DDS refused to register type " + type.get_type_name());
   }

@@ -59,7 +59,9 @@ class Subscription final : public SubscriptionBase {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;  // Disposals and unregistrations.
-      executor_.dispatch([this, received = std::move(sample)] { callback_(received); });
+      // Inline delivery reads the sample in place; only a queued one is copied.
+      auto deliver = [&] { callback_(sample); };
+      if (!executor_.try_run_inline(deliver)) executor_.post([this, copy = sample] { callback_(copy); });
     }
   }
 

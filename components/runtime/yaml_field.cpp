@@ -78,7 +78,8 @@ YamlField YamlField::load_file(const std::filesystem::path& file) {
 
 YamlField YamlField::load_string(const std::string& text, std::string file_label) {
   try {
-    return YamlField(YAML::Load(text), std::move(file_label), "");
+    YAML::Node root = YAML::Load(text);  // before file_label can be moved from
+    return YamlField(std::move(root), std::move(file_label), "");
   } catch (const YAML::ParserException& error) {
     throw ConfigError(ConfigLocation{file_label, error.mark.line + 1, error.mark.column + 1, ""},
                       "malformed YAML: " + error.msg);
@@ -86,8 +87,13 @@ YamlField YamlField::load_string(const std::string& text, std::string file_label
 }
 
 YamlField YamlField::child(const std::string& key) const {
+  // A missing key yields an invalid node on which most yaml-cpp calls throw:
+  // keep a valid null node instead.
   YAML::Node sub;
-  if (node_.IsMap()) sub = node_[key];
+  if (node_.IsDefined() && node_.IsMap()) {
+    const YAML::Node found = node_[key];
+    if (found.IsDefined()) sub = found;
+  }
   return YamlField(sub, file_, path_.empty() ? key : path_ + "." + key);
 }
 
@@ -155,8 +161,8 @@ void YamlField::expect_keys(std::initializer_list<std::string_view> allowed) con
 }
 
 ConfigLocation YamlField::location() const {
-  const YAML::Mark mark = node_.Mark();
-  const bool known = mark.line >= 0 && node_.IsDefined();
+  const YAML::Mark mark = node_.IsDefined() ? node_.Mark() : YAML::Mark::null_mark();
+  const bool known = mark.line >= 0;
   return ConfigLocation{file_, known ? mark.line + 1 : 0, known ? mark.column + 1 : 0, path_};
 }
 

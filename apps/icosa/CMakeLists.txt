@@ -1,0 +1,8 @@
+add_executable(icosa
+  cli_common.cpp
+  main.cpp
+  node_command.cpp
+  run_command.cpp
+  topic_commands.cpp)
+target_link_libraries(icosa PRIVATE icosa::components icosa::introspection CLI11::CLI11)
+icosa_strict(icosa)

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "components/runtime/participant.hpp"
+
+namespace icosa::cli {
+
+// Exit codes of every subcommand.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;     // the work itself failed
+inline constexpr int kExitUsageError = 2;  // bad file, flag, value or name
+
+// The domain flag every DDS subcommand takes.
+struct DomainOptions {
+  std::optional<int> domain_id;
+};
+void add_domain_option(CLI::App& command, DomainOptions& options);
+
+// Participant settings: `base` (e.g. from a file), then ICOSA_DOMAIN_ID /
+// ICOSA_PARTITIONS, then --domain; validated (ConfigError when out of range).
+runtime::ParticipantConfig resolve_participant(const DomainOptions& options,
+                                               runtime::ParticipantConfig base = {});
+
+// Runs a subcommand body and turns the errors a user can cause into one line
+// on stderr and a non-zero exit code.
+int run_guarded(const std::function<int()>& body);
+
+// Runs `body` guarded and hands a non-zero exit code to CLI11 (which main()
+// returns): the shape of every subcommand callback.
+void run_subcommand(const std::function<int()>& body);
+
+// Waits up to `seconds` for SIGINT/SIGTERM; true when one arrived.
+bool interrupted_within(double seconds);
+
+}  // namespace icosa::cli

@@ -1,0 +1,22 @@
+// icosa: one command line for running and inspecting icosa systems.
+#include <CLI/CLI.hpp>
+
+#include "apps/icosa/node_command.hpp"
+#include "apps/icosa/run_command.hpp"
+#include "apps/icosa/topic_commands.hpp"
+#include "components/runtime/termination_signal.hpp"
+
+int main(int argc, char** argv) {
+  // Before any thread starts: SIGINT/SIGTERM then reach only our waits, so
+  // every command shuts down cleanly (no shared-memory files left behind).
+  icosa::runtime::block_termination_signals();
+
+  CLI::App app{"icosa: middleware and simulator for teams of rolling tensegrity robots"};
+  app.require_subcommand(1);
+  icosa::cli::add_run_command(app);
+  icosa::cli::add_components_command(app);
+  icosa::cli::add_topic_commands(app);
+  icosa::cli::add_node_commands(app);
+  CLI11_PARSE(app, argc, argv);
+  return 0;
+}

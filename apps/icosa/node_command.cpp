@@ -1,0 +1,62 @@
+#include "apps/icosa/node_command.hpp"
+
+#include <fmt/core.h>
+
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "apps/icosa/cli_common.hpp"
+#include "components/introspection/node_listing.hpp"
+
+namespace icosa::cli {
+namespace {
+
+struct NodeListOptions {
+  double wait_s = 1.5;
+  bool json = false;
+  DomainOptions domain;
+};
+
+int list_nodes(const NodeListOptions& options) {
+  auto participant = runtime::Participant::get_or_create(resolve_participant(options.domain));
+  const auto records = introspection::list_components(
+      *participant, std::chrono::milliseconds(static_cast<int>(options.wait_s * 1000)));
+  if (options.json) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (const auto& r : records) {
+      out.push_back({{"node", r.node}, {"process", r.process_name}, {"pid", r.pid},
+                     {"component", r.component}, {"type", r.type}, {"state", r.state}});
+    }
+    fmt::print("{}\n", out.dump(2));
+    return kExitOk;
+  }
+  if (records.empty()) {
+    fmt::print("no components seen on domain {} within {} s\n", participant->config().domain_id,
+               options.wait_s);
+    return kExitOk;
+  }
+  std::string current_node;
+  for (const auto& r : records) {
+    if (r.node != current_node) {
+      current_node = r.node;
+      fmt::print("{} ({}, pid {})\n", r.node, r.process_name, r.pid);
+    }
+    fmt::print("  {:<20} {:<18} {}\n", r.component, r.type, r.state);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_node_commands(CLI::App& app) {
+  CLI::App* node = app.add_subcommand("node", "Inspect the processes hosting components");
+  node->require_subcommand(1);
+  auto options = std::make_shared<NodeListOptions>();
+  CLI::App* list = node->add_subcommand("list", "List processes, their components and lifecycle states");
+  list->add_option("--wait", options->wait_s, "seconds to collect announcements")->capture_default_str();
+  list->add_flag("--json", options->json, "print JSON");
+  add_domain_option(*list, options->domain);
+  list->callback([options] { run_subcommand([&] { return list_nodes(*options); }); });
+}
+
+}  // namespace icosa::cli

@@ -1,0 +1,83 @@
+#include "apps/icosa/run_command.hpp"
+
+#include <fmt/core.h>
+
+#include <memory>
+
+#include "apps/icosa/cli_common.hpp"
+#include "components/builtin_components.hpp"
+#include "components/runtime/container.hpp"
+#include "components/runtime/termination_signal.hpp"
+
+namespace icosa::cli {
+namespace {
+
+struct RunOptions {
+  std::string file;
+  std::optional<double> duration_s;
+  DomainOptions domain;
+};
+
+runtime::ComponentRegistry builtin_registry() {
+  runtime::ComponentRegistry registry;
+  components::register_builtin_components(registry);
+  return registry;
+}
+
+int run_container(const RunOptions& options) {
+  runtime::ContainerConfig config = runtime::load_container_config(options.file);
+  config.participant = resolve_participant(options.domain, config.participant);
+  const runtime::ComponentRegistry registry = builtin_registry();
+
+  runtime::Container container(config, registry);
+  std::string partitions;
+  for (const auto& p : config.participant.partitions) partitions += (partitions.empty() ? "" : ",") + p;
+  fmt::print("icosa run: {} components from {} on domain {}{}, {} clock\n",
+             config.components.size(), options.file, config.participant.domain_id,
+             partitions.empty() ? "" : " partitions " + partitions,
+             config.clock == runtime::ClockSource::sim ? "sim" : "wall");
+  container.configure();
+  container.activate();
+  for (const auto& component : container.components()) {
+    fmt::print("  {} ({}): {}\n", component->name(), component->type(),
+               runtime::to_string(component->state()));
+  }
+  if (options.duration_s) {
+    fmt::print("running for {} s (Ctrl-C stops earlier)\n", *options.duration_s);
+  } else {
+    fmt::print("running; Ctrl-C stops\n");
+  }
+  std::fflush(stdout);
+  const int signal = runtime::wait_for_termination(options.duration_s);
+  fmt::print("{}; shutting down\n", signal != 0 ? "signal received" : "duration reached");
+  container.shutdown();
+  fmt::print("stopped cleanly\n");
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* command = app.add_subcommand(
+      "run", "Host the components named in a container file until Ctrl-C (or --duration)");
+  command->add_option("file", options->file, "container YAML file (see config/missions/)")
+      ->required();
+  command->add_option("--duration", options->duration_s, "stop after this many seconds")
+      ->check(CLI::PositiveNumber);
+  add_domain_option(*command, options->domain);
+  command->callback([options] { run_subcommand([&] { return run_container(*options); }); });
+}
+
+void add_components_command(CLI::App& app) {
+  CLI::App* command =
+      app.add_subcommand("components", "List the component types a container file can name");
+  command->callback([] {
+    const runtime::ComponentRegistry registry = builtin_registry();
+    for (const auto& [type, entry] : registry.entries()) {
+      fmt::print("{:<18} {}\n", type, entry.description);
+    }
+  });
+}
+
+}  // namespace icosa::cli

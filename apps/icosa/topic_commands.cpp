@@ -1,0 +1,224 @@
+#include "apps/icosa/topic_commands.hpp"
+
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "apps/icosa/cli_common.hpp"
+#include "components/introspection/dynamic_json.hpp"
+#include "components/introspection/dynamic_topic_reader.hpp"
+#include "components/introspection/topic_discovery.hpp"
+#include "components/runtime/config_error.hpp"
+
+namespace icosa::cli {
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+
+struct ListOptions {
+  double wait_s = 1.5;
+  bool json = false;
+  DomainOptions domain;
+};
+
+struct EchoOptions {
+  std::string topic;
+  std::optional<std::uint32_t> robot_id;
+  bool json = false;
+  std::optional<int> count;
+  std::optional<double> timeout_s;
+  DomainOptions domain;
+};
+
+struct HzOptions {
+  std::string topic;
+  std::optional<std::uint32_t> robot_id;
+  int window = 200;
+  std::optional<double> duration_s;
+  DomainOptions domain;
+};
+
+const runtime::TopicInfo& require_topic(const std::string& name) {
+  const runtime::TopicInfo* info = runtime::find_topic(name);
+  if (info == nullptr) {
+    throw runtime::ConfigError("unknown topic '" + name +
+                               "'; known topics: " + runtime::known_topic_names());
+  }
+  return *info;
+}
+
+int list_topics(const ListOptions& options) {
+  introspection::TopicDiscovery discovery;
+  auto participant =
+      runtime::Participant::create_with_listener(resolve_participant(options.domain), &discovery);
+  if (interrupted_within(options.wait_s)) return kExitOk;
+  const auto topics = discovery.topics();
+  participant->native()->set_listener(nullptr);
+  if (options.json) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (const auto& t : topics) {
+      out.push_back({{"topic", t.name}, {"type", t.type_name}, {"writers", t.writers},
+                     {"readers", t.readers}});
+    }
+    fmt::print("{}\n", out.dump(2));
+    return kExitOk;
+  }
+  if (topics.empty()) {
+    fmt::print("no topics seen on domain {} within {} s\n", participant->config().domain_id,
+               options.wait_s);
+    return kExitOk;
+  }
+  fmt::print("{:<20} {:<32} {:>7} {:>7}\n", "TOPIC", "TYPE", "WRITERS", "READERS");
+  for (const auto& t : topics) {
+    fmt::print("{:<20} {:<32} {:>7} {:>7}\n", t.name, t.type_name, t.writers, t.readers);
+  }
+  return kExitOk;
+}
+
+// Samples handed from the DDS listener thread to the command's main loop.
+template <class Item>
+class Mailbox {
+ public:
+  void push(Item item) {
+    std::lock_guard lock(mutex_);
+    items_.push_back(std::move(item));
+  }
+  std::deque<Item> take_all() {
+    std::lock_guard lock(mutex_);
+    return std::exchange(items_, {});
+  }
+
+ private:
+  std::mutex mutex_;
+  std::deque<Item> items_;
+};
+
+int echo_topic(const EchoOptions& options) {
+  const runtime::TopicInfo& topic = require_topic(options.topic);
+  auto participant = runtime::Participant::get_or_create(resolve_participant(options.domain));
+  Mailbox<nlohmann::ordered_json> mailbox;
+  introspection::DynamicTopicReader reader(*participant, topic, options.robot_id,
+                                           [&](nlohmann::ordered_json s) { mailbox.push(std::move(s)); });
+  const auto start = SteadyClock::now();
+  int printed = 0;
+  while (!options.count || printed < *options.count) {
+    for (auto& sample : mailbox.take_all()) {
+      if (options.json) {
+        fmt::print("{}\n", sample.dump());
+      } else {
+        fmt::print("{}---\n", introspection::to_readable_text(sample));
+      }
+      if (options.count && ++printed >= *options.count) break;
+    }
+    std::fflush(stdout);
+    if (options.count && printed >= *options.count) break;
+    if (options.timeout_s &&
+        std::chrono::duration<double>(SteadyClock::now() - start).count() > *options.timeout_s) {
+      fmt::print(stderr, "icosa: no{} sample on '{}' within {} s (got {})\n",
+                 printed > 0 ? "t every" : "", topic.name, *options.timeout_s, printed);
+      return kExitFailure;
+    }
+    if (interrupted_within(0.02)) break;
+  }
+  return kExitOk;
+}
+
+struct RateStats {
+  double rate_hz, min_s, max_s, std_dev_s;
+  std::size_t intervals;
+};
+
+RateStats rate_of(const std::deque<SteadyClock::time_point>& arrivals) {
+  RateStats stats{0, 0, 0, 0, arrivals.size() < 2 ? 0 : arrivals.size() - 1};
+  if (stats.intervals == 0) return stats;
+  double sum = 0, sum_sq = 0;
+  stats.min_s = 1e300;
+  for (std::size_t i = 1; i < arrivals.size(); ++i) {
+    const double dt = std::chrono::duration<double>(arrivals[i] - arrivals[i - 1]).count();
+    sum += dt;
+    sum_sq += dt * dt;
+    stats.min_s = std::min(stats.min_s, dt);
+    stats.max_s = std::max(stats.max_s, dt);
+  }
+  const double n = static_cast<double>(stats.intervals);
+  const double mean = sum / n;
+  stats.rate_hz = mean > 0 ? 1.0 / mean : 0.0;
+  stats.std_dev_s = std::sqrt(std::max(0.0, sum_sq / n - mean * mean));
+  return stats;
+}
+
+int topic_rate(const HzOptions& options) {
+  const runtime::TopicInfo& topic = require_topic(options.topic);
+  auto participant = runtime::Participant::get_or_create(resolve_participant(options.domain));
+  Mailbox<SteadyClock::time_point> mailbox;
+  introspection::DynamicTopicReader reader(*participant, topic, options.robot_id,
+                                           [&](nlohmann::ordered_json) { mailbox.push(SteadyClock::now()); });
+  std::deque<SteadyClock::time_point> window;
+  const auto start = SteadyClock::now();
+  auto next_report = start + std::chrono::seconds(1);
+  while (true) {
+    if (interrupted_within(0.02)) break;
+    for (const auto arrival : mailbox.take_all()) {
+      window.push_back(arrival);
+      while (window.size() > static_cast<std::size_t>(options.window) + 1) window.pop_front();
+    }
+    const auto now = SteadyClock::now();
+    if (now >= next_report) {
+      next_report += std::chrono::seconds(1);
+      const RateStats stats = rate_of(window);
+      if (stats.intervals == 0) {
+        fmt::print("no samples yet on '{}'\n", topic.name);
+      } else {
+        fmt::print("average rate: {:.3f} Hz  min: {:.4f} s  max: {:.4f} s  std dev: {:.5f} s  window: {}\n",
+                   stats.rate_hz, stats.min_s, stats.max_s, stats.std_dev_s, stats.intervals);
+      }
+      std::fflush(stdout);
+    }
+    if (options.duration_s && std::chrono::duration<double>(now - start).count() >= *options.duration_s) {
+      break;
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_topic_commands(CLI::App& app) {
+  CLI::App* topic = app.add_subcommand("topic", "Inspect topics on the DDS domain");
+  topic->require_subcommand(1);
+
+  auto list = std::make_shared<ListOptions>();
+  CLI::App* list_cmd = topic->add_subcommand("list", "List the topics that writers or readers on the domain use");
+  list_cmd->add_option("--wait", list->wait_s, "seconds to listen for discovery")->capture_default_str();
+  list_cmd->add_flag("--json", list->json, "print JSON");
+  add_domain_option(*list_cmd, list->domain);
+  list_cmd->callback([list] { run_subcommand([&] { return list_topics(*list); }); });
+
+  auto echo = std::make_shared<EchoOptions>();
+  CLI::App* echo_cmd = topic->add_subcommand("echo", "Print the samples of a topic as they arrive");
+  echo_cmd->add_option("topic", echo->topic, "topic name (see `icosa topic list`)")->required();
+  echo_cmd->add_option("--robot", echo->robot_id, "only this robot_id (a DDS content filter)");
+  echo_cmd->add_flag("--json", echo->json, "one JSON object per line");
+  echo_cmd->add_option("--count", echo->count, "exit after this many samples")->check(CLI::PositiveNumber);
+  echo_cmd->add_option("--timeout", echo->timeout_s, "fail if --count samples do not arrive within this many seconds")
+      ->check(CLI::PositiveNumber);
+  add_domain_option(*echo_cmd, echo->domain);
+  echo_cmd->callback([echo] { run_subcommand([&] { return echo_topic(*echo); }); });
+
+  auto hz = std::make_shared<HzOptions>();
+  CLI::App* hz_cmd = topic->add_subcommand("hz", "Print the rate at which a topic's samples arrive, once a second");
+  hz_cmd->add_option("topic", hz->topic, "topic name")->required();
+  hz_cmd->add_option("--robot", hz->robot_id, "only this robot_id");
+  hz_cmd->add_option("--window", hz->window, "intervals averaged")->capture_default_str()->check(CLI::PositiveNumber);
+  hz_cmd->add_option("--duration", hz->duration_s, "stop after this many seconds")->check(CLI::PositiveNumber);
+  add_domain_option(*hz_cmd, hz->domain);
+  hz_cmd->callback([hz] { run_subcommand([&] { return topic_rate(*hz); }); });
+}
+
+}  // namespace icosa::cli

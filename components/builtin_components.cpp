@@ -1,0 +1,19 @@
+#include "components/builtin_components.hpp"
+
+#include "components/demo/clock_source.hpp"
+#include "components/demo/demo_commander.hpp"
+#include "components/demo/demo_robot.hpp"
+#include "components/demo/flow_monitor.hpp"
+
+namespace icosa::components {
+
+void register_builtin_components(runtime::ComponentRegistry& registry) {
+  registry.add<ClockSource>("clock_source",
+                            "publishes a sim clock at a real-time factor (no world needed)");
+  registry.add<DemoRobot>("demo_robot",
+                          "kinematic stand-in robots publishing robot and muscle state");
+  registry.add<DemoCommander>("demo_commander", "periodic muscle commands for demo robots");
+  registry.add<FlowMonitor>("flow_monitor", "counts and reports samples on the robot topics");
+}
+
+}  // namespace icosa::components

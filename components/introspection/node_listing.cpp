@@ -1,0 +1,57 @@
+#include "components/introspection/node_listing.hpp"
+
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <algorithm>
+#include <map>
+#include <thread>
+
+namespace icosa::introspection {
+namespace dds = eprosima::fastdds::dds;
+
+namespace {
+
+std::string state_name(msg::LifecycleState state) {
+  switch (state) {
+    case msg::LifecycleState::UNCONFIGURED: return "unconfigured";
+    case msg::LifecycleState::INACTIVE: return "inactive";
+    case msg::LifecycleState::ACTIVE: return "active";
+    case msg::LifecycleState::FINALIZED: return "finalized";
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+std::vector<ComponentRecord> list_components(runtime::Participant& participant,
+                                             std::chrono::milliseconds wait) {
+  const auto& spec = runtime::topics::component_status;
+  dds::DataReader* reader = participant.subscriber()->create_datareader(
+      participant.topic(spec), runtime::reader_qos(spec.qos));
+  if (reader == nullptr) throw std::runtime_error("cannot create a component_status reader");
+  std::this_thread::sleep_for(wait);
+
+  // Latest announcement per (node, component) whose instance is still alive.
+  std::map<std::pair<std::string, std::string>, ComponentRecord> latest;
+  msg::ComponentStatus status;
+  dds::SampleInfo info;
+  while (reader->take_next_sample(&status, &info) == ReturnCode_t::RETCODE_OK) {
+    const auto key = std::make_pair(status.node().to_string(), status.component_name().to_string());
+    if (!info.valid_data || info.instance_state != dds::ALIVE_INSTANCE_STATE ||
+        status.state() == msg::LifecycleState::FINALIZED) {
+      latest.erase(key);
+      continue;
+    }
+    latest[key] = ComponentRecord{key.first, status.process_name().to_string(), status.pid(),
+                                  key.second, status.component_type().to_string(),
+                                  state_name(status.state())};
+  }
+  participant.subscriber()->delete_datareader(reader);
+
+  std::vector<ComponentRecord> records;
+  for (auto& [key, record] : latest) records.push_back(std::move(record));
+  return records;
+}
+
+}  // namespace icosa::introspection

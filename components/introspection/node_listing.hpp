@@ -1,0 +1,26 @@
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "components/runtime/participant.hpp"
+
+namespace icosa::introspection {
+
+// One component of one process, as announced on component_status.
+struct ComponentRecord {
+  std::string node;  // "<host>/<pid>"
+  std::string process_name;
+  std::uint32_t pid = 0;
+  std::string component;
+  std::string type;
+  std::string state;  // "active", "inactive", ...
+};
+
+// Collects the announcements for `wait` (late-joiner delivery of the latched
+// topic), and returns the live components sorted by node and name.
+std::vector<ComponentRecord> list_components(runtime::Participant& participant,
+                                             std::chrono::milliseconds wait);
+
+}  // namespace icosa::introspection

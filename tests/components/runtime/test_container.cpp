@@ -1,0 +1,136 @@
+// The container hosts components named in YAML, rejects unknown ones, and
+// drives timers from the world's clock when the file asks for sim time.
+#include "components/runtime/container.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "components/builtin_components.hpp"
+#include "components/runtime/message_time.hpp"
+#include "tests/components/runtime/probe_component.hpp"
+
+namespace icosa::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Counts its timer's fires; the count is read by the test.
+std::atomic<int> ticker_fires{0};
+
+class Ticker final : public runtime::Component {
+ public:
+  using Component::Component;
+
+ private:
+  void on_configure(runtime::Parameters& params) override {
+    create_timer_hz(params.get<double>("rate_hz", 10.0), [] { ticker_fires.fetch_add(1); });
+  }
+};
+
+runtime::ComponentRegistry test_registry() {
+  runtime::ComponentRegistry registry;
+  components::register_builtin_components(registry);
+  registry.add<Ticker>("ticker", "counts timer fires");
+  return registry;
+}
+
+runtime::ContainerConfig config_from(const std::string& yaml) {
+  runtime::ContainerConfig config =
+      runtime::parse_container_config(runtime::YamlField::load_string(yaml, "mission.yaml"));
+  config.participant = runtime::apply_environment(config.participant);
+  return config;
+}
+
+TEST(Container, StartsComponentsFromYamlAndTheyExchangeData) {
+  const auto config = config_from(R"(
+components:
+  - type: demo_robot
+    name: robots
+    params: {robot_ids: [7, 8], rate_hz: 50}
+  - type: demo_commander
+    params: {robot_ids: [7, 8], rate_hz: 20}
+)");
+  runtime::Container container(config, test_registry());
+  container.configure();
+  container.activate();
+  ASSERT_EQ(container.components().size(), 2u);
+  for (const auto& component : container.components()) {
+    EXPECT_EQ(component->state(), runtime::LifecycleState::active) << component->name();
+  }
+  EXPECT_EQ(container.components()[0]->name(), "robots");
+  EXPECT_EQ(container.components()[1]->name(), "demo_commander");
+
+  auto watcher = runtime::make_component<Probe<msg::RobotState>>(
+      test_context("watcher"), runtime::topics::robot_state, runtime::SubscriptionOptions{8}, true);
+  watcher->configure();
+  watcher->activate();
+  auto& seen = static_cast<Probe<msg::RobotState>&>(*watcher);
+  ASSERT_TRUE(wait_until([&] { return seen.received_count() >= 5; }));
+  for (const auto& state : seen.received()) EXPECT_EQ(state.robot_id(), 8u);
+
+  container.shutdown();
+  EXPECT_TRUE(container.components().empty());
+}
+
+TEST(Container, UnknownTypeIsRejectedWithTheKnownTypes) {
+  const auto config = config_from("components:\n  - type: demo_robot\n  - type: demo_robto\n");
+  try {
+    runtime::Container container(config, test_registry());
+    FAIL() << "an unknown component type was accepted";
+  } catch (const runtime::ConfigError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("mission.yaml:3:"), std::string::npos) << message;
+    EXPECT_NE(message.find("unknown component type 'demo_robto'"), std::string::npos) << message;
+    EXPECT_NE(message.find("demo_robot, "), std::string::npos) << message;
+    EXPECT_NE(message.find("ticker"), std::string::npos) << message;
+  }
+}
+
+TEST(Container, BadParameterFailsConfigureWithItsLocation) {
+  const auto config =
+      config_from("components:\n  - type: demo_robot\n    params:\n      rate_hz: often\n");
+  runtime::Container container(config, test_registry());
+  try {
+    container.configure();
+    FAIL() << "a bad parameter was accepted";
+  } catch (const runtime::ConfigError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("mission.yaml:4:"), std::string::npos) << message;
+    EXPECT_NE(message.find("components[0].params.rate_hz"), std::string::npos) << message;
+  }
+}
+
+TEST(Container, SimClockDrivesTimers) {
+  const auto config = config_from("clock: sim\ncomponents:\n  - type: ticker\n    params: {rate_hz: 10}\n");
+  runtime::Container container(config, test_registry());
+  container.configure();
+  container.activate();
+  ticker_fires = 0;
+  // Play the world: publish sim time from 0 to 2 s in 20 ms steps.
+  auto world = runtime::make_component<Probe<msg::Clock>>(test_context("world"),
+                                                          runtime::topics::clock,
+                                                          runtime::SubscriptionOptions{}, false);
+  world->configure();
+  world->activate();
+  auto& clock_out = static_cast<Probe<msg::Clock>&>(*world);
+  ASSERT_TRUE(wait_until([&] { return clock_out.matched_readers() >= 1; }));
+  auto publish_time = [&](double seconds) {
+    msg::Clock sample;
+    sample.sim_time(runtime::to_message_time(runtime::from_seconds(seconds)));
+    clock_out.publish(sample);
+  };
+  publish_time(0.0);
+  ASSERT_TRUE(wait_until([&] { return container.clock().now() == runtime::Timestamp(0); }));
+  std::this_thread::sleep_for(300ms);  // wall time alone fires nothing
+  EXPECT_EQ(ticker_fires.load(), 0);
+  for (int step = 1; step <= 100; ++step) publish_time(step * 0.02);
+  ASSERT_TRUE(wait_until([&] { return container.clock().now() == runtime::from_seconds(2.0); }));
+  ASSERT_TRUE(wait_until([&] { return ticker_fires.load() == 20; })) << ticker_fires.load();
+  std::this_thread::sleep_for(300ms);
+  EXPECT_EQ(ticker_fires.load(), 20);  // sim time stopped: so did the timer
+}
+
+}  // namespace
+}  // namespace icosa::testing
