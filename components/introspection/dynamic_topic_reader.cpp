@@ -41,7 +41,15 @@ DynamicTopicReader::DynamicTopicReader(runtime::Participant& participant,
     throw std::invalid_argument("topic '" + std::string(topic.name) +
                                 "' is not keyed by robot_id; --robot does not apply");
   }
-  participant_.register_type(dds::TypeSupport(new types::DynamicPubSubType(type_)));
+  const dds::TypeSupport registered =
+      participant_.register_type(dds::TypeSupport(new types::DynamicPubSubType(type_)));
+  // One support per type name and participant: if this process already uses
+  // the compiled type, its reader would hand compiled samples to DynamicData.
+  if (dynamic_cast<types::DynamicPubSubType*>(registered.get()) == nullptr) {
+    throw std::logic_error("this process already uses the compiled type " +
+                           std::string(topic.type_name) +
+                           "; read it with a typed subscription instead");
+  }
   dds::Topic* dds_topic = participant_.topic(std::string(topic.name), std::string(topic.type_name));
   dds::TopicDescription* source = dds_topic;
   if (robot_id) {

@@ -5,6 +5,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <algorithm>
 #include <map>
+#include <tuple>
 #include <thread>
 
 namespace icosa::introspection {
@@ -32,25 +33,29 @@ std::vector<ComponentRecord> list_components(runtime::Participant& participant,
   if (reader == nullptr) throw std::runtime_error("cannot create a component_status reader");
   std::this_thread::sleep_for(wait);
 
-  // Latest announcement per (node, component) whose instance is still alive.
-  std::map<std::pair<std::string, std::string>, ComponentRecord> latest;
+  // Latest announcement per instance (node, component) that is still alive.
+  // Disposals carry no data, so they are matched by instance handle.
+  std::map<eprosima::fastrtps::rtps::InstanceHandle_t, ComponentRecord> latest;
   msg::ComponentStatus status;
   dds::SampleInfo info;
   while (reader->take_next_sample(&status, &info) == ReturnCode_t::RETCODE_OK) {
-    const auto key = std::make_pair(status.node().to_string(), status.component_name().to_string());
     if (!info.valid_data || info.instance_state != dds::ALIVE_INSTANCE_STATE ||
         status.state() == msg::LifecycleState::FINALIZED) {
-      latest.erase(key);
+      latest.erase(info.instance_handle);
       continue;
     }
-    latest[key] = ComponentRecord{key.first, status.process_name().to_string(), status.pid(),
-                                  key.second, status.component_type().to_string(),
-                                  state_name(status.state())};
+    latest[info.instance_handle] =
+        ComponentRecord{status.node().to_string(), status.process_name().to_string(),
+                        status.pid(), status.component_name().to_string(),
+                        status.component_type().to_string(), state_name(status.state())};
   }
   participant.subscriber()->delete_datareader(reader);
 
   std::vector<ComponentRecord> records;
-  for (auto& [key, record] : latest) records.push_back(std::move(record));
+  for (auto& [handle, record] : latest) records.push_back(std::move(record));
+  std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) {
+    return std::tie(a.node, a.component) < std::tie(b.node, b.component);
+  });
   return records;
 }
 

@@ -130,9 +130,11 @@ Participant::~Participant() {
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-void Participant::register_type(dds::TypeSupport type) {
+dds::TypeSupport Participant::register_type(dds::TypeSupport type) {
   std::lock_guard lock(mutex_);
-  if (!registered_types_.count(type.get_type_name())) register_type_locked(std::move(type));
+  const std::string name = type.get_type_name();
+  if (!registered_types_.count(name)) register_type_locked(std::move(type));
+  return registered_types_.at(name);
 }
 
 void Participant::register_type_locked(dds::TypeSupport type) {

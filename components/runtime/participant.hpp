@@ -73,9 +73,10 @@ class Participant {
     return topic_locked(std::string(spec.name), typename Traits::PubSubType().getName());
   }
 
-  // Registers a type support (e.g. a dynamic type) once; a second support of
-  // the same name is ignored.
-  void register_type(eprosima::fastdds::dds::TypeSupport type);
+  // Registers a type support (e.g. a dynamic type) once, and returns the
+  // support registered under its name: a second support of the same name is
+  // not registered, and the first one is returned.
+  eprosima::fastdds::dds::TypeSupport register_type(eprosima::fastdds::dds::TypeSupport type);
   // The topic `name` of a registered type.
   eprosima::fastdds::dds::Topic* topic(const std::string& name, const std::string& type_name);
 
