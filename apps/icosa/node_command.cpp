@@ -24,8 +24,12 @@ int list_nodes(const NodeListOptions& options) {
   if (options.json) {
     nlohmann::ordered_json out = nlohmann::ordered_json::array();
     for (const auto& r : records) {
-      out.push_back({{"node", r.node}, {"process", r.process_name}, {"pid", r.pid},
-                     {"component", r.component}, {"type", r.type}, {"state", r.state}});
+      out.push_back({{"node", r.node},
+                     {"process", r.process_name},
+                     {"pid", r.pid},
+                     {"component", r.component},
+                     {"type", r.type},
+                     {"state", r.state}});
     }
     fmt::print("{}\n", out.dump(2));
     return kExitOk;
@@ -52,8 +56,10 @@ void add_node_commands(CLI::App& app) {
   CLI::App* node = app.add_subcommand("node", "Inspect the processes hosting components");
   node->require_subcommand(1);
   auto options = std::make_shared<NodeListOptions>();
-  CLI::App* list = node->add_subcommand("list", "List processes, their components and lifecycle states");
-  list->add_option("--wait", options->wait_s, "seconds to collect announcements")->capture_default_str();
+  CLI::App* list =
+      node->add_subcommand("list", "List processes, their components and lifecycle states");
+  list->add_option("--wait", options->wait_s, "seconds to collect announcements")
+      ->capture_default_str();
   list->add_flag("--json", options->json, "print JSON");
   add_domain_option(*list, options->domain);
   list->callback([options] { run_subcommand([&] { return list_nodes(*options); }); });

@@ -31,7 +31,8 @@ int run_container(const RunOptions& options) {
 
   runtime::Container container(config, registry);
   std::string partitions;
-  for (const auto& p : config.participant.partitions) partitions += (partitions.empty() ? "" : ",") + p;
+  for (const auto& p : config.participant.partitions)
+    partitions += (partitions.empty() ? "" : ",") + p;
   fmt::print("icosa run: {} components from {} on domain {}{}, {} clock\n",
              config.components.size(), options.file, config.participant.domain_id,
              partitions.empty() ? "" : " partitions " + partitions,

@@ -63,7 +63,9 @@ int list_topics(const ListOptions& options) {
   if (options.json) {
     nlohmann::ordered_json out = nlohmann::ordered_json::array();
     for (const auto& t : topics) {
-      out.push_back({{"topic", t.name}, {"type", t.type_name}, {"writers", t.writers},
+      out.push_back({{"topic", t.name},
+                     {"type", t.type_name},
+                     {"writers", t.writers},
                      {"readers", t.readers}});
     }
     fmt::print("{}\n", out.dump(2));
@@ -103,8 +105,9 @@ int echo_topic(const EchoOptions& options) {
   const runtime::TopicInfo& topic = require_topic(options.topic);
   auto participant = runtime::Participant::get_or_create(resolve_participant(options.domain));
   Mailbox<nlohmann::ordered_json> mailbox;
-  introspection::DynamicTopicReader reader(*participant, topic, options.robot_id,
-                                           [&](nlohmann::ordered_json s) { mailbox.push(std::move(s)); });
+  introspection::DynamicTopicReader reader(
+      *participant, topic, options.robot_id,
+      [&](nlohmann::ordered_json s) { mailbox.push(std::move(s)); });
   const auto start = SteadyClock::now();
   int printed = 0;
   while (!options.count || printed < *options.count) {
@@ -157,8 +160,9 @@ int topic_rate(const HzOptions& options) {
   const runtime::TopicInfo& topic = require_topic(options.topic);
   auto participant = runtime::Participant::get_or_create(resolve_participant(options.domain));
   Mailbox<SteadyClock::time_point> mailbox;
-  introspection::DynamicTopicReader reader(*participant, topic, options.robot_id,
-                                           [&](nlohmann::ordered_json) { mailbox.push(SteadyClock::now()); });
+  introspection::DynamicTopicReader reader(
+      *participant, topic, options.robot_id,
+      [&](nlohmann::ordered_json) { mailbox.push(SteadyClock::now()); });
   std::deque<SteadyClock::time_point> window;
   const auto start = SteadyClock::now();
   auto next_report = start + std::chrono::seconds(1);
@@ -175,12 +179,15 @@ int topic_rate(const HzOptions& options) {
       if (stats.intervals == 0) {
         fmt::print("no samples yet on '{}'\n", topic.name);
       } else {
-        fmt::print("average rate: {:.3f} Hz  min: {:.4f} s  max: {:.4f} s  std dev: {:.5f} s  window: {}\n",
-                   stats.rate_hz, stats.min_s, stats.max_s, stats.std_dev_s, stats.intervals);
+        fmt::print(
+            "average rate: {:.3f} Hz  min: {:.4f} s  max: {:.4f} s  std dev: {:.5f} s  window: "
+            "{}\n",
+            stats.rate_hz, stats.min_s, stats.max_s, stats.std_dev_s, stats.intervals);
       }
       std::fflush(stdout);
     }
-    if (options.duration_s && std::chrono::duration<double>(now - start).count() >= *options.duration_s) {
+    if (options.duration_s &&
+        std::chrono::duration<double>(now - start).count() >= *options.duration_s) {
       break;
     }
   }
@@ -194,8 +201,10 @@ void add_topic_commands(CLI::App& app) {
   topic->require_subcommand(1);
 
   auto list = std::make_shared<ListOptions>();
-  CLI::App* list_cmd = topic->add_subcommand("list", "List the topics that writers or readers on the domain use");
-  list_cmd->add_option("--wait", list->wait_s, "seconds to listen for discovery")->capture_default_str();
+  CLI::App* list_cmd =
+      topic->add_subcommand("list", "List the topics that writers or readers on the domain use");
+  list_cmd->add_option("--wait", list->wait_s, "seconds to listen for discovery")
+      ->capture_default_str();
   list_cmd->add_flag("--json", list->json, "print JSON");
   add_domain_option(*list_cmd, list->domain);
   list_cmd->callback([list] { run_subcommand([&] { return list_topics(*list); }); });
@@ -205,18 +214,25 @@ void add_topic_commands(CLI::App& app) {
   echo_cmd->add_option("topic", echo->topic, "topic name (see `icosa topic list`)")->required();
   echo_cmd->add_option("--robot", echo->robot_id, "only this robot_id (a DDS content filter)");
   echo_cmd->add_flag("--json", echo->json, "one JSON object per line");
-  echo_cmd->add_option("--count", echo->count, "exit after this many samples")->check(CLI::PositiveNumber);
-  echo_cmd->add_option("--timeout", echo->timeout_s, "fail if --count samples do not arrive within this many seconds")
+  echo_cmd->add_option("--count", echo->count, "exit after this many samples")
+      ->check(CLI::PositiveNumber);
+  echo_cmd
+      ->add_option("--timeout", echo->timeout_s,
+                   "fail if --count samples do not arrive within this many seconds")
       ->check(CLI::PositiveNumber);
   add_domain_option(*echo_cmd, echo->domain);
   echo_cmd->callback([echo] { run_subcommand([&] { return echo_topic(*echo); }); });
 
   auto hz = std::make_shared<HzOptions>();
-  CLI::App* hz_cmd = topic->add_subcommand("hz", "Print the rate at which a topic's samples arrive, once a second");
+  CLI::App* hz_cmd = topic->add_subcommand(
+      "hz", "Print the rate at which a topic's samples arrive, once a second");
   hz_cmd->add_option("topic", hz->topic, "topic name")->required();
   hz_cmd->add_option("--robot", hz->robot_id, "only this robot_id");
-  hz_cmd->add_option("--window", hz->window, "intervals averaged")->capture_default_str()->check(CLI::PositiveNumber);
-  hz_cmd->add_option("--duration", hz->duration_s, "stop after this many seconds")->check(CLI::PositiveNumber);
+  hz_cmd->add_option("--window", hz->window, "intervals averaged")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  hz_cmd->add_option("--duration", hz->duration_s, "stop after this many seconds")
+      ->check(CLI::PositiveNumber);
   add_domain_option(*hz_cmd, hz->domain);
   hz_cmd->callback([hz] { run_subcommand([&] { return topic_rate(*hz); }); });
 }

@@ -29,7 +29,8 @@ void DemoCommander::send() {
     command.stamp(runtime::to_message_time(now()));
     for (std::size_t i = 0; i < command.target_rest_lengths_m().size(); ++i) {
       const double phase = 2.0 * M_PI * static_cast<double>(i) / 24.0;
-      command.target_rest_lengths_m()[i] = mid + amplitude * std::sin(2.0 * M_PI * t / period_s_ + phase);
+      command.target_rest_lengths_m()[i] =
+          mid + amplitude * std::sin(2.0 * M_PI * t / period_s_ + phase);
     }
     command.active_mask(0xFFFFFFu);
     out_.publish(command);

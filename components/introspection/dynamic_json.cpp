@@ -14,22 +14,37 @@ namespace {
 Json struct_to_json(types::DynamicData& data);
 
 // The value of member/item `id` of `data`, whose type is `type`.
-Json value_to_json(types::DynamicData& data, types::MemberId id, const types::DynamicType_ptr& type) {
+Json value_to_json(types::DynamicData& data, types::MemberId id,
+                   const types::DynamicType_ptr& type) {
   switch (type->get_kind()) {
-    case types::TK_BOOLEAN: return data.get_bool_value(id);
-    case types::TK_BYTE: return data.get_byte_value(id);
-    case types::TK_INT16: return data.get_int16_value(id);
-    case types::TK_INT32: return data.get_int32_value(id);
-    case types::TK_INT64: return data.get_int64_value(id);
-    case types::TK_UINT16: return data.get_uint16_value(id);
-    case types::TK_UINT32: return data.get_uint32_value(id);
-    case types::TK_UINT64: return data.get_uint64_value(id);
-    case types::TK_FLOAT32: return data.get_float32_value(id);
-    case types::TK_FLOAT64: return data.get_float64_value(id);
-    case types::TK_FLOAT128: return static_cast<double>(data.get_float128_value(id));
-    case types::TK_CHAR8: return std::string(1, data.get_char8_value(id));
-    case types::TK_STRING8: return data.get_string_value(id);
-    case types::TK_ENUM: return data.get_enum_value(id);
+    case types::TK_BOOLEAN:
+      return data.get_bool_value(id);
+    case types::TK_BYTE:
+      return data.get_byte_value(id);
+    case types::TK_INT16:
+      return data.get_int16_value(id);
+    case types::TK_INT32:
+      return data.get_int32_value(id);
+    case types::TK_INT64:
+      return data.get_int64_value(id);
+    case types::TK_UINT16:
+      return data.get_uint16_value(id);
+    case types::TK_UINT32:
+      return data.get_uint32_value(id);
+    case types::TK_UINT64:
+      return data.get_uint64_value(id);
+    case types::TK_FLOAT32:
+      return data.get_float32_value(id);
+    case types::TK_FLOAT64:
+      return data.get_float64_value(id);
+    case types::TK_FLOAT128:
+      return static_cast<double>(data.get_float128_value(id));
+    case types::TK_CHAR8:
+      return std::string(1, data.get_char8_value(id));
+    case types::TK_STRING8:
+      return data.get_string_value(id);
+    case types::TK_ENUM:
+      return data.get_enum_value(id);
     case types::TK_STRUCTURE: {
       types::DynamicData* member = data.loan_value(id);
       Json out = struct_to_json(*member);
@@ -40,14 +55,15 @@ Json value_to_json(types::DynamicData& data, types::MemberId id, const types::Dy
     case types::TK_SEQUENCE: {
       types::DynamicData* items = data.loan_value(id);
       const types::DynamicType_ptr element = type->get_descriptor()->get_element_type();
-      const uint32_t count = type->get_kind() == types::TK_ARRAY ? type->get_total_bounds()
-                                                                 : items->get_item_count();
+      const uint32_t count =
+          type->get_kind() == types::TK_ARRAY ? type->get_total_bounds() : items->get_item_count();
       Json out = Json::array();
       for (uint32_t i = 0; i < count; ++i) out.push_back(value_to_json(*items, i, element));
       data.return_loaned_value(items);
       return out;
     }
-    default: return "<unsupported type kind " + std::to_string(type->get_kind()) + ">";
+    default:
+      return "<unsupported type kind " + std::to_string(type->get_kind()) + ">";
   }
 }
 

@@ -1,11 +1,11 @@
 #include "components/introspection/dynamic_topic_reader.hpp"
 
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastrtps/types/DynamicData.h>
 #include <fastrtps/types/DynamicDataFactory.h>
 #include <fastrtps/types/DynamicPubSubType.h>
 #include <fastrtps/types/TypeObjectFactory.h>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <stdexcept>
 
 #include "components/introspection/dynamic_json.hpp"

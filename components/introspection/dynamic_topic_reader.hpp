@@ -1,10 +1,10 @@
 #pragma once
 
+#include <fastrtps/types/DynamicTypePtr.h>
 #include <cstdint>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
-#include <fastrtps/types/DynamicTypePtr.h>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>

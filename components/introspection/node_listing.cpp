@@ -1,12 +1,12 @@
 #include "components/introspection/node_listing.hpp"
 
+#include <algorithm>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <algorithm>
 #include <map>
-#include <tuple>
 #include <thread>
+#include <tuple>
 
 namespace icosa::introspection {
 namespace dds = eprosima::fastdds::dds;
@@ -15,10 +15,14 @@ namespace {
 
 std::string state_name(msg::LifecycleState state) {
   switch (state) {
-    case msg::LifecycleState::UNCONFIGURED: return "unconfigured";
-    case msg::LifecycleState::INACTIVE: return "inactive";
-    case msg::LifecycleState::ACTIVE: return "active";
-    case msg::LifecycleState::FINALIZED: return "finalized";
+    case msg::LifecycleState::UNCONFIGURED:
+      return "unconfigured";
+    case msg::LifecycleState::INACTIVE:
+      return "inactive";
+    case msg::LifecycleState::ACTIVE:
+      return "active";
+    case msg::LifecycleState::FINALIZED:
+      return "finalized";
   }
   return "unknown";
 }
@@ -44,10 +48,12 @@ std::vector<ComponentRecord> list_components(runtime::Participant& participant,
       latest.erase(info.instance_handle);
       continue;
     }
-    latest[info.instance_handle] =
-        ComponentRecord{status.node().to_string(), status.process_name().to_string(),
-                        status.pid(), status.component_name().to_string(),
-                        status.component_type().to_string(), state_name(status.state())};
+    latest[info.instance_handle] = ComponentRecord{status.node().to_string(),
+                                                   status.process_name().to_string(),
+                                                   status.pid(),
+                                                   status.component_name().to_string(),
+                                                   status.component_type().to_string(),
+                                                   state_name(status.state())};
   }
   participant.subscriber()->delete_datareader(reader);
 

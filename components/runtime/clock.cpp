@@ -8,8 +8,7 @@ Clock::ListenerId Clock::add_advance_listener(std::function<void()> /*listener*/
 void Clock::remove_advance_listener(ListenerId /*id*/) {}
 
 Timestamp WallClock::now() const {
-  return std::chrono::duration_cast<Timestamp>(
-      std::chrono::system_clock::now().time_since_epoch());
+  return std::chrono::duration_cast<Timestamp>(std::chrono::system_clock::now().time_since_epoch());
 }
 
 void SimClock::set_time(Timestamp time) {

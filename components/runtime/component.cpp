@@ -12,7 +12,8 @@ Component::Component(ComponentContext context)
     : context_(std::move(context)),
       executor_(std::make_unique<Executor>(context_.clock, context_.name)) {
   if (!context_.participant || !context_.clock) {
-    throw std::invalid_argument("component '" + context_.name + "' needs a participant and a clock");
+    throw std::invalid_argument("component '" + context_.name +
+                                "' needs a participant and a clock");
   }
 }
 

@@ -26,9 +26,8 @@ class ComponentRegistry {
 
   template <class ComponentType>
   void add(const std::string& type, const std::string& description) {
-    add(type, description, [](ComponentContext context) {
-      return make_component<ComponentType>(std::move(context));
-    });
+    add(type, description,
+        [](ComponentContext context) { return make_component<ComponentType>(std::move(context)); });
   }
 
   bool contains(const std::string& type) const { return entries_.count(type) > 0; }

@@ -16,7 +16,7 @@ struct ComponentEntry {
   std::string type;
   std::string name;
   YamlField type_field;  // where the type was written, for errors
-  YamlField params;  // the entry's `params:` mapping (may be undefined)
+  YamlField params;      // the entry's `params:` mapping (may be undefined)
 };
 
 // A container file:

@@ -39,13 +39,13 @@ namespace icosa::runtime {
 template <class Message>
 struct MessageTraits;  // Specialised below for every topic type.
 
-#define ICOSA_MESSAGE_TRAITS(Type, idl_file, keyed_by_robot)              \
-  template <>                                                             \
-  struct MessageTraits<::icosa::msg::Type> {                              \
-    using PubSubType = ::icosa::msg::Type##PubSubType;                    \
-    static constexpr bool has_robot_id = keyed_by_robot;                  \
+#define ICOSA_MESSAGE_TRAITS(Type, idl_file, keyed_by_robot)            \
+  template <>                                                           \
+  struct MessageTraits<::icosa::msg::Type> {                            \
+    using PubSubType = ::icosa::msg::Type##PubSubType;                  \
+    static constexpr bool has_robot_id = keyed_by_robot;                \
     /* Registers the XTypes type object (needed by content filters). */ \
-    static void register_type_object() { register##idl_file##Types(); }   \
+    static void register_type_object() { register##idl_file##Types(); } \
   };
 
 ICOSA_MESSAGE_TRAITS(Clock, clock, false)

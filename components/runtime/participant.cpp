@@ -1,8 +1,8 @@
 #include "components/runtime/participant.hpp"
 
+#include <unistd.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
-#include <unistd.h>
 
 #include <charconv>
 #include <cstdlib>
@@ -173,9 +173,8 @@ dds::Topic* Participant::topic_locked(const std::string& name, const std::string
 
 dds::ContentFilteredTopic* Participant::robot_filter(dds::Topic* topic, std::uint32_t robot_id) {
   std::lock_guard lock(mutex_);
-  const std::string name =
-      std::string(topic->get_name()) + "/robot_" + std::to_string(robot_id) + "/" +
-      std::to_string(filter_count_++);
+  const std::string name = std::string(topic->get_name()) + "/robot_" + std::to_string(robot_id) +
+                           "/" + std::to_string(filter_count_++);
   dds::ContentFilteredTopic* filter = participant_->create_contentfilteredtopic(
       name, topic, "robot_id = %0", {std::to_string(robot_id)});
   if (filter == nullptr) {
@@ -192,7 +191,8 @@ void Participant::delete_filter(dds::ContentFilteredTopic* filter) {
 
 StatusAnnouncer& Participant::status_announcer() {
   // Not under mutex_: the announcer creates its topic through this object.
-  std::call_once(announcer_once_, [this] { announcer_ = std::make_unique<StatusAnnouncer>(*this); });
+  std::call_once(announcer_once_,
+                 [this] { announcer_ = std::make_unique<StatusAnnouncer>(*this); });
   return *announcer_;
 }
 

@@ -94,10 +94,11 @@ class Participant {
  private:
   Participant(const ParticipantConfig& config,
               eprosima::fastdds::dds::DomainParticipantListener* listener);
-  static std::shared_ptr<Participant> make(const ParticipantConfig& config,
-                                           eprosima::fastdds::dds::DomainParticipantListener* listener);
+  static std::shared_ptr<Participant> make(
+      const ParticipantConfig& config, eprosima::fastdds::dds::DomainParticipantListener* listener);
   void register_type_locked(eprosima::fastdds::dds::TypeSupport type);
-  eprosima::fastdds::dds::Topic* topic_locked(const std::string& name, const std::string& type_name);
+  eprosima::fastdds::dds::Topic* topic_locked(const std::string& name,
+                                              const std::string& type_name);
 
   ParticipantConfig config_;
   std::string node_id_;

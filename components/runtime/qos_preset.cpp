@@ -36,9 +36,12 @@ Qos apply(Qos qos, QosPreset preset) {
 
 std::string_view to_string(QosPreset preset) {
   switch (preset) {
-    case QosPreset::sensor_data: return "sensor_data";
-    case QosPreset::command: return "command";
-    case QosPreset::latched: return "latched";
+    case QosPreset::sensor_data:
+      return "sensor_data";
+    case QosPreset::command:
+      return "command";
+    case QosPreset::latched:
+      return "latched";
   }
   return "unknown";
 }

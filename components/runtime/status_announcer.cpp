@@ -20,10 +20,14 @@ std::string current_process_name() {
 
 msg::LifecycleState to_message(LifecycleState state) {
   switch (state) {
-    case LifecycleState::unconfigured: return msg::LifecycleState::UNCONFIGURED;
-    case LifecycleState::inactive: return msg::LifecycleState::INACTIVE;
-    case LifecycleState::active: return msg::LifecycleState::ACTIVE;
-    case LifecycleState::finalized: return msg::LifecycleState::FINALIZED;
+    case LifecycleState::unconfigured:
+      return msg::LifecycleState::UNCONFIGURED;
+    case LifecycleState::inactive:
+      return msg::LifecycleState::INACTIVE;
+    case LifecycleState::active:
+      return msg::LifecycleState::ACTIVE;
+    case LifecycleState::finalized:
+      return msg::LifecycleState::FINALIZED;
   }
   return msg::LifecycleState::UNCONFIGURED;
 }
@@ -33,15 +37,15 @@ msg::LifecycleState to_message(LifecycleState state) {
 StatusAnnouncer::StatusAnnouncer(Participant& participant)
     : participant_(participant), process_name_(current_process_name()) {
   auto* topic = participant_.topic(topics::component_status);
-  writer_ = participant_.publisher()->create_datawriter(topic,
-                                                        writer_qos(topics::component_status.qos));
+  writer_ =
+      participant_.publisher()->create_datawriter(topic, writer_qos(topics::component_status.qos));
   if (writer_ == nullptr) throw std::runtime_error("cannot create the component_status writer");
 }
 
 StatusAnnouncer::~StatusAnnouncer() { participant_.publisher()->delete_datawriter(writer_); }
 
-void StatusAnnouncer::announce(const std::string& component_name,
-                               const std::string& component_type, LifecycleState state) {
+void StatusAnnouncer::announce(const std::string& component_name, const std::string& component_type,
+                               LifecycleState state) {
   msg::ComponentStatus status;
   status.node(participant_.node_id());
   status.component_name(component_name);
@@ -52,7 +56,8 @@ void StatusAnnouncer::announce(const std::string& component_name,
   status.stamp(to_message_time(WallClock().now()));
   std::lock_guard lock(mutex_);
   writer_->write(&status);
-  if (state == LifecycleState::finalized) writer_->dispose(&status, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
+  if (state == LifecycleState::finalized)
+    writer_->dispose(&status, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
 }
 
 }  // namespace icosa::runtime

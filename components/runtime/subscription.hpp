@@ -61,7 +61,8 @@ class Subscription final : public SubscriptionBase {
       if (!info.valid_data) continue;  // Disposals and unregistrations.
       // Inline delivery reads the sample in place; only a queued one is copied.
       auto deliver = [&] { callback_(sample); };
-      if (!executor_.try_run_inline(deliver)) executor_.post([this, copy = sample] { callback_(copy); });
+      if (!executor_.try_run_inline(deliver))
+        executor_.post([this, copy = sample] { callback_(copy); });
     }
   }
 

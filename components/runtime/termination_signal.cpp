@@ -31,8 +31,7 @@ int wait_for_termination(std::optional<double> timeout_s) {
     int result;
     if (timeout_s) {
       const double whole = std::floor(*timeout_s);
-      timespec timeout{static_cast<time_t>(whole),
-                       static_cast<long>((*timeout_s - whole) * 1e9)};
+      timespec timeout{static_cast<time_t>(whole), static_cast<long>((*timeout_s - whole) * 1e9)};
       result = sigtimedwait(&set, nullptr, &timeout);
     } else {
       result = sigwaitinfo(&set, nullptr);

@@ -17,11 +17,11 @@ TopicInfo describe(const TopicSpec<Message>& spec) {
 
 const std::vector<TopicInfo>& topic_catalog() {
   static const std::vector<TopicInfo> catalog{
-      describe(topics::clock),           describe(topics::robot_state),
-      describe(topics::muscle_state),    describe(topics::muscle_command),
-      describe(topics::goal),            describe(topics::path),
-      describe(topics::poi_set),         describe(topics::task_assignment),
-      describe(topics::mission_score),   describe(topics::component_status),
+      describe(topics::clock),         describe(topics::robot_state),
+      describe(topics::muscle_state),  describe(topics::muscle_command),
+      describe(topics::goal),          describe(topics::path),
+      describe(topics::poi_set),       describe(topics::task_assignment),
+      describe(topics::mission_score), describe(topics::component_status),
   };
   return catalog;
 }

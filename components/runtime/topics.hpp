@@ -21,8 +21,7 @@ namespace topics {
 inline constexpr TopicSpec<msg::Clock> clock{"clock", QosPreset::sensor_data};
 inline constexpr TopicSpec<msg::RobotState> robot_state{"robot_state", QosPreset::sensor_data};
 inline constexpr TopicSpec<msg::MuscleState> muscle_state{"muscle_state", QosPreset::sensor_data};
-inline constexpr TopicSpec<msg::MuscleCommand> muscle_command{"muscle_command",
-                                                              QosPreset::command};
+inline constexpr TopicSpec<msg::MuscleCommand> muscle_command{"muscle_command", QosPreset::command};
 inline constexpr TopicSpec<msg::Goal> goal{"goal", QosPreset::command};
 inline constexpr TopicSpec<msg::Path> path{"path", QosPreset::command};
 inline constexpr TopicSpec<msg::PoiSet> poi_set{"poi_set", QosPreset::latched};

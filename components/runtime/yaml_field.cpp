@@ -43,27 +43,45 @@ std::vector<T> convert_list(const YamlField& field) {
 }  // namespace
 
 template <>
-std::string expected_kind<bool>() { return "true or false"; }
+std::string expected_kind<bool>() {
+  return "true or false";
+}
 template <>
-std::string expected_kind<int>() { return "an integer"; }
+std::string expected_kind<int>() {
+  return "an integer";
+}
 template <>
-std::string expected_kind<std::int64_t>() { return "an integer"; }
+std::string expected_kind<std::int64_t>() {
+  return "an integer";
+}
 template <>
-std::string expected_kind<std::uint32_t>() { return "a non-negative integer"; }
+std::string expected_kind<std::uint32_t>() {
+  return "a non-negative integer";
+}
 template <>
-std::string expected_kind<double>() { return "a number"; }
+std::string expected_kind<double>() {
+  return "a number";
+}
 template <>
-std::string expected_kind<std::string>() { return "a string"; }
+std::string expected_kind<std::string>() {
+  return "a string";
+}
 template <>
-std::string expected_kind<std::vector<int>>() { return "a list of integers"; }
+std::string expected_kind<std::vector<int>>() {
+  return "a list of integers";
+}
 template <>
 std::string expected_kind<std::vector<std::uint32_t>>() {
   return "a list of non-negative integers";
 }
 template <>
-std::string expected_kind<std::vector<double>>() { return "a list of numbers"; }
+std::string expected_kind<std::vector<double>>() {
+  return "a list of numbers";
+}
 template <>
-std::string expected_kind<std::vector<std::string>>() { return "a list of strings"; }
+std::string expected_kind<std::vector<std::string>>() {
+  return "a list of strings";
+}
 
 YamlField::YamlField(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
@@ -102,11 +120,17 @@ YamlField YamlField::item(std::size_t index) const {
 }
 
 template <>
-bool YamlField::as<bool>() const { return convert_scalar<bool>(*this); }
+bool YamlField::as<bool>() const {
+  return convert_scalar<bool>(*this);
+}
 template <>
-int YamlField::as<int>() const { return convert_scalar<int>(*this); }
+int YamlField::as<int>() const {
+  return convert_scalar<int>(*this);
+}
 template <>
-std::int64_t YamlField::as<std::int64_t>() const { return convert_scalar<std::int64_t>(*this); }
+std::int64_t YamlField::as<std::int64_t>() const {
+  return convert_scalar<std::int64_t>(*this);
+}
 template <>
 std::uint32_t YamlField::as<std::uint32_t>() const {
   // yaml-cpp wraps negative numbers into unsigned ones: read signed first.
@@ -117,11 +141,17 @@ std::uint32_t YamlField::as<std::uint32_t>() const {
   return static_cast<std::uint32_t>(value);
 }
 template <>
-double YamlField::as<double>() const { return convert_scalar<double>(*this); }
+double YamlField::as<double>() const {
+  return convert_scalar<double>(*this);
+}
 template <>
-std::string YamlField::as<std::string>() const { return convert_scalar<std::string>(*this); }
+std::string YamlField::as<std::string>() const {
+  return convert_scalar<std::string>(*this);
+}
 template <>
-std::vector<int> YamlField::as<std::vector<int>>() const { return convert_list<int>(*this); }
+std::vector<int> YamlField::as<std::vector<int>>() const {
+  return convert_list<int>(*this);
+}
 template <>
 std::vector<std::uint32_t> YamlField::as<std::vector<std::uint32_t>>() const {
   return convert_list<std::uint32_t>(*this);

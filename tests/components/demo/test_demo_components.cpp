@@ -88,7 +88,8 @@ components:
   - type: demo_robot
     params: {robot_ids: [1, 2], rate_hz: 100}
   - type: flow_monitor
-    params: {report_period_s: 0, robot_id: 2, summary_file: )" + summary.string() + "}\n"),
+    params: {report_period_s: 0, robot_id: 2, summary_file: )" +
+                                             summary.string() + "}\n"),
                                  registry());
     container.configure();
     container.activate();

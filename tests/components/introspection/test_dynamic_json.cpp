@@ -26,7 +26,8 @@ nlohmann::ordered_json through_dynamic_data(Message sample, const char* topic_na
   types::DynamicType_ptr type = objects->build_dynamic_type(
       name, objects->get_type_identifier(name, true), objects->get_type_object(name, true));
   typename runtime::MessageTraits<Message>::PubSubType compiled;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(compiled.getSerializedSizeProvider(&sample)());
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(
+      compiled.getSerializedSizeProvider(&sample)());
   EXPECT_TRUE(compiled.serialize(&sample, &payload));
   types::DynamicPubSubType dynamic(type);
   types::DynamicData* data = types::DynamicDataFactory::get_instance()->create_data(type);

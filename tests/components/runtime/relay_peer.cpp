@@ -16,8 +16,8 @@ class Relay final : public runtime::Component {
 
  private:
   void on_configure(runtime::Parameters&) override {
-    out_ = create_publisher(runtime::TopicSpec<msg::MuscleState>{"test/relay_out",
-                                                                 runtime::QosPreset::command});
+    out_ = create_publisher(
+        runtime::TopicSpec<msg::MuscleState>{"test/relay_out", runtime::QosPreset::command});
     create_subscription(
         runtime::TopicSpec<msg::MuscleState>{"test/relay_in", runtime::QosPreset::command},
         [this](const msg::MuscleState& sample) { out_.publish(sample); });

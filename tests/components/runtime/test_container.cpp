@@ -103,15 +103,15 @@ TEST(Container, BadParameterFailsConfigureWithItsLocation) {
 }
 
 TEST(Container, SimClockDrivesTimers) {
-  const auto config = config_from("clock: sim\ncomponents:\n  - type: ticker\n    params: {rate_hz: 10}\n");
+  const auto config =
+      config_from("clock: sim\ncomponents:\n  - type: ticker\n    params: {rate_hz: 10}\n");
   runtime::Container container(config, test_registry());
   container.configure();
   container.activate();
   ticker_fires = 0;
   // Play the world: publish sim time from 0 to 2 s in 20 ms steps.
-  auto world = runtime::make_component<Probe<msg::Clock>>(test_context("world"),
-                                                          runtime::topics::clock,
-                                                          runtime::SubscriptionOptions{}, false);
+  auto world = runtime::make_component<Probe<msg::Clock>>(
+      test_context("world"), runtime::topics::clock, runtime::SubscriptionOptions{}, false);
   world->configure();
   world->activate();
   auto& clock_out = static_cast<Probe<msg::Clock>&>(*world);

@@ -52,8 +52,9 @@ TEST(ContainerConfig, DomainOutOfRangeNamesTheField) {
 }
 
 TEST(ContainerConfig, DuplicateNamesAndMissingTypeAreRejected) {
-  EXPECT_NE(error_of("components:\n  - type: a\n  - type: a\n").find("duplicate component name 'a'"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("components:\n  - type: a\n  - type: a\n").find("duplicate component name 'a'"),
+      std::string::npos);
   EXPECT_NE(error_of("components:\n  - name: x\n").find("missing 'type:'"), std::string::npos);
 }
 

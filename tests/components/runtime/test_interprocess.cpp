@@ -42,8 +42,9 @@ class InterProcess : public ::testing::Test {
  protected:
   void SetUp() override {
     peer_ = std::make_unique<ChildProcess>(std::vector<std::string>{ICOSA_RELAY_PEER});
-    ASSERT_TRUE(wait_until([&] { return peer_->stdout_text().find("relay ready") != std::string::npos; }))
-        << peer_->stderr_text();
+    ASSERT_TRUE(wait_until([&] {
+      return peer_->stdout_text().find("relay ready") != std::string::npos;
+    })) << peer_->stderr_text();
   }
   void TearDown() override {
     peer_->send_signal(SIGTERM);
@@ -53,9 +54,10 @@ class InterProcess : public ::testing::Test {
 };
 
 TEST_F(InterProcess, SamplesArriveIntactThroughAnotherProcess) {
-  auto sender = runtime::make_component<Probe<msg::MuscleState>>(test_context("sender"), kRelayIn,
-                                                                 runtime::SubscriptionOptions{}, false);
-  auto receiver = runtime::make_component<Probe<msg::MuscleState>>(test_context("receiver"), kRelayOut);
+  auto sender = runtime::make_component<Probe<msg::MuscleState>>(
+      test_context("sender"), kRelayIn, runtime::SubscriptionOptions{}, false);
+  auto receiver =
+      runtime::make_component<Probe<msg::MuscleState>>(test_context("receiver"), kRelayOut);
   for (auto* c : {sender.get(), receiver.get()}) {
     c->configure();
     c->activate();
@@ -70,11 +72,12 @@ TEST_F(InterProcess, SamplesArriveIntactThroughAnotherProcess) {
 }
 
 TEST_F(InterProcess, RobotFilterHoldsAcrossProcesses) {
-  auto sender = runtime::make_component<Probe<msg::MuscleState>>(test_context("sender"), kRelayIn,
-                                                                 runtime::SubscriptionOptions{}, false);
+  auto sender = runtime::make_component<Probe<msg::MuscleState>>(
+      test_context("sender"), kRelayIn, runtime::SubscriptionOptions{}, false);
   auto only_two = runtime::make_component<Probe<msg::MuscleState>>(
       test_context("only_two"), kRelayOut, runtime::SubscriptionOptions{2});
-  auto everyone = runtime::make_component<Probe<msg::MuscleState>>(test_context("everyone"), kRelayOut);
+  auto everyone =
+      runtime::make_component<Probe<msg::MuscleState>>(test_context("everyone"), kRelayOut);
   for (auto* c : {sender.get(), only_two.get(), everyone.get()}) {
     c->configure();
     c->activate();
@@ -85,7 +88,8 @@ TEST_F(InterProcess, RobotFilterHoldsAcrossProcesses) {
   warm_up(out, {&all, &two}, 2);
   for (int i = 0; i < 40; ++i) ASSERT_TRUE(out.publish(distinct_muscle_state(i % 4, i)));
   ASSERT_TRUE(wait_until([&] {
-    return without_markers(all.received()).size() == 40 && without_markers(two.received()).size() == 10;
+    return without_markers(all.received()).size() == 40 &&
+           without_markers(two.received()).size() == 10;
   }));
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   const auto twos = without_markers(two.received());

@@ -60,8 +60,7 @@ TEST(Parameters, OutOfRangeIsRejected) {
 TEST(Parameters, MissingRequiredParameterIsNamed) {
   Parameters params = params_from("params:\n  a: 1\n");
   const std::string message = error_of([&] { params.require<int>("robot_count"); });
-  EXPECT_NE(message.find("missing required parameter 'robot_count'"), std::string::npos)
-      << message;
+  EXPECT_NE(message.find("missing required parameter 'robot_count'"), std::string::npos) << message;
 }
 
 TEST(Parameters, UnreadKeyIsReportedAsUnknown) {

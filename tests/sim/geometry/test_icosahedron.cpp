@@ -18,7 +18,8 @@ TEST(Icosahedron, EveryCableHasTheSymmetricLength) {
 
 TEST(Icosahedron, RodsHaveStrutLengthAndEveryNodeHasFourCables) {
   const auto shape = make_icosahedron(2.0);
-  for (const auto& [a, b] : shape.rods) EXPECT_NEAR(distance(shape.nodes[a], shape.nodes[b]), 2.0, 1e-12);
+  for (const auto& [a, b] : shape.rods)
+    EXPECT_NEAR(distance(shape.nodes[a], shape.nodes[b]), 2.0, 1e-12);
   std::array<int, kIcosahedronNodes> degree{};
   std::set<std::pair<int, int>> distinct;
   for (const auto& [a, b] : shape.cables) {
