@@ -44,6 +44,46 @@ void run_subcommand(const std::function<int()>& body) {
   if (code != kExitOk) throw CLI::RuntimeError(code);
 }
 
+CLI::Validator positive() {
+  return CLI::Validator(
+      [](std::string& text) {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !(value > 0.0)) {
+          return "must be a positive number, got " + text;
+        }
+        return std::string();
+      },
+      "POSITIVE");
+}
+
+int parse_and_run(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+    // A command group (icosa, icosa topic, ...) given without its command.
+    for (const CLI::App* group = &app; group != nullptr;) {
+      const auto chosen = group->get_subcommands();
+      if (!chosen.empty()) {
+        group = chosen.front();
+        continue;
+      }
+      const auto choices = group->get_subcommands({});
+      if (choices.empty()) break;
+      std::string names;
+      for (const auto* choice : choices) names += (names.empty() ? "" : ", ") + choice->get_name();
+      fmt::print(stderr, "icosa: '{}' needs a command: {} (see --help)\n", group->get_name(),
+                 names);
+      return kExitUsageError;
+    }
+  } catch (const CLI::RuntimeError& error) {
+    return error.get_exit_code();  // a subcommand's own result
+  } catch (const CLI::ParseError& error) {
+    if (error.get_exit_code() == 0) return app.exit(error);  // --help
+    fmt::print(stderr, "icosa: {} (see --help)\n", error.what());
+    return kExitUsageError;
+  }
+  return kExitOk;
+}
+
 bool interrupted_within(double seconds) { return runtime::wait_for_termination(seconds) != 0; }
 
 }  // namespace icosa::cli

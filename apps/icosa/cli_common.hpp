@@ -29,6 +29,13 @@ runtime::ParticipantConfig resolve_participant(const DomainOptions& options,
 // on stderr and a non-zero exit code.
 int run_guarded(const std::function<int()>& body);
 
+// A CLI11 check that a number is > 0 ("must be positive, got -3").
+CLI::Validator positive();
+
+// Parses the command line and runs the chosen subcommand. Help exits 0; a
+// malformed command line prints one line and exits kExitUsageError.
+int parse_and_run(CLI::App& app, int argc, char** argv);
+
 // Runs `body` guarded and hands a non-zero exit code to CLI11 (which main()
 // returns): the shape of every subcommand callback.
 void run_subcommand(const std::function<int()>& body);

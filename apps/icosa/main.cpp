@@ -1,6 +1,7 @@
 // icosa: one command line for running and inspecting icosa systems.
 #include <CLI/CLI.hpp>
 
+#include "apps/icosa/cli_common.hpp"
 #include "apps/icosa/node_command.hpp"
 #include "apps/icosa/run_command.hpp"
 #include "apps/icosa/topic_commands.hpp"
@@ -11,12 +12,11 @@ int main(int argc, char** argv) {
   // every command shuts down cleanly (no shared-memory files left behind).
   icosa::runtime::block_termination_signals();
 
-  CLI::App app{"icosa: middleware and simulator for teams of rolling tensegrity robots"};
-  app.require_subcommand(1);
+  CLI::App app{"icosa: middleware and simulator for teams of rolling tensegrity robots", "icosa"};
+  app.require_subcommand(0, 1);  // parse_and_run names a missing one
   icosa::cli::add_run_command(app);
   icosa::cli::add_components_command(app);
   icosa::cli::add_topic_commands(app);
   icosa::cli::add_node_commands(app);
-  CLI11_PARSE(app, argc, argv);
-  return 0;
+  return icosa::cli::parse_and_run(app, argc, argv);
 }

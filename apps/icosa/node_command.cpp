@@ -54,7 +54,7 @@ int list_nodes(const NodeListOptions& options) {
 
 void add_node_commands(CLI::App& app) {
   CLI::App* node = app.add_subcommand("node", "Inspect the processes hosting components");
-  node->require_subcommand(1);
+  node->require_subcommand(0, 1);  // parse_and_run names a missing one
   auto options = std::make_shared<NodeListOptions>();
   CLI::App* list =
       node->add_subcommand("list", "List processes, their components and lifecycle states");

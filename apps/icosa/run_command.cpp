@@ -65,7 +65,7 @@ void add_run_command(CLI::App& app) {
   command->add_option("file", options->file, "container YAML file (see config/missions/)")
       ->required();
   command->add_option("--duration", options->duration_s, "stop after this many seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   add_domain_option(*command, options->domain);
   command->callback([options] { run_subcommand([&] { return run_container(*options); }); });
 }

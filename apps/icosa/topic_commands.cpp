@@ -44,11 +44,17 @@ struct HzOptions {
   DomainOptions domain;
 };
 
-const runtime::TopicInfo& require_topic(const std::string& name) {
+// The catalog entry for `name`, checked against --robot before any DDS work.
+const runtime::TopicInfo& require_topic(const std::string& name,
+                                        const std::optional<std::uint32_t>& robot_id) {
   const runtime::TopicInfo* info = runtime::find_topic(name);
   if (info == nullptr) {
     throw runtime::ConfigError("unknown topic '" + name +
                                "'; known topics: " + runtime::known_topic_names());
+  }
+  if (robot_id && !info->has_robot_id) {
+    throw runtime::ConfigError("topic '" + name +
+                               "' is not keyed by robot_id; --robot does not apply");
   }
   return *info;
 }
@@ -102,7 +108,7 @@ class Mailbox {
 };
 
 int echo_topic(const EchoOptions& options) {
-  const runtime::TopicInfo& topic = require_topic(options.topic);
+  const runtime::TopicInfo& topic = require_topic(options.topic, options.robot_id);
   auto participant = runtime::Participant::get_or_create(resolve_participant(options.domain));
   Mailbox<nlohmann::ordered_json> mailbox;
   introspection::DynamicTopicReader reader(
@@ -157,7 +163,7 @@ RateStats rate_of(const std::deque<SteadyClock::time_point>& arrivals) {
 }
 
 int topic_rate(const HzOptions& options) {
-  const runtime::TopicInfo& topic = require_topic(options.topic);
+  const runtime::TopicInfo& topic = require_topic(options.topic, options.robot_id);
   auto participant = runtime::Participant::get_or_create(resolve_participant(options.domain));
   Mailbox<SteadyClock::time_point> mailbox;
   introspection::DynamicTopicReader reader(
@@ -198,7 +204,7 @@ int topic_rate(const HzOptions& options) {
 
 void add_topic_commands(CLI::App& app) {
   CLI::App* topic = app.add_subcommand("topic", "Inspect topics on the DDS domain");
-  topic->require_subcommand(1);
+  topic->require_subcommand(0, 1);  // parse_and_run names a missing one
 
   auto list = std::make_shared<ListOptions>();
   CLI::App* list_cmd =
@@ -214,12 +220,11 @@ void add_topic_commands(CLI::App& app) {
   echo_cmd->add_option("topic", echo->topic, "topic name (see `icosa topic list`)")->required();
   echo_cmd->add_option("--robot", echo->robot_id, "only this robot_id (a DDS content filter)");
   echo_cmd->add_flag("--json", echo->json, "one JSON object per line");
-  echo_cmd->add_option("--count", echo->count, "exit after this many samples")
-      ->check(CLI::PositiveNumber);
+  echo_cmd->add_option("--count", echo->count, "exit after this many samples")->check(positive());
   echo_cmd
       ->add_option("--timeout", echo->timeout_s,
                    "fail if --count samples do not arrive within this many seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   add_domain_option(*echo_cmd, echo->domain);
   echo_cmd->callback([echo] { run_subcommand([&] { return echo_topic(*echo); }); });
 
@@ -230,9 +235,9 @@ void add_topic_commands(CLI::App& app) {
   hz_cmd->add_option("--robot", hz->robot_id, "only this robot_id");
   hz_cmd->add_option("--window", hz->window, "intervals averaged")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   hz_cmd->add_option("--duration", hz->duration_s, "stop after this many seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   add_domain_option(*hz_cmd, hz->domain);
   hz_cmd->callback([hz] { run_subcommand([&] { return topic_rate(*hz); }); });
 }

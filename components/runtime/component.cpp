@@ -60,6 +60,7 @@ void Component::activate() {
     throw;
   }
   set_state(LifecycleState::active);
+  for (auto& subscription : subscriptions_) subscription->deliver_pending();
 }
 
 void Component::deactivate() {

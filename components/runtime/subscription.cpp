@@ -13,6 +13,7 @@ SubscriptionBase::SubscriptionBase(Participant& participant, Executor& executor)
 
 void SubscriptionBase::attach(dds::Topic* topic, QosPreset qos,
                               const SubscriptionOptions& options) {
+  qos_ = qos;
   dds::TopicDescription* source = topic;
   if (options.robot_id) {
     filter_ = participant_.robot_filter(topic, *options.robot_id);

@@ -30,14 +30,26 @@ class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
 
   int matched_publications() const;
 
+  // Hands over samples that waited while the component was inactive (only
+  // latched topics keep them: see on_data_available). Called on activation.
+  void deliver_pending() { on_data_available(reader_); }
+
  protected:
   SubscriptionBase(Participant& participant, Executor& executor);
   // Creates the reader on `topic` (or its robot filter) with this as listener.
   void attach(eprosima::fastdds::dds::Topic* topic, QosPreset qos,
               const SubscriptionOptions& options);
 
+  // While the component is inactive, volatile samples are taken and dropped;
+  // latched ones stay in the reader (keep last 1) until activation, so a
+  // component that activates later still gets the configuration.
+  bool wait_for_activation() const {
+    return qos_ == QosPreset::latched && !executor_.enabled();
+  }
+
   Participant& participant_;
   Executor& executor_;
+  QosPreset qos_ = QosPreset::sensor_data;
 
  private:
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
@@ -55,6 +67,7 @@ class Subscription final : public SubscriptionBase {
   }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    if (wait_for_activation()) return;
     Message sample;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {

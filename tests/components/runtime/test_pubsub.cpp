@@ -156,8 +156,33 @@ TEST(PubSub, LatchedTopicReachesLateJoiner) {
   auto late = probe("late", topic);  // created after the sample was written
   start(late);
   auto& in = as_probe<msg::PoiSet>(late);
-  ASSERT_TRUE(wait_until([&] { return in.received_count() == 1; }));
+  ASSERT_TRUE(wait_until([&] { return in.received_count() >= 1; })) << in.received_count();
+  std::this_thread::sleep_for(100ms);
+  EXPECT_EQ(in.received_count(), 1u);
   EXPECT_EQ(in.received()[0], pois);
+}
+
+TEST(PubSub, LatchedSampleWaitsForActivation) {
+  constexpr TopicSpec<msg::PoiSet> topic{"test/latched_waits", QosPreset::latched};
+  auto sender = probe("sender", topic, {}, false);
+  auto receiver = probe("receiver", topic);
+  start(sender);
+  receiver->configure();  // matched, but inactive
+  auto& out = as_probe<msg::PoiSet>(sender);
+  ASSERT_TRUE(wait_until([&] { return out.matched_readers() >= 1; }));
+  msg::PoiSet first, second;
+  first.observation_radius_m(1.0);
+  second.observation_radius_m(2.0);
+  ASSERT_TRUE(out.publish(first));
+  ASSERT_TRUE(out.publish(second));
+  std::this_thread::sleep_for(200ms);
+  auto& in = as_probe<msg::PoiSet>(receiver);
+  EXPECT_EQ(in.received_count(), 0u);  // no callback while inactive
+  receiver->activate();
+  ASSERT_TRUE(wait_until([&] { return in.received_count() >= 1; }));
+  std::this_thread::sleep_for(100ms);
+  ASSERT_EQ(in.received_count(), 1u);  // only the latest (keep last 1)
+  EXPECT_EQ(in.received()[0], second);
 }
 
 TEST(Lifecycle, TransitionsOutOfOrderAreRefused) {

@@ -1,0 +1,19 @@
+# CLI tests: each binary runs the real `icosa` executable as a child process.
+function(icosa_add_cli_test name)
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES" ${ARGN})
+  set(serial)
+  if(ARG_SERIAL)
+    set(serial SERIAL)
+  endif()
+  icosa_add_gtest(${name} SOURCES ${ARG_SOURCES} LIBS nlohmann_json::nlohmann_json ${serial})
+  target_compile_definitions(${name} PRIVATE ICOSA_CLI="$<TARGET_FILE:icosa>"
+                                             ICOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} icosa)
+endfunction()
+
+# User errors and --help: no DDS traffic needed.
+icosa_add_cli_test(test_cli_errors SOURCES test_cli_errors.cpp)
+# topic/node introspection against a running demo; run --duration.
+icosa_add_cli_test(test_cli_introspection SOURCES test_cli_introspection.cpp)
+# Looks at /dev/shm, so nothing else may run beside it.
+icosa_add_cli_test(test_cli_shutdown SOURCES test_cli_shutdown.cpp SERIAL)

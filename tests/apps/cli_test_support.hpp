@@ -1,0 +1,121 @@
+#pragma once
+
+// Helpers for tests that run the real `icosa` binary as a child process.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <stdlib.h>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/support/test_support.hpp"
+
+namespace icosa::cli_testing {
+
+using namespace std::chrono_literals;
+
+inline std::string icosa_path() { return ICOSA_CLI; }
+
+inline std::string fixture(const std::string& name) {
+  return std::string(ICOSA_SOURCE_DIR) + "/tests/apps/fixtures/" + name;
+}
+
+// Runs `icosa ARGS...` to completion (killed after `timeout`), with extra
+// environment entries ("NAME=value") passed through env(1) so the test
+// process's own environment stays untouched.
+inline icosa::testing::CommandResult run_icosa(std::vector<std::string> args,
+                                               std::vector<std::string> env = {},
+                                               std::chrono::milliseconds timeout = 30s) {
+  std::vector<std::string> argv;
+  if (!env.empty()) {
+    argv.push_back("/usr/bin/env");
+    argv.insert(argv.end(), env.begin(), env.end());
+  }
+  argv.push_back(icosa_path());
+  argv.insert(argv.end(), args.begin(), args.end());
+  return icosa::testing::run_command(std::move(argv), timeout);
+}
+
+// The non-empty lines of `text`.
+inline std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty()) lines.push_back(line);
+  }
+  return lines;
+}
+
+// Everything about a finished command, for failure messages.
+inline std::string describe(const icosa::testing::CommandResult& result) {
+  return "exit code " + std::to_string(result.exit_code) + "\n--- stdout:\n" + result.out +
+         "--- stderr:\n" + result.err;
+}
+
+// A fresh directory under /tmp, removed with everything in it.
+class TemporaryDirectory {
+ public:
+  TemporaryDirectory() {
+    std::string pattern = "/tmp/icosa_cli_test_XXXXXX";
+    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path_ = pattern;
+  }
+  ~TemporaryDirectory() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  TemporaryDirectory(const TemporaryDirectory&) = delete;
+  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// `icosa run FILE` in the background. The --duration is only a backstop so
+// a container orphaned by a crashed test still ends on its own.
+class BackgroundContainer {
+ public:
+  explicit BackgroundContainer(const std::string& file, double backstop_s = 60.0)
+      : child_(std::make_unique<icosa::testing::ChildProcess>(std::vector<std::string>{
+            icosa_path(), "run", file, "--duration", std::to_string(backstop_s)})) {}
+  ~BackgroundContainer() {
+    // Stop it politely first: a SIGKILL would leave shared-memory files behind.
+    if (!stopped_) stop(SIGINT);
+  }
+  BackgroundContainer(const BackgroundContainer&) = delete;
+  BackgroundContainer& operator=(const BackgroundContainer&) = delete;
+
+  // True once every component is active: run prints "running ... Ctrl-C
+  // stops ..." (and flushes) after activate().
+  bool wait_until_running(std::chrono::milliseconds timeout = 15s) const {
+    return icosa::testing::wait_until(
+        [&] { return child_->stdout_text().find("Ctrl-C stop") != std::string::npos; }, timeout);
+  }
+
+  // Sends `signal` and waits for the exit: the exit code, or -1 on timeout.
+  int stop(int signal, std::chrono::milliseconds timeout = 10s) {
+    stopped_ = true;
+    child_->send_signal(signal);
+    return child_->wait(timeout);
+  }
+
+  int pid() const { return child_->pid(); }
+  std::string stdout_text() const { return child_->stdout_text(); }
+  std::string stderr_text() const { return child_->stderr_text(); }
+  std::string describe() const {
+    return "--- container stdout:\n" + stdout_text() + "--- container stderr:\n" + stderr_text();
+  }
+
+ private:
+  std::unique_ptr<icosa::testing::ChildProcess> child_;
+  bool stopped_ = false;
+};
+
+}  // namespace icosa::cli_testing

@@ -1,0 +1,226 @@
+// Bad input to the `icosa` CLI: every user error gives one clear message on
+// stderr and exit code 2, never a crash or a hang. Also: --help everywhere.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "tests/apps/cli_test_support.hpp"
+
+namespace icosa::cli_testing {
+namespace {
+
+using icosa::testing::CommandResult;
+
+constexpr int kExitUsageError = 2;
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// Exit 2, exactly one line on stderr, and that line names every `part`.
+void expect_user_error(const CommandResult& result, const std::vector<std::string>& parts) {
+  SCOPED_TRACE(describe(result));
+  ASSERT_NE(result.exit_code, -1) << "icosa hung (killed after the timeout)";
+  EXPECT_LT(result.exit_code, 128) << "icosa crashed";
+  EXPECT_EQ(result.exit_code, kExitUsageError);
+  EXPECT_EQ(lines_of(result.err).size(), 1u) << "expected one message on stderr";
+  for (const auto& part : parts) {
+    EXPECT_TRUE(contains(result.err, part)) << "stderr does not mention '" << part << "'";
+  }
+}
+
+// --- container files ----------------------------------------------------------
+
+TEST(CliContainerFileErrors, MalformedYamlNamesFileAndLine) {
+  const std::string file = fixture("malformed_yaml.yaml");
+  const CommandResult result = run_icosa({"run", file});
+  expect_user_error(result, {file, "malformed YAML"});
+  // The unclosed list starts on line 6; the parser may notice it a line later.
+  std::smatch match;
+  ASSERT_TRUE(std::regex_search(result.err, match, std::regex("malformed_yaml\\.yaml:(\\d+):")))
+      << result.err;
+  const int line = std::stoi(match[1]);
+  EXPECT_GE(line, 6) << result.err;
+  EXPECT_LE(line, 8) << result.err;
+}
+
+TEST(CliContainerFileErrors, WrongParameterTypeNamesFileLineAndFieldPath) {
+  const std::string file = fixture("bad_param_type.yaml");
+  expect_user_error(run_icosa({"run", file}),
+                    {file + ":10:", "components[1].params.rate_hz", "fast", "a number"});
+}
+
+TEST(CliContainerFileErrors, UnknownTopLevelKeyIsNamed) {
+  const std::string file = fixture("unknown_top_level_key.yaml");
+  expect_user_error(run_icosa({"run", file}), {file + ":3:", "'compnents'", "components"});
+}
+
+TEST(CliContainerFileErrors, UnknownParameterIsNamed) {
+  const std::string file = fixture("unknown_param.yaml");
+  expect_user_error(run_icosa({"run", file}),
+                    {file + ":7:", "'components[0].params.rate'", "unknown parameter"});
+}
+
+TEST(CliContainerFileErrors, UnknownComponentTypeListsKnownTypes) {
+  const std::string file = fixture("unknown_component_type.yaml");
+  expect_user_error(run_icosa({"run", file}),
+                    {file + ":4:", "demo_robto", "demo_robot", "clock_source", "flow_monitor"});
+}
+
+TEST(CliContainerFileErrors, DomainIdOutOfRangeInFile) {
+  const std::string file = fixture("domain_out_of_range.yaml");
+  expect_user_error(run_icosa({"run", file}), {file + ":2:", "300", "0-232"});
+}
+
+TEST(CliContainerFileErrors, MissingFileIsNamed) {
+  const std::string file = "/tmp/icosa_cli_test_no_such_dir/no_such_mission.yaml";
+  expect_user_error(run_icosa({"run", file}), {file});
+}
+
+TEST(CliContainerFileErrors, EmptyFileIsNamed) {
+  TemporaryDirectory dir;
+  const std::string file = (dir.path() / "empty.yaml").string();
+  std::ofstream(file) << "# nothing but a comment\n";
+  expect_user_error(run_icosa({"run", file}), {file, "components"});
+}
+
+// --- domain ids ---------------------------------------------------------------
+
+// Every subcommand that joins a DDS domain, with the arguments it needs.
+struct DomainCommand {
+  std::string label;
+  std::vector<std::string> args;
+};
+
+std::vector<DomainCommand> domain_commands() {
+  return {{"run", {"run", fixture("small_demo.yaml")}},
+          {"topic_list", {"topic", "list"}},
+          {"topic_echo", {"topic", "echo", "robot_state", "--timeout", "5"}},
+          {"topic_hz", {"topic", "hz", "robot_state", "--duration", "5"}},
+          {"node_list", {"node", "list"}}};
+}
+
+class CliDomainErrors : public ::testing::TestWithParam<DomainCommand> {};
+
+TEST_P(CliDomainErrors, FlagOutOfRange) {
+  std::vector<std::string> args = GetParam().args;
+  args.insert(args.end(), {"--domain", "300"});
+  expect_user_error(run_icosa(args), {"300", "--domain", "0-232"});
+}
+
+TEST_P(CliDomainErrors, EnvironmentOutOfRange) {
+  expect_user_error(run_icosa(GetParam().args, {"ICOSA_DOMAIN_ID=300"}),
+                    {"300", "ICOSA_DOMAIN_ID", "0-232"});
+}
+
+TEST_P(CliDomainErrors, EnvironmentNotANumber) {
+  expect_user_error(run_icosa(GetParam().args, {"ICOSA_DOMAIN_ID=seven"}),
+                    {"seven", "ICOSA_DOMAIN_ID", "0-232"});
+}
+
+INSTANTIATE_TEST_SUITE_P(AllDdsCommands, CliDomainErrors, ::testing::ValuesIn(domain_commands()),
+                         [](const auto& info) { return info.param.label; });
+
+TEST(CliDomainErrors, NegativeFlag) {
+  expect_user_error(run_icosa({"run", fixture("small_demo.yaml"), "--domain", "-1"}),
+                    {"-1", "0-232"});
+}
+
+// --- topics -------------------------------------------------------------------
+
+TEST(CliTopicErrors, EchoUnknownTopicListsKnownTopics) {
+  expect_user_error(run_icosa({"topic", "echo", "robot_sate", "--timeout", "5"}),
+                    {"robot_sate", "robot_state", "muscle_state", "clock"});
+}
+
+TEST(CliTopicErrors, HzUnknownTopicListsKnownTopics) {
+  expect_user_error(run_icosa({"topic", "hz", "robot_sate", "--duration", "5"}),
+                    {"robot_sate", "robot_state", "muscle_state", "clock"});
+}
+
+TEST(CliTopicErrors, EchoRobotOnTopicWithoutRobotId) {
+  expect_user_error(run_icosa({"topic", "echo", "clock", "--robot", "1", "--timeout", "5"}),
+                    {"clock", "--robot"});
+}
+
+TEST(CliTopicErrors, HzRobotOnTopicWithoutRobotId) {
+  expect_user_error(run_icosa({"topic", "hz", "clock", "--robot", "1", "--duration", "5"}),
+                    {"clock", "--robot"});
+}
+
+// --- command-line syntax ------------------------------------------------------
+
+// Errors CLI11 finds while parsing: exit 2 like every other user error, and
+// the first line names the culprit (CLI11 may add a "Run with --help" hint).
+void expect_flag_error(const CommandResult& result, const std::string& culprit) {
+  SCOPED_TRACE(describe(result));
+  ASSERT_NE(result.exit_code, -1) << "icosa hung (killed after the timeout)";
+  EXPECT_LT(result.exit_code, 128) << "icosa crashed";
+  EXPECT_EQ(result.exit_code, kExitUsageError);
+  const auto lines = lines_of(result.err);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_LE(lines.size(), 2u);
+  EXPECT_TRUE(contains(lines.front(), culprit)) << "stderr does not mention '" << culprit << "'";
+}
+
+TEST(CliSyntaxErrors, UnknownSubcommand) {
+  expect_flag_error(run_icosa({"frobnicate"}), "frobnicate");
+}
+
+TEST(CliSyntaxErrors, RunWithoutFile) { expect_flag_error(run_icosa({"run"}), "file"); }
+
+TEST(CliSyntaxErrors, NonNumericDomainFlag) {
+  expect_flag_error(run_icosa({"topic", "list", "--domain", "seven"}), "seven");
+}
+
+TEST(CliSyntaxErrors, NegativeDuration) {
+  expect_flag_error(run_icosa({"run", fixture("small_demo.yaml"), "--duration", "-3"}),
+                    "--duration");
+}
+
+// --- help and listings --------------------------------------------------------
+
+struct HelpCase {
+  std::string label;
+  std::vector<std::string> args;
+  std::string mentions;  // an option or name this command's help must show
+};
+
+class CliHelp : public ::testing::TestWithParam<HelpCase> {};
+
+TEST_P(CliHelp, PrintsUsageAndExitsZero) {
+  std::vector<std::string> args = GetParam().args;
+  args.push_back("--help");
+  const CommandResult result = run_icosa(args);
+  SCOPED_TRACE(describe(result));
+  EXPECT_EQ(result.exit_code, 0);
+  EXPECT_TRUE(contains(result.out, "Usage")) << "no usage line on stdout";
+  EXPECT_TRUE(contains(result.out, GetParam().mentions));
+}
+
+INSTANTIATE_TEST_SUITE_P(EverySubcommand, CliHelp,
+                         ::testing::Values(HelpCase{"icosa", {}, "run"},
+                                           HelpCase{"run", {"run"}, "--duration"},
+                                           HelpCase{"components", {"components"}, "components"},
+                                           HelpCase{"topic", {"topic"}, "echo"},
+                                           HelpCase{"topic_list", {"topic", "list"}, "--wait"},
+                                           HelpCase{"topic_echo", {"topic", "echo"}, "--robot"},
+                                           HelpCase{"topic_hz", {"topic", "hz"}, "--duration"},
+                                           HelpCase{"node", {"node"}, "list"},
+                                           HelpCase{"node_list", {"node", "list"}, "--json"}),
+                         [](const auto& info) { return info.param.label; });
+
+TEST(CliComponents, ListsTheBuiltinTypes) {
+  const CommandResult result = run_icosa({"components"});
+  SCOPED_TRACE(describe(result));
+  EXPECT_EQ(result.exit_code, 0);
+  for (const char* type : {"clock_source", "demo_robot", "demo_commander", "flow_monitor"}) {
+    EXPECT_TRUE(contains(result.out, type)) << type;
+  }
+}
+
+}  // namespace
+}  // namespace icosa::cli_testing
