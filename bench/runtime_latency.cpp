@@ -44,7 +44,7 @@
 
 #include "components/runtime/clock.hpp"
 #include "components/runtime/component.hpp"
-#include "components/runtime/config_error.hpp"
+#include "sim/config/config_error.hpp"
 #include "components/runtime/participant.hpp"
 #include "components/runtime/qos_preset.hpp"
 #include "components/runtime/termination_signal.hpp"
@@ -611,7 +611,7 @@ int run_ping(const Options& options) {
   // Fail before measuring, not after, when the results could not be written.
   if (const auto folder = std::filesystem::path(options.out).parent_path();
       !options.out.empty() && !folder.empty() && !std::filesystem::is_directory(folder)) {
-    throw runtime::ConfigError("--out " + options.out + ": folder " + folder.string() +
+    throw config::ConfigError("--out " + options.out + ": folder " + folder.string() +
                                " does not exist");
   }
   const bool two_process = std::find(modes.begin(), modes.end(), Mode::two_process) != modes.end();
@@ -793,7 +793,7 @@ int main(int argc, char** argv) {
 
   try {
     return options.pong ? run_pong(options) : run_ping(options);
-  } catch (const icosa::runtime::ConfigError& error) {
+  } catch (const icosa::config::ConfigError& error) {
     fmt::print(stderr, "error: {}\n", error.what());
     return 2;
   } catch (const std::exception& error) {

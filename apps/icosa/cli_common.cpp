@@ -3,7 +3,7 @@
 #include <fmt/core.h>
 
 #include "components/runtime/component_registry.hpp"
-#include "components/runtime/config_error.hpp"
+#include "sim/config/config_error.hpp"
 #include "components/runtime/termination_signal.hpp"
 
 namespace icosa::cli {
@@ -27,7 +27,7 @@ runtime::ParticipantConfig resolve_participant(const DomainOptions& options,
 int run_guarded(const std::function<int()>& body) {
   try {
     return body();
-  } catch (const runtime::ConfigError& error) {
+  } catch (const config::ConfigError& error) {
     fmt::print(stderr, "icosa: {}\n", error.what());
     return kExitUsageError;
   } catch (const runtime::UnknownComponentError& error) {

@@ -21,7 +21,7 @@ struct DomainOptions {
 void add_domain_option(CLI::App& command, DomainOptions& options);
 
 // Participant settings: `base` (e.g. from a file), then ICOSA_DOMAIN_ID /
-// ICOSA_PARTITIONS, then --domain; validated (ConfigError when out of range).
+// ICOSA_PARTITIONS, then --domain; validated (config::ConfigError when out of range).
 runtime::ParticipantConfig resolve_participant(const DomainOptions& options,
                                                runtime::ParticipantConfig base = {});
 

@@ -14,7 +14,7 @@
 #include "components/introspection/dynamic_json.hpp"
 #include "components/introspection/dynamic_topic_reader.hpp"
 #include "components/introspection/topic_discovery.hpp"
-#include "components/runtime/config_error.hpp"
+#include "sim/config/config_error.hpp"
 
 namespace icosa::cli {
 namespace {
@@ -49,11 +49,11 @@ const runtime::TopicInfo& require_topic(const std::string& name,
                                         const std::optional<std::uint32_t>& robot_id) {
   const runtime::TopicInfo* info = runtime::find_topic(name);
   if (info == nullptr) {
-    throw runtime::ConfigError("unknown topic '" + name +
+    throw config::ConfigError("unknown topic '" + name +
                                "'; known topics: " + runtime::known_topic_names());
   }
   if (robot_id && !info->has_robot_id) {
-    throw runtime::ConfigError("topic '" + name +
+    throw config::ConfigError("topic '" + name +
                                "' is not keyed by robot_id; --robot does not apply");
   }
   return *info;

@@ -6,7 +6,7 @@ namespace icosa::components {
 
 void ClockSource::on_configure(runtime::Parameters& params) {
   if (clock().is_sim()) {
-    throw runtime::ConfigError("component '" + name() +
+    throw config::ConfigError("component '" + name() +
                                "' drives the sim clock; host it in a container with clock: wall");
   }
   const double rate_hz = params.get_in_range("rate_hz", 100.0, 0.1, 10000.0);

@@ -5,7 +5,6 @@ add_library(icosa_runtime STATIC
   clock.cpp
   component.cpp
   component_registry.cpp
-  config_error.cpp
   container.cpp
   container_config.cpp
   executor.cpp
@@ -18,9 +17,8 @@ add_library(icosa_runtime STATIC
   status_announcer.cpp
   subscription.cpp
   termination_signal.cpp
-  topics.cpp
-  yaml_field.cpp)
+  topics.cpp)
 add_library(icosa::runtime ALIAS icosa_runtime)
 target_include_directories(icosa_runtime PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(icosa_runtime PUBLIC icosa::idl yaml-cpp fmt::fmt Threads::Threads)
+target_link_libraries(icosa_runtime PUBLIC icosa::idl icosa::config fmt::fmt Threads::Threads)
 icosa_strict(icosa_runtime)

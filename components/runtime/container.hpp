@@ -18,7 +18,7 @@ class Container {
   Container(const ContainerConfig& config, const ComponentRegistry& registry);
   ~Container();
 
-  // Configures every component in file order; a ConfigError names the entry.
+  // Configures every component in file order; a config::ConfigError names the entry.
   void configure();
   void activate();
   void deactivate();

@@ -5,10 +5,10 @@
 namespace icosa::runtime {
 
 ContainerConfig load_container_config(const std::filesystem::path& file) {
-  return parse_container_config(YamlField::load_file(file));
+  return parse_container_config(config::YamlField::load_file(file));
 }
 
-ContainerConfig parse_container_config(const YamlField& root) {
+ContainerConfig parse_container_config(const config::YamlField& root) {
   if (!root.defined()) root.fail("the file is empty; it needs a 'components:' list");
   root.expect_keys({"domain_id", "partitions", "clock", "components"});
 
@@ -36,17 +36,17 @@ ContainerConfig parse_container_config(const YamlField& root) {
     }
   }
 
-  const YamlField list = root.child("components");
+  const config::YamlField list = root.child("components");
   if (!list.defined()) root.fail("missing 'components:' list");
   list.expect_sequence();
   std::set<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const YamlField entry = list.item(i);
+    const config::YamlField entry = list.item(i);
     entry.expect_keys({"type", "name", "params"});
-    const YamlField type = entry.child("type");
+    const config::YamlField type = entry.child("type");
     if (!type.defined()) entry.fail("missing 'type:' (the component type to host)");
     ComponentEntry component{type.as<std::string>(), "", type, entry.child("params")};
-    const YamlField name = entry.child("name");
+    const config::YamlField name = entry.child("name");
     component.name = name.defined() ? name.as<std::string>() : component.type;
     if (!names.insert(component.name).second) {
       (name.defined() ? name : type)

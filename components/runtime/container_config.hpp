@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "components/runtime/participant.hpp"
-#include "components/runtime/yaml_field.hpp"
+#include "sim/config/yaml_field.hpp"
 
 namespace icosa::runtime {
 
@@ -15,8 +15,8 @@ enum class ClockSource { wall, sim };
 struct ComponentEntry {
   std::string type;
   std::string name;
-  YamlField type_field;  // where the type was written, for errors
-  YamlField params;      // the entry's `params:` mapping (may be undefined)
+  config::YamlField type_field;  // where the type was written, for errors
+  config::YamlField params;      // the entry's `params:` mapping (may be undefined)
 };
 
 // A container file:
@@ -36,8 +36,8 @@ struct ContainerConfig {
 
 // Parses and checks a container file (structure, unique names, domain id);
 // the parameters themselves are checked by each component's configure().
-// Every problem is a ConfigError naming file, line and field.
+// Every problem is a config::ConfigError naming file, line and field.
 ContainerConfig load_container_config(const std::filesystem::path& file);
-ContainerConfig parse_container_config(const YamlField& root);
+ContainerConfig parse_container_config(const config::YamlField& root);
 
 }  // namespace icosa::runtime

@@ -6,18 +6,18 @@ namespace icosa::runtime {
 
 Parameters::Parameters() : fields_(YAML::Node(YAML::NodeType::Map), "", "params") {}
 
-Parameters::Parameters(YamlField params) : fields_(std::move(params)) {
+Parameters::Parameters(config::YamlField params) : fields_(std::move(params)) {
   if (fields_.defined()) fields_.expect_map();
 }
 
-YamlField Parameters::lookup(const std::string& key) {
+config::YamlField Parameters::lookup(const std::string& key) {
   read_.insert(key);
   return fields_.child(key);
 }
 
 double Parameters::get_in_range(const std::string& key, double default_value, double min,
                                 double max) {
-  const YamlField field = lookup(key);
+  const config::YamlField field = lookup(key);
   if (!field.defined()) return default_value;
   const auto value = field.as<double>();
   if (value < min || value > max) {
@@ -37,7 +37,7 @@ void Parameters::reject_unread() const {
   for (const auto& entry : fields_.node()) {
     const auto key = entry.first.as<std::string>();
     if (read_.count(key) == 0) {
-      YamlField(entry.first, fields_.file(), fields_.path() + "." + key)
+      config::YamlField(entry.first, fields_.file(), fields_.path() + "." + key)
           .fail("unknown parameter (this component reads: " +
                 (known.empty() ? std::string("none") : known) + ")");
     }

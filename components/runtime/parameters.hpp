@@ -3,7 +3,7 @@
 #include <set>
 #include <string>
 
-#include "components/runtime/yaml_field.hpp"
+#include "sim/config/yaml_field.hpp"
 
 namespace icosa::runtime {
 
@@ -15,11 +15,11 @@ class Parameters {
  public:
   // An empty parameter set (every get() returns its default).
   Parameters();
-  explicit Parameters(YamlField params);
+  explicit Parameters(config::YamlField params);
 
   template <class T>
   T get(const std::string& key, T default_value) {
-    const YamlField field = lookup(key);
+    const config::YamlField field = lookup(key);
     return field.defined() ? field.as<T>() : default_value;
   }
 
@@ -28,22 +28,22 @@ class Parameters {
 
   template <class T>
   T require(const std::string& key) {
-    const YamlField field = lookup(key);
+    const config::YamlField field = lookup(key);
     if (!field.defined()) fields_.fail("missing required parameter '" + key + "'");
     return field.as<T>();
   }
 
   bool has(const std::string& key) const;
 
-  // Throws ConfigError naming the first key that no get()/require() asked for.
+  // Throws config::ConfigError naming the first key that no get()/require() asked for.
   void reject_unread() const;
 
-  const YamlField& fields() const { return fields_; }
+  const config::YamlField& fields() const { return fields_; }
 
  private:
-  YamlField lookup(const std::string& key);
+  config::YamlField lookup(const std::string& key);
 
-  YamlField fields_;
+  config::YamlField fields_;
   std::set<std::string> read_;
 };
 

@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "components/runtime/config_error.hpp"
+#include "sim/config/config_error.hpp"
 #include "components/runtime/status_announcer.hpp"
 
 namespace icosa::runtime {
@@ -46,7 +46,7 @@ ParticipantConfig apply_environment(ParticipantConfig config) {
     int id = 0;
     const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), id);
     if (error != std::errc() || end != value.data() + value.size()) {
-      throw ConfigError("ICOSA_DOMAIN_ID='" + value + "' is not a domain id (use 0-" +
+      throw config::ConfigError("ICOSA_DOMAIN_ID='" + value + "' is not a domain id (use 0-" +
                         std::to_string(kMaxDomainId) + ")");
     }
     config.domain_id = id;
@@ -60,7 +60,7 @@ ParticipantConfig apply_environment(ParticipantConfig config) {
 
 void validate(const ParticipantConfig& config) {
   if (config.domain_id < 0 || config.domain_id > kMaxDomainId) {
-    throw ConfigError("domain id " + std::to_string(config.domain_id) + " (from " +
+    throw config::ConfigError("domain id " + std::to_string(config.domain_id) + " (from " +
                       config.domain_id_source + ") is out of range: use 0-" +
                       std::to_string(kMaxDomainId));
   }

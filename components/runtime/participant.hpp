@@ -33,9 +33,9 @@ struct ParticipantConfig {
 };
 
 // Applies ICOSA_DOMAIN_ID and ICOSA_PARTITIONS (comma separated) over `config`.
-// Throws ConfigError for a value that is not a domain id.
+// Throws config::ConfigError for a value that is not a domain id.
 ParticipantConfig apply_environment(ParticipantConfig config);
-// Throws ConfigError when the domain id is outside 0..kMaxDomainId.
+// Throws config::ConfigError when the domain id is outside 0..kMaxDomainId.
 void validate(const ParticipantConfig& config);
 
 // The process's one DomainParticipant, shared by every component it hosts,

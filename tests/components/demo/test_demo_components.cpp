@@ -16,7 +16,7 @@ namespace {
 
 runtime::ContainerConfig config_from(const std::string& yaml) {
   runtime::ContainerConfig config =
-      runtime::parse_container_config(runtime::YamlField::load_string(yaml, "demo.yaml"));
+      runtime::parse_container_config(config::YamlField::load_string(yaml, "demo.yaml"));
   config.participant = runtime::apply_environment(config.participant);
   return config;
 }

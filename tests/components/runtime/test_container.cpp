@@ -38,7 +38,7 @@ runtime::ComponentRegistry test_registry() {
 
 runtime::ContainerConfig config_from(const std::string& yaml) {
   runtime::ContainerConfig config =
-      runtime::parse_container_config(runtime::YamlField::load_string(yaml, "mission.yaml"));
+      runtime::parse_container_config(config::YamlField::load_string(yaml, "mission.yaml"));
   config.participant = runtime::apply_environment(config.participant);
   return config;
 }
@@ -79,7 +79,7 @@ TEST(Container, UnknownTypeIsRejectedWithTheKnownTypes) {
   try {
     runtime::Container container(config, test_registry());
     FAIL() << "an unknown component type was accepted";
-  } catch (const runtime::ConfigError& error) {
+  } catch (const config::ConfigError& error) {
     const std::string message = error.what();
     EXPECT_NE(message.find("mission.yaml:3:"), std::string::npos) << message;
     EXPECT_NE(message.find("unknown component type 'demo_robto'"), std::string::npos) << message;
@@ -95,7 +95,7 @@ TEST(Container, BadParameterFailsConfigureWithItsLocation) {
   try {
     container.configure();
     FAIL() << "a bad parameter was accepted";
-  } catch (const runtime::ConfigError& error) {
+  } catch (const config::ConfigError& error) {
     const std::string message = error.what();
     EXPECT_NE(message.find("mission.yaml:4:"), std::string::npos) << message;
     EXPECT_NE(message.find("components[0].params.rate_hz"), std::string::npos) << message;

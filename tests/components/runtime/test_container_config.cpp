@@ -8,13 +8,13 @@ namespace icosa::runtime {
 namespace {
 
 ContainerConfig parse(const std::string& yaml) {
-  return parse_container_config(YamlField::load_string(yaml, "mission.yaml"));
+  return parse_container_config(config::YamlField::load_string(yaml, "mission.yaml"));
 }
 
 std::string error_of(const std::string& yaml) {
   try {
     parse(yaml);
-  } catch (const ConfigError& error) {
+  } catch (const config::ConfigError& error) {
     return error.what();
   }
   return "no error";

@@ -10,13 +10,13 @@ namespace icosa::runtime {
 namespace {
 
 Parameters params_from(const std::string& yaml) {
-  return Parameters(YamlField::load_string(yaml, "robots.yaml").child("params"));
+  return Parameters(config::YamlField::load_string(yaml, "robots.yaml").child("params"));
 }
 
 std::string error_of(const std::function<void()>& action) {
   try {
     action();
-  } catch (const ConfigError& error) {
+  } catch (const config::ConfigError& error) {
     return error.what();
   }
   return "no error";
@@ -74,13 +74,13 @@ TEST(Parameters, UnreadKeyIsReportedAsUnknown) {
 
 TEST(Parameters, MalformedYamlNamesFileAndLine) {
   const std::string message =
-      error_of([] { YamlField::load_string("params:\n  rate: 1\n  ids: [1, 2\n", "bad.yaml"); });
+      error_of([] { config::YamlField::load_string("params:\n  rate: 1\n  ids: [1, 2\n", "bad.yaml"); });
   // yaml-cpp reports where it noticed: the end of the unclosed list.
   EXPECT_NE(message.find("bad.yaml:4:1: malformed YAML"), std::string::npos) << message;
 }
 
 TEST(Parameters, MissingFileIsOneClearMessage) {
-  const std::string message = error_of([] { YamlField::load_file("/nonexistent/mission.yaml"); });
+  const std::string message = error_of([] { config::YamlField::load_file("/nonexistent/mission.yaml"); });
   EXPECT_NE(message.find("/nonexistent/mission.yaml: cannot open file"), std::string::npos)
       << message;
 }

@@ -1,6 +1,6 @@
-#include "components/runtime/config_error.hpp"
+#include "sim/config/config_error.hpp"
 
-namespace icosa::runtime {
+namespace icosa::config {
 namespace {
 
 std::string format_message(const ConfigLocation& where, const std::string& problem) {
@@ -24,4 +24,4 @@ ConfigError::ConfigError(ConfigLocation location, const std::string& problem)
 
 ConfigError::ConfigError(const std::string& problem) : std::runtime_error(problem) {}
 
-}  // namespace icosa::runtime
+}  // namespace icosa::config

@@ -7,9 +7,9 @@
 #include <string>
 #include <string_view>
 
-#include "components/runtime/config_error.hpp"
+#include "sim/config/config_error.hpp"
 
-namespace icosa::runtime {
+namespace icosa::config {
 
 // A YAML node together with the file it came from and its dotted path, so that
 // every read can report file, line and field when the value is wrong.
@@ -56,4 +56,4 @@ class YamlField {
 template <class T>
 std::string expected_kind();
 
-}  // namespace icosa::runtime
+}  // namespace icosa::config

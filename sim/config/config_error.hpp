@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace icosa::runtime {
+namespace icosa::config {
 
 // Where in a user's file a problem is: file, 1-based line and column (0 when
 // unknown) and the dotted field path, e.g. "components[1].params.rate_hz".
@@ -27,4 +27,4 @@ class ConfigError : public std::runtime_error {
   ConfigLocation location_;
 };
 
-}  // namespace icosa::runtime
+}  // namespace icosa::config

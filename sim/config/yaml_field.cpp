@@ -1,11 +1,11 @@
-#include "components/runtime/yaml_field.hpp"
+#include "sim/config/yaml_field.hpp"
 
 #include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
-namespace icosa::runtime {
+namespace icosa::config {
 namespace {
 
 std::string scalar_preview(const YAML::Node& node) {
@@ -198,4 +198,4 @@ ConfigLocation YamlField::location() const {
 
 void YamlField::fail(const std::string& problem) const { throw ConfigError(location(), problem); }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::config
