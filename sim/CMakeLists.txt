@@ -1,2 +1,4 @@
 add_subdirectory(config)
 add_subdirectory(geometry)
+add_subdirectory(model)
+add_subdirectory(world)

@@ -3,6 +3,7 @@ add_executable(icosa
   main.cpp
   node_command.cpp
   run_command.cpp
+  sim_command.cpp
   topic_commands.cpp)
-target_link_libraries(icosa PRIVATE icosa::components icosa::introspection CLI11::CLI11)
+target_link_libraries(icosa PRIVATE icosa::components icosa::introspection icosa::sim_world CLI11::CLI11)
 icosa_strict(icosa)

@@ -3,8 +3,8 @@
 #include <fmt/core.h>
 
 #include "components/runtime/component_registry.hpp"
-#include "sim/config/config_error.hpp"
 #include "components/runtime/termination_signal.hpp"
+#include "sim/config/config_error.hpp"
 
 namespace icosa::cli {
 

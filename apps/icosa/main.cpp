@@ -4,6 +4,7 @@
 #include "apps/icosa/cli_common.hpp"
 #include "apps/icosa/node_command.hpp"
 #include "apps/icosa/run_command.hpp"
+#include "apps/icosa/sim_command.hpp"
 #include "apps/icosa/topic_commands.hpp"
 #include "components/runtime/termination_signal.hpp"
 
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);  // parse_and_run names a missing one
   icosa::cli::add_run_command(app);
   icosa::cli::add_components_command(app);
+  icosa::cli::add_sim_command(app);
   icosa::cli::add_topic_commands(app);
   icosa::cli::add_node_commands(app);
   return icosa::cli::parse_and_run(app, argc, argv);

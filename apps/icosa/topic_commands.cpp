@@ -50,11 +50,11 @@ const runtime::TopicInfo& require_topic(const std::string& name,
   const runtime::TopicInfo* info = runtime::find_topic(name);
   if (info == nullptr) {
     throw config::ConfigError("unknown topic '" + name +
-                               "'; known topics: " + runtime::known_topic_names());
+                              "'; known topics: " + runtime::known_topic_names());
   }
   if (robot_id && !info->has_robot_id) {
     throw config::ConfigError("topic '" + name +
-                               "' is not keyed by robot_id; --robot does not apply");
+                              "' is not keyed by robot_id; --robot does not apply");
   }
   return *info;
 }

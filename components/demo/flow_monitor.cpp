@@ -3,8 +3,9 @@
 #include <fmt/core.h>
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
+
+#include "sim/config/atomic_file.hpp"
 
 namespace icosa::components {
 
@@ -78,12 +79,8 @@ void FlowMonitor::write_summary_file() const {
     }
     summary["topics"][topic] = {{"samples", flow.total}, {"per_robot", per_robot}};
   }
-  // Written to a temporary name and renamed, so a reader never sees half a file.
   const std::filesystem::path target(summary_file_);
-  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
-  const std::filesystem::path temporary = target.string() + ".tmp";
-  std::ofstream(temporary) << summary.dump(2) << "\n";
-  std::filesystem::rename(temporary, target);
+  config::write_file_atomically(target, summary.dump(2) + "\n");
   fmt::print("  summary written to {}\n", target.string());
 }
 

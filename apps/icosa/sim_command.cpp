@@ -1,0 +1,179 @@
+#include "apps/icosa/sim_command.hpp"
+
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "apps/icosa/cli_common.hpp"
+#include "sim/config/atomic_file.hpp"
+#include "sim/config/config_error.hpp"
+#include "sim/world/placement.hpp"
+#include "sim/world/reading_json.hpp"
+#include "sim/world/world.hpp"
+#include "sim/world/world_file.hpp"
+
+namespace icosa::cli {
+namespace {
+
+struct SimOptions {
+  std::string world_file;
+  std::string model = "superball";
+  double height_m = 0.7;
+  std::size_t face = 0;
+  double time_s = 5.0;
+  std::vector<std::string> rest_lengths;  // "13=0.5" or "all=0.8"
+  bool no_gravity = false;
+  std::string terrain = "flat";
+  std::string out_dir = "runs/sim";
+  double csv_period_s = 0.01;
+};
+
+sim::WorldSpec world_from(const SimOptions& options) {
+  sim::WorldSpec spec;
+  if (!options.world_file.empty()) {
+    spec = sim::load_world(options.world_file);
+  } else {
+    sim::TensegrityModel model = sim::load_model_by_name(options.model);
+    if (options.face >= model.hull_faces.size()) {
+      throw config::ConfigError("--face " + std::to_string(options.face) + ": model '" +
+                                model.name + "' has faces 0-" +
+                                std::to_string(model.hull_faces.size() - 1));
+    }
+    const auto orientation = sim::face_down_orientation(model, options.face);
+    spec.robots.push_back(
+        sim::RobotPlacement{std::move(model), sim::Vec3{0.0, 0.0, options.height_m}, orientation});
+  }
+  if (options.no_gravity) spec.gravity = false;
+  if (options.terrain.rfind("incline:", 0) == 0) {
+    spec.terrain =
+        std::make_shared<sim::InclineTerrain>(std::stod(options.terrain.substr(8)) * M_PI / 180.0);
+  } else if (options.terrain != "flat") {
+    throw config::ConfigError("--terrain '" + options.terrain + "': use flat or incline:DEGREES");
+  }
+  return spec;
+}
+
+// "--rest-length 13=0.5" targets muscle 13 of every robot; "all=0.8" every muscle.
+void apply_rest_lengths(const SimOptions& options, sim::World& world) {
+  for (std::size_t r = 0; r < world.robot_count(); ++r) {
+    const std::size_t muscles = world.spec().robots[r].model.muscles.size();
+    std::vector<double> targets(muscles, 0.0);
+    std::uint32_t mask = 0;
+    for (const std::string& item : options.rest_lengths) {
+      const auto equals = item.find('=');
+      if (equals == std::string::npos) {
+        throw config::ConfigError("--rest-length '" + item + "': use MUSCLE=METRES or all=METRES");
+      }
+      const std::string which = item.substr(0, equals);
+      double value = 0.0;
+      try {
+        value = std::stod(item.substr(equals + 1));
+      } catch (const std::exception&) {
+        throw config::ConfigError("--rest-length '" + item + "': not a length in metres");
+      }
+      if (which == "all") {
+        std::fill(targets.begin(), targets.end(), value);
+        mask = muscles >= 32 ? 0xFFFFFFFFu : (1u << muscles) - 1;
+        continue;
+      }
+      std::size_t index = 0;
+      try {
+        index = std::stoul(which);
+      } catch (const std::exception&) {
+        index = muscles;
+      }
+      if (index >= muscles) {
+        throw config::ConfigError("--rest-length '" + item + "': muscle must be 0-" +
+                                  std::to_string(muscles - 1) + " or all");
+      }
+      targets[index] = value;
+      mask |= 1u << index;
+    }
+    world.set_targets(r, targets, mask);
+  }
+}
+
+int run_sim(const SimOptions& options) {
+  sim::World world(world_from(options));
+  apply_rest_lengths(options, world);
+  const std::filesystem::path out(options.out_dir);
+  std::ostringstream csv;
+  csv << "time_s,robot,com_x_m,com_y_m,com_z_m,speed_m_s,contacts,base_face,kinetic_j,elastic_j,"
+         "gravity_j\n";
+  auto record = [&] {
+    for (std::size_t r = 0; r < world.robot_count(); ++r) {
+      const sim::RobotReading s = world.read(r);
+      int contacts = 0;
+      for (const bool c : s.node_in_contact) contacts += c ? 1 : 0;
+      csv << fmt::format("{:.4f},{},{:.6f},{:.6f},{:.6f},{:.6f},{},{},{:.6f},{:.6f},{:.6f}\n",
+                         s.time_s, r, s.centre_of_mass_m.x, s.centre_of_mass_m.y,
+                         s.centre_of_mass_m.z,
+                         std::hypot(s.velocity_m_s.x, s.velocity_m_s.y, s.velocity_m_s.z), contacts,
+                         s.base_face, s.kinetic_energy_j, s.elastic_energy_j, s.gravity_energy_j);
+    }
+  };
+  const auto steps = static_cast<long>(std::llround(options.time_s / world.spec().step_s));
+  const auto record_every =
+      std::max(1L, static_cast<long>(std::llround(options.csv_period_s / world.spec().step_s)));
+  const auto progress_every = static_cast<long>(std::llround(1.0 / world.spec().step_s));
+  const auto start = std::chrono::steady_clock::now();
+  record();
+  for (long i = 1; i <= steps; ++i) {
+    world.step();
+    if (i % record_every == 0) record();
+    if (i % progress_every == 0 || i == steps) {
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      fmt::print(stderr, "\rsim {:.1f}/{:.1f} s  ({:.1f} robot-s per wall-s)", world.time_s(),
+                 options.time_s, world.time_s() * static_cast<double>(world.robot_count()) / wall);
+    }
+  }
+  fmt::print(stderr, "\n");
+  nlohmann::ordered_json final_state;
+  final_state["time_s"] = world.time_s();
+  final_state["gravity"] = world.spec().gravity;
+  for (std::size_t r = 0; r < world.robot_count(); ++r) {
+    auto robot = sim::to_json(world.read(r));
+    robot["model"] = world.spec().robots[r].model.name;
+    final_state["robots"].push_back(robot);
+  }
+  config::write_file_atomically(out / "final.json", final_state.dump(2) + "\n");
+  config::write_file_atomically(out / "trajectory.csv", csv.str());
+  fmt::print("wrote {} and {}\n", (out / "final.json").string(), (out / "trajectory.csv").string());
+  return world.any_infeasible() ? kExitFailure : kExitOk;
+}
+
+}  // namespace
+
+void add_sim_command(CLI::App& app) {
+  auto options = std::make_shared<SimOptions>();
+  CLI::App* command = app.add_subcommand("sim",
+                                         "Simulate a world (or one robot model) headless; write "
+                                         "final state JSON and a trajectory CSV");
+  command->add_option("--world", options->world_file, "world YAML file (see config/worlds/)");
+  command->add_option("--model", options->model, "robot model preset or file, when no --world")
+      ->capture_default_str();
+  command->add_option("--height", options->height_m, "start height of the centre [m], with --model")
+      ->capture_default_str();
+  command->add_option("--face", options->face, "hull face turned down at the start, with --model")
+      ->capture_default_str();
+  command->add_option("--time", options->time_s, "simulated seconds")
+      ->capture_default_str()
+      ->check(positive());
+  command->add_option("--rest-length", options->rest_lengths,
+                      "motor target: MUSCLE=METRES or all=METRES (repeatable)");
+  command->add_flag("--no-gravity", options->no_gravity,
+                    "switch gravity off (e.g. a floating static shape)");
+  command->add_option("--terrain", options->terrain, "flat or incline:DEGREES")
+      ->capture_default_str();
+  command->add_option("--out", options->out_dir, "output folder")->capture_default_str();
+  command->add_option("--csv-period", options->csv_period_s, "trajectory sample period [s]")
+      ->capture_default_str()
+      ->check(positive());
+  command->callback([options] { run_subcommand([&] { return run_sim(*options); }); });
+}
+
+}  // namespace icosa::cli

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "sim/geometry/icosahedron.hpp"
+
+namespace icosa::sim {
+
+struct MuscleReading {
+  double rest_length_m = 0.0;
+  double length_m = 0.0;
+  double tension_n = 0.0;
+  double motor_power_w = 0.0;  // tension times reel speed (positive when reeling in)
+};
+
+// What a robot's sensors and the simulator's bookkeeping say at one instant.
+struct RobotReading {
+  double time_s = 0.0;
+  Vec3 centre_of_mass_m;
+  Vec3 velocity_m_s;  // of the centre of mass
+  std::vector<Vec3> nodes_m;
+  std::vector<bool> node_in_contact;
+  std::vector<double> node_contact_force_n;
+  int base_face = -1;  // index into the model's hull_faces; -1 unless exactly 3 contacts form one
+  std::vector<MuscleReading> muscles;
+  double kinetic_energy_j = 0.0;
+  double elastic_energy_j = 0.0;  // cables + contact springs
+  double gravity_energy_j = 0.0;  // m g z, zero at z = 0
+  bool infeasible = false;        // a muscle over its limit while fully let out
+};
+
+}  // namespace icosa::sim

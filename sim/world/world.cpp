@@ -1,0 +1,425 @@
+// The Simbody side of the world. Simbody types stay in this file.
+#include "sim/world/world.hpp"
+
+#include <Simbody.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+#include <stdexcept>
+
+namespace icosa::sim {
+namespace {
+
+SimTK::Vec3 to_simtk(const Vec3& v) { return {v.x, v.y, v.z}; }
+Vec3 from_simtk(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+// Where a rod end sits: body `rod`, at `station` in the rod's frame.
+struct NodeAttachment {
+  int rod = -1;
+  SimTK::Vec3 station;
+};
+
+// Mutable per-robot data the custom force reads (rest lengths, external
+// pushes) and writes (tensions and contacts of the last evaluation).
+struct RobotRuntime {
+  std::vector<double> rest_lengths_m;
+  std::vector<double> targets_m;
+  std::vector<bool> enabled;
+  std::vector<double> reel_speed_m_s;  // last step's rest-length change rate
+  bool infeasible = false;
+  SimTK::Vec3 external_force_n{0.0};
+  // Written by every force evaluation:
+  mutable std::vector<double> tensions_n;
+  mutable std::vector<double> lengths_m;
+  mutable std::vector<double> contact_force_n;
+  mutable std::vector<double> penetration_m;
+};
+
+// Regularised Coulomb friction coefficient at slip speed v: zero at rest, a
+// static peak near the transition velocity, the dynamic value when sliding.
+double friction_coefficient(const ContactSpec& c, double slip) {
+  const double x = slip / c.transition_velocity_m_s;
+  return std::min(x, 1.0) *
+         (c.dynamic_friction + 2.0 * (c.static_friction - c.dynamic_friction) / (1.0 + x * x));
+}
+
+// All the forces internal to one robot (its 24 muscles) and between it and
+// the terrain (contact of its 12 rod ends), in one custom force: each body's
+// transform is fetched once per evaluation.
+class RobotForces final : public SimTK::Force::Custom::Implementation {
+ public:
+  RobotForces(const SimTK::SimbodyMatterSubsystem& matter, const TensegrityModel& model,
+              std::vector<SimTK::MobilizedBodyIndex> bodies, std::vector<NodeAttachment> nodes,
+              const Terrain& terrain, RobotRuntime& runtime, double step_s)
+      : step_s_(step_s),
+        matter_(matter),
+        model_(model),
+        bodies_(std::move(bodies)),
+        nodes_(std::move(nodes)),
+        terrain_(terrain),
+        runtime_(runtime) {}
+
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+    const std::size_t rods = bodies_.size();
+    std::array<SimTK::Transform, 16> pose;
+    std::array<SimTK::SpatialVec, 16> velocity;
+    for (std::size_t k = 0; k < rods; ++k) {
+      const SimTK::MobilizedBody& body = matter_.getMobilizedBody(bodies_[k]);
+      pose[k] = body.getBodyTransform(state);
+      velocity[k] = body.getBodyVelocity(state);
+    }
+    std::array<SimTK::Vec3, 32> p;
+    std::array<SimTK::Vec3, 32> v;
+    for (std::size_t n = 0; n < nodes_.size(); ++n) {
+      const auto& [rod, station] = nodes_[n];
+      const SimTK::Vec3 arm = pose[rod].R() * station;
+      p[n] = pose[rod].p() + arm;
+      v[n] = velocity[rod][1] + velocity[rod][0] % arm;
+    }
+    auto push = [&](int node, const SimTK::Vec3& point, const SimTK::Vec3& force) {
+      const int rod = nodes_[node].rod;
+      body_forces[bodies_[rod]] += SimTK::SpatialVec((point - pose[rod].p()) % force, force);
+    };
+
+    for (std::size_t i = 0; i < model_.muscles.size(); ++i) {
+      const MuscleSpec& muscle = model_.muscles[i];
+      const SimTK::Vec3 span = p[muscle.node_b] - p[muscle.node_a];
+      const double length = span.norm();
+      runtime_.lengths_m[i] = length;
+      double tension = 0.0;
+      if (runtime_.enabled[i] && length > runtime_.rest_lengths_m[i] && length > 1e-9) {
+        const SimTK::Vec3 dir = span / length;
+        const double stretch_rate = ~(v[muscle.node_b] - v[muscle.node_a]) * dir;
+        tension = std::max(0.0, muscle.stiffness_n_m * (length - runtime_.rest_lengths_m[i]) +
+                                    muscle.damping_n_s_m * stretch_rate);
+        push(muscle.node_a, p[muscle.node_a], tension * dir);
+        push(muscle.node_b, p[muscle.node_b], -tension * dir);
+      }
+      runtime_.tensions_n[i] = tension;
+    }
+
+    const ContactSpec& contact = model_.contact;
+    for (std::size_t n = 0; n < nodes_.size(); ++n) {
+      const double radius = model_.rods[nodes_[n].rod].radius_m;
+      const SimTK::Vec3 normal = to_simtk(terrain_.normal(p[n][0], p[n][1]));
+      const double gap = (p[n][2] - terrain_.height(p[n][0], p[n][1])) * normal[2];
+      const double depth = radius - gap;
+      runtime_.penetration_m[n] = std::max(0.0, depth);
+      runtime_.contact_force_n[n] = 0.0;
+      if (depth <= 0.0) continue;
+      const double approach = -(~v[n] * normal);
+      // Hunt-Crossley with a linear spring: no pull, dissipation grows with depth.
+      const double normal_force = std::max(
+          0.0, contact.stiffness_n_m * depth * (1.0 + 1.5 * contact.dissipation_s_m * approach));
+      runtime_.contact_force_n[n] = normal_force;
+      const SimTK::Vec3 slip_velocity = v[n] + approach * normal;
+      const double slip = slip_velocity.norm();
+      SimTK::Vec3 force = normal_force * normal;
+      if (slip > 1e-12) {
+        // Near zero slip the regularised friction acts as a viscous damper of
+        // gain mu * Fn / v_t; an explicit step is unstable once that gain
+        // exceeds the rod end's mass per step, so it is capped there.
+        // A rod end's effective mass for sideways pushes is a quarter of the rod's.
+        const double end_mass = 0.25 * model_.rods[nodes_[n].rod].mass_kg;
+        const double magnitude = std::min(friction_coefficient(contact, slip) * normal_force,
+                                          kFrictionGainPerStep * end_mass / step_s_ * slip);
+        force -= magnitude * slip_velocity / slip;
+      }
+      // Applied at the end-cap centre: the normal passes through it, and
+      // friction there leaves out the spin about the rod's own axis (whose
+      // tiny inertia an explicit step cannot follow).
+      push(static_cast<int>(n), p[n], force);
+    }
+
+    if (runtime_.external_force_n.normSqr() > 0.0) {
+      double mass = 0.0;
+      for (const auto& rod : model_.rods) mass += rod.mass_kg;
+      for (std::size_t k = 0; k < rods; ++k) {
+        body_forces[bodies_[k]][1] += runtime_.external_force_n * (model_.rods[k].mass_kg / mass);
+      }
+    }
+  }
+
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+
+ private:
+  static constexpr double kFrictionGainPerStep = 0.5;
+  double step_s_;
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  const TensegrityModel& model_;
+  std::vector<SimTK::MobilizedBodyIndex> bodies_;
+  std::vector<NodeAttachment> nodes_;
+  const Terrain& terrain_;
+  RobotRuntime& runtime_;
+};
+
+// Which rod carries each node, and where (the rod's frame has its origin at
+// the centre and x along the rod from node_a to node_b).
+std::vector<NodeAttachment> attach_nodes(const TensegrityModel& model) {
+  std::vector<NodeAttachment> nodes(model.nodes.size());
+  for (std::size_t k = 0; k < model.rods.size(); ++k) {
+    const RodSpec& rod = model.rods[k];
+    const double half = 0.5 * distance(model.nodes[rod.node_a], model.nodes[rod.node_b]);
+    nodes[rod.node_a] = {static_cast<int>(k), SimTK::Vec3(-half, 0, 0)};
+    nodes[rod.node_b] = {static_cast<int>(k), SimTK::Vec3(half, 0, 0)};
+  }
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    if (nodes[n].rod < 0) {
+      throw std::invalid_argument("model '" + model.name + "': node " + std::to_string(n) +
+                                  " is on no rod (every node must be a rod end)");
+    }
+  }
+  if (nodes.size() > 32 || model.rods.size() > 16) {
+    throw std::invalid_argument("model '" + model.name + "': at most 16 rods and 32 nodes");
+  }
+  return nodes;
+}
+
+}  // namespace
+
+struct World::Impl {
+  WorldSpec spec;
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  std::vector<std::vector<SimTK::MobilizedBodyIndex>> bodies;  // per robot
+  std::vector<RobotRuntime> runtimes;
+  SimTK::State initial_state;
+  mutable SimTK::State state;
+  std::vector<ScheduledImpulse> impulses;
+  std::mt19937_64 rng;
+  std::uint64_t step_count = 0;
+
+  explicit Impl(WorldSpec world_spec) : spec(std::move(world_spec)) {
+    if (!(spec.step_s > 0.0)) throw std::invalid_argument("world step must be positive");
+    if (spec.gravity) {
+      SimTK::Force::UniformGravity(forces, matter, SimTK::Vec3(0, 0, -spec.gravity_m_s2));
+    }
+    runtimes.resize(spec.robots.size());
+    std::vector<std::vector<SimTK::Transform>> initial_poses;
+    for (std::size_t r = 0; r < spec.robots.size(); ++r) {
+      const RobotPlacement& placement = spec.robots[r];
+      const TensegrityModel& model = placement.model;
+      const auto attachments = attach_nodes(model);
+      const SimTK::Transform X_place(
+          SimTK::Rotation(SimTK::Quaternion(placement.orientation[0], placement.orientation[1],
+                                            placement.orientation[2], placement.orientation[3])),
+          to_simtk(placement.position_m));
+      std::vector<SimTK::MobilizedBodyIndex> robot_bodies;
+      std::vector<SimTK::Transform> poses;
+      for (const RodSpec& rod : model.rods) {
+        const SimTK::Vec3 a = to_simtk(model.nodes[rod.node_a]);
+        const SimTK::Vec3 b = to_simtk(model.nodes[rod.node_b]);
+        const double length = (b - a).norm();
+        const SimTK::Body::Rigid body(
+            SimTK::MassProperties(rod.mass_kg, SimTK::Vec3(0),
+                                  SimTK::UnitInertia::cylinderAlongX(rod.radius_m, 0.5 * length)));
+        SimTK::MobilizedBody::Free mobod(matter.updGround(), SimTK::Transform(), body,
+                                         SimTK::Transform());
+        robot_bodies.push_back(mobod.getMobilizedBodyIndex());
+        const SimTK::Transform X_rod(SimTK::Rotation(SimTK::UnitVec3(b - a), SimTK::XAxis),
+                                     0.5 * (a + b));
+        poses.push_back(X_place * X_rod);
+      }
+      RobotRuntime& runtime = runtimes[r];
+      const std::size_t muscles = model.muscles.size();
+      runtime.tensions_n.assign(muscles, 0.0);
+      runtime.lengths_m.assign(muscles, 0.0);
+      runtime.contact_force_n.assign(model.nodes.size(), 0.0);
+      runtime.penetration_m.assign(model.nodes.size(), 0.0);
+      SimTK::Force::Custom(forces, new RobotForces(matter, model, robot_bodies, attachments,
+                                                   *spec.terrain, runtime, spec.step_s));
+      bodies.push_back(std::move(robot_bodies));
+      initial_poses.push_back(std::move(poses));
+    }
+    system.realizeTopology();
+    initial_state = system.getDefaultState();
+    for (std::size_t r = 0; r < bodies.size(); ++r) {
+      for (std::size_t k = 0; k < bodies[r].size(); ++k) {
+        matter.getMobilizedBody(bodies[r][k])
+            .setQToFitTransform(initial_state, initial_poses[r][k]);
+      }
+    }
+    reset();
+  }
+
+  void reset() {
+    state = initial_state;
+    impulses.clear();
+    rng.seed(spec.seed);
+    step_count = 0;
+    for (std::size_t r = 0; r < runtimes.size(); ++r) {
+      const TensegrityModel& model = spec.robots[r].model;
+      RobotRuntime& runtime = runtimes[r];
+      runtime.rest_lengths_m.clear();
+      runtime.enabled.clear();
+      for (const MuscleSpec& muscle : model.muscles) {
+        runtime.rest_lengths_m.push_back(muscle.rest_length_m);
+        runtime.enabled.push_back(muscle.enabled);
+      }
+      runtime.targets_m = runtime.rest_lengths_m;
+      runtime.reel_speed_m_s.assign(model.muscles.size(), 0.0);
+      runtime.infeasible = false;
+      runtime.external_force_n = SimTK::Vec3(0);
+    }
+  }
+
+  double time() const { return static_cast<double>(step_count) * spec.step_s; }
+
+  // Motors: slew toward the target, or give cable when over the tension limit.
+  void update_motors() {
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const double dt = spec.step_s;
+    for (std::size_t r = 0; r < runtimes.size(); ++r) {
+      const MotorSpec& motor = spec.robots[r].model.motor;
+      RobotRuntime& runtime = runtimes[r];
+      const double speed = motor.speed_m_s * spec.motor_speed_factor;
+      for (std::size_t i = 0; i < runtime.rest_lengths_m.size(); ++i) {
+        double& rest = runtime.rest_lengths_m[i];
+        const double before = rest;
+        double max_change = speed * dt;
+        if (spec.actuation_noise_percent > 0.0) {
+          max_change *= 1.0 + unit(rng) * spec.actuation_noise_percent / 100.0;
+        }
+        if (runtime.tensions_n[i] > motor.tension_limit_n) {
+          if (rest >= motor.max_rest_length_m) runtime.infeasible = true;
+          rest = std::min(motor.max_rest_length_m, rest + max_change);  // back-driven
+        } else {
+          rest += std::clamp(runtime.targets_m[i] - rest, -max_change, max_change);
+        }
+        runtime.reel_speed_m_s[i] = (before - rest) / dt;
+      }
+    }
+  }
+
+  void apply_impulses() {
+    const double now = time();
+    for (auto& runtime : runtimes) runtime.external_force_n = SimTK::Vec3(0);
+    for (const auto& impulse : impulses) {
+      if (impulse.time_s >= now && impulse.time_s < now + spec.step_s) {
+        runtimes[impulse.robot].external_force_n += to_simtk(impulse.impulse_n_s) / spec.step_s;
+      }
+    }
+  }
+
+  // Semi-explicit Euler: u += dt * udot(q, u); q += dt * qdot(q, u_new).
+  void step() {
+    apply_impulses();
+    system.realize(state, SimTK::Stage::Acceleration);
+    update_motors();
+    const double dt = spec.step_s;
+    state.updU() += dt * state.getUDot();
+    system.realize(state, SimTK::Stage::Velocity);
+    state.updQ() += dt * state.getQDot();
+    ++step_count;
+    state.setTime(time());
+    system.projectQ(state);  // renormalises the quaternions
+    if (!std::isfinite(state.getQ().normRMS()) || !std::isfinite(state.getU().normRMS())) {
+      throw std::runtime_error("the simulation became unstable at t = " + std::to_string(time()) +
+                               " s: use a smaller step_s or softer contact/muscles");
+    }
+  }
+};
+
+World::World(WorldSpec spec) : impl_(std::make_unique<Impl>(std::move(spec))) {}
+World::~World() = default;
+
+void World::reset() { impl_->reset(); }
+void World::step() { impl_->step(); }
+
+void World::advance(double seconds) {
+  const auto steps = static_cast<std::uint64_t>(std::llround(seconds / impl_->spec.step_s));
+  for (std::uint64_t i = 0; i < steps; ++i) impl_->step();
+}
+
+double World::time_s() const { return impl_->time(); }
+std::size_t World::robot_count() const { return impl_->runtimes.size(); }
+const WorldSpec& World::spec() const { return impl_->spec; }
+
+void World::set_targets(std::size_t robot, const std::vector<double>& targets_m,
+                        std::uint32_t mask) {
+  RobotRuntime& runtime = impl_->runtimes.at(robot);
+  const MotorSpec& motor = impl_->spec.robots[robot].model.motor;
+  for (std::size_t i = 0; i < runtime.targets_m.size() && i < targets_m.size() && i < 32; ++i) {
+    if (mask & (1u << i)) {
+      runtime.targets_m[i] =
+          std::clamp(targets_m[i], motor.min_rest_length_m, motor.max_rest_length_m);
+    }
+  }
+}
+
+void World::disable_muscle(std::size_t robot, std::size_t muscle) {
+  impl_->runtimes.at(robot).enabled.at(muscle) = false;
+}
+
+void World::schedule_impulse(const ScheduledImpulse& impulse) {
+  if (impulse.robot >= robot_count()) throw std::out_of_range("impulse for an unknown robot");
+  impl_->impulses.push_back(impulse);
+}
+
+bool World::any_infeasible() const {
+  return std::any_of(impl_->runtimes.begin(), impl_->runtimes.end(),
+                     [](const RobotRuntime& r) { return r.infeasible; });
+}
+
+RobotReading World::read(std::size_t robot) const {
+  Impl& w = *impl_;
+  w.system.realize(w.state, SimTK::Stage::Dynamics);  // refreshes tensions and contacts
+  const TensegrityModel& model = w.spec.robots.at(robot).model;
+  const RobotRuntime& runtime = w.runtimes[robot];
+  const auto& bodies = w.bodies[robot];
+  RobotReading out;
+  out.time_s = w.time();
+  double mass = 0.0;
+  SimTK::Vec3 com(0), momentum(0);
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const SimTK::MobilizedBody& body = w.matter.getMobilizedBody(bodies[k]);
+    const SimTK::Transform& X = body.getBodyTransform(w.state);
+    const SimTK::SpatialVec& V = body.getBodyVelocity(w.state);
+    const double m = model.rods[k].mass_kg;
+    mass += m;
+    com += m * X.p();
+    momentum += m * V[1];
+    const SimTK::Vec3 w_body = ~X.R() * V[0];
+    const SimTK::Inertia inertia = body.getBodyMassProperties(w.state).calcInertia();
+    out.kinetic_energy_j += 0.5 * m * V[1].normSqr() + 0.5 * (~w_body * (inertia * w_body));
+    out.gravity_energy_j += w.spec.gravity ? m * w.spec.gravity_m_s2 * X.p()[2] : 0.0;
+  }
+  out.centre_of_mass_m = from_simtk(com / mass);
+  out.velocity_m_s = from_simtk(momentum / mass);
+  const auto attachments = attach_nodes(model);
+  std::vector<int> touching;
+  for (std::size_t n = 0; n < model.nodes.size(); ++n) {
+    const SimTK::MobilizedBody& body = w.matter.getMobilizedBody(bodies[attachments[n].rod]);
+    out.nodes_m.push_back(from_simtk(body.getBodyTransform(w.state) * attachments[n].station));
+    const bool contact = runtime.contact_force_n[n] > 0.0 || runtime.penetration_m[n] > 0.0;
+    out.node_in_contact.push_back(contact);
+    out.node_contact_force_n.push_back(runtime.contact_force_n[n]);
+    out.elastic_energy_j +=
+        0.5 * model.contact.stiffness_n_m * runtime.penetration_m[n] * runtime.penetration_m[n];
+    if (contact) touching.push_back(static_cast<int>(n));
+  }
+  for (std::size_t i = 0; i < model.muscles.size(); ++i) {
+    const double stretch = runtime.lengths_m[i] - runtime.rest_lengths_m[i];
+    const bool taut = runtime.enabled[i] && stretch > 0.0;
+    out.muscles.push_back(MuscleReading{runtime.rest_lengths_m[i], runtime.lengths_m[i],
+                                        runtime.tensions_n[i],
+                                        runtime.tensions_n[i] * runtime.reel_speed_m_s[i]});
+    if (taut) out.elastic_energy_j += 0.5 * model.muscles[i].stiffness_n_m * stretch * stretch;
+  }
+  if (touching.size() == 3) {
+    const std::set<int> contact_set(touching.begin(), touching.end());
+    for (std::size_t f = 0; f < model.hull_faces.size(); ++f) {
+      const auto& face = model.hull_faces[f].nodes;
+      if (contact_set == std::set<int>(face.begin(), face.end()))
+        out.base_face = static_cast<int>(f);
+    }
+  }
+  out.infeasible = runtime.infeasible;
+  return out;
+}
+
+}  // namespace icosa::sim

@@ -1,0 +1,254 @@
+// Physics invariants of the Simbody world; each fails for a wrong model.
+#include "sim/world/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "tests/sim/world/world_fixtures.hpp"
+
+namespace icosa::sim {
+namespace {
+
+using testing::contact_count;
+using testing::single_robot_world;
+using testing::superball;
+using testing::total_energy;
+
+TEST(World, DroppedRobotSettlesOnAHullFaceWithThreeContacts) {
+  // Muscle damping 100 N s/m (about 0.75 of critical for a cable mode):
+  // undamped, the shape keeps ringing on the ground for many seconds.
+  World world(single_robot_world(superball(100.0), 0.7));
+  world.advance(4.0);
+  const RobotReading r = world.read(0);
+  EXPECT_EQ(contact_count(r), 3);
+  EXPECT_GE(r.base_face, 0);
+  const double speed = std::hypot(r.velocity_m_s.x, r.velocity_m_s.y, r.velocity_m_s.z);
+  // Known: a slow vertical ringing (~1.6 Hz, ~1 cm) decays over many seconds.
+  EXPECT_LT(speed, 0.05) << "not at rest";
+  const RobotReading later = (world.advance(1.0), world.read(0));
+  EXPECT_EQ(later.base_face, r.base_face) << "still on the same face a second later";
+  EXPECT_LT(std::hypot(later.centre_of_mass_m.x - r.centre_of_mass_m.x,
+                       later.centre_of_mass_m.y - r.centre_of_mass_m.y),
+            0.01)
+      << "it does not creep away";
+  // The centre rests at about the face's distance from it, minus compression.
+  EXPECT_GT(r.centre_of_mass_m.z, 0.3);
+  EXPECT_LT(r.centre_of_mass_m.z, 0.8);
+  double weight = 0.0, support = 0.0;
+  for (const auto& rod : world.spec().robots[0].model.rods) weight += rod.mass_kg * 9.81;
+  for (const double f : r.node_contact_force_n) support += f;
+  EXPECT_NEAR(support, weight, 0.02 * weight) << "the contacts carry the weight";
+}
+
+TEST(World, EnergyNeverRisesWithoutDampingOrActuation) {
+  TensegrityModel model = superball(0.0);
+  model.motor.tension_limit_n = 1e9;  // no actuation: the motors never give cable
+  World world(single_robot_world(model, 0.8));
+  const double start = total_energy(world.read(0));
+  double highest = start;
+  for (int i = 0; i < 3000; ++i) {
+    world.step();
+    if (i % 10 == 0) highest = std::max(highest, total_energy(world.read(0)));
+  }
+  // Contact dissipation and friction only remove energy; semi-explicit Euler
+  // adds bounded oscillation. Bound: 0.5% of the starting energy.
+  EXPECT_LE(highest - start, 0.005 * std::abs(start)) << "start " << start << " J";
+}
+
+TEST(World, FloatingRobotConservesEnergyInZeroGravity) {
+  TensegrityModel model = superball(0.0);
+  model.muscles[0].rest_length_m = 0.75;  // out of equilibrium: the shape oscillates
+  model.motor.tension_limit_n = 1e9;      // no motor work: nothing may be released
+  World world(single_robot_world(model, 5.0, false));
+  const double start = total_energy(world.read(0));
+  ASSERT_GT(start, 1.0);
+  double worst = 0.0, most_kinetic = 0.0;
+  for (int i = 0; i < 5000; ++i) {
+    world.step();
+    if (i % 5 == 0) {
+      const RobotReading r = world.read(0);
+      worst = std::max(worst, std::abs(total_energy(r) - start));
+      most_kinetic = std::max(most_kinetic, r.kinetic_energy_j);
+    }
+  }
+  EXPECT_GT(most_kinetic, 0.05 * start) << "nothing moved: the test would be empty";
+  // Stated bound: semi-explicit Euler keeps the energy error bounded (it
+  // oscillates with the shape, about (omega dt)/2), here within 2.5% of the
+  // energy over 5 s at 1 ms steps.
+  EXPECT_LE(worst, 0.025 * start) << "start " << start << " J";
+}
+
+TEST(World, MotorMovesRestLengthAtItsSpeedAndStopsAtTarget) {
+  const TensegrityModel model = superball();
+  World world(single_robot_world(model, 5.0, false));
+  const double speed = model.motor.speed_m_s;
+  const double start = model.muscles[3].rest_length_m;
+  const double target = start - 0.1;
+  std::vector<double> targets(24, 0.0);
+  targets[3] = target;
+  world.set_targets(0, targets, 1u << 3);
+  const int steps_needed = static_cast<int>(std::ceil(0.1 / (speed * 0.001)));
+  for (int i = 1; i <= steps_needed + 200; ++i) {
+    world.step();
+    const RobotReading r = world.read(0);
+    const double expected = std::max(target, start - speed * 0.001 * i);
+    ASSERT_NEAR(r.muscles[3].rest_length_m, expected, 1e-12) << "step " << i;
+    ASSERT_DOUBLE_EQ(r.muscles[4].rest_length_m, model.muscles[4].rest_length_m);
+  }
+}
+
+TEST(World, CableOverTheTensionLimitIsReleased) {
+  TensegrityModel model = superball();
+  model.motor.tension_limit_n = 60.0;
+  World world(single_robot_world(model, 5.0, false));
+  std::vector<double> targets(24, 0.0);
+  targets[0] = model.motor.min_rest_length_m;
+  world.set_targets(0, targets, 1u);
+  double shortest = model.muscles[0].rest_length_m;
+  bool released = false;
+  for (int i = 0; i < 3000 && !released; ++i) {
+    world.step();
+    const RobotReading r = world.read(0);
+    const double rest = r.muscles[0].rest_length_m;
+    if (rest > shortest + 1e-9) {
+      released = true;  // the motor gave cable although told to pull
+      EXPECT_GT(r.muscles[0].tension_n, 0.8 * model.motor.tension_limit_n);
+    }
+    shortest = std::min(shortest, rest);
+  }
+  EXPECT_TRUE(released);
+  EXPECT_GT(shortest, model.motor.min_rest_length_m) << "the motor reached the target anyway";
+}
+
+struct SettledRobot {
+  TensegrityModel model;
+  std::unique_ptr<World> world;
+  RobotReading reading;
+};
+
+// A robot settled for 3 s on its first equilateral face, motors holding.
+SettledRobot settled_robot() {
+  TensegrityModel model = superball(100.0);
+  model.motor.tension_limit_n = 1e9;  // a shape study: the motors hold
+  auto world = std::make_unique<World>(single_robot_world(model, 0.7));
+  world->advance(3.0);
+  RobotReading reading = world->read(0);
+  return {std::move(model), std::move(world), std::move(reading)};
+}
+
+// Index of the first muscle with both ends on (or, with on_face false, off) the face.
+int muscle_on_face(const TensegrityModel& model, int face_index, bool on_face) {
+  const auto& face = model.hull_faces[face_index].nodes;
+  auto on = [&](int node) { return std::find(face.begin(), face.end(), node) != face.end(); };
+  for (int i = 0; i < 24; ++i) {
+    const bool both = on(model.muscles[i].node_a) && on(model.muscles[i].node_b);
+    const bool neither = !on(model.muscles[i].node_a) && !on(model.muscles[i].node_b);
+    if (on_face ? both : neither) return i;
+  }
+  return -1;
+}
+
+void pull(World& world, int muscle, double rest_length_m) {
+  std::vector<double> targets(24, 0.0);
+  targets[muscle] = rest_length_m;
+  world.set_targets(0, targets, 1u << muscle);
+}
+
+// Figure 4.1: one muscle pulled to 0.5 m "while the robot is at the exact same
+// orientation" changes the length of all the others. Our numbering is
+// FACTS.md's (the dissertation's muscle 13 has no known counterpart): we pull
+// a muscle away from the base face, so the robot keeps its face.
+// Falls short: the dissertation also sees some muscles shorten; here all 23
+// lengthen (see docs/sim.md).
+TEST(World, PullingOneMuscleReshapesTheWholeRobot) {
+  SettledRobot robot = settled_robot();
+  ASSERT_GE(robot.reading.base_face, 0);
+  const int pulled = muscle_on_face(robot.model, robot.reading.base_face, false);
+  ASSERT_GE(pulled, 0);
+  pull(*robot.world, pulled, 0.5);
+  robot.world->advance(4.0);
+  const RobotReading after = robot.world->read(0);
+  EXPECT_NEAR(after.muscles[pulled].rest_length_m, 0.5, 1e-9);
+  EXPECT_EQ(after.base_face, robot.reading.base_face) << "the same orientation";
+  int changed = 0;
+  for (int i = 0; i < 24; ++i) {
+    if (i != pulled)
+      changed += std::abs(after.muscles[i].length_m - robot.reading.muscles[i].length_m) > 1e-3;
+  }
+  EXPECT_EQ(changed, 23) << "every other muscle changes length";
+}
+
+// Shortening a muscle of the base face tips the robot onto a neighbouring
+// face (the "flop" of chapter 5). Here it tips over a rod end of the old face
+// (one shared node), not over the shortened edge.
+TEST(World, ShorteningABaseEdgeFlopsOntoTheNeighbouringFace) {
+  SettledRobot robot = settled_robot();
+  const int base = robot.reading.base_face;
+  ASSERT_GE(base, 0);
+  const int edge = muscle_on_face(robot.model, base, true);
+  ASSERT_GE(edge, 0);
+  pull(*robot.world, edge, 0.5);
+  robot.world->advance(4.0);
+  const RobotReading after = robot.world->read(0);
+  ASSERT_GE(after.base_face, 0) << "it lands on a face";
+  EXPECT_NE(after.base_face, base) << "it flopped";
+  const auto& old_face = robot.model.hull_faces[base].nodes;
+  int shared = 0;
+  for (const int node : robot.model.hull_faces[after.base_face].nodes) {
+    shared += std::find(old_face.begin(), old_face.end(), node) != old_face.end();
+  }
+  EXPECT_GE(shared, 1) << "the new face touches the old one: a flop, not a roll";
+}
+
+TEST(World, NRobotsMoveExactlyAsEachDoesAlone) {
+  const TensegrityModel model = superball(30.0);
+  WorldSpec both;
+  WorldSpec first_spec = single_robot_world(model, 0.7);
+  both.robots.push_back(first_spec.robots[0]);
+  both.robots.push_back(
+      RobotPlacement{model, Vec3{10, 3, 0.9}, testing::axis_angle(0.6, 0.0, 0.8, 0.7)});
+  World together(both);
+  World first(first_spec);
+  WorldSpec second_spec;
+  second_spec.robots.push_back(both.robots[1]);
+  World second(second_spec);
+  std::vector<double> targets(24, 0.0);
+  targets[5] = 0.7;
+  for (World* w : {&together, &second}) w->set_targets(w->robot_count() - 1, targets, 1u << 5);
+  for (int i = 0; i < 1500; ++i) {
+    together.step();
+    first.step();
+    second.step();
+  }
+  const RobotReading a = together.read(0), b = together.read(1);
+  const RobotReading a_alone = first.read(0), b_alone = second.read(0);
+  for (int n = 0; n < 12; ++n) {
+    EXPECT_NEAR(a.nodes_m[n].x, a_alone.nodes_m[n].x, 1e-9);
+    EXPECT_NEAR(a.nodes_m[n].z, a_alone.nodes_m[n].z, 1e-9);
+    EXPECT_NEAR(b.nodes_m[n].x, b_alone.nodes_m[n].x, 1e-9);
+    EXPECT_NEAR(b.nodes_m[n].y, b_alone.nodes_m[n].y, 1e-9);
+  }
+}
+
+TEST(World, ResetReplaysTheSameEpisode) {
+  WorldSpec spec = single_robot_world(superball(30.0), 0.7);
+  spec.actuation_noise_percent = 20.0;
+  World world(spec);
+  std::vector<double> targets(24, 0.6);
+  auto run = [&] {
+    world.reset();
+    world.set_targets(0, targets);
+    world.advance(1.0);
+    return world.read(0);
+  };
+  const RobotReading first = run();
+  const RobotReading again = run();
+  for (int n = 0; n < 12; ++n) EXPECT_EQ(first.nodes_m[n].x, again.nodes_m[n].x);
+  EXPECT_EQ(first.muscles[7].rest_length_m, again.muscles[7].rest_length_m);
+}
+
+}  // namespace
+}  // namespace icosa::sim

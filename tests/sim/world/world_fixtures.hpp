@@ -1,0 +1,51 @@
+#pragma once
+
+#include <cmath>
+
+#include "sim/model/tensegrity_model.hpp"
+#include "sim/world/placement.hpp"
+#include "sim/world/world.hpp"
+
+namespace icosa::sim::testing {
+
+// The superball preset, with zero muscle damping unless asked otherwise.
+inline TensegrityModel superball(double damping = 0.0) {
+  TensegrityModel model = load_model_preset("superball");
+  for (auto& muscle : model.muscles) muscle.damping_n_s_m = damping;
+  return model;
+}
+
+// The index of the model's first equilateral hull face.
+inline std::size_t first_equilateral_face(const TensegrityModel& model) {
+  for (std::size_t f = 0; f < model.hull_faces.size(); ++f) {
+    if (model.hull_faces[f].muscle_edges == 3) return f;
+  }
+  return 0;
+}
+
+// One robot with its first equilateral face down, centre at height `z`.
+inline WorldSpec single_robot_world(TensegrityModel model, double z = 1.0, bool gravity = true) {
+  WorldSpec spec;
+  spec.gravity = gravity;
+  const auto orientation = face_down_orientation(model, first_equilateral_face(model));
+  spec.robots.push_back(RobotPlacement{std::move(model), Vec3{0.0, 0.0, z}, orientation});
+  return spec;
+}
+
+inline double total_energy(const RobotReading& r) {
+  return r.kinetic_energy_j + r.elastic_energy_j + r.gravity_energy_j;
+}
+
+inline int contact_count(const RobotReading& r) {
+  int count = 0;
+  for (const bool c : r.node_in_contact) count += c ? 1 : 0;
+  return count;
+}
+
+// A unit quaternion (w, x, y, z) turning `angle` about unit axis (x, y, z).
+inline std::array<double, 4> axis_angle(double x, double y, double z, double angle) {
+  const double s = std::sin(angle / 2.0);
+  return {std::cos(angle / 2.0), x * s, y * s, z * s};
+}
+
+}  // namespace icosa::sim::testing
