@@ -6,9 +6,10 @@ add_library(icosa_components STATIC
   demo/clock_source.cpp
   demo/demo_commander.cpp
   demo/demo_robot.cpp
-  demo/flow_monitor.cpp)
+  demo/flow_monitor.cpp
+  world/world_component.cpp)
 add_library(icosa::components ALIAS icosa_components)
-target_link_libraries(icosa_components PUBLIC icosa::runtime icosa::sim_geometry
+target_link_libraries(icosa_components PUBLIC icosa::runtime icosa::sim_geometry icosa::sim_world
                                        PRIVATE nlohmann_json::nlohmann_json)
 icosa_strict(icosa_components)
 

@@ -1,0 +1,154 @@
+#include "components/world/world_component.hpp"
+
+#include <cmath>
+
+#include "components/runtime/message_time.hpp"
+#include "sim/world/placement.hpp"
+#include "sim/world/world_file.hpp"
+
+namespace icosa::components {
+namespace {
+
+constexpr double kTickPeriodS = 0.005;  // wall time between stepping batches
+constexpr double kMaxBatchSimS = 0.05;  // never step more per batch (keeps commands flowing)
+
+sim::WorldSpec default_world() {
+  sim::WorldSpec spec;
+  sim::TensegrityModel model = sim::load_model_preset("superball");
+  const auto orientation = sim::face_down_orientation(model, 0);
+  spec.robots.push_back(sim::RobotPlacement{std::move(model), sim::Vec3{0, 0, 0.7}, orientation});
+  return spec;
+}
+
+// Steps between two samples of a stream at `rate_hz`.
+long steps_for_rate(double rate_hz, double step_s) {
+  return std::max(1L, static_cast<long>(std::llround(1.0 / (rate_hz * step_s))));
+}
+
+}  // namespace
+
+WorldComponent::~WorldComponent() = default;
+
+void WorldComponent::on_configure(runtime::Parameters& params) {
+  if (clock().is_sim()) {
+    throw config::ConfigError("component '" + name() +
+                              "' drives the simulation; host it in a container with clock: wall");
+  }
+  const auto file = params.get<std::string>("world_file", "");
+  world_ = std::make_unique<sim::World>(file.empty() ? default_world() : sim::load_world(file));
+  robot_ids_ = params.get<std::vector<std::uint32_t>>("robot_ids", {});
+  if (robot_ids_.empty()) {
+    for (std::uint32_t i = 0; i < world_->robot_count(); ++i) robot_ids_.push_back(i);
+  }
+  if (robot_ids_.size() != world_->robot_count()) {
+    params.fields()
+        .child("robot_ids")
+        .fail("gives " + std::to_string(robot_ids_.size()) + " ids for " +
+              std::to_string(world_->robot_count()) + " robots");
+  }
+  for (std::size_t i = 0; i < robot_ids_.size(); ++i) {
+    if (!index_of_.emplace(robot_ids_[i], i).second) {
+      params.fields()
+          .child("robot_ids")
+          .fail("robot id " + std::to_string(robot_ids_[i]) + " listed twice");
+    }
+  }
+  const double step_s = world_->spec().step_s;
+  state_every_steps_ =
+      steps_for_rate(params.get_in_range("state_rate_hz", 50.0, 0.1, 1000.0), step_s);
+  clock_every_steps_ =
+      steps_for_rate(params.get_in_range("clock_rate_hz", 100.0, 0.1, 1000.0), step_s);
+  real_time_factor_ = params.get_in_range("real_time_factor", 1.0, 0.0, 1e6);
+  duration_s_ = params.get_in_range("duration_s", 0.0, 0.0, 1e9);
+
+  clock_out_ = create_publisher(runtime::topics::clock);
+  state_out_ = create_publisher(runtime::topics::robot_state);
+  muscles_out_ = create_publisher(runtime::topics::muscle_state);
+  create_subscription(runtime::topics::muscle_command,
+                      [this](const msg::MuscleCommand& command) { on_command(command); });
+  create_timer(runtime::from_seconds(kTickPeriodS), [this] { tick(); });
+}
+
+void WorldComponent::on_activate() {
+  last_tick_ = std::chrono::steady_clock::now();
+  if (steps_ == 0) {
+    publish_clock();
+    publish_states();
+  }
+}
+
+void WorldComponent::on_command(const msg::MuscleCommand& command) {
+  const auto found = index_of_.find(command.robot_id());
+  if (found == index_of_.end()) return;  // a robot of another world (or a real one)
+  const auto& targets = command.target_rest_lengths_m();
+  world_->set_targets(found->second, std::vector<double>(targets.begin(), targets.end()),
+                      command.active_mask());
+}
+
+void WorldComponent::tick() {
+  const auto now = std::chrono::steady_clock::now();
+  const double wall_s = std::chrono::duration<double>(now - last_tick_).count();
+  last_tick_ = now;
+  const double step_s = world_->spec().step_s;
+  // Paced: owe sim time in proportion to wall time. Fast: one full batch per tick.
+  owed_sim_s_ = real_time_factor_ > 0.0
+                    ? std::min(owed_sim_s_ + real_time_factor_ * wall_s, kMaxBatchSimS)
+                    : kMaxBatchSimS;
+  while (owed_sim_s_ >= step_s) {
+    if (duration_s_ > 0.0 && world_->time_s() >= duration_s_ - 0.5 * step_s) return;
+    step_and_publish();
+    owed_sim_s_ -= step_s;
+  }
+}
+
+void WorldComponent::step_and_publish() {
+  world_->step();
+  ++steps_;
+  if (steps_ % clock_every_steps_ == 0) publish_clock();
+  if (steps_ % state_every_steps_ == 0) publish_states();
+}
+
+void WorldComponent::publish_clock() {
+  msg::Clock sample;
+  sample.sim_time(runtime::to_message_time(runtime::from_seconds(world_->time_s())));
+  sample.real_time_factor(real_time_factor_);
+  clock_out_.publish(sample);
+}
+
+void WorldComponent::publish_states() {
+  const msg::Time stamp = runtime::to_message_time(runtime::from_seconds(world_->time_s()));
+  for (std::size_t r = 0; r < world_->robot_count(); ++r) {
+    const sim::RobotReading reading = world_->read(r);
+    msg::RobotState state;
+    state.robot_id(robot_ids_[r]);
+    state.stamp(stamp);
+    state.body_pose().position_m().x(reading.centre_of_mass_m.x);
+    state.body_pose().position_m().y(reading.centre_of_mass_m.y);
+    state.body_pose().position_m().z(reading.centre_of_mass_m.z);
+    state.body_pose().orientation().w(1.0);  // a whole-robot orientation is not estimated yet
+    state.body_velocity().linear_m_s().x(reading.velocity_m_s.x);
+    state.body_velocity().linear_m_s().y(reading.velocity_m_s.y);
+    state.body_velocity().linear_m_s().z(reading.velocity_m_s.z);
+    for (std::size_t n = 0; n < reading.nodes_m.size() && n < 12; ++n) {
+      state.rod_end_positions_m()[n].x(reading.nodes_m[n].x);
+      state.rod_end_positions_m()[n].y(reading.nodes_m[n].y);
+      state.rod_end_positions_m()[n].z(reading.nodes_m[n].z);
+      state.rod_end_in_contact()[n] = reading.node_in_contact[n];
+      state.rod_end_contact_force_n()[n] = reading.node_contact_force_n[n];
+    }
+    state.base_face(static_cast<int16_t>(reading.base_face));
+    state_out_.publish(state);
+
+    msg::MuscleState muscles;
+    muscles.robot_id(robot_ids_[r]);
+    muscles.stamp(stamp);
+    for (std::size_t i = 0; i < reading.muscles.size() && i < 24; ++i) {
+      muscles.rest_lengths_m()[i] = reading.muscles[i].rest_length_m;
+      muscles.lengths_m()[i] = reading.muscles[i].length_m;
+      muscles.tensions_n()[i] = reading.muscles[i].tension_n;
+    }
+    muscles_out_.publish(muscles);
+  }
+}
+
+}  // namespace icosa::components

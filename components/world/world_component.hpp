@@ -1,0 +1,55 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "components/runtime/component.hpp"
+#include "sim/world/world.hpp"
+
+namespace icosa::components {
+
+// Puts a Simbody world on DDS: steps it, publishes clock, robot_state and
+// muscle_state at their rates (in sim time), and applies muscle_command
+// samples to the addressed robots' motors.
+//
+// Parameters: world_file (a world YAML; default: one superball on its face
+// 0), robot_ids (the DDS robot_id of each world robot; default 0..N-1),
+// state_rate_hz 50, clock_rate_hz 100, real_time_factor 1 (0: as fast as
+// possible), duration_s 0 (0: no end; else stop stepping at that sim time).
+// It keeps pace on the wall clock, so host it with `clock: wall`.
+class WorldComponent final : public runtime::Component {
+ public:
+  using Component::Component;
+  ~WorldComponent() override;
+
+  // Sim time reached so far (read from callbacks, or after shutdown).
+  double sim_time_s() const { return world_ ? world_->time_s() : 0.0; }
+
+ private:
+  void on_configure(runtime::Parameters& params) override;
+  void on_activate() override;
+  void tick();
+  void step_and_publish();
+  void publish_clock();
+  void publish_states();
+  void on_command(const msg::MuscleCommand& command);
+
+  std::unique_ptr<sim::World> world_;
+  std::vector<std::uint32_t> robot_ids_;
+  std::map<std::uint32_t, std::size_t> index_of_;
+  long state_every_steps_ = 20;
+  long clock_every_steps_ = 10;
+  double real_time_factor_ = 1.0;
+  double duration_s_ = 0.0;
+  long steps_ = 0;
+  double owed_sim_s_ = 0.0;
+  std::chrono::steady_clock::time_point last_tick_;
+  runtime::Publisher<msg::Clock> clock_out_;
+  runtime::Publisher<msg::RobotState> state_out_;
+  runtime::Publisher<msg::MuscleState> muscles_out_;
+};
+
+}  // namespace icosa::components
