@@ -13,6 +13,7 @@ namespace icosa::sim {
 namespace {
 
 using testing::contact_count;
+using testing::first_equilateral_face;
 using testing::single_robot_world;
 using testing::superball;
 using testing::total_energy;
@@ -201,6 +202,65 @@ TEST(World, ShorteningABaseEdgeFlopsOntoTheNeighbouringFace) {
     shared += std::find(old_face.begin(), old_face.end(), node) != old_face.end();
   }
   EXPECT_GE(shared, 1) << "the new face touches the old one: a flop, not a roll";
+}
+
+// The equilateral base face is a three-fold symmetry axis of the robot: a turn
+// of 120 degrees about the vertical maps the robot onto itself, node i onto
+// node P(i). Pulling muscle P(e) must then do what pulling e does, turned by
+// 120 degrees: the same flop in the symmetric orientation.
+TEST(World, TheSameFlopInASymmetricOrientation) {
+  TensegrityModel model = superball(100.0);
+  model.motor.tension_limit_n = 1e9;
+  const WorldSpec spec = single_robot_world(model, 0.7);
+  World probe(spec);
+  const RobotReading start = probe.read(0);
+  const double c = std::cos(2.0 * M_PI / 3.0), s = std::sin(2.0 * M_PI / 3.0);
+  const Vec3 centre = start.centre_of_mass_m;
+  auto turn = [&](const Vec3& p) {  // 120 degrees about the vertical through the centre
+    const double x = p.x - centre.x, y = p.y - centre.y;
+    return Vec3{centre.x + c * x - s * y, centre.y + s * x + c * y, p.z};
+  };
+  std::vector<int> image(12, -1);
+  for (int i = 0; i < 12; ++i) {
+    const Vec3 q = turn(start.nodes_m[i]);
+    for (int j = 0; j < 12; ++j) {
+      if (distance(q, start.nodes_m[j]) < 1e-6) image[i] = j;
+    }
+    ASSERT_GE(image[i], 0) << "node " << i << " has no symmetric partner";
+  }
+  auto muscle_between = [&](int a, int b) {
+    for (int m = 0; m < 24; ++m) {
+      const auto& muscle = model.muscles[m];
+      if ((muscle.node_a == a && muscle.node_b == b) ||
+          (muscle.node_a == b && muscle.node_b == a)) {
+        return m;
+      }
+    }
+    return -1;
+  };
+  const int base = muscle_on_face(model, first_equilateral_face(model), true);
+  const int mirrored =
+      muscle_between(image[model.muscles[base].node_a], image[model.muscles[base].node_b]);
+  ASSERT_GE(mirrored, 0);
+  ASSERT_NE(mirrored, base);
+
+  auto flop = [&](int muscle) {
+    World world(spec);
+    pull(world, muscle, 0.5);
+    world.advance(4.0);
+    return world.read(0);
+  };
+  const RobotReading a = flop(base);
+  const RobotReading b = flop(mirrored);
+  ASSERT_GE(a.base_face, 0);
+  ASSERT_NE(a.base_face, first_equilateral_face(model)) << "it flopped";
+  const Vec3 a_turned = turn(a.centre_of_mass_m);
+  EXPECT_NEAR(b.centre_of_mass_m.x, a_turned.x, 1e-3);
+  EXPECT_NEAR(b.centre_of_mass_m.y, a_turned.y, 1e-3);
+  EXPECT_NEAR(b.centre_of_mass_m.z, a.centre_of_mass_m.z, 1e-3);
+  for (int i = 0; i < 12; ++i) {
+    EXPECT_EQ(b.node_in_contact[image[i]], a.node_in_contact[i]) << "node " << i;
+  }
 }
 
 TEST(World, NRobotsMoveExactlyAsEachDoesAlone) {
