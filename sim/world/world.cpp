@@ -104,9 +104,10 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
     const ContactSpec& contact = model_.contact;
     for (std::size_t n = 0; n < nodes_.size(); ++n) {
       const double radius = model_.rods[nodes_[n].rod].radius_m;
-      const SimTK::Vec3 normal = to_simtk(terrain_.normal(p[n][0], p[n][1]));
-      const double gap = (p[n][2] - terrain_.height(p[n][0], p[n][1])) * normal[2];
-      const double depth = radius - gap;
+      // The terrain decides normal and depth (obstacle side walls included).
+      const SurfaceContact surface = terrain_.contact(from_simtk(p[n]), radius);
+      const SimTK::Vec3 normal = to_simtk(surface.normal);
+      const double depth = surface.depth;
       runtime_.penetration_m[n] = std::max(0.0, depth);
       runtime_.contact_force_n[n] = 0.0;
       if (depth <= 0.0) continue;

@@ -1,6 +1,10 @@
 #include "sim/world/world_file.hpp"
 
 #include <cmath>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace icosa::sim {
 
@@ -14,39 +18,135 @@ WorldSpec load_world(const std::filesystem::path& file) {
   return parse_world(config::YamlField::load_file(file));
 }
 
+namespace {
+
+constexpr double kDegree = M_PI / 180.0;
+
+// A number under `parent.key` within [min, max]; `fallback` when absent, or
+// a failure naming the parent when absent and required (no fallback).
+double number_in(const config::YamlField& parent, const char* key, double min, double max,
+                 const double* fallback = nullptr) {
+  const config::YamlField field = parent.child(key);
+  if (!field.defined()) {
+    if (fallback == nullptr) parent.fail(std::string("missing '") + key + ":'");
+    return *fallback;
+  }
+  const double value = field.as<double>();
+  if (!(value >= min && value <= max)) {
+    std::ostringstream range;
+    range << "must lie in [" << min << ", " << max << "], got " << value;
+    field.fail(range.str());
+  }
+  return value;
+}
+
+double number_in(const config::YamlField& parent, const char* key, double min, double max,
+                 double fallback) {
+  return number_in(parent, key, min, max, &fallback);
+}
+
+std::vector<double> numbers(const config::YamlField& field, std::size_t count, const char* shape) {
+  const auto values = field.as<std::vector<double>>();
+  if (values.size() != count) field.fail(std::string("expected ") + shape);
+  for (const double v : values) {
+    if (!std::isfinite(v)) field.fail(std::string("expected finite numbers ") + shape);
+  }
+  return values;
+}
+
+//   {type: flat} | {type: incline, angle_deg} |
+//   {type: hills, max_grade_deg, seed, extent_m, hill_radius_m}
+std::shared_ptr<const Terrain> parse_terrain(const config::YamlField& terrain) {
+  terrain.expect_map();
+  const config::YamlField type_field = terrain.child("type");
+  const std::string type = type_field.defined() ? type_field.as<std::string>() : "flat";
+  if (type == "flat") {
+    terrain.expect_keys({"type"});
+    return std::make_shared<FlatTerrain>();
+  }
+  if (type == "incline") {
+    terrain.expect_keys({"type", "angle_deg"});
+    const double angle = number_in(terrain, "angle_deg", -90.0, 90.0);
+    if (std::abs(angle) >= 60.0) terrain.child("angle_deg").fail("must be within +-60 degrees");
+    return std::make_shared<InclineTerrain>(angle * kDegree);
+  }
+  if (type == "hills") {
+    terrain.expect_keys({"type", "max_grade_deg", "seed", "extent_m", "hill_radius_m"});
+    HillsSpec hills;
+    hills.max_grade_rad = number_in(terrain, "max_grade_deg", 0.0, 60.0) * kDegree;
+    hills.extent_m = number_in(terrain, "extent_m", 1.0, 1000.0, hills.extent_m);
+    hills.hill_radius_m = number_in(terrain, "hill_radius_m", 0.1, 100.0, hills.hill_radius_m);
+    const double ratio = hills.extent_m / hills.hill_radius_m;
+    if (ratio < 2.5 || ratio > 100.0) {
+      (terrain.child("extent_m").defined() ? terrain.child("extent_m") : terrain)
+          .fail(
+              "extent_m must be 2.5 to 100 times hill_radius_m (a hill must fit; the grade "
+              "search grows with the square of the ratio)");
+    }
+    if (const auto seed = terrain.child("seed"); seed.defined()) {
+      const auto value = seed.as<std::int64_t>();
+      if (value < 0) seed.fail("must not be negative");
+      hills.seed = static_cast<std::uint64_t>(value);
+    }
+    return std::make_shared<HillsTerrain>(hills);
+  }
+  type_field.fail("unknown terrain '" + type + "' (expected flat, incline or hills)");
+}
+
+//   - box: {centre_m: [x, y], size_m: [sx, sy, sz], yaw_deg: 0}
+//   - cylinder: {centre_m: [x, y], radius_m: r, height_m: h}
+Obstacle parse_obstacle(const config::YamlField& entry) {
+  entry.expect_keys({"box", "cylinder"});
+  const config::YamlField box = entry.child("box");
+  const config::YamlField cylinder = entry.child("cylinder");
+  if (box.defined() == cylinder.defined()) entry.fail("expected exactly one of box: or cylinder:");
+  const config::YamlField& shape = box.defined() ? box : cylinder;
+  if (box.defined()) {
+    box.expect_keys({"centre_m", "size_m", "yaw_deg"});
+  } else {
+    cylinder.expect_keys({"centre_m", "radius_m", "height_m"});
+  }
+  const config::YamlField centre_field = shape.child("centre_m");
+  if (!centre_field.defined()) shape.fail("missing 'centre_m: [x, y]'");
+  const std::vector<double> centre = numbers(centre_field, 2, "[x, y]");
+  if (cylinder.defined()) {
+    return Obstacle::cylinder(centre[0], centre[1], number_in(cylinder, "radius_m", 1e-3, 1000.0),
+                              number_in(cylinder, "height_m", 1e-3, 1000.0));
+  }
+  const config::YamlField size_field = box.child("size_m");
+  if (!size_field.defined()) box.fail("missing 'size_m: [sx, sy, sz]'");
+  const std::vector<double> size = numbers(size_field, 3, "[sx, sy, sz]");
+  for (const double s : size) {
+    if (!(s >= 1e-3 && s <= 1000.0)) size_field.fail("each size must lie in [0.001, 1000] m");
+  }
+  const double yaw = number_in(box, "yaw_deg", -360.0, 360.0, 0.0);
+  return Obstacle::box(centre[0], centre[1], size[0], size[1], size[2], yaw * kDegree);
+}
+
+}  // namespace
+
 WorldSpec parse_world(const config::YamlField& root) {
   root.expect_keys({"step_s", "gravity", "seed", "actuation_noise_percent", "motor_speed_factor",
-                    "terrain", "robots"});
+                    "terrain", "obstacles", "robots"});
   WorldSpec spec;
-  auto number = [&](const char* key, double fallback, double min, double max) {
-    const config::YamlField field = root.child(key);
-    if (!field.defined()) return fallback;
-    const double value = field.as<double>();
-    if (value < min || value > max) {
-      field.fail("must lie in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-    }
-    return value;
-  };
-  spec.step_s = number("step_s", 0.001, 1e-6, 0.1);
-  spec.actuation_noise_percent = number("actuation_noise_percent", 0.0, 0.0, 100.0);
-  spec.motor_speed_factor = number("motor_speed_factor", 1.0, 1e-6, 100.0);
+  spec.step_s = number_in(root, "step_s", 1e-6, 0.1, 0.001);
+  spec.actuation_noise_percent = number_in(root, "actuation_noise_percent", 0.0, 100.0, 0.0);
+  spec.motor_speed_factor = number_in(root, "motor_speed_factor", 1e-6, 100.0, 1.0);
   if (const auto field = root.child("gravity"); field.defined()) spec.gravity = field.as<bool>();
   if (const auto field = root.child("seed"); field.defined()) {
     spec.seed = static_cast<std::uint64_t>(field.as<std::int64_t>());
   }
   if (const auto terrain = root.child("terrain"); terrain.defined()) {
-    terrain.expect_keys({"type", "angle_deg"});
-    const std::string type = terrain.child("type").defined()
-                                 ? terrain.child("type").as<std::string>()
-                                 : std::string("flat");
-    if (type == "flat") {
-      spec.terrain = std::make_shared<FlatTerrain>();
-    } else if (type == "incline") {
-      const double angle = terrain.child("angle_deg").as<double>();
-      if (std::abs(angle) >= 60.0) terrain.child("angle_deg").fail("must be within +-60 degrees");
-      spec.terrain = std::make_shared<InclineTerrain>(angle * M_PI / 180.0);
-    } else {
-      terrain.child("type").fail("unknown terrain '" + type + "' (expected flat or incline)");
+    spec.terrain = parse_terrain(terrain);
+  }
+  if (const auto obstacles = root.child("obstacles"); obstacles.defined()) {
+    obstacles.expect_sequence();
+    std::vector<Obstacle> parsed;
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      parsed.push_back(parse_obstacle(obstacles.item(i)));
+    }
+    if (!parsed.empty()) {
+      spec.terrain = std::make_shared<CompositeTerrain>(spec.terrain, std::move(parsed));
     }
   }
   const config::YamlField robots = root.child("robots");

@@ -13,7 +13,18 @@ namespace icosa::sim {
 //   seed: 1
 //   actuation_noise_percent: 0
 //   motor_speed_factor: 1
-//   terrain: {type: flat}            # or {type: incline, angle_deg: 5}
+//   terrain: {type: flat}            # the default
+//   # or {type: incline, angle_deg: 5}  (rising toward +x, |angle| < 60)
+//   # or {type: hills, max_grade_deg: 10, seed: 3, extent_m: 20, hill_radius_m: 3}
+//   #   random hills and hollows whose steepest slope is max_grade_deg
+//   #   (required, 0-60), inside the square |x|, |y| <= extent_m/2 (z = 0
+//   #   outside); seed (default 1), extent_m (20), hill_radius_m (3: the
+//   #   mean radius of one hill; extent_m 2.5-100 times it)
+//   obstacles:                       # static, standing on the terrain
+//     - box: {centre_m: [x, y], size_m: [sx, sy, sz], yaw_deg: 0}
+//     - cylinder: {centre_m: [x, y], radius_m: 0.5, height_m: 0.3}
+//   #   top at sz / height_m above the ground under the centre; see
+//   #   CompositeTerrain for how contact sees them
 //   robots:
 //     - model: superball             # a preset name, or a path to a model file
 //       position_m: [0, 0, 1]
