@@ -1,6 +1,8 @@
 // The Simbody side of the world. Simbody types stay in this file.
 #include "sim/world/world.hpp"
 
+#include "sim/world/step_pool.hpp"
+
 #include <Simbody.h>
 
 #include <algorithm>
@@ -8,6 +10,7 @@
 #include <random>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 namespace icosa::sim {
 namespace {
@@ -181,27 +184,57 @@ std::vector<NodeAttachment> attach_nodes(const TensegrityModel& model) {
 
 }  // namespace
 
-struct World::Impl {
-  WorldSpec spec;
+// Robots that share one Simbody system. Robots never interact, so a world
+// splits them into shards that step independently (on parallel threads when
+// WorldSpec::threads > 1) with the same results as one system.
+struct Shard {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
-  std::vector<std::vector<SimTK::MobilizedBodyIndex>> bodies;  // per robot
-  std::vector<RobotRuntime> runtimes;
+  std::vector<std::size_t> robots;                             // world robot indices
+  std::vector<std::vector<SimTK::MobilizedBodyIndex>> bodies;  // per robot of the shard
   SimTK::State initial_state;
   mutable SimTK::State state;
+};
+
+struct World::Impl {
+  WorldSpec spec;
+  std::vector<RobotRuntime> runtimes;                      // per world robot
+  std::vector<std::pair<std::size_t, std::size_t>> where;  // robot -> (shard, slot)
+  std::vector<std::unique_ptr<Shard>> shards;
   std::vector<ScheduledImpulse> impulses;
-  std::mt19937_64 rng;
+  std::vector<std::mt19937_64> rngs;  // per robot: results do not depend on sharding
   std::uint64_t step_count = 0;
+  std::unique_ptr<StepPool> pool;
 
   explicit Impl(WorldSpec world_spec) : spec(std::move(world_spec)) {
     if (!(spec.step_s > 0.0)) throw std::invalid_argument("world step must be positive");
-    if (spec.gravity) {
-      SimTK::Force::UniformGravity(forces, matter, SimTK::Vec3(0, 0, -spec.gravity_m_s2));
+    const std::size_t robots = spec.robots.size();
+    std::size_t shard_count =
+        spec.threads == 0 ? std::thread::hardware_concurrency() : spec.threads;
+    shard_count = std::max<std::size_t>(1, std::min(shard_count, robots));
+    runtimes.resize(robots);
+    rngs.resize(robots);
+    where.resize(robots);
+    for (std::size_t k = 0; k < shard_count; ++k) shards.push_back(std::make_unique<Shard>());
+    // Contiguous blocks of robots per shard.
+    for (std::size_t r = 0; r < robots; ++r) {
+      const std::size_t k = r * shard_count / robots;
+      where[r] = {k, shards[k]->robots.size()};
+      shards[k]->robots.push_back(r);
     }
-    runtimes.resize(spec.robots.size());
+    for (auto& shard : shards) build(*shard);
+    if (shards.size() > 1) pool = std::make_unique<StepPool>(shards.size());
+    reset();
+  }
+
+  void build(Shard& shard) {
+    if (spec.gravity) {
+      SimTK::Force::UniformGravity(shard.forces, shard.matter,
+                                   SimTK::Vec3(0, 0, -spec.gravity_m_s2));
+    }
     std::vector<std::vector<SimTK::Transform>> initial_poses;
-    for (std::size_t r = 0; r < spec.robots.size(); ++r) {
+    for (const std::size_t r : shard.robots) {
       const RobotPlacement& placement = spec.robots[r];
       const TensegrityModel& model = placement.model;
       const auto attachments = attach_nodes(model);
@@ -218,7 +251,7 @@ struct World::Impl {
         const SimTK::Body::Rigid body(
             SimTK::MassProperties(rod.mass_kg, SimTK::Vec3(0),
                                   SimTK::UnitInertia::cylinderAlongX(rod.radius_m, 0.5 * length)));
-        SimTK::MobilizedBody::Free mobod(matter.updGround(), SimTK::Transform(), body,
+        SimTK::MobilizedBody::Free mobod(shard.matter.updGround(), SimTK::Transform(), body,
                                          SimTK::Transform());
         robot_bodies.push_back(mobod.getMobilizedBodyIndex());
         const SimTK::Transform X_rod(SimTK::Rotation(SimTK::UnitVec3(b - a), SimTK::XAxis),
@@ -231,28 +264,28 @@ struct World::Impl {
       runtime.lengths_m.assign(muscles, 0.0);
       runtime.contact_force_n.assign(model.nodes.size(), 0.0);
       runtime.penetration_m.assign(model.nodes.size(), 0.0);
-      SimTK::Force::Custom(forces, new RobotForces(matter, model, robot_bodies, attachments,
-                                                   *spec.terrain, runtime, spec.step_s));
-      bodies.push_back(std::move(robot_bodies));
+      SimTK::Force::Custom(shard.forces,
+                           new RobotForces(shard.matter, model, robot_bodies, attachments,
+                                           *spec.terrain, runtime, spec.step_s));
+      shard.bodies.push_back(std::move(robot_bodies));
       initial_poses.push_back(std::move(poses));
     }
-    system.realizeTopology();
-    initial_state = system.getDefaultState();
-    for (std::size_t r = 0; r < bodies.size(); ++r) {
-      for (std::size_t k = 0; k < bodies[r].size(); ++k) {
-        matter.getMobilizedBody(bodies[r][k])
-            .setQToFitTransform(initial_state, initial_poses[r][k]);
+    shard.system.realizeTopology();
+    shard.initial_state = shard.system.getDefaultState();
+    for (std::size_t i = 0; i < shard.bodies.size(); ++i) {
+      for (std::size_t k = 0; k < shard.bodies[i].size(); ++k) {
+        shard.matter.getMobilizedBody(shard.bodies[i][k])
+            .setQToFitTransform(shard.initial_state, initial_poses[i][k]);
       }
     }
-    reset();
   }
 
   void reset() {
-    state = initial_state;
+    for (auto& shard : shards) shard->state = shard->initial_state;
     impulses.clear();
-    rng.seed(spec.seed);
     step_count = 0;
     for (std::size_t r = 0; r < runtimes.size(); ++r) {
+      rngs[r].seed(spec.seed * 1000003u + r);
       const TensegrityModel& model = spec.robots[r].model;
       RobotRuntime& runtime = runtimes[r];
       runtime.rest_lengths_m.clear();
@@ -271,28 +304,26 @@ struct World::Impl {
   double time() const { return static_cast<double>(step_count) * spec.step_s; }
 
   // Motors: slew toward the target, or give cable when over the tension limit.
-  void update_motors() {
+  void update_motors(std::size_t r) {
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     const double dt = spec.step_s;
-    for (std::size_t r = 0; r < runtimes.size(); ++r) {
-      const MotorSpec& motor = spec.robots[r].model.motor;
-      RobotRuntime& runtime = runtimes[r];
-      const double speed = motor.speed_m_s * spec.motor_speed_factor;
-      for (std::size_t i = 0; i < runtime.rest_lengths_m.size(); ++i) {
-        double& rest = runtime.rest_lengths_m[i];
-        const double before = rest;
-        double max_change = speed * dt;
-        if (spec.actuation_noise_percent > 0.0) {
-          max_change *= 1.0 + unit(rng) * spec.actuation_noise_percent / 100.0;
-        }
-        if (runtime.tensions_n[i] > motor.tension_limit_n) {
-          if (rest >= motor.max_rest_length_m) runtime.infeasible = true;
-          rest = std::min(motor.max_rest_length_m, rest + max_change);  // back-driven
-        } else {
-          rest += std::clamp(runtime.targets_m[i] - rest, -max_change, max_change);
-        }
-        runtime.reel_speed_m_s[i] = (before - rest) / dt;
+    const MotorSpec& motor = spec.robots[r].model.motor;
+    RobotRuntime& runtime = runtimes[r];
+    const double speed = motor.speed_m_s * spec.motor_speed_factor;
+    for (std::size_t i = 0; i < runtime.rest_lengths_m.size(); ++i) {
+      double& rest = runtime.rest_lengths_m[i];
+      const double before = rest;
+      double max_change = speed * dt;
+      if (spec.actuation_noise_percent > 0.0) {
+        max_change *= 1.0 + unit(rngs[r]) * spec.actuation_noise_percent / 100.0;
       }
+      if (runtime.tensions_n[i] > motor.tension_limit_n) {
+        if (rest >= motor.max_rest_length_m) runtime.infeasible = true;
+        rest = std::min(motor.max_rest_length_m, rest + max_change);  // back-driven
+      } else {
+        rest += std::clamp(runtime.targets_m[i] - rest, -max_change, max_change);
+      }
+      runtime.reel_speed_m_s[i] = (before - rest) / dt;
     }
   }
 
@@ -307,21 +338,32 @@ struct World::Impl {
   }
 
   // Semi-explicit Euler: u += dt * udot(q, u); q += dt * qdot(q, u_new).
-  void step() {
-    apply_impulses();
-    system.realize(state, SimTK::Stage::Acceleration);
-    update_motors();
+  void step_shard(Shard& shard, double next_time) {
+    SimTK::State& state = shard.state;
+    shard.system.realize(state, SimTK::Stage::Acceleration);
+    for (const std::size_t r : shard.robots) update_motors(r);
     const double dt = spec.step_s;
     state.updU() += dt * state.getUDot();
-    system.realize(state, SimTK::Stage::Velocity);
+    shard.system.realize(state, SimTK::Stage::Velocity);
     state.updQ() += dt * state.getQDot();
-    ++step_count;
-    state.setTime(time());
-    system.projectQ(state);  // renormalises the quaternions
+    state.setTime(next_time);
+    shard.system.projectQ(state);  // renormalises the quaternions
     if (!std::isfinite(state.getQ().normRMS()) || !std::isfinite(state.getU().normRMS())) {
-      throw std::runtime_error("the simulation became unstable at t = " + std::to_string(time()) +
-                               " s: use a smaller step_s or softer contact/muscles");
+      throw std::runtime_error(
+          "the simulation became unstable at t = " + std::to_string(next_time) +
+          " s: use a smaller step_s or softer contact/muscles");
     }
+  }
+
+  void step() {
+    apply_impulses();
+    const double next_time = static_cast<double>(step_count + 1) * spec.step_s;
+    if (pool) {
+      pool->run([&](std::size_t k) { step_shard(*shards[k], next_time); });
+    } else {
+      step_shard(*shards[0], next_time);
+    }
+    ++step_count;
   }
 };
 
@@ -368,24 +410,26 @@ bool World::any_infeasible() const {
 
 RobotReading World::read(std::size_t robot) const {
   Impl& w = *impl_;
-  w.system.realize(w.state, SimTK::Stage::Dynamics);  // refreshes tensions and contacts
-  const TensegrityModel& model = w.spec.robots.at(robot).model;
+  const auto [shard_index, slot] = w.where.at(robot);
+  Shard& shard = *w.shards[shard_index];
+  shard.system.realize(shard.state, SimTK::Stage::Dynamics);  // refreshes tensions, contacts
+  const TensegrityModel& model = w.spec.robots[robot].model;
   const RobotRuntime& runtime = w.runtimes[robot];
-  const auto& bodies = w.bodies[robot];
+  const auto& bodies = shard.bodies[slot];
   RobotReading out;
   out.time_s = w.time();
   double mass = 0.0;
   SimTK::Vec3 com(0), momentum(0);
   for (std::size_t k = 0; k < bodies.size(); ++k) {
-    const SimTK::MobilizedBody& body = w.matter.getMobilizedBody(bodies[k]);
-    const SimTK::Transform& X = body.getBodyTransform(w.state);
-    const SimTK::SpatialVec& V = body.getBodyVelocity(w.state);
+    const SimTK::MobilizedBody& body = shard.matter.getMobilizedBody(bodies[k]);
+    const SimTK::Transform& X = body.getBodyTransform(shard.state);
+    const SimTK::SpatialVec& V = body.getBodyVelocity(shard.state);
     const double m = model.rods[k].mass_kg;
     mass += m;
     com += m * X.p();
     momentum += m * V[1];
     const SimTK::Vec3 w_body = ~X.R() * V[0];
-    const SimTK::Inertia inertia = body.getBodyMassProperties(w.state).calcInertia();
+    const SimTK::Inertia inertia = body.getBodyMassProperties(shard.state).calcInertia();
     out.kinetic_energy_j += 0.5 * m * V[1].normSqr() + 0.5 * (~w_body * (inertia * w_body));
     out.gravity_energy_j += w.spec.gravity ? m * w.spec.gravity_m_s2 * X.p()[2] : 0.0;
   }
@@ -394,8 +438,8 @@ RobotReading World::read(std::size_t robot) const {
   const auto attachments = attach_nodes(model);
   std::vector<int> touching;
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
-    const SimTK::MobilizedBody& body = w.matter.getMobilizedBody(bodies[attachments[n].rod]);
-    out.nodes_m.push_back(from_simtk(body.getBodyTransform(w.state) * attachments[n].station));
+    const SimTK::MobilizedBody& body = shard.matter.getMobilizedBody(bodies[attachments[n].rod]);
+    out.nodes_m.push_back(from_simtk(body.getBodyTransform(shard.state) * attachments[n].station));
     const bool contact = runtime.contact_force_n[n] > 0.0 || runtime.penetration_m[n] > 0.0;
     out.node_in_contact.push_back(contact);
     out.node_contact_force_n.push_back(runtime.contact_force_n[n]);

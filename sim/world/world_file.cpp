@@ -127,11 +127,12 @@ Obstacle parse_obstacle(const config::YamlField& entry) {
 
 WorldSpec parse_world(const config::YamlField& root) {
   root.expect_keys({"step_s", "gravity", "seed", "actuation_noise_percent", "motor_speed_factor",
-                    "terrain", "obstacles", "robots"});
+                    "threads", "terrain", "obstacles", "robots"});
   WorldSpec spec;
   spec.step_s = number_in(root, "step_s", 1e-6, 0.1, 0.001);
   spec.actuation_noise_percent = number_in(root, "actuation_noise_percent", 0.0, 100.0, 0.0);
   spec.motor_speed_factor = number_in(root, "motor_speed_factor", 1e-6, 100.0, 1.0);
+  spec.threads = static_cast<unsigned>(number_in(root, "threads", 0.0, 256.0, 1.0));
   if (const auto field = root.child("gravity"); field.defined()) spec.gravity = field.as<bool>();
   if (const auto field = root.child("seed"); field.defined()) {
     spec.seed = static_cast<std::uint64_t>(field.as<std::int64_t>());

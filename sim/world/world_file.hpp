@@ -13,6 +13,7 @@ namespace icosa::sim {
 //   seed: 1
 //   actuation_noise_percent: 0
 //   motor_speed_factor: 1
+//   threads: 1                       # 0: all cores (robots split into independent systems)
 //   terrain: {type: flat}            # the default
 //   # or {type: incline, angle_deg: 5}  (rising toward +x, |angle| < 60)
 //   # or {type: hills, max_grade_deg: 10, seed: 3, extent_m: 20, hill_radius_m: 3}

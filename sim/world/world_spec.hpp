@@ -30,6 +30,10 @@ struct WorldSpec {
   // Motor speed factor (1: the model's speed).
   double motor_speed_factor = 1.0;
   std::uint64_t seed = 1;
+  // Threads stepping the world (0: all cores). Robots never interact, so
+  // they are split into that many independent Simbody systems; the results
+  // do not depend on the count.
+  unsigned threads = 1;
 };
 
 // A scheduled push on one robot: `impulse_n_s` spread over one step at time_s,

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 
+#include "sim/world/placement.hpp"
 #include "tests/sim/world/world_fixtures.hpp"
 
 namespace icosa::sim {
@@ -290,6 +291,34 @@ TEST(World, NRobotsMoveExactlyAsEachDoesAlone) {
     EXPECT_NEAR(a.nodes_m[n].z, a_alone.nodes_m[n].z, 1e-9);
     EXPECT_NEAR(b.nodes_m[n].x, b_alone.nodes_m[n].x, 1e-9);
     EXPECT_NEAR(b.nodes_m[n].y, b_alone.nodes_m[n].y, 1e-9);
+  }
+}
+
+TEST(World, ThreadsDoNotChangeTheResult) {
+  const TensegrityModel model = superball(30.0);
+  WorldSpec spec;
+  for (int i = 0; i < 5; ++i) {
+    spec.robots.push_back(RobotPlacement{
+        model, Vec3{4.0 * i, 0, 0.7}, face_down_orientation(model, static_cast<std::size_t>(i))});
+  }
+  spec.actuation_noise_percent = 30.0;
+  WorldSpec threaded = spec;
+  threaded.threads = 2;
+  World one(spec), two(threaded);
+  std::vector<double> targets(24, 0.7);
+  for (std::size_t r = 0; r < 5; ++r) {
+    one.set_targets(r, targets);
+    two.set_targets(r, targets);
+  }
+  one.advance(0.8);
+  two.advance(0.8);
+  for (std::size_t r = 0; r < 5; ++r) {
+    const RobotReading a = one.read(r), b = two.read(r);
+    for (int n = 0; n < 12; ++n) {
+      EXPECT_EQ(a.nodes_m[n].x, b.nodes_m[n].x) << "robot " << r;
+      EXPECT_EQ(a.nodes_m[n].z, b.nodes_m[n].z) << "robot " << r;
+    }
+    EXPECT_EQ(a.muscles[3].rest_length_m, b.muscles[3].rest_length_m);
   }
 }
 
