@@ -6,3 +6,19 @@ add_executable(bench_runtime_latency runtime_latency.cpp)
 target_link_libraries(bench_runtime_latency PRIVATE icosa::runtime CLI11::CLI11
                                                     nlohmann_json::nlohmann_json)
 icosa_strict(bench_runtime_latency)
+
+# Simulated robot-seconds per wall-second: our Simbody world against MuJoCo on the same model,
+# on one thread and on all cores. MuJoCo (Debian libmujoco-dev 2.2) is a benchmark peer only.
+# Its CMake package names a missing qhull include dir, so the library is linked directly.
+find_library(MUJOCO_LIB mujoco)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+if(MUJOCO_LIB AND MUJOCO_INCLUDE_DIR)
+  add_executable(bench_sim_speed sim_speed.cpp)
+  target_include_directories(bench_sim_speed SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(bench_sim_speed PRIVATE icosa::sim_world CLI11::CLI11
+                                                nlohmann_json::nlohmann_json fmt::fmt
+                                                Threads::Threads ${MUJOCO_LIB})
+  icosa_strict(bench_sim_speed)
+else()
+  message(STATUS "MuJoCo not found (libmujoco-dev): bench_sim_speed is not built")
+endif()
