@@ -17,3 +17,4 @@ icosa_add_cli_test(test_cli_errors SOURCES test_cli_errors.cpp)
 icosa_add_cli_test(test_cli_introspection SOURCES test_cli_introspection.cpp)
 # Looks at /dev/shm, so nothing else may run beside it.
 icosa_add_cli_test(test_cli_shutdown SOURCES test_cli_shutdown.cpp SERIAL)
+icosa_add_cli_test(test_cli_sim SOURCES test_cli_sim.cpp)

@@ -322,6 +322,20 @@ TEST(World, ThreadsDoNotChangeTheResult) {
   }
 }
 
+TEST(World, ScheduledImpulseChangesMomentumByItsSize) {
+  World world(single_robot_world(superball(0.0), 5.0, false));  // floating, no gravity
+  world.schedule_impulse(ScheduledImpulse{0, 0.1, Vec3{3.6, 0.0, -1.8}});
+  world.advance(0.05);
+  EXPECT_NEAR(world.read(0).velocity_m_s.x, 0.0, 1e-12) << "nothing before its time";
+  world.advance(0.2);
+  const RobotReading r = world.read(0);
+  double mass = 0.0;
+  for (const auto& rod : world.spec().robots[0].model.rods) mass += rod.mass_kg;
+  EXPECT_NEAR(r.velocity_m_s.x, 3.6 / mass, 1e-9);
+  EXPECT_NEAR(r.velocity_m_s.z, -1.8 / mass, 1e-9);
+  EXPECT_NEAR(r.velocity_m_s.y, 0.0, 1e-9);
+}
+
 TEST(World, ResetReplaysTheSameEpisode) {
   WorldSpec spec = single_robot_world(superball(30.0), 0.7);
   spec.actuation_noise_percent = 20.0;
