@@ -2,8 +2,13 @@
 
 # Ping-pong round trip of MuscleState: the component runtime against raw Fast DDS,
 # in one process and between two (the binary re-executes itself for the pong side).
+# When and where a benchmark ran, for its JSON report.
+add_library(icosa_bench_report STATIC bench_report.cpp)
+target_include_directories(icosa_bench_report PUBLIC ${PROJECT_SOURCE_DIR})
+icosa_strict(icosa_bench_report)
+
 add_executable(bench_runtime_latency runtime_latency.cpp)
-target_link_libraries(bench_runtime_latency PRIVATE icosa::runtime CLI11::CLI11
+target_link_libraries(bench_runtime_latency PRIVATE icosa::runtime icosa_bench_report CLI11::CLI11
                                                     nlohmann_json::nlohmann_json)
 icosa_strict(bench_runtime_latency)
 
@@ -15,7 +20,7 @@ find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 if(MUJOCO_LIB AND MUJOCO_INCLUDE_DIR)
   add_executable(bench_sim_speed sim_speed.cpp)
   target_include_directories(bench_sim_speed SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
-  target_link_libraries(bench_sim_speed PRIVATE icosa::sim_world CLI11::CLI11
+  target_link_libraries(bench_sim_speed PRIVATE icosa::sim_world icosa_bench_report CLI11::CLI11
                                                 nlohmann_json::nlohmann_json fmt::fmt
                                                 Threads::Threads ${MUJOCO_LIB})
   icosa_strict(bench_sim_speed)

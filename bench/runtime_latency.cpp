@@ -42,13 +42,15 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bench_report.hpp"
 #include "components/runtime/clock.hpp"
 #include "components/runtime/component.hpp"
-#include "sim/config/config_error.hpp"
 #include "components/runtime/participant.hpp"
 #include "components/runtime/qos_preset.hpp"
 #include "components/runtime/termination_signal.hpp"
 #include "components/runtime/topics.hpp"
+#include "sim/config/atomic_file.hpp"
+#include "sim/config/config_error.hpp"
 
 extern char** environ;
 
@@ -573,31 +575,6 @@ int run_pong(const Options& options) {
   return 0;
 }
 
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char text[32];
-  std::strftime(text, sizeof(text), "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return text;
-}
-
-std::string host_name() {
-  char name[256] = {};
-  if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
-  return name;
-}
-
-void write_json_atomically(const std::string& path, const nlohmann::json& json) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream file(temporary);
-    file << json.dump(2) << "\n";
-    if (!file) throw std::runtime_error("cannot write " + temporary);
-  }
-  std::filesystem::rename(temporary, path);
-}
-
 int run_ping(const Options& options) {
   const QosPreset qos = parse_qos(options.qos);
   std::vector<Mode> modes;
@@ -612,7 +589,7 @@ int run_ping(const Options& options) {
   if (const auto folder = std::filesystem::path(options.out).parent_path();
       !options.out.empty() && !folder.empty() && !std::filesystem::is_directory(folder)) {
     throw config::ConfigError("--out " + options.out + ": folder " + folder.string() +
-                               " does not exist");
+                              " does not exist");
   }
   const bool two_process = std::find(modes.begin(), modes.end(), Mode::two_process) != modes.end();
 
@@ -748,7 +725,7 @@ int run_ping(const Options& options) {
         {"measure_s", measure_s},
         {"results", results},
     };
-    write_json_atomically(options.out, json);
+    config::write_file_atomically(options.out, json.dump(2) + "\n");
     fmt::print(stderr, "[bench] wrote {}\n", options.out);
   }
   return 0;

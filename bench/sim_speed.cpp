@@ -29,6 +29,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bench_report.hpp"
 #include "sim/config/atomic_file.hpp"
 #include "sim/config/config_error.hpp"
 #include "sim/model/tensegrity_model.hpp"
@@ -465,21 +466,6 @@ RobustMedian robust_median(const std::vector<double>& values, const std::vector<
 
 nlohmann::json to_json(const RobustMedian& m) {
   return {{"median", m.value}, {"clean_rounds", m.clean}};
-}
-
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char text[32];
-  std::strftime(text, sizeof(text), "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return text;
-}
-
-std::string host_name() {
-  char name[256] = {};
-  if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
-  return name;
 }
 
 nlohmann::json to_json(const Snapshot& s) {

@@ -12,13 +12,17 @@ namespace {
 constexpr double kTickPeriodS = 0.005;  // wall time between stepping batches
 constexpr double kMaxBatchSimS = 0.05;  // never step more per batch (keeps commands flowing)
 
-sim::WorldSpec default_world() {
+}  // namespace
+
+sim::WorldSpec default_world_spec() {
   sim::WorldSpec spec;
   sim::TensegrityModel model = sim::load_model_preset("superball");
   const auto orientation = sim::face_down_orientation(model, 0);
   spec.robots.push_back(sim::RobotPlacement{std::move(model), sim::Vec3{0, 0, 0.7}, orientation});
   return spec;
 }
+
+namespace {
 
 // Steps between two samples of a stream at `rate_hz`.
 long steps_for_rate(double rate_hz, double step_s) {
@@ -35,7 +39,8 @@ void WorldComponent::on_configure(runtime::Parameters& params) {
                               "' drives the simulation; host it in a container with clock: wall");
   }
   const auto file = params.get<std::string>("world_file", "");
-  world_ = std::make_unique<sim::World>(file.empty() ? default_world() : sim::load_world(file));
+  world_ =
+      std::make_unique<sim::World>(file.empty() ? default_world_spec() : sim::load_world(file));
   robot_ids_ = params.get<std::vector<std::uint32_t>>("robot_ids", {});
   if (robot_ids_.empty()) {
     for (std::uint32_t i = 0; i < world_->robot_count(); ++i) robot_ids_.push_back(i);

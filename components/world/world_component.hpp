@@ -11,6 +11,10 @@
 
 namespace icosa::components {
 
+// The world a `world` component hosts without a world_file: one superball
+// on its hull face 0, centre at 0.7 m.
+sim::WorldSpec default_world_spec();
+
 // Puts a Simbody world on DDS: steps it, publishes clock, robot_state and
 // muscle_state at their rates (in sim time), and applies muscle_command
 // samples to the addressed robots' motors.

@@ -6,34 +6,21 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "components/builtin_components.hpp"
 #include "components/runtime/container.hpp"
 #include "components/runtime/message_time.hpp"
+#include "tests/components/container_fixture.hpp"
 #include "tests/components/runtime/probe_component.hpp"
 
 namespace icosa::testing {
 namespace {
 
-runtime::ContainerConfig config_from(const std::string& yaml) {
-  runtime::ContainerConfig config =
-      runtime::parse_container_config(config::YamlField::load_string(yaml, "demo.yaml"));
-  config.participant = runtime::apply_environment(config.participant);
-  return config;
-}
-
-runtime::ComponentRegistry registry() {
-  runtime::ComponentRegistry r;
-  components::register_builtin_components(r);
-  return r;
-}
-
 TEST(DemoRobot, MotorsSlewToCommandedTargetsAtMotorSpeed) {
-  runtime::Container container(config_from(R"(
+  runtime::Container container(container_config(R"(
 components:
   - type: demo_robot
     params: {robot_ids: [4], rate_hz: 50, motor_speed_m_s: 0.5, initial_rest_length_m: 0.8}
 )"),
-                               registry());
+                               builtin_registry());
   container.configure();
   container.activate();
   auto commander = runtime::make_component<Probe<msg::MuscleCommand>>(
@@ -83,14 +70,14 @@ TEST(FlowMonitor, CountsPerRobotAndWritesItsSummary) {
   const auto summary = std::filesystem::temp_directory_path() /
                        ("icosa_flow_" + std::to_string(::getpid()) + ".json");
   {
-    runtime::Container container(config_from(R"(
+    runtime::Container container(container_config(R"(
 components:
   - type: demo_robot
     params: {robot_ids: [1, 2], rate_hz: 100}
   - type: flow_monitor
     params: {report_period_s: 0, robot_id: 2, summary_file: )" +
-                                             summary.string() + "}\n"),
-                                 registry());
+                                                  summary.string() + "}\n"),
+                                 builtin_registry());
     container.configure();
     container.activate();
     std::this_thread::sleep_for(std::chrono::milliseconds(500));

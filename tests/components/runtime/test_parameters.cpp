@@ -73,14 +73,15 @@ TEST(Parameters, UnreadKeyIsReportedAsUnknown) {
 }
 
 TEST(Parameters, MalformedYamlNamesFileAndLine) {
-  const std::string message =
-      error_of([] { config::YamlField::load_string("params:\n  rate: 1\n  ids: [1, 2\n", "bad.yaml"); });
+  const std::string message = error_of(
+      [] { config::YamlField::load_string("params:\n  rate: 1\n  ids: [1, 2\n", "bad.yaml"); });
   // yaml-cpp reports where it noticed: the end of the unclosed list.
   EXPECT_NE(message.find("bad.yaml:4:1: malformed YAML"), std::string::npos) << message;
 }
 
 TEST(Parameters, MissingFileIsOneClearMessage) {
-  const std::string message = error_of([] { config::YamlField::load_file("/nonexistent/mission.yaml"); });
+  const std::string message =
+      error_of([] { config::YamlField::load_file("/nonexistent/mission.yaml"); });
   EXPECT_NE(message.find("/nonexistent/mission.yaml: cannot open file"), std::string::npos)
       << message;
 }

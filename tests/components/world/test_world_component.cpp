@@ -6,36 +6,14 @@
 
 #include <algorithm>
 
-#include "components/builtin_components.hpp"
 #include "components/runtime/container.hpp"
 #include "components/runtime/message_time.hpp"
 #include "sim/world/placement.hpp"
+#include "tests/components/container_fixture.hpp"
 #include "tests/components/runtime/probe_component.hpp"
 
 namespace icosa::testing {
 namespace {
-
-runtime::ContainerConfig config_from(const std::string& yaml) {
-  runtime::ContainerConfig config =
-      runtime::parse_container_config(config::YamlField::load_string(yaml, "world_test.yaml"));
-  config.participant = runtime::apply_environment(config.participant);
-  return config;
-}
-
-runtime::ComponentRegistry registry() {
-  runtime::ComponentRegistry r;
-  components::register_builtin_components(r);
-  return r;
-}
-
-// The component's default world, built the same way (see world_component.hpp).
-sim::WorldSpec default_world() {
-  sim::WorldSpec spec;
-  sim::TensegrityModel model = sim::load_model_preset("superball");
-  const auto orientation = sim::face_down_orientation(model, 0);
-  spec.robots.push_back(sim::RobotPlacement{std::move(model), sim::Vec3{0, 0, 0.7}, orientation});
-  return spec;
-}
 
 double seconds_of(const msg::Time& stamp) {
   return runtime::to_seconds(runtime::from_message_time(stamp));
@@ -46,12 +24,12 @@ TEST(WorldComponent, StateOverDdsMatchesTheHeadlessWorld) {
       test_context("watcher"), runtime::topics::robot_state, runtime::SubscriptionOptions{7});
   watcher->configure();
   watcher->activate();
-  runtime::Container container(config_from(R"(
+  runtime::Container container(container_config(R"(
 components:
   - type: world
     params: {robot_ids: [7], real_time_factor: 0, state_rate_hz: 50, duration_s: 1.0}
 )"),
-                               registry());
+                               builtin_registry());
   container.configure();
   container.activate();
   auto& seen = static_cast<Probe<msg::RobotState>&>(*watcher);
@@ -68,7 +46,7 @@ components:
   std::sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) {
     return seconds_of(a.stamp()) < seconds_of(b.stamp());
   });
-  sim::World headless(default_world());
+  sim::World headless(components::default_world_spec());
   for (const auto& sample : samples) {
     const double t = seconds_of(sample.stamp());
     while (headless.time_s() < t - 1e-9) headless.step();
@@ -94,12 +72,12 @@ TEST(WorldComponent, MuscleCommandsOverDdsDriveTheMotors) {
     c->configure();
     c->activate();
   }
-  runtime::Container container(config_from(R"(
+  runtime::Container container(container_config(R"(
 components:
   - type: world
     params: {robot_ids: [3], real_time_factor: 4, state_rate_hz: 100}
 )"),
-                               registry());
+                               builtin_registry());
   container.configure();
   auto& out = static_cast<Probe<msg::MuscleCommand>&>(*commander);
   ASSERT_TRUE(wait_until([&] { return out.matched_readers() >= 1; }));
