@@ -25,6 +25,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(idl)
 add_subdirectory(sim)
+add_subdirectory(coordination)
 add_subdirectory(components)
 add_subdirectory(apps)
 

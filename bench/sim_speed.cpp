@@ -19,6 +19,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <latch>
 #include <limits>
 #include <map>
@@ -61,9 +62,11 @@ struct Options {
   std::string mjcf_out;
 };
 
+// icosa: independent sim::Worlds, one per thread. icosa_pool: one sim::World holding every
+// robot with WorldSpec::threads = T (its own shards and step pool, what `threads: T` gives).
 // mujoco_split: MuJoCo with one 1-robot mjData per robot (see MujocoRunner).
-enum class Engine { icosa, mujoco, mujoco_split };
-constexpr std::size_t kEngines = 3;
+enum class Engine { icosa, mujoco, mujoco_split, icosa_pool };
+constexpr std::size_t kEngines = 4;
 const char* to_string(Engine engine) {
   switch (engine) {
     case Engine::icosa:
@@ -72,6 +75,8 @@ const char* to_string(Engine engine) {
       return "mujoco";
     case Engine::mujoco_split:
       return "mujoco_split";
+    case Engine::icosa_pool:
+      return "icosa_pool";
   }
   return "?";
 }
@@ -128,11 +133,13 @@ std::vector<sim::RobotPlacement> grid_placements(const sim::TensegrityModel& mod
 
 // ---- our engine ----
 
-std::unique_ptr<sim::World> make_icosa_world(const std::vector<sim::RobotPlacement>& robots) {
+std::unique_ptr<sim::World> make_icosa_world(const std::vector<sim::RobotPlacement>& robots,
+                                             unsigned threads) {
   sim::WorldSpec spec;
   spec.robots = robots;
   spec.step_s = kStepS;
   spec.gravity_m_s2 = kGravity;
+  spec.threads = threads;
   return std::make_unique<sim::World>(std::move(spec));
 }
 
@@ -277,10 +284,24 @@ double process_cpu_s() {
          1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
+// CPU seconds the whole machine spent busy (all cores, steal included), from /proc/stat.
+double machine_busy_s() {
+  std::ifstream stat("/proc/stat");
+  std::string cpu;
+  double user = 0, nice = 0, system = 0, idle = 0, iowait = 0, irq = 0, softirq = 0, steal = 0;
+  stat >> cpu >> user >> nice >> system >> idle >> iowait >> irq >> softirq >> steal;
+  if (!stat) return std::nan("");
+  return (user + nice + system + irq + softirq + steal) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
 struct Timing {
   double wall_s = 0.0;
-  // CPU time over wall time x threads: below 1 when other work took cores from the run.
+  // Our CPU time over wall time x threads: below 1 when other work took cores from the run,
+  // or when our threads sat idle (icosa_pool waits at a barrier every step).
   double cpu_share = 0.0;
+  // Other processes' CPU time (and steal) over wall time x all cores: what decides whether a
+  // run was disturbed.
+  double other_load = 0.0;
 };
 
 // All the worlds of one (engine, config), built once and reset before each run.
@@ -307,26 +328,42 @@ class Runner {
       });
     }
     const double cpu_before = process_cpu_s();
+    const double busy_before = machine_busy_s();
     const auto began = SteadyClock::now();
     start.count_down();
     for (auto& thread : threads) thread.join();
     const double wall_s = std::chrono::duration<double>(SteadyClock::now() - began).count();
+    const double own_s = process_cpu_s() - cpu_before;
+    const double others_s = std::max(0.0, machine_busy_s() - busy_before - own_s);
     if (failed) throw std::runtime_error(failure);
-    return {wall_s, (process_cpu_s() - cpu_before) / (wall_s * static_cast<double>(worlds))};
+    const double machine_cores = std::max(1u, std::thread::hardware_concurrency());
+    return {wall_s, own_s / (wall_s * static_cast<double>(cores())),
+            others_s / (wall_s * machine_cores)};
   }
   virtual Snapshot snapshot() = 0;
 
  protected:
   virtual std::size_t world_count() const = 0;
+  // Threads the run keeps busy: one per world, unless a world runs threads of its own.
+  virtual std::size_t cores() const { return world_count(); }
   virtual void reset(std::size_t world) = 0;
   virtual void advance(std::size_t world, long steps) = 0;
 };
 
 class IcosaRunner final : public Runner {
  public:
-  IcosaRunner(const sim::TensegrityModel& model, const Config& config, std::size_t face) {
-    for (int n : config.per_world)
-      worlds_.push_back(make_icosa_world(grid_placements(model, n, face)));
+  // `pooled`: one World of all the robots stepping on config.threads threads by itself.
+  IcosaRunner(const sim::TensegrityModel& model, const Config& config, std::size_t face,
+              bool pooled)
+      : threads_(static_cast<std::size_t>(config.threads)) {
+    if (pooled) {
+      worlds_.push_back(make_icosa_world(grid_placements(model, config.total_robots(), face),
+                                         static_cast<unsigned>(config.threads)));
+      return;
+    }
+    for (int n : config.per_world) {
+      worlds_.push_back(make_icosa_world(grid_placements(model, n, face), 1));
+    }
   }
   Snapshot snapshot() override {
     const sim::RobotReading reading = worlds_.front()->read(0);
@@ -343,12 +380,14 @@ class IcosaRunner final : public Runner {
 
  protected:
   std::size_t world_count() const override { return worlds_.size(); }
+  std::size_t cores() const override { return threads_; }
   void reset(std::size_t world) override { worlds_[world]->reset(); }
   void advance(std::size_t world, long steps) override {
     worlds_[world]->advance(static_cast<double>(steps) * kStepS);
   }
 
  private:
+  std::size_t threads_;
   std::vector<std::unique_ptr<sim::World>> worlds_;
 };
 
@@ -447,7 +486,8 @@ double median_of(std::vector<double> values) {
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-constexpr double kCleanCpuShare = 0.9;
+// A run counts when other processes used under 10 % of the machine meanwhile.
+constexpr double kCleanOtherLoad = 0.1;
 
 // A median over the values marked clean, or over all of them when none is.
 struct RobustMedian {
@@ -508,19 +548,28 @@ int run(const Options& options) {
   getloadavg(load.data(), 3);
   fmt::print(stderr, "[bench] load average before: {:.2f} {:.2f} {:.2f}\n", load[0], load[1],
              load[2]);
+  // Every measurement simulates the same robot-seconds (the largest count for --seconds), so
+  // that small configurations are not timed over a few tens of milliseconds.
+  int most_robots = 1;
+  for (const Config& config : configs) most_robots = std::max(most_robots, config.total_robots());
+  const double robot_seconds = options.seconds * most_robots;
+  auto seconds_of = [&](const Config& config) { return robot_seconds / config.total_robots(); };
   fmt::print(stderr,
-             "[bench] model {} ({} rods, {} muscles), {} s simulated per run, {} rounds, "
-             "threads 1 and {}, MuJoCo {}\n",
-             model.name, model.rods.size(), model.muscles.size(), options.seconds, options.rounds,
-             all_cores, mj_versionString());
+             "[bench] model {} ({} rods, {} muscles), {:g} simulated robot-s per run, {} rounds, "
+             "threads {}, MuJoCo {}\n",
+             model.name, model.rods.size(), model.muscles.size(), robot_seconds, options.rounds,
+             all_cores > 1 ? fmt::format("1 and {}", all_cores) : "1", mj_versionString());
   // runners[config][engine]; no mujoco_split where every world holds one robot anyway
   std::vector<std::array<std::unique_ptr<Runner>, kEngines>> runners;
   for (const Config& config : configs) {
     auto& row = runners.emplace_back();
-    row[0] = std::make_unique<IcosaRunner>(model, config, options.face);
+    row[0] = std::make_unique<IcosaRunner>(model, config, options.face, false);
     row[1] = std::make_unique<MujocoRunner>(model, config, options.face, false);
     if (*std::max_element(config.per_world.begin(), config.per_world.end()) > 1) {
       row[2] = std::make_unique<MujocoRunner>(model, config, options.face, true);
+    }
+    if (config.threads > 1) {
+      row[3] = std::make_unique<IcosaRunner>(model, config, options.face, true);
     }
   }
   // Unmeasured warm-up: page in every world's memory and code once.
@@ -533,8 +582,9 @@ int run(const Options& options) {
   // samples[config][engine]: robot-s per wall-s of each round
   std::vector<std::array<std::vector<double>, kEngines>> samples(configs.size());
   std::vector<std::array<std::vector<double>, kEngines>> cpu_shares(configs.size());
+  std::vector<std::array<std::vector<double>, kEngines>> other_loads(configs.size());
   std::vector<std::array<Snapshot, kEngines>> snapshots(configs.size());
-  double lowest_cpu_share = 1.0;
+  double highest_other_load = 0.0;
   const auto started = SteadyClock::now();
   for (int round = 0; round < options.rounds; ++round) {
     for (std::size_t c = 0; c < configs.size(); ++c) {
@@ -546,92 +596,118 @@ int run(const Options& options) {
       std::rotate(order.begin(), order.begin() + (round + c) % order.size(), order.end());
       for (std::size_t e : order) {
         Runner& runner = *runners[c][e];
-        const Timing timing = runner.run(options.seconds);
-        const double rate = configs[c].total_robots() * options.seconds / timing.wall_s;
+        const Timing timing = runner.run(seconds_of(configs[c]));
+        const double rate = robot_seconds / timing.wall_s;
         samples[c][e].push_back(rate);
         cpu_shares[c][e].push_back(timing.cpu_share);
-        lowest_cpu_share = std::min(lowest_cpu_share, timing.cpu_share);
+        other_loads[c][e].push_back(timing.other_load);
+        highest_other_load = std::max(highest_other_load, timing.other_load);
         snapshots[c][e] = runner.snapshot();
         fmt::print(stderr,
                    "[bench] round {}/{}: {:<12} {:>2} robots x {} threads: {:7.1f} robot-s/s "
-                   "(cpu share {:.2f})\n",
+                   "(cpu share {:.2f}, other load {:.2f})\n",
                    round + 1, options.rounds, to_string(static_cast<Engine>(e)),
-                   configs[c].total_robots(), configs[c].threads, rate, timing.cpu_share);
+                   configs[c].total_robots(), configs[c].threads, rate, timing.cpu_share,
+                   timing.other_load);
       }
     }
   }
   const double measure_s = std::chrono::duration<double>(SteadyClock::now() - started).count();
 
-  // A round counts when every thread had its core (cpu share >= 0.9): this machine is shared,
-  // and a run that lost a core to other work says nothing about either engine.
-  auto is_clean = [](double share) { return share >= kCleanCpuShare; };
+  // This machine is shared: a run during which other work took a noticeable part of the
+  // machine says nothing about either engine, so it is left out.
+  auto is_clean = [](double other_load) { return other_load < kCleanOtherLoad; };
   fmt::print(
-      "Simulated robot-s per wall-s: medians over clean rounds (of {}) of {} s, {} s Euler "
-      "steps;\nratios: median of the same round's ratios\n",
-      options.rounds, options.seconds, kStepS);
-  fmt::print("{:>6} {:>7} {:>6} {:>7} {:>7} {:>7} {:>12} {:>11} {:>12}\n", "robots", "threads",
-             "worlds", "icosa", "mujoco", "split", "icosa/mujoco", "icosa/split", "clean rounds");
+      "Simulated robot-s per wall-s: medians over clean rounds (of {}) of {:g} robot-s each, "
+      "{:g} s Euler steps;\nratios: median of the same round's ratios\n",
+      options.rounds, robot_seconds, kStepS);
+  fmt::print("{:>6} {:>7} {:>6} {:>7} {:>7} {:>7} {:>7} {:>12} {:>11} {:>11} {:>12}\n", "robots",
+             "threads", "worlds", "icosa", "pool", "mujoco", "split", "icosa/mujoco", "pool/mujoco",
+             "icosa/split", "clean rounds");
   nlohmann::json results = nlohmann::json::array();
   nlohmann::json targets = nlohmann::json::array();
+  constexpr std::size_t kIcosa = 0, kMujoco = 1, kSplit = 2, kPool = 3;
   for (std::size_t c = 0; c < configs.size(); ++c) {
     const Config& config = configs[c];
     std::array<RobustMedian, kEngines> rate{};
     std::array<std::vector<bool>, kEngines> clean;
     for (std::size_t e = 0; e < kEngines; ++e) {
-      for (double share : cpu_shares[c][e]) clean[e].push_back(is_clean(share));
+      for (double load : other_loads[c][e]) clean[e].push_back(is_clean(load));
       rate[e] = robust_median(samples[c][e], clean[e]);
     }
-    // icosa over engine e, round by round (adjacent runs, alike conditions)
-    auto ratio = [&](std::size_t e) {
+    auto has = [&](std::size_t e) { return !samples[c][e].empty(); };
+    // Engine a over engine b, round by round (adjacent runs, alike conditions).
+    auto ratio = [&](std::size_t a, std::size_t b) {
+      if (!has(a) || !has(b)) return RobustMedian{};
       std::vector<double> ratios;
       std::vector<bool> keep;
-      for (std::size_t r = 0; r < samples[c][e].size(); ++r) {
-        ratios.push_back(samples[c][0][r] / samples[c][e][r]);
-        keep.push_back(clean[0][r] && clean[e][r]);
+      for (std::size_t r = 0; r < samples[c][a].size(); ++r) {
+        ratios.push_back(samples[c][a][r] / samples[c][b][r]);
+        keep.push_back(clean[a][r] && clean[b][r]);
       }
       return robust_median(ratios, keep);
     };
-    const bool split = !samples[c][2].empty();
-    const RobustMedian over_mujoco = ratio(1);
-    const RobustMedian over_split = split ? ratio(2) : RobustMedian{};
-    fmt::print("{:>6} {:>7} {:>6} {:>7.1f} {:>7.1f} {:>7} {:>12.2f} {:>11} {:>12}\n",
-               config.total_robots(), config.threads, config.per_world.size(), rate[0].value,
-               rate[1].value, split ? fmt::format("{:.1f}", rate[2].value) : "-", over_mujoco.value,
-               split ? fmt::format("{:.2f}", over_split.value) : "-",
-               split ? fmt::format("{}/{}/{}", rate[0].clean, rate[1].clean, rate[2].clean)
-                     : fmt::format("{}/{}", rate[0].clean, rate[1].clean));
+    auto cell = [](bool present, double value, const char* format) {
+      return present ? fmt::format(fmt::runtime(format), value) : std::string("-");
+    };
+    const RobustMedian icosa_over_mujoco = ratio(kIcosa, kMujoco);
+    const RobustMedian pool_over_mujoco = ratio(kPool, kMujoco);
+    const RobustMedian icosa_over_split = ratio(kIcosa, kSplit);
+    std::string clean_rounds;
+    for (std::size_t e : {kIcosa, kPool, kMujoco, kSplit}) {
+      if (!has(e)) continue;
+      clean_rounds += (clean_rounds.empty() ? "" : "/") + std::to_string(rate[e].clean);
+    }
+    fmt::print("{:>6} {:>7} {:>6} {:>7.1f} {:>7} {:>7.1f} {:>7} {:>12.2f} {:>11} {:>11} {:>12}\n",
+               config.total_robots(), config.threads, config.per_world.size(), rate[kIcosa].value,
+               cell(has(kPool), rate[kPool].value, "{:.1f}"), rate[kMujoco].value,
+               cell(has(kSplit), rate[kSplit].value, "{:.1f}"), icosa_over_mujoco.value,
+               cell(has(kPool), pool_over_mujoco.value, "{:.2f}"),
+               cell(has(kSplit), icosa_over_split.value, "{:.2f}"), clean_rounds);
     nlohmann::json row = {{"robots", config.robots},
                           {"threads", config.threads},
                           {"total_robots", config.total_robots()},
                           {"robots_per_world", config.per_world},
-                          {"ratio_icosa_over_mujoco", to_json(over_mujoco)}};
+                          {"simulated_s", seconds_of(config)},
+                          {"ratio_icosa_over_mujoco", to_json(icosa_over_mujoco)}};
     for (std::size_t e = 0; e < kEngines; ++e) {
-      if (samples[c][e].empty()) continue;
+      if (!has(e)) continue;
       row[to_string(static_cast<Engine>(e))] = {{"robot_s_per_s", to_json(rate[e])},
                                                 {"samples", samples[c][e]},
                                                 {"cpu_share", cpu_shares[c][e]},
+                                                {"other_load", other_loads[c][e]},
                                                 {"robot0_at_end", to_json(snapshots[c][e])}};
     }
-    if (split) row["ratio_icosa_over_mujoco_split"] = to_json(over_split);
+    if (has(kPool)) row["ratio_icosa_pool_over_mujoco"] = to_json(pool_over_mujoco);
+    if (has(kSplit)) row["ratio_icosa_over_mujoco_split"] = to_json(icosa_over_split);
     results.push_back(row);
     targets.push_back({{"target", fmt::format("icosa >= mujoco, {} robots x {} threads",
                                               config.total_robots(), config.threads)},
-                       {"value", over_mujoco.value},
-                       {"met", over_mujoco.value >= 1.0}});
+                       {"value", icosa_over_mujoco.value},
+                       {"met", icosa_over_mujoco.value >= 1.0}});
+    if (has(kPool)) {
+      targets.push_back({{"target", fmt::format("icosa_pool >= mujoco, {} robots x {} threads",
+                                                config.total_robots(), config.threads)},
+                         {"value", pool_over_mujoco.value},
+                         {"met", pool_over_mujoco.value >= 1.0}});
+    }
     if (config.robots == 24 && config.threads == all_cores && all_cores > 1) {
-      targets.push_back(
-          {{"target", fmt::format("24 robots on {} threads >= 48 robot-s/s", all_cores)},
-           {"value", rate[0].value},
-           {"met", rate[0].value >= 48.0}});
+      for (std::size_t e : {kIcosa, kPool}) {
+        targets.push_back({{"target", fmt::format("{}: 24 robots on {} threads >= 48 robot-s/s",
+                                                  to_string(static_cast<Engine>(e)), all_cores)},
+                           {"value", rate[e].value},
+                           {"met", rate[e].value >= 48.0}});
+      }
     }
   }
   fmt::print("Targets:\n");
   for (const auto& target : targets) {
-    fmt::print("  {:<44} {:7.2f}  {}\n", target["target"].get<std::string>(),
+    fmt::print("  {:<50} {:7.2f}  {}\n", target["target"].get<std::string>(),
                target["value"].get<double>(), target["met"].get<bool>() ? "met" : "MISSED");
   }
-  fmt::print("Robot 0 after {} s (centre of mass height m, contacts, mean tension N, speed m/s):\n",
-             options.seconds);
+  fmt::print(
+      "Robot 0 after {:g} s (centre of mass height m, contacts, mean tension N, speed m/s):\n",
+      seconds_of(configs.front()));
   for (std::size_t e = 0; e < 2; ++e) {
     const Snapshot& s = snapshots.front()[e];
     fmt::print("  {:<6} {:.4f} {:>2} {:7.2f} {:.2e}\n", to_string(static_cast<Engine>(e)),
@@ -639,17 +715,17 @@ int run(const Options& options) {
   }
   int warnings = 0;
   for (auto& row : runners) {
-    for (std::size_t e = 1; e < kEngines; ++e) {
+    for (std::size_t e : {1, 2}) {  // the MuJoCo engines
       if (row[e]) warnings += static_cast<MujocoRunner&>(*row[e]).warnings();
     }
   }
   if (warnings > 0) fmt::print(stderr, "[bench] MuJoCo raised {} warnings\n", warnings);
-  if (lowest_cpu_share < kCleanCpuShare) {
+  if (highest_other_load >= kCleanOtherLoad) {
     fmt::print(stderr,
-               "[bench] warning: other work took cores from some runs (lowest cpu share {:.2f}); "
+               "[bench] warning: other work ran during some runs (up to {:.0f} % of the machine); "
                "those rounds are left out of the medians (clean rounds column); a row with 0 "
                "clean rounds is not trustworthy: rerun on a quiet machine\n",
-               lowest_cpu_share);
+               100 * highest_other_load);
   }
   fmt::print(stderr, "[bench] measured in {:.1f} s\n", measure_s);
 
@@ -668,11 +744,12 @@ int run(const Options& options) {
           {"grid_spacing_m", kGridSpacingM},
           {"step_s", kStepS},
           {"seconds", options.seconds},
+          {"robot_seconds_per_run", robot_seconds},
           {"rounds", options.rounds},
           {"all_cores_threads", all_cores}}},
         {"measure_s", measure_s},
         {"mujoco_warnings", warnings},
-        {"lowest_cpu_share", lowest_cpu_share},
+        {"highest_other_load", highest_other_load},
         {"results", results},
         {"targets", targets},
     };
@@ -692,7 +769,9 @@ int main(int argc, char** argv) {
       "Simulated robot-seconds per wall-second of the icosa Simbody world against MuJoCo on the "
       "same model (1 ms Euler steps, robots resting on the ground 5 m apart), on one thread and "
       "on all cores (independent worlds, one per thread)."};
-  app.add_option("--seconds", options.seconds, "Simulated seconds per measurement")
+  app.add_option("--seconds", options.seconds,
+                 "Simulated seconds per measurement of the most robots; fewer robots simulate "
+                 "proportionally longer (the same robot-seconds)")
       ->check(CLI::Range(0.01, 1e4))
       ->capture_default_str();
   app.add_option("--rounds", options.rounds, "Rounds; the engines alternate within each")

@@ -6,4 +6,5 @@ icosa_strict(icosa_test_support)
 
 add_subdirectory(components)
 add_subdirectory(sim)
+add_subdirectory(coordination)
 add_subdirectory(apps)

@@ -159,13 +159,60 @@ void pull(World& world, int muscle, double rest_length_m) {
   world.set_targets(0, targets, 1u << muscle);
 }
 
-// Figure 4.1: one muscle pulled to 0.5 m "while the robot is at the exact same
-// orientation" changes the length of all the others. Our numbering is
-// FACTS.md's (the dissertation's muscle 13 has no known counterpart): we pull
-// a muscle away from the base face, so the robot keeps its face.
-// Falls short: the dissertation also sees some muscles shorten; here all 23
-// lengthen (see docs/sim.md).
-TEST(World, PullingOneMuscleReshapesTheWholeRobot) {
+// How many of the 23 muscles other than `pulled` shortened / lengthened by
+// more than `threshold_m` between two readings.
+struct LengthChanges {
+  int shorter = 0;
+  int longer = 0;
+};
+LengthChanges length_changes(const RobotReading& before, const RobotReading& after, int pulled,
+                             double threshold_m) {
+  LengthChanges changes;
+  for (int i = 0; i < 24; ++i) {
+    if (i == pulled) continue;
+    const double change = after.muscles[i].length_m - before.muscles[i].length_m;
+    changes.shorter += change < -threshold_m;
+    changes.longer += change > threshold_m;
+  }
+  return changes;
+}
+
+// Figure 4.1: muscle 13 pulled to 0.5 m "while the robot is at the exact same
+// orientation": all the others change length, "some of the muscles shorten ...
+// and some of the muscles relax". The dissertation's numbering cannot be read
+// off its figures, so "13" is our muscle 12 (the 13th, zero-based). With the
+// real SUPERball's 500 N/m cables (Table 7.1) the robot is soft enough for the
+// nonlinear response the figure shows; rest lengths of 0.7 m prestress it to
+// about 110 N so that it stands on a face.
+TEST(World, PullingMuscle13ShortensSomeMusclesAndLengthensOthers) {
+  constexpr double kSoftRestLengthM = 0.7;
+  TensegrityModel model = superball(100.0);
+  for (auto& muscle : model.muscles) {
+    muscle.stiffness_n_m = 500.0;
+    muscle.rest_length_m = kSoftRestLengthM;
+  }
+  World world(single_robot_world(model, 0.7));
+  world.advance(5.0);
+  const RobotReading before = world.read(0);
+  ASSERT_GE(before.base_face, 0);
+  constexpr int kPulled = 12;
+  pull(world, kPulled, 0.5);
+  world.advance(4.0);
+  const RobotReading after = world.read(0);
+  EXPECT_NEAR(after.muscles[kPulled].rest_length_m, 0.5, 1e-9);
+  EXPECT_EQ(after.base_face, before.base_face) << "the same orientation";
+  const LengthChanges changes = length_changes(before, after, kPulled, 1e-4);
+  EXPECT_EQ(changes.shorter + changes.longer, 23) << "every other muscle changes length";
+  EXPECT_GE(changes.shorter, 3);
+  EXPECT_GE(changes.longer, 3);
+}
+
+// With the stiff 3 kN/m cables of the simulated SUPERball (5.3) the same pull
+// stays in the linear regime, where a tensegrity with a single self-stress
+// state answers one shortened cable with more tension, and so more length, in
+// every other cable: all 23 lengthen. A wrong muscle or contact model breaks
+// this (docs/sim.md, "Figure 4.1").
+TEST(World, StiffCablesAnswerOnePullByLengtheningAllOthers) {
   SettledRobot robot = settled_robot();
   ASSERT_GE(robot.reading.base_face, 0);
   const int pulled = muscle_on_face(robot.model, robot.reading.base_face, false);
@@ -175,12 +222,9 @@ TEST(World, PullingOneMuscleReshapesTheWholeRobot) {
   const RobotReading after = robot.world->read(0);
   EXPECT_NEAR(after.muscles[pulled].rest_length_m, 0.5, 1e-9);
   EXPECT_EQ(after.base_face, robot.reading.base_face) << "the same orientation";
-  int changed = 0;
-  for (int i = 0; i < 24; ++i) {
-    if (i != pulled)
-      changed += std::abs(after.muscles[i].length_m - robot.reading.muscles[i].length_m) > 1e-3;
-  }
-  EXPECT_EQ(changed, 23) << "every other muscle changes length";
+  const LengthChanges changes = length_changes(robot.reading, after, pulled, 1e-3);
+  EXPECT_EQ(changes.longer, 23);
+  EXPECT_EQ(changes.shorter, 0);
 }
 
 // Shortening a muscle of the base face tips the robot onto a neighbouring
