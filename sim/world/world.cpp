@@ -187,15 +187,52 @@ std::vector<NodeAttachment> attach_nodes(const TensegrityModel& model) {
 // Robots that share one Simbody system. Robots never interact, so a world
 // splits them into shards that step independently (on parallel threads when
 // WorldSpec::threads > 1) with the same results as one system.
+// What the accelerations of one free rod need: its mobility index and inertia.
+struct FreeRod {
+  SimTK::MobilizedBodyIndex body;
+  SimTK::UIndex first_u;  // angular velocity (3), then linear velocity (3), both in Ground
+  double mass_kg = 0.0;
+  SimTK::Vec3 inverse_moments;  // of the central inertia in the body frame (diagonal)
+};
+
 struct Shard {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
   std::vector<std::size_t> robots;                             // world robot indices
   std::vector<std::vector<SimTK::MobilizedBodyIndex>> bodies;  // per robot of the shard
+  std::vector<FreeRod> rods;                                   // every body of the shard
+  SimTK::Vector udot;
   SimTK::State initial_state;
   mutable SimTK::State state;
 };
+
+// Every body is a free rod (no joints, no constraints), so the mass matrix is
+// block diagonal and Newton-Euler per body gives udot exactly. This replaces
+// Simbody's articulated-body pass (realize(Acceleration)), which inverts a 6x6
+// articulated inertia per body through LAPACK and was a quarter of each step.
+void free_rod_accelerations(Shard& shard) {
+  const SimTK::State& state = shard.state;
+  const auto& forces = shard.system.getRigidBodyForces(state, SimTK::Stage::Dynamics);
+  for (const FreeRod& rod : shard.rods) {
+    const SimTK::MobilizedBody& mobod = shard.matter.getMobilizedBody(rod.body);
+    const SimTK::Rotation& R = mobod.getBodyRotation(state);
+    const SimTK::Vec3 w_body = ~R * mobod.getBodyAngularVelocity(state);
+    const SimTK::SpatialVec& F = forces[rod.body];  // torque about the centre, force; Ground
+    const SimTK::Vec3 moments(1.0 / rod.inverse_moments[0], 1.0 / rod.inverse_moments[1],
+                              1.0 / rod.inverse_moments[2]);
+    const SimTK::Vec3 Iw = moments.elementwiseMultiply(w_body);
+    const SimTK::Vec3 wdot_body =
+        (~R * F[0] - SimTK::cross(w_body, Iw)).elementwiseMultiply(rod.inverse_moments);
+    const SimTK::Vec3 wdot = R * wdot_body;
+    const SimTK::Vec3 a = F[1] / rod.mass_kg;
+    const int u = rod.first_u;
+    for (int i = 0; i < 3; ++i) {
+      shard.udot[u + i] = wdot[i];
+      shard.udot[u + 3 + i] = a[i];
+    }
+  }
+}
 
 struct World::Impl {
   WorldSpec spec;
@@ -272,6 +309,21 @@ struct World::Impl {
     }
     shard.system.realizeTopology();
     shard.initial_state = shard.system.getDefaultState();
+    shard.system.realizeModel(shard.initial_state);
+    for (const auto& robot_bodies : shard.bodies) {
+      for (const SimTK::MobilizedBodyIndex b : robot_bodies) {
+        const SimTK::MobilizedBody& mobod = shard.matter.getMobilizedBody(b);
+        const SimTK::MassProperties& mass = mobod.getDefaultMassProperties();
+        const SimTK::Inertia inertia = mass.calcInertia();  // about the centre (at the origin)
+        const SimTK::Vec3 moments = inertia.getMoments();
+        if (inertia.getProducts().norm() > 1e-12 * moments.norm()) {
+          throw std::logic_error("a rod's central inertia must be diagonal in its body frame");
+        }
+        shard.rods.push_back(FreeRod{b, mobod.getFirstUIndex(shard.initial_state), mass.getMass(),
+                                     SimTK::Vec3(1 / moments[0], 1 / moments[1], 1 / moments[2])});
+      }
+    }
+    shard.udot.resize(shard.initial_state.getNU());
     for (std::size_t i = 0; i < shard.bodies.size(); ++i) {
       for (std::size_t k = 0; k < shard.bodies[i].size(); ++k) {
         shard.matter.getMobilizedBody(shard.bodies[i][k])
@@ -340,10 +392,11 @@ struct World::Impl {
   // Semi-explicit Euler: u += dt * udot(q, u); q += dt * qdot(q, u_new).
   void step_shard(Shard& shard, double next_time) {
     SimTK::State& state = shard.state;
-    shard.system.realize(state, SimTK::Stage::Acceleration);
+    shard.system.realize(state, SimTK::Stage::Dynamics);
+    free_rod_accelerations(shard);
     for (const std::size_t r : shard.robots) update_motors(r);
     const double dt = spec.step_s;
-    state.updU() += dt * state.getUDot();
+    state.updU() += dt * shard.udot;
     shard.system.realize(state, SimTK::Stage::Velocity);
     state.updQ() += dt * state.getQDot();
     state.setTime(next_time);
