@@ -12,6 +12,8 @@ nlohmann::ordered_json to_json(const RobotReading& r) {
   out["time_s"] = r.time_s;
   out["centre_of_mass_m"] = xyz(r.centre_of_mass_m);
   out["velocity_m_s"] = xyz(r.velocity_m_s);
+  out["orientation_wxyz"] = r.orientation;
+  out["angular_velocity_rad_s"] = xyz(r.angular_velocity_rad_s);
   out["base_face"] = r.base_face;
   out["infeasible"] = r.infeasible;
   auto& nodes = out["nodes"] = nlohmann::ordered_json::array();

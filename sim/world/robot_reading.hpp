@@ -19,6 +19,12 @@ struct RobotReading {
   double time_s = 0.0;
   Vec3 centre_of_mass_m;
   Vec3 velocity_m_s;  // of the centre of mass
+  // The robot as a whole: the best rigid fit of its nodes to the model frame
+  // (unit quaternion w, x, y, z; see body_orientation.hpp), and the angular
+  // velocity that carries its angular momentum about the centre of mass with
+  // its current composite inertia (L = I w).
+  std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0};
+  Vec3 angular_velocity_rad_s;
   std::vector<Vec3> nodes_m;
   std::vector<bool> node_in_contact;
   std::vector<double> node_contact_force_n;

@@ -1,11 +1,13 @@
 // The Simbody side of the world. Simbody types stay in this file.
 #include "sim/world/world.hpp"
 
+#include "sim/world/body_orientation.hpp"
 #include "sim/world/step_pool.hpp"
 
 #include <Simbody.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <set>
@@ -187,6 +189,25 @@ std::vector<NodeAttachment> attach_nodes(const TensegrityModel& model) {
 // Robots that share one Simbody system. Robots never interact, so a world
 // splits them into shards that step independently (on parallel threads when
 // WorldSpec::threads > 1) with the same results as one system.
+using Matrix3 = std::array<std::array<double, 3>, 3>;
+
+// x with a x = b, by Cramer's rule (a is a positive definite inertia here).
+SimTK::Vec3 solve3(const Matrix3& a, const SimTK::Vec3& b) {
+  auto det = [](const Matrix3& m) {
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  };
+  const double d = det(a);
+  SimTK::Vec3 x;
+  for (int c = 0; c < 3; ++c) {
+    Matrix3 m = a;
+    for (int r = 0; r < 3; ++r) m[r][c] = b[r];
+    x[c] = det(m) / d;
+  }
+  return x;
+}
+
 // What the accelerations of one free rod need: its mobility index and inertia.
 struct FreeRod {
   SimTK::MobilizedBodyIndex body;
@@ -475,19 +496,40 @@ RobotReading World::read(std::size_t robot) const {
   SimTK::Vec3 com(0), momentum(0);
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     const SimTK::MobilizedBody& body = shard.matter.getMobilizedBody(bodies[k]);
+    mass += model.rods[k].mass_kg;
+    com += model.rods[k].mass_kg * body.getBodyTransform(shard.state).p();
+  }
+  com /= mass;
+  SimTK::Vec3 angular_momentum(0);
+  Matrix3 composite_inertia{};  // plain arrays: GCC 12 flags SimTK::Mat33's constructors
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const SimTK::MobilizedBody& body = shard.matter.getMobilizedBody(bodies[k]);
     const SimTK::Transform& X = body.getBodyTransform(shard.state);
     const SimTK::SpatialVec& V = body.getBodyVelocity(shard.state);
     const double m = model.rods[k].mass_kg;
-    mass += m;
-    com += m * X.p();
     momentum += m * V[1];
     const SimTK::Vec3 w_body = ~X.R() * V[0];
     const SimTK::Inertia inertia = body.getBodyMassProperties(shard.state).calcInertia();
+    // about the robot's centre of mass, in Ground: the rod's own inertia turned
+    // into Ground plus its point mass off the centre (parallel axes)
+    const SimTK::Vec3 r = X.p() - com;
+    const SimTK::Vec3 moments = inertia.getMoments();  // diagonal in the rod frame
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        double own = 0.0;  // (R I R^T)_ij
+        for (int k = 0; k < 3; ++k) own += X.R()[i][k] * moments[k] * X.R()[j][k];
+        composite_inertia[i][j] += own + m * ((i == j ? r.normSqr() : 0.0) - r[i] * r[j]);
+        angular_momentum[i] += own * V[0][j];
+      }
+    }
+    angular_momentum += m * SimTK::cross(r, V[1]);
     out.kinetic_energy_j += 0.5 * m * V[1].normSqr() + 0.5 * (~w_body * (inertia * w_body));
     out.gravity_energy_j += w.spec.gravity ? m * w.spec.gravity_m_s2 * X.p()[2] : 0.0;
   }
-  out.centre_of_mass_m = from_simtk(com / mass);
+  out.centre_of_mass_m = from_simtk(com);
   out.velocity_m_s = from_simtk(momentum / mass);
+  // (sum of m r x v_c vanishes about the centre of mass, so v is used as is)
+  out.angular_velocity_rad_s = from_simtk(solve3(composite_inertia, angular_momentum));
   const auto attachments = attach_nodes(model);
   std::vector<int> touching;
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
@@ -500,6 +542,7 @@ RobotReading World::read(std::size_t robot) const {
         0.5 * model.contact.stiffness_n_m * runtime.penetration_m[n] * runtime.penetration_m[n];
     if (contact) touching.push_back(static_cast<int>(n));
   }
+  out.orientation = best_fit_orientation(model.nodes, out.nodes_m);
   for (std::size_t i = 0; i < model.muscles.size(); ++i) {
     const double stretch = runtime.lengths_m[i] - runtime.rest_lengths_m[i];
     const bool taut = runtime.enabled[i] && stretch > 0.0;

@@ -397,5 +397,57 @@ TEST(World, ResetReplaysTheSameEpisode) {
   EXPECT_EQ(first.muscles[7].rest_length_m, again.muscles[7].rest_length_m);
 }
 
+// The robot as a whole: floating in its symmetric prestressed shape, the fitted
+// orientation is the placement's (any turn), and it does not spin.
+TEST(World, ReadsBackThePlacementOrientationAtRest) {
+  TensegrityModel model = superball();
+  WorldSpec spec;
+  spec.gravity = false;
+  const auto orientation = with_yaw(face_down_orientation(model, 5), 0.7);
+  spec.robots.push_back(RobotPlacement{model, Vec3{1, 2, 3}, orientation});
+  World world(spec);
+  world.advance(0.2);
+  const RobotReading r = world.read(0);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.orientation[i], orientation[i], 1e-6);
+  EXPECT_NEAR(std::hypot(r.angular_velocity_rad_s.x, r.angular_velocity_rad_s.y,
+                         r.angular_velocity_rad_s.z),
+              0.0, 1e-6);
+}
+
+// While the robot flops, the angular velocity (from its angular momentum) is
+// the rate at which the fitted orientation turns: w = 2 dq/dt q*.
+TEST(World, AngularVelocityIsTheRateOfTurnOfTheOrientation) {
+  SettledRobot robot = settled_robot();
+  const int edge = muscle_on_face(robot.model, robot.reading.base_face, true);
+  pull(*robot.world, edge, 0.5);
+  double fastest = 0.0;
+  for (int i = 0; i < 40; ++i) {
+    robot.world->advance(0.1);
+    const RobotReading a = robot.world->read(0);
+    robot.world->advance(0.001);
+    const RobotReading b = robot.world->read(0);
+    const auto& p = a.orientation;
+    auto q = b.orientation;
+    if (p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3] < 0) {
+      for (double& c : q) c = -c;
+    }
+    const double dt = b.time_s - a.time_s;
+    const double d[4] = {(q[0] - p[0]) / dt, (q[1] - p[1]) / dt, (q[2] - p[2]) / dt,
+                         (q[3] - p[3]) / dt};
+    // vector part of 2 d p*, p* = (w, -x, -y, -z)
+    const double wx = 2 * (-d[0] * p[1] + d[1] * p[0] - d[2] * p[3] + d[3] * p[2]);
+    const double wy = 2 * (-d[0] * p[2] + d[1] * p[3] + d[2] * p[0] - d[3] * p[1]);
+    const double wz = 2 * (-d[0] * p[3] - d[1] * p[2] + d[2] * p[1] + d[3] * p[0]);
+    const Vec3& w = a.angular_velocity_rad_s;
+    const double speed = std::hypot(w.x, w.y, w.z);
+    fastest = std::max(fastest, speed);
+    if (speed < 0.2) continue;  // slow turns are dominated by the robot's deformation
+    EXPECT_NEAR(wx, w.x, 0.15 * speed) << "t " << a.time_s;
+    EXPECT_NEAR(wy, w.y, 0.15 * speed) << "t " << a.time_s;
+    EXPECT_NEAR(wz, w.z, 0.15 * speed) << "t " << a.time_s;
+  }
+  EXPECT_GT(fastest, 0.5) << "the flop turns the robot";
+}
+
 }  // namespace
 }  // namespace icosa::sim
