@@ -27,3 +27,10 @@ if(MUJOCO_LIB AND MUJOCO_INCLUDE_DIR)
 else()
   message(STATUS "MuJoCo not found (libmujoco-dev): bench_sim_speed is not built")
 endif()
+
+# Agent-steps per second of rolling-robot POI learning: HELM + D against the flat learner.
+add_executable(bench_coordination_speed coordination_speed.cpp)
+target_link_libraries(bench_coordination_speed PRIVATE icosa::coordination_rolling
+                                                       icosa_bench_report CLI11::CLI11
+                                                       nlohmann_json::nlohmann_json fmt::fmt)
+icosa_strict(bench_coordination_speed)

@@ -3,13 +3,20 @@ add_subdirectory(runtime)
 # Components that ship with icosa, and their registration by name.
 add_library(icosa_components STATIC
   builtin_components.cpp
+  coordinator/helm_coordinator.cpp
+  coordinator/poi_source.cpp
   demo/clock_source.cpp
   demo/demo_commander.cpp
   demo/demo_robot.cpp
   demo/flow_monitor.cpp
+  rolling_world/rolling_world_component.cpp
+  world/robot_ids.cpp
+  world/sim_pacer.cpp
   world/world_component.cpp)
 add_library(icosa::components ALIAS icosa_components)
 target_link_libraries(icosa_components PUBLIC icosa::runtime icosa::sim_geometry icosa::sim_world
+                                              icosa::sim_rolling icosa::coordination_domains
+                                              icosa::coordination_rolling
                                        PRIVATE nlohmann_json::nlohmann_json)
 icosa_strict(icosa_components)
 

@@ -1,9 +1,12 @@
 #include "components/builtin_components.hpp"
 
+#include "components/coordinator/helm_coordinator.hpp"
+#include "components/coordinator/poi_source.hpp"
 #include "components/demo/clock_source.hpp"
 #include "components/demo/demo_commander.hpp"
 #include "components/demo/demo_robot.hpp"
 #include "components/demo/flow_monitor.hpp"
+#include "components/rolling_world/rolling_world_component.hpp"
 #include "components/world/world_component.hpp"
 
 namespace icosa::components {
@@ -17,6 +20,13 @@ void register_builtin_components(runtime::ComponentRegistry& registry) {
   registry.add<WorldComponent>(
       "world", "the Simbody world on DDS: clock, robot and muscle state; muscle commands");
   registry.add<FlowMonitor>("flow_monitor", "counts and reports samples on the robot topics");
+  registry.add<RollingWorldComponent>(
+      "rolling_world",
+      "low-fidelity world of fixed-speed rolling robots: clock, robot state; goals");
+  registry.add<PoiSource>("poi_source", "publishes a mission's points of interest (latched)");
+  registry.add<HelmCoordinator>(
+      "helm_coordinator",
+      "assigns robots to POIs with a learned HELM policy: task assignments, goals");
 }
 
 }  // namespace icosa::components

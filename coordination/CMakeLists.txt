@@ -1,21 +1,17 @@
 # Multi-robot coordination (dissertation chapter 6): plain C++ libraries, no DDS inside.
-# One folder, one library; the components wrap them at the edge.
-# TEMPORARY while the folders are being written in parallel: only existing ones are added.
-foreach(part domains rewards ris learners stateless rolling experiments)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/builtin_experiments.cpp)
-  add_library(icosa_coordination_builtin STATIC builtin_experiments.cpp)
-  add_library(icosa::coordination_builtin ALIAS icosa_coordination_builtin)
-  target_include_directories(icosa_coordination_builtin PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(icosa_coordination_builtin PUBLIC icosa::coordination_experiments)
-  foreach(lib stateless rolling)
-    if(TARGET icosa_coordination_${lib})
-      target_link_libraries(icosa_coordination_builtin PUBLIC icosa::coordination_${lib})
-      target_compile_definitions(icosa_coordination_builtin PRIVATE ICOSA_HAVE_${lib})
-    endif()
-  endforeach()
-  icosa_strict(icosa_coordination_builtin)
-endif()
+# One folder, one library; the components (components/coordinator) wrap them at the edge.
+add_subdirectory(domains)
+add_subdirectory(rewards)
+add_subdirectory(ris)
+add_subdirectory(learners)
+add_subdirectory(stateless)
+add_subdirectory(rolling)
+add_subdirectory(experiments)
+
+# Every experiment kind that ships with icosa, registered by name for `icosa learn`.
+add_library(icosa_coordination_builtin STATIC builtin_experiments.cpp)
+add_library(icosa::coordination_builtin ALIAS icosa_coordination_builtin)
+target_include_directories(icosa_coordination_builtin PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(icosa_coordination_builtin
+  PUBLIC icosa::coordination_experiments icosa::coordination_stateless icosa::coordination_rolling)
+icosa_strict(icosa_coordination_builtin)

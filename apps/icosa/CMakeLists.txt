@@ -1,9 +1,13 @@
 add_executable(icosa
   cli_common.cpp
+  learn_command.cpp
   main.cpp
   node_command.cpp
+  ris_command.cpp
   run_command.cpp
   sim_command.cpp
   topic_commands.cpp)
 target_link_libraries(icosa PRIVATE icosa::components icosa::introspection icosa::sim_world CLI11::CLI11)
+target_link_libraries(icosa PRIVATE icosa::coordination_ris icosa::coordination_experiments)
+target_link_libraries(icosa PRIVATE icosa::coordination_builtin)
 icosa_strict(icosa)

@@ -2,7 +2,9 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/icosa/cli_common.hpp"
+#include "apps/icosa/learn_command.hpp"
 #include "apps/icosa/node_command.hpp"
+#include "apps/icosa/ris_command.hpp"
 #include "apps/icosa/run_command.hpp"
 #include "apps/icosa/sim_command.hpp"
 #include "apps/icosa/topic_commands.hpp"
@@ -18,6 +20,8 @@ int main(int argc, char** argv) {
   icosa::cli::add_run_command(app);
   icosa::cli::add_components_command(app);
   icosa::cli::add_sim_command(app);
+  icosa::cli::add_ris_command(app);
+  icosa::cli::add_learn_command(app);
   icosa::cli::add_topic_commands(app);
   icosa::cli::add_node_commands(app);
   return icosa::cli::parse_and_run(app, argc, argv);

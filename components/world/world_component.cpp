@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "components/runtime/message_time.hpp"
+#include "components/world/robot_ids.hpp"
+#include "components/world/sim_pacer.hpp"
 #include "sim/world/placement.hpp"
 #include "sim/world/world_file.hpp"
 
@@ -22,15 +24,6 @@ sim::WorldSpec default_world_spec() {
   return spec;
 }
 
-namespace {
-
-// Steps between two samples of a stream at `rate_hz`.
-long steps_for_rate(double rate_hz, double step_s) {
-  return std::max(1L, static_cast<long>(std::llround(1.0 / (rate_hz * step_s))));
-}
-
-}  // namespace
-
 WorldComponent::~WorldComponent() = default;
 
 void WorldComponent::on_configure(runtime::Parameters& params) {
@@ -41,29 +34,14 @@ void WorldComponent::on_configure(runtime::Parameters& params) {
   const auto file = params.get<std::string>("world_file", "");
   world_ =
       std::make_unique<sim::World>(file.empty() ? default_world_spec() : sim::load_world(file));
-  robot_ids_ = params.get<std::vector<std::uint32_t>>("robot_ids", {});
-  if (robot_ids_.empty()) {
-    for (std::uint32_t i = 0; i < world_->robot_count(); ++i) robot_ids_.push_back(i);
-  }
-  if (robot_ids_.size() != world_->robot_count()) {
-    params.fields()
-        .child("robot_ids")
-        .fail("gives " + std::to_string(robot_ids_.size()) + " ids for " +
-              std::to_string(world_->robot_count()) + " robots");
-  }
-  for (std::size_t i = 0; i < robot_ids_.size(); ++i) {
-    if (!index_of_.emplace(robot_ids_[i], i).second) {
-      params.fields()
-          .child("robot_ids")
-          .fail("robot id " + std::to_string(robot_ids_[i]) + " listed twice");
-    }
-  }
+  robot_ids_ = read_robot_ids(params, world_->robot_count());
+  index_of_ = index_robot_ids(robot_ids_);
   const double step_s = world_->spec().step_s;
   state_every_steps_ =
       steps_for_rate(params.get_in_range("state_rate_hz", 50.0, 0.1, 1000.0), step_s);
   clock_every_steps_ =
       steps_for_rate(params.get_in_range("clock_rate_hz", 100.0, 0.1, 1000.0), step_s);
-  real_time_factor_ = params.get_in_range("real_time_factor", 1.0, 0.0, 1e6);
+  pacer_ = SimPacer(step_s, params.get_in_range("real_time_factor", 1.0, 0.0, 1e6), kMaxBatchSimS);
   duration_s_ = params.get_in_range("duration_s", 0.0, 0.0, 1e9);
 
   clock_out_ = create_publisher(runtime::topics::clock);
@@ -75,7 +53,7 @@ void WorldComponent::on_configure(runtime::Parameters& params) {
 }
 
 void WorldComponent::on_activate() {
-  last_tick_ = std::chrono::steady_clock::now();
+  pacer_.start();
   if (steps_ == 0) {
     publish_clock();
     publish_states();
@@ -91,18 +69,10 @@ void WorldComponent::on_command(const msg::MuscleCommand& command) {
 }
 
 void WorldComponent::tick() {
-  const auto now = std::chrono::steady_clock::now();
-  const double wall_s = std::chrono::duration<double>(now - last_tick_).count();
-  last_tick_ = now;
   const double step_s = world_->spec().step_s;
-  // Paced: owe sim time in proportion to wall time. Fast: one full batch per tick.
-  owed_sim_s_ = real_time_factor_ > 0.0
-                    ? std::min(owed_sim_s_ + real_time_factor_ * wall_s, kMaxBatchSimS)
-                    : kMaxBatchSimS;
-  while (owed_sim_s_ >= step_s) {
+  for (long due = pacer_.due_steps(); due > 0; --due) {
     if (duration_s_ > 0.0 && world_->time_s() >= duration_s_ - 0.5 * step_s) return;
     step_and_publish();
-    owed_sim_s_ -= step_s;
   }
 }
 
@@ -114,10 +84,7 @@ void WorldComponent::step_and_publish() {
 }
 
 void WorldComponent::publish_clock() {
-  msg::Clock sample;
-  sample.sim_time(runtime::to_message_time(runtime::from_seconds(world_->time_s())));
-  sample.real_time_factor(real_time_factor_);
-  clock_out_.publish(sample);
+  clock_out_.publish(clock_sample(world_->time_s(), pacer_.real_time_factor()));
 }
 
 void WorldComponent::publish_states() {
@@ -130,10 +97,16 @@ void WorldComponent::publish_states() {
     state.body_pose().position_m().x(reading.centre_of_mass_m.x);
     state.body_pose().position_m().y(reading.centre_of_mass_m.y);
     state.body_pose().position_m().z(reading.centre_of_mass_m.z);
-    state.body_pose().orientation().w(1.0);  // a whole-robot orientation is not estimated yet
+    state.body_pose().orientation().w(reading.orientation[0]);
+    state.body_pose().orientation().x(reading.orientation[1]);
+    state.body_pose().orientation().y(reading.orientation[2]);
+    state.body_pose().orientation().z(reading.orientation[3]);
     state.body_velocity().linear_m_s().x(reading.velocity_m_s.x);
     state.body_velocity().linear_m_s().y(reading.velocity_m_s.y);
     state.body_velocity().linear_m_s().z(reading.velocity_m_s.z);
+    state.body_velocity().angular_rad_s().x(reading.angular_velocity_rad_s.x);
+    state.body_velocity().angular_rad_s().y(reading.angular_velocity_rad_s.y);
+    state.body_velocity().angular_rad_s().z(reading.angular_velocity_rad_s.z);
     for (std::size_t n = 0; n < reading.nodes_m.size() && n < 12; ++n) {
       state.rod_end_positions_m()[n].x(reading.nodes_m[n].x);
       state.rod_end_positions_m()[n].y(reading.nodes_m[n].y);

@@ -1,12 +1,12 @@
 #pragma once
 
-#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <vector>
 
 #include "components/runtime/component.hpp"
+#include "components/world/sim_pacer.hpp"
 #include "sim/world/world.hpp"
 
 namespace icosa::components {
@@ -46,11 +46,9 @@ class WorldComponent final : public runtime::Component {
   std::map<std::uint32_t, std::size_t> index_of_;
   long state_every_steps_ = 20;
   long clock_every_steps_ = 10;
-  double real_time_factor_ = 1.0;
   double duration_s_ = 0.0;
   long steps_ = 0;
-  double owed_sim_s_ = 0.0;
-  std::chrono::steady_clock::time_point last_tick_;
+  SimPacer pacer_;
   runtime::Publisher<msg::Clock> clock_out_;
   runtime::Publisher<msg::RobotState> state_out_;
   runtime::Publisher<msg::MuscleState> muscles_out_;

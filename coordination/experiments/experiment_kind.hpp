@@ -6,6 +6,7 @@
 // CSV curves with standard errors, the summary table and the plots.
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -38,6 +39,9 @@ struct RunContext {
   std::string variant;
   int run_index = 0;
   std::uint64_t seed = 0;
+  // The experiment's output folder (--out): where a kind may write files of its own, e.g.
+  // learned policies (write them with config::write_file_atomically; runs run in parallel).
+  std::filesystem::path out_dir;
   std::function<void(double fraction_done)> progress = [](double) {};
 };
 

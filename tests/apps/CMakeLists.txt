@@ -18,3 +18,5 @@ icosa_add_cli_test(test_cli_introspection SOURCES test_cli_introspection.cpp)
 # Looks at /dev/shm, so nothing else may run beside it.
 icosa_add_cli_test(test_cli_shutdown SOURCES test_cli_shutdown.cpp SERIAL)
 icosa_add_cli_test(test_cli_sim SOURCES test_cli_sim.cpp)
+icosa_add_cli_test(test_cli_learn SOURCES test_cli_learn.cpp)
+icosa_add_cli_test(test_cli_ris SOURCES test_cli_ris.cpp)

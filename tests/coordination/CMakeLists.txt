@@ -1,6 +1,7 @@
-# TEMPORARY while the folders are being written in parallel: only existing ones are added.
-foreach(part domains rewards ris learners stateless rolling experiments)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+add_subdirectory(domains)
+add_subdirectory(rewards)
+add_subdirectory(ris)
+add_subdirectory(learners)
+add_subdirectory(stateless)
+add_subdirectory(rolling)
+add_subdirectory(experiments)

@@ -4,6 +4,4 @@ icosa_add_gtest(test_body_orientation SOURCES world/test_body_orientation.cpp LI
 icosa_add_gtest(test_tensegrity_model SOURCES model/test_tensegrity_model.cpp LIBS icosa::sim_model)
 icosa_add_gtest(test_episode SOURCES world/test_episode.cpp LIBS icosa::sim_world)
 icosa_add_gtest(test_terrain SOURCES world/test_terrain.cpp LIBS icosa::sim_world)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rolling/CMakeLists.txt)
-  add_subdirectory(rolling)
-endif()
+add_subdirectory(rolling)

@@ -58,6 +58,10 @@ components:
       EXPECT_EQ(sample.rod_end_in_contact()[n], static_cast<bool>(expected.node_in_contact[n]));
     }
     EXPECT_DOUBLE_EQ(sample.body_pose().position_m().z(), expected.centre_of_mass_m.z);
+    EXPECT_DOUBLE_EQ(sample.body_pose().orientation().w(), expected.orientation[0]);
+    EXPECT_DOUBLE_EQ(sample.body_pose().orientation().z(), expected.orientation[3]);
+    EXPECT_DOUBLE_EQ(sample.body_velocity().angular_rad_s().x(),
+                     expected.angular_velocity_rad_s.x);
     EXPECT_EQ(sample.base_face(), expected.base_face);
   }
 }

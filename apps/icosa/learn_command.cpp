@@ -1,0 +1,125 @@
+#include "apps/icosa/learn_command.hpp"
+
+#include <fmt/core.h>
+#include <signal.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "apps/icosa/cli_common.hpp"
+#include "components/runtime/termination_signal.hpp"
+#include "coordination/builtin_experiments.hpp"
+#include "coordination/experiments/experiment_file.hpp"
+#include "coordination/experiments/experiment_kind.hpp"
+#include "coordination/experiments/experiment_runner.hpp"
+
+namespace icosa::cli {
+namespace {
+
+struct CoordinateOptions {
+  std::string file;
+  std::string out_dir;  // default: runs/<file stem>
+  std::optional<int> runs;
+  std::optional<int> threads;
+  bool fresh = false;
+  bool no_plots = false;
+};
+
+// Exit code of a run stopped by Ctrl-C (the shell's convention for SIGINT).
+constexpr int kExitInterrupted = 128 + SIGINT;
+
+// Turns SIGINT/SIGTERM (blocked in every thread by main()) into a stop request: the runs
+// in progress finish and are saved. A second signal quits at once; every finished run is
+// already on disk.
+class StopOnSignal {
+ public:
+  StopOnSignal()
+      : watcher_([this] {
+          while (!done_.load()) {
+            if (runtime::wait_for_termination(0.1) == 0) continue;
+            if (!stop_.exchange(true)) {
+              fmt::print(stderr,
+                         "\nicosa: stopping after the runs in progress (Ctrl-C again quits at "
+                         "once; finished runs are kept)\n");
+            } else {
+              fmt::print(stderr, "\nicosa: quitting; rerun the same command to resume\n");
+              std::fflush(stderr);
+              std::_Exit(kExitInterrupted);
+            }
+          }
+        }) {}
+  ~StopOnSignal() {
+    done_.store(true);
+    watcher_.join();
+  }
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+  const std::atomic<bool>* flag() const { return &stop_; }
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::atomic<bool> done_{false};
+  std::thread watcher_;
+};
+
+int run_coordinate(const CoordinateOptions& options) {
+  const coordination::ExperimentFile file = coordination::load_experiment_file(options.file);
+  const auto kind = coordination::make_experiment_kind(file.kind, file.params);
+  coordination::RunnerOptions runner;
+  runner.out_dir = options.out_dir.empty() ? std::filesystem::path("runs") / file.path.stem()
+                                           : std::filesystem::path(options.out_dir);
+  runner.runs = options.runs;
+  runner.threads = options.threads;
+  runner.fresh = options.fresh;
+  runner.plots = !options.no_plots;
+  const StopOnSignal stop;
+  runner.stop = stop.flag();
+  const coordination::RunnerReport report = coordination::run_experiment(file, *kind, runner);
+  return report.interrupted ? kExitInterrupted : kExitOk;
+}
+
+std::string known_kinds() {
+  std::string names;
+  for (const auto& name : coordination::experiment_kind_names()) {
+    names += (names.empty() ? "" : ", ") + name;
+  }
+  return names.empty() ? "(none built in yet)" : names;
+}
+
+}  // namespace
+
+void add_learn_command(CLI::App& app) {
+  coordination::register_coordination_experiments();
+  CLI::App* learn = app.add_subcommand("learn", "Learning experiments (see docs/coordination.md)");
+
+  auto options = std::make_shared<CoordinateOptions>();
+  CLI::App* coordinate = learn->add_subcommand(
+      "coordinate",
+      "Run a coordination experiment file: every variant's statistical runs in parallel "
+      "(resumable), then curves.csv with standard errors, summary.csv/json, a summary table "
+      "and gnuplot figures");
+  coordinate->footer("Experiment kinds: " + known_kinds() +
+                     "\nExamples: config/experiments/*.yaml. Ctrl-C stops after the runs in "
+                     "progress; the same command resumes.");
+  coordinate->add_option("file", options->file, "experiment YAML file (config/experiments/)")
+      ->required();
+  coordinate->add_option("--out", options->out_dir,
+                         "output folder (default: runs/<file stem>); finished runs there are "
+                         "reused");
+  coordinate
+      ->add_option("--runs", options->runs, "statistical runs per variant (default: the file's)")
+      ->check(CLI::PositiveNumber);
+  coordinate
+      ->add_option("--threads", options->threads,
+                   "worker threads, 0 = all cores (default: the file's)")
+      ->check(CLI::NonNegativeNumber);
+  coordinate->add_flag("--fresh", options->fresh,
+                       "discard the finished runs in the output folder and start over");
+  coordinate->add_flag("--no-plots", options->no_plots, "write the CSV files only, no figures");
+  coordinate->callback([options] { run_subcommand([&] { return run_coordinate(*options); }); });
+}
+
+}  // namespace icosa::cli

@@ -1,0 +1,276 @@
+#include "apps/icosa/ris_command.hpp"
+
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "apps/icosa/cli_common.hpp"
+#include "coordination/domains/poi_layout.hpp"
+#include "coordination/experiments/gnuplot_plot.hpp"
+#include "coordination/rewards/reward_kind.hpp"
+#include "coordination/ris/bar_ris.hpp"
+#include "coordination/ris/poi_ris.hpp"
+#include "sim/config/atomic_file.hpp"
+#include "sim/config/config_error.hpp"
+
+namespace icosa::cli {
+namespace {
+
+namespace co = icosa::coordination;
+
+co::RewardKind reward_from(const std::string& name) {
+  try {
+    return co::reward_kind_from_string(name);
+  } catch (const std::invalid_argument& error) {
+    throw config::ConfigError(std::string("--reward: ") + error.what());
+  }
+}
+
+// ---- icosa ris bar ---------------------------------------------------------------------
+
+struct BarOptions {
+  std::size_t days = 7;
+  double capacity = 4.0;
+  std::string reward = "D";
+  std::string out_dir;
+};
+
+std::vector<std::string> day_labels(std::size_t days) {
+  if (days == 7) return {"M", "T", "W", "Th", "F", "S", "Su"};
+  std::vector<std::string> labels;
+  for (std::size_t d = 0; d < days; ++d) labels.push_back("d" + std::to_string(d + 1));
+  return labels;
+}
+
+int run_bar(const BarOptions& options) {
+  if (options.days < 1) throw config::ConfigError("--days: must be at least 1");
+  const co::RewardKind reward = reward_from(options.reward);
+  const co::BarProblem bar(options.capacity, options.days);
+  const co::RisTable table = co::make_bar_ris(bar, reward);
+  table.discover_all();
+  const auto labels = day_labels(options.days);
+  fmt::print("RIS of the bar problem, reward {}, capacity {}, {} days ({} effect evaluations)\n",
+             options.reward, options.capacity, options.days, table.evaluations());
+  fmt::print("row: agent A's day, column: agent B's day; + = B is in A's RIS\n");
+  std::string header = fmt::format("{:<3}", "");
+  for (const auto& label : labels) header += fmt::format(" {:>2}", label);
+  fmt::print("{}\n", header);
+  std::ostringstream csv;
+  csv << "day";
+  for (const auto& label : labels) csv << "," << label;
+  csv << "\n";
+  nlohmann::ordered_json json;
+  json["problem"] = "bar";
+  json["reward"] = options.reward;
+  json["capacity"] = options.capacity;
+  json["days"] = labels;
+  double fraction = 0.0;
+  for (std::size_t a = 0; a < options.days; ++a) {
+    std::string row = fmt::format("{:<3}", labels[a]);
+    csv << labels[a];
+    std::vector<bool> matrix_row;
+    std::vector<std::string> members;
+    for (std::size_t b = 0; b < options.days; ++b) {
+      const bool in = table.contains(a, b);
+      row += fmt::format(" {:>2}", in ? "+" : "-");
+      csv << "," << (in ? "+" : "-");
+      matrix_row.push_back(in);
+      if (in) members.push_back(labels[b]);
+    }
+    csv << "\n";
+    fmt::print("{}\n", row);
+    json["matrix"].push_back(matrix_row);
+    json["ris"][labels[a]] = members;
+    fraction += table.of(a).fraction() / static_cast<double>(options.days);
+  }
+  json["information_fraction"] = fraction;
+  fmt::print("mean information fraction |RIS| / |L|: {:.3f}\n", fraction);
+  if (!options.out_dir.empty()) {
+    const std::filesystem::path out(options.out_dir);
+    config::write_file_atomically(out / "bar_ris.csv", csv.str());
+    config::write_file_atomically(out / "bar_ris.json", json.dump(2) + "\n");
+    fmt::print("wrote {} and {}\n", (out / "bar_ris.csv").string(),
+               (out / "bar_ris.json").string());
+  }
+  return kExitOk;
+}
+
+// ---- icosa ris multirobot --------------------------------------------------------------
+
+struct MultirobotOptions {
+  std::vector<std::string> layouts;
+  std::size_t pois = 20;
+  double size = 60.0;
+  double beta = 8.0;
+  double cell = 1.0;
+  std::uint64_t seed = 1;
+  std::string reward = "D";
+  std::optional<double> agent_x, agent_y;
+  std::string out_dir;
+  bool no_plot = false;
+};
+
+std::string plot_script(const std::string& layout, const MultirobotOptions& options, co::Vec2 agent,
+                        double fraction) {
+  const std::string stem = "ris_" + layout;
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 800,800\n"
+     << "set output '" << stem << ".png'\n"
+     << "set datafile separator ','\n"
+     << "set title "
+     << co::gnuplot_string(
+            fmt::format("RIS ({}) of an agent at ({:.1f}, {:.1f}), layout {}: {:.1f} % of the "
+                        "field",
+                        options.reward, agent.x, agent.y, layout, 100.0 * fraction))
+     << "\n"
+     << "set size square\n"
+     << "set xrange [0:" << options.size << "]\nset yrange [0:" << options.size << "]\n"
+     << "set key outside bottom center horizontal\n"
+     << "half = " << options.cell / 2.0 << "\n"
+     << "plot '" << stem << "_cells.csv' skip 1 using 1:2:($1-half):($1+half):($2-half):($2+half) "
+     << "with boxxyerror fillstyle solid 0.35 noborder linecolor rgb '#9b59b6' title 'RIS', \\\n"
+     << "     '" << stem << "_pois.csv' skip 1 using 2:($5==1 ? $3 : 1/0) with points pt 7 ps 1.5 "
+     << "lc rgb 'black' title 'POI in the RIS', \\\n"
+     << "     '" << stem << "_pois.csv' skip 1 using 2:($5==0 ? $3 : 1/0) with points pt 7 ps 1.5 "
+     << "lc rgb 'red' title 'POI outside the RIS', \\\n"
+     << "     '-' using 1:2 with points pt 2 ps 3 lw 3 lc rgb 'blue' title 'agent'\n"
+     << agent.x << "," << agent.y << "\ne\n";
+  return gp.str();
+}
+
+int run_multirobot(MultirobotOptions options) {
+  if (options.out_dir.empty()) throw config::ConfigError("--out: needs an output folder");
+  const co::RewardKind reward = reward_from(options.reward);
+  if (options.layouts.empty())
+    options.layouts = {"corners", "one_corner", "uniform", "concentrated"};
+  std::optional<std::filesystem::path> gnuplot;
+  if (!options.no_plot) {
+    gnuplot = co::find_gnuplot();
+    if (!gnuplot) {
+      throw config::ConfigError(
+          "gnuplot not found on PATH: install gnuplot-nox, or pass --no-plot");
+    }
+  }
+  const std::filesystem::path out(options.out_dir);
+  const co::Vec2 agent{options.agent_x.value_or(options.size / 2.0),
+                       options.agent_y.value_or(options.size / 2.0)};
+  if (agent.x < 0 || agent.x > options.size || agent.y < 0 || agent.y > options.size) {
+    throw config::ConfigError("--agent-x/--agent-y: the agent must stand inside the field");
+  }
+  for (const std::string& name : options.layouts) {
+    co::PoiLayout layout;
+    try {
+      layout = co::poi_layout_from_string(name);
+    } catch (const std::invalid_argument& error) {
+      throw config::ConfigError(std::string("--layout: ") + error.what());
+    }
+    const co::PoiField field(
+        co::make_poi_layout(layout, options.pois, options.size, options.size, options.seed),
+        options.beta);
+    const co::CellGrid grid(options.size, options.size, options.cell);
+    const co::RisTable table = co::make_poi_ris(field, grid, {reward, 1});
+    const std::size_t loc1 = grid.cell_of(agent);
+    const co::InformationMask& ris = table.of(loc1);
+    const std::string stem = "ris_" + name;
+    nlohmann::ordered_json json;
+    json["layout"] = name;
+    json["reward"] = options.reward;
+    json["seed"] = options.seed;
+    json["size"] = options.size;
+    json["beta"] = options.beta;
+    json["cell_size"] = options.cell;
+    json["agent"] = {{"x", agent.x}, {"y", agent.y}, {"cell", loc1}};
+    json["locations"] = grid.size();
+    json["ris_cells"] = ris.visible_count();
+    json["information_fraction"] = ris.fraction();
+    json["effect_evaluations"] = table.evaluations();
+    std::ostringstream pois_csv, cells_csv;
+    pois_csv << "poi,x,y,value,in_ris\n";
+    cells_csv << "x,y\n";
+    std::size_t inside = 0;
+    for (std::size_t p = 0; p < field.pois().size(); ++p) {
+      const co::Poi& poi = field.pois()[p];
+      const bool in = ris.visible(grid.cell_of(poi.position));
+      inside += in ? 1 : 0;
+      pois_csv << fmt::format("{},{:.6f},{:.6f},{},{}\n", p, poi.position.x, poi.position.y,
+                              poi.value, in ? 1 : 0);
+      json["pois"].push_back(
+          {{"x", poi.position.x}, {"y", poi.position.y}, {"value", poi.value}, {"in_ris", in}});
+    }
+    for (const std::size_t cell : ris.visible_locations()) {
+      const co::Vec2 c = grid.centre(cell);
+      cells_csv << fmt::format("{:.6f},{:.6f}\n", c.x, c.y);
+      json["ris_centres"].push_back({c.x, c.y});
+    }
+    config::write_file_atomically(out / (stem + ".json"), json.dump(2) + "\n");
+    config::write_file_atomically(out / (stem + "_pois.csv"), pois_csv.str());
+    config::write_file_atomically(out / (stem + "_cells.csv"), cells_csv.str());
+    fmt::print("{:<13} RIS {:>5} of {} cells ({:5.1f} %), {} of {} POIs inside\n", name,
+               ris.visible_count(), grid.size(), 100.0 * ris.fraction(), inside,
+               field.pois().size());
+    if (gnuplot) {
+      const co::PlotFiles files{out / (stem + "_cells.csv"), out / (stem + ".gp"),
+                                out / (stem + ".png")};
+      config::write_file_atomically(files.script,
+                                    plot_script(name, options, agent, ris.fraction()));
+      const std::string problem = co::run_gnuplot(*gnuplot, files);
+      if (!problem.empty())
+        throw std::runtime_error("gnuplot failed on " + files.script.string() + ": " + problem);
+    }
+  }
+  fmt::print("wrote {}\n", out.string());
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_ris_command(CLI::App& app) {
+  CLI::App* ris = app.add_subcommand(
+      "ris", "Discover Reward Interaction Spaces (Algorithm 4): Table 6.1, Figure 6.4");
+
+  auto bar = std::make_shared<BarOptions>();
+  CLI::App* bar_command =
+      ris->add_subcommand("bar", "The RIS of every day of the bar problem (Table 6.1)");
+  bar_command->add_option("--days", bar->days, "days in a week")
+      ->capture_default_str()
+      ->check(positive());
+  bar_command->add_option("--capacity", bar->capacity, "bar capacity c in f(x) = x e^(-x/c)")
+      ->capture_default_str()
+      ->check(positive());
+  bar_command->add_option("--reward", bar->reward, "reward whose RIS is found: D, G or L")
+      ->capture_default_str();
+  bar_command->add_option("--out", bar->out_dir, "also write bar_ris.csv and bar_ris.json here");
+  bar_command->callback([bar] { run_subcommand([&] { return run_bar(*bar); }); });
+
+  auto multi = std::make_shared<MultirobotOptions>();
+  CLI::App* multi_command = ris->add_subcommand(
+      "multirobot",
+      "The RIS of an agent in the POI field for given layouts: JSON, CSV and a PNG (Fig. 6.4)");
+  multi_command->add_option("--layout", multi->layouts,
+                            "corners, one_corner, uniform or concentrated (repeatable; default: "
+                            "all four)");
+  multi_command->add_option("--pois", multi->pois, "POI count")
+      ->capture_default_str()
+      ->check(positive());
+  multi_command->add_option("--size", multi->size, "field side W (the field is W x W)")
+      ->capture_default_str()
+      ->check(positive());
+  multi_command->add_option("--beta", multi->beta, "observation distance beta (eq. 6.1)")
+      ->capture_default_str()
+      ->check(positive());
+  multi_command->add_option("--cell", multi->cell, "location cell size")
+      ->capture_default_str()
+      ->check(positive());
+  multi_command->add_option("--seed", multi->seed, "layout seed")->capture_default_str();
+  multi_command->add_option("--reward", multi->reward, "reward whose RIS is found: D, G or L")
+      ->capture_default_str();
+  multi_command->add_option("--agent-x", multi->agent_x, "agent x (default: the centre)");
+  multi_command->add_option("--agent-y", multi->agent_y, "agent y (default: the centre)");
+  multi_command->add_option("--out", multi->out_dir, "output folder (required)");
+  multi_command->add_flag("--no-plot", multi->no_plot, "write JSON and CSV only, no gnuplot PNG");
+  multi_command->callback([multi] { run_subcommand([&] { return run_multirobot(*multi); }); });
+}
+
+}  // namespace icosa::cli

@@ -1,0 +1,174 @@
+// Learning speed of the rolling-robot POI domain (section 6.2.2) in agent-steps per second
+// (one robot's state, action choice, move and SARSA update): HELM with task-specific D on the
+// 24 robots / 24 POIs concentrated setting of config/experiments/table6_2/concentrated_24x24.yaml,
+// against the flat quadrant-state learner with D on the same setting as the baseline. Rounds
+// alternate the two learners so that machine noise hits both alike; one thread.
+// Results and method: docs/benchmarks.md.
+
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "bench/bench_report.hpp"
+#include "coordination/rolling/rolling_learning.hpp"
+#include "sim/config/atomic_file.hpp"
+#include "sim/config/config_error.hpp"
+
+namespace icosa::bench {
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+using coordination::RollingPoiSpec;
+
+struct Options {
+  int episodes = 20;  // learning episodes per round and learner
+  int rounds = 5;
+  int warmup = 5;  // unmeasured learning episodes per learner before the first round
+  std::string out;
+};
+
+RollingPoiSpec bench_spec() {
+  RollingPoiSpec spec;  // as config/experiments/table6_2/concentrated_24x24.yaml
+  spec.width = spec.height = 200.0;
+  spec.robots = 24;
+  spec.pois = 24;
+  spec.layout = coordination::PoiLayout::concentrated;
+  spec.beta = 10.0;
+  spec.density_radius = 10.0;
+  return spec;
+}
+
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Learner {
+  std::string name;
+  coordination::RollingTeam team;
+  std::mt19937_64 rng;
+  std::vector<double> rates;  // agent-steps per second, one per round
+};
+
+int run(const Options& options) {
+  if (const auto folder = std::filesystem::path(options.out).parent_path();
+      !options.out.empty() && !folder.empty() && !std::filesystem::is_directory(folder)) {
+    throw config::ConfigError("--out " + options.out + ": folder " + folder.string() +
+                              " does not exist");
+  }
+  const RollingPoiSpec spec = bench_spec();
+  coordination::RollingPoiDomain domain(spec, coordination::make_rolling_pois(spec, 1));
+  const coordination::SarsaParams sarsa{0.02, 0.95, 0.1, 0.0};
+  std::vector<Learner> learners;
+  learners.push_back(
+      {"helm-D",
+       coordination::RollingTeam(spec, coordination::rolling_variant_from_string("helm-D"), sarsa),
+       std::mt19937_64(1),
+       {}});
+  coordination::SarsaParams flat = sarsa;
+  flat.alpha = 0.1;
+  learners.push_back(
+      {"flat-D",
+       coordination::RollingTeam(spec, coordination::rolling_variant_from_string("flat-D"), flat),
+       std::mt19937_64(2),
+       {}});
+  const double steps_per_episode = static_cast<double>(spec.steps * spec.robots);
+  fmt::print(stderr, "[bench] {} robots, {} POIs, {} x {} m, {} steps per episode\n", spec.robots,
+             spec.pois, spec.width, spec.height, spec.steps);
+  for (auto& l : learners) {
+    for (int e = 0; e < options.warmup; ++e) l.team.episode(domain, l.rng, true);
+  }
+  const auto started = SteadyClock::now();
+  for (int round = 0; round < options.rounds; ++round) {
+    // Alternate which learner goes first.
+    for (std::size_t k = 0; k < learners.size(); ++k) {
+      Learner& l = learners[(k + static_cast<std::size_t>(round)) % learners.size()];
+      const auto t0 = SteadyClock::now();
+      for (int e = 0; e < options.episodes; ++e) l.team.episode(domain, l.rng, true);
+      const double s = std::chrono::duration<double>(SteadyClock::now() - t0).count();
+      l.rates.push_back(steps_per_episode * options.episodes / s);
+    }
+    fmt::print(stderr, "[bench] round {}/{}: helm-D {:.3g}, flat-D {:.3g} agent-steps/s\n",
+               round + 1, options.rounds, learners[0].rates.back(), learners[1].rates.back());
+  }
+  const double measure_s = std::chrono::duration<double>(SteadyClock::now() - started).count();
+
+  nlohmann::json results = nlohmann::json::object();
+  fmt::print("Rolling POI learning, 24 robots / 24 POIs concentrated, one thread\n");
+  fmt::print("{:<8} {:>16} {:>12} {:>12}\n", "learner", "agent_steps_s", "min", "max");
+  for (const auto& l : learners) {
+    const double med = median_of(l.rates);
+    fmt::print("{:<8} {:>16.4g} {:>12.4g} {:>12.4g}\n", l.name, med,
+               *std::min_element(l.rates.begin(), l.rates.end()),
+               *std::max_element(l.rates.begin(), l.rates.end()));
+    results[l.name] = {{"agent_steps_per_s_median", med}, {"per_round", l.rates}};
+  }
+  const double ratio = median_of(learners[0].rates) / median_of(learners[1].rates);
+  fmt::print("ratio helm-D / flat-D (agent-steps/s, medians): {:.3f}\n", ratio);
+  results["ratio_helm_over_flat"] = ratio;
+  fmt::print(stderr, "[bench] measured in {:.1f} s\n", measure_s);
+
+  if (!options.out.empty()) {
+    const nlohmann::json json = {
+        {"benchmark", "coordination_speed"},
+        {"date", utc_now()},
+        {"host", host_name()},
+        {"hardware_threads", std::thread::hardware_concurrency()},
+        {"config",
+         {{"robots", spec.robots},
+          {"pois", spec.pois},
+          {"layout", "concentrated"},
+          {"width_m", spec.width},
+          {"height_m", spec.height},
+          {"steps_per_episode", spec.steps},
+          {"episodes_per_round", options.episodes},
+          {"rounds", options.rounds},
+          {"warmup_episodes", options.warmup}}},
+        {"measure_s", measure_s},
+        {"results", results},
+    };
+    config::write_file_atomically(options.out, json.dump(2) + "\n");
+    fmt::print(stderr, "[bench] wrote {}\n", options.out);
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace icosa::bench
+
+int main(int argc, char** argv) {
+  using namespace icosa::bench;
+  Options options;
+  CLI::App app{
+      "Learning speed in agent-steps per second of HELM with task-specific difference rewards "
+      "against the flat quadrant-state learner (the baseline), 24 robots and 24 POIs, one "
+      "thread."};
+  app.add_option("--episodes", options.episodes, "Learning episodes per round and learner")
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()))
+      ->capture_default_str();
+  app.add_option("--rounds", options.rounds, "Measured rounds (learners alternate)")
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()))
+      ->capture_default_str();
+  app.add_option("--warmup", options.warmup, "Unmeasured learning episodes per learner")
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()))
+      ->capture_default_str();
+  app.add_option("--out", options.out, "Write the results as JSON to this file");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(options);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "bench_coordination_speed: {}\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "components/runtime/component.hpp"
+#include "coordination/domains/poi_field.hpp"
+#include "coordination/rolling/helm_policy.hpp"
+#include "sim/rolling/rolling_world.hpp"
+
+namespace icosa::components {
+
+// The HELM coordinator on DDS (dissertation section 6.2): at every decision
+// period of sim time it picks each robot's POI with a learned
+// coordination::HelmPolicy (the task whose low-level state has the highest
+// max_a Q) and publishes one task_assignment and one goal (the POI's
+// position) per robot. Robots are given to the policy ordered by robot_id,
+// each as its body position and heading (yaw of the body orientation).
+//
+// Decisions are taken at sim times 0, T, 2T, ... read from the robot_state
+// stamps, so they follow the world however the container's clock runs. With
+// robot_ids set, the decision for time t is taken once every listed robot
+// has a state stamped at or after t; without it, on the newest complete
+// round of states stamped at or after t (complete once a newer state
+// arrives), for every robot seen so far. Nothing is decided before the
+// poi_set (latched) has arrived. Assignments and goals are stamped t.
+//
+// Parameters: policy_file (required; `icosa learn coordinate` writes one),
+// decision_period_s 5, goal_tolerance_m 1, robot_ids (default: every robot
+// seen on robot_state).
+class HelmCoordinator final : public runtime::Component {
+ public:
+  using Component::Component;
+  ~HelmCoordinator() override;
+
+  // Decisions taken so far (read after shutdown, or from callbacks).
+  long decisions() const { return decisions_; }
+
+ private:
+  struct Robot {
+    sim::rolling::RollingRobot pose;
+    double stamp_s = -1.0;
+  };
+
+  void on_configure(runtime::Parameters& params) override;
+  void on_state(const msg::RobotState& state);
+  void on_pois(const msg::PoiSet& pois);
+  bool due(double stamp_s) const;
+  void decide(double time_s);
+
+  std::unique_ptr<coordination::HelmPolicy> policy_;
+  double period_s_ = 5.0;
+  double tolerance_m_ = 1.0;
+  std::vector<std::uint32_t> listed_ids_;
+  std::map<std::uint32_t, Robot> robots_;
+  std::vector<coordination::Poi> pois_;
+  std::vector<std::int32_t> poi_ids_;
+  bool have_pois_ = false;
+  double next_decision_s_ = 0.0;
+  double newest_stamp_s_ = -1.0;
+  long decisions_ = 0;
+  std::vector<sim::rolling::RollingRobot> scratch_robots_;
+  runtime::Publisher<msg::TaskAssignment> assignments_out_;
+  runtime::Publisher<msg::Goal> goals_out_;
+};
+
+// The heading (yaw about z) of a body orientation.
+double heading_of(const msg::Quaternion& q);
+
+}  // namespace icosa::components

@@ -1,0 +1,200 @@
+#include "components/rolling_world/rolling_world_component.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include "components/runtime/message_time.hpp"
+#include "components/world/robot_ids.hpp"
+
+namespace icosa::components {
+namespace {
+
+constexpr double kTickPeriodS = 0.005;  // wall time between stepping batches
+// Sim time per batch: 50 ms as in the Simbody world, but at least 20 steps,
+// so a fast (real_time_factor 0) run of this cheap world is not tick-bound.
+constexpr double kMinBatchSimS = 0.05;
+constexpr long kMinBatchSteps = 20;
+
+}  // namespace
+
+sim::rolling::RollingWorldSpec read_rolling_world_spec(runtime::Parameters& params) {
+  sim::rolling::RollingWorldSpec spec;
+  spec.width_m = params.get_in_range("width_m", 50.0, 1e-3, 1e6);
+  spec.height_m = params.get_in_range("height_m", 50.0, 1e-3, 1e6);
+  spec.speed_m_s = params.get_in_range("speed_m_s", 1.0, 0.0, 1e3);
+  spec.max_turn_rad = params.get_in_range("max_turn_rad", 0.1, 0.0, std::numbers::pi);
+  spec.step_s = params.get_in_range("step_s", 0.1, 1e-4, 100.0);
+
+  const auto ids = params.get<std::vector<std::uint32_t>>("robot_ids", {});
+  const int count = params.get<int>("robot_count", ids.empty() ? 4 : static_cast<int>(ids.size()));
+  if (count < 0 || count > 10000) {
+    params.fields().child("robot_count").fail("must lie in [0, 10000]");
+  }
+  const auto placement = params.get<std::string>("placement", "centre");
+  const double spread = params.get_in_range("spread_m", 2.0, 0.0, 1e6);
+  const auto seed = params.get<std::int64_t>("seed", 1);
+  const auto positions = params.get<std::vector<double>>("start_positions_m", {});
+  const auto headings = params.get<std::vector<double>>("start_headings_rad", {});
+  const double cx = 0.5 * spec.width_m;
+  const double cy = 0.5 * spec.height_m;
+
+  if (placement == "centre" || placement == "center") {
+    for (int i = 0; i < count; ++i) {
+      const double a = 2.0 * std::numbers::pi * i / count;
+      sim::rolling::RollingRobot robot{cx + spread * std::cos(a), cy + spread * std::sin(a),
+                                       sim::rolling::wrap_angle(a)};
+      if (robot.x_m < 0 || robot.x_m > spec.width_m || robot.y_m < 0 || robot.y_m > spec.height_m) {
+        params.fields().child("spread_m").fail("puts robots outside the field");
+      }
+      spec.robots.push_back(robot);
+    }
+  } else if (placement == "random") {
+    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+    std::uniform_real_distribution<double> x(0.0, spec.width_m), y(0.0, spec.height_m);
+    std::uniform_real_distribution<double> heading(-std::numbers::pi, std::numbers::pi);
+    for (int i = 0; i < count; ++i) {
+      const double px = x(rng);
+      const double py = y(rng);
+      spec.robots.push_back(sim::rolling::RollingRobot{px, py, heading(rng)});
+    }
+  } else if (placement == "explicit") {
+    const auto field = params.fields().child("start_positions_m");
+    if (positions.size() != 2 * static_cast<std::size_t>(count)) {
+      field.fail("gives " + std::to_string(positions.size()) + " numbers; " +
+                 std::to_string(count) + " robots need " + std::to_string(2 * count) +
+                 " (x0, y0, x1, y1, ...)");
+    }
+    if (!headings.empty() && headings.size() != static_cast<std::size_t>(count)) {
+      params.fields().child("start_headings_rad").fail("needs one heading per robot");
+    }
+    for (int i = 0; i < count; ++i) {
+      const double px = positions[2 * i];
+      const double py = positions[2 * i + 1];
+      if (px < 0 || px > spec.width_m || py < 0 || py > spec.height_m) {
+        field.fail("robot " + std::to_string(i) + " at (" + std::to_string(px) + ", " +
+                   std::to_string(py) + ") is outside the field");
+      }
+      spec.robots.push_back(
+          sim::rolling::RollingRobot{px, py, headings.empty() ? 0.0 : headings[i]});
+    }
+  } else {
+    params.fields()
+        .child("placement")
+        .fail("unknown placement '" + placement + "' (known: centre, random, explicit)");
+  }
+  if (placement != "explicit" && (!positions.empty() || !headings.empty())) {
+    params.fields()
+        .child(positions.empty() ? "start_headings_rad" : "start_positions_m")
+        .fail("is only read with placement: explicit");
+  }
+  return spec;
+}
+
+RollingWorldComponent::~RollingWorldComponent() = default;
+
+void RollingWorldComponent::on_configure(runtime::Parameters& params) {
+  if (clock().is_sim()) {
+    throw config::ConfigError("component '" + name() +
+                              "' drives the simulation; host it in a container with clock: wall");
+  }
+  world_ = std::make_unique<sim::rolling::RollingWorld>(read_rolling_world_spec(params));
+  robot_ids_ = read_robot_ids(params, world_->size());
+  index_of_ = index_robot_ids(robot_ids_);
+  goals_.assign(world_->size(), Goal{});
+  previous_heading_.resize(world_->size());
+  const auto idle = params.get<std::string>("idle", "stop");
+  if (idle != "stop" && idle != "roll") {
+    params.fields().child("idle").fail("must be 'stop' or 'roll', not '" + idle + "'");
+  }
+  roll_when_idle_ = idle == "roll";
+  for (std::size_t i = 0; i < world_->size(); ++i) world_->stop(i, !roll_when_idle_);
+
+  const double step_s = world_->spec().step_s;
+  state_every_steps_ =
+      steps_for_rate(params.get_in_range("state_rate_hz", 10.0, 1e-3, 1e4), step_s);
+  clock_every_steps_ =
+      steps_for_rate(params.get_in_range("clock_rate_hz", 10.0, 1e-3, 1e4), step_s);
+  pacer_ = SimPacer(step_s, params.get_in_range("real_time_factor", 1.0, 0.0, 1e6),
+                    std::max(kMinBatchSimS, kMinBatchSteps * step_s));
+  duration_s_ = params.get_in_range("duration_s", 0.0, 0.0, 1e9);
+
+  clock_out_ = create_publisher(runtime::topics::clock);
+  state_out_ = create_publisher(runtime::topics::robot_state);
+  create_subscription(runtime::topics::goal, [this](const msg::Goal& goal) { on_goal(goal); });
+  create_timer(runtime::from_seconds(kTickPeriodS), [this] { tick(); });
+}
+
+void RollingWorldComponent::on_activate() {
+  pacer_.start();
+  if (steps_ == 0) {
+    for (std::size_t i = 0; i < world_->size(); ++i) {
+      previous_heading_[i] = world_->robots()[i].heading_rad;
+    }
+    clock_out_.publish(clock_sample(world_->time_s(), pacer_.real_time_factor()));
+    publish_states();
+  }
+}
+
+void RollingWorldComponent::on_goal(const msg::Goal& goal) {
+  const auto found = index_of_.find(goal.robot_id());
+  if (found == index_of_.end()) return;  // a robot of another world (or a real one)
+  goals_[found->second] =
+      Goal{true, goal.target_m().x(), goal.target_m().y(), std::max(0.0, goal.tolerance_m())};
+}
+
+void RollingWorldComponent::tick() {
+  const double step_s = world_->spec().step_s;
+  for (long due = pacer_.due_steps(); due > 0; --due) {
+    if (duration_s_ > 0.0 && world_->time_s() >= duration_s_ - 0.5 * step_s) return;
+    step_and_publish();
+  }
+}
+
+void RollingWorldComponent::step_and_publish() {
+  const auto robots = world_->robots();
+  for (std::size_t i = 0; i < world_->size(); ++i) {
+    previous_heading_[i] = robots[i].heading_rad;
+    const Goal& goal = goals_[i];
+    if (!goal.set) continue;
+    const bool arrived =
+        std::hypot(goal.x_m - robots[i].x_m, goal.y_m - robots[i].y_m) <= goal.tolerance_m;
+    world_->stop(i, arrived);
+    if (!arrived) world_->steer_toward(i, goal.x_m, goal.y_m);
+  }
+  world_->step();
+  ++steps_;
+  if (steps_ % clock_every_steps_ == 0) {
+    clock_out_.publish(clock_sample(world_->time_s(), pacer_.real_time_factor()));
+  }
+  if (steps_ % state_every_steps_ == 0) publish_states();
+}
+
+void RollingWorldComponent::publish_states() {
+  const msg::Time stamp = runtime::to_message_time(runtime::from_seconds(world_->time_s()));
+  const double step_s = world_->spec().step_s;
+  const auto robots = world_->robots();
+  msg::RobotState state;  // rod ends, contacts and forces stay zero: no rods are simulated
+  state.base_face(-1);
+  state.stamp(stamp);
+  for (std::size_t r = 0; r < world_->size(); ++r) {
+    const sim::rolling::RollingRobot& robot = robots[r];
+    state.robot_id(robot_ids_[r]);
+    state.body_pose().position_m().x(robot.x_m);
+    state.body_pose().position_m().y(robot.y_m);
+    state.body_pose().position_m().z(kRollingRobotRadiusM);
+    state.body_pose().orientation().w(std::cos(0.5 * robot.heading_rad));
+    state.body_pose().orientation().x(0.0);
+    state.body_pose().orientation().y(0.0);
+    state.body_pose().orientation().z(std::sin(0.5 * robot.heading_rad));
+    state.body_velocity().linear_m_s().x(world_->velocity_x_m_s(r));
+    state.body_velocity().linear_m_s().y(world_->velocity_y_m_s(r));
+    const double turned =
+        steps_ == 0 ? 0.0 : sim::rolling::wrap_angle(robot.heading_rad - previous_heading_[r]);
+    state.body_velocity().angular_rad_s().z(turned / step_s);
+    state_out_.publish(state);
+  }
+}
+
+}  // namespace icosa::components

@@ -1,0 +1,77 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "components/runtime/component.hpp"
+#include "components/world/sim_pacer.hpp"
+#include "sim/rolling/rolling_world.hpp"
+
+namespace icosa::components {
+
+// Height of a rolling robot's centre [m]: SUPERball's radius.
+inline constexpr double kRollingRobotRadiusM = 0.75;
+
+// The robots a `rolling_world` component starts with, from its parameters
+// (read by the component; exposed so tests can build the same world).
+//
+// Parameters: robot_count 4 (default: the length of robot_ids when given),
+// width_m 50, height_m 50, speed_m_s 1, max_turn_rad 0.1, step_s 0.1,
+// placement "centre" | "random" | "explicit", spread_m 2 (centre: robots on
+// a circle of that radius about the field's centre, facing outward), seed 1
+// (random: uniform positions and headings), start_positions_m [x0, y0, x1,
+// y1, ...] and start_headings_rad [h0, h1, ...] (explicit; headings default 0).
+sim::rolling::RollingWorldSpec read_rolling_world_spec(runtime::Parameters& params);
+
+// The low-fidelity world on DDS (the dissertation's chapter 6 abstraction of
+// rolling locomotion): steps a sim::rolling::RollingWorld and publishes
+// `clock` and `robot_state` (the topic and type the Simbody world publishes:
+// body position at z = 0.75 m, orientation = the heading about z, velocity,
+// rod ends zeroed, base_face -1) at their rates in sim time. Each robot
+// steers toward the last `goal` addressed to it and stops inside the goal's
+// tolerance; a robot without a goal holds still (idle: stop) or rolls on
+// straight (idle: roll).
+//
+// Parameters: those of read_rolling_world_spec, robot_ids (default
+// 0..N-1), idle "stop", state_rate_hz 10, clock_rate_hz 10,
+// real_time_factor 1 (0: as fast as possible), duration_s 0 (0: no end).
+// It keeps pace on the wall clock, so host it with `clock: wall`.
+class RollingWorldComponent final : public runtime::Component {
+ public:
+  using Component::Component;
+  ~RollingWorldComponent() override;
+
+  // The world as stepped so far (read from callbacks, or after shutdown).
+  const sim::rolling::RollingWorld* world() const { return world_.get(); }
+
+ private:
+  struct Goal {
+    bool set = false;
+    double x_m = 0.0, y_m = 0.0, tolerance_m = 0.0;
+  };
+
+  void on_configure(runtime::Parameters& params) override;
+  void on_activate() override;
+  void tick();
+  void step_and_publish();
+  void publish_states();
+  void on_goal(const msg::Goal& goal);
+
+  std::unique_ptr<sim::rolling::RollingWorld> world_;
+  std::vector<std::uint32_t> robot_ids_;
+  std::map<std::uint32_t, std::size_t> index_of_;
+  std::vector<Goal> goals_;
+  std::vector<double> previous_heading_;
+  bool roll_when_idle_ = false;
+  long state_every_steps_ = 1;
+  long clock_every_steps_ = 1;
+  double duration_s_ = 0.0;
+  long steps_ = 0;
+  SimPacer pacer_;
+  runtime::Publisher<msg::Clock> clock_out_;
+  runtime::Publisher<msg::RobotState> state_out_;
+};
+
+}  // namespace icosa::components

@@ -1,0 +1,43 @@
+# Table 6.2 / Figure 6.11: 4 robots, 4 POIs spread to the corners of a 50 x 50 field.
+# Domain (section 6.2.2): robots roll at a fixed speed of 1 m per step and choose every step
+# between turning left, going straight and turning right by 0.5 rad (the RollingWorld default;
+# a 2 m turning circle, so a robot can circle a POI well inside beta); episodes of 300 steps;
+# robots start within 5 m of the centre with random headings.
+# beta = 10 m: the dissertation leaves it open; its RIS of D in the same domain (6.1.4.2) lies
+# within radius 20 = 2 beta. The HELM density radius ("robots around the POI") is beta too.
+# Learning (Agogino & Tumer rover-domain RL; Sutton & Barto tile coding): linear SARSA(0),
+# 11 tiles x 4 tilings per variable, gamma 0.95 (a horizon of ~20 steps, the distance from the
+# centre to the POIs), epsilon 0.1 decaying geometrically to 0.01 at the last episode,
+# initial Q 0. alpha is the step per state: HELM has 4 active features (joint tiling),
+# the flat learner 32 (per-variable tilings).
+# Curves: one greedy evaluation episode every eval_every learning episodes; final metrics:
+# the mean of final_evals greedy episodes after learning.
+# alpha 0.1 for both learners (measured best of 0.02 / 0.05 / 0.1 for this small team).
+# Episodes: 600 (HELM converges within ~150, flat within ~300 here; budget: all four
+# table6_2 files, 20 runs, 6 variants, in < 30 min on 2 cores).
+kind: rolling_poi
+description: "HELM vs flat learning, rewards D/G/L: 4 robots, 4 POIs in the corners (Fig. 6.11)"
+runs: 20
+seed: 611
+params:
+  width: 50
+  height: 50
+  robots: 4
+  pois: 4
+  layout: corners
+  beta: 10
+  speed: 1.0
+  turn_rad: 0.5
+  steps: 300
+  start_radius: 5
+  density_radius: 10
+  episodes: 600
+  eval_every: 20
+  final_evals: 5
+  alpha: 0.1
+  gamma: 0.95
+  epsilon: 0.1
+  epsilon_final: 0.01
+  initial_q: 0
+  variants: [helm-D, helm-G, helm-L, flat-D, flat-G, flat-L]
+  figure: fig6_11

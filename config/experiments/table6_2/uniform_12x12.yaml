@@ -1,0 +1,45 @@
+# Table 6.2 (12 POIs, 12 agents) / Figure 6.13: 12 robots, 12 POIs uniform over 100 x 100.
+# Domain (section 6.2.2): robots roll at a fixed speed of 1 m per step and choose every step
+# between turning left, going straight and turning right by 0.5 rad (the RollingWorld default;
+# a 2 m turning circle, so a robot can circle a POI well inside beta); episodes of 300 steps;
+# robots start within 5 m of the centre with random headings.
+# beta = 10 m: the dissertation leaves it open; its RIS of D in the same domain (6.1.4.2) lies
+# within radius 20 = 2 beta. The HELM density radius ("robots around the POI") is beta too.
+# Learning (Agogino & Tumer rover-domain RL; Sutton & Barto tile coding): linear SARSA(0),
+# 11 tiles x 4 tilings per variable, gamma 0.95 (a horizon of ~20 steps, the distance from the
+# centre to the POIs), epsilon 0.1 decaying geometrically to 0.01 at the last episode,
+# initial Q 0. alpha is the step per state: HELM has 4 active features (joint tiling),
+# the flat learner 32 (per-variable tilings).
+# Curves: one greedy evaluation episode every eval_every learning episodes; final metrics:
+# the mean of final_evals greedy episodes after learning.
+# alpha: HELM 0.02 (with 24 robots 0.1 learns fast, then drifts down), flat 0.1
+# (0.02 learns too slowly): a similar step per feature, 0.005 and 0.003.
+kind: rolling_poi
+description: "HELM vs flat learning, rewards D/G/L: 12 robots, 12 POIs uniform, 100 x 100 (Table 6.2, Fig. 6.13)"
+runs: 20
+seed: 613
+params:
+  width: 100
+  height: 100
+  robots: 12
+  pois: 12
+  layout: uniform
+  beta: 10
+  speed: 1.0
+  turn_rad: 0.5
+  steps: 300
+  start_radius: 5
+  density_radius: 10
+  episodes: 600
+  eval_every: 20
+  final_evals: 5
+  alpha: 0.1
+  helm_alpha: 0.02
+  flat_alpha: 0.1
+  gamma: 0.95
+  epsilon: 0.1
+  epsilon_final: 0.01
+  initial_q: 0
+  variants: [helm-D, helm-G, helm-L, flat-D, flat-G, flat-L]
+  figure: fig6_13
+  save_policy: runs/policies/table6_2_uniform_12x12_{variant}.json

@@ -1,0 +1,357 @@
+#include "coordination/experiments/experiment_runner.hpp"
+
+#include <fmt/core.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "coordination/experiments/gnuplot_plot.hpp"
+#include "coordination/experiments/progress_line.hpp"
+#include "coordination/experiments/run_record.hpp"
+#include "coordination/experiments/run_seed.hpp"
+#include "sim/config/atomic_file.hpp"
+#include "sim/config/config_error.hpp"
+
+namespace icosa::coordination {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Job {
+  std::size_t variant = 0;
+  int run_index = 0;
+};
+
+void warn(const RunnerOptions& options, RunnerReport& report, const std::string& text) {
+  report.warnings.push_back(text);
+  if (options.log != nullptr) {
+    fmt::print(options.log, "icosa: warning: {}\n", text);
+    std::fflush(options.log);
+  }
+}
+
+std::vector<std::string> checked_variants(const ExperimentKind& kind) {
+  std::vector<std::string> variants = kind.variants();
+  if (variants.empty()) throw std::logic_error("the experiment kind returned no variants");
+  std::set<std::string> names;
+  std::set<std::string> folders;
+  for (const auto& v : variants) {
+    if (!names.insert(v).second) throw std::logic_error("variant '" + v + "' appears twice");
+    if (!folders.insert(variant_folder_name(v)).second) {
+      throw std::logic_error("variant '" + v + "' maps to the same folder as another variant");
+    }
+  }
+  return variants;
+}
+
+// Refuses an output folder made from a different experiment file; --fresh clears it.
+void prepare_out_dir(const ExperimentFile& file, const RunnerOptions& options) {
+  const std::filesystem::path manifest = options.out_dir / "experiment.json";
+  if (options.fresh) {
+    std::filesystem::remove_all(options.out_dir / "runs");
+    std::filesystem::remove(manifest);
+  }
+  std::error_code error;
+  if (std::filesystem::exists(manifest, error)) {
+    std::string previous;
+    try {
+      std::ifstream in(manifest);
+      previous = nlohmann::json::parse(in).at("fingerprint").get<std::string>();
+    } catch (const std::exception&) {
+      previous = "(unreadable)";
+    }
+    if (previous != file.fingerprint) {
+      throw config::ConfigError(fmt::format(
+          "{}: holds runs of a different version of {} (its kind, seed or params changed); "
+          "rerun with --fresh to discard them, or choose another --out",
+          options.out_dir.string(), file.path.string()));
+    }
+  }
+}
+
+void write_manifest(const ExperimentFile& file, const RunnerOptions& options,
+                    const std::vector<std::string>& variants) {
+  nlohmann::ordered_json json;
+  json["fingerprint"] = file.fingerprint;
+  json["file"] = file.path.string();
+  json["kind"] = file.kind;
+  json["seed"] = file.seed;
+  json["variants"] = variants;
+  config::write_file_atomically(options.out_dir / "experiment.json", json.dump(2) + "\n");
+  config::write_file_atomically(options.out_dir / "experiment.yaml", file.text);
+}
+
+void check_result(const RunResult& result) {
+  for (const Curve& curve : result.curves) {
+    if (curve.x.size() != curve.y.size()) {
+      throw std::logic_error(fmt::format("curve '{}' has {} x but {} y values", curve.name,
+                                         curve.x.size(), curve.y.size()));
+    }
+  }
+}
+
+}  // namespace
+
+RunnerReport run_experiment(const ExperimentFile& file, const ExperimentKind& kind,
+                            const RunnerOptions& options) {
+  RunnerReport report;
+  const std::vector<std::string> variants = checked_variants(kind);
+  const int runs = options.runs.value_or(file.runs);
+  if (runs < 1) throw config::ConfigError("--runs must be at least 1");
+  int threads = options.threads.value_or(file.threads);
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+  prepare_out_dir(file, options);
+
+  // Finished runs are read back; the rest become jobs.
+  std::vector<std::vector<std::optional<RunResult>>> results(
+      variants.size(), std::vector<std::optional<RunResult>>(static_cast<std::size_t>(runs)));
+  std::vector<std::size_t> loaded_per_variant(variants.size(), 0);
+  std::vector<Job> jobs;
+  for (int k = 0; k < runs; ++k) {
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      const auto path = run_record_path(options.out_dir, variants[v], k);
+      std::optional<RunRecord> record;
+      try {
+        record = load_run_record(path);
+      } catch (const std::exception& error) {
+        warn(options, report, std::string(error.what()) + "; running it again");
+      }
+      if (record && record->fingerprint != file.fingerprint) {
+        throw config::ConfigError(fmt::format(
+            "{}: made from a different version of {} (its kind, seed or params changed); "
+            "rerun with --fresh to discard the old runs, or choose another --out",
+            path.string(), file.path.string()));
+      }
+      if (record && (record->variant != variants[v] || record->run_index != k)) {
+        warn(options, report, path.string() + ": holds another run; running it again");
+        record.reset();
+      }
+      if (record) {
+        results[v][static_cast<std::size_t>(k)] = std::move(record->result);
+        ++loaded_per_variant[v];
+        ++report.runs_loaded;
+      } else {
+        jobs.push_back({v, k});
+      }
+    }
+  }
+  write_manifest(file, options, variants);
+  report.runs_total = variants.size() * static_cast<std::size_t>(runs);
+  threads = std::max(1, std::min(threads, static_cast<int>(jobs.size())));
+  report.threads = threads;
+
+  // The pool: each worker takes the next job until none is left, a stop is asked or a
+  // run failed.
+  std::vector<std::atomic<double>> fraction(jobs.size());
+  for (auto& f : fraction) f.store(0.0);
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> finished{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr failure;
+  std::string failure_context;
+  std::mutex mutex;  // failure, and the reporter's wake-ups
+  std::condition_variable wake;
+  bool workers_done = false;
+  const auto start = Clock::now();
+
+  auto stop_asked = [&] { return options.stop != nullptr && options.stop->load(); };
+  auto worker = [&] {
+    while (!failed.load() && !stop_asked()) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= jobs.size()) break;
+      const Job& job = jobs[i];
+      RunContext context;
+      context.variant = variants[job.variant];
+      context.run_index = job.run_index;
+      context.seed = derive_run_seed(file.seed, context.variant, job.run_index);
+      context.out_dir = options.out_dir;
+      context.progress = [&fraction, i](double f) {
+        fraction[i].store(std::clamp(f, 0.0, 1.0), std::memory_order_relaxed);
+      };
+      try {
+        const auto run_start = Clock::now();
+        RunResult result = kind.run(context);
+        check_result(result);
+        RunRecord record{context.variant,
+                         job.run_index,
+                         context.seed,
+                         file.fingerprint,
+                         std::chrono::duration<double>(Clock::now() - run_start).count(),
+                         result};
+        save_run_record(run_record_path(options.out_dir, context.variant, job.run_index), record);
+        results[job.variant][static_cast<std::size_t>(job.run_index)] = std::move(result);
+        fraction[i].store(1.0);
+        finished.fetch_add(1);
+      } catch (...) {
+        const std::lock_guard lock(mutex);
+        if (!failure) {
+          failure = std::current_exception();
+          failure_context = fmt::format("variant '{}' run {}", context.variant, job.run_index);
+        }
+        failed.store(true);
+      }
+      wake.notify_all();
+    }
+  };
+
+  // The progress line: refreshed in place on a terminal, a line every 5 s otherwise.
+  const bool terminal = options.log_is_terminal.value_or(is_terminal(options.log));
+  const double period = options.progress_period_s.value_or(terminal ? 0.25 : 5.0);
+  ProgressPrinter printer(options.log, terminal);
+  const std::size_t width = terminal ? terminal_width(options.log) - 1 : 200;
+  auto snapshot = [&] {
+    ProgressSnapshot s;
+    s.jobs_total = report.runs_total;
+    s.jobs_done = report.runs_loaded + finished.load();
+    s.variants = variants;
+    std::vector<double> done(variants.size());
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      done[v] = static_cast<double>(loaded_per_variant[v]);
+    }
+    double session = 0.0;
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      const double f = fraction[i].load(std::memory_order_relaxed);
+      done[jobs[i].variant] += f;
+      session += f;
+    }
+    for (const double d : done) s.variant_fraction.push_back(d / runs);
+    s.session_fraction = jobs.empty() ? 1.0 : session / static_cast<double>(jobs.size());
+    s.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+    return s;
+  };
+
+  if (options.log != nullptr) {
+    fmt::print(options.log,
+               "icosa learn coordinate: {} ({}): {} variants x {} runs; {} finished before, {} "
+               "to run on {} threads -> {}\n",
+               file.path.string(), file.kind, variants.size(), runs, report.runs_loaded,
+               jobs.size(), threads, options.out_dir.string());
+    std::fflush(options.log);
+  }
+  std::thread reporter;
+  if (!jobs.empty() && options.log != nullptr) {
+    reporter = std::thread([&] {
+      std::unique_lock lock(mutex);
+      while (!workers_done) {
+        wake.wait_for(lock, std::chrono::duration<double>(period), [&] { return workers_done; });
+        if (workers_done) break;
+        lock.unlock();
+        printer.print(format_progress_line(snapshot(), width));
+        lock.lock();
+      }
+    });
+  }
+  {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads && !jobs.empty(); ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+  {
+    const std::lock_guard lock(mutex);
+    workers_done = true;
+  }
+  wake.notify_all();
+  if (reporter.joinable()) {
+    reporter.join();
+    printer.print(format_progress_line(snapshot(), width));
+    printer.finish();
+  }
+  report.runs_done = finished.load();
+
+  if (failure) {
+    try {
+      std::rethrow_exception(failure);
+    } catch (const config::ConfigError&) {
+      throw;
+    } catch (const std::exception& error) {
+      throw std::runtime_error(failure_context + ": " + error.what());
+    }
+  }
+  report.interrupted = report.runs_loaded + report.runs_done < report.runs_total;
+
+  // Aggregates over every finished run, in run-index order.
+  std::vector<std::vector<const RunResult*>> finished_runs(variants.size());
+  std::size_t any = 0;
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    for (const auto& result : results[v]) {
+      if (result) finished_runs[v].push_back(&*result);
+    }
+    any += finished_runs[v].size();
+  }
+  if (any == 0) {
+    if (options.report != nullptr && report.interrupted) {
+      fmt::print(options.report, "interrupted: 0 of {} runs finished\n", report.runs_total);
+      std::fflush(options.report);
+    }
+    return report;
+  }
+  report.aggregate = aggregate_runs(variants, finished_runs);
+  const auto write = [&](const std::string& name, const std::string& content) {
+    config::write_file_atomically(options.out_dir / name, content);
+    report.written.push_back(options.out_dir / name);
+  };
+  write("curves.csv", curves_csv(report.aggregate));
+  write("summary.csv", summary_csv(report.aggregate));
+  write("summary.json", summary_json(report.aggregate).dump(2) + "\n");
+
+  if (options.plots) {
+    const auto gnuplot = options.gnuplot ? options.gnuplot : find_gnuplot();
+    const bool have_gnuplot = gnuplot && access(gnuplot->c_str(), X_OK) == 0;
+    bool warned = false;
+    for (const PlotSpec& spec : kind.plots()) {
+      const auto files = write_plot_script(options.out_dir, spec, report.aggregate);
+      if (!files) {
+        warn(
+            options, report,
+            fmt::format("plot {}: no run returned a curve named '{}'", spec.file_stem, spec.curve));
+        continue;
+      }
+      report.written.push_back(files->data);
+      report.written.push_back(files->script);
+      if (!have_gnuplot) {
+        if (!warned) {
+          warn(options, report,
+               "gnuplot not found: the CSV files and plot scripts are written but no PNG; "
+               "install it with 'sudo apt-get install gnuplot-nox' and run the .gp scripts");
+        }
+        warned = true;
+        continue;
+      }
+      const std::string problem = run_gnuplot(*gnuplot, *files);
+      if (problem.empty()) {
+        report.plots.push_back(files->png);
+        report.written.push_back(files->png);
+      } else {
+        warn(options, report, problem);
+      }
+    }
+  }
+
+  if (options.report != nullptr) {
+    if (report.interrupted) {
+      fmt::print(options.report, "interrupted: {} of {} runs finished (rerun to resume)\n",
+                 report.runs_loaded + report.runs_done, report.runs_total);
+    }
+    fmt::print(options.report, "{}", summary_table(report.aggregate));
+    fmt::print(options.report, "wrote {} files in {}: curves.csv, summary.csv, summary.json",
+               report.written.size(), options.out_dir.string());
+    if (!report.plots.empty()) fmt::print(options.report, ", {} plots", report.plots.size());
+    fmt::print(options.report, "\n");
+    std::fflush(options.report);
+  }
+  return report;
+}
+
+}  // namespace icosa::coordination

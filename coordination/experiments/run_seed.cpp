@@ -1,0 +1,31 @@
+#include "coordination/experiments/run_seed.hpp"
+
+namespace icosa::coordination {
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t z) {
+  z += 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+std::uint64_t fnv1a64(std::string_view text) {
+  std::uint64_t hash = 0xCBF29CE484222325ull;
+  for (const char c : text) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 0x100000001B3ull;
+  }
+  return hash;
+}
+
+std::uint64_t derive_run_seed(std::uint64_t experiment_seed, std::string_view variant,
+                              int run_index) {
+  std::uint64_t h = splitmix64(experiment_seed);
+  h = splitmix64(h ^ fnv1a64(variant));
+  return splitmix64(h ^ static_cast<std::uint64_t>(static_cast<std::int64_t>(run_index)));
+}
+
+}  // namespace icosa::coordination

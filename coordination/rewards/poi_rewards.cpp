@@ -1,0 +1,83 @@
+#include "coordination/rewards/poi_rewards.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace icosa::coordination {
+namespace {
+
+// Distance from POI p to the closest agent other than `agent`, capped at beta.
+double closest_other(const PoiField& field, std::span<const Vec2> agents, std::size_t agent,
+                     std::size_t poi) {
+  const Vec2 where = field.pois()[poi].position;
+  double best2 = field.beta() * field.beta();
+  for (std::size_t j = 0; j < agents.size(); ++j) {
+    if (j != agent) best2 = std::min(best2, distance_squared(agents[j], where));
+  }
+  return std::sqrt(best2);
+}
+
+}  // namespace
+
+double local_reward(const PoiField& field, std::span<const Vec2> agents, std::size_t agent) {
+  double total = 0.0;
+  field.for_each_near(agents[agent], [&](std::size_t p, double d) {
+    total += field.pois()[p].value * (field.beta() - d);
+  });
+  return total;
+}
+
+double difference_reward(const PoiField& field, std::span<const Vec2> agents, std::size_t agent) {
+  double total = 0.0;
+  field.for_each_near(agents[agent], [&](std::size_t p, double d) {
+    total += field.pois()[p].value * std::max(0.0, closest_other(field, agents, agent, p) - d);
+  });
+  return total;
+}
+
+double poi_difference_reward(const PoiField& field, std::span<const Vec2> agents, std::size_t agent,
+                             std::size_t poi) {
+  const double own = std::min(field.beta(), distance(agents[agent], field.pois()[poi].position));
+  return field.pois()[poi].value * std::max(0.0, closest_other(field, agents, agent, poi) - own);
+}
+
+double poi_local_reward(const PoiField& field, std::span<const Vec2> agents, std::size_t agent,
+                        std::size_t poi) {
+  const double d = distance(agents[agent], field.pois()[poi].position);
+  return field.pois()[poi].value * std::max(0.0, field.beta() - d);
+}
+
+double poi_reward(const PoiField& field, RewardKind kind, std::span<const Vec2> agents,
+                  std::size_t agent) {
+  switch (kind) {
+    case RewardKind::global:
+      return field.global_reward(agents);
+    case RewardKind::local:
+      return local_reward(field, agents, agent);
+    case RewardKind::difference:
+      return difference_reward(field, agents, agent);
+  }
+  return 0.0;
+}
+
+double difference_reward_seen(const PoiField& field, std::span<const Vec2> agents,
+                              std::size_t agent, const std::function<bool(std::size_t)>& seen) {
+  std::vector<Vec2> known;
+  known.reserve(agents.size());
+  known.push_back(agents[agent]);
+  for (std::size_t j = 0; j < agents.size(); ++j) {
+    if (j != agent && seen(j)) known.push_back(agents[j]);
+  }
+  return difference_reward(field, known, 0);
+}
+
+double difference_reward_partial(const PoiField& field, std::span<const Vec2> agents,
+                                 std::size_t agent, const CellGrid& locations,
+                                 const InformationMask& visible) {
+  return difference_reward_seen(field, agents, agent, [&](std::size_t j) {
+    return visible.visible(locations.cell_of(agents[j]));
+  });
+}
+
+}  // namespace icosa::coordination

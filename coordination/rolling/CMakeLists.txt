@@ -1,0 +1,17 @@
+# The rolling-robot POI domain of section 6.2.2 on sim::rolling::RollingWorld, with HELM and
+# the flat quadrant-state learner, and the experiment kind "rolling_poi".
+add_library(icosa_coordination_rolling STATIC
+  flat_policy.cpp
+  helm_policy.cpp
+  quadrant_state.cpp
+  rolling_experiments.cpp
+  rolling_learning.cpp
+  rolling_poi_domain.cpp
+  task_state.cpp)
+add_library(icosa::coordination_rolling ALIAS icosa_coordination_rolling)
+target_include_directories(icosa_coordination_rolling PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(icosa_coordination_rolling
+  PUBLIC icosa::coordination_learners icosa::coordination_domains icosa::coordination_rewards
+         icosa::coordination_experiments icosa::sim_rolling icosa::config
+         nlohmann_json::nlohmann_json)
+icosa_strict(icosa_coordination_rolling)

@@ -1,0 +1,179 @@
+#include "coordination/rolling/helm_policy.hpp"
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "coordination/rolling/rolling_poi_domain.hpp"
+#include "sim/config/atomic_file.hpp"
+#include "sim/config/config_error.hpp"
+
+namespace icosa::coordination {
+
+HelmPolicy::HelmPolicy(TaskStateSpec state, std::size_t agents, SarsaParams params)
+    : state_(state), coder_(task_tile_coder(state)) {
+  if (agents == 0) throw std::invalid_argument("HELM policy: no agents");
+  if (!(state_.distance_max > 0.0) || !(state_.density_radius > 0.0) ||
+      !(state_.density_max > 0.0)) {
+    throw std::invalid_argument(
+        "HELM policy: distance_max, density_radius, density_max must be > 0");
+  }
+  learners_.reserve(agents);
+  for (std::size_t i = 0; i < agents; ++i) {
+    learners_.emplace_back(coder_.feature_count(), kRollingActions, params);
+  }
+}
+
+void count_robots_near(std::span<const Poi> pois,
+                       std::span<const sim::rolling::RollingRobot> robots, double radius,
+                       std::span<int> near_counts) {
+  const double r2 = radius * radius;
+  for (std::size_t p = 0; p < pois.size(); ++p) {
+    const Vec2 at = pois[p].position;
+    int count = 0;
+    for (const auto& r : robots) {
+      const double dx = r.x_m - at.x;
+      const double dy = r.y_m - at.y;
+      count += dx * dx + dy * dy < r2 ? 1 : 0;
+    }
+    near_counts[p] = count;
+  }
+}
+
+HelmPolicy::TaskPick HelmPolicy::best_task(const sim::rolling::RollingRobot& robot,
+                                           std::size_t agent, std::span<const Poi> pois,
+                                           std::span<const int> near_counts,
+                                           std::span<std::uint32_t> best_features,
+                                           std::size_t keep_poi,
+                                           std::span<std::uint32_t> keep_features) const {
+  const LinearSarsa& q = learner(agent);
+  const std::size_t active = coder_.active_count();
+  std::array<std::uint32_t, 64> features;
+  std::array<double, LinearSarsa::kMaxActions> values;
+  const std::span<std::uint32_t> f(features.data(), active);
+  const double r2 = state_.density_radius * state_.density_radius;
+  TaskPick best{0, -std::numeric_limits<double>::infinity()};
+  const RobotFrame frame = robot_frame(robot);
+  for (std::size_t p = 0; p < pois.size(); ++p) {
+    const double dx = pois[p].position.x - robot.x_m;
+    const double dy = pois[p].position.y - robot.y_m;
+    const int self = dx * dx + dy * dy < r2 ? 1 : 0;
+    const TaskState s = task_state(state_, frame, pois[p].position, near_counts[p] - self);
+    coder_.active_features_fixed(s, f.data());
+    q.q_all(f, values);
+    double v = values[0];
+    for (int a = 1; a < kRollingActions; ++a) v = std::max(v, values[static_cast<std::size_t>(a)]);
+    if (v > best.value) {
+      best = {p, v};
+      std::copy(f.begin(), f.end(), best_features.begin());
+    }
+    if (p == keep_poi) std::copy(f.begin(), f.end(), keep_features.begin());
+  }
+  return best;
+}
+
+std::size_t HelmPolicy::choose_task(std::span<const sim::rolling::RollingRobot> robots,
+                                    std::span<const Poi> pois, std::size_t agent) const {
+  if (pois.empty()) throw std::invalid_argument("HELM policy: no POIs to choose from");
+  if (agent >= robots.size()) throw std::invalid_argument("HELM policy: no such robot");
+  std::size_t best = 0;
+  double best_value = -std::numeric_limits<double>::infinity();
+  for (std::size_t p = 0; p < pois.size(); ++p) {
+    const double v = task_value(robots, pois, agent, p);
+    if (v > best_value) {
+      best = p;
+      best_value = v;
+    }
+  }
+  return best;
+}
+
+double HelmPolicy::task_value(std::span<const sim::rolling::RollingRobot> robots,
+                              std::span<const Poi> pois, std::size_t agent, std::size_t poi) const {
+  std::array<std::uint32_t, 64> features;
+  const std::span<std::uint32_t> f(features.data(), coder_.active_count());
+  coder_.active_features(task_state(state_, robots, pois, agent, poi), f);
+  return learner(agent).max_q(f);
+}
+
+int HelmPolicy::choose_action(std::span<const sim::rolling::RollingRobot> robots,
+                              std::span<const Poi> pois, std::size_t agent) const {
+  const std::size_t poi = choose_task(robots, pois, agent);
+  std::array<std::uint32_t, 64> features;
+  const std::span<std::uint32_t> f(features.data(), coder_.active_count());
+  coder_.active_features(task_state(state_, robots, pois, agent, poi), f);
+  return learner(agent).greedy(f);
+}
+
+nlohmann::json HelmPolicy::to_json() const {
+  nlohmann::json learners = nlohmann::json::array();
+  for (const auto& l : learners_) learners.push_back(l.to_json());
+  return {{"kind", "helm_policy"},
+          {"version", 1},
+          {"state",
+           {{"distance_max", state_.distance_max},
+            {"density_radius", state_.density_radius},
+            {"density_max", state_.density_max}}},
+          {"coder", coder_.to_json()},
+          {"learners", learners}};
+}
+
+HelmPolicy HelmPolicy::from_json(const nlohmann::json& json) {
+  try {
+    if (!json.is_object() || json.value("kind", "") != "helm_policy") {
+      throw std::invalid_argument("not a HELM policy (kind is not helm_policy)");
+    }
+    if (json.at("version").get<int>() != 1) {
+      throw std::invalid_argument("unsupported HELM policy version");
+    }
+    const auto& s = json.at("state");
+    const TaskStateSpec state{s.at("distance_max").get<double>(),
+                              s.at("density_radius").get<double>(),
+                              s.at("density_max").get<double>()};
+    const auto& learners = json.at("learners");
+    if (!learners.is_array() || learners.empty()) {
+      throw std::invalid_argument("HELM policy: no learners");
+    }
+    HelmPolicy policy(state, learners.size(), SarsaParams{});
+    const TileCoder coder = TileCoder::from_json(json.at("coder"));
+    if (coder.feature_count() != policy.coder_.feature_count() ||
+        coder.tiles() != policy.coder_.tiles() || coder.tilings() != policy.coder_.tilings()) {
+      throw std::invalid_argument("HELM policy: the tile coder does not match the task state");
+    }
+    for (std::size_t i = 0; i < learners.size(); ++i) {
+      LinearSarsa l = LinearSarsa::from_json(learners[i]);
+      if (l.feature_count() != coder.feature_count() || l.actions() != kRollingActions) {
+        throw std::invalid_argument("HELM policy: learner " + std::to_string(i) +
+                                    " does not fit the tile coder");
+      }
+      policy.learners_[i] = std::move(l);
+    }
+    return policy;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("HELM policy: ") + e.what());
+  }
+}
+
+void HelmPolicy::save(const std::filesystem::path& file) const {
+  config::write_file_atomically(file, to_json().dump() + "\n");
+}
+
+HelmPolicy HelmPolicy::load(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw config::ConfigError(file.string() + ": cannot read the HELM policy file");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return from_json(nlohmann::json::parse(text.str()));
+  } catch (const nlohmann::json::exception& e) {
+    throw config::ConfigError(file.string() + ": not valid JSON: " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw config::ConfigError(file.string() + ": " + e.what());
+  }
+}
+
+}  // namespace icosa::coordination

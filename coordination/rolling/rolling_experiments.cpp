@@ -1,0 +1,171 @@
+#include "coordination/rolling/rolling_experiments.hpp"
+
+#include <memory>
+#include <stdexcept>
+
+#include "coordination/experiments/experiment_kind.hpp"
+#include "coordination/rewards/reward_kind.hpp"
+
+namespace icosa::coordination {
+
+namespace {
+
+template <class T>
+T read_or(const config::YamlField& params, const char* key, T fallback) {
+  const config::YamlField field = params.child(key);
+  return field.defined() ? field.as<T>() : fallback;
+}
+
+double positive(const config::YamlField& params, const char* key, double fallback) {
+  const double value = read_or(params, key, fallback);
+  if (!(value > 0.0)) params.child(key).fail("must be positive");
+  return value;
+}
+
+int at_least_one(const config::YamlField& params, const char* key, int fallback) {
+  const int value = read_or(params, key, fallback);
+  if (value < 1) params.child(key).fail("must be at least 1");
+  return value;
+}
+
+double in_unit(const config::YamlField& params, const char* key, double fallback, bool open_low) {
+  const double value = read_or(params, key, fallback);
+  if (!(value <= 1.0) || (open_low ? !(value > 0.0) : !(value >= 0.0))) {
+    params.child(key).fail(open_low ? "must be in (0, 1]" : "must be in [0, 1]");
+  }
+  return value;
+}
+
+}  // namespace
+
+RollingExperimentParams parse_rolling_params(const config::YamlField& params) {
+  if (!params.defined())
+    return parse_rolling_params(
+        config::YamlField(YAML::Node(YAML::NodeType::Map), params.file(), params.path()));
+  params.expect_keys({"width",          "height",     "robots",     "pois",        "layout",
+                      "beta",           "speed",      "turn_rad",   "steps",       "start_radius",
+                      "density_radius", "episodes",   "eval_every", "final_evals", "alpha",
+                      "helm_alpha",     "flat_alpha", "gamma",      "epsilon",     "epsilon_final",
+                      "initial_q",      "variants",   "figure",     "save_policy"});
+  RollingExperimentParams out;
+  RollingPoiSpec& s = out.spec;
+  s.width = positive(params, "width", s.width);
+  s.height = positive(params, "height", s.height);
+  s.robots = static_cast<std::size_t>(at_least_one(params, "robots", 4));
+  s.pois = static_cast<std::size_t>(at_least_one(params, "pois", 4));
+  if (params.child("layout").defined()) s.layout = parse_poi_layout(params.child("layout"));
+  s.beta = positive(params, "beta", s.beta);
+  s.speed = positive(params, "speed", s.speed);
+  s.turn_rad = positive(params, "turn_rad", s.turn_rad);
+  if (s.turn_rad > 3.14159) params.child("turn_rad").fail("must be below pi");
+  s.steps = at_least_one(params, "steps", s.steps);
+  s.start_radius = read_or(params, "start_radius", s.start_radius);
+  if (!(s.start_radius >= 0.0)) params.child("start_radius").fail("must not be negative");
+  s.density_radius = positive(params, "density_radius", s.beta);
+
+  RollingLearningParams& l = out.learning;
+  l.episodes = at_least_one(params, "episodes", l.episodes);
+  l.eval_every = at_least_one(params, "eval_every", l.eval_every);
+  l.final_evals = at_least_one(params, "final_evals", l.final_evals);
+  l.sarsa.alpha = in_unit(params, "alpha", l.sarsa.alpha, true);
+  if (params.child("helm_alpha").defined()) {
+    l.helm_alpha = in_unit(params, "helm_alpha", l.sarsa.alpha, true);
+  }
+  if (params.child("flat_alpha").defined()) {
+    l.flat_alpha = in_unit(params, "flat_alpha", l.sarsa.alpha, true);
+  }
+  l.sarsa.gamma = in_unit(params, "gamma", l.sarsa.gamma, false);
+  l.sarsa.epsilon = in_unit(params, "epsilon", l.sarsa.epsilon, false);
+  l.epsilon_final = in_unit(params, "epsilon_final", l.epsilon_final, false);
+  l.sarsa.initial_q = read_or(params, "initial_q", l.sarsa.initial_q);
+
+  const config::YamlField variants = params.child("variants");
+  if (variants.defined()) {
+    variants.expect_sequence();
+    if (variants.size() == 0) variants.fail("needs at least one variant");
+    for (std::size_t k = 0; k < variants.size(); ++k) {
+      const auto name = variants.item(k).as<std::string>();
+      try {
+        rolling_variant_from_string(name);
+      } catch (const std::invalid_argument& e) {
+        variants.item(k).fail(e.what());
+      }
+      out.variants.push_back(name);
+    }
+  } else {
+    out.variants = {"helm-D", "helm-G", "helm-L", "flat-D", "flat-G", "flat-L"};
+  }
+  out.figure = read_or<std::string>(params, "figure", out.figure);
+  out.save_policy = read_or<std::string>(params, "save_policy", "");
+  // Fail now, not after the runs, on a spec the domain rejects.
+  try {
+    RollingPoiDomain check(s, make_rolling_pois(s, 1));
+  } catch (const std::invalid_argument& e) {
+    params.fail(e.what());
+  }
+  return out;
+}
+
+std::filesystem::path policy_path_for(const std::string& save_policy, const std::string& variant) {
+  std::string path = save_policy;
+  const std::string token = "{variant}";
+  if (const auto at = path.find(token); at != std::string::npos) {
+    path.replace(at, token.size(), variant);
+    return path;
+  }
+  std::filesystem::path p(path);
+  const std::string ext = p.has_extension() ? p.extension().string() : ".json";
+  return p.parent_path() / (p.stem().string() + "_" + variant + ext);
+}
+
+namespace {
+
+class RollingPoiExperiment final : public ExperimentKind {
+ public:
+  explicit RollingPoiExperiment(RollingExperimentParams params) : params_(std::move(params)) {}
+
+  std::vector<std::string> variants() const override { return params_.variants; }
+
+  RunResult run(const RunContext& context) const override {
+    const RollingVariant variant = rolling_variant_from_string(context.variant);
+    RollingRunOutput out =
+        run_rolling(params_.spec, params_.learning, variant, context.seed, context.progress);
+    if (!params_.save_policy.empty() && context.run_index == 0) {
+      const auto path = policy_path_for(params_.save_policy, context.variant);
+      if (out.helm) out.helm->save(path);
+      if (out.flat) out.flat->save(path);
+    }
+    RunResult result;
+    result.curves.push_back({"score", out.episodes, out.score});
+    result.curves.push_back({"pois_observed", out.episodes, out.pois_observed});
+    result.metrics["final_score"] = out.final_score;
+    result.metrics["final_pois_observed"] = out.final_pois_observed;
+    result.metrics["convergence_episode"] = out.convergence_episode;
+    return result;
+  }
+
+  std::vector<PlotSpec> plots() const override {
+    const std::string setting = std::to_string(params_.spec.robots) + " robots, " +
+                                std::to_string(params_.spec.pois) + " POIs (" +
+                                to_string(params_.spec.layout) + ")";
+    return {
+        {params_.figure + "_score", "Score (sum of G over an episode), " + setting,
+         "learning episodes", "score", "score"},
+        {params_.figure + "_pois_observed", "POIs observed at the end of an episode, " + setting,
+         "learning episodes", "POIs observed", "pois_observed"},
+    };
+  }
+
+ private:
+  RollingExperimentParams params_;
+};
+
+}  // namespace
+
+void register_rolling_experiments() {
+  register_experiment_kind("rolling_poi", [](const config::YamlField& params) {
+    return std::make_unique<RollingPoiExperiment>(parse_rolling_params(params));
+  });
+}
+
+}  // namespace icosa::coordination

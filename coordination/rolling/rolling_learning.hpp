@@ -1,0 +1,111 @@
+#pragma once
+
+// One statistical run of HELM or the flat learner in the rolling-robot POI domain.
+//
+// Learning: every robot has its own linear SARSA(0) learner (independent learners). An
+// episode is `steps` steps; at each step every robot observes its state, picks an
+// epsilon-greedy action, all robots move, and each learner is updated with its reward:
+//   flat  state = the 8-variable quadrant state; reward G, L or D over all POIs
+//         (coordination/rewards: eq. 6.1, local_reward, difference_reward).
+//   HELM  task = the POI with the highest max_a Q(s_p, a) over the per-task states s_p;
+//         action epsilon-greedy on that task's state; reward = the task-specific G_p, L_p
+//         or D_p of the chosen POI (poi_observation, poi_local_reward,
+//         poi_difference_reward); the SARSA target bootstraps on the successor state of
+//         the same task (the low-level MDP M' of that POI) and the next action taken.
+// The last step of an episode is terminal. Epsilon decays geometrically from `epsilon` at
+// the first episode to `epsilon_final` at the last.
+//
+// Curves: every `eval_every` learning episodes (and once before learning) one greedy
+// evaluation episode (epsilon 0, no update, the same start state every time within a run)
+// gives the score (sum over the steps of G) and the POIs observed at its end. Final metrics
+// are the means over `final_evals` greedy episodes from different start states after
+// learning.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coordination/learners/sarsa.hpp"
+#include "coordination/rewards/reward_kind.hpp"
+#include "coordination/rolling/flat_policy.hpp"
+#include "coordination/rolling/helm_policy.hpp"
+#include "coordination/rolling/rolling_poi_domain.hpp"
+
+namespace icosa::coordination {
+
+enum class RollingMethod { helm, flat };
+
+struct RollingVariant {
+  RollingMethod method = RollingMethod::helm;
+  RewardKind reward = RewardKind::difference;
+};
+// "helm-D", "flat-G", ... (method helm|flat, reward G|L|D); std::invalid_argument otherwise.
+RollingVariant rolling_variant_from_string(const std::string& name);
+std::string to_string(RollingVariant variant);
+
+struct RollingLearningParams {
+  int episodes = 1500;
+  int eval_every = 25;
+  int final_evals = 5;
+  SarsaParams sarsa{0.1, 0.95, 0.1, 0.0};
+  double epsilon_final = 0.01;
+  // Step sizes per method when set (else sarsa.alpha): HELM has 4 active features per
+  // state, the flat learner 32, so they want different alpha for a similar step per feature.
+  std::optional<double> helm_alpha, flat_alpha;
+};
+
+struct EpisodeStats {
+  double score = 0.0;             // sum over the steps of G (eq. 6.1)
+  std::size_t pois_observed = 0;  // at the end of the episode
+};
+
+struct RollingRunOutput {
+  std::vector<double> episodes;  // x of the curves: learning episodes done
+  std::vector<double> score;
+  std::vector<double> pois_observed;
+  double final_score = 0.0;
+  double final_pois_observed = 0.0;
+  // The first evaluation whose 3-point running mean of the score reaches 90 % of the final
+  // score (learning episodes done; the last x when it never does).
+  double convergence_episode = 0.0;
+  std::optional<HelmPolicy> helm;
+  std::optional<FlatPolicy> flat;
+  std::uint64_t agent_steps = 0;  // learning and evaluation steps times robots
+};
+
+// The state scalings a spec implies (distance_max = diagonal, density radius, ...).
+TaskStateSpec task_state_spec(const RollingPoiSpec& spec);
+QuadrantStateSpec quadrant_state_spec(const RollingPoiSpec& spec);
+
+// The learning team of one variant: policy plus the per-step buffers (no allocation per
+// step). episode() runs one episode on `domain`, learning when `learn`.
+class RollingTeam {
+ public:
+  RollingTeam(const RollingPoiSpec& spec, RollingVariant variant, SarsaParams params);
+  EpisodeStats episode(RollingPoiDomain& domain, std::mt19937_64& rng, bool learn);
+  void set_epsilon(double epsilon);
+  RollingVariant variant() const { return variant_; }
+  std::optional<HelmPolicy>& helm() { return helm_; }
+  std::optional<FlatPolicy>& flat() { return flat_; }
+
+ private:
+  EpisodeStats helm_episode(RollingPoiDomain& domain, std::mt19937_64& rng, bool learn);
+  EpisodeStats flat_episode(RollingPoiDomain& domain, std::mt19937_64& rng, bool learn);
+
+  RollingVariant variant_;
+  std::optional<HelmPolicy> helm_;
+  std::optional<FlatPolicy> flat_;
+  std::size_t active_ = 0;
+  std::vector<std::uint32_t> features_, next_, keep_;
+  std::vector<int> near_, action_;
+  std::vector<std::size_t> task_;
+  std::vector<double> reward_;
+};
+
+RollingRunOutput run_rolling(
+    const RollingPoiSpec& spec, const RollingLearningParams& learning, RollingVariant variant,
+    std::uint64_t seed, const std::function<void(double)>& progress = [](double) {});
+
+}  // namespace icosa::coordination

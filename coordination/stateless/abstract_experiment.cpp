@@ -1,0 +1,118 @@
+#include "coordination/stateless/abstract_experiment.hpp"
+
+#include <cmath>
+
+#include "coordination/rewards/poi_rewards.hpp"
+#include "coordination/ris/poi_ris.hpp"
+#include "coordination/stateless/action_value_learner.hpp"
+#include "coordination/stateless/poi_setup.hpp"
+#include "coordination/stateless/ris_experiment.hpp"
+#include "coordination/stateless/stateless_params.hpp"
+
+namespace icosa::coordination {
+namespace {
+
+class AbstractExperiment : public RisExperiment {
+ public:
+  explicit AbstractExperiment(const config::YamlField& params)
+      : RisExperiment(params, "fig6_5", "Abstract multi-robot problem"),
+        setup_(read_poi_setup(params)),
+        agents_(read_count(params, "agents", 12, 1)),
+        learner_(read_action_value_params(params)),
+        epsilon_decay_(read_fraction(params, "epsilon_decay", 1.0)),
+        ris_(make_poi_ris(setup_.field, setup_.grid)) {
+    params.expect_keys({"variants", "information_levels", "episodes", "eval_every", "final_window",
+                        "width", "height", "beta", "pois", "layout", "layout_seed", "poi_value_min",
+                        "poi_value_max", "cell_size", "agents", "alpha", "epsilon", "epsilon_decay",
+                        "initial_q"});
+  }
+
+ protected:
+  LearnOutcome learn(RewardKind reward, InformationMode information, double level,
+                     std::mt19937_64& rng,
+                     const std::function<void(double)>& progress) const override {
+    const PoiField& field = setup_.field;
+    const CellGrid& grid = setup_.grid;
+    std::vector<ActionValueLearner> agents(agents_, ActionValueLearner(grid.size(), learner_));
+    std::vector<std::size_t> actions(agents_);
+    std::vector<Vec2> positions(agents_);
+    LearnOutcome outcome;
+    std::vector<double> observed;
+    double fraction_sum = 0.0;
+    long fraction_count = 0;
+    double epsilon = learner_.epsilon;
+    for (int episode = 0; episode < schedule().episodes; ++episode) {
+      for (std::size_t i = 0; i < agents_; ++i) {
+        actions[i] = agents[i].choose(rng);
+        positions[i] = grid.centre(actions[i]);
+      }
+      const double g = reward == RewardKind::global ? field.global_reward(positions) : 0.0;
+      for (std::size_t i = 0; i < agents_; ++i) {
+        double r = 0.0;
+        switch (information) {
+          case InformationMode::full:
+            r = reward == RewardKind::global ? g : poi_reward(field, reward, positions, i);
+            fraction_sum += 1.0;
+            break;
+          case InformationMode::ris: {
+            const InformationMask& mask = ris_.of(actions[i]);
+            r = difference_reward_partial(field, positions, i, grid, mask);
+            fraction_sum += mask.fraction();
+            break;
+          }
+          case InformationMode::random: {
+            const InformationMask mask = InformationMask::random(grid.size(), level, rng);
+            r = difference_reward_partial(field, positions, i, grid, mask);
+            fraction_sum += mask.fraction();
+            break;
+          }
+        }
+        ++fraction_count;
+        agents[i].update(actions[i], r);
+      }
+      epsilon *= epsilon_decay_;
+      for (auto& agent : agents) agent.set_epsilon(epsilon);
+      if (schedule().evaluate_now(episode)) {
+        std::vector<Vec2> greedy(agents_);
+        for (std::size_t i = 0; i < agents_; ++i) greedy[i] = grid.centre(agents[i].greedy(rng));
+        outcome.episodes.push_back(episode);
+        outcome.g.push_back(field.global_reward(greedy));
+        observed.push_back(static_cast<double>(field.pois_observed(greedy)));
+        progress(static_cast<double>(episode + 1) / schedule().episodes);
+      }
+    }
+    outcome.converged_g = tail_mean(outcome.g, schedule().final_window);
+    outcome.pois_observed = tail_mean(observed, schedule().final_window);
+    outcome.information_fraction = fraction_sum / static_cast<double>(fraction_count);
+    return outcome;
+  }
+
+  // The RIS fraction of an agent at a POI (where converged agents stand), averaged over POIs.
+  double ris_information_x() const override {
+    double sum = 0.0;
+    for (const Poi& poi : setup_.field.pois()) {
+      sum += ris_.of(setup_.grid.cell_of(poi.position)).fraction();
+    }
+    return sum / static_cast<double>(setup_.field.pois().size());
+  }
+
+  double random_information_x(double level) const override {
+    const double cells = static_cast<double>(setup_.grid.size());
+    return std::round(level * cells) / cells;
+  }
+
+ private:
+  PoiSetup setup_;
+  std::size_t agents_;
+  ActionValueParams learner_;
+  double epsilon_decay_;
+  RisTable ris_;
+};
+
+}  // namespace
+
+std::unique_ptr<ExperimentKind> make_abstract_experiment(const config::YamlField& params) {
+  return std::make_unique<AbstractExperiment>(params);
+}
+
+}  // namespace icosa::coordination

@@ -1,0 +1,30 @@
+#include "coordination/stateless/poi_setup.hpp"
+
+#include <random>
+
+#include "coordination/domains/poi_layout.hpp"
+#include "coordination/stateless/stateless_params.hpp"
+
+namespace icosa::coordination {
+
+PoiSetup read_poi_setup(const config::YamlField& params) {
+  const double width = read_positive(params, "width", 60.0);
+  const double height = read_positive(params, "height", 60.0);
+  const double beta = read_positive(params, "beta", 8.0);
+  const std::size_t count = read_count(params, "pois", 12, 1);
+  const auto layout_field = params.child("layout");
+  const PoiLayout layout =
+      layout_field.defined() ? parse_poi_layout(layout_field) : PoiLayout::uniform;
+  const auto seed = static_cast<std::uint64_t>(read_count(params, "layout_seed", 1, 0));
+  const double value_min = read_positive(params, "poi_value_min", 1.0);
+  const double value_max = read_positive(params, "poi_value_max", 1.0);
+  if (value_max < value_min) params.child("poi_value_max").fail("must be >= poi_value_min");
+  std::vector<Poi> pois = make_poi_layout(layout, count, width, height, seed);
+  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
+  std::uniform_real_distribution<double> value(value_min, value_max);
+  for (Poi& poi : pois) poi.value = value_min == value_max ? value_min : value(rng);
+  const double cell = read_positive(params, "cell_size", 3.0);
+  return PoiSetup{PoiField(std::move(pois), beta), CellGrid(width, height, cell)};
+}
+
+}  // namespace icosa::coordination

@@ -1,0 +1,26 @@
+#pragma once
+
+// The field, POIs and location grid the two multi-robot RIS experiments read from params:
+//   width, height     the field [0,width] x [0,height]
+//   beta              observation distance (eq. 6.1)
+//   pois, layout      POI count and layout (corners, one_corner, uniform, concentrated)
+//   poi_value_min/max POI values drawn uniformly in [min, max] (1 and 1: all equal)
+//   layout_seed       the POIs are the same in every run (Figure 6.4 shows fixed layouts)
+//   cell_size         the location map: square cells of this size
+
+#include <cstdint>
+
+#include "coordination/domains/cell_grid.hpp"
+#include "coordination/domains/poi_field.hpp"
+#include "sim/config/yaml_field.hpp"
+
+namespace icosa::coordination {
+
+struct PoiSetup {
+  PoiField field;
+  CellGrid grid;
+};
+
+PoiSetup read_poi_setup(const config::YamlField& params);
+
+}  // namespace icosa::coordination

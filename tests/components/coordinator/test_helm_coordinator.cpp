@@ -1,0 +1,257 @@
+// The HELM coordinator on DDS: for a poi_set and robot states it publishes
+// exactly one task assignment and one goal per robot, the ones the policy
+// chooses, once per decision period of sim time.
+#include "components/coordinator/helm_coordinator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <set>
+#include <thread>
+
+#include "components/runtime/container.hpp"
+#include "components/runtime/message_time.hpp"
+#include "coordination/rolling/helm_policy.hpp"
+#include "tests/components/container_fixture.hpp"
+#include "tests/components/runtime/probe_component.hpp"
+
+namespace icosa::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A policy with random weights, so different robots pick different POIs.
+fs::path random_policy_file(std::size_t agents, std::uint64_t seed) {
+  coordination::HelmPolicy policy(coordination::TaskStateSpec{}, agents,
+                                  coordination::SarsaParams{});
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> weight(-1.0, 1.0);
+  for (std::size_t a = 0; a < agents; ++a) {
+    for (double& w : policy.learner(a).weights()) w = weight(rng);
+  }
+  const fs::path file =
+      fs::temp_directory_path() / ("icosa_helm_policy_" + std::to_string(::getpid()) + ".json");
+  policy.save(file);
+  return file;
+}
+
+msg::RobotState state_at(std::uint32_t id, double x, double y, double heading, double t) {
+  msg::RobotState state;
+  state.robot_id(id);
+  state.stamp(runtime::to_message_time(runtime::from_seconds(t)));
+  state.body_pose().position_m().x(x);
+  state.body_pose().position_m().y(y);
+  state.body_pose().position_m().z(0.75);
+  state.body_pose().orientation().w(std::cos(heading / 2));
+  state.body_pose().orientation().z(std::sin(heading / 2));
+  return state;
+}
+
+TEST(HeadingOf, IsTheYawOfARotationAboutZ) {
+  for (double h : {0.0, 0.3, -2.0, 3.0}) {
+    msg::Quaternion q;
+    q.w(std::cos(h / 2));
+    q.z(std::sin(h / 2));
+    EXPECT_NEAR(components::heading_of(q), h, 1e-12);
+  }
+}
+
+TEST(HelmCoordinator, PublishesOneAssignmentAndGoalPerRobotPerDecision) {
+  const fs::path policy_file = random_policy_file(3, 11);
+  auto poi_out = runtime::make_component<Probe<msg::PoiSet>>(
+      test_context("pois"), runtime::topics::poi_set, runtime::SubscriptionOptions{}, false);
+  auto state_out = runtime::make_component<Probe<msg::RobotState>>(
+      test_context("states"), runtime::topics::robot_state, runtime::SubscriptionOptions{}, false);
+  auto assignments = runtime::make_component<Probe<msg::TaskAssignment>>(
+      test_context("assignments"), runtime::topics::task_assignment);
+  auto goals =
+      runtime::make_component<Probe<msg::Goal>>(test_context("goals"), runtime::topics::goal);
+  for (auto* c : {poi_out.get(), state_out.get(), assignments.get(), goals.get()}) {
+    c->configure();
+    c->activate();
+  }
+  // Four POIs with ids that are not their indices.
+  const double poi_xy[4][2] = {{5, 5}, {45, 5}, {45, 45}, {5, 45}};
+  msg::PoiSet set;
+  set.observation_radius_m(5.0);
+  std::vector<coordination::Poi> pois;
+  for (int i = 0; i < 4; ++i) {
+    msg::Poi poi;
+    poi.poi_id(static_cast<std::uint32_t>(10 + i));
+    poi.position_m().x(poi_xy[i][0]);
+    poi.position_m().y(poi_xy[i][1]);
+    poi.value(1.0);
+    set.pois().push_back(poi);
+    pois.push_back(coordination::Poi{{poi_xy[i][0], poi_xy[i][1]}, 1.0});
+  }
+  // Latched: published before the coordinator exists, it still gets it.
+  ASSERT_TRUE(static_cast<Probe<msg::PoiSet>&>(*poi_out).publish(set));
+
+  runtime::Container container(container_config("components:\n"
+                                                "  - type: helm_coordinator\n"
+                                                "    params: {policy_file: '" +
+                                                policy_file.string() +
+                                                "', robot_ids: [3, 7, 8], decision_period_s: 5, "
+                                                "goal_tolerance_m: 1.5}\n"),
+                               builtin_registry());
+  container.configure();
+  container.activate();
+  auto& states = static_cast<Probe<msg::RobotState>&>(*state_out);
+  ASSERT_TRUE(wait_until([&] { return states.matched_readers() >= 1; }));
+
+  const std::uint32_t ids[3] = {3, 7, 8};
+  const sim::rolling::RollingRobot robots[3] = {{20, 30, 0.5}, {26, 24, -2.0}, {30, 31, 2.5}};
+  auto publish_round = [&](double t, int skip = -1) {
+    for (int r = 0; r < 3; ++r) {
+      if (r == skip) continue;
+      ASSERT_TRUE(
+          states.publish(state_at(ids[r], robots[r].x_m, robots[r].y_m, robots[r].heading_rad, t)));
+    }
+  };
+  auto& assigned = static_cast<Probe<msg::TaskAssignment>&>(*assignments);
+  auto& aimed = static_cast<Probe<msg::Goal>&>(*goals);
+  publish_round(0.0);
+  ASSERT_TRUE(
+      wait_until([&] { return assigned.received_count() >= 3 && aimed.received_count() >= 3; }));
+  // Rounds inside the period decide nothing; a round missing a robot neither.
+  publish_round(1.0);
+  publish_round(4.9);
+  publish_round(5.0, 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_EQ(assigned.received_count(), 3u);
+  EXPECT_EQ(aimed.received_count(), 3u);
+
+  const auto policy = coordination::HelmPolicy::load(policy_file);
+  std::map<std::uint32_t, std::int32_t> expected_poi;
+  std::set<std::int32_t> distinct;
+  for (std::size_t r = 0; r < 3; ++r) {
+    const std::size_t task = policy.choose_task(robots, pois, r);
+    expected_poi[ids[r]] = static_cast<std::int32_t>(10 + task);
+    distinct.insert(static_cast<std::int32_t>(task));
+  }
+  std::map<std::uint32_t, int> per_robot;
+  for (const auto& a : assigned.received()) {
+    ++per_robot[a.robot_id()];
+    EXPECT_EQ(a.poi_id(), expected_poi.at(a.robot_id())) << "robot " << a.robot_id();
+    EXPECT_EQ(a.stamp().sec(), 0);
+  }
+  EXPECT_EQ(per_robot, (std::map<std::uint32_t, int>{{3, 1}, {7, 1}, {8, 1}}));
+  for (const auto& g : aimed.received()) {
+    const int poi = expected_poi.at(g.robot_id()) - 10;
+    EXPECT_EQ(g.target_m().x(), poi_xy[poi][0]);
+    EXPECT_EQ(g.target_m().y(), poi_xy[poi][1]);
+    EXPECT_EQ(g.tolerance_m(), 1.5);
+  }
+
+  // The missing robot's state completes the round at t = 5: one more decision.
+  ASSERT_TRUE(
+      states.publish(state_at(7, robots[1].x_m, robots[1].y_m, robots[1].heading_rad, 5.0)));
+  ASSERT_TRUE(wait_until([&] { return assigned.received_count() >= 6; }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  container.shutdown();
+  EXPECT_EQ(assigned.received_count(), 6u);
+  EXPECT_EQ(assigned.received().back().stamp().sec(), 5);
+  fs::remove(policy_file);
+  // Not a property the component must have, but the test is weak if it fails.
+  EXPECT_GE(distinct.size(), 2u) << "the random policy should not send every robot to one POI";
+}
+
+TEST(HelmCoordinator, WithoutARobotListDecidesOnCompleteRounds) {
+  const fs::path policy_file = random_policy_file(2, 5);
+  auto poi_out = runtime::make_component<Probe<msg::PoiSet>>(
+      test_context("pois"), runtime::topics::poi_set, runtime::SubscriptionOptions{}, false);
+  auto state_out = runtime::make_component<Probe<msg::RobotState>>(
+      test_context("states"), runtime::topics::robot_state, runtime::SubscriptionOptions{}, false);
+  auto assignments = runtime::make_component<Probe<msg::TaskAssignment>>(
+      test_context("assignments"), runtime::topics::task_assignment);
+  for (auto* c : {poi_out.get(), state_out.get(), assignments.get()}) {
+    c->configure();
+    c->activate();
+  }
+  msg::PoiSet set;
+  for (int i = 0; i < 2; ++i) {
+    msg::Poi poi;
+    poi.poi_id(static_cast<std::uint32_t>(i));
+    poi.position_m().x(10.0 + 30 * i);
+    poi.position_m().y(25.0);
+    set.pois().push_back(poi);
+  }
+  ASSERT_TRUE(static_cast<Probe<msg::PoiSet>&>(*poi_out).publish(set));
+  runtime::Container container(
+      container_config("components:\n"
+                       "  - type: helm_coordinator\n"
+                       "    params: {policy_file: '" +
+                       policy_file.string() + "', decision_period_s: 2}\n"),
+      builtin_registry());
+  container.configure();
+  container.activate();
+  auto& states = static_cast<Probe<msg::RobotState>&>(*state_out);
+  auto& assigned = static_cast<Probe<msg::TaskAssignment>&>(*assignments);
+  ASSERT_TRUE(wait_until([&] { return states.matched_readers() >= 1; }));
+  auto round = [&](double t) {
+    ASSERT_TRUE(states.publish(state_at(1, 20, 20, 0.0, t)));
+    ASSERT_TRUE(states.publish(state_at(4, 30, 30, 1.0, t)));
+  };
+  round(0.5);  // the first round seen (the coordinator may start late)
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(assigned.received_count(), 0u) << "the round is not known to be complete yet";
+  round(1.0);  // completes round 0.5: one decision for both robots
+  round(1.5);
+  ASSERT_TRUE(wait_until([&] { return assigned.received_count() >= 2; }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(assigned.received_count(), 2u);
+  round(2.0);
+  round(2.5);  // completes round 2.0: the decision for t = 2
+  ASSERT_TRUE(wait_until([&] { return assigned.received_count() >= 4; }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  container.shutdown();
+  const auto all = assigned.received();
+  ASSERT_EQ(all.size(), 4u);
+  EXPECT_NE(all[0].robot_id(), all[1].robot_id());
+  EXPECT_EQ(all[0].stamp().sec(), 0);
+  EXPECT_EQ(all[3].stamp().sec(), 2);
+  fs::remove(policy_file);
+}
+
+TEST(HelmCoordinator, MissingPolicyFileIsAClearError) {
+  for (const std::string& params : {std::string("{decision_period_s: 5}"),
+                                    std::string("{policy_file: /nonexistent/helm.json}")}) {
+    runtime::Container container(
+        container_config("components:\n  - type: helm_coordinator\n    params: " + params + "\n"),
+        builtin_registry());
+    try {
+      container.configure();
+      ADD_FAILURE() << params << " was accepted";
+    } catch (const config::ConfigError& error) {
+      const std::string what = error.what();
+      EXPECT_NE(what.find("policy_file"), std::string::npos) << what;
+      EXPECT_NE(what.find("icosa learn coordinate"), std::string::npos) << what;
+      if (params.find("nonexistent") != std::string::npos) {
+        EXPECT_NE(what.find("/nonexistent/helm.json"), std::string::npos) << what;
+      }
+    }
+  }
+}
+
+TEST(HelmCoordinator, MalformedPolicyFileIsAConfigError) {
+  const fs::path file =
+      fs::temp_directory_path() / ("icosa_bad_policy_" + std::to_string(::getpid()) + ".json");
+  {
+    std::ofstream out(file);
+    out << "{\"kind\": \"something_else\"}";
+  }
+  runtime::Container container(container_config("components:\n  - type: helm_coordinator\n"
+                                                "    params: {policy_file: '" +
+                                                file.string() + "'}\n"),
+                               builtin_registry());
+  EXPECT_THROW(container.configure(), config::ConfigError);
+  fs::remove(file);
+}
+
+}  // namespace
+}  // namespace icosa::testing

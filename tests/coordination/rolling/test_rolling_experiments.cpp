@@ -1,0 +1,95 @@
+#include "coordination/rolling/rolling_experiments.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "coordination/experiments/experiment_kind.hpp"
+#include "coordination/rolling/helm_policy.hpp"
+#include "sim/config/config_error.hpp"
+
+namespace icosa::coordination {
+namespace {
+
+config::YamlField params_of(const std::string& text) {
+  return config::YamlField::load_string(text, "test.yaml").child("params");
+}
+
+TEST(RollingExperiments, KindRunsVariantsAndSavesThePolicyOfRunZero) {
+  register_rolling_experiments();
+  const auto folder =
+      std::filesystem::temp_directory_path() / ("icosa_rolling_exp_" + std::to_string(::getpid()));
+  const auto kind = make_experiment_kind(
+      "rolling_poi", params_of("params:\n  robots: 3\n  pois: 3\n  steps: 50\n  episodes: 6\n"
+                               "  eval_every: 3\n  final_evals: 1\n  variants: [helm-D, flat-G]\n"
+                               "  save_policy: " +
+                               (folder / "policy_{variant}.json").string() + "\n"));
+  EXPECT_EQ(kind->variants(), (std::vector<std::string>{"helm-D", "flat-G"}));
+  EXPECT_EQ(kind->plots().size(), 2u);
+  RunContext context;
+  context.variant = "helm-D";
+  context.seed = 5;
+  const RunResult a = kind->run(context);
+  ASSERT_EQ(a.curves.size(), 2u);
+  EXPECT_EQ(a.curves[0].name, "score");
+  EXPECT_EQ(a.curves[0].x, (std::vector<double>{0, 3, 6}));
+  EXPECT_EQ(a.curves[1].name, "pois_observed");
+  EXPECT_TRUE(a.metrics.count("final_score"));
+  EXPECT_TRUE(a.metrics.count("final_pois_observed"));
+  EXPECT_TRUE(a.metrics.count("convergence_episode"));
+  // Run 0 saved a HELM policy the coordinator can load.
+  const HelmPolicy policy = HelmPolicy::load(folder / "policy_helm-D.json");
+  EXPECT_EQ(policy.agent_count(), 3u);
+  context.variant = "flat-G";
+  context.run_index = 1;  // not run 0: nothing saved
+  kind->run(context);
+  EXPECT_FALSE(std::filesystem::exists(folder / "policy_flat-G.json"));
+  std::filesystem::remove_all(folder);
+}
+
+TEST(RollingExperiments, BadParamsNameTheField) {
+  EXPECT_THROW(parse_rolling_params(params_of("params:\n  robots: 0\n")), config::ConfigError);
+  EXPECT_THROW(parse_rolling_params(params_of("params:\n  layout: spiral\n")), config::ConfigError);
+  EXPECT_THROW(parse_rolling_params(params_of("params:\n  variants: [helm-X]\n")),
+               config::ConfigError);
+  EXPECT_THROW(parse_rolling_params(params_of("params:\n  gama: 0.9\n")), config::ConfigError);
+  try {
+    parse_rolling_params(params_of("params:\n  robots: 2\n  alpha: 1.5\n"));
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("alpha"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("test.yaml:3"), std::string::npos) << e.what();
+  }
+  const auto defaults = parse_rolling_params(params_of("params: {}\n"));
+  EXPECT_EQ(defaults.variants.size(), 6u);
+  EXPECT_EQ(defaults.spec.steps, 300);
+}
+
+TEST(RollingExperiments, ShippedExperimentFilesParse) {
+  const std::filesystem::path root = std::filesystem::path(ICOSA_SOURCE_DIR) / "config/experiments";
+  int files = 0;
+  for (const char* name :
+       {"table6_2/corners_4x4.yaml", "table6_2/one_corner_4x4.yaml", "table6_2/uniform_12x12.yaml",
+        "table6_2/concentrated_24x24.yaml", "quick/rolling_corners_4x4.yaml"}) {
+    const auto file = config::YamlField::load_file(root / name);
+    EXPECT_EQ(file.child("kind").as<std::string>(), "rolling_poi") << name;
+    const auto params = parse_rolling_params(file.child("params"));
+    EXPECT_EQ(params.spec.steps, 300) << name;
+    ++files;
+  }
+  EXPECT_EQ(files, 5);
+  const auto big = parse_rolling_params(
+      config::YamlField::load_file(root / "table6_2/concentrated_24x24.yaml").child("params"));
+  EXPECT_EQ(big.spec.robots, 24u);
+  EXPECT_EQ(big.variants.size(), 6u);
+  ASSERT_TRUE(big.learning.helm_alpha.has_value());
+}
+
+TEST(RollingExperiments, PolicyPathTakesTheVariant) {
+  EXPECT_EQ(policy_path_for("out/p_{variant}.json", "helm-D"), "out/p_helm-D.json");
+  EXPECT_EQ(policy_path_for("out/p.json", "flat-L"), "out/p_flat-L.json");
+}
+
+}  // namespace
+}  // namespace icosa::coordination
