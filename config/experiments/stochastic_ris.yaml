@@ -36,7 +36,7 @@ params:
   gamma: 0.9
   epsilon: 0.1
   epsilon_decay: 0.999
-  ris_samples: 3
+  ris_samples: 5
   episodes: 2000
   eval_every: 50
   eval_episodes: 4       # greedy policy scored on 4 fixed start states per evaluation

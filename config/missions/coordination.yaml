@@ -1,12 +1,9 @@
 # HELM coordination on DDS (dissertation section 6.2): four rolling robots in the
 # low-fidelity world spread over four POIs in the corners of a 50 m x 50 m field.
 #
-# 1. Learn a HELM policy (the rolling-robot POI domain of section 6.2.2) and save it:
-#    a `kind: rolling_poi` experiment file (config/experiments/) whose params set
-#      variants: [helm-D]
-#      save_policy: runs/coordination/helm_policy.json
-#    run with
-#      build/apps/icosa/icosa learn coordinate <that file>
+# 1. Learn the HELM policy (a few seconds; the rolling-robot POI domain of 6.2.2):
+#      build/apps/icosa/icosa learn coordinate config/experiments/coordination_policy.yaml \
+#          --out runs/coordination
 #    writes runs/coordination/helm_policy_helm-D.json (run 0 of the helm-D variant).
 # 2. Run the mission:
 #      build/apps/icosa/icosa run config/missions/coordination.yaml --duration 60

@@ -75,9 +75,23 @@ double difference_reward_seen(const PoiField& field, std::span<const Vec2> agent
 double difference_reward_partial(const PoiField& field, std::span<const Vec2> agents,
                                  std::size_t agent, const CellGrid& locations,
                                  const InformationMask& visible) {
-  return difference_reward_seen(field, agents, agent, [&](std::size_t j) {
-    return visible.visible(locations.cell_of(agents[j]));
-  });
+  // Everything at a hidden location is unknown (eq. 6.5: M_-loc drops all of loc's
+  // information): the agents there and the POIs there.
+  std::vector<Vec2> known;
+  known.reserve(agents.size());
+  known.push_back(agents[agent]);
+  for (std::size_t j = 0; j < agents.size(); ++j) {
+    if (j != agent && visible.visible(locations.cell_of(agents[j]))) known.push_back(agents[j]);
+  }
+  std::vector<std::size_t> near;
+  field.pois_near(agents[agent], near);
+  double d = 0.0;
+  for (const std::size_t p : near) {
+    if (visible.visible(locations.cell_of(field.pois()[p].position))) {
+      d += poi_difference_reward(field, known, 0, p);
+    }
+  }
+  return d;
 }
 
 }  // namespace icosa::coordination

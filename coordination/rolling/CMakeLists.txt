@@ -3,6 +3,7 @@
 add_library(icosa_coordination_rolling STATIC
   flat_policy.cpp
   helm_policy.cpp
+  policy_file.cpp
   quadrant_state.cpp
   rolling_experiments.cpp
   rolling_learning.cpp

@@ -2,15 +2,12 @@
 
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "coordination/rolling/policy_file.hpp"
 #include "coordination/rolling/rolling_poi_domain.hpp"
-#include "sim/config/atomic_file.hpp"
-#include "sim/config/config_error.hpp"
 
 namespace icosa::coordination {
 
@@ -110,70 +107,34 @@ int HelmPolicy::choose_action(std::span<const sim::rolling::RollingRobot> robots
 }
 
 nlohmann::json HelmPolicy::to_json() const {
-  nlohmann::json learners = nlohmann::json::array();
-  for (const auto& l : learners_) learners.push_back(l.to_json());
-  return {{"kind", "helm_policy"},
-          {"version", 1},
-          {"state",
-           {{"distance_max", state_.distance_max},
-            {"density_radius", state_.density_radius},
-            {"density_max", state_.density_max}}},
-          {"coder", coder_.to_json()},
-          {"learners", learners}};
+  return policy_to_json("helm_policy",
+                        {{"distance_max", state_.distance_max},
+                         {"density_radius", state_.density_radius},
+                         {"density_max", state_.density_max}},
+                        coder_, learners_);
 }
 
 HelmPolicy HelmPolicy::from_json(const nlohmann::json& json) {
+  check_policy_header(json, "helm_policy", "HELM policy");
+  TaskStateSpec state;
   try {
-    if (!json.is_object() || json.value("kind", "") != "helm_policy") {
-      throw std::invalid_argument("not a HELM policy (kind is not helm_policy)");
-    }
-    if (json.at("version").get<int>() != 1) {
-      throw std::invalid_argument("unsupported HELM policy version");
-    }
     const auto& s = json.at("state");
-    const TaskStateSpec state{s.at("distance_max").get<double>(),
-                              s.at("density_radius").get<double>(),
-                              s.at("density_max").get<double>()};
-    const auto& learners = json.at("learners");
-    if (!learners.is_array() || learners.empty()) {
-      throw std::invalid_argument("HELM policy: no learners");
-    }
-    HelmPolicy policy(state, learners.size(), SarsaParams{});
-    const TileCoder coder = TileCoder::from_json(json.at("coder"));
-    if (coder.feature_count() != policy.coder_.feature_count() ||
-        coder.tiles() != policy.coder_.tiles() || coder.tilings() != policy.coder_.tilings()) {
-      throw std::invalid_argument("HELM policy: the tile coder does not match the task state");
-    }
-    for (std::size_t i = 0; i < learners.size(); ++i) {
-      LinearSarsa l = LinearSarsa::from_json(learners[i]);
-      if (l.feature_count() != coder.feature_count() || l.actions() != kRollingActions) {
-        throw std::invalid_argument("HELM policy: learner " + std::to_string(i) +
-                                    " does not fit the tile coder");
-      }
-      policy.learners_[i] = std::move(l);
-    }
-    return policy;
+    state = TaskStateSpec{s.at("distance_max").get<double>(), s.at("density_radius").get<double>(),
+                          s.at("density_max").get<double>()};
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("HELM policy: ") + e.what());
   }
+  HelmPolicy policy(state, 1, SarsaParams{});
+  policy.learners_ = policy_learners(json, policy.coder_, "HELM policy");
+  return policy;
 }
 
 void HelmPolicy::save(const std::filesystem::path& file) const {
-  config::write_file_atomically(file, to_json().dump() + "\n");
+  save_policy_file(file, to_json());
 }
 
 HelmPolicy HelmPolicy::load(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw config::ConfigError(file.string() + ": cannot read the HELM policy file");
-  std::stringstream text;
-  text << in.rdbuf();
-  try {
-    return from_json(nlohmann::json::parse(text.str()));
-  } catch (const nlohmann::json::exception& e) {
-    throw config::ConfigError(file.string() + ": not valid JSON: " + e.what());
-  } catch (const std::invalid_argument& e) {
-    throw config::ConfigError(file.string() + ": " + e.what());
-  }
+  return load_policy_file<HelmPolicy>(file, "HELM policy", &HelmPolicy::from_json);
 }
 
 }  // namespace icosa::coordination

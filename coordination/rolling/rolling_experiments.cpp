@@ -131,7 +131,8 @@ class RollingPoiExperiment final : public ExperimentKind {
     RollingRunOutput out =
         run_rolling(params_.spec, params_.learning, variant, context.seed, context.progress);
     if (!params_.save_policy.empty() && context.run_index == 0) {
-      const auto path = policy_path_for(params_.save_policy, context.variant);
+      // a relative path lies in the experiment's output folder (--out)
+      const auto path = context.out_dir / policy_path_for(params_.save_policy, context.variant);
       if (out.helm) out.helm->save(path);
       if (out.flat) out.flat->save(path);
     }

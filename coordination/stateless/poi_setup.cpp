@@ -1,5 +1,7 @@
 #include "coordination/stateless/poi_setup.hpp"
 
+#include <cmath>
+
 #include <random>
 
 #include "coordination/domains/poi_layout.hpp"
@@ -25,6 +27,18 @@ PoiSetup read_poi_setup(const config::YamlField& params) {
   for (Poi& poi : pois) poi.value = value_min == value_max ? value_min : value(rng);
   const double cell = read_positive(params, "cell_size", 3.0);
   return PoiSetup{PoiField(std::move(pois), beta), CellGrid(width, height, cell)};
+}
+
+double mean_ris_fraction_at_pois(const PoiSetup& setup, const RisTable& ris) {
+  double sum = 0.0;
+  for (const Poi& poi : setup.field.pois())
+    sum += ris.of(setup.grid.cell_of(poi.position)).fraction();
+  return sum / static_cast<double>(setup.field.pois().size());
+}
+
+double random_cell_fraction(const PoiSetup& setup, double level) {
+  const double cells = static_cast<double>(setup.grid.size());
+  return std::round(level * cells) / cells;
 }
 
 }  // namespace icosa::coordination

@@ -12,6 +12,7 @@
 
 #include "coordination/domains/cell_grid.hpp"
 #include "coordination/domains/poi_field.hpp"
+#include "coordination/ris/ris_table.hpp"
 #include "sim/config/yaml_field.hpp"
 
 namespace icosa::coordination {
@@ -22,5 +23,11 @@ struct PoiSetup {
 };
 
 PoiSetup read_poi_setup(const config::YamlField& params);
+
+// Where the D+RIS point sits on the information axis: the RIS fraction of an agent at a
+// POI (where converged agents stand), averaged over the POIs.
+double mean_ris_fraction_at_pois(const PoiSetup& setup, const RisTable& ris);
+// The fraction of cells a random mask of `level` really shows (whole cells).
+double random_cell_fraction(const PoiSetup& setup, double level);
 
 }  // namespace icosa::coordination

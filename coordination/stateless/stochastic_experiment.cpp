@@ -101,17 +101,9 @@ class StochasticExperiment : public RisExperiment {
     return outcome;
   }
 
-  double ris_information_x() const override {
-    double sum = 0.0;
-    for (const Poi& poi : setup_.field.pois()) {
-      sum += ris_.of(setup_.grid.cell_of(poi.position)).fraction();
-    }
-    return sum / static_cast<double>(setup_.field.pois().size());
-  }
-
+  double ris_information_x() const override { return mean_ris_fraction_at_pois(setup_, ris_); }
   double random_information_x(double level) const override {
-    const double cells = static_cast<double>(setup_.grid.size());
-    return std::round(level * cells) / cells;
+    return random_cell_fraction(setup_, level);
   }
 
  private:

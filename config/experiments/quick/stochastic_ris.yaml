@@ -23,7 +23,7 @@ params:
   gamma: 0.9
   epsilon: 0.1
   epsilon_decay: 0.995
-  ris_samples: 3
+  ris_samples: 5
   episodes: 300
   eval_every: 50
   eval_episodes: 2

@@ -31,8 +31,8 @@ params:
   steps: 300
   start_radius: 5
   density_radius: 10
-  episodes: 600
-  eval_every: 20
+  episodes: 1500
+  eval_every: 50
   final_evals: 5
   alpha: 0.1
   helm_alpha: 0.02
@@ -43,4 +43,4 @@ params:
   initial_q: 0
   variants: [helm-D, helm-G, helm-L, flat-D, flat-G, flat-L]
   figure: fig6_14
-  save_policy: runs/policies/table6_2_concentrated_24x24_{variant}.json
+  save_policy: policies/{variant}.json

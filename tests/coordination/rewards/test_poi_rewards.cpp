@@ -65,11 +65,26 @@ TEST(PoiRewards, PartialDifferenceIgnoresHiddenAgents) {
   const std::vector<Vec2> agents{{1, 0}, {0.5, 0}};  // agent 1 is closer: D_0 = 0
   const CellGrid grid(10.0, 10.0, 1.0);
   InformationMask visible(grid.size());
+  visible.set(grid.cell_of(field.pois()[0].position));  // the POI is known
   EXPECT_DOUBLE_EQ(difference_reward_partial(field, agents, 0, grid, visible), 3.0)
       << "agent 1 hidden: agent 0 believes it alone observes the POI";
   visible.set(grid.cell_of(agents[1]));
   EXPECT_DOUBLE_EQ(difference_reward_partial(field, agents, 0, grid, visible), 0.0);
   EXPECT_DOUBLE_EQ(difference_reward_seen(field, agents, 0, [](std::size_t) { return true; }),
+                   difference_reward(field, agents, 0));
+}
+
+// What lies in a hidden cell is unknown: a POI there adds nothing to D_i.
+TEST(PoiRewards, PartialDifferenceLeavesOutPoisInHiddenCells) {
+  const PoiField field({{{0, 0}, 1.0}, {{3, 0}, 2.0}}, 4.0);
+  const std::vector<Vec2> agents{{1, 0}};  // observes both: 1 * 3 + 2 * 2 = 7
+  const CellGrid grid(10.0, 10.0, 1.0);
+  InformationMask visible(grid.size());
+  EXPECT_DOUBLE_EQ(difference_reward_partial(field, agents, 0, grid, visible), 0.0);
+  visible.set(grid.cell_of(field.pois()[1].position));
+  EXPECT_DOUBLE_EQ(difference_reward_partial(field, agents, 0, grid, visible), 4.0);
+  visible.set(grid.cell_of(field.pois()[0].position));
+  EXPECT_DOUBLE_EQ(difference_reward_partial(field, agents, 0, grid, visible),
                    difference_reward(field, agents, 0));
 }
 

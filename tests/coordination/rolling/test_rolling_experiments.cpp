@@ -23,13 +23,13 @@ TEST(RollingExperiments, KindRunsVariantsAndSavesThePolicyOfRunZero) {
   const auto kind = make_experiment_kind(
       "rolling_poi", params_of("params:\n  robots: 3\n  pois: 3\n  steps: 50\n  episodes: 6\n"
                                "  eval_every: 3\n  final_evals: 1\n  variants: [helm-D, flat-G]\n"
-                               "  save_policy: " +
-                               (folder / "policy_{variant}.json").string() + "\n"));
+                               "  save_policy: policies/policy_{variant}.json\n"));
   EXPECT_EQ(kind->variants(), (std::vector<std::string>{"helm-D", "flat-G"}));
   EXPECT_EQ(kind->plots().size(), 2u);
   RunContext context;
   context.variant = "helm-D";
   context.seed = 5;
+  context.out_dir = folder;  // a relative save_policy lands in the output folder
   const RunResult a = kind->run(context);
   ASSERT_EQ(a.curves.size(), 2u);
   EXPECT_EQ(a.curves[0].name, "score");
@@ -39,12 +39,12 @@ TEST(RollingExperiments, KindRunsVariantsAndSavesThePolicyOfRunZero) {
   EXPECT_TRUE(a.metrics.count("final_pois_observed"));
   EXPECT_TRUE(a.metrics.count("convergence_episode"));
   // Run 0 saved a HELM policy the coordinator can load.
-  const HelmPolicy policy = HelmPolicy::load(folder / "policy_helm-D.json");
+  const HelmPolicy policy = HelmPolicy::load(folder / "policies" / "policy_helm-D.json");
   EXPECT_EQ(policy.agent_count(), 3u);
   context.variant = "flat-G";
   context.run_index = 1;  // not run 0: nothing saved
   kind->run(context);
-  EXPECT_FALSE(std::filesystem::exists(folder / "policy_flat-G.json"));
+  EXPECT_FALSE(std::filesystem::exists(folder / "policies" / "policy_flat-G.json"));
   std::filesystem::remove_all(folder);
 }
 

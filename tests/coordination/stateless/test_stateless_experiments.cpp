@@ -102,7 +102,7 @@ TEST_F(StatelessExperiments, StochasticLearnsAndRisStaysCloseToD) {
       "stochastic_ris",
       params_of("params: {width: 30, height: 30, cell_size: 3, beta: 5, pois: 5, agents: 5,\n"
                 "  targets_per_axis: 4, decisions: 4, episodes: 300, eval_every: 25,\n"
-                "  eval_episodes: 2, variants: [D, D+RIS, G]}\n"));
+                "  eval_episodes: 2, ris_samples: 5, variants: [D, D+RIS, G]}\n"));
   const RunResult d = run(*kind, "D", 2);
   const RunResult ris = run(*kind, "D+RIS", 2);
   const auto& learning = curve(d, "learning").y;

@@ -1,0 +1,83 @@
+#include "coordination/rolling/policy_file.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "coordination/rolling/rolling_poi_domain.hpp"
+#include "sim/config/atomic_file.hpp"
+#include "sim/config/config_error.hpp"
+
+namespace icosa::coordination {
+
+nlohmann::json policy_to_json(const std::string& kind, nlohmann::json state, const TileCoder& coder,
+                              const std::vector<LinearSarsa>& learners) {
+  nlohmann::json stored = nlohmann::json::array();
+  for (const auto& learner : learners) stored.push_back(learner.to_json());
+  return {{"kind", kind},
+          {"version", 1},
+          {"state", std::move(state)},
+          {"coder", coder.to_json()},
+          {"learners", std::move(stored)}};
+}
+
+void check_policy_header(const nlohmann::json& json, const std::string& kind,
+                         const std::string& label) {
+  if (!json.is_object() || json.value("kind", "") != kind) {
+    throw std::invalid_argument("not a " + label + " (kind is not " + kind + ")");
+  }
+  if (!json.contains("version") || !json.at("version").is_number_integer() ||
+      json.at("version").get<int>() != 1) {
+    throw std::invalid_argument("unsupported " + label + " version");
+  }
+}
+
+std::vector<LinearSarsa> policy_learners(const nlohmann::json& json, const TileCoder& coder,
+                                         const std::string& label) {
+  try {
+    const auto& learners = json.at("learners");
+    if (!learners.is_array() || learners.empty()) {
+      throw std::invalid_argument(label + ": no learners");
+    }
+    const TileCoder stored = TileCoder::from_json(json.at("coder"));
+    if (stored.feature_count() != coder.feature_count() || stored.tiles() != coder.tiles() ||
+        stored.tilings() != coder.tilings()) {
+      throw std::invalid_argument(label + ": the tile coder does not match the state");
+    }
+    std::vector<LinearSarsa> out;
+    for (std::size_t i = 0; i < learners.size(); ++i) {
+      LinearSarsa learner = LinearSarsa::from_json(learners[i]);
+      if (learner.feature_count() != coder.feature_count() ||
+          learner.actions() != kRollingActions) {
+        throw std::invalid_argument(label + ": learner " + std::to_string(i) +
+                                    " does not fit the tile coder");
+      }
+      out.push_back(std::move(learner));
+    }
+    return out;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(label + ": " + e.what());
+  }
+}
+
+void save_policy_file(const std::filesystem::path& file, const nlohmann::json& json) {
+  config::write_file_atomically(file, json.dump() + "\n");
+}
+
+nlohmann::json read_policy_json(const std::filesystem::path& file, const std::string& label) {
+  std::ifstream in(file);
+  if (!in) throw config::ConfigError(file.string() + ": cannot read the " + label + " file");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::exception& e) {
+    fail_policy_file(file, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+void fail_policy_file(const std::filesystem::path& file, const std::string& why) {
+  throw config::ConfigError(file.string() + ": " + why);
+}
+
+}  // namespace icosa::coordination
