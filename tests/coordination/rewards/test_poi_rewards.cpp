@@ -61,11 +61,11 @@ TEST(PoiRewards, IncrementalDifferenceEqualsDefinitionOnRandomStates) {
 }
 
 TEST(PoiRewards, PartialDifferenceIgnoresHiddenAgents) {
-  const PoiField field({{{0, 0}, 1.0}}, 4.0);
-  const std::vector<Vec2> agents{{1, 0}, {0.5, 0}};  // agent 1 is closer: D_0 = 0
+  const PoiField field({{{1.5, 1.5}, 1.0}}, 4.0);
+  const std::vector<Vec2> agents{{2.5, 1.5}, {1.5, 0.9}};  // agent 1 is closer: D_0 = 0
   const CellGrid grid(10.0, 10.0, 1.0);
   InformationMask visible(grid.size());
-  visible.set(grid.cell_of(field.pois()[0].position));  // the POI is known
+  visible.set(grid.cell_of(field.pois()[0].position));  // the POI is known, agent 1 is not
   EXPECT_DOUBLE_EQ(difference_reward_partial(field, agents, 0, grid, visible), 3.0)
       << "agent 1 hidden: agent 0 believes it alone observes the POI";
   visible.set(grid.cell_of(agents[1]));
