@@ -30,8 +30,8 @@ params:
   steps: 300
   start_radius: 5
   density_radius: 10
-  episodes: 1500
-  eval_every: 50
+  episodes: 600
+  eval_every: 20
   final_evals: 5
   alpha: 0.1
   helm_alpha: 0.02
