@@ -5,6 +5,7 @@
 # When and where a benchmark ran, for its JSON report.
 add_library(icosa_bench_report STATIC bench_report.cpp)
 target_include_directories(icosa_bench_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(icosa_bench_report PUBLIC nlohmann_json::nlohmann_json PRIVATE icosa::config fmt::fmt)
 icosa_strict(icosa_bench_report)
 
 add_executable(bench_runtime_latency runtime_latency.cpp)

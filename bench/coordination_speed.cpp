@@ -16,12 +16,10 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "bench/bench_report.hpp"
 #include "coordination/rolling/rolling_learning.hpp"
-#include "sim/config/atomic_file.hpp"
 #include "sim/config/config_error.hpp"
 
 namespace icosa::bench {
@@ -120,26 +118,17 @@ int run(const Options& options) {
   fmt::print(stderr, "[bench] measured in {:.1f} s\n", measure_s);
 
   if (!options.out.empty()) {
-    const nlohmann::json json = {
-        {"benchmark", "coordination_speed"},
-        {"date", utc_now()},
-        {"host", host_name()},
-        {"hardware_threads", std::thread::hardware_concurrency()},
-        {"config",
-         {{"robots", spec.robots},
-          {"pois", spec.pois},
-          {"layout", "concentrated"},
-          {"width_m", spec.width},
-          {"height_m", spec.height},
-          {"steps_per_episode", spec.steps},
-          {"episodes_per_round", options.episodes},
-          {"rounds", options.rounds},
-          {"warmup_episodes", options.warmup}}},
-        {"measure_s", measure_s},
-        {"results", results},
-    };
-    config::write_file_atomically(options.out, json.dump(2) + "\n");
-    fmt::print(stderr, "[bench] wrote {}\n", options.out);
+    const nlohmann::json report_config = {{"robots", spec.robots},
+                                          {"pois", spec.pois},
+                                          {"layout", "concentrated"},
+                                          {"width_m", spec.width},
+                                          {"height_m", spec.height},
+                                          {"steps_per_episode", spec.steps},
+                                          {"episodes_per_round", options.episodes},
+                                          {"rounds", options.rounds},
+                                          {"warmup_episodes", options.warmup}};
+    write_report(options.out, "coordination_speed", report_config,
+                 {{"measure_s", measure_s}, {"results", results}});
   }
   return 0;
 }

@@ -49,7 +49,6 @@
 #include "components/runtime/qos_preset.hpp"
 #include "components/runtime/termination_signal.hpp"
 #include "components/runtime/topics.hpp"
-#include "sim/config/atomic_file.hpp"
 #include "sim/config/config_error.hpp"
 
 extern char** environ;
@@ -708,25 +707,16 @@ int run_ping(const Options& options) {
   fmt::print(stderr, "[bench] measured in {:.1f} s\n", measure_s);
 
   if (!options.out.empty()) {
-    const nlohmann::json json = {
-        {"benchmark", "runtime_latency"},
-        {"date", utc_now()},
-        {"host", host_name()},
-        {"hardware_threads", std::thread::hardware_concurrency()},
-        {"config",
-         {{"message", "icosa::msg::MuscleState"},
-          {"serialized_bytes", message_bytes},
-          {"qos", options.qos},
-          {"rounds", options.rounds},
-          {"block", options.block},
-          {"warmup", options.warmup},
-          {"timeout_ms", options.timeout_ms},
-          {"domain", config.domain_id}}},
-        {"measure_s", measure_s},
-        {"results", results},
-    };
-    config::write_file_atomically(options.out, json.dump(2) + "\n");
-    fmt::print(stderr, "[bench] wrote {}\n", options.out);
+    const nlohmann::json report_config = {{"message", "icosa::msg::MuscleState"},
+                                          {"serialized_bytes", message_bytes},
+                                          {"qos", options.qos},
+                                          {"rounds", options.rounds},
+                                          {"block", options.block},
+                                          {"warmup", options.warmup},
+                                          {"timeout_ms", options.timeout_ms},
+                                          {"domain", config.domain_id}};
+    write_report(options.out, "runtime_latency", report_config,
+                 {{"measure_s", measure_s}, {"results", results}});
   }
   return 0;
 }

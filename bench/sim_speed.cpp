@@ -730,31 +730,23 @@ int run(const Options& options) {
   fmt::print(stderr, "[bench] measured in {:.1f} s\n", measure_s);
 
   if (!options.out.empty()) {
-    const nlohmann::json json = {
-        {"benchmark", "sim_speed"},
-        {"date", utc_now()},
-        {"host", host_name()},
-        {"hardware_threads", std::thread::hardware_concurrency()},
-        {"mujoco_version", mj_versionString()},
-        {"load_average_before", load},
-        {"config",
-         {{"model", model.name},
-          {"face", options.face},
-          {"start_height_m", kStartHeightM},
-          {"grid_spacing_m", kGridSpacingM},
-          {"step_s", kStepS},
-          {"seconds", options.seconds},
-          {"robot_seconds_per_run", robot_seconds},
-          {"rounds", options.rounds},
-          {"all_cores_threads", all_cores}}},
-        {"measure_s", measure_s},
-        {"mujoco_warnings", warnings},
-        {"highest_other_load", highest_other_load},
-        {"results", results},
-        {"targets", targets},
-    };
-    config::write_file_atomically(options.out, json.dump(2) + "\n");
-    fmt::print(stderr, "[bench] wrote {}\n", options.out);
+    const nlohmann::json config = {{"model", model.name},
+                                   {"face", options.face},
+                                   {"start_height_m", kStartHeightM},
+                                   {"grid_spacing_m", kGridSpacingM},
+                                   {"step_s", kStepS},
+                                   {"seconds", options.seconds},
+                                   {"robot_seconds_per_run", robot_seconds},
+                                   {"rounds", options.rounds},
+                                   {"all_cores_threads", all_cores}};
+    write_report(options.out, "sim_speed", config,
+                 {{"mujoco_version", mj_versionString()},
+                  {"load_average_before", load},
+                  {"measure_s", measure_s},
+                  {"mujoco_warnings", warnings},
+                  {"highest_other_load", highest_other_load},
+                  {"results", results},
+                  {"targets", targets}});
   }
   return 0;
 }
