@@ -11,11 +11,9 @@
 namespace icosa::components {
 namespace {
 
-constexpr double kTimeEpsilonS = 1e-9;
+using runtime::seconds_of;
 
-double seconds_of(const msg::Time& stamp) {
-  return runtime::to_seconds(runtime::from_message_time(stamp));
-}
+constexpr double kTimeEpsilonS = 1e-9;
 
 }  // namespace
 

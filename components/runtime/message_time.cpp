@@ -21,4 +21,6 @@ Timestamp from_message_time(const msg::Time& time) {
   return Timestamp(static_cast<std::int64_t>(time.sec()) * 1'000'000'000 + time.nanosec());
 }
 
+double seconds_of(const msg::Time& time) { return to_seconds(from_message_time(time)); }
+
 }  // namespace icosa::runtime

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "coordination/experiments/run_seed.hpp"
 #include "coordination/rewards/poi_rewards.hpp"
 
 namespace icosa::coordination {
@@ -210,33 +211,21 @@ EpisodeStats RollingTeam::flat_episode(RollingPoiDomain& domain, std::mt19937_64
   return stats;
 }
 
-namespace {
-
-// splitmix64: decorrelated sub-seeds of one run seed.
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
-}  // namespace
-
 RollingRunOutput run_rolling(const RollingPoiSpec& spec, const RollingLearningParams& learning,
                              RollingVariant variant, std::uint64_t seed,
                              const std::function<void(double)>& progress) {
   if (learning.episodes < 1 || learning.eval_every < 1 || learning.final_evals < 1) {
     throw std::invalid_argument("rolling learning: episodes, eval_every, final_evals must be >= 1");
   }
-  RollingPoiDomain domain(spec, make_rolling_pois(spec, mix(seed ^ 0x706f6973ull)));
+  RollingPoiDomain domain(spec, make_rolling_pois(spec, splitmix64(seed ^ 0x706f6973ull)));
   SarsaParams sarsa = learning.sarsa;
   if (variant.method == RollingMethod::helm && learning.helm_alpha)
     sarsa.alpha = *learning.helm_alpha;
   if (variant.method == RollingMethod::flat && learning.flat_alpha)
     sarsa.alpha = *learning.flat_alpha;
   RollingTeam team(spec, variant, sarsa);
-  std::mt19937_64 learn_rng(mix(seed));
-  const std::uint64_t eval_seed = mix(seed ^ 0x6576616cull);
+  std::mt19937_64 learn_rng(splitmix64(seed));
+  const std::uint64_t eval_seed = splitmix64(seed ^ 0x6576616cull);
   RollingRunOutput out;
   const std::uint64_t steps_per_episode =
       static_cast<std::uint64_t>(spec.steps) * static_cast<std::uint64_t>(spec.robots);
@@ -269,7 +258,7 @@ RollingRunOutput run_rolling(const RollingPoiSpec& spec, const RollingLearningPa
     if ((e + 1) % 10 == 0) progress(static_cast<double>(e + 1) / learning.episodes);
   }
   for (int k = 0; k < learning.final_evals; ++k) {
-    const EpisodeStats stats = evaluate(mix(eval_seed + 1 + static_cast<std::uint64_t>(k)));
+    const EpisodeStats stats = evaluate(splitmix64(eval_seed + 1 + static_cast<std::uint64_t>(k)));
     out.final_score += stats.score / learning.final_evals;
     out.final_pois_observed += static_cast<double>(stats.pois_observed) / learning.final_evals;
   }

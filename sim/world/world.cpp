@@ -213,7 +213,7 @@ struct FreeRod {
   SimTK::MobilizedBodyIndex body;
   SimTK::UIndex first_u;  // angular velocity (3), then linear velocity (3), both in Ground
   double mass_kg = 0.0;
-  SimTK::Vec3 inverse_moments;  // of the central inertia in the body frame (diagonal)
+  SimTK::Vec3 moments;  // of the central inertia in the body frame (it is diagonal there)
 };
 
 struct Shard {
@@ -240,11 +240,9 @@ void free_rod_accelerations(Shard& shard) {
     const SimTK::Rotation& R = mobod.getBodyRotation(state);
     const SimTK::Vec3 w_body = ~R * mobod.getBodyAngularVelocity(state);
     const SimTK::SpatialVec& F = forces[rod.body];  // torque about the centre, force; Ground
-    const SimTK::Vec3 moments(1.0 / rod.inverse_moments[0], 1.0 / rod.inverse_moments[1],
-                              1.0 / rod.inverse_moments[2]);
-    const SimTK::Vec3 Iw = moments.elementwiseMultiply(w_body);
+    const SimTK::Vec3 Iw = rod.moments.elementwiseMultiply(w_body);
     const SimTK::Vec3 wdot_body =
-        (~R * F[0] - SimTK::cross(w_body, Iw)).elementwiseMultiply(rod.inverse_moments);
+        (~R * F[0] - SimTK::cross(w_body, Iw)).elementwiseDivide(rod.moments);
     const SimTK::Vec3 wdot = R * wdot_body;
     const SimTK::Vec3 a = F[1] / rod.mass_kg;
     const int u = rod.first_u;
@@ -340,8 +338,8 @@ struct World::Impl {
         if (inertia.getProducts().norm() > 1e-12 * moments.norm()) {
           throw std::logic_error("a rod's central inertia must be diagonal in its body frame");
         }
-        shard.rods.push_back(FreeRod{b, mobod.getFirstUIndex(shard.initial_state), mass.getMass(),
-                                     SimTK::Vec3(1 / moments[0], 1 / moments[1], 1 / moments[2])});
+        shard.rods.push_back(
+            FreeRod{b, mobod.getFirstUIndex(shard.initial_state), mass.getMass(), moments});
       }
     }
     shard.udot.resize(shard.initial_state.getNU());

@@ -17,9 +17,7 @@
 namespace icosa::testing {
 namespace {
 
-double seconds_of(const msg::Time& stamp) {
-  return runtime::to_seconds(runtime::from_message_time(stamp));
-}
+using runtime::seconds_of;
 
 runtime::Parameters params_of(const std::string& yaml) {
   return runtime::Parameters(config::YamlField::load_string(yaml, "params.yaml"));

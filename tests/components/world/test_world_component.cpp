@@ -15,9 +15,7 @@
 namespace icosa::testing {
 namespace {
 
-double seconds_of(const msg::Time& stamp) {
-  return runtime::to_seconds(runtime::from_message_time(stamp));
-}
+using runtime::seconds_of;
 
 TEST(WorldComponent, StateOverDdsMatchesTheHeadlessWorld) {
   auto watcher = runtime::make_component<Probe<msg::RobotState>>(
@@ -60,8 +58,7 @@ components:
     EXPECT_DOUBLE_EQ(sample.body_pose().position_m().z(), expected.centre_of_mass_m.z);
     EXPECT_DOUBLE_EQ(sample.body_pose().orientation().w(), expected.orientation[0]);
     EXPECT_DOUBLE_EQ(sample.body_pose().orientation().z(), expected.orientation[3]);
-    EXPECT_DOUBLE_EQ(sample.body_velocity().angular_rad_s().x(),
-                     expected.angular_velocity_rad_s.x);
+    EXPECT_DOUBLE_EQ(sample.body_velocity().angular_rad_s().x(), expected.angular_velocity_rad_s.x);
     EXPECT_EQ(sample.base_face(), expected.base_face);
   }
 }
