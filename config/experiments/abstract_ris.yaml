@@ -29,7 +29,7 @@ params:
   alpha: 0.1
   epsilon: 0.1
   epsilon_decay: 0.999
-  variants: [D, D+RIS, G, D-random]
+  variants: [D, D+RIS, G, L, D-random]
   # Random information: this fraction of the 400 cells is visible (exactly), resampled for
   # every agent at every decision.
   information_levels: [0.05, 0.1, 0.3, 0.5, 0.7, 0.9]

@@ -22,7 +22,7 @@ params:
   alpha: 0.1
   epsilon: 0.05
   epsilon_decay: 0.999
-  variants: [D, D+RIS, G, D-random]
+  variants: [D, D+RIS, G, L, D-random]
   # Random information: this fraction of the 7 days is visible, resampled at every decision
   # (rounded to whole days: 10 % and 20 % are both 1 day of 7).
   information_levels: [0.1, 0.3, 0.5, 0.7, 0.9]

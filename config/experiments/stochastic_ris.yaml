@@ -41,5 +41,5 @@ params:
   eval_every: 50
   eval_episodes: 4       # greedy policy scored on 4 fixed start states per evaluation
   final_window: 0.2
-  variants: [D, D+RIS, G, D-random]
+  variants: [D, D+RIS, G, L, D-random]
   information_levels: [0.05, 0.1, 0.3, 0.5, 0.7, 0.9]
