@@ -69,6 +69,30 @@ std::size_t PoiField::pois_observed(std::span<const Vec2> agents) const {
   return static_cast<std::size_t>(std::count(seen.begin(), seen.end(), 1));
 }
 
+std::size_t PoiField::redundant_agents(std::span<const Vec2> agents) const {
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  // Per POI: the closest agent within beta (kNone when two tie) and its distance.
+  std::vector<std::size_t> closest(pois_.size(), kNone);
+  std::vector<double> closest_distance(pois_.size(), beta_);
+  std::vector<char> tied(pois_.size(), 0);
+  for (std::size_t a = 0; a < agents.size(); ++a) {
+    for_each_near(agents[a], [&](std::size_t p, double d) {
+      if (d < closest_distance[p]) {
+        closest[p] = a;
+        closest_distance[p] = d;
+        tied[p] = 0;
+      } else if (d == closest_distance[p]) {
+        tied[p] = 1;
+      }
+    });
+  }
+  std::vector<char> adds(agents.size(), 0);
+  for (std::size_t p = 0; p < pois_.size(); ++p) {
+    if (closest[p] != kNone && !tied[p] && pois_[p].value > 0.0) adds[closest[p]] = 1;
+  }
+  return agents.size() - static_cast<std::size_t>(std::count(adds.begin(), adds.end(), 1));
+}
+
 void PoiField::pois_near(Vec2 point, std::vector<std::size_t>& out) const {
   out.clear();
   for_each_near(point, [&](std::size_t p, double) { out.push_back(p); });

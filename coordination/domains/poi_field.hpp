@@ -34,6 +34,10 @@ class PoiField {
   double poi_observation(std::size_t poi, std::span<const Vec2> agents) const;
   // How many POIs have some agent strictly within beta.
   std::size_t pois_observed(std::span<const Vec2> agents) const;
+  // How many agents add nothing to G: removing one leaves G unchanged (its difference reward
+  // D_i is 0) because it is not the one closest agent of any POI within beta. Two agents at
+  // exactly the same distance of a POI share it and neither adds anything there.
+  std::size_t redundant_agents(std::span<const Vec2> agents) const;
   // Indices of the POIs strictly within beta of a point, ascending; `out` is cleared first.
   void pois_near(Vec2 point, std::vector<std::size_t>& out) const;
 

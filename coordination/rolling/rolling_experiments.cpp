@@ -141,6 +141,7 @@ class RollingPoiExperiment final : public ExperimentKind {
     result.curves.push_back({"pois_observed", out.episodes, out.pois_observed});
     result.metrics["final_score"] = out.final_score;
     result.metrics["final_pois_observed"] = out.final_pois_observed;
+    result.metrics["final_redundant_robots"] = out.final_redundant_robots;
     result.metrics["convergence_episode"] = out.convergence_episode;
     return result;
   }

@@ -23,7 +23,7 @@
 //                      extension when absent); relative paths are taken from the working
 //                      directory. HELM variants write HelmPolicy files, flat ones FlatPolicy.
 // Curves "score" and "pois_observed" (x = learning episodes); metrics final_score,
-// final_pois_observed, convergence_episode.
+// final_pois_observed, final_redundant_robots, convergence_episode.
 
 #include <filesystem>
 #include <string>

@@ -106,7 +106,10 @@ EpisodeStats RollingTeam::helm_episode(RollingPoiDomain& domain, std::mt19937_64
     return std::span<std::uint32_t>(v.data() + i * active_, active_);
   };
   EpisodeStats stats;
-  if (pois.empty()) return stats;
+  if (pois.empty()) {
+    stats.redundant_robots = n;
+    return stats;
+  }
   count_robots_near(pois, domain.robots(), radius, near_);
   for (std::size_t i = 0; i < n; ++i) {
     const auto pick = policy.best_task(domain.robots()[i], i, pois, near_, span_of(features_, i),
@@ -149,6 +152,7 @@ EpisodeStats RollingTeam::helm_episode(RollingPoiDomain& domain, std::mt19937_64
     std::swap(features_, next_);
   }
   stats.pois_observed = domain.pois_observed();
+  stats.redundant_robots = domain.redundant_robots();
   return stats;
 }
 
@@ -208,6 +212,7 @@ EpisodeStats RollingTeam::flat_episode(RollingPoiDomain& domain, std::mt19937_64
     std::swap(features_, next_);
   }
   stats.pois_observed = domain.pois_observed();
+  stats.redundant_robots = domain.redundant_robots();
   return stats;
 }
 
@@ -261,6 +266,8 @@ RollingRunOutput run_rolling(const RollingPoiSpec& spec, const RollingLearningPa
     const EpisodeStats stats = evaluate(splitmix64(eval_seed + 1 + static_cast<std::uint64_t>(k)));
     out.final_score += stats.score / learning.final_evals;
     out.final_pois_observed += static_cast<double>(stats.pois_observed) / learning.final_evals;
+    out.final_redundant_robots +=
+        static_cast<double>(stats.redundant_robots) / learning.final_evals;
   }
   out.convergence_episode = out.episodes.back();
   for (std::size_t k = 0; k < out.score.size(); ++k) {

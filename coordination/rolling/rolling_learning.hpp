@@ -59,6 +59,9 @@ struct RollingLearningParams {
 struct EpisodeStats {
   double score = 0.0;             // sum over the steps of G (eq. 6.1)
   std::size_t pois_observed = 0;  // at the end of the episode
+  // Robots adding nothing to G at the end of the episode (shadowing another at its POI, or
+  // observing none); what keeps a team from observing as many POIs as it has robots.
+  std::size_t redundant_robots = 0;
 };
 
 struct RollingRunOutput {
@@ -67,6 +70,7 @@ struct RollingRunOutput {
   std::vector<double> pois_observed;
   double final_score = 0.0;
   double final_pois_observed = 0.0;
+  double final_redundant_robots = 0.0;
   // The first evaluation whose 3-point running mean of the score reaches 90 % of the final
   // score (learning episodes done; the last x when it never does).
   double convergence_episode = 0.0;

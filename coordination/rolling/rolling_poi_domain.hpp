@@ -60,6 +60,8 @@ class RollingPoiDomain {
 
   double global_reward() const { return field_.global_reward(positions_); }
   std::size_t pois_observed() const { return field_.pois_observed(positions_); }
+  // Robots that add nothing to G (PoiField::redundant_agents).
+  std::size_t redundant_robots() const { return field_.redundant_agents(positions_); }
 
  private:
   void sync_positions();

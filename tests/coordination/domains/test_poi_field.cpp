@@ -39,6 +39,40 @@ TEST(PoiField, GlobalRewardByHand) {
   EXPECT_DOUBLE_EQ(field.global_reward(edge), 0.0);
 }
 
+TEST(PoiField, RedundantAgentsByHand) {
+  // beta 5; POIs at (0,0) and (10,0).
+  const PoiField field({{{0, 0}, 1.0}, {{10, 0}, 1.0}}, 5.0);
+  // Agent 0 at (1,0) observes POI 0; agent 1 at (3,0) also, but farther: redundant; agent 2
+  // at (10,2) observes POI 1; agent 3 at (30,0) observes nothing: redundant.
+  EXPECT_EQ(field.redundant_agents(std::vector<Vec2>{{1, 0}, {3, 0}, {10, 2}, {30, 0}}), 2u);
+  // Two agents at the same distance share the POI: removing either leaves G unchanged.
+  EXPECT_EQ(field.redundant_agents(std::vector<Vec2>{{0, 2}, {0, -2}}), 2u);
+  // One agent between both POIs, 5 m from each, is exactly at beta: observes neither.
+  EXPECT_EQ(field.redundant_agents(std::vector<Vec2>{{5, 0}}), 1u);
+  EXPECT_EQ(field.redundant_agents(std::vector<Vec2>{{4, 0}}), 0u);
+  EXPECT_EQ(field.redundant_agents(std::vector<Vec2>{}), 0u);
+}
+
+TEST(PoiField, RedundantAgentsAreThoseWhoseRemovalLeavesGUnchanged) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 60.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<Poi> pois;
+    for (int k = 0; k < 12; ++k) pois.push_back({{u(rng), u(rng)}, 1.0 + k % 4});
+    const PoiField field(pois, 8.0);
+    std::vector<Vec2> agents;
+    for (int k = 0; k < 15; ++k) agents.push_back({u(rng), u(rng)});
+    std::size_t expected = 0;
+    const double g = brute_global(field, agents);
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      std::vector<Vec2> without = agents;
+      without.erase(without.begin() + static_cast<std::ptrdiff_t>(i));
+      expected += brute_global(field, without) == g ? 1 : 0;
+    }
+    EXPECT_EQ(field.redundant_agents(agents), expected) << trial;
+  }
+}
+
 TEST(PoiField, SpatialIndexMatchesBruteForce) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-10.0, 110.0);

@@ -49,6 +49,9 @@ TEST(RollingLearning, HelmWithDLearnsOnTheQuickCorners) {
     first += out.score.front();
     late += mean_of(out.score, out.score.size() - 5, out.score.size());
     observed += out.final_pois_observed / 3.0;
+    // The corners are 50 m apart (beta 10): a robot adds at most one POI, so every robot
+    // either observes its own POI or is redundant.
+    EXPECT_NEAR(out.final_pois_observed + out.final_redundant_robots, 4.0, 1e-9);
     ASSERT_TRUE(out.helm.has_value());
     EXPECT_EQ(out.agent_steps, (150u + 16u + 3u) * 300u * 4u);
   }
