@@ -1,7 +1,10 @@
 # The HELM policy that config/missions/coordination.yaml's coordinator loads: HELM with
 # task-specific difference rewards (helm-D) learned on the setting of Figure 6.11 (4 robots,
 # 4 POIs in the corners of a 50 x 50 field; the same domain and constants as
-# table6_2/corners_4x4.yaml, whose comments say where each number comes from), one run.
+# table6_2/corners_4x4.yaml, whose comments say where each number comes from, except the
+# HELM density radius: this one run keeps beta = 10 m, with which it puts one robot at each
+# corner; with 5 m, the Table 6.2 value, the same run leaves two corners unobserved, within
+# the spread of single runs, which observe 3.2 of 4 on average), one run.
 #   build/apps/icosa/icosa learn coordinate config/experiments/coordination_policy.yaml \
 #       --out runs/coordination
 # writes runs/coordination/helm_policy_helm-D.json (a few seconds).

@@ -4,7 +4,11 @@
 # a 2 m turning circle, so a robot can circle a POI well inside beta); episodes of 300 steps;
 # robots start within 5 m of the centre with random headings.
 # beta = 10 m: the dissertation leaves it open; its RIS of D in the same domain (6.1.4.2) lies
-# within radius 20 = 2 beta. The HELM density radius ("robots around the POI") is beta too.
+# within radius 20 = 2 beta.
+# HELM density radius ("robot density around the POI"): the other robots within 5 m = beta / 2
+# of the POI, the robots at it (a robot there circles it at about 2 m; one at beta / 2 gets at
+# least half the observation) rather than those passing within beta. Measured on 12/12 and
+# 24/24 (docs/results.md): 5 m beats beta by 8-12 % in score; 3-6 m score alike, 7 and 10 m lower.
 # Learning (Agogino & Tumer rover-domain RL; Sutton & Barto tile coding): linear SARSA(0),
 # 11 tiles x 4 tilings per variable, gamma 0.95 (a horizon of ~20 steps, the distance from the
 # centre to the POIs), epsilon 0.1 decaying geometrically to 0.01 at the last episode,
@@ -29,7 +33,7 @@ params:
   turn_rad: 0.5
   steps: 300
   start_radius: 5
-  density_radius: 10
+  density_radius: 5
   episodes: 600
   eval_every: 20
   final_evals: 5
