@@ -76,7 +76,11 @@ void RollingTeam::set_epsilon(double epsilon) {
 }
 
 EpisodeStats RollingTeam::episode(RollingPoiDomain& domain, std::mt19937_64& rng, bool learn) {
-  return helm_ ? helm_episode(domain, rng, learn) : flat_episode(domain, rng, learn);
+  // Both learners end the same way: the counts of the final positions.
+  EpisodeStats stats = helm_ ? helm_episode(domain, rng, learn) : flat_episode(domain, rng, learn);
+  stats.pois_observed = domain.pois_observed();
+  stats.redundant_robots = domain.redundant_robots();
+  return stats;
 }
 
 namespace {
@@ -106,10 +110,7 @@ EpisodeStats RollingTeam::helm_episode(RollingPoiDomain& domain, std::mt19937_64
     return std::span<std::uint32_t>(v.data() + i * active_, active_);
   };
   EpisodeStats stats;
-  if (pois.empty()) {
-    stats.redundant_robots = n;
-    return stats;
-  }
+  if (pois.empty()) return stats;
   count_robots_near(pois, domain.robots(), radius, near_);
   for (std::size_t i = 0; i < n; ++i) {
     const auto pick = policy.best_task(domain.robots()[i], i, pois, near_, span_of(features_, i),
@@ -151,8 +152,6 @@ EpisodeStats RollingTeam::helm_episode(RollingPoiDomain& domain, std::mt19937_64
     }
     std::swap(features_, next_);
   }
-  stats.pois_observed = domain.pois_observed();
-  stats.redundant_robots = domain.redundant_robots();
   return stats;
 }
 
@@ -211,8 +210,6 @@ EpisodeStats RollingTeam::flat_episode(RollingPoiDomain& domain, std::mt19937_64
     }
     std::swap(features_, next_);
   }
-  stats.pois_observed = domain.pois_observed();
-  stats.redundant_robots = domain.redundant_robots();
   return stats;
 }
 

@@ -95,6 +95,7 @@ class RollingTeam {
   std::optional<FlatPolicy>& flat() { return flat_; }
 
  private:
+  // The learning loops; they return the score, episode() adds the end-of-episode counts.
   EpisodeStats helm_episode(RollingPoiDomain& domain, std::mt19937_64& rng, bool learn);
   EpisodeStats flat_episode(RollingPoiDomain& domain, std::mt19937_64& rng, bool learn);
 
