@@ -22,8 +22,11 @@
 #     stiffness 1e5 N/m with 1 s/m Hunt-Crossley dissipation (a stiff floor
 #     that still steps stably at 1 ms); friction 1.0 static / 0.8 dynamic (a
 #     grippy floor so rolling does not slip; 7.3 notes the real robot fails to
-#     roll on slippery ground); transition velocity 0.1 m/s, the smallest that
-#     was stable at 1 ms steps (shared/FACTS.md; 0.05 chattered).
+#     roll on slippery ground). Static friction holds: each contact is tied
+#     to an anchor by a tangential spring of 1e5 N/m (as stiff as the floor:
+#     0.2 mm of give under 20 N) and a 300 N s/m damper (about half of
+#     critical for an end cap's effective mass, ~1 kg); it slides at mu_d Fn
+#     once that force passes mu_s Fn (docs/sim.md, "Friction").
 #
 # Numbering (ours, zero-based): nodes 0-11, rods 0-5 (rod r joins nodes 2r and
 # 2r+1), muscles m0-m23 in the order of the project's shared/FACTS.md and of
@@ -97,4 +100,5 @@ contact:
   dissipation_s_m: 1.0
   static_friction: 1.0
   dynamic_friction: 0.8
-  transition_velocity_m_s: 0.1
+  friction_stiffness_n_m: 1.0e5
+  friction_damping_n_s_m: 300.0

@@ -52,15 +52,17 @@ void read_motor(TensegrityModel& model, const config::YamlField& motor) {
 
 void read_contact(TensegrityModel& model, const config::YamlField& contact) {
   contact.expect_keys({"stiffness_n_m", "dissipation_s_m", "static_friction", "dynamic_friction",
-                       "transition_velocity_m_s"});
+                       "friction_stiffness_n_m", "friction_damping_n_s_m"});
   ContactSpec& spec = model.contact;
   read_number(model, "contact.stiffness_n_m", contact, "stiffness_n_m", spec.stiffness_n_m);
   read_number(model, "contact.dissipation_s_m", contact, "dissipation_s_m", spec.dissipation_s_m);
   read_number(model, "contact.static_friction", contact, "static_friction", spec.static_friction);
   read_number(model, "contact.dynamic_friction", contact, "dynamic_friction",
               spec.dynamic_friction);
-  read_number(model, "contact.transition_velocity_m_s", contact, "transition_velocity_m_s",
-              spec.transition_velocity_m_s);
+  read_number(model, "contact.friction_stiffness_n_m", contact, "friction_stiffness_n_m",
+              spec.friction_stiffness_n_m);
+  read_number(model, "contact.friction_damping_n_s_m", contact, "friction_damping_n_s_m",
+              spec.friction_damping_n_s_m);
 }
 
 }  // namespace icosa::sim::detail

@@ -40,14 +40,18 @@ struct MotorSpec {
   double max_rest_length_m = 1.1;  // fully let out
 };
 
-// Rod-end contact with the terrain: a compliant normal force with
-// Hunt-Crossley dissipation, and regularised Coulomb friction.
+// Contact of the rods (capsules: the axis swept by the rod's radius) with the
+// terrain, obstacles, each other and other robots' rods: a compliant normal
+// force with Hunt-Crossley dissipation; against the terrain also stick-slip
+// Coulomb friction (sim/world/stick_slip_friction.hpp): an anchor
+// spring-damper per contact that holds until mu_s Fn, then slides at mu_d Fn.
 struct ContactSpec {
   double stiffness_n_m = 1e5;
   double dissipation_s_m = 1.0;
   double static_friction = 1.0;
   double dynamic_friction = 0.8;
-  double transition_velocity_m_s = 0.1;
+  double friction_stiffness_n_m = 1e5;    // tangential anchor spring
+  double friction_damping_n_s_m = 300.0;  // tangential anchor damper
 };
 
 // A face of the convex hull of the nodes, and how many of its edges are muscles
@@ -91,7 +95,7 @@ struct TensegrityModel {
 //              rest_length_m, enabled}, ...]                        (required)
 //   motor: {speed_m_s, tension_limit_n, min_rest_length_m, max_rest_length_m}
 //   contact: {stiffness_n_m, dissipation_s_m, static_friction,
-//             dynamic_friction, transition_velocity_m_s}
+//             dynamic_friction, friction_stiffness_n_m, friction_damping_n_s_m}
 // Node indices are zero-based; names default to "rod<i>" / "m<i>". Per-entry
 // keys override the *_defaults, which override the struct defaults above.
 TensegrityModel load_model(const std::filesystem::path& file);

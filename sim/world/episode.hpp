@@ -26,6 +26,11 @@ struct EpisodeResult {
   double distance_m = 0.0;              // horizontal, start to end of the centre of mass
   double distance_toward_goal_m = 0.0;  // how much closer to the goal (0 without one)
   bool infeasible = false;              // stopped early: a muscle over its limit at 1.1 m
+  double end_time_s = 0.0;              // the duration, or when it became infeasible
+  // What a learner scores: distance_toward_goal_m with a goal, else
+  // distance_m; 0 for an infeasible episode (the distances above still say
+  // how far it got before the failure).
+  double score_m = 0.0;
   std::vector<TrajectorySample> trajectory;
   RobotReading final_reading;
 };

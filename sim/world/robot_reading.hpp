@@ -28,10 +28,14 @@ struct RobotReading {
   std::vector<Vec3> nodes_m;
   std::vector<bool> node_in_contact;
   std::vector<double> node_contact_force_n;
+  std::vector<bool> node_slipping;  // in contact and sliding (friction at its dynamic limit)
+  int shaft_contacts = 0;           // rods touching the ground between their ends
+  int rod_contacts = 0;             // pairs of this robot's rods touching each other
+  int robot_contacts = 0;           // pairs of a rod of this robot and one of another touching
   int base_face = -1;  // index into the model's hull_faces; -1 unless exactly 3 contacts form one
   std::vector<MuscleReading> muscles;
   double kinetic_energy_j = 0.0;
-  double elastic_energy_j = 0.0;  // cables + contact springs
+  double elastic_energy_j = 0.0;  // cables + contact and friction springs (not robot-robot)
   double gravity_energy_j = 0.0;  // m g z, zero at z = 0
   bool infeasible = false;        // a muscle over its limit while fully let out
 };

@@ -300,37 +300,41 @@ Vec3 CompositeTerrain::normal(double x, double y) const {
   return base_->normal(x, y);
 }
 
+SurfaceContact CompositeTerrain::obstacle_contact(std::size_t i, const Vec3& p,
+                                                  double radius) const {
+  const Obstacle& o = obstacles_[i];
+  const Placed& s = placed_[i];
+  const double dx = p.x - o.x_m, dy = p.y - o.y_m;
+  if (o.shape == Obstacle::Shape::box) {
+    const double u = s.cos_yaw * dx + s.sin_yaw * dy;
+    const double v = -s.sin_yaw * dx + s.cos_yaw * dy;
+    const double out_u = u - std::clamp(u, -s.half_x, s.half_x);
+    const double out_v = v - std::clamp(v, -s.half_y, s.half_y);
+    const bool inside = out_u == 0.0 && out_v == 0.0;
+    // The nearer wall from inside, in the box's frame.
+    const double gap_u = s.half_x - std::abs(u), gap_v = s.half_y - std::abs(v);
+    const double wall_u = gap_u <= gap_v ? (u < 0.0 ? -1.0 : 1.0) : 0.0;
+    const double wall_v = gap_u <= gap_v ? 0.0 : (v < 0.0 ? -1.0 : 1.0);
+    // Back to the world frame.
+    return solid_contact(p, radius, s.top, s.cos_yaw * out_u - s.sin_yaw * out_v,
+                         s.sin_yaw * out_u + s.cos_yaw * out_v, inside, std::min(gap_u, gap_v),
+                         s.cos_yaw * wall_u - s.sin_yaw * wall_v,
+                         s.sin_yaw * wall_u + s.cos_yaw * wall_v);
+  }
+  const double d = std::hypot(dx, dy);
+  const bool inside = d <= o.radius_m;
+  const double ux = d > 1e-12 ? dx / d : 1.0, uy = d > 1e-12 ? dy / d : 0.0;
+  const double out = std::max(0.0, d - o.radius_m);
+  return solid_contact(p, radius, s.top, out * ux, out * uy, inside, o.radius_m - d, ux, uy);
+}
+
 SurfaceContact CompositeTerrain::contact(const Vec3& p, double radius) const {
   SurfaceContact best = base_->contact(p, radius);
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
-    const Obstacle& o = obstacles_[i];
-    const Placed& s = placed_[i];
-    const double dx = p.x - o.x_m, dy = p.y - o.y_m;
-    const double reach = s.reach + radius;
+    const double dx = p.x - obstacles_[i].x_m, dy = p.y - obstacles_[i].y_m;
+    const double reach = placed_[i].reach + radius;
     if (dx * dx + dy * dy > reach * reach) continue;
-    SurfaceContact c;
-    if (o.shape == Obstacle::Shape::box) {
-      const double u = s.cos_yaw * dx + s.sin_yaw * dy;
-      const double v = -s.sin_yaw * dx + s.cos_yaw * dy;
-      const double out_u = u - std::clamp(u, -s.half_x, s.half_x);
-      const double out_v = v - std::clamp(v, -s.half_y, s.half_y);
-      const bool inside = out_u == 0.0 && out_v == 0.0;
-      // The nearer wall from inside, in the box's frame.
-      const double gap_u = s.half_x - std::abs(u), gap_v = s.half_y - std::abs(v);
-      const double wall_u = gap_u <= gap_v ? (u < 0.0 ? -1.0 : 1.0) : 0.0;
-      const double wall_v = gap_u <= gap_v ? 0.0 : (v < 0.0 ? -1.0 : 1.0);
-      // Back to the world frame.
-      c = solid_contact(p, radius, s.top, s.cos_yaw * out_u - s.sin_yaw * out_v,
-                        s.sin_yaw * out_u + s.cos_yaw * out_v, inside, std::min(gap_u, gap_v),
-                        s.cos_yaw * wall_u - s.sin_yaw * wall_v,
-                        s.sin_yaw * wall_u + s.cos_yaw * wall_v);
-    } else {
-      const double d = std::hypot(dx, dy);
-      const bool inside = d <= o.radius_m;
-      const double ux = d > 1e-12 ? dx / d : 1.0, uy = d > 1e-12 ? dy / d : 0.0;
-      const double out = std::max(0.0, d - o.radius_m);
-      c = solid_contact(p, radius, s.top, out * ux, out * uy, inside, o.radius_m - d, ux, uy);
-    }
+    const SurfaceContact c = obstacle_contact(i, p, radius);
     if (c.depth > best.depth) best = c;
   }
   return best;

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "sim/geometry/icosahedron.hpp"
@@ -14,6 +15,15 @@ namespace icosa::sim {
 struct SurfaceContact {
   Vec3 normal{0.0, 0.0, 1.0};
   double depth = 0.0;
+};
+
+// Where a capsule a-b (a rod: its axis swept by its radius) touches the ground
+// along its shaft: at the axis point a + s (b - a). Only contacts strictly
+// inside the length that are deeper than both ends count; the end spheres
+// carry the rest.
+struct ShaftContact {
+  double s = 0.0;
+  SurfaceContact contact;
 };
 
 // The ground robots touch: a height field z = height(x, y) with its normal.
@@ -29,6 +39,13 @@ class Terrain {
   // calls it gets sideways contact forces; one that uses height() and
   // normal() sees obstacles only as steps in height.
   virtual SurfaceContact contact(const Vec3& p, double radius) const;
+  // The deepest shaft contact of the capsule a-b (see ShaftContact), or none.
+  // The default searches contact() along the axis: samples every 10 cm, then
+  // a golden-section refinement around the deepest (enough for smooth
+  // ground, whose sag between samples is well under a millimetre). Planes
+  // override it: their depth is linear along a rod, deepest at an end.
+  virtual std::optional<ShaftContact> shaft_contact(const Vec3& a, const Vec3& b,
+                                                    double radius) const;
 };
 
 // z = 0.
@@ -36,6 +53,9 @@ class FlatTerrain final : public Terrain {
  public:
   double height(double, double) const override { return 0.0; }
   Vec3 normal(double, double) const override { return {0.0, 0.0, 1.0}; }
+  std::optional<ShaftContact> shaft_contact(const Vec3&, const Vec3&, double) const override {
+    return std::nullopt;
+  }
 };
 
 // A plane through the origin rising at `angle_rad` toward +x.
@@ -44,6 +64,9 @@ class InclineTerrain final : public Terrain {
   explicit InclineTerrain(double angle_rad);
   double height(double x, double y) const override;
   Vec3 normal(double x, double y) const override;
+  std::optional<ShaftContact> shaft_contact(const Vec3&, const Vec3&, double) const override {
+    return std::nullopt;
+  }
 
  private:
   double slope_;
@@ -129,6 +152,12 @@ class CompositeTerrain final : public Terrain {
   double height(double x, double y) const override;
   Vec3 normal(double x, double y) const override;
   SurfaceContact contact(const Vec3& p, double radius) const override;
+  // The deepest of the base's shaft contact and each obstacle's. The signed
+  // distance to an obstacle (a convex prism) is convex along a straight axis,
+  // so a golden-section search over the whole rod finds its deepest point
+  // exactly: a rod across a box edge rests on the edge.
+  std::optional<ShaftContact> shaft_contact(const Vec3& a, const Vec3& b,
+                                            double radius) const override;
 
   const Terrain& base() const { return *base_; }
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
@@ -141,6 +170,8 @@ class CompositeTerrain final : public Terrain {
   };
   // The highest obstacle top over (x, y); -infinity when none.
   double highest_top(double x, double y) const;
+  // The sphere at p against obstacle i's solid, however far apart.
+  SurfaceContact obstacle_contact(std::size_t i, const Vec3& p, double radius) const;
 
   std::shared_ptr<const Terrain> base_;
   std::vector<Obstacle> obstacles_;

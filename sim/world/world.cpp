@@ -1,8 +1,12 @@
 // The Simbody side of the world. Simbody types stay in this file.
 #include "sim/world/world.hpp"
 
+#include "sim/geometry/vec3_math.hpp"
+#include "sim/model/rod_inertia.hpp"
 #include "sim/world/body_orientation.hpp"
+#include "sim/world/capsule_contact.hpp"
 #include "sim/world/step_pool.hpp"
+#include "sim/world/stick_slip_friction.hpp"
 
 #include <Simbody.h>
 
@@ -26,41 +30,75 @@ struct NodeAttachment {
   SimTK::Vec3 station;
 };
 
+// Where a rod is and how it moves, in plain vectors: what robot-robot
+// contact needs of every rod at the start of a step.
+struct RodKinematics {
+  Vec3 a, b;  // the rod's ends (its axis)
+  Vec3 centre;
+  Vec3 velocity;          // of the centre
+  Vec3 angular_velocity;  // Ground frame
+  double half_length = 0.0;
+  double radius = 0.0;
+};
+
+Vec3 point_velocity(const RodKinematics& rod, const Vec3& point) {
+  return rod.velocity + cross(rod.angular_velocity, point - rod.centre);
+}
+
 // Mutable per-robot data the custom force reads (rest lengths, external
-// pushes) and writes (tensions and contacts of the last evaluation).
+// pushes, friction anchors) and writes (tensions and contacts of the last
+// evaluation). Terrain contact slots: one per rod end (node n: slot n), then
+// one per rod shaft (rod k: slot nodes + k).
 struct RobotRuntime {
   std::vector<double> rest_lengths_m;
   std::vector<double> targets_m;
   std::vector<bool> enabled;
   std::vector<double> reel_speed_m_s;  // last step's rest-length change rate
+  std::vector<double> noise;           // per muscle: the motor speed is (1 + noise) times
   bool infeasible = false;
   SimTK::Vec3 external_force_n{0.0};
+  // Friction anchors in force this step, and which point along its rod's
+  // axis (rod-frame x) each holds.
+  std::vector<FrictionAnchor> anchors;
+  std::vector<double> anchor_station_m;
+  // Pushes from other robots' rods (torque about the rod centre, force; in
+  // Ground), from the state at the start of the step.
+  std::vector<SimTK::SpatialVec> robot_contact_forces;
+  int robot_contacts = 0;
   // Written by every force evaluation:
   mutable std::vector<double> tensions_n;
   mutable std::vector<double> lengths_m;
-  mutable std::vector<double> contact_force_n;
-  mutable std::vector<double> penetration_m;
+  mutable std::vector<double> contact_force_n;  // per slot
+  mutable std::vector<double> penetration_m;    // per slot
+  mutable std::vector<bool> slipping;           // per slot
+  mutable std::vector<FrictionAnchor> next_anchors;
+  mutable std::vector<double> next_anchor_station_m;
+  mutable int rod_contacts = 0;               // pairs of this robot's rods touching
+  mutable double contact_energy_j = 0.0;      // normal and friction springs, rod-rod springs
+
+  void commit_anchors() {
+    anchors = next_anchors;
+    anchor_station_m = next_anchor_station_m;
+  }
 };
 
-// Regularised Coulomb friction coefficient at slip speed v: zero at rest, a
-// static peak near the transition velocity, the dynamic value when sliding.
-double friction_coefficient(const ContactSpec& c, double slip) {
-  const double x = slip / c.transition_velocity_m_s;
-  return std::min(x, 1.0) *
-         (c.dynamic_friction + 2.0 * (c.static_friction - c.dynamic_friction) / (1.0 + x * x));
+FrictionParameters friction_of(const ContactSpec& c) {
+  return FrictionParameters{c.static_friction, c.dynamic_friction, c.friction_stiffness_n_m,
+                            c.friction_damping_n_s_m};
 }
 
-// All the forces internal to one robot (its 24 muscles) and between it and
-// the terrain (contact of its 12 rod ends), in one custom force: each body's
-// transform is fetched once per evaluation.
+// All the forces internal to one robot (its 24 muscles, its rods touching each
+// other) and between it and the terrain (its rods' ends and shafts), plus the
+// pushes of other robots found before the step, in one custom force: each
+// body's transform is fetched once per evaluation.
 class RobotForces final : public SimTK::Force::Custom::Implementation {
  public:
   RobotForces(const SimTK::SimbodyMatterSubsystem& matter, const TensegrityModel& model,
               std::vector<SimTK::MobilizedBodyIndex> bodies, std::vector<NodeAttachment> nodes,
-              const Terrain& terrain, RobotRuntime& runtime, double step_s)
-      : step_s_(step_s),
-        matter_(matter),
+              const Terrain& terrain, RobotRuntime& runtime)
+      : matter_(matter),
         model_(model),
+        friction_(friction_of(model.contact)),
         bodies_(std::move(bodies)),
         nodes_(std::move(nodes)),
         terrain_(terrain),
@@ -77,17 +115,16 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
       velocity[k] = body.getBodyVelocity(state);
     }
     std::array<SimTK::Vec3, 32> p;
-    std::array<SimTK::Vec3, 32> v;
     for (std::size_t n = 0; n < nodes_.size(); ++n) {
-      const auto& [rod, station] = nodes_[n];
-      const SimTK::Vec3 arm = pose[rod].R() * station;
-      p[n] = pose[rod].p() + arm;
-      v[n] = velocity[rod][1] + velocity[rod][0] % arm;
+      p[n] = pose[nodes_[n].rod] * nodes_[n].station;
     }
-    auto push = [&](int node, const SimTK::Vec3& point, const SimTK::Vec3& force) {
-      const int rod = nodes_[node].rod;
+    auto velocity_at = [&](int rod, const SimTK::Vec3& point) {
+      return velocity[rod][1] + velocity[rod][0] % (point - pose[rod].p());
+    };
+    auto push = [&](int rod, const SimTK::Vec3& point, const SimTK::Vec3& force) {
       body_forces[bodies_[rod]] += SimTK::SpatialVec((point - pose[rod].p()) % force, force);
     };
+    runtime_.contact_energy_j = 0.0;
 
     for (std::size_t i = 0; i < model_.muscles.size(); ++i) {
       const MuscleSpec& muscle = model_.muscles[i];
@@ -97,48 +134,67 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
       double tension = 0.0;
       if (runtime_.enabled[i] && length > runtime_.rest_lengths_m[i] && length > 1e-9) {
         const SimTK::Vec3 dir = span / length;
-        const double stretch_rate = ~(v[muscle.node_b] - v[muscle.node_a]) * dir;
+        const double stretch_rate = ~(velocity_at(nodes_[muscle.node_b].rod, p[muscle.node_b]) -
+                                      velocity_at(nodes_[muscle.node_a].rod, p[muscle.node_a])) *
+                                    dir;
         tension = std::max(0.0, muscle.stiffness_n_m * (length - runtime_.rest_lengths_m[i]) +
                                     muscle.damping_n_s_m * stretch_rate);
-        push(muscle.node_a, p[muscle.node_a], tension * dir);
-        push(muscle.node_b, p[muscle.node_b], -tension * dir);
+        push(nodes_[muscle.node_a].rod, p[muscle.node_a], tension * dir);
+        push(nodes_[muscle.node_b].rod, p[muscle.node_b], -tension * dir);
       }
       runtime_.tensions_n[i] = tension;
     }
 
-    const ContactSpec& contact = model_.contact;
+    // The terrain and obstacles against each rod end's sphere...
     for (std::size_t n = 0; n < nodes_.size(); ++n) {
-      const double radius = model_.rods[nodes_[n].rod].radius_m;
-      // The terrain decides normal and depth (obstacle side walls included).
-      const SurfaceContact surface = terrain_.contact(from_simtk(p[n]), radius);
-      const SimTK::Vec3 normal = to_simtk(surface.normal);
-      const double depth = surface.depth;
-      runtime_.penetration_m[n] = std::max(0.0, depth);
-      runtime_.contact_force_n[n] = 0.0;
-      if (depth <= 0.0) continue;
-      const double approach = -(~v[n] * normal);
-      // Hunt-Crossley with a linear spring: no pull, dissipation grows with depth.
-      const double normal_force = std::max(
-          0.0, contact.stiffness_n_m * depth * (1.0 + 1.5 * contact.dissipation_s_m * approach));
-      runtime_.contact_force_n[n] = normal_force;
-      const SimTK::Vec3 slip_velocity = v[n] + approach * normal;
-      const double slip = slip_velocity.norm();
-      SimTK::Vec3 force = normal_force * normal;
-      if (slip > 1e-12) {
-        // Near zero slip the regularised friction acts as a viscous damper of
-        // gain mu * Fn / v_t; an explicit step is unstable once that gain
-        // exceeds the rod end's mass per step, so it is capped there.
-        // A rod end's effective mass for sideways pushes is a quarter of the rod's.
-        const double end_mass = 0.25 * model_.rods[nodes_[n].rod].mass_kg;
-        const double magnitude = std::min(friction_coefficient(contact, slip) * normal_force,
-                                          kFrictionGainPerStep * end_mass / step_s_ * slip);
-        force -= magnitude * slip_velocity / slip;
-      }
-      // Applied at the end-cap centre: the normal passes through it, and
-      // friction there leaves out the spin about the rod's own axis (whose
-      // tiny inertia an explicit step cannot follow).
-      push(static_cast<int>(n), p[n], force);
+      const int rod = nodes_[n].rod;
+      terrain_contact(n, rod, pose[rod], nodes_[n].station[0], p[n],
+                      terrain_.contact(from_simtk(p[n]), model_.rods[rod].radius_m), velocity_at,
+                      push);
     }
+    // ...and against each shaft between them (a rod across a crest or an edge).
+    for (std::size_t k = 0; k < rods; ++k) {
+      const RodSpec& spec = model_.rods[k];
+      const std::size_t slot = nodes_.size() + k;
+      const SimTK::Vec3& a = p[spec.node_a];
+      const SimTK::Vec3& b = p[spec.node_b];
+      const auto shaft = terrain_.shaft_contact(from_simtk(a), from_simtk(b), spec.radius_m);
+      if (!shaft) {
+        clear_slot(slot);
+        continue;
+      }
+      const double half = nodes_[spec.node_b].station[0];
+      terrain_contact(slot, static_cast<int>(k), pose[k], (2.0 * shaft->s - 1.0) * half,
+                      a + shaft->s * (b - a), shaft->contact, velocity_at, push);
+    }
+
+    // Rods of this robot against each other: capsules that cannot pass
+    // through each other (normal force only; docs/sim.md, "Collisions").
+    runtime_.rod_contacts = 0;
+    const ContactSpec& contact = model_.contact;
+    for (std::size_t k = 0; k < rods; ++k) {
+      for (std::size_t l = k + 1; l < rods; ++l) {
+        const RodSpec& rk = model_.rods[k];
+        const RodSpec& rl = model_.rods[l];
+        const CapsuleOverlap o = capsule_overlap(
+            from_simtk(p[rk.node_a]), from_simtk(p[rk.node_b]), rk.radius_m,
+            from_simtk(p[rl.node_a]), from_simtk(p[rl.node_b]), rl.radius_m);
+        if (!o.touching) continue;
+        ++runtime_.rod_contacts;
+        const SimTK::Vec3 on_k = to_simtk(o.on_p), on_l = to_simtk(o.on_q);
+        const SimTK::Vec3 normal = to_simtk(o.normal);
+        const double approach = -(~(velocity_at(static_cast<int>(k), on_k) -
+                                    velocity_at(static_cast<int>(l), on_l)) *
+                                  normal);
+        const double force =
+            hunt_crossley_force(contact.stiffness_n_m, contact.dissipation_s_m, o.depth_m, approach);
+        push(static_cast<int>(k), on_k, force * normal);
+        push(static_cast<int>(l), on_l, -force * normal);
+        runtime_.contact_energy_j += 0.5 * contact.stiffness_n_m * o.depth_m * o.depth_m;
+      }
+    }
+
+    for (std::size_t k = 0; k < rods; ++k) body_forces[bodies_[k]] += runtime_.robot_contact_forces[k];
 
     if (runtime_.external_force_n.normSqr() > 0.0) {
       double mass = 0.0;
@@ -152,10 +208,63 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
 
  private:
-  static constexpr double kFrictionGainPerStep = 0.5;
-  double step_s_;
+  void clear_slot(std::size_t slot) const {
+    runtime_.contact_force_n[slot] = 0.0;
+    runtime_.penetration_m[slot] = 0.0;
+    runtime_.slipping[slot] = false;
+    runtime_.next_anchors[slot] = FrictionAnchor{};
+    runtime_.next_anchor_station_m[slot] = 0.0;
+  }
+
+  // One terrain contact: the normal force at `point` (on rod `rod`'s axis, at
+  // rod-frame x `station`) and stick-slip friction from the slot's anchor.
+  template <class VelocityAt, class Push>
+  void terrain_contact(std::size_t slot, int rod, const SimTK::Transform& pose, double station,
+                       const SimTK::Vec3& point, const SurfaceContact& surface,
+                       const VelocityAt& velocity_at, const Push& push) const {
+    if (surface.depth <= 0.0) {
+      clear_slot(slot);
+      return;
+    }
+    const ContactSpec& contact = model_.contact;
+    const SimTK::Vec3 normal = to_simtk(surface.normal);
+    const double approach = -(~velocity_at(rod, point) * normal);
+    const double normal_force =
+        hunt_crossley_force(contact.stiffness_n_m, contact.dissipation_s_m, surface.depth, approach);
+    // The anchor holds the axis point at its station. A shaft contact whose
+    // point has moved along the rod by more than the radius (rolling along a
+    // crest) moves its anchor with it, keeping the stretch.
+    FrictionAnchor anchor = runtime_.anchors[slot];
+    double held_station = runtime_.anchor_station_m[slot];
+    const double radius = model_.rods[rod].radius_m;
+    if (anchor.active && std::abs(held_station - station) > radius) {
+      const SimTK::Vec3 held_before = pose * SimTK::Vec3(held_station, 0, 0);
+      anchor.world = from_simtk(point) - (from_simtk(held_before) - anchor.world);
+      held_station = station;
+    } else if (!anchor.active) {
+      held_station = station;
+    }
+    const SimTK::Vec3 held = pose * SimTK::Vec3(held_station, 0, 0);
+    const FrictionResult friction =
+        stick_slip_friction(friction_, anchor, from_simtk(held), from_simtk(velocity_at(rod, held)),
+                            surface.normal, normal_force);
+    runtime_.contact_force_n[slot] = normal_force;
+    runtime_.penetration_m[slot] = surface.depth;
+    runtime_.slipping[slot] = friction.anchor.slipping;
+    runtime_.next_anchors[slot] = friction.anchor;
+    runtime_.next_anchor_station_m[slot] = held_station;
+    const double stretch = norm(tangential(from_simtk(held) - friction.anchor.world, surface.normal));
+    runtime_.contact_energy_j += 0.5 * contact.stiffness_n_m * surface.depth * surface.depth +
+                                 0.5 * friction_.stiffness_n_m * stretch * stretch;
+    // Applied on the axis: the normal passes through it, and friction there
+    // leaves out the spin about the rod's own axis (whose tiny inertia an
+    // explicit step cannot follow).
+    push(rod, point, normal_force * normal + to_simtk(friction.force));
+  }
+
   const SimTK::SimbodyMatterSubsystem& matter_;
   const TensegrityModel& model_;
+  FrictionParameters friction_;
   std::vector<SimTK::MobilizedBodyIndex> bodies_;
   std::vector<NodeAttachment> nodes_;
   const Terrain& terrain_;
@@ -262,6 +371,9 @@ struct World::Impl {
   std::vector<std::mt19937_64> rngs;  // per robot: results do not depend on sharding
   std::uint64_t step_count = 0;
   std::unique_ptr<StepPool> pool;
+  // Per robot, per rod: where the rods are at the start of the next step
+  // (gathered by each shard at the end of its step), for robot-robot contact.
+  std::vector<std::vector<RodKinematics>> kinematics;
 
   explicit Impl(WorldSpec world_spec) : spec(std::move(world_spec)) {
     if (!(spec.step_s > 0.0)) throw std::invalid_argument("world step must be positive");
@@ -304,9 +416,11 @@ struct World::Impl {
         const SimTK::Vec3 a = to_simtk(model.nodes[rod.node_a]);
         const SimTK::Vec3 b = to_simtk(model.nodes[rod.node_b]);
         const double length = (b - a).norm();
-        const SimTK::Body::Rigid body(
-            SimTK::MassProperties(rod.mass_kg, SimTK::Vec3(0),
-                                  SimTK::UnitInertia::cylinderAlongX(rod.radius_m, 0.5 * length)));
+        const RodInertia inertia = rod_inertia(rod, length);
+        const SimTK::Body::Rigid body(SimTK::MassProperties(
+            inertia.mass_kg, SimTK::Vec3(0),
+            SimTK::Inertia(inertia.axial_kg_m2, inertia.transverse_kg_m2,
+                           inertia.transverse_kg_m2)));
         SimTK::MobilizedBody::Free mobod(shard.matter.updGround(), SimTK::Transform(), body,
                                          SimTK::Transform());
         robot_bodies.push_back(mobod.getMobilizedBodyIndex());
@@ -318,11 +432,14 @@ struct World::Impl {
       const std::size_t muscles = model.muscles.size();
       runtime.tensions_n.assign(muscles, 0.0);
       runtime.lengths_m.assign(muscles, 0.0);
-      runtime.contact_force_n.assign(model.nodes.size(), 0.0);
-      runtime.penetration_m.assign(model.nodes.size(), 0.0);
-      SimTK::Force::Custom(shard.forces,
-                           new RobotForces(shard.matter, model, robot_bodies, attachments,
-                                           *spec.terrain, runtime, spec.step_s));
+      const std::size_t slots = model.nodes.size() + model.rods.size();
+      runtime.contact_force_n.assign(slots, 0.0);
+      runtime.penetration_m.assign(slots, 0.0);
+      runtime.slipping.assign(slots, false);
+      runtime.next_anchors.assign(slots, FrictionAnchor{});
+      runtime.next_anchor_station_m.assign(slots, 0.0);
+      SimTK::Force::Custom(shard.forces, new RobotForces(shard.matter, model, robot_bodies,
+                                                         attachments, *spec.terrain, runtime));
       shard.bodies.push_back(std::move(robot_bodies));
       initial_poses.push_back(std::move(poses));
     }
@@ -367,32 +484,130 @@ struct World::Impl {
       }
       runtime.targets_m = runtime.rest_lengths_m;
       runtime.reel_speed_m_s.assign(model.muscles.size(), 0.0);
+      runtime.noise.assign(model.muscles.size(), 0.0);
+      for (std::size_t i = 0; i < runtime.noise.size(); ++i) draw_noise(r, i);
       runtime.infeasible = false;
       runtime.external_force_n = SimTK::Vec3(0);
+      const std::size_t slots = model.nodes.size() + model.rods.size();
+      runtime.anchors.assign(slots, FrictionAnchor{});
+      runtime.anchor_station_m.assign(slots, 0.0);
+      runtime.robot_contact_forces.assign(model.rods.size(), SimTK::SpatialVec(SimTK::Vec3(0)));
+      runtime.robot_contacts = 0;
+    }
+    kinematics.assign(runtimes.size(), {});
+    for (auto& shard : shards) gather_kinematics(*shard);
+  }
+
+  // Actuation noise x% (5.3.5): the motor's speed is z (1 + u x/100), u uniform
+  // in [-1, 1], drawn once per control period (each command) and held.
+  void draw_noise(std::size_t robot, std::size_t muscle) {
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const double x = spec.actuation_noise_percent;
+    runtimes[robot].noise[muscle] = x > 0.0 ? unit(rngs[robot]) * x / 100.0 : 0.0;
+  }
+
+  bool robots_can_touch() const { return runtimes.size() > 1; }
+
+  // Where every rod of the shard's robots is now (Stage::Velocity realized).
+  void gather_kinematics(Shard& shard) {
+    if (!robots_can_touch()) return;
+    shard.system.realize(shard.state, SimTK::Stage::Velocity);
+    for (std::size_t i = 0; i < shard.robots.size(); ++i) {
+      const std::size_t r = shard.robots[i];
+      const TensegrityModel& model = spec.robots[r].model;
+      std::vector<RodKinematics>& rods = kinematics[r];
+      rods.resize(model.rods.size());
+      for (std::size_t k = 0; k < model.rods.size(); ++k) {
+        const SimTK::MobilizedBody& body = shard.matter.getMobilizedBody(shard.bodies[i][k]);
+        const SimTK::Transform& X = body.getBodyTransform(shard.state);
+        const SimTK::SpatialVec& V = body.getBodyVelocity(shard.state);
+        const double half =
+            0.5 * distance(model.nodes[model.rods[k].node_a], model.nodes[model.rods[k].node_b]);
+        RodKinematics& rod = rods[k];
+        rod.a = from_simtk(X * SimTK::Vec3(-half, 0, 0));
+        rod.b = from_simtk(X * SimTK::Vec3(half, 0, 0));
+        rod.centre = from_simtk(X.p());
+        rod.velocity = from_simtk(V[1]);
+        rod.angular_velocity = from_simtk(V[0]);
+        rod.half_length = half;
+        rod.radius = model.rods[k].radius_m;
+      }
+    }
+  }
+
+  // Robot against robot: every rod pair of two robots whose bounding spheres
+  // meet, from the state at the start of the step, in a fixed order (the
+  // result does not depend on how robots are split over threads).
+  void collide_robots() {
+    const std::size_t robots = runtimes.size();
+    std::vector<Vec3> centre(robots);
+    std::vector<double> reach(robots, 0.0);
+    for (std::size_t r = 0; r < robots; ++r) {
+      RobotRuntime& runtime = runtimes[r];
+      std::fill(runtime.robot_contact_forces.begin(), runtime.robot_contact_forces.end(),
+                SimTK::SpatialVec(SimTK::Vec3(0)));
+      runtime.robot_contacts = 0;
+      for (const RodKinematics& rod : kinematics[r]) centre[r] += rod.centre;
+      centre[r] = (1.0 / static_cast<double>(kinematics[r].size())) * centre[r];
+      for (const RodKinematics& rod : kinematics[r]) {
+        reach[r] = std::max(reach[r], norm(rod.centre - centre[r]) + rod.half_length + rod.radius);
+      }
+    }
+    for (std::size_t i = 0; i < robots; ++i) {
+      for (std::size_t j = i + 1; j < robots; ++j) {
+        if (norm(centre[i] - centre[j]) > reach[i] + reach[j]) continue;
+        collide_pair(i, j);
+      }
+    }
+  }
+
+  void collide_pair(std::size_t i, std::size_t j) {
+    const ContactSpec& ci = spec.robots[i].model.contact;
+    const ContactSpec& cj = spec.robots[j].model.contact;
+    const double stiffness = 0.5 * (ci.stiffness_n_m + cj.stiffness_n_m);
+    const double dissipation = 0.5 * (ci.dissipation_s_m + cj.dissipation_s_m);
+    for (std::size_t k = 0; k < kinematics[i].size(); ++k) {
+      const RodKinematics& p = kinematics[i][k];
+      for (std::size_t l = 0; l < kinematics[j].size(); ++l) {
+        const RodKinematics& q = kinematics[j][l];
+        const double apart = p.half_length + q.half_length + p.radius + q.radius;
+        if (norm(p.centre - q.centre) > apart) continue;
+        const CapsuleOverlap o = capsule_overlap(p.a, p.b, p.radius, q.a, q.b, q.radius);
+        if (!o.touching) continue;
+        const double approach =
+            -dot(point_velocity(p, o.on_p) - point_velocity(q, o.on_q), o.normal);
+        const double size = hunt_crossley_force(stiffness, dissipation, o.depth_m, approach);
+        const Vec3 force = size * o.normal;
+        runtimes[i].robot_contact_forces[k] +=
+            SimTK::SpatialVec(to_simtk(cross(o.on_p - p.centre, force)), to_simtk(force));
+        runtimes[j].robot_contact_forces[l] -=
+            SimTK::SpatialVec(to_simtk(cross(o.on_q - q.centre, force)), to_simtk(force));
+        ++runtimes[i].robot_contacts;
+        ++runtimes[j].robot_contacts;
+      }
     }
   }
 
   double time() const { return static_cast<double>(step_count) * spec.step_s; }
 
-  // Motors: slew toward the target, or give cable when over the tension limit.
+  // Motors: slew toward the target at their speed (with actuation noise, a
+  // speed anywhere in z (1 +- x/100); above 100% it may run the wrong way), or
+  // give cable when over the tension limit (back-driven by the cable: no noise).
   void update_motors(std::size_t r) {
-    std::uniform_real_distribution<double> unit(-1.0, 1.0);
     const double dt = spec.step_s;
     const MotorSpec& motor = spec.robots[r].model.motor;
     RobotRuntime& runtime = runtimes[r];
-    const double speed = motor.speed_m_s * spec.motor_speed_factor;
+    const double nominal = motor.speed_m_s * spec.motor_speed_factor * dt;
     for (std::size_t i = 0; i < runtime.rest_lengths_m.size(); ++i) {
       double& rest = runtime.rest_lengths_m[i];
       const double before = rest;
-      double max_change = speed * dt;
-      if (spec.actuation_noise_percent > 0.0) {
-        max_change *= 1.0 + unit(rngs[r]) * spec.actuation_noise_percent / 100.0;
-      }
       if (runtime.tensions_n[i] > motor.tension_limit_n) {
         if (rest >= motor.max_rest_length_m) runtime.infeasible = true;
-        rest = std::min(motor.max_rest_length_m, rest + max_change);  // back-driven
-      } else {
-        rest += std::clamp(runtime.targets_m[i] - rest, -max_change, max_change);
+        rest = std::min(motor.max_rest_length_m, rest + nominal);
+      } else if (const double gap = runtime.targets_m[i] - rest; gap != 0.0) {
+        const double move = nominal * (1.0 + runtime.noise[i]);
+        rest += move >= 0.0 ? std::clamp(gap, -move, move) : (gap > 0.0 ? move : -move);
+        rest = std::clamp(rest, motor.min_rest_length_m, motor.max_rest_length_m);
       }
       runtime.reel_speed_m_s[i] = (before - rest) / dt;
     }
@@ -411,9 +626,15 @@ struct World::Impl {
   // Semi-explicit Euler: u += dt * udot(q, u); q += dt * qdot(q, u_new).
   void step_shard(Shard& shard, double next_time) {
     SimTK::State& state = shard.state;
+    // Forces realized by a read() since the last step may predate this step's
+    // inputs (an impulse, a disabled muscle): always evaluate them afresh.
+    state.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
     shard.system.realize(state, SimTK::Stage::Dynamics);
     free_rod_accelerations(shard);
-    for (const std::size_t r : shard.robots) update_motors(r);
+    for (const std::size_t r : shard.robots) {
+      runtimes[r].commit_anchors();
+      update_motors(r);
+    }
     const double dt = spec.step_s;
     state.updU() += dt * shard.udot;
     shard.system.realize(state, SimTK::Stage::Velocity);
@@ -425,11 +646,13 @@ struct World::Impl {
           "the simulation became unstable at t = " + std::to_string(next_time) +
           " s: use a smaller step_s or softer contact/muscles");
     }
+    gather_kinematics(shard);
   }
 
   void step() {
     apply_impulses();
     const double next_time = static_cast<double>(step_count + 1) * spec.step_s;
+    if (robots_can_touch()) collide_robots();
     if (pool) {
       pool->run([&](std::size_t k) { step_shard(*shards[k], next_time); });
     } else {
@@ -462,6 +685,7 @@ void World::set_targets(std::size_t robot, const std::vector<double>& targets_m,
     if (mask & (1u << i)) {
       runtime.targets_m[i] =
           std::clamp(targets_m[i], motor.min_rest_length_m, motor.max_rest_length_m);
+      impl_->draw_noise(robot, i);  // a new command: a new control period
     }
   }
 }
@@ -536,10 +760,15 @@ RobotReading World::read(std::size_t robot) const {
     const bool contact = runtime.contact_force_n[n] > 0.0 || runtime.penetration_m[n] > 0.0;
     out.node_in_contact.push_back(contact);
     out.node_contact_force_n.push_back(runtime.contact_force_n[n]);
-    out.elastic_energy_j +=
-        0.5 * model.contact.stiffness_n_m * runtime.penetration_m[n] * runtime.penetration_m[n];
+    out.node_slipping.push_back(contact && runtime.slipping[n]);
     if (contact) touching.push_back(static_cast<int>(n));
   }
+  for (std::size_t k = 0; k < model.rods.size(); ++k) {
+    out.shaft_contacts += runtime.penetration_m[model.nodes.size() + k] > 0.0 ? 1 : 0;
+  }
+  out.rod_contacts = runtime.rod_contacts;
+  out.robot_contacts = runtime.robot_contacts;
+  out.elastic_energy_j += runtime.contact_energy_j;
   out.orientation = best_fit_orientation(model.nodes, out.nodes_m);
   for (std::size_t i = 0; i < model.muscles.size(); ++i) {
     const double stretch = runtime.lengths_m[i] - runtime.rest_lengths_m[i];

@@ -16,10 +16,12 @@ namespace icosa::sim {
 // compile as C++20), so this header is safe to include anywhere and must stay
 // valid C++17.
 //
-// Each robot is 6 free rigid rods; its 24 muscles and the contact of its 12 rod
-// ends with the terrain are one custom force. Robots do not collide with each
-// other. A motor per muscle slews its rest length toward the target at the
-// motor speed; above the tension limit it is back-driven and lets cable out.
+// Each robot is 6 free rigid rods (capsules: a tube plus two end caps); its 24
+// muscles, its rods touching each other and the terrain (ends and shafts,
+// with stick-slip friction) are one custom force. Rods of different robots
+// collide too (found between steps, see World::Impl::collide_robots). A motor
+// per muscle slews its rest length toward the target at the motor speed;
+// above the tension limit it is back-driven and lets cable out.
 class World {
  public:
   explicit World(WorldSpec spec);
@@ -41,7 +43,8 @@ class World {
   // Motor targets: muscles whose bit is set in `mask` take targets_m[i].
   void set_targets(std::size_t robot, const std::vector<double>& targets_m,
                    std::uint32_t mask = 0xFFFFFFu);
-  // Muscles that exert no force (broken) from now on.
+  // Muscles that exert no force (broken) from the next step on (a read()
+  // in between does not delay it).
   void disable_muscle(std::size_t robot, std::size_t muscle);
   void schedule_impulse(const ScheduledImpulse& impulse);
 

@@ -25,14 +25,17 @@ struct WorldSpec {
   bool gravity = true;
   double gravity_m_s2 = 9.81;
   double step_s = 0.001;
-  // Actuation noise x%: each step's rest-length change is z +- z*x/100 (5.3.5).
+  // Actuation noise x% (5.3.5), 0-300: a motor's speed z becomes z (1 + u x/100)
+  // with u uniform in [-1, 1], drawn per muscle once per control period (each
+  // set_targets of that muscle) and held, not redrawn every step (which would
+  // average it away). Above 100% a motor may run away from its target.
   double actuation_noise_percent = 0.0;
   // Motor speed factor (1: the model's speed).
   double motor_speed_factor = 1.0;
   std::uint64_t seed = 1;
-  // Threads stepping the world (0: all cores). Robots never interact, so
-  // they are split into that many independent Simbody systems; the results
-  // do not depend on the count.
+  // Threads stepping the world (0: all cores). Robots are split into that many
+  // Simbody systems stepped in parallel; robot-robot contact is found between
+  // steps from all of them, so the results do not depend on the count.
   unsigned threads = 1;
 };
 

@@ -5,3 +5,8 @@ icosa_add_gtest(test_tensegrity_model SOURCES model/test_tensegrity_model.cpp LI
 icosa_add_gtest(test_episode SOURCES world/test_episode.cpp LIBS icosa::sim_world)
 icosa_add_gtest(test_terrain SOURCES world/test_terrain.cpp LIBS icosa::sim_world)
 add_subdirectory(rolling)
+icosa_add_gtest(test_segment_closest SOURCES geometry/test_segment_closest.cpp LIBS icosa::sim_geometry)
+icosa_add_gtest(test_stick_slip_friction SOURCES world/test_stick_slip_friction.cpp LIBS icosa::sim_world)
+icosa_add_gtest(test_friction SOURCES world/test_friction.cpp LIBS icosa::sim_world)
+icosa_add_gtest(test_collisions SOURCES world/test_collisions.cpp LIBS icosa::sim_world)
+icosa_add_gtest(test_faults SOURCES world/test_faults.cpp LIBS icosa::sim_world)

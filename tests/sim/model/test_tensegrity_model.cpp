@@ -41,7 +41,8 @@ std::string base_yaml() {
           "  dissipation_s_m: 1.0\n"
           "  static_friction: 1.0\n"
           "  dynamic_friction: 0.8\n"
-          "  transition_velocity_m_s: 0.1\n";
+          "  friction_stiffness_n_m: 1.0e5\n"
+          "  friction_damping_n_s_m: 300\n";
   return text.str();
 }
 
@@ -346,8 +347,10 @@ TEST(TensegrityModel, RejectsBadContactValues) {
   expect_error(replaced(base, "dynamic_friction: 0.8", "dynamic_friction: 1.2"),
                {at_line(base, "dynamic_friction"), "contact.dynamic_friction",
                 "must not exceed static_friction"});
-  expect_error(replaced(base, "transition_velocity_m_s: 0.1", "transition_velocity_m_s: 0"),
-               {"contact.transition_velocity_m_s", "must be positive"});
+  expect_error(replaced(base, "friction_stiffness_n_m: 1.0e5", "friction_stiffness_n_m: 0"),
+               {"contact.friction_stiffness_n_m", "must be positive"});
+  expect_error(replaced(base, "friction_damping_n_s_m: 300", "friction_damping_n_s_m: -1"),
+               {"contact.friction_damping_n_s_m", "zero or positive"});
 }
 
 TEST(TensegrityModel, RejectsUnknownKeys) {
@@ -473,7 +476,7 @@ TEST(TensegrityModel, OverridesChangeMotorContactMusclesAndRods) {
   EXPECT_DOUBLE_EQ(model.motor.max_rest_length_m, 1.1);  // untouched
   EXPECT_DOUBLE_EQ(model.contact.static_friction, 0.5);
   EXPECT_DOUBLE_EQ(model.contact.dynamic_friction, 0.4);
-  EXPECT_DOUBLE_EQ(model.contact.transition_velocity_m_s, 0.1);  // untouched
+  EXPECT_DOUBLE_EQ(model.contact.friction_stiffness_n_m, 1e5);  // untouched
   for (const auto& muscle : model.muscles) {
     EXPECT_DOUBLE_EQ(muscle.stiffness_n_m, 1000.0);
     EXPECT_DOUBLE_EQ(muscle.rest_length_m, 0.85);

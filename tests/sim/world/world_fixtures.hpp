@@ -15,6 +15,34 @@ inline TensegrityModel superball(double damping = 0.0) {
   return model;
 }
 
+// The superball preset as shipped (its own muscle damping).
+inline TensegrityModel superball_preset() { return load_model_preset("superball"); }
+
+// One free rod of the superball's dimensions (1.5 m, 3 kg, its end caps), no
+// muscles: for contact and friction tests.
+inline TensegrityModel single_rod() {
+  const TensegrityModel preset = superball_preset();
+  TensegrityModel model;
+  model.name = "single-rod";
+  model.nodes = {Vec3{-0.75, 0.0, 0.0}, Vec3{0.75, 0.0, 0.0}};
+  RodSpec rod = preset.rods[0];
+  rod.node_a = 0;
+  rod.node_b = 1;
+  model.rods = {rod};
+  model.motor = preset.motor;
+  model.contact = preset.contact;
+  return model;
+}
+
+// The quaternion product a b (w, x, y, z): turn by b, then by a.
+inline std::array<double, 4> compose(const std::array<double, 4>& a,
+                                     const std::array<double, 4>& b) {
+  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
+}
+
 // The index of the model's first equilateral hull face.
 inline std::size_t first_equilateral_face(const TensegrityModel& model) {
   for (std::size_t f = 0; f < model.hull_faces.size(); ++f) {

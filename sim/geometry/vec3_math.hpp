@@ -1,0 +1,25 @@
+#pragma once
+
+#include <cmath>
+
+#include "sim/geometry/icosahedron.hpp"
+
+// The few vector operations the contact geometry needs, on the plain Vec3 of
+// sim/ (Simbody stays in world.cpp). Kept C++17-clean: world.cpp includes it.
+namespace icosa::sim {
+
+inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline Vec3 operator-(const Vec3& a) { return {-a.x, -a.y, -a.z}; }
+inline Vec3 operator*(double s, const Vec3& a) { return {s * a.x, s * a.y, s * a.z}; }
+inline Vec3& operator+=(Vec3& a, const Vec3& b) { return a = a + b; }
+inline Vec3& operator-=(Vec3& a, const Vec3& b) { return a = a - b; }
+inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+// The part of `v` orthogonal to the unit vector `n`.
+inline Vec3 tangential(const Vec3& v, const Vec3& n) { return v - dot(v, n) * n; }
+
+}  // namespace icosa::sim

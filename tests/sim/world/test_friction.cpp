@@ -1,0 +1,104 @@
+// Static friction that holds and dynamic friction at its textbook value, in
+// the whole world (issue 9): each test fails for a viscous, creeping model.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "sim/world/placement.hpp"
+#include "sim/world/world.hpp"
+#include "tests/sim/world/world_fixtures.hpp"
+
+namespace icosa::sim {
+namespace {
+
+using testing::axis_angle;
+using testing::compose;
+using testing::first_equilateral_face;
+
+// The incline rising at `angle` toward +x turns the vertical by -angle about y.
+std::array<double, 4> tilted_with(double angle, const std::array<double, 4>& q) {
+  return compose(axis_angle(0.0, 1.0, 0.0, -angle), q);
+}
+
+Vec3 along_normal(double angle, double distance) {
+  return Vec3{-std::sin(angle) * distance, 0.0, std::cos(angle) * distance};
+}
+
+TEST(Friction, RobotParkedOnATwentyPercentGradeHoldsStill) {
+  const double angle = std::atan(0.2);
+  const TensegrityModel model = testing::superball_preset();
+  ASSERT_DOUBLE_EQ(model.contact.static_friction, 1.0);
+  WorldSpec spec;
+  spec.terrain = std::make_shared<InclineTerrain>(angle);
+  const auto face_down = face_down_orientation(model, first_equilateral_face(model));
+  spec.robots.push_back(
+      RobotPlacement{model, along_normal(angle, 0.7), tilted_with(angle, face_down)});
+  World world(spec);
+  world.advance(3.0);  // settles onto its face
+  const RobotReading parked = world.read(0);
+  ASSERT_EQ(testing::contact_count(parked), 3);
+  double farthest = 0.0;
+  for (int i = 0; i < 50; ++i) {
+    world.advance(0.1);
+    const RobotReading now = world.read(0);
+    for (std::size_t n = 0; n < now.nodes_m.size(); ++n) {
+      if (!parked.node_in_contact[n]) continue;
+      farthest = std::max(farthest, distance(now.nodes_m[n], parked.nodes_m[n]));
+    }
+    farthest = std::max(farthest, std::hypot(now.centre_of_mass_m.x - parked.centre_of_mass_m.x,
+                                             now.centre_of_mass_m.y - parked.centre_of_mass_m.y));
+  }
+  EXPECT_LT(farthest, 0.001) << "the robot or a loaded contact crept in 5 s (m)";
+}
+
+// A rod lying across an incline steeper than atan(mu_s) slides straight down
+// with a = g (sin a - mu_d cos a), at either step size.
+void expect_textbook_slide(double step_s) {
+  const double angle = 50.0 * M_PI / 180.0;  // tan 50 = 1.19 > mu_s = 1
+  const TensegrityModel rod = testing::single_rod();
+  WorldSpec spec;
+  spec.step_s = step_s;
+  spec.terrain = std::make_shared<InclineTerrain>(angle);
+  const auto across = axis_angle(0.0, 0.0, 1.0, M_PI / 2.0);  // the rod along y
+  spec.robots.push_back(
+      RobotPlacement{rod, along_normal(angle, rod.rods[0].radius_m), tilted_with(angle, across)});
+  World world(spec);
+  const Vec3 down{-std::cos(angle), 0.0, -std::sin(angle)};
+  auto speed_down = [&] {
+    const Vec3 v = world.read(0).velocity_m_s;
+    return v.x * down.x + v.y * down.y + v.z * down.z;
+  };
+  world.advance(0.5);
+  const double v1 = speed_down();
+  world.advance(0.5);
+  const double v2 = speed_down();
+  const RobotReading r = world.read(0);
+  EXPECT_TRUE(r.node_slipping[0] && r.node_slipping[1]);
+  const double mu_d = rod.contact.dynamic_friction;
+  const double expected = 9.81 * (std::sin(angle) - mu_d * std::cos(angle));
+  EXPECT_NEAR((v2 - v1) / 0.5, expected, 0.03 * expected) << "step " << step_s;
+  EXPECT_NEAR(r.velocity_m_s.y, 0.0, 1e-6) << "straight down the slope";
+}
+
+TEST(Friction, RodSlidesDownASteepInclineAtTheTextbookAcceleration) {
+  expect_textbook_slide(0.001);
+  expect_textbook_slide(0.0005);
+}
+
+TEST(Friction, RodOnAnInclineGentlerThanTheFrictionAngleStaysPut) {
+  const double angle = 40.0 * M_PI / 180.0;  // tan 40 = 0.84 < mu_s = 1
+  const TensegrityModel rod = testing::single_rod();
+  WorldSpec spec;
+  spec.terrain = std::make_shared<InclineTerrain>(angle);
+  spec.robots.push_back(RobotPlacement{rod, along_normal(angle, rod.rods[0].radius_m),
+                                       tilted_with(angle, axis_angle(0, 0, 1, M_PI / 2))});
+  World world(spec);
+  world.advance(0.5);
+  const Vec3 start = world.read(0).centre_of_mass_m;
+  world.advance(3.0);
+  EXPECT_LT(distance(world.read(0).centre_of_mass_m, start), 1e-4);
+}
+
+}  // namespace
+}  // namespace icosa::sim
