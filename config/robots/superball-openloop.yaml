@@ -6,7 +6,10 @@
 #     0.9186 m long and every rod 1.5 m.
 #   rods: 1.5 m struts of 2 kg each (4.6: "a robot with SUPERBall
 #     specifications (1.5 m long and 2 kg rods each)"); radius 0.0175 m (7.4:
-#     35 mm tubes; also the end-cap contact radius).
+#     35 mm tubes; also the end-cap contact radius). tube_mass_fraction 0.15
+#     (7.4: the tubes, aluminium with a 1.25 mm wall, "currently account for
+#     15% of the robot's mass"; the rest sits in the end caps, each housing
+#     a motor and a battery), so each end cap is (1 - 0.15) * 2 / 2 = 0.85 kg.
 #   muscles: 24, each driven by its own controller (4.1: "Twenty-four motors
 #     control twenty-four muscles independently"); stiffness 3000 N/m: chosen,
 #     chapter 4 states none, so we use the 3 kN/m of the same robot in NTRT
@@ -54,7 +57,7 @@ nodes:
   - [0.0, -0.375, -0.75]   # 10
   - [0.0, -0.375, 0.75]    # 11
 
-rod_defaults: {mass_kg: 2.0, radius_m: 0.0175}
+rod_defaults: {mass_kg: 2.0, radius_m: 0.0175, tube_mass_fraction: 0.15}
 rods:
   - {name: rod0, nodes: [0, 1]}
   - {name: rod1, nodes: [2, 3]}

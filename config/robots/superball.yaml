@@ -6,7 +6,10 @@
 #     0.9186 m long and every rod 1.5 m.
 #   rods: 1.5 m struts of 3 kg each (5.3: "each strut is 1.5m in length, 3 kg
 #     in weight"); radius 0.0175 m (7.4: SUPERball's tubes are 35 mm in
-#     diameter; also the end-cap contact radius).
+#     diameter; also the end-cap contact radius). tube_mass_fraction 0.15
+#     (7.4: the tubes, aluminium with a 1.25 mm wall, "currently account for
+#     15% of the robot's mass"; the rest sits in the end caps, each housing
+#     a motor and a battery), so each end cap is (1 - 0.15) * 3 / 2 = 1.275 kg.
 #   muscles: all 24 active (5.3: "24 active muscles controlled by 24
 #     controllers"); stiffness 3000 N/m (5.3: "elasticity coefficient ... is
 #     3 kN/m"); damping 0 (7.1: the muscle force is |F| = (l - r) c, no damping).
@@ -58,7 +61,7 @@ nodes:
   - [0.0, -0.375, -0.75]   # 10
   - [0.0, -0.375, 0.75]    # 11
 
-rod_defaults: {mass_kg: 3.0, radius_m: 0.0175}
+rod_defaults: {mass_kg: 3.0, radius_m: 0.0175, tube_mass_fraction: 0.15}
 rods:
   - {name: rod0, nodes: [0, 1]}
   - {name: rod1, nodes: [2, 3]}

@@ -28,13 +28,15 @@ void override_muscles(TensegrityModel& model, const YamlField& muscles) {
   }
 }
 
-// rods: {mass_kg, radius_m}, set on every rod.
+// rods: {mass_kg, radius_m, tube_mass_fraction}, set on every rod.
 void override_rods(TensegrityModel& model, const YamlField& rods) {
-  rods.expect_keys({"mass_kg", "radius_m"});
+  rods.expect_keys({"mass_kg", "radius_m", "tube_mass_fraction"});
   for (std::size_t i = 0; i < model.rods.size(); ++i) {
     const std::string key = "rods[" + std::to_string(i) + "].";
     read_number(model, key + "mass_kg", rods, "mass_kg", model.rods[i].mass_kg);
     read_number(model, key + "radius_m", rods, "radius_m", model.rods[i].radius_m);
+    read_number(model, key + "tube_mass_fraction", rods, "tube_mass_fraction",
+                model.rods[i].tube_mass_fraction);
   }
 }
 

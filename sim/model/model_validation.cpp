@@ -39,6 +39,14 @@ void require_non_negative(const TensegrityModel& model, const std::string& key,
   }
 }
 
+void require_fraction(const TensegrityModel& model, const std::string& key, const std::string& who,
+                      double value) {
+  if (!(value >= 0.0 && value <= 1.0)) {
+    const std::string field = key.substr(key.find_last_of('.') + 1);
+    fail_at(model, key, who + field + " must lie in [0, 1], got " + number(value));
+  }
+}
+
 // The node indices of a rod or muscle exist and differ.
 void check_node_pair(const TensegrityModel& model, const std::string& key, const std::string& who,
                      int a, int b) {
@@ -101,6 +109,7 @@ void check_rods(const TensegrityModel& model) {
     }
     require_positive(model, key + ".mass_kg", who + ": ", rod.mass_kg);
     require_positive(model, key + ".radius_m", who + ": ", rod.radius_m);
+    require_fraction(model, key + ".tube_mass_fraction", who + ": ", rod.tube_mass_fraction);
     // The world attaches every node to exactly one rod body (a class-1 tensegrity).
     for (const int node : {rod.node_a, rod.node_b}) {
       if (owner[node] >= 0) {

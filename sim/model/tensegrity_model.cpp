@@ -64,13 +64,13 @@ void read_nodes(TensegrityModel& model, const YamlField& root) {
 
 void read_rods(TensegrityModel& model, const YamlField& root) {
   const YamlField defaults = root.child("rod_defaults");
-  if (defaults.defined()) defaults.expect_keys({"mass_kg", "radius_m"});
+  if (defaults.defined()) defaults.expect_keys({"mass_kg", "radius_m", "tube_mass_fraction"});
   const YamlField rods = require(root, "rods", "a list of {name, nodes: [a, b]}");
   rods.expect_sequence();
   record_origin(model, "rods", rods);
   for (std::size_t i = 0; i < rods.size(); ++i) {
     const YamlField entry = rods.item(i);
-    entry.expect_keys({"name", "nodes", "mass_kg", "radius_m"});
+    entry.expect_keys({"name", "nodes", "mass_kg", "radius_m", "tube_mass_fraction"});
     const std::string key = entry.path();
     record_origin(model, key, entry);
     RodSpec rod;
@@ -78,6 +78,8 @@ void read_rods(TensegrityModel& model, const YamlField& root) {
     std::tie(rod.node_a, rod.node_b) = read_node_pair(model, key, entry);
     read_with_default(model, key + ".mass_kg", entry, defaults, "mass_kg", rod.mass_kg);
     read_with_default(model, key + ".radius_m", entry, defaults, "radius_m", rod.radius_m);
+    read_with_default(model, key + ".tube_mass_fraction", entry, defaults, "tube_mass_fraction",
+                      rod.tube_mass_fraction);
     model.rods.push_back(rod);
   }
 }

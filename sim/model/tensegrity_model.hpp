@@ -11,13 +11,16 @@
 
 namespace icosa::sim {
 
-// A rigid strut between two nodes; its mass is spread uniformly along it.
+// A rigid strut between two nodes: a tube with an end cap at each node.
 struct RodSpec {
   std::string name;
   int node_a = 0;
   int node_b = 1;
   double mass_kg = 3.0;
   double radius_m = 0.025;  // also the radius of the end caps that touch the ground
+  // The share of mass_kg in the tube, 0..1; the rest sits in the two end caps,
+  // half each. 1: a uniform rod. See rod_inertia() for the mass properties.
+  double tube_mass_fraction = 1.0;
 };
 
 // A tension-only cable between two nodes: |F| = k (l - r) + c dl/dt, 0 when slack.
@@ -84,8 +87,9 @@ struct TensegrityModel {
 //   topology: icosahedron | generic         (default generic; icosahedron adds
 //                                            the 12-node/6-rod/24-muscle checks)
 //   nodes: [[x, y, z], ...]                 (required) model frame, metres
-//   rod_defaults: {mass_kg, radius_m}
-//   rods: [{name, nodes: [a, b], mass_kg, radius_m}, ...]          (required)
+//   rod_defaults: {mass_kg, radius_m, tube_mass_fraction}
+//   rods: [{name, nodes: [a, b], mass_kg, radius_m,
+//           tube_mass_fraction}, ...]                               (required)
 //   muscle_defaults: {stiffness_n_m, damping_n_s_m, rest_length_m}
 //   muscles: [{name, nodes: [a, b], stiffness_n_m, damping_n_s_m,
 //              rest_length_m, enabled}, ...]                        (required)
@@ -105,7 +109,7 @@ std::filesystem::path robots_directory();
 // `model_overrides:`), then validates again. Keys, each optional:
 //   motor: {...}, contact: {...}   any of the model file's keys, replaced
 //   muscles: {stiffness_n_m, damping_n_s_m, rest_length_m}   set on every muscle
-//   rods: {mass_kg, radius_m}                                  set on every rod
+//   rods: {mass_kg, radius_m, tube_mass_fraction}              set on every rod
 //   rest_lengths_m: [r0, r1, ...]  one per muscle (not with muscles.rest_length_m)
 //   disabled_muscles: [3, 7]       zero-based indices; those muscles break
 // Unknown keys are errors. On any error `model` is left unchanged.

@@ -2,6 +2,7 @@ icosa_add_gtest(test_icosahedron SOURCES geometry/test_icosahedron.cpp LIBS icos
 icosa_add_gtest(test_world SOURCES world/test_world.cpp LIBS icosa::sim_world)
 icosa_add_gtest(test_body_orientation SOURCES world/test_body_orientation.cpp LIBS icosa::sim_world)
 icosa_add_gtest(test_tensegrity_model SOURCES model/test_tensegrity_model.cpp LIBS icosa::sim_model)
+icosa_add_gtest(test_rod_inertia SOURCES model/test_rod_inertia.cpp LIBS icosa::sim_model)
 icosa_add_gtest(test_episode SOURCES world/test_episode.cpp LIBS icosa::sim_world)
 icosa_add_gtest(test_terrain SOURCES world/test_terrain.cpp LIBS icosa::sim_world)
 add_subdirectory(rolling)

@@ -167,6 +167,7 @@ TEST(TensegrityModel, SuperballPresetHasChapterFiveNumbers) {
   for (const auto& rod : model.rods) {
     EXPECT_DOUBLE_EQ(rod.mass_kg, 3.0);
     EXPECT_GT(rod.radius_m, 0.0);
+    EXPECT_DOUBLE_EQ(rod.tube_mass_fraction, 0.15);  // 7.4
   }
   for (const auto& muscle : model.muscles) {
     EXPECT_DOUBLE_EQ(muscle.stiffness_n_m, 3000.0);
@@ -182,7 +183,10 @@ TEST(TensegrityModel, OpenLoopPresetHasChapterFourNumbers) {
   const auto model = load_model_preset("superball-openloop");
   EXPECT_EQ(model.name, "superball-openloop");
   expect_reference_icosahedron(model);
-  for (const auto& rod : model.rods) EXPECT_DOUBLE_EQ(rod.mass_kg, 2.0);
+  for (const auto& rod : model.rods) {
+    EXPECT_DOUBLE_EQ(rod.mass_kg, 2.0);
+    EXPECT_DOUBLE_EQ(rod.tube_mass_fraction, 0.15);
+  }
   EXPECT_DOUBLE_EQ(model.motor.speed_m_s, 0.2);
   EXPECT_DOUBLE_EQ(model.motor.tension_limit_n, 150.0);
   EXPECT_DOUBLE_EQ(model.motor.min_rest_length_m, 0.7);
@@ -245,6 +249,32 @@ TEST(TensegrityModel, ErrorsInAFileNameTheFileAndLine) {
 }
 
 // --- validation: one ConfigError naming the file and the entry -------------
+
+TEST(TensegrityModel, ReadsTubeMassFractionFromDefaultsAndEntries) {
+  EXPECT_DOUBLE_EQ(load_model_from_string(base_yaml(), "t.yaml").rods[0].tube_mass_fraction, 1.0)
+      << "absent: a uniform rod";
+  auto text = replaced(base_yaml(), "radius_m: 0.02}", "radius_m: 0.02, tube_mass_fraction: 0.3}");
+  text = replaced(text, "{name: rod2, nodes: [4, 5]}",
+                  "{name: rod2, nodes: [4, 5], tube_mass_fraction: 0}");
+  const auto model = load_model_from_string(text, "t.yaml");
+  for (std::size_t r = 0; r < model.rods.size(); ++r) {
+    EXPECT_DOUBLE_EQ(model.rods[r].tube_mass_fraction, r == 2 ? 0.0 : 0.3) << r;
+  }
+}
+
+TEST(TensegrityModel, RejectsTubeMassFractionOutsideZeroToOne) {
+  const auto defaults =
+      replaced(base_yaml(), "radius_m: 0.02}", "radius_m: 0.02, tube_mass_fraction: 1.5}");
+  expect_error(defaults, {at_line(defaults, "rod_defaults"), "rod_defaults.tube_mass_fraction",
+                          "rods[0] (rod0)", "tube_mass_fraction must lie in [0, 1], got 1.5"});
+  const auto entry = replaced(base_yaml(), "{name: rod4, nodes: [8, 9]}",
+                              "{name: rod4, nodes: [8, 9], tube_mass_fraction: -0.1}");
+  expect_error(entry, {at_line(entry, "{name: rod4,"), "rods[4].tube_mass_fraction",
+                       "rods[4] (rod4)", "got -0.1"});
+  expect_error(
+      replaced(base_yaml(), "radius_m: 0.02}", "radius_m: 0.02, tube_mass_fraction: .nan}"),
+      {"tube_mass_fraction must lie in [0, 1]"});
+}
 
 TEST(TensegrityModel, BaseYamlIsValid) {
   const auto model = load_model_from_string(base_yaml(), "good.yaml");
@@ -467,7 +497,7 @@ TEST(TensegrityModel, OverridesChangeMotorContactMusclesAndRods) {
                                       "  motor: {speed_m_s: 0.05, tension_limit_n: 400}\n"
                                       "  contact: {static_friction: 0.5, dynamic_friction: 0.4}\n"
                                       "  muscles: {stiffness_n_m: 1000, rest_length_m: 0.85}\n"
-                                      "  rods: {mass_kg: 2.5}\n"));
+                                      "  rods: {mass_kg: 2.5, tube_mass_fraction: 0.4}\n"));
   EXPECT_DOUBLE_EQ(model.motor.speed_m_s, 0.05);
   EXPECT_DOUBLE_EQ(model.motor.tension_limit_n, 400.0);
   EXPECT_DOUBLE_EQ(model.motor.max_rest_length_m, 1.1);  // untouched
@@ -479,7 +509,11 @@ TEST(TensegrityModel, OverridesChangeMotorContactMusclesAndRods) {
     EXPECT_DOUBLE_EQ(muscle.rest_length_m, 0.85);
     EXPECT_DOUBLE_EQ(muscle.damping_n_s_m, 0.0);
   }
-  for (const auto& rod : model.rods) EXPECT_DOUBLE_EQ(rod.mass_kg, 2.5);
+  for (const auto& rod : model.rods) {
+    EXPECT_DOUBLE_EQ(rod.mass_kg, 2.5);
+    EXPECT_DOUBLE_EQ(rod.tube_mass_fraction, 0.4);
+    EXPECT_DOUBLE_EQ(rod.radius_m, 0.0175);  // untouched
+  }
   EXPECT_EQ(model.hull_faces.size(), 20u);
 }
 
@@ -540,6 +574,9 @@ TEST(TensegrityModel, OverridesAreValidated) {
   expect_override_error("model_overrides:\n  rest_lengths_m: [" + lengths + "]\n",
                         {"exp.yaml:2:", "model_overrides.rest_lengths_m[5]", "muscles[5] (m5)",
                          "outside the motor's range"});
+  expect_override_error("model_overrides:\n  rods: {tube_mass_fraction: 2}\n",
+                        {"exp.yaml:2:", "model_overrides.rods.tube_mass_fraction", "rods[0] (rod0)",
+                         "must lie in [0, 1], got 2"});
   expect_override_error("model_overrides:\n  disabled_muscles: [3, 24]\n",
                         {"model_overrides.disabled_muscles[1]", "muscle 24 does not exist"});
   expect_override_error(
