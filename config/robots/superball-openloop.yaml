@@ -13,7 +13,13 @@
 #   muscles: 24, each driven by its own controller (4.1: "Twenty-four motors
 #     control twenty-four muscles independently"); stiffness 3000 N/m: chosen,
 #     chapter 4 states none, so we use the 3 kN/m of the same robot in NTRT
-#     (5.3); damping 0 (7.1: |F| = (l - r) c, no damping term).
+#     (5.3). damping 7.1 N s/m: chosen, 10 % of critical. The 7.1 model has
+#     none (|F| = (l - r) c), but the real cables and their springs dissipate
+#     some energy, and without any a settled robot rings for many seconds.
+#     Critical damping of one cable between two end caps of m_c = 0.85 kg
+#     (reduced mass m_c / 2 = 0.425 kg): 2 sqrt(3000 * 0.425) = 71.4 N s/m;
+#     10 % of it, 7.1 N s/m, removes the ringing (a 0.075 s period) within a
+#     few periods without slowing the flops much.
 #   rest_length_m 0.90: chosen so the prestressed symmetric shape holds each
 #     muscle at 3000 * (0.9186 - 0.90) = 56 N, about a third (37%) of the
 #     150 N tension limit.
@@ -66,7 +72,7 @@ rods:
   - {name: rod4, nodes: [8, 9]}
   - {name: rod5, nodes: [10, 11]}
 
-muscle_defaults: {stiffness_n_m: 3000.0, damping_n_s_m: 0.0, rest_length_m: 0.9}
+muscle_defaults: {stiffness_n_m: 3000.0, damping_n_s_m: 7.1, rest_length_m: 0.9}
 muscles:
   - {name: m0, nodes: [0, 6]}
   - {name: m1, nodes: [0, 7]}

@@ -12,7 +12,13 @@
 #     a motor and a battery), so each end cap is (1 - 0.15) * 3 / 2 = 1.275 kg.
 #   muscles: all 24 active (5.3: "24 active muscles controlled by 24
 #     controllers"); stiffness 3000 N/m (5.3: "elasticity coefficient ... is
-#     3 kN/m"); damping 0 (7.1: the muscle force is |F| = (l - r) c, no damping).
+#     3 kN/m"). damping 8.7 N s/m: chosen, 10 % of critical. The 7.1 model has
+#     none (|F| = (l - r) c), but the real cables and their springs dissipate
+#     some energy, and without any a settled robot rings for many seconds.
+#     Critical damping of one cable between two end caps of m_c = 1.275 kg
+#     (reduced mass m_c / 2 = 0.6375 kg): 2 sqrt(3000 * 0.6375) = 87.5 N s/m;
+#     10 % of it, 8.7 N s/m, removes the ringing (a 0.09 s period) within a few
+#     periods without slowing the flops much.
 #   rest_length_m 0.90: chosen so the prestressed symmetric shape holds each
 #     muscle at 3000 * (0.9186 - 0.90) = 56 N, about a third (37%) of the
 #     150 N tension limit, and close to the 50 N average tension of SUPERball's
@@ -70,7 +76,7 @@ rods:
   - {name: rod4, nodes: [8, 9]}
   - {name: rod5, nodes: [10, 11]}
 
-muscle_defaults: {stiffness_n_m: 3000.0, damping_n_s_m: 0.0, rest_length_m: 0.9}
+muscle_defaults: {stiffness_n_m: 3000.0, damping_n_s_m: 8.7, rest_length_m: 0.9}
 muscles:
   - {name: m0, nodes: [0, 6]}
   - {name: m1, nodes: [0, 7]}

@@ -171,7 +171,7 @@ TEST(TensegrityModel, SuperballPresetHasChapterFiveNumbers) {
   }
   for (const auto& muscle : model.muscles) {
     EXPECT_DOUBLE_EQ(muscle.stiffness_n_m, 3000.0);
-    EXPECT_DOUBLE_EQ(muscle.damping_n_s_m, 0.0);
+    EXPECT_DOUBLE_EQ(muscle.damping_n_s_m, 8.7);  // 10 % of critical, see the preset
   }
   EXPECT_DOUBLE_EQ(model.motor.speed_m_s, 0.3);
   EXPECT_DOUBLE_EQ(model.motor.tension_limit_n, 150.0);
@@ -187,6 +187,7 @@ TEST(TensegrityModel, OpenLoopPresetHasChapterFourNumbers) {
     EXPECT_DOUBLE_EQ(rod.mass_kg, 2.0);
     EXPECT_DOUBLE_EQ(rod.tube_mass_fraction, 0.15);
   }
+  for (const auto& muscle : model.muscles) EXPECT_DOUBLE_EQ(muscle.damping_n_s_m, 7.1);
   EXPECT_DOUBLE_EQ(model.motor.speed_m_s, 0.2);
   EXPECT_DOUBLE_EQ(model.motor.tension_limit_n, 150.0);
   EXPECT_DOUBLE_EQ(model.motor.min_rest_length_m, 0.7);
@@ -200,6 +201,20 @@ TEST(TensegrityModel, PresetPrestressIsWellBelowTheTensionLimit) {
       const double tension = muscle.stiffness_n_m * (kCableLength - muscle.rest_length_m);
       EXPECT_GT(tension, 0.2 * model.motor.tension_limit_n) << name << " " << muscle.name;
       EXPECT_LT(tension, 0.5 * model.motor.tension_limit_n) << name << " " << muscle.name;
+    }
+  }
+}
+
+// The presets' damping is 10 % of the critical damping 2 sqrt(k m_red) of one
+// cable between two end caps (m_red = m_c / 2, m_c = (1 - f) m / 2), to 0.1 N s/m.
+TEST(TensegrityModel, PresetDampingIsATenthOfCritical) {
+  for (const std::string name : {"superball", "superball-openloop"}) {
+    const auto model = load_model_preset(name);
+    const RodSpec& rod = model.rods[0];
+    const double cap = (1.0 - rod.tube_mass_fraction) * rod.mass_kg / 2.0;
+    for (const auto& muscle : model.muscles) {
+      const double critical = 2.0 * std::sqrt(muscle.stiffness_n_m * cap / 2.0);
+      EXPECT_NEAR(muscle.damping_n_s_m, 0.1 * critical, 0.05) << name << " " << muscle.name;
     }
   }
 }
@@ -507,7 +522,7 @@ TEST(TensegrityModel, OverridesChangeMotorContactMusclesAndRods) {
   for (const auto& muscle : model.muscles) {
     EXPECT_DOUBLE_EQ(muscle.stiffness_n_m, 1000.0);
     EXPECT_DOUBLE_EQ(muscle.rest_length_m, 0.85);
-    EXPECT_DOUBLE_EQ(muscle.damping_n_s_m, 0.0);
+    EXPECT_DOUBLE_EQ(muscle.damping_n_s_m, 8.7);  // untouched: the preset's
   }
   for (const auto& rod : model.rods) {
     EXPECT_DOUBLE_EQ(rod.mass_kg, 2.5);
