@@ -130,7 +130,8 @@ WorldSpec parse_world(const config::YamlField& root) {
                     "threads", "terrain", "obstacles", "robots"});
   WorldSpec spec;
   spec.step_s = number_in(root, "step_s", 1e-6, 0.1, 0.001);
-  spec.actuation_noise_percent = number_in(root, "actuation_noise_percent", 0.0, 100.0, 0.0);
+  // 0-300 %: the range of the dissertation's noise experiments (5.3.5).
+  spec.actuation_noise_percent = number_in(root, "actuation_noise_percent", 0.0, 300.0, 0.0);
   spec.motor_speed_factor = number_in(root, "motor_speed_factor", 1e-6, 100.0, 1.0);
   spec.threads = static_cast<unsigned>(number_in(root, "threads", 0.0, 256.0, 1.0));
   if (const auto field = root.child("gravity"); field.defined()) spec.gravity = field.as<bool>();

@@ -11,7 +11,7 @@ namespace icosa::sim {
 //   step_s: 0.001
 //   gravity: true
 //   seed: 1
-//   actuation_noise_percent: 0
+//   actuation_noise_percent: 0      # 0-300 (5.3.5 goes up to 300 %)
 //   motor_speed_factor: 1
 //   threads: 1                       # 0: all cores (robots split into independent systems)
 //   terrain: {type: flat}            # the default

@@ -5,4 +5,5 @@ icosa_add_gtest(test_tensegrity_model SOURCES model/test_tensegrity_model.cpp LI
 icosa_add_gtest(test_rod_inertia SOURCES model/test_rod_inertia.cpp LIBS icosa::sim_model)
 icosa_add_gtest(test_episode SOURCES world/test_episode.cpp LIBS icosa::sim_world)
 icosa_add_gtest(test_terrain SOURCES world/test_terrain.cpp LIBS icosa::sim_world)
+icosa_add_gtest(test_world_file SOURCES world/test_world_file.cpp LIBS icosa::sim_world)
 add_subdirectory(rolling)
