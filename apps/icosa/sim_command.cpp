@@ -29,6 +29,7 @@ struct SimOptions {
   std::string terrain = "flat";
   std::string out_dir = "runs/sim";
   double csv_period_s = 0.01;
+  bool nodes = false;  // also write nodes.csv
 };
 
 sim::WorldSpec world_from(const SimOptions& options) {
@@ -96,6 +97,18 @@ void apply_rest_lengths(const SimOptions& options, sim::World& world) {
   }
 }
 
+// The header of nodes.csv: time_s, then r{r}_n{n}_x, _y, _z, _contact for
+// every robot r and every node (rod end) n of its model.
+std::string nodes_header(const sim::World& world) {
+  std::string header = "time_s";
+  for (std::size_t r = 0; r < world.robot_count(); ++r) {
+    for (std::size_t n = 0; n < world.spec().robots[r].model.nodes.size(); ++n) {
+      header += fmt::format(",r{0}_n{1}_x,r{0}_n{1}_y,r{0}_n{1}_z,r{0}_n{1}_contact", r, n);
+    }
+  }
+  return header + "\n";
+}
+
 int run_sim(const SimOptions& options) {
   sim::World world(world_from(options));
   apply_rest_lengths(options, world);
@@ -103,9 +116,18 @@ int run_sim(const SimOptions& options) {
   std::ostringstream csv;
   csv << "time_s,robot,com_x_m,com_y_m,com_z_m,speed_m_s,contacts,base_face,kinetic_j,elastic_j,"
          "gravity_j\n";
+  std::ostringstream nodes_csv;  // one row per sample, every robot's nodes
+  if (options.nodes) nodes_csv << nodes_header(world);
   auto record = [&] {
+    if (options.nodes) nodes_csv << fmt::format("{:.4f}", world.time_s());
     for (std::size_t r = 0; r < world.robot_count(); ++r) {
       const sim::RobotReading s = world.read(r);
+      if (options.nodes) {
+        for (std::size_t n = 0; n < s.nodes_m.size(); ++n) {
+          nodes_csv << fmt::format(",{:.6f},{:.6f},{:.6f},{}", s.nodes_m[n].x, s.nodes_m[n].y,
+                                   s.nodes_m[n].z, s.node_in_contact[n] ? 1 : 0);
+        }
+      }
       int contacts = 0;
       for (const bool c : s.node_in_contact) contacts += c ? 1 : 0;
       csv << fmt::format("{:.4f},{},{:.6f},{:.6f},{:.6f},{:.6f},{},{},{:.6f},{:.6f},{:.6f}\n",
@@ -114,6 +136,7 @@ int run_sim(const SimOptions& options) {
                          std::hypot(s.velocity_m_s.x, s.velocity_m_s.y, s.velocity_m_s.z), contacts,
                          s.base_face, s.kinetic_energy_j, s.elastic_energy_j, s.gravity_energy_j);
     }
+    if (options.nodes) nodes_csv << "\n";
   };
   const auto steps = static_cast<long>(std::llround(options.time_s / world.spec().step_s));
   const auto record_every =
@@ -142,7 +165,14 @@ int run_sim(const SimOptions& options) {
   }
   config::write_file_atomically(out / "final.json", final_state.dump(2) + "\n");
   config::write_file_atomically(out / "trajectory.csv", csv.str());
-  fmt::print("wrote {} and {}\n", (out / "final.json").string(), (out / "trajectory.csv").string());
+  if (options.nodes) {
+    config::write_file_atomically(out / "nodes.csv", nodes_csv.str());
+    fmt::print("wrote {}, {} and {}\n", (out / "final.json").string(),
+               (out / "trajectory.csv").string(), (out / "nodes.csv").string());
+  } else {
+    fmt::print("wrote {} and {}\n", (out / "final.json").string(),
+               (out / "trajectory.csv").string());
+  }
   return world.any_infeasible() ? kExitFailure : kExitOk;
 }
 
@@ -173,6 +203,9 @@ void add_sim_command(CLI::App& app) {
   command->add_option("--csv-period", options->csv_period_s, "trajectory sample period [s]")
       ->capture_default_str()
       ->check(positive());
+  command->add_flag("--nodes", options->nodes,
+                    "also write nodes.csv: at each trajectory sample, every rod end's position "
+                    "[m] and contact flag (columns r<robot>_n<node>_x/_y/_z/_contact)");
   command->callback([options] { run_subcommand([&] { return run_sim(*options); }); });
 }
 
