@@ -1,15 +1,17 @@
 # Benchmarks are plain programs (not timed tests); their reports are in docs/benchmarks.md.
 
+# What every benchmark shares: its JSON report (when and where it ran), the --out check,
+# medians and percentiles of measured series, and a child process of its own binary.
+add_library(icosa_bench_support STATIC bench_support.cpp)
+target_include_directories(icosa_bench_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(icosa_bench_support PUBLIC nlohmann_json::nlohmann_json
+                                          PRIVATE icosa::config fmt::fmt Threads::Threads)
+icosa_strict(icosa_bench_support)
+
 # Ping-pong round trip of MuscleState: the component runtime against raw Fast DDS,
 # in one process and between two (the binary re-executes itself for the pong side).
-# When and where a benchmark ran, for its JSON report.
-add_library(icosa_bench_report STATIC bench_report.cpp)
-target_include_directories(icosa_bench_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(icosa_bench_report PUBLIC nlohmann_json::nlohmann_json PRIVATE icosa::config fmt::fmt)
-icosa_strict(icosa_bench_report)
-
 add_executable(bench_runtime_latency runtime_latency.cpp)
-target_link_libraries(bench_runtime_latency PRIVATE icosa::runtime icosa_bench_report CLI11::CLI11
+target_link_libraries(bench_runtime_latency PRIVATE icosa::runtime icosa_bench_support CLI11::CLI11
                                                     nlohmann_json::nlohmann_json)
 icosa_strict(bench_runtime_latency)
 
@@ -21,7 +23,7 @@ find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 if(MUJOCO_LIB AND MUJOCO_INCLUDE_DIR)
   add_executable(bench_sim_speed sim_speed.cpp)
   target_include_directories(bench_sim_speed SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
-  target_link_libraries(bench_sim_speed PRIVATE icosa::sim_world icosa_bench_report CLI11::CLI11
+  target_link_libraries(bench_sim_speed PRIVATE icosa::sim_world icosa_bench_support CLI11::CLI11
                                                 nlohmann_json::nlohmann_json fmt::fmt
                                                 Threads::Threads ${MUJOCO_LIB})
   icosa_strict(bench_sim_speed)
@@ -32,6 +34,6 @@ endif()
 # Agent-steps per second of rolling-robot POI learning: HELM + D against the flat learner.
 add_executable(bench_coordination_speed coordination_speed.cpp)
 target_link_libraries(bench_coordination_speed PRIVATE icosa::coordination_rolling
-                                                       icosa_bench_report CLI11::CLI11
+                                                       icosa_bench_support CLI11::CLI11
                                                        nlohmann_json::nlohmann_json fmt::fmt)
 icosa_strict(bench_coordination_speed)

@@ -8,19 +8,16 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <chrono>
 #include <cstdint>
-#include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "bench/bench_report.hpp"
+#include "bench/bench_support.hpp"
 #include "coordination/rolling/rolling_learning.hpp"
-#include "sim/config/config_error.hpp"
 
 namespace icosa::bench {
 namespace {
@@ -46,12 +43,6 @@ RollingPoiSpec bench_spec() {
   return spec;
 }
 
-double median_of(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 struct Learner {
   std::string name;
   coordination::RollingTeam team;
@@ -60,11 +51,7 @@ struct Learner {
 };
 
 int run(const Options& options) {
-  if (const auto folder = std::filesystem::path(options.out).parent_path();
-      !options.out.empty() && !folder.empty() && !std::filesystem::is_directory(folder)) {
-    throw config::ConfigError("--out " + options.out + ": folder " + folder.string() +
-                              " does not exist");
-  }
+  check_out_folder(options.out);
   const RollingPoiSpec spec = bench_spec();
   coordination::RollingPoiDomain domain(spec, coordination::make_rolling_pois(spec, 1));
   const coordination::SarsaParams sarsa{0.02, 0.95, 0.1, 0.0};
@@ -106,11 +93,9 @@ int run(const Options& options) {
   fmt::print("Rolling POI learning, 24 robots / 24 POIs concentrated, one thread\n");
   fmt::print("{:<8} {:>16} {:>12} {:>12}\n", "learner", "agent_steps_s", "min", "max");
   for (const auto& l : learners) {
-    const double med = median_of(l.rates);
-    fmt::print("{:<8} {:>16.4g} {:>12.4g} {:>12.4g}\n", l.name, med,
-               *std::min_element(l.rates.begin(), l.rates.end()),
-               *std::max_element(l.rates.begin(), l.rates.end()));
-    results[l.name] = {{"agent_steps_per_s_median", med}, {"per_round", l.rates}};
+    const Summary rates = summarize(l.rates);
+    fmt::print("{:<8} {:>16.4g} {:>12.4g} {:>12.4g}\n", l.name, rates.median, rates.min, rates.max);
+    results[l.name] = {{"agent_steps_per_s_median", rates.median}, {"per_round", l.rates}};
   }
   const double ratio = median_of(learners[0].rates) / median_of(learners[1].rates);
   fmt::print("ratio helm-D / flat-D (agent-steps/s, medians): {:.3f}\n", ratio);
@@ -154,10 +139,5 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--out", options.out, "Write the results as JSON to this file");
   CLI11_PARSE(app, argc, argv);
-  try {
-    return run(options);
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "bench_coordination_speed: {}\n", e.what());
-    return 1;
-  }
+  return run_guarded([&] { return run(options); });
 }

@@ -7,9 +7,7 @@
 
 #include <fmt/core.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -19,7 +17,6 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstdint>
-#include <cstring>
 #include <ctime>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -29,7 +26,6 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -40,18 +36,16 @@
 #include <string>
 #include <string_view>
 #include <thread>
+#include <tuple>
 #include <vector>
 
-#include "bench/bench_report.hpp"
+#include "bench/bench_support.hpp"
 #include "components/runtime/clock.hpp"
 #include "components/runtime/component.hpp"
 #include "components/runtime/participant.hpp"
 #include "components/runtime/qos_preset.hpp"
 #include "components/runtime/termination_signal.hpp"
 #include "components/runtime/topics.hpp"
-#include "sim/config/config_error.hpp"
-
-extern char** environ;
 
 namespace icosa::bench {
 namespace {
@@ -384,56 +378,6 @@ class Side {
   std::vector<runtime::ComponentPtr> components_;
 };
 
-// ---- the pong child process ----
-
-class PongProcess {
- public:
-  explicit PongProcess(const std::vector<std::string>& arguments) {
-    std::vector<char*> argv;
-    for (const auto& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
-    argv.push_back(nullptr);
-    if (const int error =
-            posix_spawn(&pid_, "/proc/self/exe", nullptr, nullptr, argv.data(), environ);
-        error != 0) {
-      throw std::runtime_error(std::string("cannot start the pong process: ") +
-                               std::strerror(error));
-    }
-  }
-  ~PongProcess() { stop(); }
-  PongProcess(const PongProcess&) = delete;
-  PongProcess& operator=(const PongProcess&) = delete;
-
-  bool alive() {
-    if (pid_ <= 0) return false;
-    int status = 0;
-    if (waitpid(pid_, &status, WNOHANG) == 0) return true;
-    pid_ = -1;
-    return false;
-  }
-
-  // SIGTERM lets the child delete its participant (no stale /dev/shm files); SIGKILL if it
-  // hangs.
-  void stop() {
-    if (!alive()) return;
-    kill(pid_, SIGTERM);
-    const auto deadline = SteadyClock::now() + std::chrono::seconds(5);
-    int status = 0;
-    while (waitpid(pid_, &status, WNOHANG) == 0) {
-      if (SteadyClock::now() > deadline) {
-        kill(pid_, SIGKILL);
-        waitpid(pid_, &status, 0);
-        fmt::print(stderr, "[bench] pong process did not stop on SIGTERM; killed\n");
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    pid_ = -1;
-  }
-
- private:
-  pid_t pid_ = -1;
-};
-
 // ---- measuring ----
 
 struct Series {
@@ -441,46 +385,10 @@ struct Series {
   int lost = 0;
 };
 
-struct Summary {
-  std::size_t count = 0;
-  int lost = 0;
-  double median = 0, p90 = 0, p99 = 0, mean = 0, min = 0, max = 0;
-};
-
-// Nearest-rank percentile of sorted values.
-double percentile(const std::vector<double>& sorted, double q) {
-  if (sorted.empty()) return std::nan("");
-  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(sorted.size())));
-  return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
-}
-
-double median_of(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return percentile(values, 0.5);
-}
-
-Summary summarize(const Series& series) {
-  std::vector<double> sorted = series.round_trips_us;
-  std::sort(sorted.begin(), sorted.end());
-  Summary summary;
-  summary.count = sorted.size();
-  summary.lost = series.lost;
-  if (sorted.empty()) return summary;
-  summary.median = percentile(sorted, 0.5);
-  summary.p90 = percentile(sorted, 0.9);
-  summary.p99 = percentile(sorted, 0.99);
-  double sum = 0;
-  for (double value : sorted) sum += value;
-  summary.mean = sum / static_cast<double>(sorted.size());
-  summary.min = sorted.front();
-  summary.max = sorted.back();
-  return summary;
-}
-
-nlohmann::json to_json(const Summary& summary) {
-  return {{"count", summary.count}, {"lost", summary.lost},  {"median_us", summary.median},
-          {"p90_us", summary.p90},  {"p99_us", summary.p99}, {"mean_us", summary.mean},
-          {"min_us", summary.min},  {"max_us", summary.max}};
+nlohmann::json to_json(const Series& series) {
+  nlohmann::json json = to_json(summarize(series.round_trips_us), "_us");
+  json["lost"] = series.lost;
+  return json;
 }
 
 class PingLoop {
@@ -585,16 +493,12 @@ int run_ping(const Options& options) {
   }
   const runtime::ParticipantConfig config = participant_config(options, "bench_latency_ping");
   // Fail before measuring, not after, when the results could not be written.
-  if (const auto folder = std::filesystem::path(options.out).parent_path();
-      !options.out.empty() && !folder.empty() && !std::filesystem::is_directory(folder)) {
-    throw config::ConfigError("--out " + options.out + ": folder " + folder.string() +
-                              " does not exist");
-  }
+  check_out_folder(options.out);
   const bool two_process = std::find(modes.begin(), modes.end(), Mode::two_process) != modes.end();
 
-  std::unique_ptr<PongProcess> child;
+  std::unique_ptr<SelfProcess> child;
   if (two_process) {
-    child = std::make_unique<PongProcess>(std::vector<std::string>{
+    child = std::make_unique<SelfProcess>(std::vector<std::string>{
         "bench_runtime_latency", "--pong", "--domain", std::to_string(config.domain_id), "--qos",
         options.qos, "--parent", std::to_string(getpid())});
   }
@@ -652,7 +556,7 @@ int run_ping(const Options& options) {
           }
         }
         out.round_trips_us.insert(out.round_trips_us.end(), block.begin(), block.end());
-        block_median[static_cast<int>(path)] = block.empty() ? std::nan("") : median_of(block);
+        block_median[static_cast<int>(path)] = median_of(block);  // NaN when all were lost
       }
       block_ratios[static_cast<int>(mode)].push_back(block_median[1] / block_median[0]);
     }
@@ -678,30 +582,28 @@ int run_ping(const Options& options) {
   fmt::print("{:<12} {:<8} {:>10} {:>10} {:>10} {:>6}\n", "mode", "path", "median_us", "p99_us",
              "mean_us", "lost");
   for (Mode mode : modes) {
-    const Summary raw = summarize(series[static_cast<int>(mode)][0]);
-    const Summary rt = summarize(series[static_cast<int>(mode)][1]);
-    for (const auto& [path, summary] : {std::pair{Path::raw, raw}, std::pair{Path::runtime, rt}}) {
+    const Series& raw_series = series[static_cast<int>(mode)][0];
+    const Series& rt_series = series[static_cast<int>(mode)][1];
+    const Summary raw = summarize(raw_series.round_trips_us);
+    const Summary rt = summarize(rt_series.round_trips_us);
+    for (const auto& [path, summary, lost] : {std::tuple{Path::raw, raw, raw_series.lost},
+                                              std::tuple{Path::runtime, rt, rt_series.lost}}) {
       fmt::print("{:<12} {:<8} {:>10.2f} {:>10.2f} {:>10.2f} {:>6}\n", to_string(mode),
-                 to_string(path), summary.median, summary.p99, summary.mean, summary.lost);
+                 to_string(path), summary.median, summary.p99, summary.mean, lost);
     }
-    std::vector<double> ratios = block_ratios[static_cast<int>(mode)];
-    std::sort(ratios.begin(), ratios.end());
+    const Summary ratios = summarize(block_ratios[static_cast<int>(mode)]);
     const double ratio_median = rt.median / raw.median;
     const double ratio_p99 = rt.p99 / raw.p99;
     fmt::print(
         "{:<12} ratio runtime/raw: median {:.3f}, p99 {:.3f}; per block pair: median {:.3f} "
         "(p10 {:.3f}, p90 {:.3f})\n",
-        to_string(mode), ratio_median, ratio_p99, percentile(ratios, 0.5), percentile(ratios, 0.1),
-        percentile(ratios, 0.9));
+        to_string(mode), ratio_median, ratio_p99, ratios.median, ratios.p10, ratios.p90);
     results[to_string(mode)] = {
-        {"raw", to_json(raw)},
-        {"runtime", to_json(rt)},
+        {"raw", to_json(raw_series)},
+        {"runtime", to_json(rt_series)},
         {"ratio_median", ratio_median},
         {"ratio_p99", ratio_p99},
-        {"block_pair_ratio",
-         {{"median", percentile(ratios, 0.5)},
-          {"p10", percentile(ratios, 0.1)},
-          {"p90", percentile(ratios, 0.9)}}},
+        {"block_pair_ratio", {{"median", ratios.median}, {"p10", ratios.p10}, {"p90", ratios.p90}}},
     };
   }
   fmt::print(stderr, "[bench] measured in {:.1f} s\n", measure_s);
@@ -758,13 +660,5 @@ int main(int argc, char** argv) {
   app.add_option("--parent", options.parent)->group("");
   CLI11_PARSE(app, argc, argv);
 
-  try {
-    return options.pong ? run_pong(options) : run_ping(options);
-  } catch (const icosa::config::ConfigError& error) {
-    fmt::print(stderr, "error: {}\n", error.what());
-    return 2;
-  } catch (const std::exception& error) {
-    fmt::print(stderr, "error: {}\n", error.what());
-    return 1;
-  }
+  return run_guarded([&] { return options.pong ? run_pong(options) : run_ping(options); });
 }

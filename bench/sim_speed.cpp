@@ -30,7 +30,7 @@
 #include <thread>
 #include <vector>
 
-#include "bench/bench_report.hpp"
+#include "bench/bench_support.hpp"
 #include "sim/config/atomic_file.hpp"
 #include "sim/config/config_error.hpp"
 #include "sim/model/tensegrity_model.hpp"
@@ -480,33 +480,8 @@ class MujocoRunner final : public Runner {
   std::vector<std::vector<Instance>> threads_;  // each thread's worlds
 };
 
-double median_of(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
 // A run counts when other processes used under 10 % of the machine meanwhile.
 constexpr double kCleanOtherLoad = 0.1;
-
-// A median over the values marked clean, or over all of them when none is.
-struct RobustMedian {
-  double value = std::nan("");
-  int clean = 0;  // how many values it is the median of; 0: of all, none was clean
-};
-
-RobustMedian robust_median(const std::vector<double>& values, const std::vector<bool>& clean) {
-  std::vector<double> kept;
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (clean[i]) kept.push_back(values[i]);
-  }
-  if (kept.empty()) return {values.empty() ? std::nan("") : median_of(values), 0};
-  return {median_of(kept), static_cast<int>(kept.size())};
-}
-
-nlohmann::json to_json(const RobustMedian& m) {
-  return {{"median", m.value}, {"clean_rounds", m.clean}};
-}
 
 nlohmann::json to_json(const Snapshot& s) {
   return {{"com_height_m", s.com_height_m},
@@ -516,11 +491,7 @@ nlohmann::json to_json(const Snapshot& s) {
 }
 
 int run(const Options& options) {
-  if (const auto folder = std::filesystem::path(options.out).parent_path();
-      !options.out.empty() && !folder.empty() && !std::filesystem::is_directory(folder)) {
-    throw config::ConfigError("--out " + options.out + ": folder " + folder.string() +
-                              " does not exist");
-  }
+  check_out_folder(options.out);
   const int all_cores = options.threads > 0
                             ? options.threads
                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -782,13 +753,5 @@ int main(int argc, char** argv) {
                  "Also write the MuJoCo model (MJCF) of the largest --robots count here");
   CLI11_PARSE(app, argc, argv);
 
-  try {
-    return run(options);
-  } catch (const icosa::config::ConfigError& error) {
-    fmt::print(stderr, "error: {}\n", error.what());
-    return 2;
-  } catch (const std::exception& error) {
-    fmt::print(stderr, "error: {}\n", error.what());
-    return 1;
-  }
+  return run_guarded([&] { return run(options); });
 }
