@@ -15,8 +15,9 @@ target_link_libraries(bench_runtime_latency PRIVATE icosa::runtime icosa_bench_s
                                                     nlohmann_json::nlohmann_json)
 icosa_strict(bench_runtime_latency)
 
-# Simulated robot-seconds per wall-second: our Simbody world against MuJoCo on the same model,
-# on one thread and on all cores. MuJoCo (Debian libmujoco-dev 2.2) is a benchmark peer only.
+# Simulated robot-seconds per wall-second: our Simbody world against MuJoCo on the same model
+# (capsule rods colliding with the ground, each other and other robots), on one thread and on
+# all cores. MuJoCo (Debian libmujoco-dev 2.2) is a benchmark peer only.
 # Its CMake package names a missing qhull include dir, so the library is linked directly.
 find_library(MUJOCO_LIB mujoco)
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)

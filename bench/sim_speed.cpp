@@ -1,8 +1,25 @@
 // Simulation speed in robot-seconds per wall-second: our Simbody world (sim::World) against
 // MuJoCo 2.2 simulating the same robots, built from the same TensegrityModel, at the same 1 ms
-// fixed step, on one thread and on all cores (independent worlds on std::threads). Engines
-// alternate within every round so that machine noise hits both alike. MuJoCo is a benchmark
-// peer only; nothing outside bench/ links it. Results and method: docs/benchmarks.md.
+// fixed step, on one thread and on all cores. Engines alternate within every round so that
+// machine noise hits both alike. MuJoCo is a benchmark peer only; nothing outside bench/ links
+// it. Results and method: docs/benchmarks.md.
+//
+// What the MuJoCo peer simulates (mjcf_from): each rod a free body whose one geom is a capsule
+// from rod end to rod end of the rod's radius (its hemispherical caps are the end caps that
+// touch the ground; there are no separate end spheres, so no double contact). Every geom,
+// floor included, has contype = conaffinity = 1: a capsule collides with the floor plane along
+// its whole shaft, with the other rods of its robot and with the rods of other robots in the
+// same mjData (MuJoCo filters only geoms of one body and parent-child pairs, and the world
+// body, every rod's parent, is exempt from the latter). Friction: one coefficient, our static
+// one (1.0), pyramidal cone, condim 3. Mass and inertia are explicit (`inertial`): a tube of
+// tube_mass_fraction of the rod's mass plus a solid sphere of the rod's radius at each end
+// holding half the rest, as sim::World models a rod (rod_inertia).
+//
+// Which variants share a world, and so have robot-robot contact: icosa_world (one sim::World of
+// every robot, WorldSpec::threads = T) and mujoco_world (one mjData of every robot; MuJoCo 2.2
+// steps an mjData on one thread) do, for all robots: they are the like-for-like comparison.
+// icosa_per_thread and mujoco_per_thread (one world per thread) have contact only among the
+// robots of each thread's world; mujoco_per_robot (a 1-robot mjData per robot) has none.
 
 #include <fmt/core.h>
 #include <mujoco/mujoco.h>
@@ -48,7 +65,8 @@ constexpr double kStepS = 0.001;
 // Centre height, as `icosa sim`: the base face's end caps start 14 mm into the floor, so the
 // robot pops up and settles on that face within about a second (both engines alike).
 constexpr double kStartHeightM = 0.7;
-constexpr double kGridSpacingM = 5.0;
+// Centre-to-centre distance of neighbouring robots on the grid (--spacing): 5 m, no two touch.
+constexpr double kDefaultSpacingM = 5.0;
 constexpr double kGravity = 9.81;
 
 struct Options {
@@ -58,27 +76,54 @@ struct Options {
   std::vector<int> robots{1, 24};
   std::string model = "superball";
   std::size_t face = 0;
+  double spacing_m = kDefaultSpacingM;
   std::string out;
   std::string mjcf_out;
 };
 
-// icosa: independent sim::Worlds, one per thread. icosa_pool: one sim::World holding every
-// robot with WorldSpec::threads = T (its own shards and step pool, what `threads: T` gives).
-// mujoco_split: MuJoCo with one 1-robot mjData per robot (see MujocoRunner).
-enum class Engine { icosa, mujoco, mujoco_split, icosa_pool };
-constexpr std::size_t kEngines = 4;
+// icosa_world: one sim::World holding every robot with WorldSpec::threads = T (its own shards
+// and step pool, what a world file's `threads: T` gives). mujoco_world: one mjData holding every
+// robot, on one thread. icosa_per_thread / mujoco_per_thread: independent worlds, one per thread
+// (Config::per_world). mujoco_per_robot: a 1-robot mjData per robot (see MujocoRunner).
+enum class Engine {
+  icosa_world,
+  mujoco_world,
+  icosa_per_thread,
+  mujoco_per_thread,
+  mujoco_per_robot
+};
+constexpr std::size_t kEngines = 5;
+constexpr std::size_t kIcosaWorld = 0, kMujocoWorld = 1, kIcosaPerThread = 2, kMujocoPerThread = 3,
+                      kMujocoPerRobot = 4;
 const char* to_string(Engine engine) {
   switch (engine) {
-    case Engine::icosa:
-      return "icosa";
-    case Engine::mujoco:
-      return "mujoco";
-    case Engine::mujoco_split:
-      return "mujoco_split";
-    case Engine::icosa_pool:
-      return "icosa_pool";
+    case Engine::icosa_world:
+      return "icosa_world";
+    case Engine::mujoco_world:
+      return "mujoco_world";
+    case Engine::icosa_per_thread:
+      return "icosa_per_thread";
+    case Engine::mujoco_per_thread:
+      return "mujoco_per_thread";
+    case Engine::mujoco_per_robot:
+      return "mujoco_per_robot";
   }
   return "?";
+}
+const char* engine_name(std::size_t e) { return to_string(static_cast<Engine>(e)); }
+
+// Which robots an engine's robots can touch (see the file comment).
+const char* robot_contact(std::size_t e) {
+  switch (e) {
+    case kIcosaWorld:
+    case kMujocoWorld:
+      return "all robots";
+    case kIcosaPerThread:
+    case kMujocoPerThread:
+      return "the robots of its thread's world";
+    default:
+      return "none";
+  }
 }
 
 // One row of the results: `robots` robots in total, on `threads` threads.
@@ -117,15 +162,17 @@ Vec3 rotate(const Quaternion& q, const Vec3& v) {
   return {v.x + 2 * (w * c.x + cc.x), v.y + 2 * (w * c.y + cc.y), v.z + 2 * (w * c.z + cc.z)};
 }
 
-// N robots resting face down on a square grid 5 m apart (no two can touch).
+// N robots resting face down on a square grid, `spacing_m` apart. At the default 5 m no two can
+// touch; at 1.2 m (superball, face 0) they start apart and some touch once settled; at 1.1 m and
+// below neighbours start interpenetrating, and at 1 m many stay in contact.
 std::vector<sim::RobotPlacement> grid_placements(const sim::TensegrityModel& model, int robots,
-                                                 std::size_t face) {
+                                                 std::size_t face, double spacing_m) {
   const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(robots))));
   const Quaternion orientation = sim::face_down_orientation(model, face);
   std::vector<sim::RobotPlacement> placements;
   for (int i = 0; i < robots; ++i) {
     placements.push_back(sim::RobotPlacement{
-        model, Vec3{kGridSpacingM * (i % columns), kGridSpacingM * (i / columns), kStartHeightM},
+        model, Vec3{spacing_m * (i % columns), spacing_m * (i / columns), kStartHeightM},
         orientation});
   }
   return placements;
@@ -147,12 +194,41 @@ std::unique_ptr<sim::World> make_icosa_world(const std::vector<sim::RobotPlaceme
 
 std::string num(double value) { return fmt::format("{:.17g}", value); }
 
+constexpr std::size_t kContactsPerRobot = 24;  // MuJoCo's nconmax per robot
+
+// The share of a rod's mass in its tube; the rest is in its two end caps.
+// TODO(tube_mass_fraction): return rod.tube_mass_fraction once RodSpec has that field (issue 9
+// adds it with the rod's tube-and-caps mass model); until it is in this branch, every rod is
+// 15 % tube, as sim::World will model it.
+double tube_mass_fraction(const sim::RodSpec& /*rod*/) { return 0.15; }
+
+// A rod's central inertia as sim::World models the rod: a thin-walled tube of the rod's radius
+// r and length L (end to end) holding m_t = tube_mass_fraction x m, plus a solid sphere of
+// radius r centred on each rod end holding m_c = (m - m_t) / 2:
+//   axial      = m_t r^2 + 2 (2/5 m_c r^2)
+//   transverse = m_t (r^2 / 2 + L^2 / 12) + 2 (2/5 m_c r^2 + m_c (L / 2)^2)
+struct RodInertia {
+  double axial = 0.0;
+  double transverse = 0.0;
+};
+RodInertia rod_inertia(const sim::RodSpec& rod, double length_m) {
+  const double r = rod.radius_m;
+  const double half = length_m / 2;
+  const double tube = tube_mass_fraction(rod) * rod.mass_kg;
+  const double cap = (rod.mass_kg - tube) / 2;
+  const double cap_own = 0.4 * cap * r * r;  // a solid sphere about its centre
+  return {tube * r * r + 2 * cap_own,
+          tube * (r * r / 2 + length_m * length_m / 12) + 2 * (cap_own + cap * half * half)};
+}
+
 // Each rod is a body at its centre with world-aligned axes (so qpos0 is the placement), a free
-// joint, the uniform-cylinder inertia that sim::World uses, a capsule of the rod's radius (its
-// hemispherical end caps are exactly our rod-end contact spheres) and a site at each end.
+// joint, the tube-and-caps inertia of rod_inertia, a capsule of the rod's radius from end to
+// end (its hemispherical caps are exactly our rod-end contact spheres) and a site at each end.
 // Each enabled muscle is a spatial tendon between its two sites with a cable-only actuator:
 // force = k ctrl - k l - c dl/dt, limited to [-1e6, 0] (never pushes); ctrl = rest length.
-// Rods collide with the floor only (contype/conaffinity), as in sim::World.
+// Every geom has contype = conaffinity = 1, so MuJoCo collides each capsule with the floor,
+// with the robot's other rods and with every other robot's rods (geom body = rod: MuJoCo skips
+// only geoms of the same body and of parent and child bodies, never the world's).
 std::string mjcf_from(const std::vector<sim::RobotPlacement>& robots) {
   std::string bodies, tendons, actuators;
   for (std::size_t r = 0; r < robots.size(); ++r) {
@@ -173,12 +249,10 @@ std::string mjcf_from(const std::vector<sim::RobotPlacement>& robots) {
       const double length = 2 * std::sqrt(ea.x * ea.x + ea.y * ea.y + ea.z * ea.z);
       const std::array<double, 3> d{(b.x - a.x) / length, (b.y - a.y) / length,
                                     (b.z - a.z) / length};  // the rod's axis
-      const double radius = rod.radius_m;
-      const double axial = rod.mass_kg * radius * radius / 2;
-      const double transverse = rod.mass_kg * (3 * radius * radius + length * length) / 12;
+      const RodInertia rod_i = rod_inertia(rod, length);
       // I = It (1 - d d^T) + Ia d d^T in the world-aligned body frame
       auto inertia = [&](int i, int j) {
-        return (i == j ? transverse : 0.0) + (axial - transverse) * d[i] * d[j];
+        return (i == j ? rod_i.transverse : 0.0) + (rod_i.axial - rod_i.transverse) * d[i] * d[j];
       };
       bodies += fmt::format(
           "    <body name=\"r{0}_rod{1}\" pos=\"{2} {3} {4}\">\n"
@@ -190,8 +264,8 @@ std::string mjcf_from(const std::vector<sim::RobotPlacement>& robots) {
           "    </body>\n",
           r, k, num(centre.x), num(centre.y), num(centre.z), num(rod.mass_kg), num(inertia(0, 0)),
           num(inertia(1, 1)), num(inertia(2, 2)), num(inertia(0, 1)), num(inertia(0, 2)),
-          num(inertia(1, 2)), num(radius), num(ea.x), num(ea.y), num(ea.z), num(eb.x), num(eb.y),
-          num(eb.z), rod.node_a, rod.node_b);
+          num(inertia(1, 2)), num(rod.radius_m), num(ea.x), num(ea.y), num(ea.z), num(eb.x),
+          num(eb.y), num(eb.z), rod.node_a, rod.node_b);
     }
     for (std::size_t i = 0; i < model.muscles.size(); ++i) {
       const sim::MuscleSpec& muscle = model.muscles[i];
@@ -208,26 +282,30 @@ std::string mjcf_from(const std::vector<sim::RobotPlacement>& robots) {
     }
   }
   const sim::ContactSpec& contact = robots.front().model.contact;
-  // Buffers: at most 12 rod-end contacts per robot, 4 rows each (pyramidal cone, condim 3);
-  // MuJoCo 2.2 preallocates for njmax (some of it njmax x njmax): 18432 rows failed to load.
+  // Buffers: per robot 24 contacts (a settled robot has 3-4 with the floor; a capsule makes at
+  // most 2 with the plane and with another capsule; robots in a crowd add a few), 4 rows each
+  // (pyramidal cone, condim 3). MuJoCo 2.2 preallocates for njmax (some of it njmax x njmax):
+  // 18432 rows failed to load. An overflow is a MuJoCo warning, which the program reports.
   // Contact: MuJoCo's own soft-constraint model at its default solref/solimp (it has no
-  // Hunt-Crossley spring to copy our 1e5 N/m into), pyramidal friction cone, mu = mu_static.
+  // Hunt-Crossley spring to copy our 1e5 N/m into), pyramidal friction cone, one coefficient
+  // for sticking and sliding: mu = our static friction (1.0; our dynamic one is 0.8), the same
+  // for every pair (MuJoCo takes the larger of two geoms' coefficients).
   return fmt::format(
       "<mujoco model=\"icosa_bench\">\n"
       "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
       "  <option timestep=\"{0}\" integrator=\"Euler\" gravity=\"0 0 {1}\"/>\n"
       "  <size njmax=\"{2}\" nconmax=\"{3}\"/>\n"
-      "  <default><geom contype=\"0\" conaffinity=\"1\" condim=\"3\" friction=\"{4} 0.005 "
+      "  <default><geom contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\"{4} 0.005 "
       "0.0001\"/></default>\n"
       "  <worldbody>\n"
-      "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" contype=\"1\" conaffinity=\"0\"/>\n"
+      "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\"/>\n"
       "{5}"
       "  </worldbody>\n"
       "  <tendon>\n{6}  </tendon>\n"
       "  <actuator>\n{7}  </actuator>\n"
       "</mujoco>\n",
-      num(kStepS), num(-kGravity), 64 * robots.size(), 16 * robots.size(),
-      num(contact.static_friction), bodies, tendons, actuators);
+      num(kStepS), num(-kGravity), 4 * kContactsPerRobot * robots.size(),
+      kContactsPerRobot * robots.size(), num(contact.static_friction), bodies, tendons, actuators);
 }
 
 // Loads MJCF text through MuJoCo's virtual file system (no temporary file).
@@ -272,10 +350,44 @@ void reset_mujoco(const mjModel* model, mjData* data,
 // simulate a robot resting on its face, not one that fell through the floor or exploded.
 struct Snapshot {
   double com_height_m = 0.0;
-  int contacts = 0;
+  int contacts = 0;  // with the ground (icosa: rod ends in contact; MuJoCo: contacts)
+  // MuJoCo only (sim::World's reading does not tell yet; -1): contacts of robot 0's rods with
+  // its own other rods and with other robots' rods.
+  int own_rod_contacts = -1;
+  int other_robot_contacts = -1;
   double mean_tension_n = 0.0;
   double speed_m_s = 0.0;
 };
+
+// MuJoCo's contacts by kind. Geoms: 0 the floor, then one capsule per rod, robot by robot.
+struct ContactCount {
+  int ground = 0;
+  int own_rods = 0;      // two rods of one robot
+  int other_robots = 0;  // rods of two robots
+};
+
+// The contacts in `data` that involve robot `robot` (all robots when negative).
+ContactCount count_contacts(const mjModel* model, const mjData* data, int rods_per_robot,
+                            int robot) {
+  auto robot_of = [&](int geom) {
+    const int body = model->geom_bodyid[geom];
+    return body == 0 ? -1 : (body - 1) / rods_per_robot;
+  };
+  ContactCount count;
+  for (int c = 0; c < data->ncon; ++c) {
+    const int a = robot_of(data->contact[c].geom1);
+    const int b = robot_of(data->contact[c].geom2);
+    if (robot >= 0 && a != robot && b != robot) continue;
+    if (a < 0 || b < 0) {
+      ++count.ground;
+    } else if (a == b) {
+      ++count.own_rods;
+    } else {
+      ++count.other_robots;
+    }
+  }
+  return count;
+}
 
 double process_cpu_s() {
   rusage usage{};
@@ -297,7 +409,7 @@ double machine_busy_s() {
 struct Timing {
   double wall_s = 0.0;
   // Our CPU time over wall time x threads: below 1 when other work took cores from the run,
-  // or when our threads sat idle (icosa_pool waits at a barrier every step).
+  // or when our threads sat idle (icosa_world on several threads waits at a barrier every step).
   double cpu_share = 0.0;
   // Other processes' CPU time (and steal) over wall time x all cores: what decides whether a
   // run was disturbed.
@@ -352,17 +464,14 @@ class Runner {
 
 class IcosaRunner final : public Runner {
  public:
-  // `pooled`: one World of all the robots stepping on config.threads threads by itself.
-  IcosaRunner(const sim::TensegrityModel& model, const Config& config, std::size_t face,
-              bool pooled)
-      : threads_(static_cast<std::size_t>(config.threads)) {
-    if (pooled) {
-      worlds_.push_back(make_icosa_world(grid_placements(model, config.total_robots(), face),
-                                         static_cast<unsigned>(config.threads)));
-      return;
-    }
-    for (int n : config.per_world) {
-      worlds_.push_back(make_icosa_world(grid_placements(model, n, face), 1));
+  // A sim::World per entry of `per_world` (its robot count), each stepping on `world_threads`
+  // threads of its own, the worlds on threads of their own.
+  IcosaRunner(const sim::TensegrityModel& model, const std::vector<int>& per_world,
+              unsigned world_threads, std::size_t face, double spacing_m)
+      : threads_(per_world.size() * world_threads) {
+    for (int n : per_world) {
+      worlds_.push_back(
+          make_icosa_world(grid_placements(model, n, face, spacing_m), world_threads));
     }
   }
   Snapshot snapshot() override {
@@ -393,16 +502,19 @@ class IcosaRunner final : public Runner {
 
 class MujocoRunner final : public Runner {
  public:
+  // A thread per entry of `per_thread` (its robot count), stepping one mjData of those robots.
   // Worlds of equal size share one mjModel (read-only while stepping); each has its own mjData.
   // With `one_robot_per_model` a thread's robots are instead as many 1-robot mjData, stepped one
   // after another: MuJoCo 2.2's costs grow faster than linearly with the model (its actuator
-  // moment matrix is dense, actuators x dofs), so that is its best arrangement for many robots.
-  MujocoRunner(const sim::TensegrityModel& model, const Config& config, std::size_t face,
-               bool one_robot_per_model) {
-    for (int n : config.per_world) {
+  // moment matrix is dense, actuators x dofs), so that is its best arrangement for many robots,
+  // but robots in different mjData never touch.
+  MujocoRunner(const sim::TensegrityModel& model, const std::vector<int>& per_thread,
+               std::size_t face, double spacing_m, bool one_robot_per_model)
+      : rods_per_robot_(static_cast<int>(model.rods.size())) {
+    for (int n : per_thread) {
       std::vector<Instance>& thread = threads_.emplace_back();
       for (int i = 0; i < (one_robot_per_model ? n : 1); ++i) {
-        auto placements = grid_placements(model, one_robot_per_model ? 1 : n, face);
+        auto placements = grid_placements(model, one_robot_per_model ? 1 : n, face, spacing_m);
         auto& shared = models_[static_cast<int>(placements.size())];
         if (!shared) shared.reset(load_mjcf(mjcf_from(placements)));
         thread.push_back({shared.get(),
@@ -414,11 +526,10 @@ class MujocoRunner final : public Runner {
   Snapshot snapshot() override {
     const Instance& w = threads_.front().front();
     const sim::TensegrityModel& model = w.robots.front().model;
-    const int rods = static_cast<int>(model.rods.size());
     Snapshot s;
     double mass = 0.0;
     std::array<double, 3> momentum{};
-    for (int b = 1; b <= rods; ++b) {  // body 0 is the world; robot 0's rods follow
+    for (int b = 1; b <= rods_per_robot_; ++b) {  // body 0 is the world; robot 0's rods follow
       const double m = w.model->body_mass[b];
       mass += m;
       s.com_height_m += m * w.data->xipos[3 * b + 2];
@@ -432,11 +543,10 @@ class MujocoRunner final : public Runner {
     s.speed_m_s = std::sqrt(momentum[0] * momentum[0] + momentum[1] * momentum[1] +
                             momentum[2] * momentum[2]) /
                   mass;
-    for (int c = 0; c < w.data->ncon; ++c) {
-      const mjContact& contact = w.data->contact[c];
-      const int geom = std::max(contact.geom1, contact.geom2);  // geom 0 is the floor
-      if (geom >= 1 && geom <= rods) ++s.contacts;
-    }
+    const ContactCount contacts = count_contacts(w.model, w.data.get(), rods_per_robot_, 0);
+    s.contacts = contacts.ground;
+    s.own_rod_contacts = contacts.own_rods;
+    s.other_robot_contacts = contacts.other_robots;
     int muscles = 0;
     for (std::size_t i = 0; i < model.muscles.size(); ++i) {
       if (!model.muscles[i].enabled) continue;
@@ -444,6 +554,16 @@ class MujocoRunner final : public Runner {
     }
     s.mean_tension_n /= std::max(1, muscles);
     return s;
+  }
+  // All contacts in the first thread's first mjData: at the start (after a reset, from
+  // mj_forward) or as the last run left them.
+  ContactCount contacts(bool at_start) {
+    Instance& w = threads_.front().front();
+    if (at_start) {
+      reset_mujoco(w.model, w.data.get(), w.robots);
+      mj_forward(w.model, w.data.get());
+    }
+    return count_contacts(w.model, w.data.get(), rods_per_robot_, -1);
   }
   // MuJoCo reports overflowing contact or constraint buffers as warnings, not errors.
   int warnings() const {
@@ -476,6 +596,7 @@ class MujocoRunner final : public Runner {
     std::unique_ptr<mjData, DataDeleter> data;
     std::vector<sim::RobotPlacement> robots;
   };
+  int rods_per_robot_;
   std::map<int, std::unique_ptr<mjModel, ModelDeleter>> models_;
   std::vector<std::vector<Instance>> threads_;  // each thread's worlds
 };
@@ -484,10 +605,18 @@ class MujocoRunner final : public Runner {
 constexpr double kCleanOtherLoad = 0.1;
 
 nlohmann::json to_json(const Snapshot& s) {
-  return {{"com_height_m", s.com_height_m},
-          {"contacts", s.contacts},
-          {"mean_tension_n", s.mean_tension_n},
-          {"speed_m_s", s.speed_m_s}};
+  nlohmann::json json = {{"com_height_m", s.com_height_m},
+                         {"ground_contacts", s.contacts},
+                         {"mean_tension_n", s.mean_tension_n},
+                         {"speed_m_s", s.speed_m_s}};
+  if (s.own_rod_contacts >= 0) json["own_rod_contacts"] = s.own_rod_contacts;
+  if (s.other_robot_contacts >= 0) json["other_robot_contacts"] = s.other_robot_contacts;
+  return json;
+}
+
+std::string contacts_text(const ContactCount& c) {
+  return fmt::format("{} with the ground, {} between rods of one robot, {} between robots",
+                     c.ground, c.own_rods, c.other_robots);
 }
 
 int run(const Options& options) {
@@ -504,8 +633,9 @@ int run(const Options& options) {
   if (!options.mjcf_out.empty()) {
     config::write_file_atomically(
         options.mjcf_out,
-        mjcf_from(grid_placements(
-            model, *std::max_element(options.robots.begin(), options.robots.end()), options.face)));
+        mjcf_from(grid_placements(model,
+                                  *std::max_element(options.robots.begin(), options.robots.end()),
+                                  options.face, options.spacing_m)));
   }
   std::vector<int> thread_counts{1};
   if (all_cores > 1) thread_counts.push_back(all_cores);
@@ -526,21 +656,58 @@ int run(const Options& options) {
   const double robot_seconds = options.seconds * most_robots;
   auto seconds_of = [&](const Config& config) { return robot_seconds / config.total_robots(); };
   fmt::print(stderr,
-             "[bench] model {} ({} rods, {} muscles), {:g} simulated robot-s per run, {} rounds, "
-             "threads {}, MuJoCo {}\n",
-             model.name, model.rods.size(), model.muscles.size(), robot_seconds, options.rounds,
-             all_cores > 1 ? fmt::format("1 and {}", all_cores) : "1", mj_versionString());
-  // runners[config][engine]; no mujoco_split where every world holds one robot anyway
+             "[bench] model {} ({} rods, {} muscles), robots {:g} m apart, {:g} simulated robot-s "
+             "per run, {} rounds, threads {}, MuJoCo {}\n",
+             model.name, model.rods.size(), model.muscles.size(), options.spacing_m, robot_seconds,
+             options.rounds, all_cores > 1 ? fmt::format("1 and {}", all_cores) : "1",
+             mj_versionString());
+  // runners[config][engine]. The world engines where every thread has a robot (one world of
+  // every robot); the per-thread ones where there are several threads (on one they would be
+  // the world engines again); MuJoCo per robot where a world would hold more than one.
   std::vector<std::array<std::unique_ptr<Runner>, kEngines>> runners;
   for (const Config& config : configs) {
     auto& row = runners.emplace_back();
-    row[0] = std::make_unique<IcosaRunner>(model, config, options.face, false);
-    row[1] = std::make_unique<MujocoRunner>(model, config, options.face, false);
-    if (*std::max_element(config.per_world.begin(), config.per_world.end()) > 1) {
-      row[2] = std::make_unique<MujocoRunner>(model, config, options.face, true);
+    const auto threads = static_cast<unsigned>(config.threads);
+    if (config.robots >= config.threads) {
+      row[kIcosaWorld] = std::make_unique<IcosaRunner>(model, std::vector<int>{config.robots},
+                                                       threads, options.face, options.spacing_m);
+      row[kMujocoWorld] = std::make_unique<MujocoRunner>(model, std::vector<int>{config.robots},
+                                                         options.face, options.spacing_m, false);
     }
     if (config.threads > 1) {
-      row[3] = std::make_unique<IcosaRunner>(model, config, options.face, true);
+      row[kIcosaPerThread] = std::make_unique<IcosaRunner>(model, config.per_world, 1u,
+                                                           options.face, options.spacing_m);
+      row[kMujocoPerThread] = std::make_unique<MujocoRunner>(model, config.per_world, options.face,
+                                                             options.spacing_m, false);
+    }
+    if (*std::max_element(config.per_world.begin(), config.per_world.end()) > 1) {
+      row[kMujocoPerRobot] = std::make_unique<MujocoRunner>(model, config.per_world, options.face,
+                                                            options.spacing_m, true);
+    }
+  }
+  auto mujoco = [](const std::unique_ptr<Runner>& runner) {
+    return dynamic_cast<MujocoRunner*>(runner.get());
+  };
+  // The contacts MuJoCo finds in its largest world before the first step: robots that touch
+  // (or interpenetrate) from the start when --spacing is small.
+  MujocoRunner* largest = nullptr;
+  int largest_robots = 0;
+  for (std::size_t c = 0; c < configs.size(); ++c) {
+    if (runners[c][kMujocoWorld] && configs[c].robots > largest_robots) {
+      largest = mujoco(runners[c][kMujocoWorld]);
+      largest_robots = configs[c].robots;
+    }
+  }
+  ContactCount start_contacts;
+  if (largest != nullptr) {
+    start_contacts = largest->contacts(true);
+    fmt::print(stderr, "[bench] MuJoCo, {} robots, at the start: {}\n", largest_robots,
+               contacts_text(start_contacts));
+    if (start_contacts.other_robots > 0) {
+      fmt::print(stderr,
+                 "[bench] note: at --spacing {:g} robots start interpenetrating; both engines "
+                 "push them apart in the first steps\n",
+                 options.spacing_m);
     }
   }
   // Unmeasured warm-up: page in every world's memory and code once.
@@ -548,6 +715,12 @@ int run(const Options& options) {
     for (auto& runner : row) {
       if (runner) runner->run(std::min(0.2, options.seconds));
     }
+  }
+  ContactCount warm_contacts;
+  if (largest != nullptr) {
+    warm_contacts = largest->contacts(false);
+    fmt::print(stderr, "[bench] MuJoCo, {} robots, after {:g} s: {}\n", largest_robots,
+               std::min(0.2, options.seconds), contacts_text(warm_contacts));
   }
 
   // samples[config][engine]: robot-s per wall-s of each round
@@ -575,11 +748,10 @@ int run(const Options& options) {
         highest_other_load = std::max(highest_other_load, timing.other_load);
         snapshots[c][e] = runner.snapshot();
         fmt::print(stderr,
-                   "[bench] round {}/{}: {:<12} {:>2} robots x {} threads: {:7.1f} robot-s/s "
+                   "[bench] round {}/{}: {:<17} {:>2} robots x {} threads: {:7.1f} robot-s/s "
                    "(cpu share {:.2f}, other load {:.2f})\n",
-                   round + 1, options.rounds, to_string(static_cast<Engine>(e)),
-                   configs[c].total_robots(), configs[c].threads, rate, timing.cpu_share,
-                   timing.other_load);
+                   round + 1, options.rounds, engine_name(e), configs[c].total_robots(),
+                   configs[c].threads, rate, timing.cpu_share, timing.other_load);
       }
     }
   }
@@ -590,14 +762,23 @@ int run(const Options& options) {
   auto is_clean = [](double other_load) { return other_load < kCleanOtherLoad; };
   fmt::print(
       "Simulated robot-s per wall-s: medians over clean rounds (of {}) of {:g} robot-s each, "
-      "{:g} s Euler steps;\nratios: median of the same round's ratios\n",
-      options.rounds, robot_seconds, kStepS);
-  fmt::print("{:>6} {:>7} {:>6} {:>7} {:>7} {:>7} {:>7} {:>12} {:>11} {:>11} {:>12}\n", "robots",
-             "threads", "worlds", "icosa", "pool", "mujoco", "split", "icosa/mujoco", "pool/mujoco",
-             "icosa/split", "clean rounds");
+      "{:g} s Euler steps, robots {:g} m apart;\nratios: median of the same round's ratios. "
+      "Robot-robot contact: world columns all robots (one world: the like-for-like comparison),\n"
+      "per-thread columns only within each thread's world, MuJoCo per robot none.\n",
+      options.rounds, robot_seconds, kStepS, options.spacing_m);
+  fmt::print("{:>6} {:>7} | {:>7} {:>7} {:>6} | {:>6} {:>7} {:>7} {:>6} | {:>7} {:>6} | {:>12}\n",
+             "", "", "world", "world", "", "per-", "thread", "thread", "", "mujoco", "world/", "");
+  fmt::print("{:>6} {:>7} | {:>7} {:>7} {:>6} | {:>6} {:>7} {:>7} {:>6} | {:>7} {:>6} | {:>12}\n",
+             "robots", "threads", "icosa", "mujoco", "ratio", "worlds", "icosa", "mujoco", "ratio",
+             "/robot", "/robot", "clean rounds");
   nlohmann::json results = nlohmann::json::array();
   nlohmann::json targets = nlohmann::json::array();
-  constexpr std::size_t kIcosa = 0, kMujoco = 1, kSplit = 2, kPool = 3;
+  auto add_target = [&](std::string name, double value, double at_least) {
+    targets.push_back({{"target", std::move(name)},
+                       {"value", value},
+                       {"at_least", at_least},
+                       {"met", value >= at_least}});
+  };
   for (std::size_t c = 0; c < configs.size(); ++c) {
     const Config& config = configs[c];
     std::array<RobustMedian, kEngines> rate{};
@@ -621,73 +802,83 @@ int run(const Options& options) {
     auto cell = [](bool present, double value, const char* format) {
       return present ? fmt::format(fmt::runtime(format), value) : std::string("-");
     };
-    const RobustMedian icosa_over_mujoco = ratio(kIcosa, kMujoco);
-    const RobustMedian pool_over_mujoco = ratio(kPool, kMujoco);
-    const RobustMedian icosa_over_split = ratio(kIcosa, kSplit);
+    const RobustMedian world_ratio = ratio(kIcosaWorld, kMujocoWorld);
+    const RobustMedian per_thread_ratio = ratio(kIcosaPerThread, kMujocoPerThread);
+    const RobustMedian world_over_per_robot = ratio(kIcosaWorld, kMujocoPerRobot);
     std::string clean_rounds;
-    for (std::size_t e : {kIcosa, kPool, kMujoco, kSplit}) {
+    for (std::size_t e = 0; e < kEngines; ++e) {
       if (!has(e)) continue;
       clean_rounds += (clean_rounds.empty() ? "" : "/") + std::to_string(rate[e].clean);
     }
-    fmt::print("{:>6} {:>7} {:>6} {:>7.1f} {:>7} {:>7.1f} {:>7} {:>12.2f} {:>11} {:>11} {:>12}\n",
-               config.total_robots(), config.threads, config.per_world.size(), rate[kIcosa].value,
-               cell(has(kPool), rate[kPool].value, "{:.1f}"), rate[kMujoco].value,
-               cell(has(kSplit), rate[kSplit].value, "{:.1f}"), icosa_over_mujoco.value,
-               cell(has(kPool), pool_over_mujoco.value, "{:.2f}"),
-               cell(has(kSplit), icosa_over_split.value, "{:.2f}"), clean_rounds);
+    fmt::print("{:>6} {:>7} | {:>7} {:>7} {:>6} | {:>6} {:>7} {:>7} {:>6} | {:>7} {:>6} | {:>12}\n",
+               config.total_robots(), config.threads,
+               cell(has(kIcosaWorld), rate[kIcosaWorld].value, "{:.1f}"),
+               cell(has(kMujocoWorld), rate[kMujocoWorld].value, "{:.1f}"),
+               cell(has(kIcosaWorld), world_ratio.value, "{:.2f}"),
+               has(kIcosaPerThread) ? std::to_string(config.per_world.size()) : std::string("-"),
+               cell(has(kIcosaPerThread), rate[kIcosaPerThread].value, "{:.1f}"),
+               cell(has(kMujocoPerThread), rate[kMujocoPerThread].value, "{:.1f}"),
+               cell(has(kIcosaPerThread), per_thread_ratio.value, "{:.2f}"),
+               cell(has(kMujocoPerRobot), rate[kMujocoPerRobot].value, "{:.1f}"),
+               cell(has(kMujocoPerRobot) && has(kIcosaWorld), world_over_per_robot.value, "{:.2f}"),
+               clean_rounds);
     nlohmann::json row = {{"robots", config.robots},
                           {"threads", config.threads},
                           {"total_robots", config.total_robots()},
-                          {"robots_per_world", config.per_world},
-                          {"simulated_s", seconds_of(config)},
-                          {"ratio_icosa_over_mujoco", to_json(icosa_over_mujoco)}};
+                          {"robots_per_thread_world", config.per_world},
+                          {"simulated_s", seconds_of(config)}};
     for (std::size_t e = 0; e < kEngines; ++e) {
       if (!has(e)) continue;
-      row[to_string(static_cast<Engine>(e))] = {{"robot_s_per_s", to_json(rate[e])},
-                                                {"samples", samples[c][e]},
-                                                {"cpu_share", cpu_shares[c][e]},
-                                                {"other_load", other_loads[c][e]},
-                                                {"robot0_at_end", to_json(snapshots[c][e])}};
+      row[engine_name(e)] = {
+          {"robot_s_per_s", to_json(rate[e])}, {"robot_robot_contact", robot_contact(e)},
+          {"samples", samples[c][e]},          {"cpu_share", cpu_shares[c][e]},
+          {"other_load", other_loads[c][e]},   {"robot0_at_end", to_json(snapshots[c][e])}};
     }
-    if (has(kPool)) row["ratio_icosa_pool_over_mujoco"] = to_json(pool_over_mujoco);
-    if (has(kSplit)) row["ratio_icosa_over_mujoco_split"] = to_json(icosa_over_split);
+    if (has(kIcosaWorld)) row["ratio_icosa_world_over_mujoco_world"] = to_json(world_ratio);
+    if (has(kIcosaPerThread)) {
+      row["ratio_icosa_per_thread_over_mujoco_per_thread"] = to_json(per_thread_ratio);
+    }
+    if (has(kIcosaWorld) && has(kMujocoPerRobot)) {
+      row["ratio_icosa_world_over_mujoco_per_robot"] = to_json(world_over_per_robot);
+    }
     results.push_back(row);
-    targets.push_back({{"target", fmt::format("icosa >= mujoco, {} robots x {} threads",
-                                              config.total_robots(), config.threads)},
-                       {"value", icosa_over_mujoco.value},
-                       {"met", icosa_over_mujoco.value >= 1.0}});
-    if (has(kPool)) {
-      targets.push_back({{"target", fmt::format("icosa_pool >= mujoco, {} robots x {} threads",
-                                                config.total_robots(), config.threads)},
-                         {"value", pool_over_mujoco.value},
-                         {"met", pool_over_mujoco.value >= 1.0}});
+    // The targets of issue 9, on the like-for-like (one-world) comparison.
+    if (has(kIcosaWorld) && config.robots == 1 && config.threads == 1) {
+      add_target("icosa_world >= 1.4 x mujoco_world, 1 robot x 1 thread", world_ratio.value, 1.4);
     }
-    if (config.robots == 24 && config.threads == all_cores && all_cores > 1) {
-      for (std::size_t e : {kIcosa, kPool}) {
-        targets.push_back({{"target", fmt::format("{}: 24 robots on {} threads >= 48 robot-s/s",
-                                                  to_string(static_cast<Engine>(e)), all_cores)},
-                           {"value", rate[e].value},
-                           {"met", rate[e].value >= 48.0}});
+    if (has(kIcosaWorld) && config.robots == 24) {
+      add_target(
+          fmt::format("icosa_world >= 2 x mujoco_world, 24 robots x {} threads", config.threads),
+          world_ratio.value, 2.0);
+      if (config.threads == all_cores && all_cores > 1) {
+        add_target(fmt::format("icosa_world: 24 robots on {} threads >= 120 robot-s/s", all_cores),
+                   rate[kIcosaWorld].value, 120.0);
       }
     }
   }
-  fmt::print("Targets:\n");
+  fmt::print("Targets (issue 9, one world of every robot in both engines):\n");
+  if (targets.empty()) fmt::print("  none among these --robots (the targets are at 1 and 24)\n");
   for (const auto& target : targets) {
-    fmt::print("  {:<50} {:7.2f}  {}\n", target["target"].get<std::string>(),
+    fmt::print("  {:<56} {:7.2f}  {}\n", target["target"].get<std::string>(),
                target["value"].get<double>(), target["met"].get<bool>() ? "met" : "MISSED");
   }
+  const std::size_t first = 0;
   fmt::print(
-      "Robot 0 after {:g} s (centre of mass height m, contacts, mean tension N, speed m/s):\n",
-      seconds_of(configs.front()));
-  for (std::size_t e = 0; e < 2; ++e) {
-    const Snapshot& s = snapshots.front()[e];
-    fmt::print("  {:<6} {:.4f} {:>2} {:7.2f} {:.2e}\n", to_string(static_cast<Engine>(e)),
-               s.com_height_m, s.contacts, s.mean_tension_n, s.speed_m_s);
+      "Robot 0 after {:g} s, {} robots x {} threads (centre of mass height m, contacts with the "
+      "ground / own rods / other robots, mean tension N, speed m/s):\n",
+      seconds_of(configs[first]), configs[first].total_robots(), configs[first].threads);
+  for (std::size_t e = 0; e < kEngines; ++e) {
+    if (samples[first][e].empty()) continue;
+    const Snapshot& s = snapshots[first][e];
+    auto count = [](int n) { return n < 0 ? std::string("-") : std::to_string(n); };
+    fmt::print("  {:<17} {:.4f} {:>2} / {:>2} / {:>2} {:7.2f} {:.2e}\n", engine_name(e),
+               s.com_height_m, s.contacts, count(s.own_rod_contacts), count(s.other_robot_contacts),
+               s.mean_tension_n, s.speed_m_s);
   }
   int warnings = 0;
   for (auto& row : runners) {
-    for (std::size_t e : {1, 2}) {  // the MuJoCo engines
-      if (row[e]) warnings += static_cast<MujocoRunner&>(*row[e]).warnings();
+    for (auto& runner : row) {
+      if (MujocoRunner* m = mujoco(runner)) warnings += m->warnings();
     }
   }
   if (warnings > 0) fmt::print(stderr, "[bench] MuJoCo raised {} warnings\n", warnings);
@@ -701,23 +892,33 @@ int run(const Options& options) {
   fmt::print(stderr, "[bench] measured in {:.1f} s\n", measure_s);
 
   if (!options.out.empty()) {
+    auto to_json = [](const ContactCount& c) {
+      return nlohmann::json{
+          {"ground", c.ground}, {"own_rods", c.own_rods}, {"other_robots", c.other_robots}};
+    };
     const nlohmann::json config = {{"model", model.name},
                                    {"face", options.face},
                                    {"start_height_m", kStartHeightM},
-                                   {"grid_spacing_m", kGridSpacingM},
+                                   {"spacing_m", options.spacing_m},
                                    {"step_s", kStepS},
                                    {"seconds", options.seconds},
                                    {"robot_seconds_per_run", robot_seconds},
                                    {"rounds", options.rounds},
-                                   {"all_cores_threads", all_cores}};
-    write_report(options.out, "sim_speed", config,
-                 {{"mujoco_version", mj_versionString()},
-                  {"load_average_before", load},
-                  {"measure_s", measure_s},
-                  {"mujoco_warnings", warnings},
-                  {"highest_other_load", highest_other_load},
-                  {"results", results},
-                  {"targets", targets}});
+                                   {"all_cores_threads", all_cores},
+                                   {"tube_mass_fraction", tube_mass_fraction(model.rods.front())}};
+    nlohmann::json fields = {{"mujoco_version", mj_versionString()},
+                             {"load_average_before", load},
+                             {"measure_s", measure_s},
+                             {"mujoco_warnings", warnings},
+                             {"highest_other_load", highest_other_load},
+                             {"results", results},
+                             {"targets", targets}};
+    if (largest != nullptr) {
+      fields["mujoco_world_contacts"] = {{"robots", largest_robots},
+                                         {"at_start", to_json(start_contacts)},
+                                         {"after_warm_up", to_json(warm_contacts)}};
+    }
+    write_report(options.out, "sim_speed", config, fields);
   }
   return 0;
 }
@@ -730,8 +931,10 @@ int main(int argc, char** argv) {
   Options options;
   CLI::App app{
       "Simulated robot-seconds per wall-second of the icosa Simbody world against MuJoCo on the "
-      "same model (1 ms Euler steps, robots resting on the ground 5 m apart), on one thread and "
-      "on all cores (independent worlds, one per thread)."};
+      "same model (1 ms Euler steps, robots resting on a grid on the ground, capsule rods that "
+      "collide with the ground, each other and other robots), on one thread and on all cores: "
+      "one world of every robot in each engine (the like-for-like comparison), independent "
+      "worlds one per thread, and MuJoCo with a 1-robot model per robot."};
   app.add_option("--seconds", options.seconds,
                  "Simulated seconds per measurement of the most robots; fewer robots simulate "
                  "proportionally longer (the same robot-seconds)")
@@ -748,6 +951,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--model", options.model, "Robot model preset")->capture_default_str();
   app.add_option("--face", options.face, "Hull face every robot starts on")->capture_default_str();
+  app.add_option("--spacing", options.spacing_m,
+                 "Distance between neighbouring robots on the grid, m, centre to centre (the "
+                 "default keeps them apart; superball: at 1.2 some touch once settled, at 1 they "
+                 "start interpenetrating and many stay in contact)")
+      ->check(CLI::Range(0.01, 1e3))
+      ->capture_default_str();
   app.add_option("--out", options.out, "Also write the results to this JSON file");
   app.add_option("--mjcf", options.mjcf_out,
                  "Also write the MuJoCo model (MJCF) of the largest --robots count here");
