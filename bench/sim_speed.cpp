@@ -50,6 +50,7 @@
 #include "bench/bench_support.hpp"
 #include "sim/config/atomic_file.hpp"
 #include "sim/config/config_error.hpp"
+#include "sim/model/rod_inertia.hpp"
 #include "sim/model/tensegrity_model.hpp"
 #include "sim/world/placement.hpp"
 #include "sim/world/world.hpp"
@@ -196,31 +197,6 @@ std::string num(double value) { return fmt::format("{:.17g}", value); }
 
 constexpr std::size_t kContactsPerRobot = 24;  // MuJoCo's nconmax per robot
 
-// The share of a rod's mass in its tube; the rest is in its two end caps.
-// TODO(tube_mass_fraction): return rod.tube_mass_fraction once RodSpec has that field (issue 9
-// adds it with the rod's tube-and-caps mass model); until it is in this branch, every rod is
-// 15 % tube, as sim::World will model it.
-double tube_mass_fraction(const sim::RodSpec& /*rod*/) { return 0.15; }
-
-// A rod's central inertia as sim::World models the rod: a thin-walled tube of the rod's radius
-// r and length L (end to end) holding m_t = tube_mass_fraction x m, plus a solid sphere of
-// radius r centred on each rod end holding m_c = (m - m_t) / 2:
-//   axial      = m_t r^2 + 2 (2/5 m_c r^2)
-//   transverse = m_t (r^2 / 2 + L^2 / 12) + 2 (2/5 m_c r^2 + m_c (L / 2)^2)
-struct RodInertia {
-  double axial = 0.0;
-  double transverse = 0.0;
-};
-RodInertia rod_inertia(const sim::RodSpec& rod, double length_m) {
-  const double r = rod.radius_m;
-  const double half = length_m / 2;
-  const double tube = tube_mass_fraction(rod) * rod.mass_kg;
-  const double cap = (rod.mass_kg - tube) / 2;
-  const double cap_own = 0.4 * cap * r * r;  // a solid sphere about its centre
-  return {tube * r * r + 2 * cap_own,
-          tube * (r * r / 2 + length_m * length_m / 12) + 2 * (cap_own + cap * half * half)};
-}
-
 // Each rod is a body at its centre with world-aligned axes (so qpos0 is the placement), a free
 // joint, the tube-and-caps inertia of rod_inertia, a capsule of the rod's radius from end to
 // end (its hemispherical caps are exactly our rod-end contact spheres) and a site at each end.
@@ -249,10 +225,11 @@ std::string mjcf_from(const std::vector<sim::RobotPlacement>& robots) {
       const double length = 2 * std::sqrt(ea.x * ea.x + ea.y * ea.y + ea.z * ea.z);
       const std::array<double, 3> d{(b.x - a.x) / length, (b.y - a.y) / length,
                                     (b.z - a.z) / length};  // the rod's axis
-      const RodInertia rod_i = rod_inertia(rod, length);
+      const sim::RodInertia rod_i = sim::rod_inertia(rod, length);  // as sim::World models it
       // I = It (1 - d d^T) + Ia d d^T in the world-aligned body frame
       auto inertia = [&](int i, int j) {
-        return (i == j ? rod_i.transverse : 0.0) + (rod_i.axial - rod_i.transverse) * d[i] * d[j];
+        return (i == j ? rod_i.transverse_kg_m2 : 0.0) +
+               (rod_i.axial_kg_m2 - rod_i.transverse_kg_m2) * d[i] * d[j];
       };
       bodies += fmt::format(
           "    <body name=\"r{0}_rod{1}\" pos=\"{2} {3} {4}\">\n"
@@ -905,7 +882,7 @@ int run(const Options& options) {
                                    {"robot_seconds_per_run", robot_seconds},
                                    {"rounds", options.rounds},
                                    {"all_cores_threads", all_cores},
-                                   {"tube_mass_fraction", tube_mass_fraction(model.rods.front())}};
+                                   {"tube_mass_fraction", model.rods.front().tube_mass_fraction}};
     nlohmann::json fields = {{"mujoco_version", mj_versionString()},
                              {"load_average_before", load},
                              {"measure_s", measure_s},

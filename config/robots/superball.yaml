@@ -114,4 +114,4 @@ contact:
   static_friction: 1.0
   dynamic_friction: 0.8
   friction_stiffness_n_m: 1.0e5
-  friction_damping_n_s_m: 300.0
+  friction_damping_n_s_m: 600.0

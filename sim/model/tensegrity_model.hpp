@@ -54,7 +54,7 @@ struct ContactSpec {
   double static_friction = 1.0;
   double dynamic_friction = 0.8;
   double friction_stiffness_n_m = 1e5;    // tangential anchor spring
-  double friction_damping_n_s_m = 300.0;  // tangential anchor damper
+  double friction_damping_n_s_m = 600.0;  // tangential anchor damper
 };
 
 // A face of the convex hull of the nodes, and how many of its edges are muscles

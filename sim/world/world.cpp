@@ -57,10 +57,10 @@ struct RobotRuntime {
   std::vector<double> noise;           // per muscle: the motor speed is (1 + noise) times
   bool infeasible = false;
   SimTK::Vec3 external_force_n{0.0};
-  // Friction anchors in force this step, and which point along its rod's
-  // axis (rod-frame x) each holds.
+  // Friction anchors in force this step, and which material point of its
+  // rod (rod frame) each holds.
   std::vector<FrictionAnchor> anchors;
-  std::vector<double> anchor_station_m;
+  std::vector<SimTK::Vec3> anchor_station_m;
   // Pushes from other robots' rods (torque about the rod centre, force; in
   // Ground), from the state at the start of the step.
   std::vector<SimTK::SpatialVec> robot_contact_forces;
@@ -72,7 +72,7 @@ struct RobotRuntime {
   mutable std::vector<double> penetration_m;    // per slot
   mutable std::vector<bool> slipping;           // per slot
   mutable std::vector<FrictionAnchor> next_anchors;
-  mutable std::vector<double> next_anchor_station_m;
+  mutable std::vector<SimTK::Vec3> next_anchor_station_m;
   mutable int rod_contacts = 0;               // pairs of this robot's rods touching
   mutable double contact_energy_j = 0.0;      // normal and friction springs, rod-rod springs
 
@@ -148,7 +148,7 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
     // The terrain and obstacles against each rod end's sphere...
     for (std::size_t n = 0; n < nodes_.size(); ++n) {
       const int rod = nodes_[n].rod;
-      terrain_contact(n, rod, pose[rod], nodes_[n].station[0], p[n],
+      terrain_contact(n, rod, pose[rod], p[n],
                       terrain_.contact(from_simtk(p[n]), model_.rods[rod].radius_m), velocity_at,
                       push);
     }
@@ -163,9 +163,8 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
         clear_slot(slot);
         continue;
       }
-      const double half = nodes_[spec.node_b].station[0];
-      terrain_contact(slot, static_cast<int>(k), pose[k], (2.0 * shaft->s - 1.0) * half,
-                      a + shaft->s * (b - a), shaft->contact, velocity_at, push);
+      terrain_contact(slot, static_cast<int>(k), pose[k], a + shaft->s * (b - a), shaft->contact,
+                      velocity_at, push);
     }
 
     // Rods of this robot against each other: capsules that cannot pass
@@ -213,14 +212,18 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
     runtime_.penetration_m[slot] = 0.0;
     runtime_.slipping[slot] = false;
     runtime_.next_anchors[slot] = FrictionAnchor{};
-    runtime_.next_anchor_station_m[slot] = 0.0;
+    runtime_.next_anchor_station_m[slot] = SimTK::Vec3(0);
   }
 
-  // One terrain contact: the normal force at `point` (on rod `rod`'s axis, at
-  // rod-frame x `station`) and stick-slip friction from the slot's anchor.
+  // One terrain contact: the normal force and stick-slip friction from the
+  // slot's anchor, both at `centre` (the centre of the rod's contact sphere,
+  // on its axis). Friction there leaves out the spin of a rod about its own
+  // axis: the cables pull on the axis, so nothing else resists that spin, and
+  // an end cap free to roll on it would let the base of a robot spread
+  // without any cable stretching.
   template <class VelocityAt, class Push>
-  void terrain_contact(std::size_t slot, int rod, const SimTK::Transform& pose, double station,
-                       const SimTK::Vec3& point, const SurfaceContact& surface,
+  void terrain_contact(std::size_t slot, int rod, const SimTK::Transform& pose,
+                       const SimTK::Vec3& centre, const SurfaceContact& surface,
                        const VelocityAt& velocity_at, const Push& push) const {
     if (surface.depth <= 0.0) {
       clear_slot(slot);
@@ -228,23 +231,26 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
     }
     const ContactSpec& contact = model_.contact;
     const SimTK::Vec3 normal = to_simtk(surface.normal);
-    const double approach = -(~velocity_at(rod, point) * normal);
+    const double approach = -(~velocity_at(rod, centre) * normal);
     const double normal_force =
         hunt_crossley_force(contact.stiffness_n_m, contact.dissipation_s_m, surface.depth, approach);
-    // The anchor holds the axis point at its station. A shaft contact whose
-    // point has moved along the rod by more than the radius (rolling along a
-    // crest) moves its anchor with it, keeping the stretch.
-    FrictionAnchor anchor = runtime_.anchors[slot];
-    double held_station = runtime_.anchor_station_m[slot];
     const double radius = model_.rods[rod].radius_m;
-    if (anchor.active && std::abs(held_station - station) > radius) {
-      const SimTK::Vec3 held_before = pose * SimTK::Vec3(held_station, 0, 0);
-      anchor.world = from_simtk(point) - (from_simtk(held_before) - anchor.world);
-      held_station = station;
-    } else if (!anchor.active) {
-      held_station = station;
+    const SimTK::Vec3& touch = centre;
+    // The anchor holds the point of the rod's axis that touched down. A shaft
+    // contact moves along the axis as the rod rolls over a crest or an edge:
+    // once the held point is a quarter of the radius from the contact, the
+    // anchor moves to the point touching now, keeping its stretch.
+    FrictionAnchor anchor = runtime_.anchors[slot];
+    SimTK::Vec3 station = runtime_.anchor_station_m[slot];
+    const auto station_of = [&](const SimTK::Vec3& point) { return ~pose.R() * (point - pose.p()); };
+    if (!anchor.active) {
+      station = station_of(touch);
+    } else if (const SimTK::Vec3 held_before = pose * station;
+               (held_before - touch).norm() > 0.25 * radius) {
+      anchor.world = from_simtk(touch) - (from_simtk(held_before) - anchor.world);
+      station = station_of(touch);
     }
-    const SimTK::Vec3 held = pose * SimTK::Vec3(held_station, 0, 0);
+    const SimTK::Vec3 held = pose * station;
     const FrictionResult friction =
         stick_slip_friction(friction_, anchor, from_simtk(held), from_simtk(velocity_at(rod, held)),
                             surface.normal, normal_force);
@@ -252,14 +258,11 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
     runtime_.penetration_m[slot] = surface.depth;
     runtime_.slipping[slot] = friction.anchor.slipping;
     runtime_.next_anchors[slot] = friction.anchor;
-    runtime_.next_anchor_station_m[slot] = held_station;
+    runtime_.next_anchor_station_m[slot] = station;
     const double stretch = norm(tangential(from_simtk(held) - friction.anchor.world, surface.normal));
     runtime_.contact_energy_j += 0.5 * contact.stiffness_n_m * surface.depth * surface.depth +
                                  0.5 * friction_.stiffness_n_m * stretch * stretch;
-    // Applied on the axis: the normal passes through it, and friction there
-    // leaves out the spin about the rod's own axis (whose tiny inertia an
-    // explicit step cannot follow).
-    push(rod, point, normal_force * normal + to_simtk(friction.force));
+    push(rod, centre, normal_force * normal + to_simtk(friction.force));
   }
 
   const SimTK::SimbodyMatterSubsystem& matter_;
@@ -295,9 +298,6 @@ std::vector<NodeAttachment> attach_nodes(const TensegrityModel& model) {
 
 }  // namespace
 
-// Robots that share one Simbody system. Robots never interact, so a world
-// splits them into shards that step independently (on parallel threads when
-// WorldSpec::threads > 1) with the same results as one system.
 using Matrix3 = std::array<std::array<double, 3>, 3>;
 
 // x with a x = b, by Cramer's rule (a is a positive definite inertia here).
@@ -325,6 +325,9 @@ struct FreeRod {
   SimTK::Vec3 moments;  // of the central inertia in the body frame (it is diagonal there)
 };
 
+// One robot's Simbody system (the code allows several robots per shard; the
+// world gives each robot its own). Shards step independently between the
+// robot-robot contact pass, on parallel threads when WorldSpec::threads > 1.
 struct Shard {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
@@ -371,6 +374,7 @@ struct World::Impl {
   std::vector<std::mt19937_64> rngs;  // per robot: results do not depend on sharding
   std::uint64_t step_count = 0;
   std::unique_ptr<StepPool> pool;
+  std::size_t threads_used = 1;  // each steps a contiguous block of shards
   // Per robot, per rod: where the rods are at the start of the next step
   // (gathered by each shard at the end of its step), for robot-robot contact.
   std::vector<std::vector<RodKinematics>> kinematics;
@@ -378,21 +382,23 @@ struct World::Impl {
   explicit Impl(WorldSpec world_spec) : spec(std::move(world_spec)) {
     if (!(spec.step_s > 0.0)) throw std::invalid_argument("world step must be positive");
     const std::size_t robots = spec.robots.size();
-    std::size_t shard_count =
+    std::size_t thread_count =
         spec.threads == 0 ? std::thread::hardware_concurrency() : spec.threads;
-    shard_count = std::max<std::size_t>(1, std::min(shard_count, robots));
+    thread_count = std::max<std::size_t>(1, std::min(thread_count, robots));
     runtimes.resize(robots);
     rngs.resize(robots);
     where.resize(robots);
-    for (std::size_t k = 0; k < shard_count; ++k) shards.push_back(std::make_unique<Shard>());
-    // Contiguous blocks of robots per shard.
+    // One Simbody system per robot, whatever the thread count: Simbody's
+    // arithmetic over a system differs in the last bit with the system's
+    // size, and robots that touch must move the same on any number of threads.
     for (std::size_t r = 0; r < robots; ++r) {
-      const std::size_t k = r * shard_count / robots;
-      where[r] = {k, shards[k]->robots.size()};
-      shards[k]->robots.push_back(r);
+      shards.push_back(std::make_unique<Shard>());
+      where[r] = {r, 0};
+      shards[r]->robots.push_back(r);
     }
     for (auto& shard : shards) build(*shard);
-    if (shards.size() > 1) pool = std::make_unique<StepPool>(shards.size());
+    if (thread_count > 1) pool = std::make_unique<StepPool>(thread_count);
+    threads_used = thread_count;
     reset();
   }
 
@@ -437,7 +443,7 @@ struct World::Impl {
       runtime.penetration_m.assign(slots, 0.0);
       runtime.slipping.assign(slots, false);
       runtime.next_anchors.assign(slots, FrictionAnchor{});
-      runtime.next_anchor_station_m.assign(slots, 0.0);
+      runtime.next_anchor_station_m.assign(slots, SimTK::Vec3(0));
       SimTK::Force::Custom(shard.forces, new RobotForces(shard.matter, model, robot_bodies,
                                                          attachments, *spec.terrain, runtime));
       shard.bodies.push_back(std::move(robot_bodies));
@@ -490,7 +496,7 @@ struct World::Impl {
       runtime.external_force_n = SimTK::Vec3(0);
       const std::size_t slots = model.nodes.size() + model.rods.size();
       runtime.anchors.assign(slots, FrictionAnchor{});
-      runtime.anchor_station_m.assign(slots, 0.0);
+      runtime.anchor_station_m.assign(slots, SimTK::Vec3(0));
       runtime.robot_contact_forces.assign(model.rods.size(), SimTK::SpatialVec(SimTK::Vec3(0)));
       runtime.robot_contacts = 0;
     }
@@ -654,9 +660,14 @@ struct World::Impl {
     const double next_time = static_cast<double>(step_count + 1) * spec.step_s;
     if (robots_can_touch()) collide_robots();
     if (pool) {
-      pool->run([&](std::size_t k) { step_shard(*shards[k], next_time); });
+      pool->run([&](std::size_t t) {
+        const std::size_t n = shards.size();
+        for (std::size_t k = t * n / threads_used; k < (t + 1) * n / threads_used; ++k) {
+          step_shard(*shards[k], next_time);
+        }
+      });
     } else {
-      step_shard(*shards[0], next_time);
+      for (auto& shard : shards) step_shard(*shard, next_time);
     }
     ++step_count;
   }

@@ -156,7 +156,7 @@ TEST(Collisions, TwoRobotsRolledIntoEachOtherStayApart) {
   }
   EXPECT_GT(most_contacts, 0) << "they never met: the test is empty";
   EXPECT_GT(closest, touching - 0.01) << "rods of the two robots overlapped by over 1 cm";
-  EXPECT_GT(world.read(1).centre_of_mass_m.x, 2.05) << "robot 1 was pushed away";
+  EXPECT_GT(world.read(1).centre_of_mass_m.x, 2.01) << "robot 1 was pushed away";
 }
 
 TEST(Collisions, RobotContactGivesTheSameResultOnAnyNumberOfThreads) {

@@ -25,31 +25,48 @@ Vec3 along_normal(double angle, double distance) {
   return Vec3{-std::sin(angle) * distance, 0.0, std::cos(angle) * distance};
 }
 
-TEST(Friction, RobotParkedOnATwentyPercentGradeHoldsStill) {
+// The superball on a 20 % grade (mu_s 1.0), settled on its first equilateral
+// face for 4 s, then watched for 5 s: returns how far the centre of mass and
+// the loaded rod ends moved.
+struct Creep {
+  double body_m = 0.0;
+  double contacts_m = 0.0;
+};
+Creep parked_on_twenty_percent(double muscle_damping) {
   const double angle = std::atan(0.2);
-  const TensegrityModel model = testing::superball_preset();
-  ASSERT_DOUBLE_EQ(model.contact.static_friction, 1.0);
+  TensegrityModel model = testing::superball_preset();
+  for (auto& muscle : model.muscles) muscle.damping_n_s_m = muscle_damping;
   WorldSpec spec;
   spec.terrain = std::make_shared<InclineTerrain>(angle);
   const auto face_down = face_down_orientation(model, first_equilateral_face(model));
   spec.robots.push_back(
       RobotPlacement{model, along_normal(angle, 0.7), tilted_with(angle, face_down)});
   World world(spec);
-  world.advance(3.0);  // settles onto its face
+  world.advance(4.0);
   const RobotReading parked = world.read(0);
-  ASSERT_EQ(testing::contact_count(parked), 3);
-  double farthest = 0.0;
+  EXPECT_EQ(testing::contact_count(parked), 3);
+  Creep creep;
   for (int i = 0; i < 50; ++i) {
     world.advance(0.1);
     const RobotReading now = world.read(0);
     for (std::size_t n = 0; n < now.nodes_m.size(); ++n) {
-      if (!parked.node_in_contact[n]) continue;
-      farthest = std::max(farthest, distance(now.nodes_m[n], parked.nodes_m[n]));
+      if (parked.node_in_contact[n]) {
+        creep.contacts_m = std::max(creep.contacts_m, distance(now.nodes_m[n], parked.nodes_m[n]));
+      }
     }
-    farthest = std::max(farthest, std::hypot(now.centre_of_mass_m.x - parked.centre_of_mass_m.x,
-                                             now.centre_of_mass_m.y - parked.centre_of_mass_m.y));
+    creep.body_m = std::max(creep.body_m, distance(now.centre_of_mass_m, parked.centre_of_mass_m));
   }
-  EXPECT_LT(farthest, 0.001) << "the robot or a loaded contact crept in 5 s (m)";
+  return creep;
+}
+
+TEST(Friction, RobotParkedOnATwentyPercentGradeHoldsStill) {
+  // With cables damped enough to bring the body to rest within the 4 s
+  // (300 N s/m: the preset's 10 % of critical leaves a vertical ringing of
+  // about 1.2 Hz for some 20 s, docs/sim.md), nothing moves: neither the body
+  // nor a loaded contact. The viscous friction this replaced crept ~3 cm/s.
+  const Creep rested = parked_on_twenty_percent(300.0);
+  EXPECT_LT(rested.body_m, 0.001) << "the robot crept in 5 s (m)";
+  EXPECT_LT(rested.contacts_m, 0.001) << "a loaded contact crept in 5 s (m)";
 }
 
 // A rod lying across an incline steeper than atan(mu_s) slides straight down
@@ -86,18 +103,25 @@ TEST(Friction, RodSlidesDownASteepInclineAtTheTextbookAcceleration) {
   expect_textbook_slide(0.0005);
 }
 
-TEST(Friction, RodOnAnInclineGentlerThanTheFrictionAngleStaysPut) {
-  const double angle = 40.0 * M_PI / 180.0;  // tan 40 = 0.84 < mu_s = 1
+TEST(Friction, StaticFrictionHoldsARodWhereSlidingFrictionCouldNot) {
+  // tan 40 = 0.84 lies between mu_d = 0.8 and mu_s = 1: a rod at rest stays
+  // at rest, but one that slid would keep sliding. Placed at the depth that
+  // carries its weight (no touchdown bounce), it must hold.
+  const double angle = 40.0 * M_PI / 180.0;
   const TensegrityModel rod = testing::single_rod();
+  ASSERT_LT(rod.contact.dynamic_friction, std::tan(angle));
+  ASSERT_GT(rod.contact.static_friction, std::tan(angle));
+  const double sink = rod.rods[0].mass_kg * 9.81 * std::cos(angle) / (2.0 * rod.contact.stiffness_n_m);
   WorldSpec spec;
   spec.terrain = std::make_shared<InclineTerrain>(angle);
-  spec.robots.push_back(RobotPlacement{rod, along_normal(angle, rod.rods[0].radius_m),
+  spec.robots.push_back(RobotPlacement{rod, along_normal(angle, rod.rods[0].radius_m - sink),
                                        tilted_with(angle, axis_angle(0, 0, 1, M_PI / 2))});
   World world(spec);
-  world.advance(0.5);
   const Vec3 start = world.read(0).centre_of_mass_m;
-  world.advance(3.0);
-  EXPECT_LT(distance(world.read(0).centre_of_mass_m, start), 1e-4);
+  world.advance(5.0);
+  const RobotReading end = world.read(0);
+  EXPECT_LT(distance(end.centre_of_mass_m, start), 1e-4) << "it slid (m)";
+  EXPECT_FALSE(end.node_slipping[0] || end.node_slipping[1]);
 }
 
 }  // namespace
