@@ -55,6 +55,78 @@ TEST(Episode, ParallelRunsEqualSerialRuns) {
   EXPECT_NE(serial[0].distance_m, serial[3].distance_m) << "different controllers differ";
 }
 
+// Pulls the rearmost (lowest x) muscle between two resting rod ends to the
+// motor's minimum, every other muscle back to 0.9 m: the robot flops forward
+// off its base face (a roll by one face) and rocks on the next one.
+Controller flop_forward(const TensegrityModel& model) {
+  return [&model](const RobotReading& now, std::vector<double>& targets, std::uint32_t& mask) {
+    mask = 0xFFFFFFu;
+    std::fill(targets.begin(), targets.end(), 0.9);
+    int rearmost = -1;
+    double rear_x = 1e9;
+    for (std::size_t i = 0; i < model.muscles.size(); ++i) {
+      const MuscleSpec& m = model.muscles[i];
+      if (!now.node_in_contact[m.node_a] || !now.node_in_contact[m.node_b]) continue;
+      const double x = 0.5 * (now.nodes_m[m.node_a].x + now.nodes_m[m.node_b].x);
+      if (x < rear_x) {
+        rear_x = x;
+        rearmost = static_cast<int>(i);
+      }
+    }
+    if (rearmost >= 0) targets[rearmost] = model.motor.min_rest_length_m;
+  };
+}
+
+// The step size is a numerical choice, not physics: an episode that flops the
+// robot over ends at the same place at 1 ms and 0.5 ms (measured: 0.4839 and
+// 0.4828 m after 6 s). Issue 9 asks this of a rolling episode; until a
+// learned gait exists (issue 10) the flop is the rolling step we have.
+TEST(Episode, AFlopEndsAtTheSameDistanceAtHalfTheStep) {
+  const TensegrityModel model = testing::superball_preset();
+  EpisodeSpec spec;
+  spec.duration_s = 6.0;
+  std::vector<EpisodeResult> results;
+  for (const double step_s : {0.001, 0.0005}) {
+    WorldSpec world_spec = testing::single_robot_world(model, 0.7);
+    world_spec.step_s = step_s;
+    World world(world_spec);
+    results.push_back(run_episode(world, flop_forward(world.spec().robots[0].model), spec));
+  }
+  ASSERT_GT(results[0].distance_m, 0.3) << "it did not flop";
+  EXPECT_EQ(results[0].final_reading.base_face, results[1].final_reading.base_face);
+  EXPECT_NEAR(results[1].distance_m, results[0].distance_m, 0.05 * results[0].distance_m);
+}
+
+TEST(Episode, AnInfeasibleEpisodeScoresZeroAndKeepsItsDistance) {
+  TensegrityModel model = testing::superball_preset();
+  model.motor.tension_limit_n = 60.0;  // barely above the 56 N prestress
+  WorldSpec world_spec = testing::single_robot_world(model, 0.7);
+  World world(world_spec);
+  EpisodeSpec spec;
+  spec.duration_s = 10.0;
+  spec.goal_m = Vec3{5.0, 0.0, 0.0};
+  // Every muscle hauled in: tensions pass the limit and the motors pay out
+  // until one is fully let out and still over it.
+  const EpisodeResult result = run_episode(
+      world,
+      [&](const RobotReading&, std::vector<double>& targets, std::uint32_t& mask) {
+        std::fill(targets.begin(), targets.end(), model.motor.min_rest_length_m);
+        mask = 0xFFFFFFu;
+      },
+      spec);
+  ASSERT_TRUE(result.infeasible);
+  EXPECT_LT(result.end_time_s, spec.duration_s);
+  EXPECT_EQ(result.score_m, 0.0);
+  EXPECT_GT(result.distance_m, 0.0) << "the distance before the failure is still reported";
+}
+
+TEST(Episode, AFeasibleEpisodeScoresItsDistanceTowardTheGoal) {
+  World world(testing::single_robot_world(testing::superball(20.0), 0.7));
+  const EpisodeResult result = run_episode(world, square_wave(1.0), short_episode());
+  ASSERT_FALSE(result.infeasible);
+  EXPECT_EQ(result.score_m, result.distance_toward_goal_m);
+}
+
 TEST(WorldFile, ReadsRobotsTerrainAndOverrides) {
   const WorldSpec spec = parse_world(config::YamlField::load_string(R"(
 step_s: 0.002
