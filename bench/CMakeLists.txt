@@ -38,3 +38,9 @@ target_link_libraries(bench_coordination_speed PRIVATE icosa::coordination_rolli
                                                        icosa_bench_support CLI11::CLI11
                                                        nlohmann_json::nlohmann_json fmt::fmt)
 icosa_strict(bench_coordination_speed)
+
+# Distance of one fixed open-loop signal at cable damping 0, the preset's and twice it.
+add_executable(bench_damping_study damping_study.cpp)
+target_link_libraries(bench_damping_study PRIVATE icosa::sim_world CLI11::CLI11
+                                                  nlohmann_json::nlohmann_json fmt::fmt)
+icosa_strict(bench_damping_study)

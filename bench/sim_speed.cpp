@@ -224,7 +224,7 @@ std::string mjcf_from(const std::vector<sim::RobotPlacement>& robots) {
       const Vec3 eb{b.x - centre.x, b.y - centre.y, b.z - centre.z};
       const double length = 2 * std::sqrt(ea.x * ea.x + ea.y * ea.y + ea.z * ea.z);
       const std::array<double, 3> d{(b.x - a.x) / length, (b.y - a.y) / length,
-                                    (b.z - a.z) / length};  // the rod's axis
+                                    (b.z - a.z) / length};          // the rod's axis
       const sim::RodInertia rod_i = sim::rod_inertia(rod, length);  // as sim::World models it
       // I = It (1 - d d^T) + Ia d d^T in the world-aligned body frame
       auto inertia = [&](int i, int j) {

@@ -154,10 +154,10 @@ void check_contact(const TensegrityModel& model) {
             "contact: dynamic_friction (" + number(contact.dynamic_friction) +
                 ") must not exceed static_friction (" + number(contact.static_friction) + ")");
   }
-  require_positive(model, "contact.friction_stiffness_n_m", "contact: ",
-                   contact.friction_stiffness_n_m);
-  require_non_negative(model, "contact.friction_damping_n_s_m", "contact: ",
-                       contact.friction_damping_n_s_m);
+  require_positive(model, "contact.friction_stiffness_n_m",
+                   "contact: ", contact.friction_stiffness_n_m);
+  require_non_negative(model, "contact.friction_damping_n_s_m",
+                       "contact: ", contact.friction_damping_n_s_m);
 }
 
 void check_muscles(const TensegrityModel& model) {

@@ -50,7 +50,8 @@ EpisodeResult run_episode(World& world, const Controller& controller, const Epis
         horizontal_distance(start, *spec.goal_m) - horizontal_distance(end, *spec.goal_m);
   }
   result.end_time_s = result.final_reading.time_s;
-  if (!result.infeasible) result.score_m = spec.goal_m ? result.distance_toward_goal_m : result.distance_m;
+  if (!result.infeasible)
+    result.score_m = spec.goal_m ? result.distance_toward_goal_m : result.distance_m;
   return result;
 }
 

@@ -85,8 +85,8 @@ std::optional<ShaftContact> CompositeTerrain::shaft_contact(const Vec3& a, const
     // centre exceeds the footprint's reach plus the radius.
     const double cx = obstacles_[i].x_m, cy = obstacles_[i].y_m;
     const double hx = axis.x, hy = axis.y, h2 = hx * hx + hy * hy;
-    const double t = h2 > 1e-18 ? std::clamp(((cx - a.x) * hx + (cy - a.y) * hy) / h2, 0.0, 1.0)
-                                : 0.0;
+    const double t =
+        h2 > 1e-18 ? std::clamp(((cx - a.x) * hx + (cy - a.y) * hy) / h2, 0.0, 1.0) : 0.0;
     const double reach = placed.reach + radius;
     if (std::hypot(a.x + t * hx - cx, a.y + t * hy - cy) > reach) continue;
     auto contact_at = [&](double s) { return obstacle_contact(i, a + s * axis, radius); };

@@ -3,8 +3,8 @@
 namespace icosa::sim {
 
 FrictionResult stick_slip_friction(const FrictionParameters& p, const FrictionAnchor& anchor,
-                                   const Vec3& held_point, const Vec3& velocity,
-                                   const Vec3& normal, double normal_force) {
+                                   const Vec3& held_point, const Vec3& velocity, const Vec3& normal,
+                                   double normal_force) {
   FrictionResult out;
   out.anchor.active = true;
   out.anchor.world = anchor.active ? anchor.world : held_point;

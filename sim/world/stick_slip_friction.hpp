@@ -39,7 +39,7 @@ struct FrictionResult {
 // velocity; `normal`: the unit contact normal out of the other surface;
 // `normal_force` >= 0. An inactive anchor is placed at `held_point` first.
 FrictionResult stick_slip_friction(const FrictionParameters& p, const FrictionAnchor& anchor,
-                                   const Vec3& held_point, const Vec3& velocity,
-                                   const Vec3& normal, double normal_force);
+                                   const Vec3& held_point, const Vec3& velocity, const Vec3& normal,
+                                   double normal_force);
 
 }  // namespace icosa::sim

@@ -73,8 +73,8 @@ struct RobotRuntime {
   mutable std::vector<bool> slipping;           // per slot
   mutable std::vector<FrictionAnchor> next_anchors;
   mutable std::vector<SimTK::Vec3> next_anchor_station_m;
-  mutable int rod_contacts = 0;               // pairs of this robot's rods touching
-  mutable double contact_energy_j = 0.0;      // normal and friction springs, rod-rod springs
+  mutable int rod_contacts = 0;           // pairs of this robot's rods touching
+  mutable double contact_energy_j = 0.0;  // normal and friction springs, rod-rod springs
 
   void commit_anchors() {
     anchors = next_anchors;
@@ -175,25 +175,26 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
       for (std::size_t l = k + 1; l < rods; ++l) {
         const RodSpec& rk = model_.rods[k];
         const RodSpec& rl = model_.rods[l];
-        const CapsuleOverlap o = capsule_overlap(
-            from_simtk(p[rk.node_a]), from_simtk(p[rk.node_b]), rk.radius_m,
-            from_simtk(p[rl.node_a]), from_simtk(p[rl.node_b]), rl.radius_m);
+        const CapsuleOverlap o =
+            capsule_overlap(from_simtk(p[rk.node_a]), from_simtk(p[rk.node_b]), rk.radius_m,
+                            from_simtk(p[rl.node_a]), from_simtk(p[rl.node_b]), rl.radius_m);
         if (!o.touching) continue;
         ++runtime_.rod_contacts;
         const SimTK::Vec3 on_k = to_simtk(o.on_p), on_l = to_simtk(o.on_q);
         const SimTK::Vec3 normal = to_simtk(o.normal);
-        const double approach = -(~(velocity_at(static_cast<int>(k), on_k) -
-                                    velocity_at(static_cast<int>(l), on_l)) *
-                                  normal);
-        const double force =
-            hunt_crossley_force(contact.stiffness_n_m, contact.dissipation_s_m, o.depth_m, approach);
+        const double approach =
+            -(~(velocity_at(static_cast<int>(k), on_k) - velocity_at(static_cast<int>(l), on_l)) *
+              normal);
+        const double force = hunt_crossley_force(contact.stiffness_n_m, contact.dissipation_s_m,
+                                                 o.depth_m, approach);
         push(static_cast<int>(k), on_k, force * normal);
         push(static_cast<int>(l), on_l, -force * normal);
         runtime_.contact_energy_j += 0.5 * contact.stiffness_n_m * o.depth_m * o.depth_m;
       }
     }
 
-    for (std::size_t k = 0; k < rods; ++k) body_forces[bodies_[k]] += runtime_.robot_contact_forces[k];
+    for (std::size_t k = 0; k < rods; ++k)
+      body_forces[bodies_[k]] += runtime_.robot_contact_forces[k];
 
     if (runtime_.external_force_n.normSqr() > 0.0) {
       double mass = 0.0;
@@ -232,8 +233,8 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
     const ContactSpec& contact = model_.contact;
     const SimTK::Vec3 normal = to_simtk(surface.normal);
     const double approach = -(~velocity_at(rod, centre) * normal);
-    const double normal_force =
-        hunt_crossley_force(contact.stiffness_n_m, contact.dissipation_s_m, surface.depth, approach);
+    const double normal_force = hunt_crossley_force(contact.stiffness_n_m, contact.dissipation_s_m,
+                                                    surface.depth, approach);
     const double radius = model_.rods[rod].radius_m;
     const SimTK::Vec3& touch = centre;
     // The anchor holds the point of the rod's axis that touched down. A shaft
@@ -242,7 +243,9 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
     // anchor moves to the point touching now, keeping its stretch.
     FrictionAnchor anchor = runtime_.anchors[slot];
     SimTK::Vec3 station = runtime_.anchor_station_m[slot];
-    const auto station_of = [&](const SimTK::Vec3& point) { return ~pose.R() * (point - pose.p()); };
+    const auto station_of = [&](const SimTK::Vec3& point) {
+      return ~pose.R() * (point - pose.p());
+    };
     if (!anchor.active) {
       station = station_of(touch);
     } else if (const SimTK::Vec3 held_before = pose * station;
@@ -259,7 +262,8 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
     runtime_.slipping[slot] = friction.anchor.slipping;
     runtime_.next_anchors[slot] = friction.anchor;
     runtime_.next_anchor_station_m[slot] = station;
-    const double stretch = norm(tangential(from_simtk(held) - friction.anchor.world, surface.normal));
+    const double stretch =
+        norm(tangential(from_simtk(held) - friction.anchor.world, surface.normal));
     runtime_.contact_energy_j += 0.5 * contact.stiffness_n_m * surface.depth * surface.depth +
                                  0.5 * friction_.stiffness_n_m * stretch * stretch;
     push(rod, centre, normal_force * normal + to_simtk(friction.force));
@@ -423,10 +427,10 @@ struct World::Impl {
         const SimTK::Vec3 b = to_simtk(model.nodes[rod.node_b]);
         const double length = (b - a).norm();
         const RodInertia inertia = rod_inertia(rod, length);
-        const SimTK::Body::Rigid body(SimTK::MassProperties(
-            inertia.mass_kg, SimTK::Vec3(0),
-            SimTK::Inertia(inertia.axial_kg_m2, inertia.transverse_kg_m2,
-                           inertia.transverse_kg_m2)));
+        const SimTK::Body::Rigid body(
+            SimTK::MassProperties(inertia.mass_kg, SimTK::Vec3(0),
+                                  SimTK::Inertia(inertia.axial_kg_m2, inertia.transverse_kg_m2,
+                                                 inertia.transverse_kg_m2)));
         SimTK::MobilizedBody::Free mobod(shard.matter.updGround(), SimTK::Transform(), body,
                                          SimTK::Transform());
         robot_bodies.push_back(mobod.getMobilizedBodyIndex());

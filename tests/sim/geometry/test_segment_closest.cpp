@@ -9,7 +9,8 @@ namespace icosa::sim {
 namespace {
 
 TEST(SegmentClosest, CrossingSegmentsMeetAtTheirCrossing) {
-  const SegmentClosest c = closest_points({-1, 0, 0.1}, {1, 0, 0.1}, {0.5, -1, -0.1}, {0.5, 1, -0.1});
+  const SegmentClosest c =
+      closest_points({-1, 0, 0.1}, {1, 0, 0.1}, {0.5, -1, -0.1}, {0.5, 1, -0.1});
   EXPECT_NEAR(c.s, 0.75, 1e-12);
   EXPECT_NEAR(c.t, 0.5, 1e-12);
   EXPECT_NEAR(c.distance, 0.2, 1e-12);

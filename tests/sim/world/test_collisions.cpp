@@ -24,8 +24,8 @@ TensegrityModel stacked_rods() {
   const TensegrityModel preset = testing::superball_preset();
   TensegrityModel model;
   model.name = "stacked-rods";
-  model.nodes = {{-0.75, 0, 0.4}, {0.75, 0, 0.4}, {0, -0.75, 0}, {0, 0.75, 0},
-                 {-0.75, 0, -0.4}, {0.75, 0, -0.4}};
+  model.nodes = {{-0.75, 0, 0.4}, {0.75, 0, 0.4},   {0, -0.75, 0},
+                 {0, 0.75, 0},    {-0.75, 0, -0.4}, {0.75, 0, -0.4}};
   for (int r = 0; r < 3; ++r) {
     RodSpec rod = preset.rods[0];
     rod.name = "rod" + std::to_string(r);
@@ -109,7 +109,8 @@ TEST(Collisions, ARodAcrossAHillCrestRestsOnTheCrest) {
       << "the ground under the rod's ends must fall away for the test to mean anything";
   WorldSpec spec;
   spec.terrain = hills;
-  spec.robots.push_back(RobotPlacement{rod, Vec3{crest.x, crest.y, crest.z + r + 0.001}, kIdentity});
+  spec.robots.push_back(
+      RobotPlacement{rod, Vec3{crest.x, crest.y, crest.z + r + 0.001}, kIdentity});
   World world(spec);
   world.advance(2.0);
   const RobotReading rest = world.read(0);

@@ -111,7 +111,8 @@ TEST(Friction, StaticFrictionHoldsARodWhereSlidingFrictionCouldNot) {
   const TensegrityModel rod = testing::single_rod();
   ASSERT_LT(rod.contact.dynamic_friction, std::tan(angle));
   ASSERT_GT(rod.contact.static_friction, std::tan(angle));
-  const double sink = rod.rods[0].mass_kg * 9.81 * std::cos(angle) / (2.0 * rod.contact.stiffness_n_m);
+  const double sink =
+      rod.rods[0].mass_kg * 9.81 * std::cos(angle) / (2.0 * rod.contact.stiffness_n_m);
   WorldSpec spec;
   spec.terrain = std::make_shared<InclineTerrain>(angle);
   spec.robots.push_back(RobotPlacement{rod, along_normal(angle, rod.rods[0].radius_m - sink),

@@ -133,7 +133,7 @@ struct SettledRobot {
 // A robot settled for 3 s on its first equilateral face, motors holding.
 SettledRobot settled_robot() {
   TensegrityModel model = superball(300.0);  // at rest within the 3 s
-  model.motor.tension_limit_n = 1e9;  // a shape study: the motors hold
+  model.motor.tension_limit_n = 1e9;         // a shape study: the motors hold
   auto world = std::make_unique<World>(single_robot_world(model, 0.7));
   world->advance(3.0);
   RobotReading reading = world->read(0);
