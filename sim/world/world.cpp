@@ -325,6 +325,7 @@ SimTK::Vec3 solve3(const Matrix3& a, const SimTK::Vec3& b) {
 struct FreeRod {
   SimTK::MobilizedBodyIndex body;
   SimTK::UIndex first_u;  // angular velocity (3), then linear velocity (3), both in Ground
+  SimTK::QIndex first_q;  // orientation quaternion (4), then position (3)
   double mass_kg = 0.0;
   SimTK::Vec3 moments;  // of the central inertia in the body frame (it is diagonal there)
 };
@@ -366,6 +367,20 @@ void free_rod_accelerations(Shard& shard) {
       shard.udot[u + i] = wdot[i];
       shard.udot[u + 3 + i] = a[i];
     }
+  }
+}
+
+// Each free rod's orientation quaternion back to unit length after the q
+// step. Done here rather than by System::projectQ, which cost a fifth of a
+// step (it realizes Position and checks every constraint, of which there are
+// none) and whose arithmetic depends on the size of the system.
+void normalise_quaternions(Shard& shard) {
+  SimTK::Vector& q = shard.state.updQ();
+  for (const FreeRod& rod : shard.rods) {
+    const int i = rod.first_q;
+    const double size = std::sqrt(q[i] * q[i] + q[i + 1] * q[i + 1] + q[i + 2] * q[i + 2] +
+                                  q[i + 3] * q[i + 3]);
+    for (int k = 0; k < 4; ++k) q[i + k] /= size;
   }
 }
 
@@ -466,7 +481,11 @@ struct World::Impl {
           throw std::logic_error("a rod's central inertia must be diagonal in its body frame");
         }
         shard.rods.push_back(
-            FreeRod{b, mobod.getFirstUIndex(shard.initial_state), mass.getMass(), moments});
+            FreeRod{b, mobod.getFirstUIndex(shard.initial_state),
+                    mobod.getFirstQIndex(shard.initial_state), mass.getMass(), moments});
+        if (mobod.getNumQ(shard.initial_state) != 7) {
+          throw std::logic_error("a free rod must use a quaternion (7 q's)");
+        }
       }
     }
     shard.udot.resize(shard.initial_state.getNU());
@@ -650,7 +669,7 @@ struct World::Impl {
     shard.system.realize(state, SimTK::Stage::Velocity);
     state.updQ() += dt * state.getQDot();
     state.setTime(next_time);
-    shard.system.projectQ(state);  // renormalises the quaternions
+    normalise_quaternions(shard);
     if (!std::isfinite(state.getQ().normRMS()) || !std::isfinite(state.getU().normRMS())) {
       throw std::runtime_error(
           "the simulation became unstable at t = " + std::to_string(next_time) +
