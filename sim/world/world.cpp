@@ -330,9 +330,8 @@ struct FreeRod {
   SimTK::Vec3 moments;  // of the central inertia in the body frame (it is diagonal there)
 };
 
-// One robot's Simbody system (the code allows several robots per shard; the
-// world gives each robot its own). Shards step independently between the
-// robot-robot contact pass, on parallel threads when WorldSpec::threads > 1.
+// The Simbody system of a block of robots. Shards step independently between
+// the robot-robot contact pass, on parallel threads when WorldSpec::threads > 1.
 struct Shard {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
@@ -370,14 +369,32 @@ void free_rod_accelerations(Shard& shard) {
   }
 }
 
+// q += dt qdot(q, u_new) for every free rod, then each orientation quaternion
+// back to unit length. A free mobilizer's q is the quaternion of its rotation
+// and its position; u its angular and linear velocity, both in Ground, so
+// qdot is (1/2) (0, w) * quat and v: computing it here spares a second
+// Stage::Velocity realization per step (getQDot needs one; checked equal to
+// Simbody's to 1e-16 when this replaced it).
+//
 // Each free rod's orientation quaternion back to unit length after the q
-// step. Done here rather than by System::projectQ, which cost a fifth of a
-// step (it realizes Position and checks every constraint, of which there are
-// none) and whose arithmetic depends on the size of the system.
-void normalise_quaternions(Shard& shard) {
+// step. Done here rather than by System::projectQ, which checks constraints
+// there are none of, and whose result differs in the last bit with the size
+// of the system: robots split over threads then drifted apart from the same
+// robots on one thread once they touched.
+void advance_free_rods(Shard& shard, double dt) {
+  const SimTK::Vector& u = shard.state.getU();
   SimTK::Vector& q = shard.state.updQ();
   for (const FreeRod& rod : shard.rods) {
     const int i = rod.first_q;
+    const int j = rod.first_u;
+    const double w0 = q[i], x = q[i + 1], y = q[i + 2], z = q[i + 3];
+    const double a = u[j], b = u[j + 1], c = u[j + 2];  // angular velocity in Ground
+    // (0, w) * (w0, x, y, z)
+    q[i] += dt * 0.5 * (-a * x - b * y - c * z);
+    q[i + 1] += dt * 0.5 * (a * w0 + b * z - c * y);
+    q[i + 2] += dt * 0.5 * (b * w0 + c * x - a * z);
+    q[i + 3] += dt * 0.5 * (c * w0 + a * y - b * x);
+    for (int k = 0; k < 3; ++k) q[i + 4 + k] += dt * u[j + 3 + k];
     const double size = std::sqrt(q[i] * q[i] + q[i + 1] * q[i + 1] + q[i + 2] * q[i + 2] +
                                   q[i + 3] * q[i + 3]);
     for (int k = 0; k < 4; ++k) q[i + k] /= size;
@@ -393,7 +410,7 @@ struct World::Impl {
   std::vector<std::mt19937_64> rngs;  // per robot: results do not depend on sharding
   std::uint64_t step_count = 0;
   std::unique_ptr<StepPool> pool;
-  std::size_t threads_used = 1;  // each steps a contiguous block of shards
+  std::size_t threads_used = 1;  // each steps a contiguous block of shards (one, today)
   // Per robot, per rod: where the rods are at the start of the next step
   // (gathered by each shard at the end of its step), for robot-robot contact.
   std::vector<std::vector<RodKinematics>> kinematics;
@@ -407,13 +424,15 @@ struct World::Impl {
     runtimes.resize(robots);
     rngs.resize(robots);
     where.resize(robots);
-    // One Simbody system per robot, whatever the thread count: Simbody's
-    // arithmetic over a system differs in the last bit with the system's
-    // size, and robots that touch must move the same on any number of threads.
+    // One Simbody system per thread, holding a contiguous block of robots.
+    // Results do not depend on the split (robots that touch included): every
+    // step's arithmetic is per rod, and the quaternions are normalised per rod
+    // (System::projectQ's result differed in the last bit with system size).
+    for (std::size_t k = 0; k < thread_count; ++k) shards.push_back(std::make_unique<Shard>());
     for (std::size_t r = 0; r < robots; ++r) {
-      shards.push_back(std::make_unique<Shard>());
-      where[r] = {r, 0};
-      shards[r]->robots.push_back(r);
+      const std::size_t k = r * thread_count / robots;
+      where[r] = {k, shards[k]->robots.size()};
+      shards[k]->robots.push_back(r);
     }
     for (auto& shard : shards) build(*shard);
     if (thread_count > 1) pool = std::make_unique<StepPool>(thread_count);
@@ -666,10 +685,8 @@ struct World::Impl {
     }
     const double dt = spec.step_s;
     state.updU() += dt * shard.udot;
-    shard.system.realize(state, SimTK::Stage::Velocity);
-    state.updQ() += dt * state.getQDot();
+    advance_free_rods(shard, dt);
     state.setTime(next_time);
-    normalise_quaternions(shard);
     if (!std::isfinite(state.getQ().normRMS()) || !std::isfinite(state.getU().normRMS())) {
       throw std::runtime_error(
           "the simulation became unstable at t = " + std::to_string(next_time) +
