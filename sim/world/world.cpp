@@ -361,10 +361,10 @@ void free_rod_accelerations(Shard& shard) {
         (~R * F[0] - SimTK::cross(w_body, Iw)).elementwiseDivide(rod.moments);
     const SimTK::Vec3 wdot = R * wdot_body;
     const SimTK::Vec3 a = F[1] / rod.mass_kg;
-    const int u = rod.first_u;
+    double* udot = shard.udot.updContiguousScalarData() + rod.first_u;
     for (int i = 0; i < 3; ++i) {
-      shard.udot[u + i] = wdot[i];
-      shard.udot[u + 3 + i] = a[i];
+      udot[i] = wdot[i];
+      udot[3 + i] = a[i];
     }
   }
 }
@@ -382,8 +382,9 @@ void free_rod_accelerations(Shard& shard) {
 // of the system: robots split over threads then drifted apart from the same
 // robots on one thread once they touched.
 void advance_free_rods(Shard& shard, double dt) {
-  const SimTK::Vector& u = shard.state.getU();
-  SimTK::Vector& q = shard.state.updQ();
+  // Raw element access: SimTK::Vector's operator[] is an out-of-line call.
+  const double* u = shard.state.getU().getContiguousScalarData();
+  double* q = shard.state.updQ().updContiguousScalarData();
   for (const FreeRod& rod : shard.rods) {
     const int i = rod.first_q;
     const int j = rod.first_u;
@@ -684,7 +685,9 @@ struct World::Impl {
       update_motors(r);
     }
     const double dt = spec.step_s;
-    state.updU() += dt * shard.udot;
+    double* u = state.updU().updContiguousScalarData();
+    const double* udot = shard.udot.getContiguousScalarData();
+    for (int i = 0; i < shard.udot.size(); ++i) u[i] += dt * udot[i];
     advance_free_rods(shard, dt);
     state.setTime(next_time);
     if (!std::isfinite(state.getQ().normRMS()) || !std::isfinite(state.getU().normRMS())) {
