@@ -328,8 +328,7 @@ void reset_mujoco(const mjModel* model, mjData* data,
 struct Snapshot {
   double com_height_m = 0.0;
   int contacts = 0;  // with the ground (icosa: rod ends in contact; MuJoCo: contacts)
-  // MuJoCo only (sim::World's reading does not tell yet; -1): contacts of robot 0's rods with
-  // its own other rods and with other robots' rods.
+  // Contacts of robot 0's rods with its own other rods and with other robots' rods (pairs).
   int own_rod_contacts = -1;
   int other_robot_contacts = -1;
   double mean_tension_n = 0.0;
@@ -457,6 +456,8 @@ class IcosaRunner final : public Runner {
     s.com_height_m = reading.centre_of_mass_m.z;
     s.contacts = static_cast<int>(
         std::count(reading.node_in_contact.begin(), reading.node_in_contact.end(), true));
+    s.own_rod_contacts = reading.rod_contacts;
+    s.other_robot_contacts = reading.robot_contacts;
     for (const auto& muscle : reading.muscles) s.mean_tension_n += muscle.tension_n;
     s.mean_tension_n /= static_cast<double>(reading.muscles.size());
     const Vec3& v = reading.velocity_m_s;
