@@ -4,6 +4,11 @@ icosa_add_gtest(test_body_orientation SOURCES world/test_body_orientation.cpp LI
 icosa_add_gtest(test_tensegrity_model SOURCES model/test_tensegrity_model.cpp LIBS icosa::sim_model)
 icosa_add_gtest(test_rod_inertia SOURCES model/test_rod_inertia.cpp LIBS icosa::sim_model)
 icosa_add_gtest(test_episode SOURCES world/test_episode.cpp LIBS icosa::sim_world)
+target_compile_definitions(test_episode PRIVATE ICOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The tools that made the fixtures under world/fixtures (see each file's header).
+add_executable(make_flop_table world/tools/make_flop_table.cpp)
+target_link_libraries(make_flop_table PRIVATE icosa::sim_world)
+icosa_strict(make_flop_table)
 icosa_add_gtest(test_terrain SOURCES world/test_terrain.cpp LIBS icosa::sim_world)
 icosa_add_gtest(test_world_file SOURCES world/test_world_file.cpp LIBS icosa::sim_world)
 add_subdirectory(rolling)

@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <string>
 
 #include "sim/world/world_file.hpp"
+#include "tests/sim/world/flop_roller.hpp"
 #include "tests/sim/world/world_fixtures.hpp"
 
 namespace icosa::sim {
@@ -55,45 +58,34 @@ TEST(Episode, ParallelRunsEqualSerialRuns) {
   EXPECT_NE(serial[0].distance_m, serial[3].distance_m) << "different controllers differ";
 }
 
-// Pulls the rearmost (lowest x) muscle between two resting rod ends to the
-// motor's minimum, every other muscle back to 0.9 m: the robot flops forward
-// off its base face (a roll by one face) and rocks on the next one.
-Controller flop_forward(const TensegrityModel& model) {
-  return [&model](const RobotReading& now, std::vector<double>& targets, std::uint32_t& mask) {
-    mask = 0xFFFFFFu;
-    std::fill(targets.begin(), targets.end(), 0.9);
-    int rearmost = -1;
-    double rear_x = 1e9;
-    for (std::size_t i = 0; i < model.muscles.size(); ++i) {
-      const MuscleSpec& m = model.muscles[i];
-      if (!now.node_in_contact[m.node_a] || !now.node_in_contact[m.node_b]) continue;
-      const double x = 0.5 * (now.nodes_m[m.node_a].x + now.nodes_m[m.node_b].x);
-      if (x < rear_x) {
-        rear_x = x;
-        rearmost = static_cast<int>(i);
-      }
-    }
-    if (rearmost >= 0) targets[rearmost] = model.motor.min_rest_length_m;
-  };
-}
-
-// The step size is a numerical choice, not physics: an episode that flops the
-// robot over ends at the same place at 1 ms and 0.5 ms (measured: 0.4839 and
-// 0.4828 m after 6 s). Issue 9 asks this of a rolling episode; until a
-// learned gait exists (issue 10) the flop is the rolling step we have.
-TEST(Episode, AFlopEndsAtTheSameDistanceAtHalfTheStep) {
+// The step size is a numerical choice, not physics: a rolling episode (30 s of
+// flop and roll toward +x, tests/sim/world/flop_roller.hpp) ends within 5 % of the
+// same distance at 1 ms and at 0.5 ms (measured: 7.26 and 7.48 m; 7.35 at 0.25 ms).
+TEST(Episode, ARollingEpisodeEndsAtTheSameDistanceAtHalfTheStep) {
   const TensegrityModel model = testing::superball_preset();
+  const auto table = testing::load_flop_table(std::string(ICOSA_SOURCE_DIR) +
+                                              "/tests/sim/world/fixtures/flops_superball.txt");
   EpisodeSpec spec;
-  spec.duration_s = 6.0;
+  spec.duration_s = 30.0;
   std::vector<EpisodeResult> results;
+  std::vector<std::set<int>> faces(2);
   for (const double step_s : {0.001, 0.0005}) {
     WorldSpec world_spec = testing::single_robot_world(model, 0.7);
     world_spec.step_s = step_s;
     World world(world_spec);
-    results.push_back(run_episode(world, flop_forward(world.spec().robots[0].model), spec));
+    const Controller roll = testing::flop_roller(table, model.motor.min_rest_length_m);
+    std::set<int>& seen = faces[results.size()];
+    results.push_back(run_episode(
+        world,
+        [&](const RobotReading& now, std::vector<double>& targets, std::uint32_t& mask) {
+          if (now.base_face >= 0) seen.insert(now.base_face);
+          roll(now, targets, mask);
+        },
+        spec));
   }
-  ASSERT_GT(results[0].distance_m, 0.3) << "it did not flop";
-  EXPECT_EQ(results[0].final_reading.base_face, results[1].final_reading.base_face);
+  ASSERT_FALSE(results[0].infeasible || results[1].infeasible);
+  EXPECT_GT(results[0].final_reading.centre_of_mass_m.x, 5.0) << "it rolled toward +x";
+  EXPECT_GE(faces[0].size(), 6u) << "over many faces: a roll, not a slide";
   EXPECT_NEAR(results[1].distance_m, results[0].distance_m, 0.05 * results[0].distance_m);
 }
 
