@@ -11,8 +11,6 @@ namespace {
 
 constexpr double kSampleSpacingM = 0.1;
 constexpr int kGoldenIterations = 30;  // brackets shrink 0.618^30 ~ 5e-7
-// A shaft contact must lie this far (as a fraction of the rod) from both ends.
-constexpr double kInteriorMargin = 1e-3;
 
 // The s in [lo, hi] that maximises a unimodal `depth(s)`.
 template <class Depth>
@@ -38,14 +36,21 @@ double golden_maximum(const Depth& depth, double lo, double hi) {
   return 0.5 * (lo + hi);
 }
 
-// The contact at s if it is a shaft contact: inside, touching, and deeper
-// than both ends.
+// The contact at s if it is a shaft contact: touching, deeper than both ends,
+// and away from them. Within one radius of an end the end's sphere covers the
+// shaft, so a shaft contact there would push twice on one spot; from one to two
+// radii its depth fades in linearly, so the force never jumps as the deepest
+// point moves along the rod.
 template <class Contact>
-std::optional<ShaftContact> if_interior(const Contact& contact_at, double s) {
-  if (s <= kInteriorMargin || s >= 1.0 - kInteriorMargin) return std::nullopt;
-  const SurfaceContact c = contact_at(s);
+std::optional<ShaftContact> if_interior(const Contact& contact_at, double s, double length,
+                                        double radius) {
+  const double from_end = std::min(s, 1.0 - s) * length;
+  const double weight = std::clamp((from_end - radius) / radius, 0.0, 1.0);
+  if (weight <= 0.0) return std::nullopt;
+  SurfaceContact c = contact_at(s);
   const double ends = std::max(contact_at(0.0).depth, contact_at(1.0).depth);
   if (c.depth <= 0.0 || c.depth <= ends + 1e-9) return std::nullopt;
+  c.depth *= weight;
   return ShaftContact{s, c};
 }
 
@@ -70,7 +75,7 @@ std::optional<ShaftContact> Terrain::shaft_contact(const Vec3& a, const Vec3& b,
   if (deepest < -1e-3 || best == 0 || best == samples) return std::nullopt;
   const double s = golden_maximum(depth_at, static_cast<double>(best - 1) / samples,
                                   static_cast<double>(best + 1) / samples);
-  return if_interior(contact_at, s);
+  return if_interior(contact_at, s, norm(axis), radius);
 }
 
 std::optional<ShaftContact> CompositeTerrain::shaft_contact(const Vec3& a, const Vec3& b,
@@ -91,7 +96,7 @@ std::optional<ShaftContact> CompositeTerrain::shaft_contact(const Vec3& a, const
     if (std::hypot(a.x + t * hx - cx, a.y + t * hy - cy) > reach) continue;
     auto contact_at = [&](double s) { return obstacle_contact(i, a + s * axis, radius); };
     const double s = golden_maximum([&](double x) { return contact_at(x).depth; }, 0.0, 1.0);
-    const auto found = if_interior(contact_at, s);
+    const auto found = if_interior(contact_at, s, norm(axis), radius);
     if (found && (!best || found->contact.depth > best->contact.depth)) best = found;
   }
   return best;

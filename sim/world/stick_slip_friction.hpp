@@ -19,7 +19,7 @@ struct FrictionParameters {
   double static_friction = 1.0;
   double dynamic_friction = 0.8;
   double stiffness_n_m = 1e5;    // of the anchor spring, tangential
-  double damping_n_s_m = 300.0;  // of the anchor damper, tangential
+  double damping_n_s_m = 600.0;  // of the anchor damper, tangential
 };
 
 // Where a contact is anchored: a point fixed in the world, and which point of

@@ -18,9 +18,9 @@ struct SurfaceContact {
 };
 
 // Where a capsule a-b (a rod: its axis swept by its radius) touches the ground
-// along its shaft: at the axis point a + s (b - a). Only contacts strictly
-// inside the length that are deeper than both ends count; the end spheres
-// carry the rest.
+// along its shaft: at the axis point a + s (b - a). Only contacts deeper than
+// both ends and more than one radius from them count (the end spheres carry
+// the rest); between one and two radii from an end the depth fades in.
 struct ShaftContact {
   double s = 0.0;
   SurfaceContact contact;

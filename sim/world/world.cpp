@@ -396,8 +396,8 @@ void advance_free_rods(Shard& shard, double dt) {
     q[i + 2] += dt * 0.5 * (b * w0 + c * x - a * z);
     q[i + 3] += dt * 0.5 * (c * w0 + a * y - b * x);
     for (int k = 0; k < 3; ++k) q[i + 4 + k] += dt * u[j + 3 + k];
-    const double size = std::sqrt(q[i] * q[i] + q[i + 1] * q[i + 1] + q[i + 2] * q[i + 2] +
-                                  q[i + 3] * q[i + 3]);
+    const double size =
+        std::sqrt(q[i] * q[i] + q[i + 1] * q[i + 1] + q[i + 2] * q[i + 2] + q[i + 3] * q[i + 3]);
     for (int k = 0; k < 4; ++k) q[i + k] /= size;
   }
 }
@@ -500,9 +500,9 @@ struct World::Impl {
         if (inertia.getProducts().norm() > 1e-12 * moments.norm()) {
           throw std::logic_error("a rod's central inertia must be diagonal in its body frame");
         }
-        shard.rods.push_back(
-            FreeRod{b, mobod.getFirstUIndex(shard.initial_state),
-                    mobod.getFirstQIndex(shard.initial_state), mass.getMass(), moments});
+        shard.rods.push_back(FreeRod{b, mobod.getFirstUIndex(shard.initial_state),
+                                     mobod.getFirstQIndex(shard.initial_state), mass.getMass(),
+                                     moments});
         if (mobod.getNumQ(shard.initial_state) != 7) {
           throw std::logic_error("a free rod must use a quaternion (7 q's)");
         }
@@ -663,10 +663,14 @@ struct World::Impl {
   }
 
   void apply_impulses() {
+    // The step's window [start, end) with `end` computed exactly as the next
+    // step's start: `now + step_s` differs from it in the last bit at many
+    // times (9 * 0.001 + 0.001 > 10 * 0.001), which applied an impulse twice.
     const double now = time();
+    const double end = static_cast<double>(step_count + 1) * spec.step_s;
     for (auto& runtime : runtimes) runtime.external_force_n = SimTK::Vec3(0);
     for (const auto& impulse : impulses) {
-      if (impulse.time_s >= now && impulse.time_s < now + spec.step_s) {
+      if (impulse.time_s >= now && impulse.time_s < end) {
         runtimes[impulse.robot].external_force_n += to_simtk(impulse.impulse_n_s) / spec.step_s;
       }
     }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "sim/world/world.hpp"
 #include "tests/sim/world/world_fixtures.hpp"
@@ -24,7 +25,9 @@ WorldSpec floating() { return single_robot_world(superball(0.0), 5.0, false); }
 
 TEST(Faults, AnImpulseDueRightAfterAReadIsAppliedOnce) {
   // Due at the step that starts at t = 0.1 s (step 100 at 1 ms).
-  for (const double due : {0.1, 0.1 - 0.0004, 0.1 + 0.0004}) {
+  // 0.01 and 0.014: times where 9 * 0.001 + 0.001 and 10 * 0.001 differ in the
+  // last bit, so a window end of `now + step` overlapped the next window.
+  for (const double due : {0.1, 0.1 - 0.0004, 0.1 + 0.0004, 0.01, 0.014, 0.003}) {
     World world(floating());
     world.schedule_impulse(ScheduledImpulse{0, due, Vec3{3.6, 0.0, 0.0}});
     const double expected = 3.6 / total_mass(world);
@@ -33,7 +36,7 @@ TEST(Faults, AnImpulseDueRightAfterAReadIsAppliedOnce) {
       world.step();
       const RobotReading after = world.read(0);
       const double change = after.velocity_m_s.x - before.velocity_m_s.x;
-      const bool due_now = due >= before.time_s - 1e-12 && due < before.time_s + 0.001 - 1e-12;
+      const bool due_now = due >= before.time_s && due < after.time_s;
       ASSERT_NEAR(change, due_now ? expected : 0.0, 1e-9)
           << "step from t = " << before.time_s << " (impulse due at " << due << ")";
     }
@@ -61,6 +64,29 @@ TEST(Faults, ReadingEveryStepDoesNotChangeTheRun) {
   for (int n = 0; n < 12; ++n) {
     EXPECT_EQ(a.nodes_m[n].x, b.nodes_m[n].x) << "node " << n;
     EXPECT_EQ(a.nodes_m[n].y, b.nodes_m[n].y) << "node " << n;
+  }
+}
+
+TEST(Faults, ReadingEveryStepDoesNotChangeARunOnTheGround) {
+  // Friction anchors are found in each force evaluation and committed by the
+  // step: a read in between must not move them. A robot dropped onto a 10 %
+  // slope, pulling a muscle so that contacts stick, slip and re-anchor.
+  WorldSpec spec = single_robot_world(superball(), 0.7);
+  spec.terrain = std::make_shared<InclineTerrain>(std::atan(0.1));
+  World read_often(spec), read_never(spec);
+  std::vector<double> targets(24, 0.9);
+  targets[3] = 0.5;
+  for (World* w : {&read_often, &read_never}) w->set_targets(0, targets);
+  for (int i = 0; i < 3000; ++i) {
+    (void)read_often.read(0);
+    read_often.step();
+    read_never.step();
+  }
+  const RobotReading a = read_often.read(0), b = read_never.read(0);
+  ASSERT_GE(testing::contact_count(a), 2) << "on the ground";
+  for (int n = 0; n < 12; ++n) {
+    EXPECT_EQ(a.nodes_m[n].x, b.nodes_m[n].x) << "node " << n;
+    EXPECT_EQ(a.nodes_m[n].z, b.nodes_m[n].z) << "node " << n;
   }
 }
 
@@ -115,9 +141,12 @@ TEST(Noise, EachMusclesNoiseIsHeldForAControlPeriod) {
   EXPECT_GT(changes.back() - changes.front(), 0.05 * nominal) << "a new draw each period";
 }
 
-TEST(Noise, ThreeHundredPercentIsDefinedAndStaysInTheMotorsRange) {
+// Steps (of 40 control periods) on which a motor ran away from its target, at
+// `percent` noise; the tension limit is out of reach, so no motor is back-driven.
+int runaway_steps(double percent) {
   WorldSpec spec = floating();
-  spec.actuation_noise_percent = 300.0;
+  spec.robots[0].model.motor.tension_limit_n = 1e9;
+  spec.actuation_noise_percent = percent;
   World world(spec);
   const MotorSpec& motor = world.spec().robots[0].model.motor;
   const double nominal = motor.speed_m_s * spec.step_s;
@@ -130,15 +159,21 @@ TEST(Noise, ThreeHundredPercentIsDefinedAndStaysInTheMotorsRange) {
       const RobotReading after = world.read(0);
       for (std::size_t m = 0; m < 24; ++m) {
         const double rest = after.muscles[m].rest_length_m;
-        ASSERT_GE(rest, motor.min_rest_length_m);
-        ASSERT_LE(rest, motor.max_rest_length_m);
+        EXPECT_GE(rest, motor.min_rest_length_m);
+        EXPECT_LE(rest, motor.max_rest_length_m);
         const double change = rest - before.muscles[m].rest_length_m;
-        ASSERT_LE(std::abs(change), 4.0 * nominal + 1e-12) << "at most z (1 + 300/100)";
-        if (i == 0 && change > 1e-12 && before.muscles[m].rest_length_m > 0.7) ++away;
+        EXPECT_LE(std::abs(change), 4.0 * nominal + 1e-12) << "at most z (1 + 300/100)";
+        if (change > 1e-12 && before.muscles[m].rest_length_m > 0.7) ++away;
       }
     }
   }
-  EXPECT_GT(away, 0) << "above 100% a motor sometimes runs away from its target";
+  return away;
+}
+
+TEST(Noise, ThreeHundredPercentIsDefinedAndStaysInTheMotorsRange) {
+  EXPECT_GT(runaway_steps(300.0), 0) << "above 100% a motor sometimes runs away from its target";
+  EXPECT_EQ(runaway_steps(0.0), 0);
+  EXPECT_EQ(runaway_steps(100.0), 0) << "up to 100% a motor never runs the wrong way";
 }
 
 }  // namespace

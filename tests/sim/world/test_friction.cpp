@@ -69,17 +69,19 @@ TEST(Friction, RobotParkedOnATwentyPercentGradeHoldsStill) {
   EXPECT_LT(rested.contacts_m, 0.001) << "a loaded contact crept in 5 s (m)";
 }
 
-// A rod lying across an incline steeper than atan(mu_s) slides straight down
-// with a = g (sin a - mu_d cos a), at either step size.
+// A rod lying along the fall line of an incline steeper than atan(mu_s) slides
+// straight down with a = g (sin a - mu_d cos a), at either step size. (Along the
+// fall line a real rod cannot roll either; across it a lone rod of this model
+// would still slide, as friction acts on its axis and leaves its spin free.)
 void expect_textbook_slide(double step_s) {
   const double angle = 50.0 * M_PI / 180.0;  // tan 50 = 1.19 > mu_s = 1
   const TensegrityModel rod = testing::single_rod();
   WorldSpec spec;
   spec.step_s = step_s;
   spec.terrain = std::make_shared<InclineTerrain>(angle);
-  const auto across = axis_angle(0.0, 0.0, 1.0, M_PI / 2.0);  // the rod along y
+  const std::array<double, 4> along_x{1.0, 0.0, 0.0, 0.0};  // the rod along the fall line
   spec.robots.push_back(
-      RobotPlacement{rod, along_normal(angle, rod.rods[0].radius_m), tilted_with(angle, across)});
+      RobotPlacement{rod, along_normal(angle, rod.rods[0].radius_m), tilted_with(angle, along_x)});
   World world(spec);
   const Vec3 down{-std::cos(angle), 0.0, -std::sin(angle)};
   auto speed_down = [&] {

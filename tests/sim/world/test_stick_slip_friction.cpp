@@ -8,7 +8,7 @@ namespace {
 
 const Vec3 kUp{0.0, 0.0, 1.0};
 
-FrictionParameters parameters() { return FrictionParameters{1.0, 0.8, 1e5, 300.0}; }
+FrictionParameters parameters() { return FrictionParameters{1.0, 0.8, 1e5, 300.0}; }  // c_t 300
 
 TEST(StickSlipFriction, ATouchdownIsAnchoredWhereItLanded) {
   const FrictionResult r =
