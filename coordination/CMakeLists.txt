@@ -7,6 +7,8 @@ add_subdirectory(learners)
 add_subdirectory(stateless)
 add_subdirectory(rolling)
 add_subdirectory(experiments)
+add_subdirectory(coevolution)
+add_subdirectory(locomotion)
 
 # Every experiment kind that ships with icosa, registered by name for `icosa learn`.
 add_library(icosa_coordination_builtin STATIC builtin_experiments.cpp)

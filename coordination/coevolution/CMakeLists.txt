@@ -1,0 +1,6 @@
+# Cooperative coevolution with pluggable fitness assignment (dissertation chapter 3):
+# generic, no robot, no simulator, no DDS.
+add_library(icosa_coevolution STATIC coevolution.cpp)
+add_library(icosa::coevolution ALIAS icosa_coevolution)
+target_include_directories(icosa_coevolution PUBLIC ${PROJECT_SOURCE_DIR})
+icosa_strict(icosa_coevolution)

@@ -1,0 +1,197 @@
+#include "coordination/coevolution/coevolution.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+namespace icosa::coevolution {
+namespace {
+
+constexpr double kUnscored = -std::numeric_limits<double>::infinity();  // Algorithm 3's MIN
+
+double mean_of(const std::vector<double>& v) {
+  return v.empty() ? kUnscored : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+}
+
+}  // namespace
+
+FitnessAssignment fitness_assignment_from(const std::string& name) {
+  if (name == "historical_average") return FitnessAssignment::historical_average;
+  if (name == "standard") return FitnessAssignment::standard;
+  if (name == "lenient") return FitnessAssignment::lenient;
+  if (name == "hall_of_fame") return FitnessAssignment::hall_of_fame;
+  throw std::invalid_argument("unknown fitness assignment '" + name +
+                              "' (historical_average, standard, lenient, hall_of_fame)");
+}
+
+std::string to_string(FitnessAssignment assignment) {
+  switch (assignment) {
+    case FitnessAssignment::historical_average:
+      return "historical_average";
+    case FitnessAssignment::standard:
+      return "standard";
+    case FitnessAssignment::lenient:
+      return "lenient";
+    case FitnessAssignment::hall_of_fame:
+      return "hall_of_fame";
+  }
+  return "?";
+}
+
+void validate(const CoevolutionSpec& spec) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("coevolution: " + what); };
+  if (spec.agents == 0) fail("agents must be at least 1");
+  if (spec.population_size < 2) fail("population_size must be at least 2");
+  if (spec.teams_per_generation == 0) fail("teams_per_generation must be at least 1");
+  if (spec.replaced == 0 || spec.replaced > spec.population_size / 2) {
+    fail("replaced (k) must lie in 1..population_size/2, got " + std::to_string(spec.replaced));
+  }
+  if (spec.genes == 0) fail("genes must be at least 1");
+  if (!(spec.gene_min < spec.gene_max)) fail("gene_min must be below gene_max");
+  if (!(spec.mutation.gene_rate > 0.0 && spec.mutation.gene_rate <= 1.0)) {
+    fail("mutation.gene_rate must lie in (0, 1]");
+  }
+  if (!(spec.mutation.step > 0.0 && spec.mutation.step <= 1.0)) {
+    fail("mutation.step must lie in (0, 1]");
+  }
+}
+
+Coevolution::Coevolution(CoevolutionSpec spec) : spec_(std::move(spec)), rng_(spec_.seed) {
+  validate(spec_);
+  populations_.resize(spec_.agents);
+  for (auto& population : populations_) {
+    population.resize(spec_.population_size);
+    for (Member& member : population) {
+      member.genome.resize(spec_.genes);
+      for (double& gene : member.genome) {
+        gene = spec_.gene_min + uniform01() * (spec_.gene_max - spec_.gene_min);
+      }
+      member.fitness = kUnscored;
+    }
+  }
+}
+
+// The generator's raw bits, not std:: distributions: those differ between standard
+// libraries, and the same seed must give the same run everywhere.
+double Coevolution::uniform01() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
+
+std::size_t Coevolution::below(std::size_t n) {
+  return static_cast<std::size_t>(uniform01() * static_cast<double>(n)) % n;
+}
+
+GenerationResult Coevolution::step(const TeamEvaluator& evaluate) {
+  GenerationResult result;
+  result.generation = ++generation_;
+  // Random sampling: one random member of each population per team.
+  std::vector<Team> teams(spec_.teams_per_generation, Team(spec_.agents));
+  std::vector<std::vector<const Genome*>> genomes(teams.size());
+  for (std::size_t t = 0; t < teams.size(); ++t) {
+    for (std::size_t a = 0; a < spec_.agents; ++a) {
+      teams[t][a] = below(spec_.population_size);
+      genomes[t].push_back(&populations_[a][teams[t][a]].genome);
+    }
+  }
+  const std::vector<double> scores = evaluate(genomes);
+  if (scores.size() != teams.size()) {
+    throw std::logic_error("coevolution: the evaluator returned " + std::to_string(scores.size()) +
+                           " scores for " + std::to_string(teams.size()) + " teams");
+  }
+  std::size_t evaluations = teams.size();
+  const auto best =
+      static_cast<std::size_t>(std::max_element(scores.begin(), scores.end()) - scores.begin());
+  result.best_score = scores[best];
+  result.mean_score = std::accumulate(scores.begin(), scores.end(), 0.0) / scores.size();
+  result.best_team = teams[best];
+  for (const Genome* g : genomes[best]) result.best_genomes.push_back(*g);
+  if (scores[best] > best_score_) {
+    best_score_ = scores[best];
+    best_genomes_ = result.best_genomes;
+  }
+  assign_fitness(teams, scores, evaluate, evaluations);
+  select_and_mutate();
+  evaluations_ += evaluations;
+  result.evaluations = evaluations;
+  result.best_so_far = best_score_;
+  return result;
+}
+
+void Coevolution::assign_fitness(const std::vector<Team>& teams, const std::vector<double>& scores,
+                                 const TeamEvaluator& evaluate, std::size_t& evaluations) {
+  const FitnessAssignment assignment = spec_.assignment;
+  // This generation's credits, per member.
+  std::vector<std::vector<std::vector<double>>> credits(
+      spec_.agents, std::vector<std::vector<double>>(spec_.population_size));
+  for (std::size_t t = 0; t < teams.size(); ++t) {
+    for (std::size_t a = 0; a < spec_.agents; ++a) credits[a][teams[t][a]].push_back(scores[t]);
+  }
+  if (assignment == FitnessAssignment::hall_of_fame) {
+    // Every member tried in the best team so far, in its agent's place.
+    std::vector<std::vector<const Genome*>> trials;
+    for (std::size_t a = 0; a < spec_.agents; ++a) {
+      for (std::size_t m = 0; m < spec_.population_size; ++m) {
+        std::vector<const Genome*> team;
+        for (std::size_t b = 0; b < spec_.agents; ++b) {
+          team.push_back(b == a ? &populations_[a][m].genome : &best_genomes_[b]);
+        }
+        trials.push_back(std::move(team));
+      }
+    }
+    const std::vector<double> trial_scores = evaluate(trials);
+    evaluations += trials.size();
+    for (std::size_t a = 0, i = 0; a < spec_.agents; ++a) {
+      for (std::size_t m = 0; m < spec_.population_size; ++m, ++i) {
+        populations_[a][m].history = {trial_scores[i]};
+        populations_[a][m].fitness = trial_scores[i];
+      }
+    }
+    return;
+  }
+  for (std::size_t a = 0; a < spec_.agents; ++a) {
+    for (std::size_t m = 0; m < spec_.population_size; ++m) {
+      Member& member = populations_[a][m];
+      const std::vector<double>& mine = credits[a][m];
+      switch (assignment) {
+        case FitnessAssignment::historical_average:
+          member.history.insert(member.history.end(), mine.begin(), mine.end());
+          member.fitness = mean_of(member.history);
+          break;
+        case FitnessAssignment::standard:
+          member.history = mine;
+          member.fitness = mean_of(mine);
+          break;
+        case FitnessAssignment::lenient:
+          member.history = mine;
+          member.fitness = mine.empty() ? kUnscored : *std::max_element(mine.begin(), mine.end());
+          break;
+        case FitnessAssignment::hall_of_fame:
+          break;
+      }
+    }
+  }
+}
+
+void Coevolution::select_and_mutate() {
+  const std::size_t k = spec_.replaced;
+  const double span = spec_.gene_max - spec_.gene_min;
+  for (auto& population : populations_) {
+    // Order the population (best first; ties keep their order, so runs are reproducible).
+    std::stable_sort(population.begin(), population.end(),
+                     [](const Member& a, const Member& b) { return a.fitness > b.fitness; });
+    const std::size_t size = population.size();
+    for (std::size_t i = 0; i < k; ++i) {
+      // Eliminate the last k; copy the first k there; score MIN; mutate; empty history.
+      Member& child = population[size - k + i];
+      child.genome = population[i].genome;
+      child.history.clear();
+      child.fitness = kUnscored;
+      for (double& gene : child.genome) {
+        if (uniform01() >= spec_.mutation.gene_rate) continue;
+        const double move = (2.0 * uniform01() - 1.0) * spec_.mutation.step * span;
+        gene = std::clamp(gene + move, spec_.gene_min, spec_.gene_max);
+      }
+    }
+  }
+}
+
+}  // namespace icosa::coevolution
