@@ -555,7 +555,7 @@ struct World::Impl {
     runtimes[robot].noise[muscle] = x > 0.0 ? unit(rngs[robot]) * x / 100.0 : 0.0;
   }
 
-  bool robots_can_touch() const { return runtimes.size() > 1; }
+  bool robots_can_touch() const { return spec.robots_collide && runtimes.size() > 1; }
 
   // Where every rod of the shard's robots is now (Stage::Velocity realized).
   void gather_kinematics(Shard& shard) {

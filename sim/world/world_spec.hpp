@@ -37,6 +37,9 @@ struct WorldSpec {
   // Simbody systems stepped in parallel; robot-robot contact is found between
   // steps from all of them, so the results do not depend on the count.
   unsigned threads = 1;
+  // Whether robots collide with each other. Off only for worlds that batch independent
+  // episodes (a learner's evaluations): each robot then moves exactly as it would alone.
+  bool robots_collide = true;
 };
 
 // A scheduled push on one robot: `impulse_n_s` spread over one step at time_s,

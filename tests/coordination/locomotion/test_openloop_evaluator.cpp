@@ -1,0 +1,96 @@
+// Open-loop teams scored on the Simbody world, batched; and a short coevolution on the real
+// model (dissertation chapter 4).
+#include "coordination/locomotion/openloop_evaluator.hpp"
+
+#include <gtest/gtest.h>
+
+#include "sim/model/tensegrity_model.hpp"
+#include "sim/world/placement.hpp"
+
+namespace icosa::locomotion {
+namespace {
+
+OpenLoopSetup openloop_setup(double episode_s, std::size_t batch) {
+  OpenLoopSetup setup;
+  sim::TensegrityModel model = sim::load_model_preset("superball-openloop");
+  std::size_t face = 0;
+  while (model.hull_faces[face].muscle_edges != 3) ++face;
+  const auto orientation = sim::face_down_orientation(model, face);
+  setup.robot = sim::RobotPlacement{std::move(model), sim::Vec3{0.0, 0.0, 0.7}, orientation};
+  setup.episode_s = episode_s;
+  setup.batch = batch;
+  setup.threads = 2;
+  return setup;
+}
+
+// `teams` random teams of 24 five-value signals within 0.7-1.1 m.
+std::vector<std::vector<coevolution::Genome>> random_teams(std::size_t teams, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<std::vector<coevolution::Genome>> out(teams);
+  for (auto& team : out) {
+    for (int m = 0; m < 24; ++m) {
+      coevolution::Genome g(5);
+      for (double& y : g) y = 0.7 + 0.4 * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+      team.push_back(g);
+    }
+  }
+  return out;
+}
+
+std::vector<std::vector<const coevolution::Genome*>> pointers(
+    const std::vector<std::vector<coevolution::Genome>>& teams) {
+  std::vector<std::vector<const coevolution::Genome*>> out;
+  for (const auto& team : teams) {
+    out.emplace_back();
+    for (const auto& g : team) out.back().push_back(&g);
+  }
+  return out;
+}
+
+TEST(OpenLoopEvaluator, BatchedTeamsScoreExactlyAsEachAlone) {
+  const auto teams = random_teams(4, 3);
+  OpenLoopEvaluator together(openloop_setup(4.0, 4)), alone(openloop_setup(4.0, 1));
+  const auto batched = together.run(pointers(teams));
+  const auto single = alone.run(pointers(teams));
+  ASSERT_EQ(batched.size(), 4u);
+  bool moved = false;
+  for (std::size_t t = 0; t < 4; ++t) {
+    EXPECT_EQ(batched[t].distance_m, single[t].distance_m) << "team " << t;
+    EXPECT_EQ(batched[t].infeasible, single[t].infeasible) << "team " << t;
+    EXPECT_EQ(batched[t].score_m, batched[t].infeasible ? 0.0 : batched[t].distance_m);
+    moved = moved || batched[t].distance_m > 0.01;
+  }
+  EXPECT_TRUE(moved) << "no team moved: the test would be empty";
+  EXPECT_EQ(together.episodes(), 4u);
+}
+
+TEST(OpenLoopEvaluator, ASignalOutsideTheMotorsRangeIsRejected) {
+  auto teams = random_teams(1, 1);
+  teams[0][3][2] = 1.3;
+  OpenLoopEvaluator evaluator(openloop_setup(1.0, 1));
+  EXPECT_THROW(evaluator.run(pointers(teams)), std::invalid_argument);
+}
+
+TEST(OpenLoopCoevolution, AShortRunOnTheRealModelBeatsItsFirstGeneration) {
+  OpenLoopEvaluator evaluator(openloop_setup(10.0, 12));
+  coevolution::CoevolutionSpec spec;
+  spec.agents = 24;
+  spec.population_size = 6;
+  spec.replaced = 3;
+  spec.teams_per_generation = 12;
+  spec.genes = 5;
+  spec.gene_min = 0.7;
+  spec.gene_max = 1.1;
+  spec.seed = 5;
+  coevolution::Coevolution learner(spec);
+  const auto score = evaluator.as_team_evaluator();
+  const double first = learner.step(score).best_score;
+  double last_mean = 0.0;
+  for (int g = 1; g < 8; ++g) last_mean = learner.step(score).mean_score;
+  EXPECT_GT(learner.best_score(), first) << "8 generations of 12 ten-second episodes";
+  EXPECT_GT(last_mean, 0.0);
+  EXPECT_EQ(evaluator.episodes(), 8u * 12u);
+}
+
+}  // namespace
+}  // namespace icosa::locomotion
