@@ -9,5 +9,5 @@ add_executable(icosa
   topic_commands.cpp)
 target_link_libraries(icosa PRIVATE icosa::components icosa::introspection icosa::sim_world CLI11::CLI11)
 target_link_libraries(icosa PRIVATE icosa::coordination_ris icosa::coordination_experiments)
-target_link_libraries(icosa PRIVATE icosa::coordination_builtin)
+target_link_libraries(icosa PRIVATE icosa::coordination_builtin icosa::locomotion)
 icosa_strict(icosa)

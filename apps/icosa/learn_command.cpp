@@ -15,6 +15,8 @@
 #include "coordination/experiments/experiment_file.hpp"
 #include "coordination/experiments/experiment_kind.hpp"
 #include "coordination/experiments/experiment_runner.hpp"
+#include "coordination/experiments/progress_line.hpp"
+#include "coordination/locomotion/openloop_experiment.hpp"
 
 namespace icosa::cli {
 namespace {
@@ -81,6 +83,45 @@ int run_coordinate(const CoordinateOptions& options) {
   return report.interrupted ? kExitInterrupted : kExitOk;
 }
 
+struct RollOptions {
+  std::string file;
+  std::string out_dir;  // default: runs/<file stem>
+  bool resume = false;
+};
+
+int run_roll(const RollOptions& options) {
+  const locomotion::OpenLoopExperiment experiment =
+      locomotion::load_openloop_experiment(options.file);
+  locomotion::RunOptions run;
+  run.out_dir = options.out_dir.empty()
+                    ? std::filesystem::path("runs") / std::filesystem::path(options.file).stem()
+                    : std::filesystem::path(options.out_dir);
+  run.resume = options.resume;
+  const StopOnSignal stop;
+  run.stop = stop.flag();
+  coordination::ProgressPrinter printer(stderr, coordination::is_terminal(stderr));
+  run.progress = [&](const locomotion::GenerationLine& line) {
+    const double done = static_cast<double>(line.episodes) / static_cast<double>(line.budget);
+    printer.print(fmt::format(
+        "generation {} | episodes {}/{} | best {:.2f} m | mean {:.2f} m | infeasible {:.0f}% | "
+        "best so far {:.2f} m | {} elapsed, ETA {}",
+        line.generation, line.episodes, line.budget, line.best_m, line.mean_m,
+        100.0 * line.infeasible_fraction, line.best_so_far_m,
+        coordination::format_duration(line.elapsed_s),
+        coordination::format_duration(done > 0 ? line.elapsed_s * (1.0 - done) / done : -1.0)));
+  };
+  const locomotion::RunReport report = locomotion::run_openloop_experiment(experiment, run);
+  printer.finish();
+  fmt::print("{} generations, {} episodes, best team {:.3f} m; results in {}\n", report.generations,
+             report.episodes, report.best_m, run.out_dir.string());
+  if (report.interrupted) {
+    fmt::print(stderr, "icosa: stopped; `icosa learn roll {} --out {} --resume` continues\n",
+               options.file, run.out_dir.string());
+    return kExitInterrupted;
+  }
+  return kExitOk;
+}
+
 std::string known_kinds() {
   std::string names;
   for (const auto& name : coordination::experiment_kind_names()) {
@@ -120,6 +161,23 @@ void add_learn_command(CLI::App& app) {
                        "discard the finished runs in the output folder and start over");
   coordinate->add_flag("--no-plots", options->no_plots, "write the CSV files only, no figures");
   coordinate->callback([options] { run_subcommand([&] { return run_coordinate(*options); }); });
+
+  auto roll_options = std::make_shared<RollOptions>();
+  CLI::App* roll = learn->add_subcommand(
+      "roll",
+      "Learn open-loop rolling by cooperative coevolution (dissertation chapter 4): one "
+      "population per muscle, random teams scored on the Simbody world; writes curve.csv, "
+      "best_policy.yaml, a plot and a checkpoint every generation");
+  roll->footer(
+      "The experiment file's keys: coordination/locomotion/openloop_experiment.hpp; "
+      "example: config/experiments/openloop_roll.yaml. Ctrl-C stops after the "
+      "generation in progress; --resume continues to the identical curve.");
+  roll->add_option("file", roll_options->file, "experiment YAML file (kind: openloop_roll)")
+      ->required();
+  roll->add_option("--out", roll_options->out_dir, "run folder (default: runs/<file stem>)");
+  roll->add_flag("--resume", roll_options->resume,
+                 "continue the run checkpointed in the run folder");
+  roll->callback([roll_options] { run_subcommand([&] { return run_roll(*roll_options); }); });
 }
 
 }  // namespace icosa::cli

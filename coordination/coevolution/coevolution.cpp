@@ -1,8 +1,10 @@
 #include "coordination/coevolution/coevolution.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 
 namespace icosa::coevolution {
@@ -169,6 +171,55 @@ void Coevolution::assign_fitness(const std::vector<Team>& teams, const std::vect
       }
     }
   }
+}
+
+nlohmann::json Coevolution::save() const {
+  nlohmann::json populations = nlohmann::json::array();
+  for (const auto& population : populations_) {
+    nlohmann::json members = nlohmann::json::array();
+    for (const Member& m : population) {
+      // Infinite fitness (MIN) is not JSON: stored as null.
+      members.push_back(
+          {{"genome", m.genome},
+           {"history", m.history},
+           {"fitness", std::isfinite(m.fitness) ? nlohmann::json(m.fitness) : nlohmann::json()}});
+    }
+    populations.push_back(std::move(members));
+  }
+  std::ostringstream rng;
+  rng << rng_;
+  return {{"generation", generation_}, {"evaluations", evaluations_},
+          {"best_score", best_score_}, {"best_genomes", best_genomes_},
+          {"rng", rng.str()},          {"populations", std::move(populations)}};
+}
+
+Coevolution Coevolution::restore(CoevolutionSpec spec, const nlohmann::json& state) {
+  Coevolution out(std::move(spec));
+  out.generation_ = state.at("generation").get<std::size_t>();
+  out.evaluations_ = state.at("evaluations").get<std::size_t>();
+  out.best_score_ = state.at("best_score").get<double>();
+  out.best_genomes_ = state.at("best_genomes").get<std::vector<Genome>>();
+  std::istringstream rng(state.at("rng").get<std::string>());
+  rng >> out.rng_;
+  const auto& populations = state.at("populations");
+  if (populations.size() != out.populations_.size()) {
+    throw std::invalid_argument("coevolution checkpoint: " + std::to_string(populations.size()) +
+                                " populations for " + std::to_string(out.populations_.size()) +
+                                " agents");
+  }
+  for (std::size_t a = 0; a < populations.size(); ++a) {
+    if (populations[a].size() != out.populations_[a].size()) {
+      throw std::invalid_argument("coevolution checkpoint: population sizes differ");
+    }
+    for (std::size_t i = 0; i < populations[a].size(); ++i) {
+      const auto& m = populations[a][i];
+      Member& member = out.populations_[a][i];
+      member.genome = m.at("genome").get<Genome>();
+      member.history = m.at("history").get<std::vector<double>>();
+      member.fitness = m.at("fitness").is_null() ? kUnscored : m.at("fitness").get<double>();
+    }
+  }
+  return out;
 }
 
 void Coevolution::select_and_mutate() {

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <vector>
@@ -87,6 +88,12 @@ class Coevolution {
   // The best team scored so far and its genomes (empty before the first generation).
   double best_score() const { return best_score_; }
   const std::vector<Genome>& best_genomes() const { return best_genomes_; }
+
+  // Everything that changes between generations (populations with their histories and
+  // fitness, the generator's state, counters, the best team so far), for checkpoints:
+  // restore(spec, save()) continues to the identical run.
+  nlohmann::json save() const;
+  static Coevolution restore(CoevolutionSpec spec, const nlohmann::json& state);
 
  private:
   double uniform01();

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -58,6 +59,29 @@ inline std::string describe(const icosa::testing::CommandResult& result) {
 }
 
 // A fresh directory under /tmp, removed with everything in it.
+inline bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// A user error: exit 2, exactly one line on stderr, and that line names every `part`.
+inline void expect_user_error(const icosa::testing::CommandResult& result,
+                              const std::vector<std::string>& parts) {
+  SCOPED_TRACE(describe(result));
+  ASSERT_NE(result.exit_code, -1) << "icosa hung (killed after the timeout)";
+  EXPECT_LT(result.exit_code, 128) << "icosa crashed";
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(lines_of(result.err).size(), 1u) << "expected one message on stderr";
+  for (const auto& part : parts) {
+    EXPECT_TRUE(contains(result.err, part)) << "stderr does not mention '" << part << "'";
+  }
+}
+
+// Writes `text` to `path`; returns the path.
+inline std::string write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path.string();
+}
+
 class TemporaryDirectory {
  public:
   TemporaryDirectory() {

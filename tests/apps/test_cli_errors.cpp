@@ -16,22 +16,6 @@ using icosa::testing::CommandResult;
 
 constexpr int kExitUsageError = 2;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
-// Exit 2, exactly one line on stderr, and that line names every `part`.
-void expect_user_error(const CommandResult& result, const std::vector<std::string>& parts) {
-  SCOPED_TRACE(describe(result));
-  ASSERT_NE(result.exit_code, -1) << "icosa hung (killed after the timeout)";
-  EXPECT_LT(result.exit_code, 128) << "icosa crashed";
-  EXPECT_EQ(result.exit_code, kExitUsageError);
-  EXPECT_EQ(lines_of(result.err).size(), 1u) << "expected one message on stderr";
-  for (const auto& part : parts) {
-    EXPECT_TRUE(contains(result.err, part)) << "stderr does not mention '" << part << "'";
-  }
-}
-
 // --- container files ----------------------------------------------------------
 
 TEST(CliContainerFileErrors, MalformedYamlNamesFileAndLine) {

@@ -19,10 +19,6 @@ namespace {
 
 using icosa::testing::CommandResult;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
 // Each test gets the small demo running on this binary's domain.
 class CliIntrospection : public ::testing::Test {
  protected:

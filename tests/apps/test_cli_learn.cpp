@@ -20,25 +20,6 @@ using icosa::testing::CommandResult;
 constexpr int kExitUsageError = 2;
 constexpr int kExitInterrupted = 130;
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
-void expect_user_error(const CommandResult& result, const std::vector<std::string>& parts) {
-  SCOPED_TRACE(describe(result));
-  ASSERT_NE(result.exit_code, -1) << "icosa hung (killed after the timeout)";
-  EXPECT_EQ(result.exit_code, kExitUsageError);
-  EXPECT_EQ(lines_of(result.err).size(), 1u) << "expected one message on stderr";
-  for (const auto& part : parts) {
-    EXPECT_TRUE(contains(result.err, part)) << "stderr does not mention '" << part << "'";
-  }
-}
-
-std::string write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-  return path.string();
-}
-
 std::string read_text(const std::filesystem::path& file) {
   std::ifstream in(file);
   std::ostringstream text;

@@ -102,4 +102,11 @@ CommandResult run_command(std::vector<std::string> argv, std::chrono::millisecon
   return CommandResult{code, child.stdout_text(), child.stderr_text()};
 }
 
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 }  // namespace icosa::testing

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <chrono>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -40,6 +41,9 @@ class ChildProcess {
   std::string stdout_path_;
   std::string stderr_path_;
 };
+
+// A whole file as text ("" when it cannot be read).
+std::string read_text(const std::filesystem::path& file);
 
 // Runs a command to completion with a timeout; returns its exit code and output.
 struct CommandResult {

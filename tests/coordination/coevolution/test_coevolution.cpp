@@ -212,6 +212,26 @@ TEST(Mutation, StaysWithinItsBoundsAndStep) {
   }
 }
 
+TEST(Coevolution, ARestoredCheckpointContinuesToTheIdenticalRun) {
+  for (const auto assignment :
+       {FitnessAssignment::historical_average, FitnessAssignment::hall_of_fame}) {
+    const CoevolutionSpec spec = small_spec(assignment, 11);
+    Coevolution straight(spec);
+    std::vector<double> expected;
+    for (int g = 0; g < 10; ++g) expected.push_back(straight.step(separable()).mean_score);
+    Coevolution first(spec);
+    std::vector<double> resumed;
+    for (int g = 0; g < 4; ++g) resumed.push_back(first.step(separable()).mean_score);
+    // Through text, as a checkpoint file would be.
+    const auto state = nlohmann::json::parse(first.save().dump());
+    Coevolution second = Coevolution::restore(spec, state);
+    EXPECT_EQ(second.generation(), 4u);
+    for (int g = 4; g < 10; ++g) resumed.push_back(second.step(separable()).mean_score);
+    EXPECT_EQ(resumed, expected) << to_string(assignment);
+    EXPECT_EQ(second.best_score(), straight.best_score());
+  }
+}
+
 TEST(Coevolution, ImpossibleSpecsNameTheirField) {
   CoevolutionSpec spec;
   spec.replaced = 6;  // more than half of 10

@@ -1,0 +1,48 @@
+// The `icosa learn roll` run: interrupted and resumed, it ends with the identical curve.
+#include "coordination/locomotion/openloop_experiment.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "tests/support/test_support.hpp"
+
+namespace icosa::locomotion {
+namespace {
+
+TEST(OpenLoopExperiment, AnInterruptedRunResumesToTheIdenticalCurve) {
+  const auto experiment = load_openloop_experiment(std::string(ICOSA_SOURCE_DIR) +
+                                                   "/config/experiments/quick/openloop_roll.yaml");
+  const auto root =
+      std::filesystem::temp_directory_path() / ("icosa_roll_resume_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  RunOptions straight;
+  straight.out_dir = root / "straight";
+  const RunReport whole = run_openloop_experiment(experiment, straight);
+  ASSERT_EQ(whole.generations, 3u);
+
+  std::atomic<bool> stop{false};
+  RunOptions first;
+  first.out_dir = root / "resumed";
+  first.stop = &stop;
+  first.progress = [&](const GenerationLine& line) {
+    if (line.generation == 1) stop = true;  // as Ctrl-C after the first generation
+  };
+  const RunReport part = run_openloop_experiment(experiment, first);
+  EXPECT_TRUE(part.interrupted);
+  EXPECT_EQ(part.generations, 1u);
+  RunOptions second;
+  second.out_dir = root / "resumed";
+  second.resume = true;
+  const RunReport rest = run_openloop_experiment(experiment, second);
+  EXPECT_FALSE(rest.interrupted);
+  EXPECT_EQ(icosa::testing::read_text(root / "resumed" / "curve.csv"),
+            icosa::testing::read_text(root / "straight" / "curve.csv"));
+  EXPECT_EQ(icosa::testing::read_text(root / "resumed" / "best_policy.yaml"),
+            icosa::testing::read_text(root / "straight" / "best_policy.yaml"));
+  std::filesystem::remove_all(root);
+}
+
+}  // namespace
+}  // namespace icosa::locomotion
