@@ -5,9 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "apps/icosa/cli_common.hpp"
+#include "coordination/locomotion/openloop_policy.hpp"
 #include "sim/config/atomic_file.hpp"
 #include "sim/config/config_error.hpp"
 #include "sim/world/placement.hpp"
@@ -30,7 +32,13 @@ struct SimOptions {
   std::string out_dir = "runs/sim";
   double csv_period_s = 0.01;
   bool nodes = false;  // also write nodes.csv
+  std::string policy;  // an open-loop policy file every robot plays
+  bool model_given = false;
+  bool face_given = false;
 };
+
+// Every robot's muscles follow the policy's signals, commanded every 0.1 s.
+constexpr double kPolicyControlPeriodS = 0.1;
 
 sim::WorldSpec world_from(const SimOptions& options) {
   sim::WorldSpec spec;
@@ -109,9 +117,53 @@ std::string nodes_header(const sim::World& world) {
   return header + "\n";
 }
 
-int run_sim(const SimOptions& options) {
+int run_sim(SimOptions options) {
+  std::optional<locomotion::OpenLoopPolicy> policy;
+  if (!options.policy.empty()) {
+    policy = locomotion::load_openloop_policy(options.policy);
+    // Without --world or --model, the robot the policy was learned on.
+    if (options.world_file.empty() && !options.model_given) options.model = policy->model;
+    // Without --face, the face the learner starts on: the first equilateral one.
+    if (!options.face_given) {
+      const sim::TensegrityModel model = sim::load_model_by_name(options.model);
+      while (options.face + 1 < model.hull_faces.size() &&
+             model.hull_faces[options.face].muscle_edges != 3) {
+        ++options.face;
+      }
+    }
+  }
   sim::World world(world_from(options));
   apply_rest_lengths(options, world);
+  if (policy) {
+    for (std::size_t r = 0; r < world.robot_count(); ++r) {
+      const sim::TensegrityModel& model = world.spec().robots[r].model;
+      if (policy->signals.size() != model.muscles.size()) {
+        throw config::ConfigError(options.policy + ": " + std::to_string(policy->signals.size()) +
+                                  " signals for robot " + std::to_string(r) + "'s " +
+                                  std::to_string(model.muscles.size()) + " muscles");
+      }
+      for (const auto& signal : policy->signals) {
+        try {
+          locomotion::validate(signal, model.motor.min_rest_length_m,
+                               model.motor.max_rest_length_m);
+        } catch (const std::invalid_argument& error) {
+          throw config::ConfigError(options.policy + ": " + error.what());
+        }
+      }
+    }
+  }
+  const auto play = [&] {
+    for (std::size_t r = 0; policy && r < world.robot_count(); ++r) {
+      std::vector<double> targets;
+      for (const auto& signal : policy->signals)
+        targets.push_back(signal.preferred_at(world.time_s()));
+      world.set_targets(r, targets);
+    }
+  };
+  std::vector<sim::Vec3> start_com;
+  for (std::size_t r = 0; r < world.robot_count(); ++r) {
+    start_com.push_back(world.read(r).centre_of_mass_m);
+  }
   const std::filesystem::path out(options.out_dir);
   std::ostringstream csv;
   csv << "time_s,robot,com_x_m,com_y_m,com_z_m,speed_m_s,contacts,base_face,kinetic_j,elastic_j,"
@@ -142,10 +194,14 @@ int run_sim(const SimOptions& options) {
   const auto record_every =
       std::max(1L, static_cast<long>(std::llround(options.csv_period_s / world.spec().step_s)));
   const auto progress_every = static_cast<long>(std::llround(1.0 / world.spec().step_s));
+  const auto control_every =
+      std::max(1L, static_cast<long>(std::llround(kPolicyControlPeriodS / world.spec().step_s)));
+  play();
   const auto start = std::chrono::steady_clock::now();
   record();
   for (long i = 1; i <= steps; ++i) {
     world.step();
+    if (i % control_every == 0) play();
     if (i % record_every == 0) record();
     if (i % progress_every == 0 || i == steps) {
       const double wall =
@@ -159,8 +215,11 @@ int run_sim(const SimOptions& options) {
   final_state["time_s"] = world.time_s();
   final_state["gravity"] = world.spec().gravity;
   for (std::size_t r = 0; r < world.robot_count(); ++r) {
-    auto robot = sim::to_json(world.read(r));
+    const sim::RobotReading end = world.read(r);
+    auto robot = sim::to_json(end);
     robot["model"] = world.spec().robots[r].model.name;
+    robot["distance_m"] = std::hypot(end.centre_of_mass_m.x - start_com[r].x,
+                                     end.centre_of_mass_m.y - start_com[r].y);
     final_state["robots"].push_back(robot);
   }
   config::write_file_atomically(out / "final.json", final_state.dump(2) + "\n");
@@ -184,12 +243,19 @@ void add_sim_command(CLI::App& app) {
                                          "Simulate a world (or one robot model) headless; write "
                                          "final state JSON and a trajectory CSV");
   command->add_option("--world", options->world_file, "world YAML file (see config/worlds/)");
-  command->add_option("--model", options->model, "robot model preset or file, when no --world")
-      ->capture_default_str();
+  CLI::Option* model = command
+                           ->add_option("--model", options->model,
+                                        "robot model preset or file, when no --world (with "
+                                        "--policy: the policy's model unless given)")
+                           ->capture_default_str();
   command->add_option("--height", options->height_m, "start height of the centre [m], with --model")
       ->capture_default_str();
-  command->add_option("--face", options->face, "hull face turned down at the start, with --model")
-      ->capture_default_str();
+  CLI::Option* face =
+      command
+          ->add_option("--face", options->face,
+                       "hull face turned down at the start, with --model (with --policy: the "
+                       "first equilateral face, where `icosa learn roll` starts, unless given)")
+          ->capture_default_str();
   command->add_option("--time", options->time_s, "simulated seconds")
       ->capture_default_str()
       ->check(positive());
@@ -206,7 +272,14 @@ void add_sim_command(CLI::App& app) {
   command->add_flag("--nodes", options->nodes,
                     "also write nodes.csv: at each trajectory sample, every rod end's position "
                     "[m] and contact flag (columns r<robot>_n<node>_x/_y/_z/_contact)");
-  command->callback([options] { run_subcommand([&] { return run_sim(*options); }); });
+  command->add_option("--policy", options->policy,
+                      "an open-loop policy file (best_policy.yaml of `icosa learn roll`) that "
+                      "every robot plays; final.json reports each robot's distance_m");
+  command->callback([options, model, face] {
+    options->model_given = model->count() > 0;
+    options->face_given = face->count() > 0;
+    run_subcommand([&] { return run_sim(*options); });
+  });
 }
 
 }  // namespace icosa::cli

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "coordination/experiments/gnuplot_plot.hpp"
+#include "coordination/locomotion/openloop_policy.hpp"
 #include "sim/config/atomic_file.hpp"
 #include "sim/config/yaml_field.hpp"
 #include "sim/world/placement.hpp"
@@ -44,18 +45,12 @@ sim::RobotPlacement placement_of(const sim::TensegrityModel& model) {
 
 std::string policy_yaml(const OpenLoopExperiment& e, const std::vector<coevolution::Genome>& team,
                         double score) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "# An open-loop rolling policy (docs/locomotion.md): one periodic signal per muscle,\n"
-         "# the preferred rest length of each of its sub-intervals, in metres.\n"
-      << "kind: openloop\nmodel: " << e.model << "\nperiod_s: " << e.period_s
-      << "\nepisode_score_m: " << score << "\nsignals:\n";
-  for (const auto& genome : team) {
-    out << "  - [";
-    for (std::size_t k = 0; k < genome.size(); ++k) out << (k ? ", " : "") << genome[k];
-    out << "]\n";
-  }
-  return out.str();
+  OpenLoopPolicy policy;
+  policy.model = e.model;
+  policy.period_s = e.period_s;
+  policy.episode_score_m = score;
+  for (const auto& genome : team) policy.signals.push_back(PeriodicSignal{e.period_s, genome, 0.0});
+  return policy_text(policy);
 }
 
 const char* kCurveHeader = "generation,episodes,best_m,mean_m,infeasible_fraction,best_so_far_m\n";

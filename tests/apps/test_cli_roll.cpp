@@ -1,6 +1,7 @@
 // `icosa learn roll`: the run folder, refusal to overwrite a run, one-line errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -42,6 +43,51 @@ TEST(CliRoll, AQuickRunWritesItsRunFolder) {
       run_icosa({"learn", "roll", quick_roll(), "--out", out.string(), "--resume"});
   EXPECT_EQ(again.exit_code, 0) << describe(again);
   EXPECT_EQ(icosa::testing::read_text(out / "curve.csv"), curve) << "nothing more to do";
+}
+
+// The number after `key: ` in `text` (NaN when absent).
+double number_after(const std::string& text, const std::string& key) {
+  const auto at = text.find(key + ": ");
+  return at == std::string::npos ? std::nan("") : std::stod(text.substr(at + key.size() + 2));
+}
+
+TEST(CliRoll, TheLearnedPolicyPlaysHeadlessToItsLearningScore) {
+  TemporaryDirectory dir;
+  const auto run = dir.path() / "run";
+  ASSERT_EQ(run_icosa({"learn", "roll", quick_roll(), "--out", run.string()}).exit_code, 0);
+  const std::string policy = icosa::testing::read_text(run / "best_policy.yaml");
+  const double learned = number_after(policy, "episode_score_m");
+  ASSERT_GT(learned, 0.1);
+  // The quick file's episodes are 5 s; icosa sim starts the robot where learning does.
+  const auto out = dir.path() / "play";
+  const CommandResult played = run_icosa({"sim", "--policy", (run / "best_policy.yaml").string(),
+                                          "--time", "5", "--out", out.string()});
+  ASSERT_EQ(played.exit_code, 0) << describe(played);
+  const std::string final_json = icosa::testing::read_text(out / "final.json");
+  EXPECT_NEAR(number_after(final_json, "\"distance_m\""), learned, 1e-9)
+      << final_json.substr(0, 200);
+  EXPECT_TRUE(contains(final_json, "\"infeasible\": false"));
+}
+
+TEST(CliRoll, ABadPolicyFileNamesFileLineAndField) {
+  TemporaryDirectory dir;
+  const std::string few = write_file(dir.path() / "few.yaml",
+                                     "kind: openloop\nmodel: superball-openloop\nperiod_s: 4\n"
+                                     "signals:\n  - [0.8, 0.9]\n");
+  expect_user_error(
+      run_icosa({"sim", "--policy", few, "--time", "1", "--out", (dir.path() / "o").string()}),
+      {few, "1 signals", "24 muscles"});
+  std::string signals = "signals:\n  - [1.5]\n";  // beyond the motor's 1.1 m
+  for (int m = 1; m < 24; ++m) signals += "  - [0.9]\n";
+  const std::string range =
+      write_file(dir.path() / "range.yaml",
+                 "kind: openloop\nmodel: superball-openloop\nperiod_s: 4\n" + signals);
+  expect_user_error(run_icosa({"sim", "--policy", range, "--out", (dir.path() / "o").string()}),
+                    {range, "outside the motor's range"});
+  const std::string no_period = write_file(dir.path() / "p.yaml",
+                                           "kind: openloop\nmodel: superball-openloop\n"
+                                           "signals: [[0.9]]\n");
+  expect_user_error(run_icosa({"sim", "--policy", no_period}), {no_period, "period_s"});
 }
 
 TEST(CliRoll, BadFieldsNameFileLineAndField) {

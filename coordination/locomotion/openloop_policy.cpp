@@ -1,0 +1,55 @@
+#include "coordination/locomotion/openloop_policy.hpp"
+
+#include <sstream>
+
+#include "sim/config/yaml_field.hpp"
+
+namespace icosa::locomotion {
+
+OpenLoopPolicy load_openloop_policy(const std::filesystem::path& file) {
+  const config::YamlField root = config::YamlField::load_file(file);
+  root.expect_map();
+  root.expect_keys({"kind", "model", "period_s", "episode_score_m", "signals"});
+  const config::YamlField kind = root.child("kind");
+  if (!kind.defined() || kind.as<std::string>() != "openloop") kind.fail("kind must be openloop");
+  OpenLoopPolicy policy;
+  const config::YamlField model = root.child("model");
+  if (!model.defined()) model.fail("model is required");
+  policy.model = model.as<std::string>();
+  const config::YamlField period = root.child("period_s");
+  if (!period.defined()) period.fail("period_s is required");
+  policy.period_s = period.as<double>();
+  if (!(policy.period_s > 0.0)) period.fail("period_s must be positive");
+  if (const auto score = root.child("episode_score_m"); score.defined()) {
+    policy.episode_score_m = score.as<double>();
+  }
+  const config::YamlField signals = root.child("signals");
+  if (!signals.defined()) signals.fail("signals are required (one list per muscle)");
+  signals.expect_sequence();
+  for (std::size_t m = 0; m < signals.size(); ++m) {
+    const config::YamlField item = signals.item(m);
+    PeriodicSignal signal{policy.period_s, item.as<std::vector<double>>(), 0.0};
+    if (signal.preferred_m.empty()) item.fail("a signal needs at least one preferred length");
+    policy.signals.push_back(std::move(signal));
+  }
+  return policy;
+}
+
+std::string policy_text(const OpenLoopPolicy& policy) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "# An open-loop rolling policy (docs/locomotion.md): one periodic signal per muscle,\n"
+         "# the preferred rest length of each of its sub-intervals, in metres.\n"
+      << "kind: openloop\nmodel: " << policy.model << "\nperiod_s: " << policy.period_s
+      << "\nepisode_score_m: " << policy.episode_score_m << "\nsignals:\n";
+  for (const PeriodicSignal& signal : policy.signals) {
+    out << "  - [";
+    for (std::size_t k = 0; k < signal.preferred_m.size(); ++k) {
+      out << (k ? ", " : "") << signal.preferred_m[k];
+    }
+    out << "]\n";
+  }
+  return out.str();
+}
+
+}  // namespace icosa::locomotion
