@@ -44,3 +44,9 @@ add_executable(bench_damping_study damping_study.cpp)
 target_link_libraries(bench_damping_study PRIVATE icosa::sim_world CLI11::CLI11
                                                   nlohmann_json::nlohmann_json fmt::fmt)
 icosa_strict(bench_damping_study)
+
+# Episodes per wall-second of the open-loop learner's batched evaluator (issue 10).
+add_executable(bench_learning_speed learning_speed.cpp)
+target_link_libraries(bench_learning_speed PRIVATE icosa::locomotion icosa_bench_support
+                                                   CLI11::CLI11 fmt::fmt)
+icosa_strict(bench_learning_speed)
