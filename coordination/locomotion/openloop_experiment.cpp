@@ -76,7 +76,8 @@ OpenLoopExperiment load_openloop_experiment(const std::filesystem::path& file) {
   root.expect_map();
   root.expect_keys({"kind", "model", "complexity", "period_s", "episode_s", "control_period_s",
                     "step_s", "actuation_noise_percent", "teams_per_generation", "population_size",
-                    "replaced", "mutation", "fitness", "episodes", "seed", "threads"});
+                    "replaced", "mutation", "fitness", "episodes", "seed", "threads",
+                    "model_overrides"});
   const config::YamlField kind = root.child("kind");
   if (!kind.defined() || kind.as<std::string>() != "openloop_roll") {
     kind.fail("kind must be openloop_roll");
@@ -120,7 +121,11 @@ OpenLoopExperiment load_openloop_experiment(const std::filesystem::path& file) {
   if (e.actuation_noise_percent < 0.0 || e.actuation_noise_percent > 300.0) {
     root.child("actuation_noise_percent").fail("actuation_noise_percent must lie in 0-300");
   }
-  const sim::TensegrityModel model = sim::load_model_by_name(e.model);
+  e.robot = sim::load_model_by_name(e.model);
+  if (const auto overrides = root.child("model_overrides"); overrides.defined()) {
+    sim::apply_overrides(e.robot, overrides);
+  }
+  const sim::TensegrityModel& model = e.robot;
   e.coevolution.agents = model.muscles.size();
   e.coevolution.genes = e.complexity;
   e.coevolution.gene_min = model.motor.min_rest_length_m;
@@ -142,7 +147,7 @@ RunReport run_openloop_experiment(const OpenLoopExperiment& e, const RunOptions&
                               "another --out");
   }
   OpenLoopSetup setup;
-  setup.robot = placement_of(sim::load_model_by_name(e.model));
+  setup.robot = placement_of(e.robot);
   setup.period_s = e.period_s;
   setup.episode_s = e.episode_s;
   setup.control_period_s = e.control_period_s;

@@ -7,12 +7,15 @@
 
 #include "coordination/coevolution/coevolution.hpp"
 #include "coordination/locomotion/openloop_evaluator.hpp"
+#include "sim/model/tensegrity_model.hpp"
 
 // `icosa learn roll`: open-loop rolling learned by cooperative coevolution (dissertation
 // chapter 4), from an experiment file, into a run folder that is checkpointed every
 // generation. The file (every key optional but kind; unknown keys are errors):
 //   kind: openloop_roll
 //   model: superball-openloop        preset name or model file
+//   model_overrides: {...}           as in world files (sim::apply_overrides); a policy
+//                                    learned with them plays only on a robot that has them
 //   complexity: 5                    n, sub-intervals per period
 //   period_s: 4                      t
 //   episode_s: 60
@@ -34,6 +37,7 @@ namespace icosa::locomotion {
 
 struct OpenLoopExperiment {
   std::string model = "superball-openloop";
+  sim::TensegrityModel robot;  // the model, overrides applied
   std::size_t complexity = 5;
   double period_s = 4.0;
   double episode_s = 60.0;

@@ -44,5 +44,19 @@ TEST(OpenLoopExperiment, AnInterruptedRunResumesToTheIdenticalCurve) {
   std::filesystem::remove_all(root);
 }
 
+TEST(OpenLoopExperiment, ModelOverridesChangeTheRobotThatLearns) {
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("icosa_roll_overrides_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(file) << "kind: openloop_roll\nmodel: superball-openloop\n"
+                         "model_overrides: {muscles: {stiffness_n_m: 1000}, motor: "
+                         "{tension_limit_n: 500}}\n";
+  const OpenLoopExperiment e = load_openloop_experiment(file);
+  std::filesystem::remove(file);
+  EXPECT_DOUBLE_EQ(e.robot.muscles[7].stiffness_n_m, 1000.0);
+  EXPECT_DOUBLE_EQ(e.robot.motor.tension_limit_n, 500.0);
+  EXPECT_EQ(e.coevolution.agents, 24u);
+  EXPECT_DOUBLE_EQ(e.coevolution.gene_min, e.robot.motor.min_rest_length_m);
+}
+
 }  // namespace
 }  // namespace icosa::locomotion
