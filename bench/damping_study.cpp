@@ -59,8 +59,7 @@ int main(int argc, char** argv) {
     TensegrityModel model = base;
     for (auto& muscle : model.muscles) muscle.damping_n_s_m = factor * preset_damping;
     WorldSpec spec;
-    std::size_t face = 0;
-    while (model.hull_faces[face].muscle_edges != 3) ++face;
+    const std::size_t face = first_equilateral_face(model);
     spec.robots.push_back(
         RobotPlacement{model, Vec3{0.0, 0.0, 0.7}, face_down_orientation(model, face)});
     World world(spec);

@@ -42,8 +42,7 @@ std::vector<std::vector<coevolution::Genome>> random_teams(const sim::Tensegrity
 int run(const Options& options) {
   check_out_folder(options.out);
   sim::TensegrityModel model = sim::load_model_preset("superball-openloop");
-  std::size_t face = 0;
-  while (model.hull_faces[face].muscle_edges != 3) ++face;
+  const std::size_t face = sim::first_equilateral_face(model);
   const auto teams = random_teams(model, options.teams, 1);
   std::vector<std::vector<const coevolution::Genome*>> genomes;
   for (const auto& team : teams) {

@@ -125,11 +125,7 @@ int run_sim(SimOptions options) {
     if (options.world_file.empty() && !options.model_given) options.model = policy->model;
     // Without --face, the face the learner starts on: the first equilateral one.
     if (!options.face_given) {
-      const sim::TensegrityModel model = sim::load_model_by_name(options.model);
-      while (options.face + 1 < model.hull_faces.size() &&
-             model.hull_faces[options.face].muscle_edges != 3) {
-        ++options.face;
-      }
+      options.face = sim::first_equilateral_face(sim::load_model_by_name(options.model));
     }
   }
   sim::World world(world_from(options));

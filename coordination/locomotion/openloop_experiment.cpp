@@ -37,10 +37,8 @@ std::string read_text(const std::filesystem::path& file) {
 }
 
 sim::RobotPlacement placement_of(const sim::TensegrityModel& model) {
-  std::size_t face = 0;
-  while (face + 1 < model.hull_faces.size() && model.hull_faces[face].muscle_edges != 3) ++face;
   return sim::RobotPlacement{model, sim::Vec3{0.0, 0.0, 0.7},
-                             sim::face_down_orientation(model, face)};
+                             sim::face_down_orientation(model, sim::first_equilateral_face(model))};
 }
 
 std::string policy_yaml(const OpenLoopExperiment& e, const std::vector<coevolution::Genome>& team,

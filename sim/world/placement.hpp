@@ -12,6 +12,10 @@ namespace icosa::sim {
 // ends at equal height), a balance the symmetric dynamics never breaks.
 std::array<double, 4> face_down_orientation(const TensegrityModel& model, std::size_t face);
 
+// The first equilateral hull face (three muscle edges) of `model`, 0 when it has none: the
+// face robots start on in learning, tests and benchmarks.
+std::size_t first_equilateral_face(const TensegrityModel& model);
+
 // `q` followed by a turn of `yaw_rad` about the vertical.
 std::array<double, 4> with_yaw(const std::array<double, 4>& q, double yaw_rad);
 

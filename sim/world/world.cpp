@@ -236,7 +236,6 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
     const double normal_force = hunt_crossley_force(contact.stiffness_n_m, contact.dissipation_s_m,
                                                     surface.depth, approach);
     const double radius = model_.rods[rod].radius_m;
-    const SimTK::Vec3& touch = centre;
     // The anchor holds the point of the rod's axis that touched down. A shaft
     // contact moves along the axis as the rod rolls over a crest or an edge:
     // once the held point is a quarter of the radius from the contact, the
@@ -247,11 +246,11 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
       return ~pose.R() * (point - pose.p());
     };
     if (!anchor.active) {
-      station = station_of(touch);
+      station = station_of(centre);
     } else if (const SimTK::Vec3 held_before = pose * station;
-               (held_before - touch).norm() > 0.25 * radius) {
-      anchor.world = from_simtk(touch) - (from_simtk(held_before) - anchor.world);
-      station = station_of(touch);
+               (held_before - centre).norm() > 0.25 * radius) {
+      anchor.world = from_simtk(centre) - (from_simtk(held_before) - anchor.world);
+      station = station_of(centre);
     }
     const SimTK::Vec3 held = pose * station;
     const FrictionResult friction =
@@ -565,21 +564,24 @@ struct World::Impl {
       const std::size_t r = shard.robots[i];
       const TensegrityModel& model = spec.robots[r].model;
       std::vector<RodKinematics>& rods = kinematics[r];
-      rods.resize(model.rods.size());
+      if (rods.size() != model.rods.size()) {  // after reset(): the fixed dimensions, once
+        rods.resize(model.rods.size());
+        for (std::size_t k = 0; k < model.rods.size(); ++k) {
+          rods[k].half_length =
+              0.5 * distance(model.nodes[model.rods[k].node_a], model.nodes[model.rods[k].node_b]);
+          rods[k].radius = model.rods[k].radius_m;
+        }
+      }
       for (std::size_t k = 0; k < model.rods.size(); ++k) {
         const SimTK::MobilizedBody& body = shard.matter.getMobilizedBody(shard.bodies[i][k]);
         const SimTK::Transform& X = body.getBodyTransform(shard.state);
         const SimTK::SpatialVec& V = body.getBodyVelocity(shard.state);
-        const double half =
-            0.5 * distance(model.nodes[model.rods[k].node_a], model.nodes[model.rods[k].node_b]);
         RodKinematics& rod = rods[k];
-        rod.a = from_simtk(X * SimTK::Vec3(-half, 0, 0));
-        rod.b = from_simtk(X * SimTK::Vec3(half, 0, 0));
+        rod.a = from_simtk(X * SimTK::Vec3(-rod.half_length, 0, 0));
+        rod.b = from_simtk(X * SimTK::Vec3(rod.half_length, 0, 0));
         rod.centre = from_simtk(X.p());
         rod.velocity = from_simtk(V[1]);
         rod.angular_velocity = from_simtk(V[0]);
-        rod.half_length = half;
-        rod.radius = model.rods[k].radius_m;
       }
     }
   }

@@ -13,9 +13,7 @@ namespace {
 OpenLoopSetup openloop_setup(double episode_s, std::size_t batch) {
   OpenLoopSetup setup;
   sim::TensegrityModel model = sim::load_model_preset("superball-openloop");
-  std::size_t face = 0;
-  while (model.hull_faces[face].muscle_edges != 3) ++face;
-  const auto orientation = sim::face_down_orientation(model, face);
+  const auto orientation = sim::face_down_orientation(model, sim::first_equilateral_face(model));
   setup.robot = sim::RobotPlacement{std::move(model), sim::Vec3{0.0, 0.0, 0.7}, orientation};
   setup.episode_s = episode_s;
   setup.batch = batch;

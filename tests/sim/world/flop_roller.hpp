@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/geometry/vec3_math.hpp"
 #include "sim/world/episode.hpp"
 
 namespace icosa::sim::testing {
@@ -40,15 +41,6 @@ inline std::map<int, std::vector<Flop>> load_flop_table(const std::string& file)
     if ((flop.new_face >= 0 && flop.new_face != face) || moved) table[face].push_back(flop);
   }
   return table;
-}
-
-// v turned by unit quaternion q (w, x, y, z).
-inline Vec3 rotate(const std::array<double, 4>& q, const Vec3& v) {
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  const double tx = 2 * (y * v.z - z * v.y), ty = 2 * (z * v.x - x * v.z),
-               tz = 2 * (x * v.y - y * v.x);
-  return {v.x + w * tx + (y * tz - z * ty), v.y + w * ty + (z * tx - x * tz),
-          v.z + w * tz + (x * ty - y * tx)};
 }
 
 // Rolls toward +x by flops: on each face it pulls the muscle whose measured flop moves the

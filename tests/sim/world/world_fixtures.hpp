@@ -43,13 +43,7 @@ inline std::array<double, 4> compose(const std::array<double, 4>& a,
           a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
 }
 
-// The index of the model's first equilateral hull face.
-inline std::size_t first_equilateral_face(const TensegrityModel& model) {
-  for (std::size_t f = 0; f < model.hull_faces.size(); ++f) {
-    if (model.hull_faces[f].muscle_edges == 3) return f;
-  }
-  return 0;
-}
+using sim::first_equilateral_face;
 
 // One robot with its first equilateral face down, centre at height `z`.
 inline WorldSpec single_robot_world(TensegrityModel model, double z = 1.0, bool gravity = true) {

@@ -6,21 +6,11 @@
 #include <cstdio>
 #include <fstream>
 
-#include "sim/world/body_orientation.hpp"
+#include "sim/geometry/vec3_math.hpp"
 #include "sim/world/placement.hpp"
 #include "tests/sim/world/world_fixtures.hpp"
 
 using namespace icosa::sim;
-
-// v turned by the inverse of unit quaternion q (w, x, y, z).
-Vec3 unrotate(const std::array<double, 4>& q, const Vec3& v) {
-  const double w = q[0], x = -q[1], y = -q[2], z = -q[3];
-  // t = 2 (u x v), v' = v + w t + u x t
-  const double tx = 2 * (y * v.z - z * v.y), ty = 2 * (z * v.x - x * v.z),
-               tz = 2 * (x * v.y - y * v.x);
-  return {v.x + w * tx + (y * tz - z * ty), v.y + w * ty + (z * tx - x * tz),
-          v.z + w * tz + (x * ty - y * tx)};
-}
 
 int main(int argc, char** argv) {
   if (argc != 3) {
