@@ -22,6 +22,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# Open MPI (Debian): the learners' evaluation across ranks and machines
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API from C++; not the deprecated C++ bindings
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 add_subdirectory(idl)
 add_subdirectory(sim)

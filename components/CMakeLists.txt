@@ -9,6 +9,7 @@ add_library(icosa_components STATIC
   demo/demo_commander.cpp
   demo/demo_robot.cpp
   demo/flow_monitor.cpp
+  locomotion/openloop_locomotion.cpp
   rolling_world/rolling_world_component.cpp
   world/robot_ids.cpp
   world/sim_pacer.cpp
@@ -16,7 +17,7 @@ add_library(icosa_components STATIC
 add_library(icosa::components ALIAS icosa_components)
 target_link_libraries(icosa_components PUBLIC icosa::runtime icosa::sim_geometry icosa::sim_world
                                               icosa::sim_rolling icosa::coordination_domains
-                                              icosa::coordination_rolling
+                                              icosa::coordination_rolling icosa::locomotion
                                        PRIVATE nlohmann_json::nlohmann_json)
 icosa_strict(icosa_components)
 

@@ -6,6 +6,7 @@
 #include "components/demo/demo_commander.hpp"
 #include "components/demo/demo_robot.hpp"
 #include "components/demo/flow_monitor.hpp"
+#include "components/locomotion/openloop_locomotion.hpp"
 #include "components/rolling_world/rolling_world_component.hpp"
 #include "components/world/world_component.hpp"
 
@@ -19,6 +20,9 @@ void register_builtin_components(runtime::ComponentRegistry& registry) {
   registry.add<DemoCommander>("demo_commander", "periodic muscle commands for demo robots");
   registry.add<WorldComponent>(
       "world", "the Simbody world on DDS: clock, robot and muscle state; muscle commands");
+  registry.add<OpenLoopLocomotion>(
+      "openloop_locomotion",
+      "plays an open-loop rolling policy (icosa learn roll) on one robot: muscle commands");
   registry.add<FlowMonitor>("flow_monitor", "counts and reports samples on the robot topics");
   registry.add<RollingWorldComponent>(
       "rolling_world",

@@ -3,11 +3,13 @@ add_executable(icosa
   learn_command.cpp
   main.cpp
   node_command.cpp
+  policy_command.cpp
   ris_command.cpp
   run_command.cpp
   sim_command.cpp
   topic_commands.cpp)
 target_link_libraries(icosa PRIVATE icosa::components icosa::introspection icosa::sim_world CLI11::CLI11)
 target_link_libraries(icosa PRIVATE icosa::coordination_ris icosa::coordination_experiments)
-target_link_libraries(icosa PRIVATE icosa::coordination_builtin icosa::locomotion)
+target_link_libraries(icosa PRIVATE icosa::coordination_builtin icosa::locomotion
+  icosa::locomotion_mpi)
 icosa_strict(icosa)

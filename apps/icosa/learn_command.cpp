@@ -16,6 +16,7 @@
 #include "coordination/experiments/experiment_kind.hpp"
 #include "coordination/experiments/experiment_runner.hpp"
 #include "coordination/experiments/progress_line.hpp"
+#include "coordination/locomotion/mpi_team_runner.hpp"
 #include "coordination/locomotion/openloop_experiment.hpp"
 
 namespace icosa::cli {
@@ -87,12 +88,41 @@ struct RollOptions {
   std::string file;
   std::string out_dir;  // default: runs/<file stem>
   bool resume = false;
+  std::optional<unsigned> threads;
 };
 
+int learn_roll(const RollOptions& options, const locomotion::OpenLoopExperiment& experiment,
+               locomotion::TeamRunner* runner);
+
+// Under mpirun: rank 0 learns and coordinates, every other rank scores its share of each
+// batch. Each rank steps its robots on one thread unless --threads says otherwise (one
+// rank per core is MPI's way; one rank per machine wants --threads 0).
+int run_roll_under_mpi(const RollOptions& options, locomotion::OpenLoopExperiment experiment) {
+  experiment.threads = options.threads.value_or(1);
+  const locomotion::MpiSession mpi;
+  const locomotion::OpenLoopSetup setup = locomotion::openloop_setup_of(experiment);
+  if (mpi.rank() != 0) {
+    locomotion::OpenLoopEvaluator evaluator(setup);
+    locomotion::serve_teams(evaluator);
+    return kExitOk;
+  }
+  locomotion::MpiTeamRunner runner(mpi, setup);
+  fmt::print(stderr, "icosa: {} MPI ranks: rank 0 coordinates, {} score episodes\n", mpi.size(),
+             runner.workers() > 0 ? std::to_string(runner.workers()) : std::string("it also"));
+  return learn_roll(options, experiment, &runner);
+}
+
 int run_roll(const RollOptions& options) {
-  const locomotion::OpenLoopExperiment experiment =
-      locomotion::load_openloop_experiment(options.file);
+  locomotion::OpenLoopExperiment experiment = locomotion::load_openloop_experiment(options.file);
+  if (locomotion::launched_by_mpi()) return run_roll_under_mpi(options, std::move(experiment));
+  if (options.threads) experiment.threads = *options.threads;
+  return learn_roll(options, experiment, nullptr);
+}
+
+int learn_roll(const RollOptions& options, const locomotion::OpenLoopExperiment& experiment,
+               locomotion::TeamRunner* runner) {
   locomotion::RunOptions run;
+  run.runner = runner;
   run.out_dir = options.out_dir.empty()
                     ? std::filesystem::path("runs") / std::filesystem::path(options.file).stem()
                     : std::filesystem::path(options.out_dir);
@@ -171,12 +201,16 @@ void add_learn_command(CLI::App& app) {
   roll->footer(
       "The experiment file's keys: coordination/locomotion/openloop_experiment.hpp; "
       "example: config/experiments/openloop_roll.yaml. Ctrl-C stops after the "
-      "generation in progress; --resume continues to the identical curve.");
+      "generation in progress; --resume continues to the identical curve. Across ranks and "
+      "machines: mpirun -np N icosa learn roll FILE (rank 0 coordinates; the same curve).");
   roll->add_option("file", roll_options->file, "experiment YAML file (kind: openloop_roll)")
       ->required();
   roll->add_option("--out", roll_options->out_dir, "run folder (default: runs/<file stem>)");
   roll->add_flag("--resume", roll_options->resume,
                  "continue the run checkpointed in the run folder");
+  roll->add_option("--threads", roll_options->threads,
+                   "threads stepping the world, 0 = all cores (default: the file's; under "
+                   "mpirun 1 per rank)");
   roll->callback([roll_options] { run_subcommand([&] { return run_roll(*roll_options); }); });
 }
 

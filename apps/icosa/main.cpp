@@ -4,6 +4,7 @@
 #include "apps/icosa/cli_common.hpp"
 #include "apps/icosa/learn_command.hpp"
 #include "apps/icosa/node_command.hpp"
+#include "apps/icosa/policy_command.hpp"
 #include "apps/icosa/ris_command.hpp"
 #include "apps/icosa/run_command.hpp"
 #include "apps/icosa/sim_command.hpp"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   icosa::cli::add_sim_command(app);
   icosa::cli::add_ris_command(app);
   icosa::cli::add_learn_command(app);
+  icosa::cli::add_policy_command(app);
   icosa::cli::add_topic_commands(app);
   icosa::cli::add_node_commands(app);
   return icosa::cli::parse_and_run(app, argc, argv);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "apps/icosa/cli_common.hpp"
+#include "coordination/locomotion/openloop_player.hpp"
 #include "coordination/locomotion/openloop_policy.hpp"
 #include "sim/config/atomic_file.hpp"
 #include "sim/config/config_error.hpp"
@@ -36,9 +37,6 @@ struct SimOptions {
   bool model_given = false;
   bool face_given = false;
 };
-
-// Every robot's muscles follow the policy's signals, commanded every 0.1 s.
-constexpr double kPolicyControlPeriodS = 0.1;
 
 sim::WorldSpec world_from(const SimOptions& options) {
   sim::WorldSpec spec;
@@ -148,12 +146,11 @@ int run_sim(SimOptions options) {
       }
     }
   }
-  const auto play = [&] {
-    for (std::size_t r = 0; policy && r < world.robot_count(); ++r) {
-      std::vector<double> targets;
-      for (const auto& signal : policy->signals)
-        targets.push_back(signal.preferred_at(world.time_s()));
-      world.set_targets(r, targets);
+  std::optional<locomotion::OpenLoopPlayer> player;
+  if (policy) player.emplace(policy->signals, policy->control_period_s);
+  const auto play = [&](long instant) {
+    for (std::size_t r = 0; player && r < world.robot_count(); ++r) {
+      world.set_targets(r, player->targets_at(instant));
     }
   };
   std::vector<sim::Vec3> start_com;
@@ -191,13 +188,14 @@ int run_sim(SimOptions options) {
       std::max(1L, static_cast<long>(std::llround(options.csv_period_s / world.spec().step_s)));
   const auto progress_every = static_cast<long>(std::llround(1.0 / world.spec().step_s));
   const auto control_every =
-      std::max(1L, static_cast<long>(std::llround(kPolicyControlPeriodS / world.spec().step_s)));
-  play();
+      std::max(1L, static_cast<long>(std::llround((policy ? policy->control_period_s : 0.1) /
+                                                  world.spec().step_s)));
+  play(0);
   const auto start = std::chrono::steady_clock::now();
   record();
   for (long i = 1; i <= steps; ++i) {
     world.step();
-    if (i % control_every == 0) play();
+    if (i % control_every == 0) play(i / control_every);
     if (i % record_every == 0) record();
     if (i % progress_every == 0 || i == steps) {
       const double wall =

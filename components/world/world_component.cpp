@@ -43,6 +43,23 @@ void WorldComponent::on_configure(runtime::Parameters& params) {
       steps_for_rate(params.get_in_range("clock_rate_hz", 100.0, 0.1, 1000.0), step_s);
   pacer_ = SimPacer(step_s, params.get_in_range("real_time_factor", 1.0, 0.0, 1e6), kMaxBatchSimS);
   duration_s_ = params.get_in_range("duration_s", 0.0, 0.0, 1e9);
+  const auto lockstep = params.get<std::vector<std::uint32_t>>("lockstep_robot_ids", {});
+  const double lockstep_period_s = params.get_in_range("lockstep_period_s", 0.1, 1e-6, 1e6);
+  for (const std::uint32_t id : lockstep) {
+    if (!index_of_.count(id)) {
+      params.fields()
+          .child("lockstep_robot_ids")
+          .fail("robot_id " + std::to_string(id) + " is not one of this world's robot_ids");
+    }
+    lockstep_commanded_ns_[id] = -1;
+  }
+  if (!lockstep.empty()) {
+    lockstep_every_steps_ = std::max(1L, std::lround(lockstep_period_s / step_s));
+    if (std::abs(static_cast<double>(lockstep_every_steps_) * step_s - lockstep_period_s) >
+        1e-9 * lockstep_period_s) {
+      params.fields().child("lockstep_period_s").fail("must be a whole number of world steps");
+    }
+  }
 
   clock_out_ = create_publisher(runtime::topics::clock);
   state_out_ = create_publisher(runtime::topics::robot_state);
@@ -63,6 +80,12 @@ void WorldComponent::on_activate() {
 void WorldComponent::on_command(const msg::MuscleCommand& command) {
   const auto found = index_of_.find(command.robot_id());
   if (found == index_of_.end()) return;  // a robot of another world (or a real one)
+  if (const auto locked = lockstep_commanded_ns_.find(command.robot_id());
+      locked != lockstep_commanded_ns_.end()) {
+    const std::int64_t stamp = runtime::from_message_time(command.stamp()).count();
+    if (stamp <= locked->second) return;  // a resent duplicate (or stale)
+    locked->second = stamp;
+  }
   const auto& targets = command.target_rest_lengths_m();
   world_->set_targets(found->second, std::vector<double>(targets.begin(), targets.end()),
                       command.active_mask());
@@ -72,8 +95,33 @@ void WorldComponent::tick() {
   const double step_s = world_->spec().step_s;
   for (long due = pacer_.due_steps(); due > 0; --due) {
     if (duration_s_ > 0.0 && world_->time_s() >= duration_s_ - 0.5 * step_s) return;
+    if (!lockstep_ready()) return;
     step_and_publish();
   }
+}
+
+bool WorldComponent::lockstep_ready() {
+  if (lockstep_every_steps_ == 0 || steps_ % lockstep_every_steps_ != 0) return true;
+  const std::int64_t now_ns = runtime::from_seconds(world_->time_s()).count();
+  bool ready = true;
+  for (const auto& [id, stamp] : lockstep_commanded_ns_) ready = ready && stamp >= now_ns;
+  if (ready) {
+    waiting_ = false;
+    return true;
+  }
+  // Say where we are again for whoever joined late or lost a sample.
+  publish_clock();
+  publish_states();
+  const auto wall = std::chrono::steady_clock::now();
+  if (!waiting_) {
+    waiting_ = true;
+    waiting_since_ = wall;
+  } else if (!warned_ && wall - waiting_since_ > std::chrono::seconds(5)) {
+    warned_ = true;
+    log("lockstep: waited 5 s for the muscle_command of t = " + std::to_string(world_->time_s()) +
+        " s (is the robots' controller running?)");
+  }
+  return false;
 }
 
 void WorldComponent::step_and_publish() {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -24,6 +25,13 @@ sim::WorldSpec default_world_spec();
 // state_rate_hz 50, clock_rate_hz 100, real_time_factor 1 (0: as fast as
 // possible), duration_s 0 (0: no end; else stop stepping at that sim time).
 // It keeps pace on the wall clock, so host it with `clock: wall`.
+//
+// Lockstep (lockstep_robot_ids, lockstep_period_s 0.1): at every multiple of the period
+// the world stops until each listed robot has a muscle_command stamped at that instant (or
+// later), republishing the clock and robot states while it waits, and ignores a robot's
+// commands stamped at or before one already applied (resent duplicates). A controller that
+// commands on the clock then acts at exactly the steps a headless run uses, so the run on
+// DDS is the headless run, to the last digit.
 class WorldComponent final : public runtime::Component {
  public:
   using Component::Component;
@@ -40,6 +48,8 @@ class WorldComponent final : public runtime::Component {
   void publish_clock();
   void publish_states();
   void on_command(const msg::MuscleCommand& command);
+  // Lockstep: whether every listed robot has been commanded for the current step's instant.
+  bool lockstep_ready();
 
   std::unique_ptr<sim::World> world_;
   std::vector<std::uint32_t> robot_ids_;
@@ -48,6 +58,10 @@ class WorldComponent final : public runtime::Component {
   long clock_every_steps_ = 10;
   double duration_s_ = 0.0;
   long steps_ = 0;
+  std::map<std::uint32_t, std::int64_t> lockstep_commanded_ns_;  // per robot: latest stamp
+  long lockstep_every_steps_ = 0;                                // 0: no lockstep
+  std::chrono::steady_clock::time_point waiting_since_;
+  bool waiting_ = false, warned_ = false;
   SimPacer pacer_;
   runtime::Publisher<msg::Clock> clock_out_;
   runtime::Publisher<msg::RobotState> state_out_;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "coordination/coevolution/coevolution.hpp"
+#include "coordination/locomotion/team_runner.hpp"
 #include "sim/world/world.hpp"
 
 // Scores teams of open-loop signals (dissertation chapter 4) on the Simbody world: agent m's
@@ -28,36 +29,28 @@ struct OpenLoopSetup {
   std::size_t batch = 50;  // robots per world
 };
 
-struct TeamOutcome {
-  double score_m = 0.0;  // what the learner gets: distance_m, or 0 when infeasible
-  double distance_m = 0.0;
-  bool infeasible = false;
-};
-
-class OpenLoopEvaluator {
+// The local backend: the threads of this process.
+class OpenLoopEvaluator final : public TeamRunner {
  public:
   explicit OpenLoopEvaluator(OpenLoopSetup setup);
-  ~OpenLoopEvaluator();
+  ~OpenLoopEvaluator() override;
 
-  // One outcome per team, in order. genomes[t][m]: muscle m's preferred lengths in team t.
-  std::vector<TeamOutcome> run(const std::vector<std::vector<const coevolution::Genome*>>& genomes);
-  // The same as a coevolution::TeamEvaluator (scores only), counting infeasible episodes.
-  coevolution::TeamEvaluator as_team_evaluator();
+  const OpenLoopSetup& setup() const { return setup_; }
 
-  std::size_t episodes() const { return episodes_; }
-  std::size_t infeasible_episodes() const { return infeasible_; }
-  // Episodes since the last call (and how many of them were infeasible).
-  std::pair<std::size_t, std::size_t> take_counts();
+  // Scores teams as robots first_stream, first_stream + 1, ... of a batch (their noise
+  // streams, see sim::WorldSpec::noise_stream_offset), uncounted: what an MPI worker runs
+  // for its share of a batch. At most setup().batch teams.
+  std::vector<TeamOutcome> score_robots(const TeamGenomes& genomes, std::size_t first_stream);
+
+ protected:
+  // Batches of setup().batch teams, each batch's robots on streams 0, 1, ...
+  std::vector<TeamOutcome> score(const TeamGenomes& genomes) override;
 
  private:
-  std::vector<TeamOutcome> run_batch(
-      const std::vector<std::vector<const coevolution::Genome*>>& genomes, std::size_t first,
-      std::size_t count);
-  sim::World& world_for(std::size_t robots);
+  sim::World& world_for(std::size_t robots, std::size_t first_stream);
 
   OpenLoopSetup setup_;
-  std::vector<std::unique_ptr<sim::World>> worlds_;  // by robot count, built on demand
-  std::size_t episodes_ = 0, infeasible_ = 0, counted_episodes_ = 0, counted_infeasible_ = 0;
+  std::vector<std::unique_ptr<sim::World>> worlds_;  // by robot count and stream, on demand
 };
 
 }  // namespace icosa::locomotion

@@ -1,8 +1,10 @@
 #include "coordination/locomotion/openloop_experiment.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <type_traits>
 
@@ -36,16 +38,12 @@ std::string read_text(const std::filesystem::path& file) {
   return text.str();
 }
 
-sim::RobotPlacement placement_of(const sim::TensegrityModel& model) {
-  return sim::RobotPlacement{model, sim::Vec3{0.0, 0.0, 0.7},
-                             sim::face_down_orientation(model, sim::first_equilateral_face(model))};
-}
-
 std::string policy_yaml(const OpenLoopExperiment& e, const std::vector<coevolution::Genome>& team,
                         double score) {
   OpenLoopPolicy policy;
   policy.model = e.model;
   policy.period_s = e.period_s;
+  policy.control_period_s = e.control_period_s;
   policy.episode_score_m = score;
   for (const auto& genome : team) policy.signals.push_back(PeriodicSignal{e.period_s, genome, 0.0});
   return policy_text(policy);
@@ -68,6 +66,11 @@ void write_plot(const std::filesystem::path& dir) {
 }
 
 }  // namespace
+
+sim::RobotPlacement learning_placement(const sim::TensegrityModel& model) {
+  return sim::RobotPlacement{model, sim::Vec3{0.0, 0.0, 0.7},
+                             sim::face_down_orientation(model, sim::first_equilateral_face(model))};
+}
 
 OpenLoopExperiment load_openloop_experiment(const std::filesystem::path& file) {
   const config::YamlField root = config::YamlField::load_file(file);
@@ -114,6 +117,13 @@ OpenLoopExperiment load_openloop_experiment(const std::filesystem::path& file) {
   positive("episode_s", e.episode_s);
   positive("control_period_s", e.control_period_s);
   positive("step_s", e.step_s);
+  if (e.step_s > 0.0 && e.control_period_s > 0.0) {
+    const double steps = e.control_period_s / e.step_s;
+    if (std::abs(steps - std::round(steps)) > 1e-9 * steps) {
+      root.child("control_period_s")
+          .fail("control_period_s must be a whole number of steps (step_s)");
+    }
+  }
   if (e.complexity == 0) root.child("complexity").fail("complexity must be at least 1");
   if (e.episodes == 0) root.child("episodes").fail("episodes must be at least 1");
   if (e.actuation_noise_percent < 0.0 || e.actuation_noise_percent > 300.0) {
@@ -136,16 +146,9 @@ OpenLoopExperiment load_openloop_experiment(const std::filesystem::path& file) {
   return e;
 }
 
-RunReport run_openloop_experiment(const OpenLoopExperiment& e, const RunOptions& options) {
-  namespace fs = std::filesystem;
-  const fs::path checkpoint = options.out_dir / "checkpoint.json";
-  if (!options.resume && fs::exists(checkpoint)) {
-    throw config::ConfigError(checkpoint.string() +
-                              ": a run is already here; use --resume to continue it, or "
-                              "another --out");
-  }
+OpenLoopSetup openloop_setup_of(const OpenLoopExperiment& e) {
   OpenLoopSetup setup;
-  setup.robot = placement_of(e.robot);
+  setup.robot = learning_placement(e.robot);
   setup.period_s = e.period_s;
   setup.episode_s = e.episode_s;
   setup.control_period_s = e.control_period_s;
@@ -154,7 +157,20 @@ RunReport run_openloop_experiment(const OpenLoopExperiment& e, const RunOptions&
   setup.seed = e.coevolution.seed;
   setup.threads = e.threads;
   setup.batch = e.coevolution.teams_per_generation;
-  OpenLoopEvaluator evaluator(setup);
+  return setup;
+}
+
+RunReport run_openloop_experiment(const OpenLoopExperiment& e, const RunOptions& options) {
+  namespace fs = std::filesystem;
+  const fs::path checkpoint = options.out_dir / "checkpoint.json";
+  if (!options.resume && fs::exists(checkpoint)) {
+    throw config::ConfigError(checkpoint.string() +
+                              ": a run is already here; use --resume to continue it, or "
+                              "another --out");
+  }
+  std::unique_ptr<OpenLoopEvaluator> local;
+  if (!options.runner) local = std::make_unique<OpenLoopEvaluator>(openloop_setup_of(e));
+  TeamRunner& evaluator = options.runner ? *options.runner : *local;
 
   std::string curve = kCurveHeader;
   std::optional<coevolution::Coevolution> learner;

@@ -67,6 +67,7 @@ struct RunOptions {
   bool resume = false;  // continue the checkpoint in out_dir (else it must hold none)
   const std::atomic<bool>* stop = nullptr;  // checked between generations
   std::function<void(const GenerationLine&)> progress;
+  TeamRunner* runner = nullptr;  // where teams are scored (null: this process's threads)
 };
 
 struct RunReport {
@@ -75,6 +76,13 @@ struct RunReport {
   double best_m = 0.0;
   bool interrupted = false;
 };
+
+// Where every episode starts: centre 0.7 m above flat ground, on the model's first
+// equilateral face (config/worlds/roll_openloop.yaml is the same as a world file).
+sim::RobotPlacement learning_placement(const sim::TensegrityModel& model);
+
+// The evaluation the experiment asks for (every backend scores teams with it).
+OpenLoopSetup openloop_setup_of(const OpenLoopExperiment& experiment);
 
 RunReport run_openloop_experiment(const OpenLoopExperiment& experiment, const RunOptions& options);
 

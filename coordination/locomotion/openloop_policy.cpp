@@ -9,7 +9,7 @@ namespace icosa::locomotion {
 OpenLoopPolicy load_openloop_policy(const std::filesystem::path& file) {
   const config::YamlField root = config::YamlField::load_file(file);
   root.expect_map();
-  root.expect_keys({"kind", "model", "period_s", "episode_score_m", "signals"});
+  root.expect_keys({"kind", "model", "period_s", "control_period_s", "episode_score_m", "signals"});
   const config::YamlField kind = root.child("kind");
   if (!kind.defined() || kind.as<std::string>() != "openloop") kind.fail("kind must be openloop");
   OpenLoopPolicy policy;
@@ -20,6 +20,10 @@ OpenLoopPolicy load_openloop_policy(const std::filesystem::path& file) {
   if (!period.defined()) period.fail("period_s is required");
   policy.period_s = period.as<double>();
   if (!(policy.period_s > 0.0)) period.fail("period_s must be positive");
+  if (const auto control = root.child("control_period_s"); control.defined()) {
+    policy.control_period_s = control.as<double>();
+    if (!(policy.control_period_s > 0.0)) control.fail("control_period_s must be positive");
+  }
   if (const auto score = root.child("episode_score_m"); score.defined()) {
     policy.episode_score_m = score.as<double>();
   }
@@ -41,6 +45,7 @@ std::string policy_text(const OpenLoopPolicy& policy) {
   out << "# An open-loop rolling policy (docs/locomotion.md): one periodic signal per muscle,\n"
          "# the preferred rest length of each of its sub-intervals, in metres.\n"
       << "kind: openloop\nmodel: " << policy.model << "\nperiod_s: " << policy.period_s
+      << "\ncontrol_period_s: " << policy.control_period_s
       << "\nepisode_score_m: " << policy.episode_score_m << "\nsignals:\n";
   for (const PeriodicSignal& signal : policy.signals) {
     out << "  - [";

@@ -10,6 +10,7 @@
 //   kind: openloop
 //   model: superball-openloop          the model it was learned on (preset or file)
 //   period_s: 4
+//   control_period_s: 0.1              optional (0.1): targets change every control period
 //   episode_score_m: 31.2              optional: what it scored while learning
 //   signals:                           one per muscle, in the model's muscle order:
 //     - [0.92, 0.78, 0.94, 0.84, 0.92] its preferred rest length per sub-interval, metres
@@ -18,6 +19,7 @@ namespace icosa::locomotion {
 struct OpenLoopPolicy {
   std::string model;
   double period_s = 4.0;
+  double control_period_s = 0.1;
   double episode_score_m = 0.0;
   std::vector<PeriodicSignal> signals;  // one per muscle
 };

@@ -521,7 +521,7 @@ struct World::Impl {
     impulses.clear();
     step_count = 0;
     for (std::size_t r = 0; r < runtimes.size(); ++r) {
-      rngs[r].seed(spec.seed * 1000003u + r);
+      rngs[r].seed(spec.seed * 1000003u + spec.noise_stream_offset + r);
       const TensegrityModel& model = spec.robots[r].model;
       RobotRuntime& runtime = runtimes[r];
       runtime.rest_lengths_m.clear();

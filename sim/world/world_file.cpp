@@ -1,5 +1,7 @@
 #include "sim/world/world_file.hpp"
 
+#include "sim/world/placement.hpp"
+
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -156,7 +158,7 @@ WorldSpec parse_world(const config::YamlField& root) {
   robots.expect_sequence();
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const config::YamlField entry = robots.item(i);
-    entry.expect_keys({"model", "position_m", "yaw_deg", "model_overrides"});
+    entry.expect_keys({"model", "position_m", "face", "yaw_deg", "model_overrides"});
     RobotPlacement placement;
     const config::YamlField model = entry.child("model");
     try {
@@ -172,7 +174,25 @@ WorldSpec parse_world(const config::YamlField& root) {
       if (xyz.size() != 3) position.fail("expected [x, y, z]");
       placement.position_m = {xyz[0], xyz[1], xyz[2]};
     }
-    if (const auto yaw = entry.child("yaw_deg"); yaw.defined()) {
+    // face: the hull face turned down (an index, or `equilateral` for the first equilateral
+    // face, where learners start); without it the model frame as given.
+    if (const auto face = entry.child("face"); face.defined()) {
+      const std::size_t count = placement.model.hull_faces.size();
+      std::size_t index = 0;
+      if (face.as<std::string>() == "equilateral") {
+        index = first_equilateral_face(placement.model);
+      } else {
+        const auto number = face.as<std::int64_t>();
+        if (number < 0 || static_cast<std::size_t>(number) >= count) {
+          face.fail("face must be equilateral or 0-" + std::to_string(count - 1));
+        }
+        index = static_cast<std::size_t>(number);
+      }
+      placement.orientation = face_down_orientation(placement.model, index);
+      if (const auto yaw = entry.child("yaw_deg"); yaw.defined()) {
+        placement.orientation = with_yaw(placement.orientation, yaw.as<double>() * M_PI / 180.0);
+      }
+    } else if (const auto yaw = entry.child("yaw_deg"); yaw.defined()) {
       const double half = yaw.as<double>() * M_PI / 360.0;
       placement.orientation = {std::cos(half), 0.0, 0.0, std::sin(half)};
     }

@@ -33,6 +33,10 @@ struct WorldSpec {
   // Motor speed factor (1: the model's speed).
   double motor_speed_factor = 1.0;
   std::uint64_t seed = 1;
+  // Robot r draws its noise from stream noise_stream_offset + r of the seed, so that a
+  // learner that splits one batch of episodes over processes (MPI ranks) gives each
+  // episode the noise it would get in the whole batch.
+  std::size_t noise_stream_offset = 0;
   // Threads stepping the world (0: all cores). Robots are split into that many
   // Simbody systems stepped in parallel; robot-robot contact is found between
   // steps from all of them, so the results do not depend on the count.

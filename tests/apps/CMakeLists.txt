@@ -22,3 +22,6 @@ icosa_add_cli_test(test_cli_learn SOURCES test_cli_learn.cpp)
 icosa_add_cli_test(test_cli_roll SOURCES test_cli_roll.cpp)
 icosa_add_cli_test(test_cli_ris SOURCES test_cli_ris.cpp)
 icosa_add_cli_test(test_cli_coordination_mission SOURCES test_cli_coordination_mission.cpp)
+# `mpirun -np N icosa learn roll`: the same curve as local threads.
+icosa_add_cli_test(test_cli_roll_mpi SOURCES test_cli_roll_mpi.cpp)
+target_compile_definitions(test_cli_roll_mpi PRIVATE ICOSA_MPIEXEC="${MPIEXEC_EXECUTABLE}")

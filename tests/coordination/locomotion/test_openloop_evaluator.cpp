@@ -62,6 +62,25 @@ TEST(OpenLoopEvaluator, BatchedTeamsScoreExactlyAsEachAlone) {
   EXPECT_EQ(together.episodes(), 4u);
 }
 
+TEST(OpenLoopEvaluator, AShareOfABatchOnItsNoiseStreamsScoresAsInTheWholeBatch) {
+  // What an MPI worker does: teams 2-3 of a batch of 4, as robots 2-3 of that batch.
+  const auto teams = random_teams(4, 11);
+  OpenLoopSetup setup = openloop_setup(3.0, 4);
+  setup.actuation_noise_percent = 30.0;
+  OpenLoopEvaluator whole(setup), share(setup);
+  const auto all = whole.run(pointers(teams));
+  auto tail = pointers(teams);
+  tail.erase(tail.begin(), tail.begin() + 2);
+  const auto part = share.score_robots(tail, 2);
+  ASSERT_EQ(part.size(), 2u);
+  EXPECT_EQ(part[0].distance_m, all[2].distance_m);
+  EXPECT_EQ(part[1].distance_m, all[3].distance_m);
+  // On the wrong streams the noise differs, and so does the motion.
+  const auto wrong = share.score_robots(tail, 0);
+  EXPECT_NE(wrong[0].distance_m, all[2].distance_m);
+  EXPECT_EQ(share.episodes(), 0u) << "shares are counted by whoever asked for them";
+}
+
 TEST(OpenLoopEvaluator, ASignalOutsideTheMotorsRangeIsRejected) {
   auto teams = random_teams(1, 1);
   teams[0][3][2] = 1.3;

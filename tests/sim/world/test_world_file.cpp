@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "sim/world/placement.hpp"
 #include "sim/world/world_file.hpp"
 
 namespace icosa::sim {
@@ -30,6 +31,27 @@ TEST(WorldFile, ActuationNoiseGoesUpTo300Percent) {
       EXPECT_EQ(message.rfind("w.yaml:2:", 0), 0u) << message;
       EXPECT_NE(message.find("'actuation_noise_percent'"), std::string::npos) << message;
       EXPECT_NE(message.find("must lie in [0, 300]"), std::string::npos) << message;
+    }
+  }
+}
+
+TEST(WorldFile, FaceTurnsAHullFaceDownAndYawTurnsAfterIt) {
+  const WorldSpec spec = parse(
+      "robots:\n  - {model: superball-openloop, face: equilateral}\n"
+      "  - {model: superball-openloop, face: 3, yaw_deg: 90}\n  - {model: superball}\n");
+  const TensegrityModel& model = spec.robots[0].model;
+  EXPECT_EQ(spec.robots[0].orientation,
+            face_down_orientation(model, first_equilateral_face(model)));
+  EXPECT_EQ(spec.robots[1].orientation, with_yaw(face_down_orientation(model, 3), M_PI / 2));
+  EXPECT_EQ(spec.robots[2].orientation, (std::array<double, 4>{1.0, 0.0, 0.0, 0.0}))
+      << "no face: the model frame as given";
+  for (const char* bad : {"20", "-1", "top"}) {
+    try {
+      parse(std::string("robots:\n  - {face: ") + bad + "}\n");
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const config::ConfigError& error) {
+      EXPECT_NE(std::string(error.what()).find("robots[0].face'"), std::string::npos)
+          << error.what();
     }
   }
 }

@@ -1,0 +1,220 @@
+#include "apps/icosa/policy_command.hpp"
+
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "apps/icosa/cli_common.hpp"
+#include "coordination/experiments/gnuplot_plot.hpp"
+#include "coordination/locomotion/openloop_experiment.hpp"
+#include "coordination/locomotion/openloop_policy.hpp"
+#include "coordination/locomotion/policy_analysis.hpp"
+#include "sim/config/atomic_file.hpp"
+#include "sim/config/config_error.hpp"
+#include "sim/world/world_file.hpp"
+
+namespace icosa::cli {
+namespace {
+
+struct AnalyzeOptions {
+  std::string policy;
+  std::string world_file;  // one robot; default: the policy's model where learning starts
+  std::string out_dir;     // default: runs/analysis/<policy stem>
+  double time_s = 60.0;
+  double sample_period_s = 0.05;
+  std::size_t runs = 10;
+};
+
+sim::WorldSpec world_for(const AnalyzeOptions& options, const locomotion::OpenLoopPolicy& policy) {
+  if (!options.world_file.empty()) {
+    sim::WorldSpec spec = sim::load_world(options.world_file);
+    if (spec.robots.size() != 1) {
+      throw config::ConfigError(options.world_file +
+                                ": the analysis plays one robot; the file has " +
+                                std::to_string(spec.robots.size()));
+    }
+    return spec;
+  }
+  sim::WorldSpec spec;
+  spec.robots.push_back(locomotion::learning_placement(sim::load_model_by_name(policy.model)));
+  return spec;
+}
+
+std::string muscles_csv(const locomotion::PolicyAnalysis& a,
+                        const std::vector<locomotion::TeamOutcome>& disabled) {
+  std::ostringstream csv;
+  csv.precision(8);
+  csv << "muscle,signal_min_m,signal_max_m,signal_mean_m,mean_rest_length_m,mean_length_m,"
+         "mean_tension_n,max_tension_n,mean_motor_power_w,disabled_distance_m,disabled_"
+         "infeasible\n";
+  for (std::size_t m = 0; m < a.muscles.size(); ++m) {
+    const auto& p = a.muscles[m];
+    csv << m << ',' << p.signal_min_m << ',' << p.signal_max_m << ',' << p.signal_mean_m << ','
+        << p.mean_rest_length_m << ',' << p.mean_length_m << ',' << p.mean_tension_n << ','
+        << p.max_tension_n << ',' << p.mean_motor_power_w << ',' << disabled[m].distance_m << ','
+        << (disabled[m].infeasible ? 1 : 0) << '\n';
+  }
+  return csv.str();
+}
+
+std::string timeline_csv(const locomotion::PolicyAnalysis& a) {
+  std::ostringstream csv;
+  csv.precision(8);
+  csv << "time_s,mean_rest_length_m,mean_length_m,mean_tension_n,max_tension_n,kinetic_j,"
+         "elastic_j,motor_power_w,speed_m_s\n";
+  for (const auto& s : a.timeline) {
+    csv << s.time_s << ',' << s.mean_rest_length_m << ',' << s.mean_length_m << ','
+        << s.mean_tension_n << ',' << s.max_tension_n << ',' << s.kinetic_j << ',' << s.elastic_j
+        << ',' << s.motor_power_w << ',' << s.speed_m_s << '\n';
+  }
+  return csv.str();
+}
+
+std::string robustness_csv(const std::vector<locomotion::RobustnessResult>& results) {
+  std::ostringstream csv;
+  csv.precision(8);
+  csv << "condition,noise_percent,incline_grade,runs,mean_m,min_m,max_m,infeasible_runs,"
+         "flat_same_turn_m\n";
+  for (const auto& r : results) {
+    std::size_t infeasible = 0;
+    for (const auto& o : r.runs) infeasible += o.infeasible ? 1 : 0;
+    csv << r.condition.name << ',' << r.condition.noise_percent << ',' << r.condition.incline_grade
+        << ',' << r.runs.size() << ',' << r.mean_m << ',' << r.min_m << ',' << r.max_m << ','
+        << infeasible << ',' << r.flat_same_turn_m << '\n';
+  }
+  return csv.str();
+}
+
+// Figures 4.6/4.7a (signal ranges, rest against actual lengths), 4.7b-e (tension, energy,
+// power over time) and 4.9 (a muscle disabled), as one editable gnuplot script.
+const char* kPlotScript = R"(set terminal pngcairo size 1000,700
+set datafile separator ','
+set key top left
+set output 'muscles.png'
+set multiplot layout 2,1
+set title 'signal range (bars), mean signal, mean rest and mean actual length per muscle'
+set xlabel 'muscle'
+set ylabel 'length (m)'
+set xrange [-1:24]
+plot 'muscles.csv' using 1:4:2:3 skip 1 with yerrorbars title 'signal min-mean-max', \
+     '' using 1:5 skip 1 with points pt 7 title 'mean rest length', \
+     '' using 1:6 skip 1 with points pt 5 title 'mean actual length'
+set title 'distance with one muscle disabled (Figure 4.9)'
+set ylabel 'distance in the episode (m)'
+set style fill solid 0.6
+set boxwidth 0.7
+plot 'muscles.csv' using 1:10 skip 1 with boxes title 'muscle disabled'
+unset multiplot
+set output 'timeline.png'
+set xrange [*:*]
+set multiplot layout 3,1
+set xlabel 'time (s)'
+set title 'tension (Figure 4.7b)'
+set ylabel 'N'
+plot 'timeline.csv' using 1:4 skip 1 with lines title 'mean', '' using 1:5 skip 1 with lines title 'max'
+set title 'energy (Figures 4.7c-d)'
+set ylabel 'J'
+plot 'timeline.csv' using 1:6 skip 1 with lines title 'kinetic', '' using 1:7 skip 1 with lines title 'elastic'
+set title 'motor power, all motors (Figure 4.7e)'
+set ylabel 'W'
+plot 'timeline.csv' using 1:8 skip 1 with lines title 'reeling in against tension'
+unset multiplot
+)";
+
+int analyze(const AnalyzeOptions& options) {
+  const locomotion::OpenLoopPolicy policy = locomotion::load_openloop_policy(options.policy);
+  const sim::WorldSpec world = world_for(options, policy);
+  const std::filesystem::path out = options.out_dir.empty()
+                                        ? std::filesystem::path("runs") / "analysis" /
+                                              std::filesystem::path(options.policy).stem()
+                                        : std::filesystem::path(options.out_dir);
+  std::filesystem::create_directories(out);
+  const auto stage = [](const std::string& what) { fmt::print(stderr, "analyze: {}\n", what); };
+  try {
+    stage(fmt::format("one {:.0f} s episode, sampled every {} s", options.time_s,
+                      options.sample_period_s));
+    const auto analysis =
+        locomotion::analyse_policy(world, policy, options.time_s, options.sample_period_s);
+    stage(fmt::format("{} episodes, one muscle disabled in each", policy.signals.size()));
+    const auto disabled = locomotion::disabled_muscle_outcomes(world, policy, options.time_s);
+    stage(fmt::format("robustness: noise 10 % and 30 % ({} draws each), 5 % incline up and down",
+                      options.runs));
+    const auto robust = locomotion::robustness(world, policy, options.time_s,
+                                               locomotion::standard_conditions(options.runs));
+    config::write_file_atomically(out / "muscles.csv", muscles_csv(analysis, disabled));
+    config::write_file_atomically(out / "timeline.csv", timeline_csv(analysis));
+    config::write_file_atomically(out / "robustness.csv", robustness_csv(robust));
+    nlohmann::ordered_json summary;
+    summary["policy_file"] = options.policy;
+    summary["time_s"] = options.time_s;
+    summary["distance_m"] = analysis.outcome.distance_m;
+    summary["infeasible"] = analysis.outcome.infeasible;
+    double mean_tension = 0.0, max_tension = 0.0, mean_power = 0.0;
+    for (const auto& s : analysis.timeline) {
+      mean_tension += s.mean_tension_n / static_cast<double>(analysis.timeline.size());
+      max_tension = std::max(max_tension, s.max_tension_n);
+    }
+    for (const auto& m : analysis.muscles) {
+      mean_power += m.mean_motor_power_w / static_cast<double>(analysis.muscles.size());
+    }
+    summary["mean_tension_n"] = mean_tension;
+    summary["max_tension_n"] = max_tension;
+    summary["mean_motor_power_per_muscle_w"] = mean_power;
+    for (const auto& r : robust) summary["robustness"][r.condition.name] = r.mean_m;
+    config::write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+    config::write_file_atomically(out / "analysis.gp", kPlotScript);
+    if (const auto gnuplot = coordination::find_gnuplot()) {
+      coordination::PlotFiles files{out / "muscles.csv", out / "analysis.gp", out / "muscles.png"};
+      if (const std::string error = coordination::run_gnuplot(*gnuplot, files); !error.empty()) {
+        fmt::print(stderr, "analyze: gnuplot: {}\n", error);
+      }
+    }
+    fmt::print(
+        "distance {:.3f} m in {:.0f} s{}; mean tension {:.1f} N, max {:.1f} N; motor power "
+        "{:.2f} W per muscle; results in {}\n",
+        analysis.outcome.distance_m, options.time_s,
+        analysis.outcome.infeasible ? " (infeasible)" : "", mean_tension, max_tension, mean_power,
+        out.string());
+  } catch (const std::invalid_argument& error) {
+    throw config::ConfigError(options.policy + ": " + error.what());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_policy_command(CLI::App& app) {
+  CLI::App* policy = app.add_subcommand("policy", "Inspect learned policies");
+  policy->require_subcommand(1);
+  auto options = std::make_shared<AnalyzeOptions>();
+  CLI::App* analyze_command = policy->add_subcommand(
+      "analyze",
+      "Play an open-loop policy and report what it does (dissertation 4.4-4.5): per-muscle "
+      "signal ranges, rest against actual lengths, tensions, energy and motor power over time, "
+      "the distance with each muscle disabled (Figure 4.9), and robustness to 10 %/30 % "
+      "actuation noise and a 5 % incline");
+  analyze_command->footer(
+      "Writes muscles.csv, timeline.csv, robustness.csv, summary.json and analysis.gp "
+      "(muscles.png, timeline.png with gnuplot). Example: icosa policy analyze "
+      "config/policies/openloop_roll.yaml");
+  analyze_command->add_option("file", options->policy, "policy file (kind: openloop)")->required();
+  analyze_command->add_option("--world", options->world_file,
+                              "world file with one robot (default: the policy's model, started "
+                              "as in learning)");
+  analyze_command->add_option("--out", options->out_dir,
+                              "output folder (default: runs/analysis/<policy stem>)");
+  analyze_command->add_option("--time", options->time_s, "episode length, s (default 60)")
+      ->check(positive());
+  analyze_command
+      ->add_option("--sample-period", options->sample_period_s,
+                   "timeline sample period, s (default 0.05)")
+      ->check(positive());
+  analyze_command->add_option("--runs", options->runs, "noise draws per noise level (default 10)")
+      ->check(CLI::PositiveNumber);
+  analyze_command->callback([options] { run_subcommand([&] { return analyze(*options); }); });
+}
+
+}  // namespace icosa::cli

@@ -1,0 +1,22 @@
+# A SUPERball rolls with the shipped open-loop policy (dissertation chapter 4) over DDS:
+# the world steps in lockstep with the locomotion component's commands, so the robot rolls
+# exactly as `icosa sim --policy config/policies/openloop_roll.yaml
+# --world config/worlds/roll_openloop.yaml --time 60` has it roll headless.
+#   build/apps/icosa/icosa run config/missions/roll_openloop.yaml --duration 60
+clock: wall
+components:
+  - type: world
+    name: world
+    params:
+      world_file: config/worlds/roll_openloop.yaml
+      robot_ids: [0]
+      real_time_factor: 0     # as fast as the lockstep allows
+      duration_s: 60
+      lockstep_robot_ids: [0]
+      lockstep_period_s: 0.1  # the policy's control period
+  - type: openloop_locomotion
+    name: roller
+    params:
+      policy_file: config/policies/openloop_roll.yaml
+      robot_id: 0
+      summary_file: runs/roll_openloop/summary.json

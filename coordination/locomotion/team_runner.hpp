@@ -1,0 +1,44 @@
+#pragma once
+
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include "coordination/coevolution/coevolution.hpp"
+
+// Where a learner's teams are scored: the threads of this process (OpenLoopEvaluator) or
+// MPI ranks (MpiTeamRunner). Every backend gives each team the identical outcome, so the
+// same seed gives the same learning curve on any of them.
+namespace icosa::locomotion {
+
+// genomes[t][m]: agent (muscle) m's genome in team t.
+using TeamGenomes = std::vector<std::vector<const coevolution::Genome*>>;
+
+struct TeamOutcome {
+  double score_m = 0.0;  // what the learner gets: distance_m, or 0 when infeasible
+  double distance_m = 0.0;
+  bool infeasible = false;
+};
+
+class TeamRunner {
+ public:
+  virtual ~TeamRunner() = default;
+
+  // One outcome per team, in order; counted.
+  std::vector<TeamOutcome> run(const TeamGenomes& genomes);
+  // The same as a coevolution::TeamEvaluator (scores only).
+  coevolution::TeamEvaluator as_team_evaluator();
+
+  std::size_t episodes() const { return episodes_; }
+  std::size_t infeasible_episodes() const { return infeasible_; }
+  // Episodes since the last call (and how many of them were infeasible).
+  std::pair<std::size_t, std::size_t> take_counts();
+
+ protected:
+  virtual std::vector<TeamOutcome> score(const TeamGenomes& genomes) = 0;
+
+ private:
+  std::size_t episodes_ = 0, infeasible_ = 0, counted_episodes_ = 0, counted_infeasible_ = 0;
+};
+
+}  // namespace icosa::locomotion

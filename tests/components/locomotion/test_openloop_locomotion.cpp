@@ -1,0 +1,131 @@
+// The open-loop locomotion component plays a policy on the world component over real Fast
+// DDS; with the world in lockstep the robot rolls exactly as the headless playback has it.
+#include "components/locomotion/openloop_locomotion.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "components/runtime/container.hpp"
+#include "components/world/world_component.hpp"
+#include "coordination/locomotion/openloop_playback.hpp"
+#include "coordination/locomotion/openloop_policy.hpp"
+#include "sim/world/world.hpp"
+#include "sim/world/world_file.hpp"
+#include "tests/components/container_fixture.hpp"
+#include "tests/support/test_support.hpp"
+
+namespace icosa::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Files {
+  fs::path dir, policy, world, summary;
+};
+
+Files write_files(const std::string& name) {
+  Files f;
+  f.dir = fs::temp_directory_path() / ("icosa_openloop_locomotion_" + name);
+  fs::remove_all(f.dir);
+  fs::create_directories(f.dir);
+  locomotion::OpenLoopPolicy policy;
+  policy.model = "superball-openloop";
+  policy.period_s = 2.0;
+  for (std::size_t m = 0; m < 24; ++m) {
+    const double a = 0.72 + 0.017 * static_cast<double>(m % 9);
+    const double b = 1.08 - 0.013 * static_cast<double>(m % 4);
+    policy.signals.push_back(locomotion::PeriodicSignal{2.0, {a, b, 0.95, a, b}, 0.0});
+  }
+  f.policy = f.dir / "policy.yaml";
+  std::ofstream(f.policy) << locomotion::policy_text(policy);
+  f.world = f.dir / "world.yaml";
+  std::ofstream(f.world) << "robots:\n  - {model: superball-openloop, position_m: [0, 0, 0.7], "
+                            "face: equilateral}\n";
+  f.summary = f.dir / "summary.json";
+  return f;
+}
+
+std::string mission(const Files& f, double duration_s, bool with_roller) {
+  std::string yaml =
+      "clock: wall\ncomponents:\n  - type: world\n    params: {world_file: " + f.world.string() +
+      ", robot_ids: [3], real_time_factor: 0, duration_s: " + std::to_string(duration_s) +
+      ", lockstep_robot_ids: [3]}\n";
+  if (with_roller) {
+    yaml += "  - type: openloop_locomotion\n    params: {policy_file: " + f.policy.string() +
+            ", robot_id: 3, summary_file: " + f.summary.string() + "}\n";
+  }
+  return yaml;
+}
+
+TEST(OpenLoopLocomotion, InLockstepTheRunOverDdsIsTheHeadlessRun) {
+  const Files f = write_files("lockstep");
+  constexpr double kDuration = 4.0;
+  runtime::Container container(container_config(mission(f, kDuration, true)), builtin_registry());
+  container.configure();
+  container.activate();
+  const auto& roller =
+      static_cast<const components::OpenLoopLocomotion&>(*container.components()[1]);
+  ASSERT_TRUE(wait_until([&] { return roller.last_state_time_s() >= kDuration - 1e-9; },
+                         std::chrono::seconds(120)))
+      << "the robot's state reached " << roller.last_state_time_s() << " s";
+  container.shutdown();
+
+  std::ifstream in(f.summary);
+  const auto summary = nlohmann::json::parse(in);
+  EXPECT_EQ(summary.at("robot_id"), 3);
+  EXPECT_EQ(summary.at("start_time_s").get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(summary.at("end_time_s").get<double>(), kDuration);
+  EXPECT_GE(summary.at("commands").get<long>(), 40) << "one per 0.1 s (and any resent)";
+
+  sim::World headless(sim::load_world(f.world));
+  const auto policy = locomotion::load_openloop_policy(f.policy);
+  const auto played = locomotion::play_open_loop(
+      headless, {locomotion::OpenLoopPlayer(policy.signals, policy.control_period_s)},
+      locomotion::steps_of(headless, kDuration));
+  const double over_dds = summary.at("distance_m").get<double>();
+  EXPECT_EQ(over_dds, played[0].distance_m) << "to the last digit";
+  EXPECT_GT(played[0].distance_m, 0.01) << "the robot must move for this test to mean much";
+  fs::remove_all(f.dir);
+}
+
+TEST(OpenLoopLocomotion, ALockstepWorldWaitsForItsController) {
+  const Files f = write_files("waits");
+  runtime::Container container(container_config(mission(f, 2.0, false)), builtin_registry());
+  container.configure();
+  container.activate();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto& world = static_cast<const components::WorldComponent&>(*container.components()[0]);
+  EXPECT_EQ(world.sim_time_s(), 0.0) << "no command for t = 0 yet";
+  container.shutdown();
+  fs::remove_all(f.dir);
+}
+
+TEST(OpenLoopLocomotion, BadParametersNameTheirField) {
+  const Files f = write_files("errors");
+  const std::string no_policy = "clock: wall\ncomponents:\n  - type: openloop_locomotion\n";
+  runtime::Container a(container_config(no_policy), builtin_registry());
+  try {
+    a.configure();
+    ADD_FAILURE() << "configured without a policy";
+  } catch (const config::ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("policy_file"), std::string::npos) << error.what();
+  }
+  const std::string stranger =
+      "clock: wall\ncomponents:\n  - type: world\n    params: {robot_ids: [3], "
+      "lockstep_robot_ids: [4]}\n";
+  runtime::Container b(container_config(stranger), builtin_registry());
+  try {
+    b.configure();
+    ADD_FAILURE() << "locked to a robot the world does not have";
+  } catch (const config::ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("lockstep_robot_ids"), std::string::npos)
+        << error.what();
+  }
+  fs::remove_all(f.dir);
+}
+
+}  // namespace
+}  // namespace icosa::testing
