@@ -49,4 +49,7 @@ icosa_strict(bench_damping_study)
 add_executable(bench_learning_speed learning_speed.cpp)
 target_link_libraries(bench_learning_speed PRIVATE icosa::locomotion icosa_bench_support
                                                    CLI11::CLI11 fmt::fmt)
+target_compile_definitions(bench_learning_speed PRIVATE ICOSA_CLI="$<TARGET_FILE:icosa>"
+                                                     ICOSA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+add_dependencies(bench_learning_speed icosa)
 icosa_strict(bench_learning_speed)

@@ -13,7 +13,8 @@ add_library(icosa_components STATIC
   rolling_world/rolling_world_component.cpp
   world/robot_ids.cpp
   world/sim_pacer.cpp
-  world/world_component.cpp)
+  world/world_component.cpp
+  world/world_stepper.cpp)
 add_library(icosa::components ALIAS icosa_components)
 target_link_libraries(icosa_components PUBLIC icosa::runtime icosa::sim_geometry icosa::sim_world
                                               icosa::sim_rolling icosa::coordination_domains

@@ -95,10 +95,7 @@ sim::rolling::RollingWorldSpec read_rolling_world_spec(runtime::Parameters& para
 RollingWorldComponent::~RollingWorldComponent() = default;
 
 void RollingWorldComponent::on_configure(runtime::Parameters& params) {
-  if (clock().is_sim()) {
-    throw config::ConfigError("component '" + name() +
-                              "' drives the simulation; host it in a container with clock: wall");
-  }
+  require_wall_clock(clock(), name());
   world_ = std::make_unique<sim::rolling::RollingWorld>(read_rolling_world_spec(params));
   robot_ids_ = read_robot_ids(params, world_->size());
   index_of_ = index_robot_ids(robot_ids_);
@@ -112,13 +109,9 @@ void RollingWorldComponent::on_configure(runtime::Parameters& params) {
   for (std::size_t i = 0; i < world_->size(); ++i) world_->stop(i, !roll_when_idle_);
 
   const double step_s = world_->spec().step_s;
-  state_every_steps_ =
-      steps_for_rate(params.get_in_range("state_rate_hz", 10.0, 1e-3, 1e4), step_s);
-  clock_every_steps_ =
-      steps_for_rate(params.get_in_range("clock_rate_hz", 10.0, 1e-3, 1e4), step_s);
-  pacer_ = SimPacer(step_s, params.get_in_range("real_time_factor", 1.0, 0.0, 1e6),
-                    std::max(kMinBatchSimS, kMinBatchSteps * step_s));
-  duration_s_ = params.get_in_range("duration_s", 0.0, 0.0, 1e9);
+  stepper_ = WorldStepper(
+      params, step_s,
+      WorldStreams{10.0, 10.0, 1e-3, 1e4, std::max(kMinBatchSimS, kMinBatchSteps * step_s)});
 
   clock_out_ = create_publisher(runtime::topics::clock);
   state_out_ = create_publisher(runtime::topics::robot_state);
@@ -127,12 +120,12 @@ void RollingWorldComponent::on_configure(runtime::Parameters& params) {
 }
 
 void RollingWorldComponent::on_activate() {
-  pacer_.start();
-  if (steps_ == 0) {
+  stepper_.start();
+  if (stepper_.steps() == 0) {
     for (std::size_t i = 0; i < world_->size(); ++i) {
       previous_heading_[i] = world_->robots()[i].heading_rad;
     }
-    clock_out_.publish(clock_sample(world_->time_s(), pacer_.real_time_factor()));
+    clock_out_.publish(clock_sample(world_->time_s(), stepper_.real_time_factor()));
     publish_states();
   }
 }
@@ -145,14 +138,10 @@ void RollingWorldComponent::on_goal(const msg::Goal& goal) {
 }
 
 void RollingWorldComponent::tick() {
-  const double step_s = world_->spec().step_s;
-  for (long due = pacer_.due_steps(); due > 0; --due) {
-    if (duration_s_ > 0.0 && world_->time_s() >= duration_s_ - 0.5 * step_s) return;
-    step_and_publish();
-  }
+  stepper_.tick([] { return true; }, [this](long taken) { step_and_publish(taken); });
 }
 
-void RollingWorldComponent::step_and_publish() {
+void RollingWorldComponent::step_and_publish(long taken) {
   const auto robots = world_->robots();
   for (std::size_t i = 0; i < world_->size(); ++i) {
     previous_heading_[i] = robots[i].heading_rad;
@@ -164,11 +153,10 @@ void RollingWorldComponent::step_and_publish() {
     if (!arrived) world_->steer_toward(i, goal.x_m, goal.y_m);
   }
   world_->step();
-  ++steps_;
-  if (steps_ % clock_every_steps_ == 0) {
-    clock_out_.publish(clock_sample(world_->time_s(), pacer_.real_time_factor()));
+  if (stepper_.clock_due(taken)) {
+    clock_out_.publish(clock_sample(world_->time_s(), stepper_.real_time_factor()));
   }
-  if (steps_ % state_every_steps_ == 0) publish_states();
+  if (stepper_.state_due(taken)) publish_states();
 }
 
 void RollingWorldComponent::publish_states() {
@@ -190,8 +178,9 @@ void RollingWorldComponent::publish_states() {
     state.body_pose().orientation().z(std::sin(0.5 * robot.heading_rad));
     state.body_velocity().linear_m_s().x(world_->velocity_x_m_s(r));
     state.body_velocity().linear_m_s().y(world_->velocity_y_m_s(r));
-    const double turned =
-        steps_ == 0 ? 0.0 : sim::rolling::wrap_angle(robot.heading_rad - previous_heading_[r]);
+    const double turned = stepper_.steps() == 0
+                              ? 0.0
+                              : sim::rolling::wrap_angle(robot.heading_rad - previous_heading_[r]);
     state.body_velocity().angular_rad_s().z(turned / step_s);
     state_out_.publish(state);
   }

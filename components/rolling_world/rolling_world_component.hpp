@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "components/runtime/component.hpp"
-#include "components/world/sim_pacer.hpp"
+#include "components/world/world_stepper.hpp"
 #include "sim/rolling/rolling_world.hpp"
 
 namespace icosa::components {
@@ -55,7 +55,7 @@ class RollingWorldComponent final : public runtime::Component {
   void on_configure(runtime::Parameters& params) override;
   void on_activate() override;
   void tick();
-  void step_and_publish();
+  void step_and_publish(long taken);
   void publish_states();
   void on_goal(const msg::Goal& goal);
 
@@ -65,11 +65,7 @@ class RollingWorldComponent final : public runtime::Component {
   std::vector<Goal> goals_;
   std::vector<double> previous_heading_;
   bool roll_when_idle_ = false;
-  long state_every_steps_ = 1;
-  long clock_every_steps_ = 1;
-  double duration_s_ = 0.0;
-  long steps_ = 0;
-  SimPacer pacer_;
+  WorldStepper stepper_;
   runtime::Publisher<msg::Clock> clock_out_;
   runtime::Publisher<msg::RobotState> state_out_;
 };

@@ -27,22 +27,14 @@ sim::WorldSpec default_world_spec() {
 WorldComponent::~WorldComponent() = default;
 
 void WorldComponent::on_configure(runtime::Parameters& params) {
-  if (clock().is_sim()) {
-    throw config::ConfigError("component '" + name() +
-                              "' drives the simulation; host it in a container with clock: wall");
-  }
+  require_wall_clock(clock(), name());
   const auto file = params.get<std::string>("world_file", "");
   world_ =
       std::make_unique<sim::World>(file.empty() ? default_world_spec() : sim::load_world(file));
   robot_ids_ = read_robot_ids(params, world_->robot_count());
   index_of_ = index_robot_ids(robot_ids_);
   const double step_s = world_->spec().step_s;
-  state_every_steps_ =
-      steps_for_rate(params.get_in_range("state_rate_hz", 50.0, 0.1, 1000.0), step_s);
-  clock_every_steps_ =
-      steps_for_rate(params.get_in_range("clock_rate_hz", 100.0, 0.1, 1000.0), step_s);
-  pacer_ = SimPacer(step_s, params.get_in_range("real_time_factor", 1.0, 0.0, 1e6), kMaxBatchSimS);
-  duration_s_ = params.get_in_range("duration_s", 0.0, 0.0, 1e9);
+  stepper_ = WorldStepper(params, step_s, WorldStreams{50.0, 100.0, 0.1, 1000.0, kMaxBatchSimS});
   const auto lockstep = params.get<std::vector<std::uint32_t>>("lockstep_robot_ids", {});
   const double lockstep_period_s = params.get_in_range("lockstep_period_s", 0.1, 1e-6, 1e6);
   for (const std::uint32_t id : lockstep) {
@@ -70,8 +62,8 @@ void WorldComponent::on_configure(runtime::Parameters& params) {
 }
 
 void WorldComponent::on_activate() {
-  pacer_.start();
-  if (steps_ == 0) {
+  stepper_.start();
+  if (stepper_.steps() == 0) {
     publish_clock();
     publish_states();
   }
@@ -92,16 +84,12 @@ void WorldComponent::on_command(const msg::MuscleCommand& command) {
 }
 
 void WorldComponent::tick() {
-  const double step_s = world_->spec().step_s;
-  for (long due = pacer_.due_steps(); due > 0; --due) {
-    if (duration_s_ > 0.0 && world_->time_s() >= duration_s_ - 0.5 * step_s) return;
-    if (!lockstep_ready()) return;
-    step_and_publish();
-  }
+  stepper_.tick([this] { return lockstep_ready(); },
+                [this](long taken) { step_and_publish(taken); });
 }
 
 bool WorldComponent::lockstep_ready() {
-  if (lockstep_every_steps_ == 0 || steps_ % lockstep_every_steps_ != 0) return true;
+  if (lockstep_every_steps_ == 0 || stepper_.steps() % lockstep_every_steps_ != 0) return true;
   const std::int64_t now_ns = runtime::from_seconds(world_->time_s()).count();
   bool ready = true;
   for (const auto& [id, stamp] : lockstep_commanded_ns_) ready = ready && stamp >= now_ns;
@@ -124,15 +112,14 @@ bool WorldComponent::lockstep_ready() {
   return false;
 }
 
-void WorldComponent::step_and_publish() {
+void WorldComponent::step_and_publish(long taken) {
   world_->step();
-  ++steps_;
-  if (steps_ % clock_every_steps_ == 0) publish_clock();
-  if (steps_ % state_every_steps_ == 0) publish_states();
+  if (stepper_.clock_due(taken)) publish_clock();
+  if (stepper_.state_due(taken)) publish_states();
 }
 
 void WorldComponent::publish_clock() {
-  clock_out_.publish(clock_sample(world_->time_s(), pacer_.real_time_factor()));
+  clock_out_.publish(clock_sample(world_->time_s(), stepper_.real_time_factor()));
 }
 
 void WorldComponent::publish_states() {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "components/runtime/component.hpp"
-#include "components/world/sim_pacer.hpp"
+#include "components/world/world_stepper.hpp"
 #include "sim/world/world.hpp"
 
 namespace icosa::components {
@@ -44,7 +44,7 @@ class WorldComponent final : public runtime::Component {
   void on_configure(runtime::Parameters& params) override;
   void on_activate() override;
   void tick();
-  void step_and_publish();
+  void step_and_publish(long taken);
   void publish_clock();
   void publish_states();
   void on_command(const msg::MuscleCommand& command);
@@ -54,15 +54,11 @@ class WorldComponent final : public runtime::Component {
   std::unique_ptr<sim::World> world_;
   std::vector<std::uint32_t> robot_ids_;
   std::map<std::uint32_t, std::size_t> index_of_;
-  long state_every_steps_ = 20;
-  long clock_every_steps_ = 10;
-  double duration_s_ = 0.0;
-  long steps_ = 0;
+  WorldStepper stepper_;
   std::map<std::uint32_t, std::int64_t> lockstep_commanded_ns_;  // per robot: latest stamp
   long lockstep_every_steps_ = 0;                                // 0: no lockstep
   std::chrono::steady_clock::time_point waiting_since_;
   bool waiting_ = false, warned_ = false;
-  SimPacer pacer_;
   runtime::Publisher<msg::Clock> clock_out_;
   runtime::Publisher<msg::RobotState> state_out_;
   runtime::Publisher<msg::MuscleState> muscles_out_;

@@ -1,0 +1,35 @@
+#include "components/world/world_stepper.hpp"
+
+#include "sim/config/config_error.hpp"
+
+namespace icosa::components {
+
+void require_wall_clock(const runtime::Clock& clock, const std::string& component) {
+  if (clock.is_sim()) {
+    throw config::ConfigError("component '" + component +
+                              "' drives the simulation; host it in a container with clock: wall");
+  }
+}
+
+WorldStepper::WorldStepper(runtime::Parameters& params, double step_s, const WorldStreams& d)
+    : step_s_(step_s) {
+  state_every_ = steps_for_rate(
+      params.get_in_range("state_rate_hz", d.state_rate_hz, d.min_rate_hz, d.max_rate_hz), step_s);
+  clock_every_ = steps_for_rate(
+      params.get_in_range("clock_rate_hz", d.clock_rate_hz, d.min_rate_hz, d.max_rate_hz), step_s);
+  pacer_ =
+      SimPacer(step_s, params.get_in_range("real_time_factor", 1.0, 0.0, 1e6), d.max_batch_sim_s);
+  duration_s_ = params.get_in_range("duration_s", 0.0, 0.0, 1e9);
+}
+
+void WorldStepper::tick(const std::function<bool()>& ready, const std::function<void(long)>& step) {
+  for (long due = pacer_.due_steps(); due > 0; --due) {
+    const double time_s = static_cast<double>(steps_) * step_s_;
+    if (duration_s_ > 0.0 && time_s >= duration_s_ - 0.5 * step_s_) return;
+    if (!ready()) return;
+    ++steps_;
+    step(steps_);
+  }
+}
+
+}  // namespace icosa::components

@@ -1,0 +1,79 @@
+// `icosa policy analyze`: the files of a policy's analysis, its episode equal to `icosa sim
+// --policy`'s, and one-line errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "tests/apps/cli_test_support.hpp"
+
+namespace icosa::cli_testing {
+namespace {
+
+using icosa::testing::CommandResult;
+using icosa::testing::read_text;
+
+std::string learned_policy(const std::filesystem::path& dir) {
+  const auto run = dir / "run";
+  const CommandResult learned =
+      run_icosa({"learn", "roll",
+                 std::string(ICOSA_SOURCE_DIR) + "/config/experiments/quick/openloop_roll.yaml",
+                 "--out", run.string()});
+  EXPECT_EQ(learned.exit_code, 0) << describe(learned);
+  return (run / "best_policy.yaml").string();
+}
+
+TEST(CliPolicy, AnalyzeWritesItsFilesAndPlaysTheEpisodeOfIcosaSim) {
+  TemporaryDirectory dir;
+  const std::string policy = learned_policy(dir.path());
+  const auto out = dir.path() / "analysis";
+  const CommandResult analyzed =
+      run_icosa({"policy", "analyze", policy, "--time", "5", "--runs", "2", "--out", out.string()},
+                {}, std::chrono::seconds(120));
+  ASSERT_EQ(analyzed.exit_code, 0) << describe(analyzed);
+  EXPECT_TRUE(contains(analyzed.err, "one muscle disabled")) << analyzed.err;
+  for (const char* name :
+       {"muscles.csv", "timeline.csv", "robustness.csv", "summary.json", "analysis.gp"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / name)) << name;
+  }
+  const auto muscles = lines_of(read_text(out / "muscles.csv"));
+  ASSERT_EQ(muscles.size(), 25u) << "a header and 24 muscles";
+  EXPECT_EQ(muscles[0].rfind("muscle,signal_min_m,signal_max_m", 0), 0u) << muscles[0];
+  EXPECT_EQ(lines_of(read_text(out / "timeline.csv")).size(), 102u) << "0-5 s every 0.05 s";
+  const auto robustness = lines_of(read_text(out / "robustness.csv"));
+  ASSERT_EQ(robustness.size(), 6u);
+  EXPECT_EQ(robustness[2].rfind("noise 10%,10,0,2,", 0), 0u) << robustness[2];
+
+  const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
+  const auto sim_out = dir.path() / "sim";
+  ASSERT_EQ(
+      run_icosa({"sim", "--policy", policy, "--time", "5", "--out", sim_out.string()}).exit_code,
+      0);
+  const auto final_state = nlohmann::json::parse(read_text(sim_out / "final.json"));
+  EXPECT_EQ(summary.at("distance_m").get<double>(),
+            final_state.at("robots").at(0).at("distance_m").get<double>());
+  EXPECT_GT(summary.at("max_tension_n").get<double>(), summary.at("mean_tension_n").get<double>());
+}
+
+TEST(CliPolicy, ErrorsAreOneLine) {
+  TemporaryDirectory dir;
+  expect_user_error(run_icosa({"policy", "analyze", (dir.path() / "none.yaml").string()}),
+                    {"none.yaml"});
+  const std::string two =
+      write_file(dir.path() / "two.yaml",
+                 "robots: [{model: superball-openloop}, {model: superball-openloop}]\n");
+  const std::string policy = learned_policy(dir.path());
+  expect_user_error(run_icosa({"policy", "analyze", policy, "--world", two}), {two, "one robot"});
+}
+
+TEST(CliPolicy, Help) {
+  const CommandResult help = run_icosa({"policy", "analyze", "--help"});
+  EXPECT_EQ(help.exit_code, 0) << describe(help);
+  for (const char* part : {"--world", "--time", "--runs", "Figure 4.9", "incline"}) {
+    EXPECT_TRUE(contains(help.out, part)) << part;
+  }
+}
+
+}  // namespace
+}  // namespace icosa::cli_testing
