@@ -26,3 +26,4 @@ icosa_add_cli_test(test_cli_coordination_mission SOURCES test_cli_coordination_m
 icosa_add_cli_test(test_cli_roll_mpi SOURCES test_cli_roll_mpi.cpp)
 target_compile_definitions(test_cli_roll_mpi PRIVATE ICOSA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 icosa_add_cli_test(test_cli_policy SOURCES test_cli_policy.cpp)
+icosa_add_cli_test(test_cli_roll_mission SOURCES test_cli_roll_mission.cpp)

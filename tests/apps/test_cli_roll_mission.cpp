@@ -1,0 +1,52 @@
+// `icosa run config/missions/roll_openloop.yaml`: the shipped policy rolls the robot over DDS
+// (world component in lockstep with the openloop_locomotion component), and the distance seen
+// on robot_state is the headless `icosa sim --policy` distance, to the last digit.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/apps/cli_test_support.hpp"
+
+namespace icosa::cli_testing {
+namespace {
+
+using icosa::testing::CommandResult;
+using icosa::testing::read_text;
+
+std::string source(const std::string& path) { return std::string(ICOSA_SOURCE_DIR) + "/" + path; }
+
+TEST(CliRollMission, TheShippedPolicyRollsOverDdsAsItDoesHeadless) {
+  TemporaryDirectory dir;
+  // The shipped mission, 10 simulated seconds, its files found from the source tree.
+  std::string mission = read_text(source("config/missions/roll_openloop.yaml"));
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = mission.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    mission.replace(at, from.size(), to);
+  };
+  replace("world_file: config/", "world_file: " + source("config/"));
+  replace("policy_file: config/", "policy_file: " + source("config/"));
+  replace("duration_s: 60", "duration_s: 10");
+  const auto summary = dir.path() / "summary.json";
+  replace("summary_file: runs/roll_openloop/summary.json", "summary_file: " + summary.string());
+  const std::string file = write_file(dir.path() / "roll.yaml", mission);
+
+  const CommandResult ran =
+      run_icosa({"run", file, "--duration", "30"}, {}, std::chrono::seconds(90));
+  ASSERT_EQ(ran.exit_code, 0) << describe(ran);
+  const auto seen = nlohmann::json::parse(read_text(summary));
+  ASSERT_EQ(seen.at("end_time_s").get<double>(), 10.0) << "the world reached 10 s within 30 s";
+
+  const auto headless = dir.path() / "headless";
+  const CommandResult played = run_icosa(
+      {"sim", "--policy", source("config/policies/openloop_roll.yaml"), "--world",
+       source("config/worlds/roll_openloop.yaml"), "--time", "10", "--out", headless.string()});
+  ASSERT_EQ(played.exit_code, 0) << describe(played);
+  const auto final_state = nlohmann::json::parse(read_text(headless / "final.json"));
+  const double expected = final_state.at("robots").at(0).at("distance_m").get<double>();
+  EXPECT_EQ(seen.at("distance_m").get<double>(), expected);
+  EXPECT_GT(expected, 2.0) << "the shipped policy rolls (about 5 m per 10 s)";
+}
+
+}  // namespace
+}  // namespace icosa::cli_testing
