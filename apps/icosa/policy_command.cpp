@@ -44,18 +44,19 @@ sim::WorldSpec world_for(const AnalyzeOptions& options, const locomotion::OpenLo
 }
 
 std::string muscles_csv(const locomotion::PolicyAnalysis& a,
-                        const std::vector<locomotion::TeamOutcome>& disabled) {
+                        const std::vector<locomotion::TeamOutcome>& disabled,
+                        const std::vector<locomotion::TeamOutcome>& cut) {
   std::ostringstream csv;
   csv.precision(8);
   csv << "muscle,signal_min_m,signal_max_m,signal_mean_m,mean_rest_length_m,mean_length_m,"
-         "mean_tension_n,max_tension_n,mean_motor_power_w,disabled_distance_m,disabled_"
-         "infeasible\n";
+         "mean_tension_n,max_tension_n,mean_motor_power_w,motor_stopped_distance_m,"
+         "motor_stopped_infeasible,cable_cut_distance_m\n";
   for (std::size_t m = 0; m < a.muscles.size(); ++m) {
     const auto& p = a.muscles[m];
     csv << m << ',' << p.signal_min_m << ',' << p.signal_max_m << ',' << p.signal_mean_m << ','
         << p.mean_rest_length_m << ',' << p.mean_length_m << ',' << p.mean_tension_n << ','
         << p.max_tension_n << ',' << p.mean_motor_power_w << ',' << disabled[m].distance_m << ','
-        << (disabled[m].infeasible ? 1 : 0) << '\n';
+        << (disabled[m].infeasible ? 1 : 0) << ',' << cut[m].distance_m << '\n';
   }
   return csv.str();
 }
@@ -83,7 +84,9 @@ std::string robustness_csv(const std::vector<locomotion::RobustnessResult>& resu
     for (const auto& o : r.runs) infeasible += o.infeasible ? 1 : 0;
     csv << r.condition.name << ',' << r.condition.noise_percent << ',' << r.condition.incline_grade
         << ',' << r.runs.size() << ',' << r.mean_m << ',' << r.min_m << ',' << r.max_m << ','
-        << infeasible << ',' << r.flat_same_turn_m << '\n';
+        << infeasible << ',';
+    if (r.condition.incline_grade != 0.0) csv << r.flat_same_turn_m;  // else not applicable
+    csv << '\n';
   }
   return csv.str();
 }
@@ -102,11 +105,13 @@ set xrange [-1:24]
 plot 'muscles.csv' using 1:4:2:3 skip 1 with yerrorbars title 'signal min-mean-max', \
      '' using 1:5 skip 1 with points pt 7 title 'mean rest length', \
      '' using 1:6 skip 1 with points pt 5 title 'mean actual length'
-set title 'distance with one muscle disabled (Figure 4.9)'
+set title 'distance with one muscle disabled from the start (Figure 4.9)'
 set ylabel 'distance in the episode (m)'
 set style fill solid 0.6
-set boxwidth 0.7
-plot 'muscles.csv' using 1:10 skip 1 with boxes title 'muscle disabled'
+set boxwidth 0.4
+plot 'muscles.csv' using ($1-0.2):10 skip 1 with boxes title 'its motor stopped', \
+     '' using ($1+0.2):12 skip 1 with boxes title 'its cable cut', \
+     INTACT with lines lw 2 title 'no muscle disabled'
 unset multiplot
 set output 'timeline.png'
 set xrange [*:*]
@@ -138,13 +143,16 @@ int analyze(const AnalyzeOptions& options) {
                       options.sample_period_s));
     const auto analysis =
         locomotion::analyse_policy(world, policy, options.time_s, options.sample_period_s);
-    stage(fmt::format("{} episodes, one muscle disabled in each", policy.signals.size()));
+    stage(fmt::format("2 x {} episodes, one muscle disabled in each (motor stopped; cable cut)",
+                      policy.signals.size()));
     const auto disabled = locomotion::disabled_muscle_outcomes(world, policy, options.time_s);
+    const auto cut = locomotion::disabled_muscle_outcomes(world, policy, options.time_s,
+                                                          locomotion::MuscleFailure::cable_cut);
     stage(fmt::format("robustness: noise 10 % and 30 % ({} draws each), 5 % incline up and down",
                       options.runs));
     const auto robust = locomotion::robustness(world, policy, options.time_s,
                                                locomotion::standard_conditions(options.runs));
-    config::write_file_atomically(out / "muscles.csv", muscles_csv(analysis, disabled));
+    config::write_file_atomically(out / "muscles.csv", muscles_csv(analysis, disabled, cut));
     config::write_file_atomically(out / "timeline.csv", timeline_csv(analysis));
     config::write_file_atomically(out / "robustness.csv", robustness_csv(robust));
     nlohmann::ordered_json summary;
@@ -165,7 +173,9 @@ int analyze(const AnalyzeOptions& options) {
     summary["mean_motor_power_per_muscle_w"] = mean_power;
     for (const auto& r : robust) summary["robustness"][r.condition.name] = r.mean_m;
     config::write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
-    config::write_file_atomically(out / "analysis.gp", kPlotScript);
+    std::string script = kPlotScript;
+    script.replace(script.find("INTACT"), 6, fmt::format("{:.6f}", analysis.outcome.distance_m));
+    config::write_file_atomically(out / "analysis.gp", script);
     if (const auto gnuplot = coordination::find_gnuplot()) {
       coordination::PlotFiles files{out / "muscles.csv", out / "analysis.gp", out / "muscles.png"};
       if (const std::string error = coordination::run_gnuplot(*gnuplot, files); !error.empty()) {

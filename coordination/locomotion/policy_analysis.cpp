@@ -105,12 +105,22 @@ PolicyAnalysis analyse_policy(const sim::WorldSpec& spec, const OpenLoopPolicy& 
 }
 
 std::vector<TeamOutcome> disabled_muscle_outcomes(const sim::WorldSpec& spec,
-                                                  const OpenLoopPolicy& policy, double time_s) {
+                                                  const OpenLoopPolicy& policy, double time_s,
+                                                  MuscleFailure disabled) {
   check_policy_fits(spec, policy);
   const std::size_t muscles = policy.signals.size();
+  const sim::TensegrityModel& model = spec.robots.at(0).model;
   sim::World world(copies(spec, muscles));
-  for (std::size_t m = 0; m < muscles; ++m) world.disable_muscle(m, m);
-  return play_open_loop(world, {player_of(policy)}, steps_of(world, time_s));
+  std::vector<OpenLoopPlayer> players;
+  for (std::size_t m = 0; m < muscles; ++m) {
+    if (disabled == MuscleFailure::cable_cut) world.disable_muscle(m, m);
+    // A failed motor holds the cable at the rest length it started with.
+    std::vector<PeriodicSignal> signals = policy.signals;
+    signals[m].preferred_m.assign(1, model.muscles[m].rest_length_m);
+    players.emplace_back(disabled == MuscleFailure::motor_stopped ? signals : policy.signals,
+                         policy.control_period_s);
+  }
+  return play_open_loop(world, players, steps_of(world, time_s));
 }
 
 std::vector<RobustnessCondition> standard_conditions(std::size_t runs) {

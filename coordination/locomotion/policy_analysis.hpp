@@ -40,10 +40,20 @@ struct PolicyAnalysis {
 PolicyAnalysis analyse_policy(const sim::WorldSpec& world, const OpenLoopPolicy& policy,
                               double time_s, double sample_period_s);
 
-// Figure 4.9: outcome m is the episode with muscle m disabled (no force) from the start.
-// All muscles at once: one robot per muscle in one world, not colliding.
-std::vector<TeamOutcome> disabled_muscle_outcomes(const sim::WorldSpec& world,
-                                                  const OpenLoopPolicy& policy, double time_s);
+// How a muscle is disabled. The dissertation does not say; a stopped motor is the failure
+// that leaves a robot able to roll (5.3.5: it still rolls 30-80 m/min with one muscle
+// disabled), while a cut cable takes the icosahedron's single state of self-stress with it
+// (every cable goes slack).
+enum class MuscleFailure {
+  motor_stopped,  // the cable stays, held at the rest length it started with
+  cable_cut,      // the cable exerts no force
+};
+
+// Figure 4.9: outcome m is the episode with muscle m disabled from the start. All muscles at
+// once: one robot per muscle in one world, not colliding.
+std::vector<TeamOutcome> disabled_muscle_outcomes(
+    const sim::WorldSpec& world, const OpenLoopPolicy& policy, double time_s,
+    MuscleFailure disabled = MuscleFailure::motor_stopped);
 
 struct RobustnessCondition {
   std::string name;            // "noise 10%", "incline 5% uphill", ...

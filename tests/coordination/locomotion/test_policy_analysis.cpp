@@ -61,13 +61,23 @@ TEST(PolicyAnalysis, ProfilesFollowTheirDefinitions) {
 TEST(PolicyAnalysis, EachDisabledMuscleEpisodeEqualsThatEpisodeAlone) {
   const OpenLoopPolicy policy = test_policy();
   const auto disabled = disabled_muscle_outcomes(one_robot(), policy, 2.0);
+  const auto cut = disabled_muscle_outcomes(one_robot(), policy, 2.0, MuscleFailure::cable_cut);
   ASSERT_EQ(disabled.size(), 24u);
+  ASSERT_EQ(cut.size(), 24u);
   for (const std::size_t m : {0u, 13u, 23u}) {
     sim::World alone(one_robot());
     alone.disable_muscle(0, m);
     const auto played =
         play_open_loop(alone, {OpenLoopPlayer(policy.signals, 0.1)}, steps_of(alone, 2.0));
-    EXPECT_EQ(disabled[m].distance_m, played[0].distance_m) << m;
+    EXPECT_EQ(cut[m].distance_m, played[0].distance_m) << m;
+    // A stopped motor: that muscle's signal held at the model's starting rest length (0.9 m).
+    auto held = policy.signals;
+    held[m].preferred_m = {0.9};
+    sim::World stopped(one_robot());
+    const auto played_stopped =
+        play_open_loop(stopped, {OpenLoopPlayer(held, 0.1)}, steps_of(stopped, 2.0));
+    EXPECT_EQ(disabled[m].distance_m, played_stopped[0].distance_m) << m;
+    EXPECT_NE(disabled[m].distance_m, cut[m].distance_m) << m;
   }
   const PolicyAnalysis intact = analyse_policy(one_robot(), policy, 2.0, 1.0);
   std::size_t differ = 0;
