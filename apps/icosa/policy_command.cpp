@@ -77,14 +77,14 @@ std::string timeline_csv(const locomotion::PolicyAnalysis& a) {
 std::string robustness_csv(const std::vector<locomotion::RobustnessResult>& results) {
   std::ostringstream csv;
   csv.precision(8);
-  csv << "condition,noise_percent,incline_grade,runs,mean_m,min_m,max_m,infeasible_runs,"
+  csv << "condition,noise_percent,incline_grade,step_s,runs,mean_m,min_m,max_m,infeasible_runs,"
          "flat_same_turn_m\n";
   for (const auto& r : results) {
     std::size_t infeasible = 0;
     for (const auto& o : r.runs) infeasible += o.infeasible ? 1 : 0;
     csv << r.condition.name << ',' << r.condition.noise_percent << ',' << r.condition.incline_grade
-        << ',' << r.runs.size() << ',' << r.mean_m << ',' << r.min_m << ',' << r.max_m << ','
-        << infeasible << ',';
+        << ',' << r.condition.step_s << ',' << r.runs.size() << ',' << r.mean_m << ',' << r.min_m
+        << ',' << r.max_m << ',' << infeasible << ',';
     if (r.condition.incline_grade != 0.0) csv << r.flat_same_turn_m;  // else not applicable
     csv << '\n';
   }
@@ -148,8 +148,9 @@ int analyze(const AnalyzeOptions& options) {
     const auto disabled = locomotion::disabled_muscle_outcomes(world, policy, options.time_s);
     const auto cut = locomotion::disabled_muscle_outcomes(world, policy, options.time_s,
                                                           locomotion::MuscleFailure::cable_cut);
-    stage(fmt::format("robustness: noise 10 % and 30 % ({} draws each), 5 % incline up and down",
-                      options.runs));
+    stage(fmt::format(
+        "robustness: noise 10 % and 30 % ({} draws each), 5 % incline up and down, half the step",
+        options.runs));
     const auto robust = locomotion::robustness(world, policy, options.time_s,
                                                locomotion::standard_conditions(options.runs));
     config::write_file_atomically(out / "muscles.csv", muscles_csv(analysis, disabled, cut));
@@ -172,6 +173,16 @@ int analyze(const AnalyzeOptions& options) {
     summary["max_tension_n"] = max_tension;
     summary["mean_motor_power_per_muscle_w"] = mean_power;
     for (const auto& r : robust) summary["robustness"][r.condition.name] = r.mean_m;
+    const locomotion::PhysicalChecks& c = analysis.checks;
+    summary["physical"] = {{"loaded_contact_steps", c.loaded_contact_steps},
+                           {"slipping_fraction_of_loaded_contacts", c.slipping_fraction},
+                           {"slipping_fraction_of_load", c.slipping_load_fraction},
+                           {"slip_distance_m", c.slip_distance_m},
+                           {"rod_contact_steps", c.rod_contact_steps},
+                           {"shaft_contact_steps", c.shaft_contact_steps},
+                           {"deepest_penetration_m", c.deepest_penetration_m},
+                           {"tension_limit_n", c.tension_limit_n},
+                           {"time_over_tension_limit_s", c.time_over_limit_s}};
     config::write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
     std::string script = kPlotScript;
     script.replace(script.find("INTACT"), 6, fmt::format("{:.6f}", analysis.outcome.distance_m));
@@ -184,9 +195,11 @@ int analyze(const AnalyzeOptions& options) {
     }
     fmt::print(
         "distance {:.3f} m in {:.0f} s{}; mean tension {:.1f} N, max {:.1f} N; motor power "
-        "{:.2f} W per muscle; results in {}\n",
+        "{:.2f} W per muscle; loaded rod ends slipping {:.1f}% of the time ({:.1f}% of the load), "
+        "sliding {:.2f} m in all; results in {}\n",
         analysis.outcome.distance_m, options.time_s,
         analysis.outcome.infeasible ? " (infeasible)" : "", mean_tension, max_tension, mean_power,
+        100.0 * c.slipping_fraction, 100.0 * c.slipping_load_fraction, c.slip_distance_m,
         out.string());
   } catch (const std::invalid_argument& error) {
     throw config::ConfigError(options.policy + ": " + error.what());

@@ -29,8 +29,28 @@ struct TimelineSample {
   double speed_m_s = 0.0;                   // of the centre of mass
 };
 
+// Whether the gait is physical, over every step of the episode (what a learner could
+// exploit if the world let it).
+struct PhysicalChecks {
+  long loaded_contact_steps = 0;    // rod ends pressed on the ground with >= 1 N, summed
+  long slipping_contact_steps = 0;  // ... of them sliding (friction at its dynamic limit)
+  double slipping_fraction = 0.0;
+  // The same weighted by normal force: the share of the load the ground carried on sliding
+  // rod ends.
+  double slipping_load_fraction = 0.0;
+  // How far loaded rod ends slid along the ground, all together (horizontal displacement
+  // from one step to the next while loaded and sliding), beside the distance rolled.
+  double slip_distance_m = 0.0;
+  long rod_contact_steps = 0;          // steps with two of the robot's rods touching (capsules)
+  long shaft_contact_steps = 0;        // steps with a rod's shaft, not only its ends, on the ground
+  double deepest_penetration_m = 0.0;  // of an end cap into flat ground (radius - height)
+  double tension_limit_n = 0.0;        // the motors' limit (4.1)
+  double time_over_limit_s = 0.0;      // some muscle above it (its motor back-driven)
+};
+
 struct PolicyAnalysis {
   TeamOutcome outcome;
+  PhysicalChecks checks;
   std::vector<MuscleProfile> muscles;
   std::vector<TimelineSample> timeline;  // every sample_period_s, from 0
 };
@@ -61,6 +81,8 @@ struct RobustnessCondition {
   // Rise over run along the gait's flat-ground heading: > 0 climbs, < 0 descends.
   double incline_grade = 0.0;
   std::size_t runs = 1;  // robots, each with its own noise stream
+  // The world's step when 0, else this one: a physical gait must not depend on it.
+  double step_s = 0.0;
 };
 
 struct RobustnessResult {
@@ -73,7 +95,7 @@ struct RobustnessResult {
 
 // The dissertation's checks at `runs` noise draws: flat, 10 % and 30 % noise, 5 % incline up
 // and down (the robot turned so that its flat-ground heading points up or down the slope,
-// with the same turn on flat ground as its pair).
+// with the same turn on flat ground as its pair); and the flat run at half the step.
 std::vector<RobustnessCondition> standard_conditions(std::size_t runs);
 std::vector<RobustnessResult> robustness(const sim::WorldSpec& world, const OpenLoopPolicy& policy,
                                          double time_s,

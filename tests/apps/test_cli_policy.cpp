@@ -42,8 +42,8 @@ TEST(CliPolicy, AnalyzeWritesItsFilesAndPlaysTheEpisodeOfIcosaSim) {
   EXPECT_EQ(muscles[0].rfind("muscle,signal_min_m,signal_max_m", 0), 0u) << muscles[0];
   EXPECT_EQ(lines_of(read_text(out / "timeline.csv")).size(), 102u) << "0-5 s every 0.05 s";
   const auto robustness = lines_of(read_text(out / "robustness.csv"));
-  ASSERT_EQ(robustness.size(), 6u);
-  EXPECT_EQ(robustness[2].rfind("noise 10%,10,0,2,", 0), 0u) << robustness[2];
+  ASSERT_EQ(robustness.size(), 7u);
+  EXPECT_EQ(robustness[2].rfind("noise 10%,10,0,0,2,", 0), 0u) << robustness[2];
 
   const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
   const auto sim_out = dir.path() / "sim";

@@ -51,6 +51,13 @@ TEST(PolicyAnalysis, ProfilesFollowTheirDefinitions) {
     EXPECT_GE(p.mean_motor_power_w, 0.0);
   }
   for (const TimelineSample& s : a.timeline) EXPECT_GE(s.max_tension_n, s.mean_tension_n);
+  // The ground carries the robot all the time: at least one loaded rod end per step.
+  EXPECT_GE(a.checks.loaded_contact_steps, 3000);
+  EXPECT_LE(a.checks.slipping_contact_steps, a.checks.loaded_contact_steps);
+  EXPECT_GE(a.checks.slipping_fraction, 0.0);
+  EXPECT_LT(a.checks.deepest_penetration_m, 0.005) << "a stiff floor: millimetres at most";
+  EXPECT_GT(a.checks.deepest_penetration_m, 0.0) << "end caps that carry weight press in";
+  EXPECT_EQ(a.checks.tension_limit_n, 150.0);
   // The same episode through the plain playback.
   sim::World alone(one_robot());
   const auto played =
@@ -88,9 +95,9 @@ TEST(PolicyAnalysis, EachDisabledMuscleEpisodeEqualsThatEpisodeAlone) {
 TEST(PolicyAnalysis, RobustnessRunsTheConditionsItNames) {
   const OpenLoopPolicy policy = test_policy();
   const auto conditions = standard_conditions(3);
-  ASSERT_EQ(conditions.size(), 5u);
+  ASSERT_EQ(conditions.size(), 6u);
   const auto results = robustness(one_robot(), policy, 2.0, conditions);
-  ASSERT_EQ(results.size(), 5u);
+  ASSERT_EQ(results.size(), 6u);
   const PolicyAnalysis intact = analyse_policy(one_robot(), policy, 2.0, 1.0);
   EXPECT_EQ(results[0].condition.name, "flat");
   EXPECT_EQ(results[0].mean_m, intact.outcome.score_m);
@@ -105,6 +112,10 @@ TEST(PolicyAnalysis, RobustnessRunsTheConditionsItNames) {
     EXPECT_GT(results[incline].flat_same_turn_m, 0.0);
     EXPECT_NE(results[incline].mean_m, results[incline].flat_same_turn_m) << "the slope matters";
   }
+  EXPECT_EQ(results[5].condition.step_s, 0.0005);
+  EXPECT_NE(results[5].mean_m, results[0].mean_m) << "another step, another rounding";
+  EXPECT_NEAR(results[5].mean_m, results[0].mean_m, 0.5 * results[0].mean_m + 0.05)
+      << "but about the same motion over 2 s";
 }
 
 }  // namespace
