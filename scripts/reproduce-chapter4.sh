@@ -126,10 +126,12 @@ set key top left
 set xlabel 'episodes'
 set ylabel 'distance in a 20 s episode (m), mean over seeds 1-3'
 set title 'Figure 3.1: historical average against lenient, standard and hall of fame'
-plot for [f in "historical_average lenient standard hall_of_fame"] \
-       'fitness_curves.csv' using (strcol(1) eq f ? $3 : NaN):5 with linespoints title f.' best', \
-     for [f in "historical_average lenient standard hall_of_fame"] \
-       'fitness_curves.csv' using (strcol(1) eq f ? $3 : NaN):6 with lines dt 2 title f.' mean'
+set termoption noenhanced
+names = "historical_average lenient standard hall_of_fame"
+plot for [i=1:4] 'fitness_curves.csv' using (strcol(1) eq word(names, i) ? $3 : NaN):5 \
+       with linespoints lc i title word(names, i).' best team', \
+     for [i=1:4] 'fitness_curves.csv' using (strcol(1) eq word(names, i) ? $3 : NaN):6 \
+       with lines dt 2 lw 2 lc i title word(names, i).' mean team'
 GP
   cat > "$out/sweeps.gp" <<'GP'
 set terminal pngcairo size 1000,450
