@@ -32,10 +32,10 @@ TEST(CliRollMission, TheShippedPolicyRollsOverDdsAsItDoesHeadless) {
   const std::string file = write_file(dir.path() / "roll.yaml", mission);
 
   const CommandResult ran =
-      run_icosa({"run", file, "--duration", "30"}, {}, std::chrono::seconds(90));
+      run_icosa({"run", file, "--duration", "15"}, {}, std::chrono::seconds(60));
   ASSERT_EQ(ran.exit_code, 0) << describe(ran);
   const auto seen = nlohmann::json::parse(read_text(summary));
-  ASSERT_EQ(seen.at("end_time_s").get<double>(), 10.0) << "the world reached 10 s within 30 s";
+  ASSERT_EQ(seen.at("end_time_s").get<double>(), 10.0) << "the world reached 10 s within 15 s";
 
   const auto headless = dir.path() / "headless";
   const CommandResult played = run_icosa(
