@@ -5,3 +5,4 @@ target_compile_definitions(test_openloop_experiment PRIVATE ICOSA_SOURCE_DIR="${
 icosa_add_gtest(test_openloop_player SOURCES test_openloop_player.cpp LIBS icosa::locomotion)
 icosa_add_gtest(test_policy_analysis SOURCES test_policy_analysis.cpp LIBS icosa::locomotion)
 icosa_add_gtest(test_model_symmetry SOURCES test_model_symmetry.cpp LIBS icosa::locomotion)
+icosa_add_gtest(test_flop_state SOURCES test_flop_state.cpp LIBS icosa::locomotion)

@@ -1,0 +1,62 @@
+#include "coordination/locomotion/flop_state.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "sim/geometry/vec3_math.hpp"
+
+namespace icosa::locomotion {
+namespace {
+
+bool is_muscle(const sim::TensegrityModel& model, int a, int b) {
+  return std::any_of(model.muscles.begin(), model.muscles.end(), [&](const sim::MuscleSpec& m) {
+    return (m.node_a == a && m.node_b == b) || (m.node_a == b && m.node_b == a);
+  });
+}
+
+}  // namespace
+
+int base_face_from_contacts(const sim::TensegrityModel& model, const std::vector<bool>& contact) {
+  std::vector<int> touching;
+  for (std::size_t n = 0; n < contact.size(); ++n) {
+    if (contact[n]) touching.push_back(static_cast<int>(n));
+  }
+  if (touching.size() != 3) return -1;
+  for (std::size_t f = 0; f < model.hull_faces.size(); ++f) {
+    auto nodes = model.hull_faces[f].nodes;
+    std::sort(nodes.begin(), nodes.end());
+    if (std::equal(nodes.begin(), nodes.end(), touching.begin())) return static_cast<int>(f);
+  }
+  return -1;
+}
+
+FlopState flop_state_toward(const sim::TensegrityModel& model, int face,
+                            const sim::Vec3& goal_direction) {
+  if (face < 0 || static_cast<std::size_t>(face) >= model.hull_faces.size()) {
+    throw std::invalid_argument("flop state: no hull face " + std::to_string(face));
+  }
+  const auto& v = model.hull_faces[face].nodes;
+  const sim::Vec3 centre =
+      (1.0 / 3.0) * (model.nodes[v[0]] + model.nodes[v[1]] + model.nodes[v[2]]);
+  const sim::Vec3 normal =
+      cross(model.nodes[v[1]] - model.nodes[v[0]], model.nodes[v[2]] - model.nodes[v[0]]);
+  const sim::Vec3 unit_normal = (1.0 / norm(normal)) * normal;
+  const sim::Vec3 goal = tangential(goal_direction, unit_normal);
+  FlopState best{};
+  double best_cos = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    const int a = v[k], b = v[(k + 1) % 3], c = v[(k + 2) % 3];
+    if (!is_muscle(model, a, b)) continue;  // the open side of an isosceles face
+    const sim::Vec3 outward = 0.5 * (model.nodes[a] + model.nodes[b]) - centre;
+    const double cosine = dot(outward, goal) / (norm(outward) * std::max(norm(goal), 1e-300));
+    if (cosine > best_cos) {
+      best_cos = cosine;
+      best = FlopState{a, b, c};
+    }
+  }
+  return best;
+}
+
+}  // namespace icosa::locomotion

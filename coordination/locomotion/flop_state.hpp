@@ -1,0 +1,26 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "coordination/locomotion/model_symmetry.hpp"
+#include "sim/model/tensegrity_model.hpp"
+
+// Flop and roll's state (dissertation 5.2) from what a real robot has: the contact flags of
+// its rod ends and the goal's direction in its own (model) frame. The same code runs on the
+// simulator's robot_state and on hardware.
+namespace icosa::locomotion {
+
+// The hull face the robot rests on: the face whose three nodes are exactly the rod ends in
+// contact; -1 otherwise (fewer or more contacts, or three that are not a face: mid-flop).
+int base_face_from_contacts(const sim::TensegrityModel& model, const std::vector<bool>& contact);
+
+// The flop state on hull face `face` toward `goal_direction` (model frame; only its part in
+// the face's plane counts): the side of the face, among those a flop may go over (the three
+// sides of an equilateral face, the two muscle sides of an isosceles one: never the open
+// side, 5.2), whose outward direction is nearest the goal's. The state's third node is the
+// face's node off that side.
+FlopState flop_state_toward(const sim::TensegrityModel& model, int face,
+                            const sim::Vec3& goal_direction);
+
+}  // namespace icosa::locomotion
