@@ -9,6 +9,9 @@
 #include <cmath>
 #include <set>
 
+#include "sim/world/placement.hpp"
+#include "sim/world/world.hpp"
+
 namespace icosa::locomotion {
 namespace {
 
@@ -76,6 +79,66 @@ TEST(ModelSymmetry, EveryFaceAndFlopSideMapsOntoItsCanonicalState) {
   // 8 equilateral faces x 3 sides; 12 isosceles faces x 2 muscle sides.
   EXPECT_EQ(equilateral_states, 24);
   EXPECT_EQ(isosceles_states, 24);
+}
+
+}  // namespace
+}  // namespace icosa::locomotion
+
+namespace icosa::locomotion {
+namespace {
+
+// The hull face with these nodes (in any order), -1 when none.
+int face_with(const sim::TensegrityModel& model, std::array<int, 3> nodes) {
+  std::sort(nodes.begin(), nodes.end());
+  for (std::size_t f = 0; f < model.hull_faces.size(); ++f) {
+    auto v = model.hull_faces[f].nodes;
+    std::sort(v.begin(), v.end());
+    if (v == nodes) return static_cast<int>(f);
+  }
+  return -1;
+}
+
+// Resting on `face`, pull `muscle` to the motor's minimum (the others at 0.9 m), as
+// tests/sim/world/tools/make_flop_table does: the face it ends on after 3 s.
+int flop(const sim::TensegrityModel& model, int face, int muscle) {
+  sim::WorldSpec spec;
+  spec.robots.push_back(
+      sim::RobotPlacement{model, sim::Vec3{0, 0, 0.7}, sim::face_down_orientation(model, face)});
+  sim::World world(spec);
+  world.advance(1.0);
+  std::vector<double> targets(model.muscles.size(), 0.9);
+  targets[muscle] = model.motor.min_rest_length_m;
+  world.set_targets(0, targets);
+  world.advance(3.0);
+  return world.read(0).base_face;
+}
+
+TEST(ModelSymmetry, AMappedFlopIsTheMappedFlopInTheWorld) {
+  const sim::TensegrityModel model = sim::load_model_preset("superball");
+  const auto symmetries = model_symmetries(model);
+  // The first three single-muscle flops from face 0 (as in
+  // tests/sim/world/fixtures/flops_superball.txt: muscle 1 tips the robot onto face 1), then
+  // each under every symmetry: 72 flops in the world.
+  std::vector<std::array<int, 3>> flops;  // face, muscle, new face
+  for (int m = 0; m < 24 && flops.size() < 3; ++m) {
+    const int to = flop(model, 0, m);
+    if (to >= 0 && to != 0) flops.push_back({0, m, to});
+  }
+  ASSERT_GE(flops.size(), 2u) << "pulling a muscle on face 0 must tip the robot somewhere";
+  int checked = 0, agree = 0;
+  for (const auto& [face, muscle, to] : flops) {
+    for (const ModelSymmetry& s : symmetries) {
+      const auto& v = model.hull_faces[face].nodes;
+      const auto& w = model.hull_faces[to].nodes;
+      const int mapped_face = face_with(model, {s.node_of[v[0]], s.node_of[v[1]], s.node_of[v[2]]});
+      const int mapped_to = face_with(model, {s.node_of[w[0]], s.node_of[w[1]], s.node_of[w[2]]});
+      ASSERT_GE(mapped_face, 0);
+      ASSERT_GE(mapped_to, 0);
+      ++checked;
+      agree += flop(model, mapped_face, s.muscle_of[muscle]) == mapped_to;
+    }
+  }
+  EXPECT_EQ(agree, checked) << "of " << checked << " mapped flops";
 }
 
 }  // namespace
