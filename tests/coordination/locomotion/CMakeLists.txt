@@ -6,3 +6,4 @@ icosa_add_gtest(test_openloop_player SOURCES test_openloop_player.cpp LIBS icosa
 icosa_add_gtest(test_policy_analysis SOURCES test_policy_analysis.cpp LIBS icosa::locomotion)
 icosa_add_gtest(test_model_symmetry SOURCES test_model_symmetry.cpp LIBS icosa::locomotion)
 icosa_add_gtest(test_flop_state SOURCES test_flop_state.cpp LIBS icosa::locomotion)
+icosa_add_gtest(test_pooled_flop_policy SOURCES test_pooled_flop_policy.cpp LIBS icosa::locomotion)
