@@ -128,22 +128,12 @@ int run_sim(SimOptions options) {
   }
   sim::World world(world_from(options));
   apply_rest_lengths(options, world);
-  if (policy) {
-    for (std::size_t r = 0; r < world.robot_count(); ++r) {
-      const sim::TensegrityModel& model = world.spec().robots[r].model;
-      if (policy->signals.size() != model.muscles.size()) {
-        throw config::ConfigError(options.policy + ": " + std::to_string(policy->signals.size()) +
-                                  " signals for robot " + std::to_string(r) + "'s " +
-                                  std::to_string(model.muscles.size()) + " muscles");
-      }
-      for (const auto& signal : policy->signals) {
-        try {
-          locomotion::validate(signal, model.motor.min_rest_length_m,
-                               model.motor.max_rest_length_m);
-        } catch (const std::invalid_argument& error) {
-          throw config::ConfigError(options.policy + ": " + error.what());
-        }
-      }
+  for (std::size_t r = 0; policy && r < world.robot_count(); ++r) {
+    try {
+      locomotion::check_policy_fits(*policy, world.spec().robots[r].model);
+    } catch (const std::invalid_argument& error) {
+      throw config::ConfigError(options.policy + ": robot " + std::to_string(r) + ": " +
+                                error.what());
     }
   }
   std::optional<locomotion::OpenLoopPlayer> player;

@@ -8,16 +8,6 @@
 #include "sim/geometry/vec3_math.hpp"
 
 namespace icosa::locomotion {
-namespace {
-
-bool is_muscle(const sim::TensegrityModel& model, int a, int b) {
-  return std::any_of(model.muscles.begin(), model.muscles.end(), [&](const sim::MuscleSpec& m) {
-    return (m.node_a == a && m.node_b == b) || (m.node_a == b && m.node_b == a);
-  });
-}
-
-}  // namespace
-
 int base_face_from_contacts(const sim::TensegrityModel& model, const std::vector<bool>& contact) {
   std::vector<int> touching;
   for (std::size_t n = 0; n < contact.size(); ++n) {
@@ -48,7 +38,7 @@ FlopState flop_state_toward(const sim::TensegrityModel& model, int face,
   double best_cos = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < 3; ++k) {
     const int a = v[k], b = v[(k + 1) % 3], c = v[(k + 2) % 3];
-    if (!is_muscle(model, a, b)) continue;  // the open side of an isosceles face
+    if (!joined_by_muscle(model, a, b)) continue;  // the open side of an isosceles face
     const sim::Vec3 outward = 0.5 * (model.nodes[a] + model.nodes[b]) - centre;
     const double cosine = dot(outward, goal) / (norm(outward) * std::max(norm(goal), 1e-300));
     if (cosine > best_cos) {

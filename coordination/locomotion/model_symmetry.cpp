@@ -1,5 +1,6 @@
 #include "coordination/locomotion/model_symmetry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -44,6 +45,12 @@ std::optional<FlopState> state_on(const sim::TensegrityModel& model, int muscle_
 }
 
 }  // namespace
+
+bool joined_by_muscle(const sim::TensegrityModel& model, int a, int b) {
+  return std::any_of(model.muscles.begin(), model.muscles.end(), [&](const sim::MuscleSpec& m) {
+    return (m.node_a == a && m.node_b == b) || (m.node_a == b && m.node_b == a);
+  });
+}
 
 std::vector<ModelSymmetry> model_symmetries(const sim::TensegrityModel& model, double tolerance_m) {
   const int n = static_cast<int>(model.nodes.size());

@@ -18,6 +18,9 @@ struct ModelSymmetry {
   std::vector<int> muscle_of;  // muscle m goes to muscle_of[m]
 };
 
+// Whether a muscle joins nodes a and b (in either order).
+bool joined_by_muscle(const sim::TensegrityModel& model, int a, int b);
+
 // Every symmetry of the model, the identity first. Distances are compared to `tolerance_m`.
 std::vector<ModelSymmetry> model_symmetries(const sim::TensegrityModel& model,
                                             double tolerance_m = 1e-9);

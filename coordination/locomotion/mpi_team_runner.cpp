@@ -85,15 +85,9 @@ MpiTeamRunner::~MpiTeamRunner() {
 }
 
 std::vector<TeamOutcome> MpiTeamRunner::score(const TeamGenomes& genomes) {
-  std::vector<TeamOutcome> out;
-  for (std::size_t first = 0; first < genomes.size(); first += batch_) {
-    const std::size_t count = std::min(batch_, genomes.size() - first);
-    const TeamGenomes batch(genomes.begin() + static_cast<std::ptrdiff_t>(first),
-                            genomes.begin() + static_cast<std::ptrdiff_t>(first + count));
-    const auto outcomes = local_ ? local_->score_robots(batch, 0) : score_batch(batch);
-    out.insert(out.end(), outcomes.begin(), outcomes.end());
-  }
-  return out;
+  return score_in_batches(genomes, batch_, [this](const TeamGenomes& batch) {
+    return local_ ? local_->score_robots(batch, 0) : score_batch(batch);
+  });
 }
 
 std::vector<TeamOutcome> MpiTeamRunner::score_batch(const TeamGenomes& batch) {

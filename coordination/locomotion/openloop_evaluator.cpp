@@ -38,15 +38,8 @@ sim::World& OpenLoopEvaluator::world_for(std::size_t robots, std::size_t first_s
 }
 
 std::vector<TeamOutcome> OpenLoopEvaluator::score(const TeamGenomes& genomes) {
-  std::vector<TeamOutcome> out;
-  for (std::size_t first = 0; first < genomes.size(); first += setup_.batch) {
-    const std::size_t count = std::min(setup_.batch, genomes.size() - first);
-    const TeamGenomes batch(genomes.begin() + static_cast<std::ptrdiff_t>(first),
-                            genomes.begin() + static_cast<std::ptrdiff_t>(first + count));
-    const auto outcomes = score_robots(batch, 0);
-    out.insert(out.end(), outcomes.begin(), outcomes.end());
-  }
-  return out;
+  return score_in_batches(genomes, setup_.batch,
+                          [this](const TeamGenomes& batch) { return score_robots(batch, 0); });
 }
 
 std::vector<TeamOutcome> OpenLoopEvaluator::score_robots(const TeamGenomes& genomes,

@@ -1,6 +1,8 @@
 #include "coordination/locomotion/openloop_policy.hpp"
 
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "sim/config/yaml_field.hpp"
 
@@ -37,6 +39,16 @@ OpenLoopPolicy load_openloop_policy(const std::filesystem::path& file) {
     policy.signals.push_back(std::move(signal));
   }
   return policy;
+}
+
+void check_policy_fits(const OpenLoopPolicy& policy, const sim::TensegrityModel& model) {
+  if (policy.signals.size() != model.muscles.size()) {
+    throw std::invalid_argument(std::to_string(policy.signals.size()) + " signals for " +
+                                std::to_string(model.muscles.size()) + " muscles");
+  }
+  for (const auto& signal : policy.signals) {
+    validate(signal, model.motor.min_rest_length_m, model.motor.max_rest_length_m);
+  }
 }
 
 std::string policy_text(const OpenLoopPolicy& policy) {

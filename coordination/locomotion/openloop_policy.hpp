@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "coordination/locomotion/periodic_signal.hpp"
+#include "sim/model/tensegrity_model.hpp"
 
 // An open-loop rolling policy as a file (what `icosa learn roll` writes as best_policy.yaml):
 //   kind: openloop
@@ -26,6 +27,10 @@ struct OpenLoopPolicy {
 
 // Reads a policy file; every problem is a config::ConfigError naming file, line and field.
 OpenLoopPolicy load_openloop_policy(const std::filesystem::path& file);
+// Throws std::invalid_argument unless the policy has one signal per muscle of `model`, each
+// within its motor's range.
+void check_policy_fits(const OpenLoopPolicy& policy, const sim::TensegrityModel& model);
+
 // The file's text (17 significant digits: reading it back gives the same numbers).
 std::string policy_text(const OpenLoopPolicy& policy);
 

@@ -30,18 +30,6 @@ sim::WorldSpec copies(sim::WorldSpec world, std::size_t count) {
   return world;
 }
 
-void check_policy_fits(const sim::WorldSpec& world, const OpenLoopPolicy& policy) {
-  const sim::TensegrityModel& model = world.robots.at(0).model;
-  if (policy.signals.size() != model.muscles.size()) {
-    throw std::invalid_argument("policy analysis: " + std::to_string(policy.signals.size()) +
-                                " signals for " + std::to_string(model.muscles.size()) +
-                                " muscles");
-  }
-  for (const auto& signal : policy.signals) {
-    validate(signal, model.motor.min_rest_length_m, model.motor.max_rest_length_m);
-  }
-}
-
 double heading_rad(const sim::World& world, const std::vector<sim::Vec3>& start, std::size_t r) {
   const sim::Vec3 end = world.read(r).centre_of_mass_m;
   return std::atan2(end.y - start[r].y, end.x - start[r].x);
@@ -51,7 +39,7 @@ double heading_rad(const sim::World& world, const std::vector<sim::Vec3>& start,
 
 PolicyAnalysis analyse_policy(const sim::WorldSpec& spec, const OpenLoopPolicy& policy,
                               double time_s, double sample_period_s) {
-  check_policy_fits(spec, policy);
+  check_policy_fits(policy, spec.robots.at(0).model);
   sim::World world(copies(spec, 1));
   const std::size_t muscles = policy.signals.size();
   PolicyAnalysis analysis;
@@ -142,7 +130,7 @@ PolicyAnalysis analyse_policy(const sim::WorldSpec& spec, const OpenLoopPolicy& 
 std::vector<TeamOutcome> disabled_muscle_outcomes(const sim::WorldSpec& spec,
                                                   const OpenLoopPolicy& policy, double time_s,
                                                   MuscleFailure disabled) {
-  check_policy_fits(spec, policy);
+  check_policy_fits(policy, spec.robots.at(0).model);
   const std::size_t muscles = policy.signals.size();
   const sim::TensegrityModel& model = spec.robots.at(0).model;
   sim::World world(copies(spec, muscles));
@@ -170,7 +158,7 @@ std::vector<RobustnessCondition> standard_conditions(std::size_t runs) {
 std::vector<RobustnessResult> robustness(const sim::WorldSpec& spec, const OpenLoopPolicy& policy,
                                          double time_s,
                                          const std::vector<RobustnessCondition>& conditions) {
-  check_policy_fits(spec, policy);
+  check_policy_fits(policy, spec.robots.at(0).model);
   const OpenLoopPlayer player = player_of(policy);
   // The gait's heading on flat ground, to point it up or down a slope.
   double heading = 0.0;

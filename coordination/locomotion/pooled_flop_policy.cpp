@@ -5,16 +5,6 @@
 #include <string>
 
 namespace icosa::locomotion {
-namespace {
-
-bool is_muscle(const sim::TensegrityModel& model, int a, int b) {
-  return std::any_of(model.muscles.begin(), model.muscles.end(), [&](const sim::MuscleSpec& m) {
-    return (m.node_a == a && m.node_b == b) || (m.node_a == b && m.node_b == a);
-  });
-}
-
-}  // namespace
-
 PooledFlopPolicy::PooledFlopPolicy(const sim::TensegrityModel& model,
                                    std::array<std::vector<double>, 2> lengths)
     : model_(model), symmetries_(model_symmetries(model)), lengths_(std::move(lengths)) {
@@ -37,8 +27,9 @@ PooledFlopPolicy::PooledFlopPolicy(const sim::TensegrityModel& model,
 
 std::vector<int> PooledFlopPolicy::roles(const FlopState& state, bool* isosceles) const {
   // An isosceles state's third node ends a muscle side too; an equilateral face is all muscles.
-  const bool equal = is_muscle(model_, state[0], state[1]) &&
-                     is_muscle(model_, state[1], state[2]) && is_muscle(model_, state[2], state[0]);
+  const bool equal = joined_by_muscle(model_, state[0], state[1]) &&
+                     joined_by_muscle(model_, state[1], state[2]) &&
+                     joined_by_muscle(model_, state[2], state[0]);
   const auto onto = symmetry_onto(symmetries_, state, canonical_[equal ? 0 : 1]);
   if (!onto) {
     throw std::invalid_argument("pooled flop policy: no symmetry takes state (" +

@@ -1,9 +1,24 @@
 #include "coordination/locomotion/team_runner.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
 namespace icosa::locomotion {
+
+std::vector<TeamOutcome> score_in_batches(
+    const TeamGenomes& genomes, std::size_t batch,
+    const std::function<std::vector<TeamOutcome>(const TeamGenomes&)>& score_batch) {
+  std::vector<TeamOutcome> out;
+  for (std::size_t first = 0; first < genomes.size(); first += batch) {
+    const std::size_t count = std::min(batch, genomes.size() - first);
+    const TeamGenomes part(genomes.begin() + static_cast<std::ptrdiff_t>(first),
+                           genomes.begin() + static_cast<std::ptrdiff_t>(first + count));
+    const auto outcomes = score_batch(part);
+    out.insert(out.end(), outcomes.begin(), outcomes.end());
+  }
+  return out;
+}
 
 std::vector<TeamOutcome> TeamRunner::run(const TeamGenomes& genomes) {
   std::vector<TeamOutcome> out = score(genomes);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -19,6 +20,12 @@ struct TeamOutcome {
   double distance_m = 0.0;
   bool infeasible = false;
 };
+
+// Scores teams in consecutive batches of at most `batch` (a world's robots; each batch's
+// robots draw noise streams 0, 1, ...), `score_batch` scoring one batch; outcomes in order.
+std::vector<TeamOutcome> score_in_batches(
+    const TeamGenomes& genomes, std::size_t batch,
+    const std::function<std::vector<TeamOutcome>(const TeamGenomes&)>& score_batch);
 
 class TeamRunner {
  public:
