@@ -9,6 +9,7 @@ add_library(icosa_components STATIC
   demo/demo_commander.cpp
   demo/demo_robot.cpp
   demo/flow_monitor.cpp
+  locomotion/flop_roll_locomotion.cpp
   locomotion/openloop_locomotion.cpp
   rolling_world/rolling_world_component.cpp
   world/robot_ids.cpp

@@ -6,6 +6,7 @@
 #include "components/demo/demo_commander.hpp"
 #include "components/demo/demo_robot.hpp"
 #include "components/demo/flow_monitor.hpp"
+#include "components/locomotion/flop_roll_locomotion.hpp"
 #include "components/locomotion/openloop_locomotion.hpp"
 #include "components/rolling_world/rolling_world_component.hpp"
 #include "components/world/world_component.hpp"
@@ -23,6 +24,10 @@ void register_builtin_components(runtime::ComponentRegistry& registry) {
   registry.add<OpenLoopLocomotion>(
       "openloop_locomotion",
       "plays an open-loop rolling policy (icosa learn roll) on one robot: muscle commands");
+  registry.add<FlopRollLocomotion>(
+      "flop_roll_locomotion",
+      "rolls one robot to its goal or along its path by flop and roll (contact sensing): "
+      "muscle commands");
   registry.add<FlowMonitor>("flow_monitor", "counts and reports samples on the robot topics");
   registry.add<RollingWorldComponent>(
       "rolling_world",

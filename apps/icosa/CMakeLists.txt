@@ -7,6 +7,8 @@ add_executable(icosa
   ris_command.cpp
   run_command.cpp
   sim_command.cpp
+  sim_policy.cpp
+  policy_trials_command.cpp
   topic_commands.cpp)
 target_link_libraries(icosa PRIVATE icosa::components icosa::introspection icosa::sim_world CLI11::CLI11)
 target_link_libraries(icosa PRIVATE icosa::coordination_ris icosa::coordination_experiments)

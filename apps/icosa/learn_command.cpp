@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -16,6 +17,7 @@
 #include "coordination/experiments/experiment_kind.hpp"
 #include "coordination/experiments/experiment_runner.hpp"
 #include "coordination/experiments/progress_line.hpp"
+#include "coordination/locomotion/flop_roll_experiment.hpp"
 #include "coordination/locomotion/mpi_team_runner.hpp"
 #include "coordination/locomotion/openloop_experiment.hpp"
 
@@ -91,36 +93,69 @@ struct RollOptions {
   std::optional<unsigned> threads;
 };
 
-int learn_roll(const RollOptions& options, const locomotion::OpenLoopExperiment& experiment,
-               locomotion::TeamRunner* runner);
+// How one kind of experiment learns: its scorer (what MPI workers run too) and its loop.
+template <class Experiment>
+struct RollKind {
+  std::function<std::unique_ptr<locomotion::BatchScorer>(const Experiment&)> make_scorer;
+  std::function<locomotion::RunReport(const Experiment&, const locomotion::RunOptions&)> run;
+};
+
+template <class Experiment>
+int learn_roll(const RollOptions& options, const Experiment& experiment,
+               const RollKind<Experiment>& kind, locomotion::TeamRunner* runner);
 
 // Under mpirun: rank 0 learns and coordinates, every other rank scores its share of each
 // batch. Each rank steps its robots on one thread unless --threads says otherwise (one
 // rank per core is MPI's way; one rank per machine wants --threads 0).
-int run_roll_under_mpi(const RollOptions& options, locomotion::OpenLoopExperiment experiment) {
+template <class Experiment>
+int run_roll_kind(const RollOptions& options, Experiment experiment,
+                  const RollKind<Experiment>& kind) {
+  if (!locomotion::launched_by_mpi()) {
+    if (options.threads) experiment.threads = *options.threads;
+    return learn_roll(options, experiment, kind, nullptr);
+  }
   experiment.threads = options.threads.value_or(1);
   const locomotion::MpiSession mpi;
-  const locomotion::OpenLoopSetup setup = locomotion::openloop_setup_of(experiment);
   if (mpi.rank() != 0) {
-    locomotion::OpenLoopEvaluator evaluator(setup);
-    locomotion::serve_teams(evaluator);
+    const auto scorer = kind.make_scorer(experiment);
+    locomotion::serve_teams(*scorer);
     return kExitOk;
   }
-  locomotion::MpiTeamRunner runner(mpi, setup);
+  locomotion::MpiTeamRunner runner(mpi, kind.make_scorer(experiment));
   fmt::print(stderr, "icosa: {} MPI ranks: rank 0 coordinates, {} score episodes\n", mpi.size(),
              runner.workers() > 0 ? std::to_string(runner.workers()) : std::string("it also"));
-  return learn_roll(options, experiment, &runner);
+  return learn_roll(options, experiment, kind, &runner);
 }
 
 int run_roll(const RollOptions& options) {
-  locomotion::OpenLoopExperiment experiment = locomotion::load_openloop_experiment(options.file);
-  if (locomotion::launched_by_mpi()) return run_roll_under_mpi(options, std::move(experiment));
-  if (options.threads) experiment.threads = *options.threads;
-  return learn_roll(options, experiment, nullptr);
+  const std::string kind = locomotion::experiment_kind_of(options.file);
+  if (kind == "openloop_roll") {
+    return run_roll_kind(options, locomotion::load_openloop_experiment(options.file),
+                         RollKind<locomotion::OpenLoopExperiment>{
+                             [](const locomotion::OpenLoopExperiment& e)
+                                 -> std::unique_ptr<locomotion::BatchScorer> {
+                               return std::make_unique<locomotion::OpenLoopEvaluator>(
+                                   locomotion::openloop_setup_of(e));
+                             },
+                             locomotion::run_openloop_experiment});
+  }
+  if (kind == "flop_roll") {
+    return run_roll_kind(options, locomotion::load_flop_roll_experiment(options.file),
+                         RollKind<locomotion::FlopRollExperiment>{
+                             [](const locomotion::FlopRollExperiment& e)
+                                 -> std::unique_ptr<locomotion::BatchScorer> {
+                               return std::make_unique<locomotion::FlopRollEvaluator>(
+                                   locomotion::flop_roll_setup_of(e));
+                             },
+                             locomotion::run_flop_roll_experiment});
+  }
+  throw config::ConfigError(options.file + ": kind " + kind +
+                            " is not a rolling experiment (openloop_roll or flop_roll)");
 }
 
-int learn_roll(const RollOptions& options, const locomotion::OpenLoopExperiment& experiment,
-               locomotion::TeamRunner* runner) {
+template <class Experiment>
+int learn_roll(const RollOptions& options, const Experiment& experiment,
+               const RollKind<Experiment>& kind, locomotion::TeamRunner* runner) {
   locomotion::RunOptions run;
   run.runner = runner;
   run.out_dir = options.out_dir.empty()
@@ -140,7 +175,7 @@ int learn_roll(const RollOptions& options, const locomotion::OpenLoopExperiment&
         coordination::format_duration(line.elapsed_s),
         coordination::format_duration(done > 0 ? line.elapsed_s * (1.0 - done) / done : -1.0)));
   };
-  const locomotion::RunReport report = locomotion::run_openloop_experiment(experiment, run);
+  const locomotion::RunReport report = kind.run(experiment, run);
   printer.finish();
   fmt::print("{} generations, {} episodes, best team {:.3f} m; results in {}\n", report.generations,
              report.episodes, report.best_m, run.out_dir.string());
@@ -195,15 +230,19 @@ void add_learn_command(CLI::App& app) {
   auto roll_options = std::make_shared<RollOptions>();
   CLI::App* roll = learn->add_subcommand(
       "roll",
-      "Learn open-loop rolling by cooperative coevolution (dissertation chapter 4): one "
-      "population per muscle, random teams scored on the Simbody world; writes curve.csv, "
-      "best_policy.yaml, a plot and a checkpoint every generation");
+      "Learn rolling by cooperative coevolution: open-loop signals (kind openloop_roll, "
+      "dissertation chapter 4) or flop and roll toward a goal (kind flop_roll, chapter 5); one "
+      "population per muscle (or role), random teams scored on the Simbody world; writes "
+      "curve.csv, best_policy.yaml, a plot and a checkpoint every generation");
   roll->footer(
-      "The experiment file's keys: coordination/locomotion/openloop_experiment.hpp; "
-      "example: config/experiments/openloop_roll.yaml. Ctrl-C stops after the "
+      "The experiment file's keys: coordination/locomotion/learning_run.hpp, "
+      "openloop_experiment.hpp and flop_roll_experiment.hpp; examples: "
+      "config/experiments/openloop_roll.yaml, config/experiments/flop_roll.yaml. Ctrl-C stops "
+      "after the "
       "generation in progress; --resume continues to the identical curve. Across ranks and "
       "machines: mpirun -np N icosa learn roll FILE (rank 0 coordinates; the same curve).");
-  roll->add_option("file", roll_options->file, "experiment YAML file (kind: openloop_roll)")
+  roll->add_option("file", roll_options->file,
+                   "experiment YAML file (kind: openloop_roll or flop_roll)")
       ->required();
   roll->add_option("--out", roll_options->out_dir, "run folder (default: runs/<file stem>)");
   roll->add_flag("--resume", roll_options->resume,

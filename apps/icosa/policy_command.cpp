@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "apps/icosa/cli_common.hpp"
+#include "apps/icosa/policy_trials_command.hpp"
 #include "coordination/experiments/gnuplot_plot.hpp"
 #include "coordination/locomotion/openloop_experiment.hpp"
 #include "coordination/locomotion/openloop_policy.hpp"
@@ -238,6 +239,7 @@ void add_policy_command(CLI::App& app) {
   analyze_command->add_option("--runs", options->runs, "noise draws per noise level (default 10)")
       ->check(CLI::PositiveNumber);
   analyze_command->callback([options] { run_subcommand([&] { return analyze(*options); }); });
+  add_policy_trials_command(*policy);
 }
 
 }  // namespace icosa::cli

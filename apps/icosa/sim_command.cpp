@@ -9,8 +9,7 @@
 #include <sstream>
 
 #include "apps/icosa/cli_common.hpp"
-#include "coordination/locomotion/openloop_player.hpp"
-#include "coordination/locomotion/openloop_policy.hpp"
+#include "apps/icosa/sim_policy.hpp"
 #include "sim/config/atomic_file.hpp"
 #include "sim/config/config_error.hpp"
 #include "sim/world/placement.hpp"
@@ -32,8 +31,10 @@ struct SimOptions {
   std::string terrain = "flat";
   std::string out_dir = "runs/sim";
   double csv_period_s = 0.01;
-  bool nodes = false;  // also write nodes.csv
-  std::string policy;  // an open-loop policy file every robot plays
+  bool nodes = false;              // also write nodes.csv
+  std::string policy;              // a policy file every robot plays (open loop, or flop and roll)
+  std::vector<std::string> goals;  // "X,Y": flop and roll's route, in order
+  double tolerance_m = 1.0;
   bool model_given = false;
   bool face_given = false;
 };
@@ -116,11 +117,10 @@ std::string nodes_header(const sim::World& world) {
 }
 
 int run_sim(SimOptions options) {
-  std::optional<locomotion::OpenLoopPolicy> policy;
-  if (!options.policy.empty()) {
-    policy = locomotion::load_openloop_policy(options.policy);
+  SimPolicy policy(options.policy, options.goals, options.tolerance_m);
+  if (policy.given()) {
     // Without --world or --model, the robot the policy was learned on.
-    if (options.world_file.empty() && !options.model_given) options.model = policy->model;
+    if (options.world_file.empty() && !options.model_given) options.model = policy.model();
     // Without --face, the face the learner starts on: the first equilateral one.
     if (!options.face_given) {
       options.face = sim::first_equilateral_face(sim::load_model_by_name(options.model));
@@ -128,21 +128,8 @@ int run_sim(SimOptions options) {
   }
   sim::World world(world_from(options));
   apply_rest_lengths(options, world);
-  for (std::size_t r = 0; policy && r < world.robot_count(); ++r) {
-    try {
-      locomotion::check_policy_fits(*policy, world.spec().robots[r].model);
-    } catch (const std::invalid_argument& error) {
-      throw config::ConfigError(options.policy + ": robot " + std::to_string(r) + ": " +
-                                error.what());
-    }
-  }
-  std::optional<locomotion::OpenLoopPlayer> player;
-  if (policy) player.emplace(policy->signals, policy->control_period_s);
-  const auto play = [&](long instant) {
-    for (std::size_t r = 0; player && r < world.robot_count(); ++r) {
-      world.set_targets(r, player->targets_at(instant));
-    }
-  };
+  policy.attach(world);
+  const auto play = [&](long instant) { policy.play(world, instant); };
   std::vector<sim::Vec3> start_com;
   for (std::size_t r = 0; r < world.robot_count(); ++r) {
     start_com.push_back(world.read(r).centre_of_mass_m);
@@ -177,9 +164,8 @@ int run_sim(SimOptions options) {
   const auto record_every =
       std::max(1L, static_cast<long>(std::llround(options.csv_period_s / world.spec().step_s)));
   const auto progress_every = static_cast<long>(std::llround(1.0 / world.spec().step_s));
-  const auto control_every =
-      std::max(1L, static_cast<long>(std::llround((policy ? policy->control_period_s : 0.1) /
-                                                  world.spec().step_s)));
+  const auto control_every = std::max(
+      1L, static_cast<long>(std::llround(policy.control_period_s() / world.spec().step_s)));
   play(0);
   const auto start = std::chrono::steady_clock::now();
   record();
@@ -204,6 +190,7 @@ int run_sim(SimOptions options) {
     robot["model"] = world.spec().robots[r].model.name;
     robot["distance_m"] = std::hypot(end.centre_of_mass_m.x - start_com[r].x,
                                      end.centre_of_mass_m.y - start_com[r].y);
+    policy.describe(r, start_com[r], end.centre_of_mass_m, robot);
     final_state["robots"].push_back(robot);
   }
   config::write_file_atomically(out / "final.json", final_state.dump(2) + "\n");
@@ -257,8 +244,20 @@ void add_sim_command(CLI::App& app) {
                     "also write nodes.csv: at each trajectory sample, every rod end's position "
                     "[m] and contact flag (columns r<robot>_n<node>_x/_y/_z/_contact)");
   command->add_option("--policy", options->policy,
-                      "an open-loop policy file (best_policy.yaml of `icosa learn roll`) that "
-                      "every robot plays; final.json reports each robot's distance_m");
+                      "a policy file (best_policy.yaml of `icosa learn roll`) every robot plays: "
+                      "open loop (final.json reports each robot's distance_m) or flop_roll "
+                      "(needs --goal; final.json adds distance_to_goal_m at the start and end)");
+  command
+      ->add_option("--goal", options->goals,
+                   "X,Y [m]: where a flop_roll policy rolls; repeat for a path of waypoints, "
+                   "each passed within --tolerance")
+      ->allow_extra_args(false);
+  command
+      ->add_option("--tolerance", options->tolerance_m,
+                   "[m] a goal is reached this close (horizontally); the robot then stops "
+                   "(0: never)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   command->callback([options, model, face] {
     options->model_given = model->count() > 0;
     options->face_given = face->count() > 0;

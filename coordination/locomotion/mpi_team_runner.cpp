@@ -73,10 +73,8 @@ void MpiSession::abort(const char* message) {
   std::abort();  // MPI_Abort does not return; this keeps [[noreturn]] honest
 }
 
-MpiTeamRunner::MpiTeamRunner(const MpiSession& session, OpenLoopSetup setup)
-    : workers_(session.size() - 1), batch_(setup.batch) {
-  if (workers_ == 0) local_ = std::make_unique<OpenLoopEvaluator>(std::move(setup));
-}
+MpiTeamRunner::MpiTeamRunner(const MpiSession& session, std::unique_ptr<BatchScorer> local)
+    : workers_(session.size() - 1), batch_(local->batch()), local_(std::move(local)) {}
 
 MpiTeamRunner::~MpiTeamRunner() {
   for (int worker = 1; worker <= workers_; ++worker) {
@@ -86,7 +84,7 @@ MpiTeamRunner::~MpiTeamRunner() {
 
 std::vector<TeamOutcome> MpiTeamRunner::score(const TeamGenomes& genomes) {
   return score_in_batches(genomes, batch_, [this](const TeamGenomes& batch) {
-    return local_ ? local_->score_robots(batch, 0) : score_batch(batch);
+    return workers_ == 0 ? local_->score_robots(batch, 0) : score_batch(batch);
   });
 }
 
@@ -124,7 +122,7 @@ std::vector<TeamOutcome> MpiTeamRunner::score_batch(const TeamGenomes& batch) {
   return out;
 }
 
-void serve_teams(OpenLoopEvaluator& evaluator) {
+void serve_teams(BatchScorer& scorer) {
   for (;;) {
     MPI_Status status;
     check(MPI_Probe(kCoordinator, MPI_ANY_TAG, MPI_COMM_WORLD, &status), "MPI_Probe");
@@ -154,7 +152,7 @@ void serve_teams(OpenLoopEvaluator& evaluator) {
     }
     std::vector<double> reply;
     try {
-      for (const TeamOutcome& o : evaluator.score_robots(pointers, first_stream)) {
+      for (const TeamOutcome& o : scorer.score_robots(pointers, first_stream)) {
         reply.insert(reply.end(), {o.score_m, o.distance_m, o.infeasible ? 1.0 : 0.0});
       }
     } catch (const std::exception& error) {

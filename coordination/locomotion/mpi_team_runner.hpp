@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "coordination/locomotion/openloop_evaluator.hpp"
+#include "coordination/locomotion/team_runner.hpp"
 
 // The MPI backend (Open MPI): `mpirun -np N icosa learn roll FILE` runs the learner on rank
 // 0, which only coordinates, and scores every batch of teams on ranks 1..N-1, each batch
@@ -33,11 +33,12 @@ class MpiSession {
   int rank_ = 0, size_ = 1;
 };
 
-// Rank 0's side. With no worker ranks (-np 1) it scores locally with `local`.
+// Rank 0's side. With no worker ranks (-np 1) it scores with `local` itself.
 class MpiTeamRunner final : public TeamRunner {
  public:
-  // `setup` must be the workers' setup (its batch decides how teams are split).
-  MpiTeamRunner(const MpiSession& session, OpenLoopSetup setup);
+  // `local` must be set up as the workers' scorers are (its batch decides how teams are
+  // split).
+  MpiTeamRunner(const MpiSession& session, std::unique_ptr<BatchScorer> local);
   ~MpiTeamRunner() override;  // tells the workers to stop
 
   int workers() const { return workers_; }
@@ -50,10 +51,10 @@ class MpiTeamRunner final : public TeamRunner {
 
   int workers_ = 0;
   std::size_t batch_ = 1;
-  std::unique_ptr<OpenLoopEvaluator> local_;
+  std::unique_ptr<BatchScorer> local_;
 };
 
 // A worker rank's loop: scores the shares rank 0 sends until it says stop.
-void serve_teams(OpenLoopEvaluator& evaluator);
+void serve_teams(BatchScorer& scorer);
 
 }  // namespace icosa::locomotion

@@ -9,38 +9,10 @@
 
 namespace icosa::locomotion {
 
-OpenLoopEvaluator::OpenLoopEvaluator(OpenLoopSetup setup) : setup_(std::move(setup)) {
-  if (setup_.batch == 0) throw std::invalid_argument("open-loop evaluator: batch must be >= 1");
-}
+OpenLoopEvaluator::OpenLoopEvaluator(OpenLoopSetup setup)
+    : setup_(std::move(setup)), worlds_(setup_) {}
 
 OpenLoopEvaluator::~OpenLoopEvaluator() = default;
-
-sim::World& OpenLoopEvaluator::world_for(std::size_t robots, std::size_t first_stream) {
-  for (auto& world : worlds_) {
-    if (world->robot_count() == robots && world->spec().noise_stream_offset == first_stream) {
-      return *world;
-    }
-  }
-  sim::WorldSpec spec;
-  spec.terrain = setup_.terrain;
-  spec.step_s = setup_.step_s;
-  spec.actuation_noise_percent = setup_.actuation_noise_percent;
-  spec.seed = setup_.seed;
-  spec.noise_stream_offset = first_stream;
-  spec.threads = setup_.threads;
-  spec.robots_collide = false;
-  // Every robot starts at the same place: they do not collide, and the same coordinates
-  // give each robot the very arithmetic it would get alone (a shifted start rounds
-  // differently, and a rolling robot's path amplifies the last bit).
-  spec.robots.assign(robots, setup_.robot);
-  worlds_.push_back(std::make_unique<sim::World>(std::move(spec)));
-  return *worlds_.back();
-}
-
-std::vector<TeamOutcome> OpenLoopEvaluator::score(const TeamGenomes& genomes) {
-  return score_in_batches(genomes, setup_.batch,
-                          [this](const TeamGenomes& batch) { return score_robots(batch, 0); });
-}
 
 std::vector<TeamOutcome> OpenLoopEvaluator::score_robots(const TeamGenomes& genomes,
                                                          std::size_t first_stream) {
@@ -50,8 +22,7 @@ std::vector<TeamOutcome> OpenLoopEvaluator::score_robots(const TeamGenomes& geno
     throw std::invalid_argument("open-loop evaluator: " + std::to_string(count) +
                                 " teams for a batch of " + std::to_string(setup_.batch));
   }
-  sim::World& world = world_for(count, first_stream);
-  world.reset();
+  sim::World& world = worlds_.reset_world(count, first_stream);
   const sim::MotorSpec& motor = setup_.robot.model.motor;
   const std::size_t muscles = setup_.robot.model.muscles.size();
   std::vector<OpenLoopPlayer> players;

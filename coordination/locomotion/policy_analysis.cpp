@@ -53,38 +53,11 @@ PolicyAnalysis analyse_policy(const sim::WorldSpec& spec, const OpenLoopPolicy& 
   }
   const long sample_every = std::max(1L, steps_of(world, sample_period_s));
   const sim::TensegrityModel& model = world.spec().robots[0].model;
-  PhysicalChecks& checks = analysis.checks;
-  checks.tension_limit_n = model.motor.tension_limit_n;
+  PhysicalCheckRecorder checks(model, *world.spec().terrain, world.spec().step_s, world.read(0));
   long accumulated = 0;
-  double load = 0.0, slipping_load = 0.0;
-  std::vector<sim::Vec3> previous_nodes = world.read(0).nodes_m;
-  const auto check = [&](const sim::RobotReading& s) {
-    for (std::size_t n = 0; n < s.nodes_m.size(); ++n) {
-      const double radius = model.rods[n / 2].radius_m;
-      const double ground = world.spec().terrain->height(s.nodes_m[n].x, s.nodes_m[n].y);
-      checks.deepest_penetration_m =
-          std::max(checks.deepest_penetration_m, radius - (s.nodes_m[n].z - ground));
-      if (s.node_in_contact[n] && s.node_contact_force_n[n] >= 1.0) {
-        ++checks.loaded_contact_steps;
-        load += s.node_contact_force_n[n];
-        if (s.node_slipping[n]) {
-          ++checks.slipping_contact_steps;
-          slipping_load += s.node_contact_force_n[n];
-          checks.slip_distance_m += std::hypot(s.nodes_m[n].x - previous_nodes[n].x,
-                                               s.nodes_m[n].y - previous_nodes[n].y);
-        }
-      }
-    }
-    previous_nodes = s.nodes_m;
-    if (s.rod_contacts > 0) ++checks.rod_contact_steps;
-    if (s.shaft_contacts > 0) ++checks.shaft_contact_steps;
-    double most = 0.0;
-    for (const auto& muscle : s.muscles) most = std::max(most, muscle.tension_n);
-    if (most > checks.tension_limit_n) checks.time_over_limit_s += world.spec().step_s;
-  };
   const auto hook = [&](long steps_done) {
     const sim::RobotReading s = world.read(0);
-    if (steps_done > 0) check(s);
+    if (steps_done > 0) checks.observe(s);
     TimelineSample sample;
     for (std::size_t m = 0; m < muscles; ++m) {
       const sim::MuscleReading& muscle = s.muscles[m];
@@ -112,11 +85,7 @@ PolicyAnalysis analyse_policy(const sim::WorldSpec& spec, const OpenLoopPolicy& 
     analysis.timeline.push_back(sample);
   };
   analysis.outcome = play_open_loop(world, {player_of(policy)}, steps_of(world, time_s), hook)[0];
-  checks.slipping_fraction = checks.loaded_contact_steps
-                                 ? static_cast<double>(checks.slipping_contact_steps) /
-                                       static_cast<double>(checks.loaded_contact_steps)
-                                 : 0.0;
-  checks.slipping_load_fraction = load > 0.0 ? slipping_load / load : 0.0;
+  analysis.checks = checks.result();
   for (MuscleProfile& p : analysis.muscles) {
     const double n = static_cast<double>(std::max(1L, accumulated));
     p.mean_rest_length_m /= n;

@@ -5,6 +5,7 @@
 
 #include "coordination/locomotion/openloop_player.hpp"
 #include "coordination/locomotion/openloop_policy.hpp"
+#include "coordination/locomotion/physical_checks.hpp"
 #include "coordination/locomotion/team_runner.hpp"
 #include "sim/world/world_spec.hpp"
 
@@ -27,25 +28,6 @@ struct TimelineSample {
   double kinetic_j = 0.0, elastic_j = 0.0;  // Figures 4.7c and 4.7d
   double motor_power_w = 0.0;               // all motors together
   double speed_m_s = 0.0;                   // of the centre of mass
-};
-
-// Whether the gait is physical, over every step of the episode (what a learner could
-// exploit if the world let it).
-struct PhysicalChecks {
-  long loaded_contact_steps = 0;    // rod ends pressed on the ground with >= 1 N, summed
-  long slipping_contact_steps = 0;  // ... of them sliding (friction at its dynamic limit)
-  double slipping_fraction = 0.0;
-  // The same weighted by normal force: the share of the load the ground carried on sliding
-  // rod ends.
-  double slipping_load_fraction = 0.0;
-  // How far loaded rod ends slid along the ground, all together (horizontal displacement
-  // from one step to the next while loaded and sliding), beside the distance rolled.
-  double slip_distance_m = 0.0;
-  long rod_contact_steps = 0;          // steps with two of the robot's rods touching (capsules)
-  long shaft_contact_steps = 0;        // steps with a rod's shaft, not only its ends, on the ground
-  double deepest_penetration_m = 0.0;  // of an end cap into flat ground (radius - height)
-  double tension_limit_n = 0.0;        // the motors' limit (4.1)
-  double time_over_limit_s = 0.0;      // some muscle above it (its motor back-driven)
 };
 
 struct PolicyAnalysis {

@@ -24,6 +24,9 @@ class PooledFlopPolicy {
   // `isosceles`.
   std::vector<int> roles(const FlopState& state, bool* isosceles = nullptr) const;
 
+  const sim::TensegrityModel& model() const { return model_; }
+  const std::array<std::vector<double>, 2>& lengths() const { return lengths_; }
+
  private:
   sim::TensegrityModel model_;
   std::vector<ModelSymmetry> symmetries_;

@@ -20,6 +20,11 @@ std::vector<TeamOutcome> score_in_batches(
   return out;
 }
 
+std::vector<TeamOutcome> BatchScorer::score(const TeamGenomes& genomes) {
+  return score_in_batches(genomes, batch(),
+                          [this](const TeamGenomes& part) { return score_robots(part, 0); });
+}
+
 std::vector<TeamOutcome> TeamRunner::run(const TeamGenomes& genomes) {
   std::vector<TeamOutcome> out = score(genomes);
   if (out.size() != genomes.size()) {

@@ -48,4 +48,21 @@ class TeamRunner {
   std::size_t episodes_ = 0, infeasible_ = 0, counted_episodes_ = 0, counted_infeasible_ = 0;
 };
 
+// A local backend that scores a batch of teams as the robots of one world: the open-loop and
+// the flop-and-roll evaluators. The MPI backend hands each worker rank a share of a batch.
+class BatchScorer : public TeamRunner {
+ public:
+  // Teams per world.
+  virtual std::size_t batch() const = 0;
+  // Scores teams as robots first_stream, first_stream + 1, ... of a batch (their noise
+  // streams, see sim::WorldSpec::noise_stream_offset), uncounted: what an MPI worker runs
+  // for its share of a batch. At most batch() teams.
+  virtual std::vector<TeamOutcome> score_robots(const TeamGenomes& genomes,
+                                                std::size_t first_stream) = 0;
+
+ protected:
+  // Batches of batch() teams, each batch's robots on streams 0, 1, ...
+  std::vector<TeamOutcome> score(const TeamGenomes& genomes) override;
+};
+
 }  // namespace icosa::locomotion

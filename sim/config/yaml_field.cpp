@@ -174,6 +174,10 @@ void YamlField::expect_sequence() const {
 }
 
 void YamlField::expect_keys(std::initializer_list<std::string_view> allowed) const {
+  expect_keys(std::vector<std::string_view>(allowed));
+}
+
+void YamlField::expect_keys(const std::vector<std::string_view>& allowed) const {
   expect_map();
   for (const auto& entry : node_) {
     const auto key = entry.first.as<std::string>();

@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "sim/config/config_error.hpp"
 
@@ -39,6 +40,7 @@ class YamlField {
 
   // Throws when the map holds a key outside `allowed` (catches typos).
   void expect_keys(std::initializer_list<std::string_view> allowed) const;
+  void expect_keys(const std::vector<std::string_view>& allowed) const;
   // Throws when this node is not a map / sequence.
   void expect_map() const;
   void expect_sequence() const;

@@ -56,8 +56,38 @@ std::vector<double> numbers(const config::YamlField& field, std::size_t count, c
   return values;
 }
 
-//   {type: flat} | {type: incline, angle_deg} |
-//   {type: hills, max_grade_deg, seed, extent_m, hill_radius_m}
+//   - box: {centre_m: [x, y], size_m: [sx, sy, sz], yaw_deg: 0}
+//   - cylinder: {centre_m: [x, y], radius_m: r, height_m: h}
+Obstacle parse_obstacle(const config::YamlField& entry) {
+  entry.expect_keys({"box", "cylinder"});
+  const config::YamlField box = entry.child("box");
+  const config::YamlField cylinder = entry.child("cylinder");
+  if (box.defined() == cylinder.defined()) entry.fail("expected exactly one of box: or cylinder:");
+  const config::YamlField& shape = box.defined() ? box : cylinder;
+  if (box.defined()) {
+    box.expect_keys({"centre_m", "size_m", "yaw_deg"});
+  } else {
+    cylinder.expect_keys({"centre_m", "radius_m", "height_m"});
+  }
+  const config::YamlField centre_field = shape.child("centre_m");
+  if (!centre_field.defined()) shape.fail("missing 'centre_m: [x, y]'");
+  const std::vector<double> centre = numbers(centre_field, 2, "[x, y]");
+  if (cylinder.defined()) {
+    return Obstacle::cylinder(centre[0], centre[1], number_in(cylinder, "radius_m", 1e-3, 1000.0),
+                              number_in(cylinder, "height_m", 1e-3, 1000.0));
+  }
+  const config::YamlField size_field = box.child("size_m");
+  if (!size_field.defined()) box.fail("missing 'size_m: [sx, sy, sz]'");
+  const std::vector<double> size = numbers(size_field, 3, "[sx, sy, sz]");
+  for (const double s : size) {
+    if (!(s >= 1e-3 && s <= 1000.0)) size_field.fail("each size must lie in [0.001, 1000] m");
+  }
+  const double yaw = number_in(box, "yaw_deg", -360.0, 360.0, 0.0);
+  return Obstacle::box(centre[0], centre[1], size[0], size[1], size[2], yaw * kDegree);
+}
+
+}  // namespace
+
 std::shared_ptr<const Terrain> parse_terrain(const config::YamlField& terrain) {
   terrain.expect_map();
   const config::YamlField type_field = terrain.child("type");
@@ -94,38 +124,6 @@ std::shared_ptr<const Terrain> parse_terrain(const config::YamlField& terrain) {
   }
   type_field.fail("unknown terrain '" + type + "' (expected flat, incline or hills)");
 }
-
-//   - box: {centre_m: [x, y], size_m: [sx, sy, sz], yaw_deg: 0}
-//   - cylinder: {centre_m: [x, y], radius_m: r, height_m: h}
-Obstacle parse_obstacle(const config::YamlField& entry) {
-  entry.expect_keys({"box", "cylinder"});
-  const config::YamlField box = entry.child("box");
-  const config::YamlField cylinder = entry.child("cylinder");
-  if (box.defined() == cylinder.defined()) entry.fail("expected exactly one of box: or cylinder:");
-  const config::YamlField& shape = box.defined() ? box : cylinder;
-  if (box.defined()) {
-    box.expect_keys({"centre_m", "size_m", "yaw_deg"});
-  } else {
-    cylinder.expect_keys({"centre_m", "radius_m", "height_m"});
-  }
-  const config::YamlField centre_field = shape.child("centre_m");
-  if (!centre_field.defined()) shape.fail("missing 'centre_m: [x, y]'");
-  const std::vector<double> centre = numbers(centre_field, 2, "[x, y]");
-  if (cylinder.defined()) {
-    return Obstacle::cylinder(centre[0], centre[1], number_in(cylinder, "radius_m", 1e-3, 1000.0),
-                              number_in(cylinder, "height_m", 1e-3, 1000.0));
-  }
-  const config::YamlField size_field = box.child("size_m");
-  if (!size_field.defined()) box.fail("missing 'size_m: [sx, sy, sz]'");
-  const std::vector<double> size = numbers(size_field, 3, "[sx, sy, sz]");
-  for (const double s : size) {
-    if (!(s >= 1e-3 && s <= 1000.0)) size_field.fail("each size must lie in [0.001, 1000] m");
-  }
-  const double yaw = number_in(box, "yaw_deg", -360.0, 360.0, 0.0);
-  return Obstacle::box(centre[0], centre[1], size[0], size[1], size[2], yaw * kDegree);
-}
-
-}  // namespace
 
 WorldSpec parse_world(const config::YamlField& root) {
   root.expect_keys({"step_s", "gravity", "seed", "actuation_noise_percent", "motor_speed_factor",

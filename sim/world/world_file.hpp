@@ -38,4 +38,8 @@ WorldSpec parse_world(const config::YamlField& root);
 // A preset name ("superball") or a path to a model file.
 TensegrityModel load_model_by_name(const std::string& name_or_path);
 
+// A world file's terrain map ({type: flat} | {type: incline, angle_deg} |
+// {type: hills, max_grade_deg, seed, extent_m, hill_radius_m}); mistakes name their field.
+std::shared_ptr<const Terrain> parse_terrain(const config::YamlField& terrain);
+
 }  // namespace icosa::sim

@@ -2,6 +2,7 @@
 // --policy`'s, and one-line errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -73,6 +74,55 @@ TEST(CliPolicy, Help) {
   for (const char* part : {"--world", "--time", "--runs", "Figure 4.9", "incline"}) {
     EXPECT_TRUE(contains(help.out, part)) << part;
   }
+}
+
+std::string shipped(const char* name) {
+  return std::string(ICOSA_SOURCE_DIR) + "/config/policies/" + name;
+}
+
+TEST(CliPolicy, TrialsWriteOneRowPerTrialAndTheirPaths) {
+  TemporaryDirectory dir;
+  const auto out = dir.path() / "trials";
+  const CommandResult ran = run_icosa({"policy", "trials", shipped("flop_roll.yaml"), "--group",
+                                       "impulses", "--group", "targets", "--out", out.string()},
+                                      {}, std::chrono::seconds(120));
+  ASSERT_EQ(ran.exit_code, 0) << describe(ran);
+  const std::string csv = read_text(out / "trials.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << "a header and three trials:\n" << csv;
+  EXPECT_TRUE(contains(csv, "two sideways pushes"));
+  EXPECT_TRUE(contains(csv, "three targets"));
+  const std::string paths = read_text(out / "paths.csv");
+  EXPECT_EQ(std::count(paths.begin(), paths.end(), '\n'), 1 + 3 * 241) << "every 0.25 s of 60 s";
+  const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
+  EXPECT_EQ(summary.at("gained_m_per_min").at("impulses").at("trials").get<int>(), 2);
+  EXPECT_TRUE(contains(ran.out, "results in"));
+}
+
+TEST(CliPolicy, FlopAndRollNeedsAGoalAndOpenLoopRefusesOne) {
+  expect_user_error(run_icosa({"sim", "--policy", shipped("flop_roll.yaml"), "--time", "1"}),
+                    {"flop_roll.yaml", "--goal"});
+  expect_user_error(
+      run_icosa({"sim", "--policy", shipped("openloop_roll.yaml"), "--goal", "3,4", "--time", "1"}),
+      {"openloop_roll.yaml", "--goal"});
+  expect_user_error(
+      run_icosa({"sim", "--policy", shipped("flop_roll.yaml"), "--goal", "3;4", "--time", "1"}),
+      {"--goal '3;4'", "X,Y"});
+  expect_user_error(run_icosa({"policy", "trials", shipped("openloop_roll.yaml")}),
+                    {"openloop_roll.yaml", "kind"});
+}
+
+TEST(CliPolicy, SimRollsAFlopRollPolicyToItsGoalAndStops) {
+  TemporaryDirectory dir;
+  const CommandResult ran =
+      run_icosa({"sim", "--policy", shipped("flop_roll.yaml"), "--goal", "-3,2", "--goal", "-3,-2",
+                 "--tolerance", "0.6", "--time", "60", "--out", dir.path().string()});
+  ASSERT_EQ(ran.exit_code, 0) << describe(ran);
+  const auto robot = nlohmann::json::parse(read_text(dir.path() / "final.json")).at("robots").at(0);
+  EXPECT_EQ(robot.at("waypoints_passed").get<int>(), 2) << robot.dump();
+  EXPECT_TRUE(robot.at("reached").get<bool>());
+  EXPECT_NEAR(robot.at("distance_to_goal_m").at("start").get<double>(), std::hypot(3.0, 2.0), 0.05);
+  EXPECT_LT(robot.at("distance_to_goal_m").at("end").get<double>(), 1.2)
+      << "it stopped within 0.6 m, and stays about there";
 }
 
 }  // namespace

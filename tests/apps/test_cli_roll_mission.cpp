@@ -48,5 +48,45 @@ TEST(CliRollMission, TheShippedPolicyRollsOverDdsAsItDoesHeadless) {
   EXPECT_GT(expected, 2.0) << "the shipped policy rolls (about 5 m per 10 s)";
 }
 
+TEST(CliRollMission, FlopAndRollReachesItsGoalOverDdsAsItDoesHeadless) {
+  TemporaryDirectory dir;
+  std::string mission = read_text(source("config/missions/flop_roll.yaml"));
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = mission.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    mission.replace(at, from.size(), to);
+  };
+  replace("world_file: config/", "world_file: " + source("config/"));
+  replace("policy_file: config/", "policy_file: " + source("config/"));
+  replace("duration_s: 60", "duration_s: 30");
+  replace("goal_m: [12, 6]", "goal_m: [5, -2]");
+  const auto summary = dir.path() / "summary.json";
+  replace("summary_file: runs/flop_roll/summary.json", "summary_file: " + summary.string());
+  const std::string file = write_file(dir.path() / "flop.yaml", mission);
+
+  const CommandResult ran =
+      run_icosa({"run", file, "--duration", "40"}, {}, std::chrono::seconds(90));
+  ASSERT_EQ(ran.exit_code, 0) << describe(ran);
+  const auto seen = nlohmann::json::parse(read_text(summary));
+  ASSERT_EQ(seen.at("end_time_s").get<double>(), 30.0) << "the world reached 30 s within 40 s";
+
+  const auto headless = dir.path() / "headless";
+  const CommandResult played =
+      run_icosa({"sim", "--policy", source("config/policies/flop_roll.yaml"), "--world",
+                 source("config/worlds/roll_openloop.yaml"), "--goal", "5,-2", "--time", "30",
+                 "--out", headless.string()});
+  ASSERT_EQ(played.exit_code, 0) << describe(played);
+  const auto robot = nlohmann::json::parse(read_text(headless / "final.json")).at("robots").at(0);
+  EXPECT_TRUE(robot.at("reached").get<bool>()) << robot.dump();
+  EXPECT_TRUE(seen.at("reached").get<bool>()) << seen.dump();
+  EXPECT_EQ(seen.at("reached_time_s").get<double>(), robot.at("reached_time_s").get<double>());
+  EXPECT_EQ(seen.at("distance_to_goal_m").at("start").get<double>(),
+            robot.at("distance_to_goal_m").at("start").get<double>());
+  EXPECT_EQ(seen.at("distance_to_goal_m").at("end").get<double>(),
+            robot.at("distance_to_goal_m").at("end").get<double>())
+      << "to the last digit";
+  EXPECT_LT(robot.at("distance_to_goal_m").at("end").get<double>(), 1.0);
+}
+
 }  // namespace
 }  // namespace icosa::cli_testing

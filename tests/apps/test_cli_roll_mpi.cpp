@@ -48,5 +48,27 @@ TEST(CliRollMpi, AnyRankCountGivesTheCurveOfLocalThreads) {
   }
 }
 
+// Flop and roll's episodes (each with its own goal direction) split over ranks the same way.
+TEST(CliRollMpi, FlopAndRollGivesTheCurveOfLocalThreadsToo) {
+  TemporaryDirectory dir;
+  const std::string file = write_file(
+      dir.path() / "flop_quick.yaml",
+      "kind: flop_roll\nmodel: superball-openloop\nepisode_s: 4\nteams_per_generation: 8\n"
+      "population_size: 4\nreplaced: 2\nepisodes: 16\nseed: 5\nactuation_noise_percent: 20\n"
+      "threads: 2\n");
+  const CommandResult threads =
+      run_icosa({"learn", "roll", file, "--out", (dir.path() / "threads").string()});
+  ASSERT_EQ(threads.exit_code, 0) << describe(threads);
+  const std::string curve = read_text(dir.path() / "threads" / "curve.csv");
+  ASSERT_FALSE(curve.empty());
+  const auto out = dir.path() / "mpi3";
+  const CommandResult mpi = mpirun_roll(3, file, out);
+  ASSERT_EQ(mpi.exit_code, 0) << describe(mpi);
+  EXPECT_EQ(read_text(out / "curve.csv"), curve);
+  EXPECT_EQ(read_text(out / "best_policy.yaml"),
+            read_text(dir.path() / "threads" / "best_policy.yaml"));
+  EXPECT_TRUE(contains(read_text(out / "best_policy.yaml"), "kind: flop_roll"));
+}
+
 }  // namespace
 }  // namespace icosa::cli_testing

@@ -1,0 +1,105 @@
+#include "apps/icosa/sim_policy.hpp"
+
+#include <memory>
+#include <stdexcept>
+
+#include "coordination/locomotion/flop_roll_playback.hpp"
+#include "sim/config/config_error.hpp"
+
+namespace icosa::cli {
+
+sim::Vec3 goal_of(const std::string& text) {
+  const auto comma = text.find(',');
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument(text);
+    std::size_t used = 0;
+    const std::string first = text.substr(0, comma), rest = text.substr(comma + 1);
+    const double x = std::stod(first, &used);
+    if (used != first.size()) throw std::invalid_argument(text);
+    const double y = std::stod(rest, &used);
+    if (used != rest.size()) throw std::invalid_argument(text);
+    return sim::Vec3{x, y, 0.0};
+  } catch (const std::exception&) {
+    throw config::ConfigError("--goal '" + text + "': use X,Y in metres (e.g. --goal 20,0)");
+  }
+}
+
+SimPolicy::SimPolicy(const std::string& file, const std::vector<std::string>& goals,
+                     double tolerance_m)
+    : file_(file) {
+  if (file_.empty()) {
+    if (!goals.empty()) throw config::ConfigError("--goal needs a flop_roll --policy");
+    return;
+  }
+  const std::string kind = locomotion::policy_kind(file_);
+  if (kind == "openloop") {
+    if (!goals.empty()) {
+      throw config::ConfigError(file_ +
+                                ": an open-loop policy rolls no particular way; --goal needs a "
+                                "flop_roll policy");
+    }
+    openloop_ = locomotion::load_openloop_policy(file_);
+    model_ = openloop_->model;
+    control_period_s_ = openloop_->control_period_s;
+  } else if (kind == "flop_roll") {
+    if (goals.empty()) {
+      throw config::ConfigError(file_ +
+                                ": a flop_roll policy rolls toward a goal: give --goal X,Y");
+    }
+    flop_ = locomotion::load_flop_roll_policy(file_);
+    model_ = flop_->model;
+    control_period_s_ = flop_->control_period_s;
+    for (const auto& goal : goals) route_.waypoints.push_back({goal_of(goal), std::nullopt});
+    route_.tolerance_m = tolerance_m;
+  } else {
+    throw config::ConfigError(file_ + ": kind " + kind + " is not a policy (openloop, flop_roll)");
+  }
+}
+
+void SimPolicy::attach(const sim::World& world) {
+  for (std::size_t r = 0; given() && r < world.robot_count(); ++r) {
+    const sim::TensegrityModel& model = world.spec().robots[r].model;
+    try {
+      if (openloop_) locomotion::check_policy_fits(*openloop_, model);
+      if (flop_) locomotion::check_policy_fits(*flop_, model);
+    } catch (const std::invalid_argument& error) {
+      throw config::ConfigError(file_ + ": robot " + std::to_string(r) + ": " + error.what());
+    }
+    if (flop_) {
+      drivers_.emplace_back(std::make_shared<locomotion::PooledFlopPolicy>(model, flop_->lengths));
+      drivers_.back().set_route(route_);
+    }
+  }
+  if (openloop_) player_.emplace(openloop_->signals, openloop_->control_period_s);
+}
+
+void SimPolicy::play(sim::World& world, long instant) {
+  for (std::size_t r = 0; player_ && r < world.robot_count(); ++r) {
+    world.set_targets(r, player_->targets_at(instant));
+  }
+  for (std::size_t r = 0; r < drivers_.size(); ++r) {
+    if (drivers_[r].reached()) continue;
+    const sim::RobotReading now = world.read(r);
+    if (const auto targets = drivers_[r].update(locomotion::sensing_of(now), now.time_s)) {
+      world.set_targets(r, *targets,
+                        locomotion::actuated_mask(flop_->actuated_muscles, targets->size()));
+    }
+  }
+}
+
+void SimPolicy::describe(std::size_t r, const sim::Vec3& start, const sim::Vec3& end,
+                         nlohmann::ordered_json& robot) const {
+  if (r >= drivers_.size()) return;
+  const auto& driver = drivers_[r];
+  const sim::Vec3& goal = route_.waypoints.back().goal_m;
+  robot["goal_m"] = {goal.x, goal.y};
+  robot["tolerance_m"] = route_.tolerance_m;
+  robot["distance_to_goal_m"] = {{"start", locomotion::horizontal_distance(start, goal)},
+                                 {"end", locomotion::horizontal_distance(end, goal)}};
+  robot["reached"] = driver.reached();
+  if (driver.reached()) robot["reached_time_s"] = driver.reached_time_s();
+  robot["waypoints_passed"] = driver.waypoints_passed();
+  robot["faces_entered"] = driver.controller().faces_entered();
+}
+
+}  // namespace icosa::cli

@@ -1,0 +1,167 @@
+#include "components/locomotion/flop_roll_locomotion.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "components/runtime/message_time.hpp"
+#include "coordination/locomotion/flop_roll_policy.hpp"
+#include "sim/config/atomic_file.hpp"
+#include "sim/world/world_file.hpp"
+
+namespace icosa::components {
+namespace {
+
+constexpr std::size_t kCommandMuscles = 24;  // MuscleCommand's array
+constexpr std::size_t kRodEnds = 12;         // RobotState's arrays
+
+sim::Vec3 vec_of(const msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+void FlopRollLocomotion::on_configure(runtime::Parameters& params) {
+  policy_file_ = params.get<std::string>("policy_file", "");
+  if (policy_file_.empty()) params.fields().child("policy_file").fail("policy_file is required");
+  const locomotion::FlopRollPolicy policy = locomotion::load_flop_roll_policy(policy_file_);
+  const sim::TensegrityModel model = sim::load_model_by_name(policy.model);
+  try {
+    locomotion::check_policy_fits(policy, model);
+  } catch (const std::invalid_argument& error) {
+    throw config::ConfigError(policy_file_ + ": " + error.what());
+  }
+  if (model.muscles.size() > kCommandMuscles || model.nodes.size() != kRodEnds) {
+    throw config::ConfigError(policy_file_ + ": model " + policy.model +
+                              " does not fit robot_state (12 rod ends) and muscle_command (24)");
+  }
+  policy_ = std::make_shared<locomotion::PooledFlopPolicy>(model, policy.lengths);
+  actuated_ = locomotion::actuated_mask(policy.actuated_muscles, model.muscles.size());
+  driver_.emplace(policy_);
+  period_ns_ = runtime::from_seconds(policy.control_period_s).count();
+  robot_id_ = params.get<std::uint32_t>("robot_id", 0);
+  tolerance_m_ = params.get_in_range("tolerance_m", 1.0, 0.0, 1e6);
+  summary_file_ = params.get<std::string>("summary_file", "");
+  const auto goal = params.get<std::vector<double>>("goal_m", {});
+  if (!goal.empty()) {
+    if (goal.size() != 2) params.fields().child("goal_m").fail("goal_m is [x, y] in metres");
+    route_to({{{sim::Vec3{goal[0], goal[1], 0.0}, std::nullopt}}, tolerance_m_});
+  }
+  out_ = create_publisher(runtime::topics::muscle_command);
+  runtime::SubscriptionOptions mine;
+  mine.robot_id = robot_id_;
+  create_subscription(
+      runtime::topics::robot_state, [this](const msg::RobotState& s) { on_state(s); }, mine);
+  create_subscription(
+      runtime::topics::goal, [this](const msg::Goal& g) { on_goal(g); }, mine);
+  create_subscription(
+      runtime::topics::path, [this](const msg::Path& p) { on_path(p); }, mine);
+}
+
+void FlopRollLocomotion::route_to(locomotion::FlopRollRoute route) {
+  driver_->set_route(std::move(route));
+  start_distance_m_.reset();  // measured from the next state
+  reached_.store(false);
+}
+
+void FlopRollLocomotion::on_goal(const msg::Goal& goal) {
+  const double tolerance = goal.tolerance_m() > 0.0 ? goal.tolerance_m() : tolerance_m_;
+  const sim::Vec3 target = vec_of(goal.target_m());
+  if (driver_->has_route() && driver_->route().waypoints.size() == 1 &&
+      driver_->route().waypoints[0].goal_m.x == target.x &&
+      driver_->route().waypoints[0].goal_m.y == target.y &&
+      driver_->route().tolerance_m == tolerance) {
+    return;  // the same goal again (a coordinator repeats its goals)
+  }
+  route_to({{{target, std::nullopt}}, tolerance});
+}
+
+void FlopRollLocomotion::on_path(const msg::Path& path) {
+  if (path.waypoints_m().empty()) return;
+  locomotion::FlopRollRoute route;
+  route.tolerance_m = tolerance_m_;
+  for (const auto& w : path.waypoints_m()) route.waypoints.push_back({vec_of(w), std::nullopt});
+  route_to(std::move(route));
+}
+
+void FlopRollLocomotion::on_state(const msg::RobotState& state) {
+  const std::int64_t now_ns = runtime::from_message_time(state.stamp()).count();
+  const double now_s = runtime::seconds_of(state.stamp());
+  locomotion::FlopRollSensing sensing;
+  sensing.node_in_contact.assign(state.rod_end_in_contact().begin(),
+                                 state.rod_end_in_contact().end());
+  const auto& q = state.body_pose().orientation();
+  sensing.orientation = {q.w(), q.x(), q.y(), q.z()};
+  sensing.position_m = vec_of(state.body_pose().position_m());
+  if (!start_m_) {
+    start_m_ = sensing.position_m;
+    start_time_s_ = now_s;
+  }
+  last_seen_ = sensing;
+  last_state_time_s_.store(now_s);
+  if (driver_->has_route() && !start_distance_m_) {
+    start_distance_m_ = locomotion::horizontal_distance(sensing.position_m,
+                                                        driver_->route().waypoints.back().goal_m);
+  }
+  const long instant = static_cast<long>(now_ns / period_ns_);
+  if (instant > last_instant_) {
+    last_instant_ = instant;
+    const bool was_stopped = driver_->reached();
+    if (const auto targets = driver_->update(sensing, now_s); targets && !was_stopped) {
+      targets_ = *targets;
+      mask_ = actuated_;
+    } else {
+      mask_ = 0;  // keep what the motors have
+    }
+    reached_.store(driver_->reached());
+    publish(now_ns);
+  } else if (now_ns == last_stamp_ns_) {
+    publish(now_ns);  // the world is still at this instant: our command may have been lost
+  }
+}
+
+void FlopRollLocomotion::publish(std::int64_t stamp_ns) {
+  msg::MuscleCommand out;
+  out.robot_id(robot_id_);
+  out.stamp(runtime::to_message_time(runtime::Timestamp(stamp_ns)));
+  for (std::size_t m = 0; m < targets_.size(); ++m) out.target_rest_lengths_m()[m] = targets_[m];
+  out.active_mask(mask_);
+  out_.publish(out);
+  last_stamp_ns_ = stamp_ns;
+  ++commands_;
+}
+
+void FlopRollLocomotion::on_shutdown() {
+  if (!summary_file_.empty()) write_summary();
+}
+
+void FlopRollLocomotion::write_summary() const {
+  nlohmann::ordered_json summary;
+  summary["robot_id"] = robot_id_;
+  summary["policy_file"] = policy_file_;
+  summary["commands"] = commands_.load();
+  summary["faces_entered"] = driver_->controller().faces_entered();
+  if (start_m_ && last_seen_) {
+    const sim::Vec3& a = *start_m_;
+    const sim::Vec3& b = last_seen_->position_m;
+    summary["start_time_s"] = start_time_s_;
+    summary["end_time_s"] = last_state_time_s_.load();
+    summary["start_com_m"] = {a.x, a.y, a.z};
+    summary["end_com_m"] = {b.x, b.y, b.z};
+    summary["distance_m"] = locomotion::horizontal_distance(a, b);
+  }
+  if (driver_->has_route()) {
+    const sim::Vec3& goal = driver_->route().waypoints.back().goal_m;
+    summary["goal_m"] = {goal.x, goal.y};
+    summary["tolerance_m"] = driver_->route().tolerance_m;
+    if (start_distance_m_ && last_seen_) {
+      summary["distance_to_goal_m"] = {
+          {"start", *start_distance_m_},
+          {"end", locomotion::horizontal_distance(last_seen_->position_m, goal)}};
+    }
+    summary["reached"] = driver_->reached();
+    if (driver_->reached()) summary["reached_time_s"] = driver_->reached_time_s();
+    summary["waypoints_passed"] = driver_->waypoints_passed();
+  }
+  config::write_file_atomically(summary_file_, summary.dump(2) + "\n");
+  log("summary written to " + summary_file_);
+}
+
+}  // namespace icosa::components

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "components/runtime/component.hpp"
+#include "coordination/locomotion/flop_roll_driver.hpp"
+
+namespace icosa::components {
+
+// Rolls one robot toward its goal by flop and roll (a flop_roll policy of `icosa learn roll`)
+// over DDS, from what any robot publishes, simulated or real: the contact flags, orientation
+// and position of robot_state. It takes its route from the goal topic (target and tolerance),
+// the path topic (waypoints, each reached within tolerance_m) or the goal_m parameter, and
+// commands muscle_command once per control period of robot_state's sim time (stamped with
+// the state's time, resent for a repeated state: a world in lockstep waiting for it, whose
+// run then is the headless run); with no route, or before it has seen its robot rest on a
+// face, it commands nothing new (mask 0). At the route's end, within tolerance, it commands
+// the model's rest lengths once and stops; a new goal or path starts it again.
+//
+// Parameters: policy_file (required), robot_id 0, goal_m [x, y] (optional), tolerance_m 1.0
+// (about two flops: the robot moves in steps of 0.3-0.5 m and zigzags, so a tighter
+// tolerance can leave it circling the goal),
+// summary_file "" (else written at shutdown: start and end, distance_to_goal_m at the start
+// and the end, reached and when, commands, faces entered).
+class FlopRollLocomotion final : public runtime::Component {
+ public:
+  using Component::Component;
+
+  // Readable from any thread while it runs.
+  long commands_sent() const { return commands_.load(); }
+  double last_state_time_s() const { return last_state_time_s_.load(); }
+  bool reached() const { return reached_.load(); }
+
+ private:
+  void on_configure(runtime::Parameters& params) override;
+  void on_shutdown() override;
+  void on_state(const msg::RobotState& state);
+  void on_goal(const msg::Goal& goal);
+  void on_path(const msg::Path& path);
+  void route_to(locomotion::FlopRollRoute route);
+  void publish(std::int64_t stamp_ns);
+  void write_summary() const;
+
+  std::shared_ptr<const locomotion::PooledFlopPolicy> policy_;
+  std::optional<locomotion::FlopRollDriver> driver_;
+  std::string policy_file_, summary_file_;
+  std::uint32_t robot_id_ = 0;
+  double tolerance_m_ = 1.0;
+  std::int64_t period_ns_ = 100'000'000;
+  long last_instant_ = -1;
+  std::int64_t last_stamp_ns_ = -1;
+  std::vector<double> targets_;  // the last command (empty: none yet)
+  std::uint32_t mask_ = 0;
+  std::uint32_t actuated_ = 0;  // the policy's actuated muscles
+  std::optional<locomotion::FlopRollSensing> last_seen_;
+  std::optional<sim::Vec3> start_m_;
+  double start_time_s_ = 0.0;
+  std::optional<double> start_distance_m_;  // to the route's last waypoint, when it was set
+  std::atomic<long> commands_{0};
+  std::atomic<double> last_state_time_s_{-1.0};
+  std::atomic<bool> reached_{false};
+  runtime::Publisher<msg::MuscleCommand> out_;
+};
+
+}  // namespace icosa::components

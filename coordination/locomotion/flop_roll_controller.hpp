@@ -1,0 +1,52 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "coordination/locomotion/pooled_flop_policy.hpp"
+
+// One robot's flop-and-roll controller (dissertation 5.2-5.3): at every control instant it
+// takes what a real robot publishes (the contact flags of its rod ends, its orientation and
+// position) and the goal, and says the 24 preferred rest lengths. The state is chosen when
+// the robot lands on a face, or when the goal moves: mid-flop (not exactly three contacts
+// forming a face) and while it rests on the same face toward the same goal the last state
+// holds, so a robot that is deforming does not change its mind as its frame tilts (5.1: "the
+// algorithm considers itself at the same state and works on completing the flop").
+namespace icosa::locomotion {
+
+struct FlopRollSensing {
+  std::vector<bool> node_in_contact;                      // one per rod end
+  std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0};  // model frame to world (w, x, y, z)
+  sim::Vec3 position_m;                                   // centre of mass, world frame
+};
+
+class FlopRollController {
+ public:
+  explicit FlopRollController(std::shared_ptr<const PooledFlopPolicy> policy);
+
+  // The targets for this instant; nullopt before the robot has first rested on a face (it
+  // keeps what it had).
+  std::optional<std::vector<double>> update(const FlopRollSensing& now, const sim::Vec3& goal_m);
+
+  const std::optional<FlopState>& state() const { return state_; }
+  int face() const { return face_; }
+  // How many times the state changed face (flops, counting the first landing).
+  std::size_t faces_entered() const { return faces_entered_; }
+
+ private:
+  std::shared_ptr<const PooledFlopPolicy> policy_;
+  std::optional<FlopState> state_;
+  std::vector<double> targets_;
+  int face_ = -1;
+  std::optional<sim::Vec3> goal_;
+  std::size_t faces_entered_ = 0;
+};
+
+// The goal's horizontal direction from `position_m`, in the robot's model frame.
+sim::Vec3 goal_direction_in_model(const std::array<double, 4>& orientation,
+                                  const sim::Vec3& position_m, const sim::Vec3& goal_m);
+
+}  // namespace icosa::locomotion

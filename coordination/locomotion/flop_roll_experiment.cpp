@@ -1,0 +1,43 @@
+#include "coordination/locomotion/flop_roll_experiment.hpp"
+
+#include <memory>
+
+namespace icosa::locomotion {
+
+FlopRollExperiment load_flop_roll_experiment(const std::filesystem::path& file) {
+  const config::YamlField root = config::YamlField::load_file(file);
+  FlopRollExperiment e;
+  static_cast<LearningExperiment&>(e) =
+      read_learning_experiment(file, root, "flop_roll", {"goal_distance_m", "actuated_muscles"}, 2);
+  if (const auto goal = root.child("goal_distance_m"); goal.defined()) {
+    e.goal_distance_m = goal.as<double>();
+    if (!(e.goal_distance_m > 0.0)) goal.fail("goal_distance_m must be positive");
+  }
+  if (const auto actuated = root.child("actuated_muscles"); actuated.defined()) {
+    e.actuated_muscles = read_actuated_muscles(actuated, e.robot.muscles.size());
+  }
+  return e;
+}
+
+FlopRollSetup flop_roll_setup_of(const FlopRollExperiment& e) {
+  FlopRollSetup setup;
+  static_cast<BatchEpisodeSetup&>(setup) = batch_setup_of(e);
+  setup.goal_distance_m = e.goal_distance_m;
+  setup.actuated_muscles = e.actuated_muscles;
+  return setup;
+}
+
+RunReport run_flop_roll_experiment(const FlopRollExperiment& e, const RunOptions& options) {
+  std::unique_ptr<FlopRollEvaluator> local;
+  if (!options.runner) local = std::make_unique<FlopRollEvaluator>(flop_roll_setup_of(e));
+  const auto write_policy = [&e](const std::vector<coevolution::Genome>& team, double score) {
+    std::vector<const coevolution::Genome*> pointers;
+    for (const auto& genome : team) pointers.push_back(&genome);
+    return policy_text(FlopRollPolicy{e.model, e.control_period_s, score,
+                                      pooled_lengths_of(pointers), e.actuated_muscles});
+  };
+  return run_learning(e, options.runner ? *options.runner : *local, write_policy,
+                      "distance gained toward the goal in one episode (m)", options);
+}
+
+}  // namespace icosa::locomotion

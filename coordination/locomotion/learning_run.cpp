@@ -1,0 +1,240 @@
+#include "coordination/locomotion/learning_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <type_traits>
+#include <vector>
+
+#include "coordination/experiments/gnuplot_plot.hpp"
+#include "sim/config/atomic_file.hpp"
+#include "sim/world/placement.hpp"
+#include "sim/world/world_file.hpp"
+
+namespace icosa::locomotion {
+namespace {
+
+template <class T>
+void read(const config::YamlField& root, const char* key, T& value) {
+  const config::YamlField field = root.child(key);
+  if (!field.defined()) return;
+  if constexpr (std::is_same_v<T, std::size_t> || std::is_same_v<T, std::uint64_t>) {
+    const auto count = field.as<std::int64_t>();
+    if (count < 0) field.fail(std::string(key) + " must not be negative");
+    value = static_cast<T>(count);
+  } else {
+    value = field.as<T>();
+  }
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+const char* kCurveHeader = "generation,episodes,best_m,mean_m,infeasible_fraction,best_so_far_m\n";
+
+void write_plot(const std::filesystem::path& dir, const std::string& y_label) {
+  const auto gnuplot = coordination::find_gnuplot();
+  coordination::PlotFiles files{dir / "curve.csv", dir / "curve.gp", dir / "curve.png"};
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 900,600\nset output 'curve.png'\nset datafile separator ','\n"
+        "set key top left\nset xlabel 'episodes'\nset ylabel '"
+     << y_label
+     << "'\nset y2label 'infeasible fraction'\nset y2tics\nset y2range [0:1]\n"
+        "plot 'curve.csv' using 2:3 skip 1 with lines title 'best team of the generation', \\\n"
+        "     'curve.csv' using 2:4 skip 1 with lines title 'mean team', \\\n"
+        "     'curve.csv' using 2:5 skip 1 axes x1y2 with lines title 'infeasible'\n";
+  config::write_file_atomically(files.script, gp.str());
+  if (gnuplot) coordination::run_gnuplot(*gnuplot, files);
+}
+
+}  // namespace
+
+std::string experiment_kind_of(const std::filesystem::path& file) {
+  const config::YamlField root = config::YamlField::load_file(file);
+  root.expect_map();
+  const config::YamlField kind = root.child("kind");
+  if (!kind.defined()) kind.fail("kind is required (openloop_roll or flop_roll)");
+  return kind.as<std::string>();
+}
+
+sim::RobotPlacement learning_placement(const sim::TensegrityModel& model,
+                                       const sim::Terrain& terrain) {
+  return sim::RobotPlacement{model, sim::Vec3{0.0, 0.0, 0.7 + terrain.height(0.0, 0.0)},
+                             sim::face_down_orientation(model, sim::first_equilateral_face(model))};
+}
+
+LearningExperiment read_learning_experiment(const std::filesystem::path& file,
+                                            const config::YamlField& root, const std::string& kind,
+                                            std::initializer_list<std::string_view> own_keys,
+                                            std::size_t genes) {
+  root.expect_map();
+  std::vector<std::string_view> keys{"kind",
+                                     "model",
+                                     "episode_s",
+                                     "control_period_s",
+                                     "step_s",
+                                     "actuation_noise_percent",
+                                     "teams_per_generation",
+                                     "population_size",
+                                     "replaced",
+                                     "mutation",
+                                     "fitness",
+                                     "episodes",
+                                     "seed",
+                                     "threads",
+                                     "model_overrides",
+                                     "terrain"};
+  keys.insert(keys.end(), own_keys.begin(), own_keys.end());
+  root.expect_keys(keys);
+  const config::YamlField kind_field = root.child("kind");
+  if (!kind_field.defined() || kind_field.as<std::string>() != kind) {
+    kind_field.fail("kind must be " + kind);
+  }
+  LearningExperiment e;
+  e.kind = kind;
+  e.source_text = read_text(file);
+  read(root, "model", e.model);
+  read(root, "episode_s", e.episode_s);
+  read(root, "control_period_s", e.control_period_s);
+  read(root, "step_s", e.step_s);
+  read(root, "actuation_noise_percent", e.actuation_noise_percent);
+  read(root, "teams_per_generation", e.coevolution.teams_per_generation);
+  read(root, "population_size", e.coevolution.population_size);
+  read(root, "replaced", e.coevolution.replaced);
+  read(root, "episodes", e.episodes);
+  read(root, "seed", e.coevolution.seed);
+  read(root, "threads", e.threads);
+  if (const auto mutation = root.child("mutation"); mutation.defined()) {
+    mutation.expect_keys({"gene_rate", "step"});
+    read(mutation, "gene_rate", e.coevolution.mutation.gene_rate);
+    read(mutation, "step", e.coevolution.mutation.step);
+  }
+  if (const auto fitness = root.child("fitness"); fitness.defined()) {
+    try {
+      e.coevolution.assignment = coevolution::fitness_assignment_from(fitness.as<std::string>());
+    } catch (const std::invalid_argument& error) {
+      fitness.fail(error.what());
+    }
+  }
+  auto positive = [&](const char* key, double value) {
+    if (!(value > 0.0)) root.child(key).fail(std::string(key) + " must be positive");
+  };
+  positive("episode_s", e.episode_s);
+  positive("control_period_s", e.control_period_s);
+  positive("step_s", e.step_s);
+  if (e.step_s > 0.0 && e.control_period_s > 0.0) {
+    const double steps = e.control_period_s / e.step_s;
+    if (std::abs(steps - std::round(steps)) > 1e-9 * steps) {
+      root.child("control_period_s")
+          .fail("control_period_s must be a whole number of steps (step_s)");
+    }
+  }
+  if (e.episodes == 0) root.child("episodes").fail("episodes must be at least 1");
+  if (e.actuation_noise_percent < 0.0 || e.actuation_noise_percent > 300.0) {
+    root.child("actuation_noise_percent").fail("actuation_noise_percent must lie in 0-300");
+  }
+  if (const auto terrain = root.child("terrain"); terrain.defined()) {
+    e.terrain = sim::parse_terrain(terrain);
+  }
+  e.robot = sim::load_model_by_name(e.model);
+  if (const auto overrides = root.child("model_overrides"); overrides.defined()) {
+    sim::apply_overrides(e.robot, overrides);
+  }
+  e.coevolution.agents = e.robot.muscles.size();
+  e.coevolution.genes = genes;
+  e.coevolution.gene_min = e.robot.motor.min_rest_length_m;
+  e.coevolution.gene_max = e.robot.motor.max_rest_length_m;
+  try {
+    coevolution::validate(e.coevolution);
+  } catch (const std::invalid_argument& error) {
+    root.fail(error.what());
+  }
+  return e;
+}
+
+BatchEpisodeSetup batch_setup_of(const LearningExperiment& e) {
+  BatchEpisodeSetup setup;
+  setup.robot = learning_placement(e.robot, *e.terrain);
+  setup.terrain = e.terrain;
+  setup.episode_s = e.episode_s;
+  setup.control_period_s = e.control_period_s;
+  setup.step_s = e.step_s;
+  setup.actuation_noise_percent = e.actuation_noise_percent;
+  setup.seed = e.coevolution.seed;
+  setup.threads = e.threads;
+  setup.batch = e.coevolution.teams_per_generation;
+  return setup;
+}
+
+RunReport run_learning(const LearningExperiment& e, TeamRunner& runner,
+                       const PolicyWriter& write_policy, const std::string& y_label,
+                       const RunOptions& options) {
+  namespace fs = std::filesystem;
+  const fs::path checkpoint = options.out_dir / "checkpoint.json";
+  if (!options.resume && fs::exists(checkpoint)) {
+    throw config::ConfigError(checkpoint.string() +
+                              ": a run is already here; use --resume to continue it, or "
+                              "another --out");
+  }
+  std::string curve = kCurveHeader;
+  std::optional<coevolution::Coevolution> learner;
+  if (options.resume && fs::exists(checkpoint)) {
+    const auto state = nlohmann::json::parse(read_text(checkpoint));
+    if (state.at("experiment").get<std::string>() != e.source_text) {
+      throw config::ConfigError(checkpoint.string() +
+                                ": the run here was started from a different experiment file");
+    }
+    learner.emplace(coevolution::Coevolution::restore(e.coevolution, state.at("coevolution")));
+    curve = state.at("curve").get<std::string>();
+  } else {
+    learner.emplace(e.coevolution);
+    config::write_file_atomically(options.out_dir / "config.yaml", e.source_text);
+  }
+  const auto started = std::chrono::steady_clock::now();
+  RunReport report;
+  while (learner->evaluations() < e.episodes) {
+    if (options.stop && options.stop->load()) {
+      report.interrupted = true;
+      break;
+    }
+    const coevolution::GenerationResult r = learner->step(runner.as_team_evaluator());
+    const auto [episodes, infeasible] = runner.take_counts();
+    GenerationLine line;
+    line.generation = r.generation;
+    line.episodes = learner->evaluations();
+    line.budget = e.episodes;
+    line.best_m = r.best_score;
+    line.mean_m = r.mean_score;
+    line.infeasible_fraction = episodes ? static_cast<double>(infeasible) / episodes : 0.0;
+    line.best_so_far_m = r.best_so_far;
+    line.elapsed_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::ostringstream row;
+    row.precision(10);
+    row << line.generation << ',' << line.episodes << ',' << line.best_m << ',' << line.mean_m
+        << ',' << line.infeasible_fraction << ',' << line.best_so_far_m << '\n';
+    curve += row.str();
+    // Results first, the checkpoint last: a crash in between repeats one generation.
+    config::write_file_atomically(options.out_dir / "curve.csv", curve);
+    config::write_file_atomically(options.out_dir / "best_policy.yaml",
+                                  write_policy(learner->best_genomes(), learner->best_score()));
+    const nlohmann::json state{
+        {"experiment", e.source_text}, {"curve", curve}, {"coevolution", learner->save()}};
+    config::write_file_atomically(checkpoint, state.dump());
+    if (options.progress) options.progress(line);
+  }
+  write_plot(options.out_dir, y_label);
+  report.generations = learner->generation();
+  report.episodes = learner->evaluations();
+  report.best_m = learner->best_score();
+  return report;
+}
+
+}  // namespace icosa::locomotion

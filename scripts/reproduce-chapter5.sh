@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# Reproduces the flop-and-roll results of dissertation chapter 5 (docs/results.md) into
+# runs/chapter5/:
+#   flop_roll/            the chapter 5 run (config/experiments/flop_roll.yaml): seed 1, 5,000
+#                         episodes of 60 s
+#   seeds/flop_sS/, seeds/openloop_sS/   Figure 5.4 paired: flop and roll and the open-loop
+#                         learner (chapter 4's file) on the same robot, seeds 1-3, 1,500 episodes
+#   muscles12/, muscles8/, hills/        config/experiments/chapter5/*.yaml
+#   superball/            flop and roll on 5.3's robot (the superball preset), 1,500 episodes
+#   trials/NAME/          icosa policy trials of each best policy (5.3.1-5.3.5)
+#   fig5_4.csv/.gp/.png   the learning curves side by side
+# Every run checkpoints each generation: running the script again resumes where it stopped.
+# Usage: scripts/reproduce-chapter5.sh [main|seeds|variants|trials|summary]...
+#        (default: all of them, in that order)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# ICOSA: the executable to use (a copy keeps long runs going while the build tree relinks)
+icosa="${ICOSA:-${ICOSA_BUILD_DIR:-$root/build}/apps/icosa/icosa}"
+out="$root/runs/chapter5"
+cd "$root"
+mkdir -p "$out/variants"
+
+# variant BASE NAME KEY=VALUE...: BASE with those keys replaced, as runs/chapter5/variants/NAME.yaml
+variant() {
+  local base="$1" name="$2"; shift 2
+  local file="$out/variants/$name.yaml"
+  cp "$base" "$file.tmp"
+  for pair in "$@"; do
+    if grep -q "^${pair%%=*}:" "$file.tmp"; then
+      sed -i "s|^${pair%%=*}:.*|${pair%%=*}: ${pair#*=}|" "$file.tmp"
+    else
+      echo "${pair%%=*}: ${pair#*=}" >> "$file.tmp"
+    fi
+  done
+  mv "$file.tmp" "$file"
+  echo "$file"
+}
+
+learn() {  # learn FILE DIR
+  "$icosa" learn roll "$1" --out "$2" --resume
+}
+
+main_run() { learn config/experiments/flop_roll.yaml "$out/flop_roll"; }
+
+seed_runs() {
+  for seed in 1 2 3; do
+    learn "$(variant config/experiments/flop_roll.yaml "flop_s$seed" seed=$seed episodes=1500)" \
+      "$out/seeds/flop_s$seed"
+    learn "$(variant config/experiments/openloop_roll.yaml "openloop_s$seed" seed=$seed \
+      episodes=1500)" "$out/seeds/openloop_s$seed"
+  done
+}
+
+variant_runs() {
+  for name in muscles12:flop_roll_12_muscles muscles8:flop_roll_8_muscles hills:flop_roll_hills; do
+    learn "config/experiments/chapter5/${name#*:}.yaml" "$out/${name%%:*}"
+  done
+  # 5.3's robot (config/robots/superball.yaml: 3 kg struts, 0.3 m/s motors, 0.5-1.1 m).
+  learn "$(variant config/experiments/flop_roll.yaml superball episodes=1500 model=superball)" \
+    "$out/superball"
+}
+
+trial_runs() {
+  "$icosa" policy trials config/policies/flop_roll.yaml --out "$out/trials/shipped"
+  for name in flop_roll muscles12 muscles8 hills superball; do
+    [ -f "$out/$name/best_policy.yaml" ] &&
+      "$icosa" policy trials "$out/$name/best_policy.yaml" --out "$out/trials/$name"
+  done
+  return 0
+}
+
+# Figure 5.4: best team per generation against episodes, both learners, every seed.
+summary() {
+  {
+    echo "learner,seed,generation,episodes,best_m,mean_m"
+    for seed in 1 2 3; do
+      for learner in flop openloop; do
+        f="$out/seeds/${learner}_s$seed/curve.csv"
+        [ -f "$f" ] && tail -n +2 "$f" | awk -F, -v l=$learner -v s=$seed '{print l "," s "," $1 "," $2 "," $3 "," $4}'
+      done
+    done
+  } > "$out/fig5_4.csv"
+  cat > "$out/fig5_4.gp" <<'GP'
+set terminal pngcairo size 1000,650
+set output 'fig5_4.png'
+set datafile separator ','
+set title 'Figure 5.4: best team of each generation, flop and roll (toward the goal) against open loop (any way)'
+set xlabel 'episodes'
+set ylabel 'metres in one 60 s episode'
+set key bottom right
+plot for [s=1:3] 'fig5_4.csv' using (strcol(1) eq "flop" && $2 == s ? $4 : 1/0):5 skip 1 with lines lw 2 title sprintf('flop and roll, seed %d', s), \
+     for [s=1:3] 'fig5_4.csv' using (strcol(1) eq "openloop" && $2 == s ? $4 : 1/0):5 skip 1 with lines dt 2 title sprintf('open loop, seed %d', s)
+GP
+  if command -v gnuplot > /dev/null; then (cd "$out" && gnuplot fig5_4.gp); fi
+  echo "wrote $out/fig5_4.csv (and .png)"
+}
+
+steps=("$@")
+[ ${#steps[@]} -eq 0 ] && steps=(main seeds variants trials summary)
+for step in "${steps[@]}"; do
+  case "$step" in
+    main) main_run ;;
+    seeds) seed_runs ;;
+    variants) variant_runs ;;
+    trials) trial_runs ;;
+    summary) summary ;;
+    *) echo "unknown step '$step' (main, seeds, variants, trials, summary)" >&2; exit 2 ;;
+  esac
+done

@@ -1,0 +1,140 @@
+// The flop-and-roll component drives a world robot to its goal over real Fast DDS, from what
+// robot_state carries; with the world in lockstep the run is the headless run to the digit.
+#include "components/locomotion/flop_roll_locomotion.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "components/runtime/container.hpp"
+#include "coordination/locomotion/flop_roll_playback.hpp"
+#include "coordination/locomotion/flop_roll_policy.hpp"
+#include "sim/world/world.hpp"
+#include "sim/world/world_file.hpp"
+#include "tests/components/container_fixture.hpp"
+#include "tests/components/runtime/probe_component.hpp"
+#include "tests/support/test_support.hpp"
+
+namespace icosa::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kPolicy = std::string(ICOSA_SOURCE_DIR) + "/config/policies/flop_roll.yaml";
+
+struct Files {
+  fs::path dir, world, summary;
+};
+
+Files write_files(const std::string& name) {
+  Files f;
+  f.dir = fs::temp_directory_path() /
+          ("icosa_flop_roll_locomotion_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(f.dir);
+  fs::create_directories(f.dir);
+  f.world = f.dir / "world.yaml";
+  std::ofstream(f.world) << "robots:\n  - {model: superball-openloop, position_m: [0, 0, 0.7], "
+                            "face: equilateral}\n";
+  f.summary = f.dir / "summary.json";
+  return f;
+}
+
+std::string mission(const Files& f, double duration_s, const std::string& roller_params) {
+  return "clock: wall\ncomponents:\n  - type: world\n    params: {world_file: " + f.world.string() +
+         ", robot_ids: [3], real_time_factor: 0, duration_s: " + std::to_string(duration_s) +
+         ", lockstep_robot_ids: [3]}\n  - type: flop_roll_locomotion\n    params: {policy_file: " +
+         kPolicy + ", robot_id: 3, summary_file: " + f.summary.string() + roller_params + "}\n";
+}
+
+nlohmann::json run(const Files& f, double duration_s, const std::string& roller_params,
+                   const std::function<void(runtime::Container&)>& while_running = {}) {
+  runtime::Container container(container_config(mission(f, duration_s, roller_params)),
+                               builtin_registry());
+  container.configure();
+  container.activate();
+  if (while_running) while_running(container);
+  const auto& roller =
+      static_cast<const components::FlopRollLocomotion&>(*container.components()[1]);
+  EXPECT_TRUE(wait_until([&] { return roller.last_state_time_s() >= duration_s - 1e-9; },
+                         std::chrono::seconds(240)))
+      << "the robot's state reached " << roller.last_state_time_s() << " s";
+  container.shutdown();
+  std::ifstream in(f.summary);
+  return nlohmann::json::parse(in);
+}
+
+TEST(FlopRollLocomotion, InLockstepTheRunOverDdsIsTheHeadlessRun) {
+  const Files f = write_files("lockstep");
+  constexpr double kDuration = 6.0;
+  const auto summary = run(f, kDuration, ", goal_m: [-20, 8], tolerance_m: 0");
+  EXPECT_EQ(summary.at("robot_id"), 3);
+  EXPECT_DOUBLE_EQ(summary.at("end_time_s").get<double>(), kDuration);
+  EXPECT_GE(summary.at("commands").get<long>(), 60) << "one per 0.1 s (and any resent)";
+
+  sim::World headless(sim::load_world(f.world));
+  const auto policy = locomotion::load_flop_roll_policy(kPolicy);
+  const auto pool = std::make_shared<locomotion::PooledFlopPolicy>(headless.spec().robots[0].model,
+                                                                   policy.lengths);
+  const auto played = locomotion::play_flop_roll(
+      headless, {{pool, {{{{-20, 8, 0}, std::nullopt}}, 0.0}}},
+      locomotion::steps_of(headless, kDuration), policy.control_period_s);
+  const auto& distance = summary.at("distance_to_goal_m");
+  EXPECT_EQ(distance.at("start").get<double>(), played[0].start_distance_to_goal_m);
+  EXPECT_EQ(distance.at("end").get<double>(), played[0].end_distance_to_goal_m)
+      << "to the last digit";
+  EXPECT_EQ(summary.at("faces_entered").get<std::size_t>(), played[0].faces_entered);
+  EXPECT_GT(played[0].outcome.score_m, 1.0) << "the robot must roll for this test to mean much";
+  fs::remove_all(f.dir);
+}
+
+TEST(FlopRollLocomotion, AGoalOverDdsIsReachedAndTheRobotStops) {
+  const Files f = write_files("goal");
+  auto goals = runtime::make_component<Probe<msg::Goal>>(
+      test_context("goals"), runtime::topics::goal, runtime::SubscriptionOptions{}, false);
+  goals->configure();
+  goals->activate();
+  auto& out = static_cast<Probe<msg::Goal>&>(*goals);
+  const auto summary = run(f, 40.0, "", [&](runtime::Container&) {
+    ASSERT_TRUE(wait_until([&] { return out.matched_readers() >= 1; }));
+    msg::Goal goal;
+    goal.robot_id(3);
+    goal.target_m().x(2.0);
+    goal.target_m().y(-3.0);
+    goal.tolerance_m(0.6);
+    ASSERT_TRUE(out.publish(goal));
+  });
+  ASSERT_TRUE(summary.contains("distance_to_goal_m")) << summary.dump();
+  EXPECT_TRUE(summary.at("reached").get<bool>()) << summary.dump();
+  EXPECT_LE(summary.at("distance_to_goal_m").at("end").get<double>(), 1.2)
+      << "within the tolerance when it stopped, and it stays near";
+  EXPECT_GT(summary.at("distance_to_goal_m").at("start").get<double>(), 3.0);
+  EXPECT_LT(summary.at("reached_time_s").get<double>(), 40.0);
+  fs::remove_all(f.dir);
+}
+
+TEST(FlopRollLocomotion, BadParametersNameTheirField) {
+  const std::string no_policy = "clock: wall\ncomponents:\n  - type: flop_roll_locomotion\n";
+  runtime::Container a(container_config(no_policy), builtin_registry());
+  try {
+    a.configure();
+    ADD_FAILURE() << "configured without a policy";
+  } catch (const config::ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("policy_file"), std::string::npos) << error.what();
+  }
+  const std::string bad_goal =
+      "clock: wall\ncomponents:\n  - type: flop_roll_locomotion\n"
+      "    params: {policy_file: " +
+      kPolicy + ", goal_m: [1, 2, 3]}\n";
+  runtime::Container b(container_config(bad_goal), builtin_registry());
+  try {
+    b.configure();
+    ADD_FAILURE() << "configured with a 3-d goal";
+  } catch (const config::ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("goal_m"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace icosa::testing

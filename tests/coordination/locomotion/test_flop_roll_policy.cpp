@@ -1,0 +1,70 @@
+// The flop-and-roll policy file: read back to the same numbers; mistakes name their field.
+#include "coordination/locomotion/flop_roll_policy.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "sim/config/config_error.hpp"
+#include "sim/world/world_file.hpp"
+
+namespace icosa::locomotion {
+namespace {
+
+std::filesystem::path write(const std::string& name, const std::string& text) {
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("icosa_flop_policy_" + std::to_string(::getpid()) + "_" + name + ".yaml");
+  std::ofstream(file) << text;
+  return file;
+}
+
+TEST(FlopRollPolicy, ReadsBackTheNumbersItWrote) {
+  FlopRollPolicy policy{"superball-openloop", 0.1, 61.25, {}, {1, 4, 7}};
+  for (int m = 0; m < 24; ++m) {
+    policy.lengths[0].push_back(0.7 + 0.4 / 7.0 * (m % 8));
+    policy.lengths[1].push_back(1.1 - 0.4 / 3.0 * (m % 4));
+  }
+  const auto file = write("round", policy_text(policy));
+  const FlopRollPolicy back = load_flop_roll_policy(file);
+  EXPECT_EQ(policy_kind(file), "flop_roll");
+  std::filesystem::remove(file);
+  EXPECT_EQ(back.model, policy.model);
+  EXPECT_EQ(back.episode_score_m, policy.episode_score_m);
+  EXPECT_EQ(back.lengths, policy.lengths) << "17 digits: every bit";
+  EXPECT_EQ(back.actuated_muscles, policy.actuated_muscles);
+  EXPECT_EQ(actuated_mask(back.actuated_muscles, 24), (1u << 1) | (1u << 4) | (1u << 7));
+  EXPECT_EQ(actuated_mask({}, 24), 0xFFFFFFu) << "none listed: all";
+  EXPECT_NO_THROW(check_policy_fits(back, sim::load_model_by_name(back.model)));
+}
+
+TEST(FlopRollPolicy, MistakesNameTheirField) {
+  const auto no_iso = write("noiso", "kind: flop_roll\nmodel: superball\nequilateral: [0.9]\n");
+  try {
+    load_flop_roll_policy(no_iso);
+    ADD_FAILURE() << "read without isosceles";
+  } catch (const config::ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("isosceles"), std::string::npos) << error.what();
+  }
+  std::filesystem::remove(no_iso);
+  const auto typo = write("typo",
+                          "kind: flop_roll\nmodel: superball\nequilateral: [0.9]\n"
+                          "isosceles: [0.9]\ncontrol_period: 0.1\n");
+  EXPECT_THROW(load_flop_roll_policy(typo), config::ConfigError);
+  std::filesystem::remove(typo);
+
+  FlopRollPolicy short_one{
+      "superball", 0.1, 0.0, {std::vector<double>(24, 0.9), std::vector<double>(23, 0.9)}, {}};
+  EXPECT_THROW(check_policy_fits(short_one, sim::load_model_preset("superball")),
+               std::invalid_argument);
+  short_one.lengths[1].push_back(1.3);  // beyond the motor's range
+  EXPECT_THROW(check_policy_fits(short_one, sim::load_model_preset("superball")),
+               std::invalid_argument);
+  short_one.lengths[1].back() = 0.9;
+  EXPECT_NO_THROW(check_policy_fits(short_one, sim::load_model_preset("superball")));
+  short_one.actuated_muscles = {3, 30};  // a muscle the robot lacks
+  EXPECT_THROW(check_policy_fits(short_one, sim::load_model_preset("superball")),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace icosa::locomotion
