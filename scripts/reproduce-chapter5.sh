@@ -4,7 +4,8 @@
 #   flop_roll/            the chapter 5 run (config/experiments/flop_roll.yaml): seed 1, 5,000
 #                         episodes of 60 s
 #   seeds/flop_sS/, seeds/openloop_sS/   Figure 5.4 paired: flop and roll and the open-loop
-#                         learner (chapter 4's file) on the same robot, seeds 1-3, 1,500 episodes
+#                         learner (chapter 4's file) on the same robot, seeds 2-3, 1,500
+#                         episodes (seed 1: the main runs here and in runs/chapter4/)
 #   muscles12/, muscles8/, hills/        config/experiments/chapter5/*.yaml
 #   superball/            flop and roll on 5.3's robot (the superball preset), 1,500 episodes
 #   trials/NAME/          icosa policy trials of each best policy (5.3.1-5.3.5)
@@ -42,8 +43,10 @@ learn() {  # learn FILE DIR
 
 main_run() { learn config/experiments/flop_roll.yaml "$out/flop_roll"; }
 
+# Seed 1 of both learners is the first 1,500 episodes of the main runs (a run's curve does not
+# depend on its budget), so only seeds 2 and 3 run here.
 seed_runs() {
-  for seed in 1 2 3; do
+  for seed in 2 3; do
     learn "$(variant config/experiments/flop_roll.yaml "flop_s$seed" seed=$seed episodes=1500)" \
       "$out/seeds/flop_s$seed"
     learn "$(variant config/experiments/openloop_roll.yaml "openloop_s$seed" seed=$seed \
@@ -76,7 +79,12 @@ summary() {
     for seed in 1 2 3; do
       for learner in flop openloop; do
         f="$out/seeds/${learner}_s$seed/curve.csv"
-        [ -f "$f" ] && tail -n +2 "$f" | awk -F, -v l=$learner -v s=$seed '{print l "," s "," $1 "," $2 "," $3 "," $4}'
+        if [ "$seed" = 1 ]; then
+          f="$out/flop_roll/curve.csv"
+          [ "$learner" = openloop ] && f="$root/runs/chapter4/openloop_roll/curve.csv"
+        fi
+        [ -f "$f" ] && tail -n +2 "$f" | awk -F, -v l=$learner -v s=$seed \
+          '$2 <= 1500 {print l "," s "," $1 "," $2 "," $3 "," $4}'
       done
     done
   } > "$out/fig5_4.csv"

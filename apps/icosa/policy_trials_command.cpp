@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -63,10 +64,14 @@ std::string paths_csv(const std::vector<locomotion::FlopRollTrial>& trials,
   return csv.str();
 }
 
-// One figure per group; paths.csv's rows filtered by group with awk-free gnuplot ternaries.
-const char* kPlotScript = R"(set terminal pngcairo size 1000,700
-set datafile separator ','
-set output 'directions.png'
+// One figure per trial group (gnuplot stops at a plot without data, so only the groups run).
+struct GroupPlot {
+  const char* group;
+  const char* script;
+};
+constexpr GroupPlot kPlots[] = {
+    {"directions", R"(set output 'directions.png'
+set size noratio
 set title 'Gained toward the goal in 60 s, by direction (Figure 5.6); 20 m goals: time to reach'
 set xlabel 'goal direction from the start heading (deg)'
 set ylabel 'm per minute'
@@ -79,34 +84,73 @@ set xlabel 'x (m)'
 set ylabel 'y (m)'
 set size ratio -1
 plot 'paths.csv' using (strcol(2) eq "directions" ? $5 : 1/0):6 skip 1 with dots notitle
-set output 'targets.png'
+)"},
+    {"targets", R"(set output 'targets.png'
+set size ratio -1
 set title 'Three targets, 20 s each (Figure 5.15)'
+set xlabel 'x (m)'
+set ylabel 'y (m)'
 plot 'paths.csv' using (strcol(2) eq "targets" ? $5 : 1/0):6 skip 1 with lines title 'centre of mass', \
      '-' using 1:2 with points pt 7 ps 2 title 'targets'
 15,0
 15,15
 0,15
 e
-set output 'impulses.png'
+)"},
+    {"impulses", R"(set output 'impulses.png'
+set size ratio -1
 set title 'Two sideways pushes at 20 s and 40 s (Figure 5.19)'
+set xlabel 'x (m)'
+set ylabel 'y (m)'
 plot 'paths.csv' using (strcol(2) eq "impulses" && $1 == IMPULSE ? $5 : 1/0):6 skip 1 with lines title 'pushed', \
      'paths.csv' using (strcol(2) eq "impulses" && $1 != IMPULSE ? $5 : 1/0):6 skip 1 with lines title 'unpushed'
-set output 'noise_paths.png'
+)"},
+    {"noise", R"(set output 'noise_paths.png'
+set size ratio -1
 set title 'Paths under actuation noise (Figure 5.21)'
+set xlabel 'x (m)'
+set ylabel 'y (m)'
 plot for [n in "0 10 50 100 200"] 'paths.csv' using (strcol(2) eq "noise" && $3 == n ? $5 : 1/0):6 skip 1 with dots title n.' %'
+)"},
+    {"terrain", R"(set output 'terrain.png'
 set size noratio
-set output 'disabled.png'
+set title 'Flat ground, a 20 % incline and hills up to 33 % (Figure 5.17): height along the way'
+set xlabel 'x (m), the goal straight ahead'
+set ylabel 'centre of mass height (m)'
+plot for [v in "0 0.2 0.33"] 'paths.csv' using (strcol(2) eq "terrain" && $3 == v ? $5 : 1/0):7 skip 1 with lines title (v eq "0" ? 'flat' : v eq "0.2" ? 'incline 20 %' : 'hills up to 33 %')
+)"},
+    {"disabled", R"(set output 'disabled.png'
+set size noratio
 set title 'One motor stopped (Figure 5.20)'
 set xlabel 'muscle'
 set ylabel 'gained toward the goal in 60 s (m)'
 set style fill solid 0.6
 plot 'trials.csv' using (strcol(2) eq "disabled" ? $4 : 1/0):6 skip 1 with boxes notitle
-set output 'motor_speed.png'
+)"},
+    {"motor_speed", R"(set output 'motor_speed.png'
+set size noratio
 set title 'Slower motors (Figure 5.18)'
 set xlabel 'motor speed (m/s)'
+set ylabel 'gained toward the goal in 60 s (m)'
 set logscale x
 plot 'trials.csv' using (strcol(2) eq "motor_speed" ? $4 : 1/0):6 skip 1 with linespoints notitle
-)";
+unset logscale x
+)"},
+};
+
+std::string plot_script(const std::vector<locomotion::FlopRollTrial>& trials,
+                        std::size_t impulse_trial) {
+  std::string script = "set terminal pngcairo size 1000,700\nset datafile separator ','\n";
+  for (const GroupPlot& plot : kPlots) {
+    const bool ran = std::any_of(trials.begin(), trials.end(),
+                                 [&](const auto& t) { return t.group == plot.group; });
+    if (ran) script += plot.script;
+  }
+  for (std::size_t at; (at = script.find("IMPULSE")) != std::string::npos;) {
+    script.replace(at, 7, std::to_string(impulse_trial));
+  }
+  return script;
+}
 
 int run_trials_command(const TrialsOptions& options) {
   const locomotion::FlopRollPolicy policy = locomotion::load_flop_roll_policy(options.policy);
@@ -176,11 +220,7 @@ int run_trials_command(const TrialsOptions& options) {
         {"max_tension_n", results[i].max_tension_n}};
   }
   config::write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
-  std::string script = kPlotScript;
-  for (std::size_t at; (at = script.find("IMPULSE")) != std::string::npos;) {
-    script.replace(at, 7, std::to_string(impulse_trial));
-  }
-  config::write_file_atomically(out / "trials.gp", script);
+  config::write_file_atomically(out / "trials.gp", plot_script(trials, impulse_trial));
   if (const auto gnuplot = coordination::find_gnuplot()) {
     coordination::PlotFiles files{out / "trials.csv", out / "trials.gp", out / "directions.png"};
     if (const std::string error = coordination::run_gnuplot(*gnuplot, files); !error.empty()) {
@@ -210,7 +250,8 @@ void add_policy_trials_command(CLI::App& policy) {
   command->footer(
       "Writes trials.csv (one row per trial), paths.csv (centre of mass every 0.25 s), "
       "summary.json and trials.gp (directions.png, direction_paths.png, targets.png, "
-      "impulses.png, noise_paths.png, disabled.png, motor_speed.png with gnuplot). Example: "
+      "impulses.png, noise_paths.png, terrain.png, disabled.png, motor_speed.png with "
+      "gnuplot). Example: "
       "icosa policy trials config/policies/flop_roll.yaml");
   command->add_option("file", options->policy, "policy file (kind: flop_roll)")->required();
   command->add_option("--out", options->out_dir, "output folder (default: runs/trials/<stem>)");

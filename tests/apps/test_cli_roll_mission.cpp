@@ -58,28 +58,30 @@ TEST(CliRollMission, FlopAndRollReachesItsGoalOverDdsAsItDoesHeadless) {
   };
   replace("world_file: config/", "world_file: " + source("config/"));
   replace("policy_file: config/", "policy_file: " + source("config/"));
-  replace("duration_s: 60", "duration_s: 30");
+  replace("duration_s: 60", "duration_s: 12");
   replace("goal_m: [12, 6]", "goal_m: [5, -2]");
   const auto summary = dir.path() / "summary.json";
   replace("summary_file: runs/flop_roll/summary.json", "summary_file: " + summary.string());
   const std::string file = write_file(dir.path() / "flop.yaml", mission);
 
   const CommandResult ran =
-      run_icosa({"run", file, "--duration", "40"}, {}, std::chrono::seconds(90));
+      run_icosa({"run", file, "--duration", "18"}, {}, std::chrono::seconds(60));
   ASSERT_EQ(ran.exit_code, 0) << describe(ran);
   const auto seen = nlohmann::json::parse(read_text(summary));
-  ASSERT_EQ(seen.at("end_time_s").get<double>(), 30.0) << "the world reached 30 s within 40 s";
+  ASSERT_EQ(seen.at("end_time_s").get<double>(), 12.0) << "the world reached 12 s within 18 s";
 
   const auto headless = dir.path() / "headless";
   const CommandResult played =
       run_icosa({"sim", "--policy", source("config/policies/flop_roll.yaml"), "--world",
-                 source("config/worlds/roll_openloop.yaml"), "--goal", "5,-2", "--time", "30",
+                 source("config/worlds/roll_openloop.yaml"), "--goal", "5,-2", "--time", "12",
                  "--out", headless.string()});
   ASSERT_EQ(played.exit_code, 0) << describe(played);
   const auto robot = nlohmann::json::parse(read_text(headless / "final.json")).at("robots").at(0);
   EXPECT_TRUE(robot.at("reached").get<bool>()) << robot.dump();
   EXPECT_TRUE(seen.at("reached").get<bool>()) << seen.dump();
-  EXPECT_EQ(seen.at("reached_time_s").get<double>(), robot.at("reached_time_s").get<double>());
+  // The same control instant (seen as the state's stamp, headless as the world's clock).
+  EXPECT_NEAR(seen.at("reached_time_s").get<double>(), robot.at("reached_time_s").get<double>(),
+              1e-9);
   EXPECT_EQ(seen.at("distance_to_goal_m").at("start").get<double>(),
             robot.at("distance_to_goal_m").at("start").get<double>());
   EXPECT_EQ(seen.at("distance_to_goal_m").at("end").get<double>(),
