@@ -263,7 +263,7 @@ void add_policy_trials_command(CLI::App& policy) {
       ->check(CLI::PositiveNumber);
   command->add_option("--threads", options->threads, "trials at a time, 0 = all cores (default)");
   command->add_option("--group", options->groups,
-                      "only these trial groups (directions, targets, terrain, motor_speed, "
+                      "only these trial groups (directions, targets, terrain, checks, motor_speed, "
                       "impulses, disabled, noise; repeatable)");
   command->callback([options] { run_subcommand([&] { return run_trials_command(*options); }); });
 }
