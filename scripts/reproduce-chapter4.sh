@@ -19,23 +19,11 @@ icosa="${ICOSA:-${ICOSA_BUILD_DIR:-$root/build}/apps/icosa/icosa}"
 out="$root/runs/chapter4"
 base="$root/config/experiments/chapter4/reduced_roll.yaml"
 cd "$root"
+. "$root/scripts/experiment-variant.sh"
 mkdir -p "$out/variants"
 
 # variant NAME KEY=VALUE...: the base file with those keys replaced, as runs/chapter4/variants/NAME.yaml
-variant() {
-  local name="$1"; shift
-  local file="$out/variants/$name.yaml"
-  cp "$base" "$file.tmp"
-  for pair in "$@"; do
-    if grep -q "^${pair%%=*}:" "$file.tmp"; then
-      sed -i "s|^${pair%%=*}:.*|${pair%%=*}: ${pair#*=}|" "$file.tmp"
-    else
-      echo "${pair%%=*}: ${pair#*=}" >> "$file.tmp"
-    fi
-  done
-  mv "$file.tmp" "$file"
-  echo "$file"
-}
+variant() { experiment_variant "$base" "$out/variants" "$@"; }
 
 learn() {  # learn FILE DIR
   "$icosa" learn roll "$1" --out "$2" --resume

@@ -19,23 +19,11 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 icosa="${ICOSA:-${ICOSA_BUILD_DIR:-$root/build}/apps/icosa/icosa}"
 out="$root/runs/chapter5"
 cd "$root"
+. "$root/scripts/experiment-variant.sh"
 mkdir -p "$out/variants"
 
 # variant BASE NAME KEY=VALUE...: BASE with those keys replaced, as runs/chapter5/variants/NAME.yaml
-variant() {
-  local base="$1" name="$2"; shift 2
-  local file="$out/variants/$name.yaml"
-  cp "$base" "$file.tmp"
-  for pair in "$@"; do
-    if grep -q "^${pair%%=*}:" "$file.tmp"; then
-      sed -i "s|^${pair%%=*}:.*|${pair%%=*}: ${pair#*=}|" "$file.tmp"
-    else
-      echo "${pair%%=*}: ${pair#*=}" >> "$file.tmp"
-    fi
-  done
-  mv "$file.tmp" "$file"
-  echo "$file"
-}
+variant() { local base="$1"; shift; experiment_variant "$base" "$out/variants" "$@"; }
 
 learn() {  # learn FILE DIR
   "$icosa" learn roll "$1" --out "$2" --resume

@@ -68,6 +68,7 @@ void SimPolicy::attach(const sim::World& world) {
     if (flop_) {
       drivers_.emplace_back(std::make_shared<locomotion::PooledFlopPolicy>(model, flop_->lengths));
       drivers_.back().set_route(route_);
+      actuated_.push_back(locomotion::actuated_mask(flop_->actuated_muscles, model.muscles.size()));
     }
   }
   if (openloop_) player_.emplace(openloop_->signals, openloop_->control_period_s);
@@ -78,12 +79,7 @@ void SimPolicy::play(sim::World& world, long instant) {
     world.set_targets(r, player_->targets_at(instant));
   }
   for (std::size_t r = 0; r < drivers_.size(); ++r) {
-    if (drivers_[r].reached()) continue;
-    const sim::RobotReading now = world.read(r);
-    if (const auto targets = drivers_[r].update(locomotion::sensing_of(now), now.time_s)) {
-      world.set_targets(r, *targets,
-                        locomotion::actuated_mask(flop_->actuated_muscles, targets->size()));
-    }
+    locomotion::drive_robot(world, r, drivers_[r], actuated_[r]);
   }
 }
 

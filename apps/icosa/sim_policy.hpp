@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -44,6 +45,7 @@ class SimPolicy {
   locomotion::FlopRollRoute route_;
   std::optional<locomotion::OpenLoopPlayer> player_;
   std::vector<locomotion::FlopRollDriver> drivers_;
+  std::vector<std::uint32_t> actuated_;  // per robot, the policy's motor mask
 };
 
 }  // namespace icosa::cli

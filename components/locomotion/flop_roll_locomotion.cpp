@@ -103,8 +103,7 @@ void FlopRollLocomotion::on_state(const msg::RobotState& state) {
   const long instant = static_cast<long>(now_ns / period_ns_);
   if (instant > last_instant_) {
     last_instant_ = instant;
-    const bool was_stopped = driver_->reached();
-    if (const auto targets = driver_->update(sensing, now_s); targets && !was_stopped) {
+    if (const auto targets = driver_->update(sensing, now_s)) {
       targets_ = *targets;
       mask_ = actuated_;
     } else {

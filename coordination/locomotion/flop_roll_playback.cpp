@@ -9,6 +9,14 @@ FlopRollSensing sensing_of(const sim::RobotReading& reading) {
   return FlopRollSensing{reading.node_in_contact, reading.orientation, reading.centre_of_mass_m};
 }
 
+void drive_robot(sim::World& world, std::size_t r, FlopRollDriver& driver, std::uint32_t actuated) {
+  if (driver.reached()) return;  // stopped: no need to read the world
+  const sim::RobotReading now = world.read(r);
+  if (const auto targets = driver.update(sensing_of(now), now.time_s)) {
+    world.set_targets(r, *targets, actuated);
+  }
+}
+
 std::vector<FlopRollResult> play_flop_roll(sim::World& world,
                                            const std::vector<FlopRollRobot>& robots, long steps,
                                            double control_period_s, const PlaybackHook& hook) {
@@ -28,13 +36,7 @@ std::vector<FlopRollResult> play_flop_roll(sim::World& world,
   if (hook) hook(0);
   for (long i = 0; i < steps; ++i) {
     if (i % control_every == 0) {
-      for (std::size_t r = 0; r < count; ++r) {
-        if (drivers[r].reached()) continue;
-        const sim::RobotReading now = world.read(r);
-        if (const auto targets = drivers[r].update(sensing_of(now), now.time_s)) {
-          world.set_targets(r, *targets, robots[r].actuated);
-        }
-      }
+      for (std::size_t r = 0; r < count; ++r) drive_robot(world, r, drivers[r], robots[r].actuated);
     }
     world.step();
     if (hook) hook(i + 1);

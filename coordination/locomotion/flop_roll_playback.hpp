@@ -38,6 +38,10 @@ std::vector<FlopRollResult> play_flop_roll(sim::World& world,
                                            const std::vector<FlopRollRobot>& robots, long steps,
                                            double control_period_s, const PlaybackHook& hook = {});
 
+// One control instant of robot r: unless it has stopped, its driver senses the world's
+// reading and the actuated muscles take the targets it commands.
+void drive_robot(sim::World& world, std::size_t r, FlopRollDriver& driver, std::uint32_t actuated);
+
 // What the controller senses of a reading.
 FlopRollSensing sensing_of(const sim::RobotReading& reading);
 

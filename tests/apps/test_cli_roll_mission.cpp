@@ -3,7 +3,10 @@
 // on robot_state is the headless `icosa sim --policy` distance, to the last digit.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <utility>
+#include <vector>
 
 #include "tests/apps/cli_test_support.hpp"
 
@@ -15,21 +18,30 @@ using icosa::testing::read_text;
 
 std::string source(const std::string& path) { return std::string(ICOSA_SOURCE_DIR) + "/" + path; }
 
-TEST(CliRollMission, TheShippedPolicyRollsOverDdsAsItDoesHeadless) {
-  TemporaryDirectory dir;
-  // The shipped mission, 10 simulated seconds, its files found from the source tree.
-  std::string mission = read_text(source("config/missions/roll_openloop.yaml"));
+// A shipped mission file with its config/ paths found from the source tree, the summary file
+// in `dir`, and each (from, to) of `edits` replaced; written into `dir`.
+std::string shipped_mission(const std::string& name, const std::filesystem::path& dir,
+                            const std::filesystem::path& summary,
+                            const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string mission = read_text(source("config/missions/" + name + ".yaml"));
   const auto replace = [&](const std::string& from, const std::string& to) {
     const auto at = mission.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    mission.replace(at, from.size(), to);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) mission.replace(at, from.size(), to);
   };
   replace("world_file: config/", "world_file: " + source("config/"));
   replace("policy_file: config/", "policy_file: " + source("config/"));
-  replace("duration_s: 60", "duration_s: 10");
+  replace("summary_file: runs/" + name + "/summary.json", "summary_file: " + summary.string());
+  for (const auto& [from, to] : edits) replace(from, to);
+  return write_file(dir / (name + ".yaml"), mission);
+}
+
+TEST(CliRollMission, TheShippedPolicyRollsOverDdsAsItDoesHeadless) {
+  TemporaryDirectory dir;
+  // The shipped mission, 10 simulated seconds.
   const auto summary = dir.path() / "summary.json";
-  replace("summary_file: runs/roll_openloop/summary.json", "summary_file: " + summary.string());
-  const std::string file = write_file(dir.path() / "roll.yaml", mission);
+  const std::string file =
+      shipped_mission("roll_openloop", dir.path(), summary, {{"duration_s: 60", "duration_s: 10"}});
 
   const CommandResult ran =
       run_icosa({"run", file, "--duration", "15"}, {}, std::chrono::seconds(60));
@@ -50,19 +62,10 @@ TEST(CliRollMission, TheShippedPolicyRollsOverDdsAsItDoesHeadless) {
 
 TEST(CliRollMission, FlopAndRollReachesItsGoalOverDdsAsItDoesHeadless) {
   TemporaryDirectory dir;
-  std::string mission = read_text(source("config/missions/flop_roll.yaml"));
-  const auto replace = [&](const std::string& from, const std::string& to) {
-    const auto at = mission.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    mission.replace(at, from.size(), to);
-  };
-  replace("world_file: config/", "world_file: " + source("config/"));
-  replace("policy_file: config/", "policy_file: " + source("config/"));
-  replace("duration_s: 60", "duration_s: 12");
-  replace("goal_m: [12, 6]", "goal_m: [5, -2]");
   const auto summary = dir.path() / "summary.json";
-  replace("summary_file: runs/flop_roll/summary.json", "summary_file: " + summary.string());
-  const std::string file = write_file(dir.path() / "flop.yaml", mission);
+  const std::string file = shipped_mission(
+      "flop_roll", dir.path(), summary,
+      {{"duration_s: 60", "duration_s: 12"}, {"goal_m: [12, 6]", "goal_m: [5, -2]"}});
 
   const CommandResult ran =
       run_icosa({"run", file, "--duration", "18"}, {}, std::chrono::seconds(60));

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <string>
 
 #include "components/builtin_components.hpp"
@@ -20,6 +22,18 @@ inline runtime::ComponentRegistry builtin_registry() {
   runtime::ComponentRegistry registry;
   components::register_builtin_components(registry);
   return registry;
+}
+
+// Configuring the container file `yaml` must fail with a ConfigError that names `field`.
+inline void expect_configure_error(const std::string& yaml, const std::string& field,
+                                   const std::string& why) {
+  runtime::Container container(container_config(yaml), builtin_registry());
+  try {
+    container.configure();
+    ADD_FAILURE() << why;
+  } catch (const config::ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find(field), std::string::npos) << error.what();
+  }
 }
 
 }  // namespace icosa::testing

@@ -115,25 +115,13 @@ TEST(FlopRollLocomotion, AGoalOverDdsIsReachedAndTheRobotStops) {
 }
 
 TEST(FlopRollLocomotion, BadParametersNameTheirField) {
-  const std::string no_policy = "clock: wall\ncomponents:\n  - type: flop_roll_locomotion\n";
-  runtime::Container a(container_config(no_policy), builtin_registry());
-  try {
-    a.configure();
-    ADD_FAILURE() << "configured without a policy";
-  } catch (const config::ConfigError& error) {
-    EXPECT_NE(std::string(error.what()).find("policy_file"), std::string::npos) << error.what();
-  }
-  const std::string bad_goal =
+  expect_configure_error("clock: wall\ncomponents:\n  - type: flop_roll_locomotion\n",
+                         "policy_file", "configured without a policy");
+  expect_configure_error(
       "clock: wall\ncomponents:\n  - type: flop_roll_locomotion\n"
       "    params: {policy_file: " +
-      kPolicy + ", goal_m: [1, 2, 3]}\n";
-  runtime::Container b(container_config(bad_goal), builtin_registry());
-  try {
-    b.configure();
-    ADD_FAILURE() << "configured with a 3-d goal";
-  } catch (const config::ConfigError& error) {
-    EXPECT_NE(std::string(error.what()).find("goal_m"), std::string::npos) << error.what();
-  }
+          kPolicy + ", goal_m: [1, 2, 3]}\n",
+      "goal_m", "configured with a 3-d goal");
 }
 
 }  // namespace

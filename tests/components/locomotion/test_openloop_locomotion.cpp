@@ -105,25 +105,12 @@ TEST(OpenLoopLocomotion, ALockstepWorldWaitsForItsController) {
 
 TEST(OpenLoopLocomotion, BadParametersNameTheirField) {
   const Files f = write_files("errors");
-  const std::string no_policy = "clock: wall\ncomponents:\n  - type: openloop_locomotion\n";
-  runtime::Container a(container_config(no_policy), builtin_registry());
-  try {
-    a.configure();
-    ADD_FAILURE() << "configured without a policy";
-  } catch (const config::ConfigError& error) {
-    EXPECT_NE(std::string(error.what()).find("policy_file"), std::string::npos) << error.what();
-  }
-  const std::string stranger =
+  expect_configure_error("clock: wall\ncomponents:\n  - type: openloop_locomotion\n", "policy_file",
+                         "configured without a policy");
+  expect_configure_error(
       "clock: wall\ncomponents:\n  - type: world\n    params: {robot_ids: [3], "
-      "lockstep_robot_ids: [4]}\n";
-  runtime::Container b(container_config(stranger), builtin_registry());
-  try {
-    b.configure();
-    ADD_FAILURE() << "locked to a robot the world does not have";
-  } catch (const config::ConfigError& error) {
-    EXPECT_NE(std::string(error.what()).find("lockstep_robot_ids"), std::string::npos)
-        << error.what();
-  }
+      "lockstep_robot_ids: [4]}\n",
+      "lockstep_robot_ids", "locked to a robot the world does not have");
   fs::remove_all(f.dir);
 }
 
