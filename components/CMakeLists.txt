@@ -11,7 +11,10 @@ add_library(icosa_components STATIC
   demo/flow_monitor.cpp
   locomotion/flop_roll_locomotion.cpp
   locomotion/openloop_locomotion.cpp
+  mission/mission_picture.cpp
+  mission/mission_scorer.cpp
   rolling_world/rolling_world_component.cpp
+  router/router_component.cpp
   world/robot_ids.cpp
   world/sim_pacer.cpp
   world/world_component.cpp
@@ -20,6 +23,7 @@ add_library(icosa::components ALIAS icosa_components)
 target_link_libraries(icosa_components PUBLIC icosa::runtime icosa::sim_geometry icosa::sim_world
                                               icosa::sim_rolling icosa::coordination_domains
                                               icosa::coordination_rolling icosa::locomotion
+                                              icosa::routing icosa::coordination_experiments
                                        PRIVATE nlohmann_json::nlohmann_json)
 icosa_strict(icosa_components)
 

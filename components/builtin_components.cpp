@@ -8,7 +8,9 @@
 #include "components/demo/flow_monitor.hpp"
 #include "components/locomotion/flop_roll_locomotion.hpp"
 #include "components/locomotion/openloop_locomotion.hpp"
+#include "components/mission/mission_scorer.hpp"
 #include "components/rolling_world/rolling_world_component.hpp"
+#include "components/router/router_component.hpp"
 #include "components/world/world_component.hpp"
 
 namespace icosa::components {
@@ -36,6 +38,12 @@ void register_builtin_components(runtime::ComponentRegistry& registry) {
   registry.add<HelmCoordinator>(
       "helm_coordinator",
       "assigns robots to POIs with a learned HELM policy: task assignments, goals");
+  registry.add<RouterComponent>(
+      "router",
+      "routes each robot to its assigned POI around the obstacles (OMPL): paths, goals");
+  registry.add<MissionScorer>(
+      "mission_scorer",
+      "scores a mission (G of eq. 6.1, POIs observed): mission_score, summary, picture");
 }
 
 }  // namespace icosa::components

@@ -9,6 +9,7 @@ add_subdirectory(rolling)
 add_subdirectory(experiments)
 add_subdirectory(coevolution)
 add_subdirectory(locomotion)
+add_subdirectory(routing)
 
 # Every experiment kind that ships with icosa, registered by name for `icosa learn`.
 add_library(icosa_coordination_builtin STATIC builtin_experiments.cpp)

@@ -29,7 +29,9 @@ int list_nodes(const NodeListOptions& options) {
                      {"pid", r.pid},
                      {"component", r.component},
                      {"type", r.type},
-                     {"state", r.state}});
+                     {"state", r.state},
+                     {"level", r.level},
+                     {"message", r.message}});
     }
     fmt::print("{}\n", out.dump(2));
     return kExitOk;
@@ -45,7 +47,9 @@ int list_nodes(const NodeListOptions& options) {
       current_node = r.node;
       fmt::print("{} ({}, pid {})\n", r.node, r.process_name, r.pid);
     }
-    fmt::print("  {:<20} {:<18} {}\n", r.component, r.type, r.state);
+    fmt::print("  {:<20} {:<18} {}", r.component, r.type, r.state);
+    if (r.level != "ok" || !r.message.empty()) fmt::print("  {}: {}", r.level, r.message);
+    fmt::print("\n");
   }
   return kExitOk;
 }

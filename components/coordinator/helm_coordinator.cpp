@@ -41,6 +41,7 @@ void HelmCoordinator::on_configure(runtime::Parameters& params) {
   period_s_ = params.get_in_range("decision_period_s", 5.0, 1e-3, 1e6);
   tolerance_m_ = params.get_in_range("goal_tolerance_m", 1.0, 0.0, 1e6);
   listed_ids_ = params.get<std::vector<std::uint32_t>>("robot_ids", {});
+  publish_goals_ = params.get<bool>("publish_goals", true);
   for (std::size_t i = 0; i < listed_ids_.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (listed_ids_[i] == listed_ids_[j]) {
@@ -117,7 +118,7 @@ void HelmCoordinator::decide(double time_s) {
     assignment.stamp(stamp);
     assignment.poi_id(task < pois_.size() ? poi_ids_[task] : -1);
     assignments_out_.publish(assignment);
-    if (task >= pois_.size()) continue;
+    if (task >= pois_.size() || !publish_goals_) continue;
     msg::Goal goal;
     goal.robot_id(id);
     goal.stamp(stamp);

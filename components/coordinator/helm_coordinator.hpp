@@ -29,7 +29,8 @@ namespace icosa::components {
 //
 // Parameters: policy_file (required; `icosa learn coordinate` writes one),
 // decision_period_s 5, goal_tolerance_m 1, robot_ids (default: every robot
-// seen on robot_state).
+// seen on robot_state), publish_goals true (false where a router turns assignments into
+// paths and goals).
 class HelmCoordinator final : public runtime::Component {
  public:
   using Component::Component;
@@ -53,6 +54,7 @@ class HelmCoordinator final : public runtime::Component {
   std::unique_ptr<coordination::HelmPolicy> policy_;
   double period_s_ = 5.0;
   double tolerance_m_ = 1.0;
+  bool publish_goals_ = true;
   std::vector<std::uint32_t> listed_ids_;
   std::map<std::uint32_t, Robot> robots_;
   std::vector<coordination::Poi> pois_;

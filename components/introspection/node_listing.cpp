@@ -27,6 +27,18 @@ std::string state_name(msg::LifecycleState state) {
   return "unknown";
 }
 
+const char* level_name(msg::StatusLevel level) {
+  switch (level) {
+    case msg::StatusLevel::STATUS_OK:
+      return "ok";
+    case msg::StatusLevel::STATUS_WARNING:
+      return "warning";
+    case msg::StatusLevel::STATUS_ERROR:
+      return "error";
+  }
+  return "?";
+}
+
 }  // namespace
 
 std::vector<ComponentRecord> list_components(runtime::Participant& participant,
@@ -53,7 +65,9 @@ std::vector<ComponentRecord> list_components(runtime::Participant& participant,
                                                    status.pid(),
                                                    status.component_name().to_string(),
                                                    status.component_type().to_string(),
-                                                   state_name(status.state())};
+                                                   state_name(status.state()),
+                                                   level_name(status.level()),
+                                                   status.message().to_string()};
   }
   participant.subscriber()->delete_datareader(reader);
 

@@ -16,6 +16,8 @@ struct ComponentRecord {
   std::string component;
   std::string type;
   std::string state;  // "active", "inactive", ...
+  std::string level;  // "ok", "warning", "error"
+  std::string message;
 };
 
 // Collects the announcements for `wait` (late-joiner delivery of the latched

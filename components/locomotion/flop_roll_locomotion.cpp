@@ -39,6 +39,12 @@ void FlopRollLocomotion::on_configure(runtime::Parameters& params) {
   robot_id_ = params.get<std::uint32_t>("robot_id", 0);
   tolerance_m_ = params.get_in_range("tolerance_m", 1.0, 0.0, 1e6);
   summary_file_ = params.get<std::string>("summary_file", "");
+  const auto follow = params.get<std::string>("follow", "any");
+  if (follow != "any" && follow != "goal" && follow != "path") {
+    params.fields().child("follow").fail("follow is any, goal or path (not '" + follow + "')");
+  }
+  follow_goal_ = follow != "path";
+  follow_path_ = follow != "goal";
   const auto goal = params.get<std::vector<double>>("goal_m", {});
   if (!goal.empty()) {
     if (goal.size() != 2) params.fields().child("goal_m").fail("goal_m is [x, y] in metres");
@@ -49,10 +55,14 @@ void FlopRollLocomotion::on_configure(runtime::Parameters& params) {
   mine.robot_id = robot_id_;
   create_subscription(
       runtime::topics::robot_state, [this](const msg::RobotState& s) { on_state(s); }, mine);
-  create_subscription(
-      runtime::topics::goal, [this](const msg::Goal& g) { on_goal(g); }, mine);
-  create_subscription(
-      runtime::topics::path, [this](const msg::Path& p) { on_path(p); }, mine);
+  if (follow_goal_) {
+    create_subscription(
+        runtime::topics::goal, [this](const msg::Goal& g) { on_goal(g); }, mine);
+  }
+  if (follow_path_) {
+    create_subscription(
+        runtime::topics::path, [this](const msg::Path& p) { on_path(p); }, mine);
+  }
 }
 
 void FlopRollLocomotion::route_to(locomotion::FlopRollRoute route) {

@@ -21,7 +21,9 @@ namespace icosa::components {
 // face, it commands nothing new (mask 0). At the route's end, within tolerance, it commands
 // the model's rest lengths once and stops; a new goal or path starts it again.
 //
-// Parameters: policy_file (required), robot_id 0, goal_m [x, y] (optional), tolerance_m 1.0
+// Parameters: policy_file (required), robot_id 0, goal_m [x, y] (optional),
+// follow "any" (goal and path topics; "goal": only goal, as behind a router that moves the
+// goal along its path; "path": only path), tolerance_m 1.0
 // (about two flops: the robot moves in steps of 0.3-0.5 m and zigzags, so a tighter
 // tolerance can leave it circling the goal),
 // summary_file "" (else written at shutdown: start and end, distance_to_goal_m at the start
@@ -50,6 +52,7 @@ class FlopRollLocomotion final : public runtime::Component {
   std::string policy_file_, summary_file_;
   std::uint32_t robot_id_ = 0;
   double tolerance_m_ = 1.0;
+  bool follow_goal_ = true, follow_path_ = true;
   std::int64_t period_ns_ = 100'000'000;
   long last_instant_ = -1;
   std::int64_t last_stamp_ns_ = -1;

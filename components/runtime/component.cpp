@@ -32,8 +32,17 @@ void Component::require_state(LifecycleState expected, const char* transition) c
 }
 
 void Component::set_state(LifecycleState state) {
+  std::lock_guard lock(status_mutex_);
   state_.store(state, std::memory_order_release);
-  participant().status_announcer().announce(name(), type(), state);
+  participant().status_announcer().announce(name(), type(), state, status_level_, status_message_);
+}
+
+void Component::report(StatusLevel level, const std::string& message) {
+  log(message);
+  std::lock_guard lock(status_mutex_);
+  status_level_ = level;
+  status_message_ = message;
+  participant().status_announcer().announce(name(), type(), state(), level, message);
 }
 
 void Component::configure() {

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "components/runtime/parameters.hpp"
 #include "components/runtime/participant.hpp"
 #include "components/runtime/publisher.hpp"
+#include "components/runtime/status_announcer.hpp"
 #include "components/runtime/subscription.hpp"
 #include "components/runtime/topics.hpp"
 
@@ -86,6 +88,10 @@ class Component {
   Participant& participant() const { return *context_.participant; }
   // Prints "[name] message" to stderr.
   void log(const std::string& message) const;
+  // Logs a problem (or its end: level ok) and announces it on component_status with the
+  // component's state, where `icosa node list` and other components see it; it stays the
+  // component's status until the next report.
+  void report(StatusLevel level, const std::string& message);
 
  private:
   void require_state(LifecycleState expected, const char* transition) const;
@@ -95,6 +101,9 @@ class Component {
   void release_entities();
 
   ComponentContext context_;
+  std::mutex status_mutex_;
+  StatusLevel status_level_ = StatusLevel::ok;
+  std::string status_message_;
   std::atomic<LifecycleState> state_{LifecycleState::unconfigured};
   std::shared_ptr<std::atomic<bool>> active_ = std::make_shared<std::atomic<bool>>(false);
   std::unique_ptr<Executor> executor_;

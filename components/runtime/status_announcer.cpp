@@ -32,6 +32,18 @@ msg::LifecycleState to_message(LifecycleState state) {
   return msg::LifecycleState::UNCONFIGURED;
 }
 
+msg::StatusLevel to_message(StatusLevel level) {
+  switch (level) {
+    case StatusLevel::ok:
+      return msg::StatusLevel::STATUS_OK;
+    case StatusLevel::warning:
+      return msg::StatusLevel::STATUS_WARNING;
+    case StatusLevel::error:
+      return msg::StatusLevel::STATUS_ERROR;
+  }
+  return msg::StatusLevel::STATUS_OK;
+}
+
 }  // namespace
 
 StatusAnnouncer::StatusAnnouncer(Participant& participant)
@@ -45,7 +57,8 @@ StatusAnnouncer::StatusAnnouncer(Participant& participant)
 StatusAnnouncer::~StatusAnnouncer() { participant_.publisher()->delete_datawriter(writer_); }
 
 void StatusAnnouncer::announce(const std::string& component_name, const std::string& component_type,
-                               LifecycleState state) {
+                               LifecycleState state, StatusLevel level,
+                               const std::string& message) {
   msg::ComponentStatus status;
   status.node(participant_.node_id());
   status.component_name(component_name);
@@ -54,6 +67,8 @@ void StatusAnnouncer::announce(const std::string& component_name, const std::str
   status.pid(static_cast<uint32_t>(getpid()));
   status.state(to_message(state));
   status.stamp(to_message_time(WallClock().now()));
+  status.level(to_message(level));
+  status.message(message.substr(0, 512));
   std::lock_guard lock(mutex_);
   writer_->write(&status);
   if (state == LifecycleState::finalized)

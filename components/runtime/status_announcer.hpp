@@ -10,6 +10,9 @@ namespace icosa::runtime {
 
 class Participant;
 
+// A component's own report: fine, or a problem worth a person's attention.
+enum class StatusLevel { ok, warning, error };
+
 // Announces every hosted component and its lifecycle state on the latched
 // topic component_status, keyed by (node, component), so `icosa node list`
 // can list processes and components, late joiners included. A finalized
@@ -20,7 +23,8 @@ class StatusAnnouncer {
   ~StatusAnnouncer();
 
   void announce(const std::string& component_name, const std::string& component_type,
-                LifecycleState state);
+                LifecycleState state, StatusLevel level = StatusLevel::ok,
+                const std::string& message = "");
 
  private:
   Participant& participant_;

@@ -1,0 +1,78 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "components/mission/mission_picture.hpp"
+#include "components/runtime/component.hpp"
+
+namespace icosa::components {
+
+// Scores a mission as it runs: at every score period of sim time (robot_state stamps) it
+// publishes mission_score: G of eq. 6.1 over the robots' current positions (sum over POIs of
+// value * max(0, beta - the nearest robot's distance)) and how many POIs some robot observes
+// (is strictly within beta of). Every robot on robot_state counts, simulated or not.
+//
+// At shutdown it writes summary_file (JSON): the POIs observed and G over time, which POIs
+// were ever observed and when first, and per robot the distance driven, its assignments,
+// paths and replans (a path to the same end as the robot's previous one); and picture_file
+// (PNG: obstacles, POIs, planned paths, driven tracks).
+//
+// Parameters: score_period_s 1, track_period_s 0.5 (track sampling), summary_file "",
+// picture_file "" (default: summary_file with .png), world_file (obstacles for the picture),
+// bounds_m [min_x, min_y, max_x, max_y] (the picture's frame; default: around everything).
+class MissionScorer final : public runtime::Component {
+ public:
+  using Component::Component;
+
+  // Readable from any thread while it runs.
+  std::size_t pois_observed() const { return observed_.load(); }
+  std::size_t pois_ever_observed() const { return ever_.load(); }
+  double last_score_time_s() const { return last_score_s_.load(); }
+
+ private:
+  struct Robot {
+    coordination::Vec2 position;
+    std::vector<coordination::Vec2> track;
+    double distance_m = 0.0;
+    double next_track_s = 0.0;
+    std::vector<std::int32_t> assignments;  // each change
+    long paths = 0, replans = 0;
+    std::optional<coordination::Vec2> path_end;
+  };
+  struct Sample {
+    double time_s, global_reward;
+    std::size_t observed;
+  };
+
+  void on_configure(runtime::Parameters& params) override;
+  void on_shutdown() override;
+  void on_state(const msg::RobotState& state);
+  void on_pois(const msg::PoiSet& set);
+  void on_path(const msg::Path& path);
+  void on_assignment(const msg::TaskAssignment& assignment);
+  void score(double time_s);
+  void write_summary() const;
+
+  double score_period_s_ = 1.0, track_period_s_ = 0.5;
+  std::string summary_file_, picture_file_;
+  std::optional<coordination::FieldBounds> bounds_;
+  std::vector<sim::Obstacle> obstacles_;
+  std::optional<coordination::PoiField> field_;
+  std::vector<std::uint32_t> poi_ids_;
+  std::map<std::uint32_t, Robot> robots_;
+  std::map<std::uint32_t, std::vector<std::vector<coordination::Vec2>>> paths_;
+  std::vector<Sample> timeline_;
+  std::vector<std::optional<double>> first_observed_s_;
+  double next_score_s_ = 0.0;
+  std::atomic<std::size_t> observed_{0}, ever_{0};
+  std::atomic<double> last_score_s_{-1.0};
+  runtime::Publisher<msg::MissionScore> out_;
+};
+
+}  // namespace icosa::components

@@ -1,0 +1,296 @@
+#include "components/router/router_component.hpp"
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "components/runtime/message_time.hpp"
+#include "sim/config/atomic_file.hpp"
+#include "sim/geometry/vec3_math.hpp"
+#include "sim/world/world_file.hpp"
+
+namespace icosa::components {
+namespace {
+
+using coordination::Vec2;
+
+std::vector<sim::Obstacle> obstacles_of(const sim::WorldSpec& spec) {
+  const auto* composite = dynamic_cast<const sim::CompositeTerrain*>(spec.terrain.get());
+  return composite == nullptr ? std::vector<sim::Obstacle>{} : composite->obstacles();
+}
+
+double footprint_radius(const sim::WorldSpec& spec) {
+  double radius = 0.0;
+  for (const sim::RobotPlacement& robot : spec.robots) {
+    double rod = 0.0;
+    for (const auto& r : robot.model.rods) rod = std::max(rod, r.radius_m);
+    for (const sim::Vec3& node : robot.model.nodes) {
+      radius = std::max(radius, std::hypot(std::hypot(node.x, node.y), node.z) + rod);
+    }
+  }
+  return radius;
+}
+
+}  // namespace
+
+double robot_footprint_radius(const std::string& world_file) {
+  return footprint_radius(sim::load_world(world_file));
+}
+
+RouterComponent::~RouterComponent() = default;
+
+void RouterComponent::on_configure(runtime::Parameters& params) {
+  const auto bounds = params.require<std::vector<double>>("bounds_m");
+  const config::YamlField bounds_field = params.fields().child("bounds_m");
+  if (bounds.size() != 4 || !(bounds[2] > bounds[0]) || !(bounds[3] > bounds[1])) {
+    bounds_field.fail("needs [min_x, min_y, max_x, max_y] with max above min");
+  }
+  const auto world_file = params.get<std::string>("world_file", "");
+  std::vector<sim::Obstacle> obstacles;
+  double radius = 1.0;
+  if (!world_file.empty()) {
+    const sim::WorldSpec spec = sim::load_world(world_file);
+    obstacles = obstacles_of(spec);
+    if (!spec.robots.empty()) radius = footprint_radius(spec);
+  }
+  radius = params.get_in_range("robot_radius_m", radius, 0.0, 100.0);
+  const double margin = params.get_in_range("margin_m", 0.3, 0.0, 100.0);
+  map_ = std::make_unique<coordination::ObstacleMap>(
+      coordination::FieldBounds{bounds[0], bounds[1], bounds[2], bounds[3]}, std::move(obstacles),
+      radius + margin);
+
+  const auto planner = params.get<std::string>("planner", "rrt_connect");
+  try {
+    planner_.kind = coordination::parse_planner_kind(planner);
+  } catch (const std::invalid_argument& error) {
+    params.fields().child("planner").fail(error.what());
+  }
+  planner_.time_budget_s = params.get_in_range("time_budget_s", 1.0, 1e-3, 600.0);
+  planner_.cost_threshold_m = params.get_in_range("cost_threshold_m", 0.0, 0.0, 1e9);
+  planner_.shortcut = params.get<bool>("shortcut", true);
+  seed_ = params.get<std::uint64_t>("seed", 1);
+  if (!coordination::seed_ompl(seed_)) {
+    log("OMPL was seeded earlier in this process with another seed; RRT*/PRM* draw from "
+        "that one");
+  }
+  tracking_.waypoint_tolerance_m = params.get_in_range("waypoint_tolerance_m", 1.5, 0.01, 1e3);
+  tracking_.goal_tolerance_m = params.get_in_range("goal_tolerance_m", 1.0, 0.01, 1e3);
+  tracking_.stray_m = params.get_in_range("stray_m", 3.0, 0.01, 1e3);
+  tracking_.no_progress_s = params.get_in_range("no_progress_s", 30.0, 0.1, 1e6);
+  tracking_.progress_m = params.get_in_range("progress_m", 1.0, 0.0, 1e3);
+  escape_m_ = params.get_in_range("escape_m", 3.0, 0.0, 1e3);
+  listed_ids_ = params.get<std::vector<std::uint32_t>>("robot_ids", {});
+  summary_file_ = params.get<std::string>("summary_file", "");
+
+  paths_out_ = create_publisher(runtime::topics::path);
+  goals_out_ = create_publisher(runtime::topics::goal);
+  create_subscription(runtime::topics::poi_set, [this](const msg::PoiSet& p) { on_pois(p); });
+  create_subscription(runtime::topics::task_assignment,
+                      [this](const msg::TaskAssignment& a) { on_assignment(a); });
+  create_subscription(runtime::topics::robot_state,
+                      [this](const msg::RobotState& s) { on_state(s); });
+}
+
+bool RouterComponent::routed(std::uint32_t id) const {
+  return listed_ids_.empty() ||
+         std::find(listed_ids_.begin(), listed_ids_.end(), id) != listed_ids_.end();
+}
+
+void RouterComponent::on_pois(const msg::PoiSet& set) {
+  pois_.clear();
+  for (const msg::Poi& poi : set.pois()) {
+    pois_[static_cast<std::int32_t>(poi.poi_id())] = {poi.position_m().x(), poi.position_m().y()};
+  }
+  observation_radius_m_ = set.observation_radius_m();
+  for (auto& [id, robot] : robots_) {
+    if (robot.poi >= 0 && robot.position && !robot.tracker.has_path()) plan(id, robot, "pois");
+  }
+}
+
+void RouterComponent::on_assignment(const msg::TaskAssignment& assignment) {
+  const std::uint32_t id = assignment.robot_id();
+  if (!routed(id)) return;
+  Robot& robot = [&]() -> Robot& {
+    std::lock_guard lock(counts_mutex_);
+    return robots_[id];
+  }();
+  if (assignment.poi_id() == robot.poi) return;  // the coordinator repeats itself
+  robot.poi = assignment.poi_id();
+  robot.tracker.clear();
+  robot.holding = false;
+  if (robot.poi < 0) {
+    if (robot.position) publish_goal(id, *robot.position, tracking_.goal_tolerance_m);
+    return;
+  }
+  if (robot.position && !pois_.empty()) plan(id, robot, "assignment");
+}
+
+void RouterComponent::on_state(const msg::RobotState& state) {
+  const std::uint32_t id = state.robot_id();
+  const auto found = robots_.find(id);
+  if (found == robots_.end()) return;  // not assigned yet
+  Robot& robot = found->second;
+  robot.position = Vec2{state.body_pose().position_m().x(), state.body_pose().position_m().y()};
+  robot.time_s = runtime::seconds_of(state.stamp());
+  if (robot.poi < 0 || pois_.empty()) return;
+  if (robot.holding) {
+    if (robot.time_s >= robot.retry_at_s) plan(id, robot, "retry");
+    return;
+  }
+  if (!robot.tracker.has_path()) {
+    plan(id, robot, "assignment");
+    return;
+  }
+  switch (robot.tracker.update(*robot.position, robot.time_s)) {
+    case coordination::RouteEvent::advanced:
+      ++robot.counts.waypoints_reached;
+      publish_current_goal(id, robot);
+      break;
+    case coordination::RouteEvent::finished:
+      ++robot.counts.waypoints_reached;
+      break;
+    case coordination::RouteEvent::strayed:
+      plan(id, robot, "strayed");
+      break;
+    case coordination::RouteEvent::stalled:
+      plan(id, robot, "stalled");
+      break;
+    case coordination::RouteEvent::none:
+      break;
+  }
+}
+
+void RouterComponent::plan(std::uint32_t id, Robot& robot, const char* reason) {
+  const auto poi = pois_.find(robot.poi);
+  std::string problem;
+  coordination::PlanResult result;
+  if (poi == pois_.end()) {
+    problem = "is not in the poi_set";
+  } else {
+    const auto start = map_->nearest_free(*robot.position, escape_m_);
+    const auto goal = map_->nearest_free(poi->second, std::max(0.0, observation_radius_m_ - 0.1));
+    if (!start) {
+      problem = fmt::format(
+          "cannot be left: the robot at ({:.2f}, {:.2f}) is inside an "
+          "obstacle (no free point within {} m)",
+          robot.position->x, robot.position->y, escape_m_);
+    } else if (!goal) {
+      problem = fmt::format(
+          "at ({:.2f}, {:.2f}) lies inside an obstacle (no free point within "
+          "its observation radius)",
+          poi->second.x, poi->second.y);
+    } else {
+      // A seed of its own per query: the same query sequence plans the same paths.
+      const std::uint64_t query_seed = seed_ * 1'000'003ULL + id * 7'919ULL + queries_++;
+      result = coordination::plan_path(*map_, *start, *goal, planner_, query_seed);
+      if (result.status == coordination::PlanStatus::found) {
+        if (!(*start == *robot.position))
+          result.waypoints.insert(result.waypoints.begin(), *robot.position);
+      } else {
+        problem = fmt::format("is out of reach: {} found no path from ({:.2f}, {:.2f}) in {} s",
+                              coordination::planner_kind_name(planner_.kind), start->x, start->y,
+                              planner_.time_budget_s);
+      }
+    }
+  }
+  std::lock_guard lock(counts_mutex_);
+  if (!problem.empty()) {
+    ++robot.counts.no_path;
+    robot.holding = true;
+    robot.retry_at_s = robot.time_s + tracking_.no_progress_s;
+    robot.tracker.clear();
+    publish_goal(id, *robot.position, tracking_.goal_tolerance_m);
+    report(runtime::StatusLevel::error,
+           fmt::format("no path for robot {} to POI {}: the POI {}; robot {} holds", id, robot.poi,
+                       problem, id));
+    return;
+  }
+  if (robot.holding) report(runtime::StatusLevel::ok, fmt::format("robot {} has a path again", id));
+  robot.holding = false;
+  const std::string why = reason;
+  ++robot.counts.plans;
+  if (why == "strayed") ++robot.counts.replans_strayed;
+  if (why == "stalled") ++robot.counts.replans_stalled;
+  if (why == "assignment" && robot.counts.plans > 1) ++robot.counts.replans_assignment;
+  robot.planning_times_s.push_back(result.planning_time_s);
+  robot.tracker.set_path(result.waypoints, robot.time_s);
+  publish_path(id, result.waypoints);
+  publish_current_goal(id, robot);
+}
+
+void RouterComponent::publish_path(std::uint32_t id, const std::vector<Vec2>& waypoints) {
+  msg::Path path;
+  path.robot_id(id);
+  path.stamp(runtime::to_message_time(runtime::from_seconds(robots_.at(id).time_s)));
+  for (const Vec2& w : waypoints) {
+    msg::Vector3 v;
+    v.x(w.x);
+    v.y(w.y);
+    v.z(0.0);
+    path.waypoints_m().push_back(v);
+  }
+  paths_out_.publish(path);
+}
+
+void RouterComponent::publish_current_goal(std::uint32_t id, const Robot& robot) {
+  // An intermediate waypoint is passed, not stopped at: the locomotion's tolerance is half
+  // the router's, so the router moves the goal on before the robot would stop.
+  publish_goal(
+      id, robot.tracker.current_goal(),
+      robot.tracker.at_last() ? tracking_.goal_tolerance_m : 0.5 * tracking_.waypoint_tolerance_m);
+}
+
+void RouterComponent::publish_goal(std::uint32_t id, Vec2 target, double tolerance_m) {
+  msg::Goal goal;
+  goal.robot_id(id);
+  goal.stamp(runtime::to_message_time(runtime::from_seconds(robots_.at(id).time_s)));
+  goal.target_m().x(target.x);
+  goal.target_m().y(target.y);
+  goal.target_m().z(0.0);
+  goal.tolerance_m(tolerance_m);
+  goals_out_.publish(goal);
+}
+
+std::map<std::uint32_t, RouterComponent::Counts> RouterComponent::counts() const {
+  std::lock_guard lock(counts_mutex_);
+  std::map<std::uint32_t, Counts> out;
+  for (const auto& [id, robot] : robots_) out[id] = robot.counts;
+  return out;
+}
+
+void RouterComponent::on_shutdown() {
+  if (!summary_file_.empty()) write_summary();
+}
+
+void RouterComponent::write_summary() const {
+  nlohmann::ordered_json summary;
+  summary["planner"] = coordination::planner_kind_name(planner_.kind);
+  summary["inflation_m"] = map_->inflation_m();
+  summary["obstacles"] = map_->obstacles().size();
+  nlohmann::ordered_json robots = nlohmann::ordered_json::array();
+  for (const auto& [id, robot] : robots_) {
+    double worst = 0.0, total = 0.0;
+    for (const double t : robot.planning_times_s) {
+      worst = std::max(worst, t);
+      total += t;
+    }
+    robots.push_back(
+        {{"robot_id", id},
+         {"poi", robot.poi},
+         {"plans", robot.counts.plans},
+         {"replans",
+          {{"assignment", robot.counts.replans_assignment},
+           {"strayed", robot.counts.replans_strayed},
+           {"stalled", robot.counts.replans_stalled}}},
+         {"no_path", robot.counts.no_path},
+         {"waypoints_reached", robot.counts.waypoints_reached},
+         {"planning_time_s",
+          {{"mean", robot.planning_times_s.empty() ? 0.0 : total / robot.planning_times_s.size()},
+           {"max", worst}}}});
+  }
+  summary["robots"] = robots;
+  config::write_file_atomically(summary_file_, summary.dump(2) + "\n");
+}
+
+}  // namespace icosa::components

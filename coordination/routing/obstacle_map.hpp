@@ -1,0 +1,61 @@
+#pragma once
+
+// The free space a robot's centre may cross, in the plane: a rectangular field minus every
+// obstacle footprint (the world file's boxes and cylinders) grown by an inflation (the
+// robot's radius plus a margin). Checks are exact geometry, not sampling: a segment is free
+// when its distance to every footprint exceeds the inflation.
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "coordination/domains/vec2.hpp"
+#include "sim/world/terrain.hpp"
+
+namespace icosa::coordination {
+
+struct FieldBounds {
+  double min_x = 0.0, min_y = 0.0, max_x = 50.0, max_y = 50.0;
+};
+
+class ObstacleMap {
+ public:
+  // std::invalid_argument for an empty field or a negative inflation.
+  ObstacleMap(FieldBounds bounds, std::vector<sim::Obstacle> obstacles, double inflation_m);
+
+  const FieldBounds& bounds() const { return bounds_; }
+  const std::vector<sim::Obstacle>& obstacles() const { return obstacles_; }
+  double inflation_m() const { return inflation_m_; }
+
+  // Distance from p to obstacle i's footprint (negative inside it).
+  double footprint_distance(std::size_t i, Vec2 p) const;
+  // The least footprint distance minus the inflation: > 0 where the centre may be.
+  double clearance(Vec2 p) const;
+  // Inside the field and clear of every inflated footprint.
+  bool point_free(Vec2 p) const;
+  // Every point of the segment is free (exact: distances between convex shapes).
+  bool segment_free(Vec2 a, Vec2 b) const;
+  bool path_free(std::span<const Vec2> waypoints) const;
+  // The free point nearest p within max_m (searched on rings of step_m), or nullopt.
+  std::optional<Vec2> nearest_free(Vec2 p, double max_m, double step_m = 0.1) const;
+
+ private:
+  struct Placed {
+    Vec2 centre;
+    double cos_yaw = 1.0, sin_yaw = 0.0, half_x = 0.0, half_y = 0.0, radius = 0.0;
+    bool box = true;
+  };
+  Vec2 to_local(const Placed& o, Vec2 p) const;
+  double segment_distance(const Placed& o, Vec2 a, Vec2 b) const;
+  bool in_field(Vec2 p) const;
+
+  FieldBounds bounds_;
+  std::vector<sim::Obstacle> obstacles_;
+  std::vector<Placed> placed_;
+  double inflation_m_;
+};
+
+// Distance from p to the segment ab.
+double point_segment_distance(Vec2 p, Vec2 a, Vec2 b);
+
+}  // namespace icosa::coordination
