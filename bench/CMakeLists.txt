@@ -53,3 +53,9 @@ target_compile_definitions(bench_learning_speed PRIVATE ICOSA_CLI="$<TARGET_FILE
                                                      ICOSA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(bench_learning_speed icosa)
 icosa_strict(bench_learning_speed)
+
+# Planning time per query on the mission map: RRTConnect (baseline) against RRT* (issue 12).
+add_executable(bench_routing_speed routing_speed.cpp)
+target_link_libraries(bench_routing_speed PRIVATE icosa::components icosa::routing icosa_bench_support
+                                                  CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+icosa_strict(bench_routing_speed)

@@ -50,7 +50,9 @@ int run_container(const RunOptions& options) {
   }
   std::fflush(stdout);
   const int signal = runtime::wait_for_termination(options.duration_s);
-  fmt::print("{}; shutting down\n", signal != 0 ? "signal received" : "duration reached");
+  fmt::print("{}; shutting down\n", signal == runtime::kEndRequested ? "the world's duration ended"
+                                    : signal != 0                    ? "signal received"
+                                                                     : "duration reached");
   container.shutdown();
   fmt::print("stopped cleanly\n");
   return kExitOk;

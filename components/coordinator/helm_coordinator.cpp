@@ -42,6 +42,7 @@ void HelmCoordinator::on_configure(runtime::Parameters& params) {
   tolerance_m_ = params.get_in_range("goal_tolerance_m", 1.0, 0.0, 1e6);
   listed_ids_ = params.get<std::vector<std::uint32_t>>("robot_ids", {});
   publish_goals_ = params.get<bool>("publish_goals", true);
+  tie_rng_.seed(static_cast<std::uint64_t>(params.get<std::int64_t>("seed", 1)));
   for (std::size_t i = 0; i < listed_ids_.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (listed_ids_[i] == listed_ids_[j]) {
@@ -112,7 +113,7 @@ void HelmCoordinator::decide(double time_s) {
   const msg::Time stamp = runtime::to_message_time(runtime::from_seconds(time_s));
   std::size_t agent = 0;
   for (const auto& [id, robot] : robots_) {
-    const std::size_t task = policy_->choose_task(scratch_robots_, pois_, agent++);
+    const std::size_t task = policy_->choose_task(scratch_robots_, pois_, agent++, &tie_rng_);
     msg::TaskAssignment assignment;
     assignment.robot_id(id);
     assignment.stamp(stamp);

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include "components/runtime/component.hpp"
@@ -29,7 +30,8 @@ namespace icosa::components {
 //
 // Parameters: policy_file (required; `icosa learn coordinate` writes one),
 // decision_period_s 5, goal_tolerance_m 1, robot_ids (default: every robot
-// seen on robot_state), publish_goals true (false where a router turns assignments into
+// seen on robot_state), seed 1 (ties between equal task values break at random),
+// publish_goals true (false where a router turns assignments into
 // paths and goals).
 class HelmCoordinator final : public runtime::Component {
  public:
@@ -55,6 +57,7 @@ class HelmCoordinator final : public runtime::Component {
   double period_s_ = 5.0;
   double tolerance_m_ = 1.0;
   bool publish_goals_ = true;
+  std::mt19937_64 tie_rng_;
   std::vector<std::uint32_t> listed_ids_;
   std::map<std::uint32_t, Robot> robots_;
   std::vector<coordination::Poi> pois_;

@@ -107,6 +107,16 @@ void MissionScorer::score(double time_s) {
       first_observed_s_[p] = time_s;
     ever += first_observed_s_[p] ? 1 : 0;
   }
+  for (auto& [id, robot] : robots_) {
+    if (robot.assignments.empty() || robot.assignments.back() < 0) continue;
+    const std::int32_t poi = robot.assignments.back();
+    if (!robot.reached.empty() && robot.reached.back().first == poi) continue;
+    const auto index = std::find(poi_ids_.begin(), poi_ids_.end(), static_cast<std::uint32_t>(poi));
+    if (index == poi_ids_.end()) continue;
+    const Vec2 at = field_->pois()[static_cast<std::size_t>(index - poi_ids_.begin())].position;
+    if (coordination::distance(robot.position, at) < field_->beta())
+      robot.reached.push_back({poi, time_s});
+  }
   timeline_.push_back({time_s, g, observed});
   observed_.store(observed);
   ever_.store(ever);
@@ -143,12 +153,16 @@ void MissionScorer::write_summary() const {
   double total_distance = 0.0;
   long total_replans = 0;
   for (const auto& [id, robot] : robots_) {
+    nlohmann::ordered_json reached = nlohmann::ordered_json::array();
+    for (const auto& [poi, time_s] : robot.reached)
+      reached.push_back({{"poi", poi}, {"time_s", time_s}});
     robots.push_back({{"robot_id", id},
                       {"distance_m", robot.distance_m},
                       {"end_m", {robot.position.x, robot.position.y}},
                       {"assignments", robot.assignments},
                       {"paths", robot.paths},
-                      {"replans", robot.replans}});
+                      {"replans", robot.replans},
+                      {"reached_assigned", reached}});
     total_distance += robot.distance_m;
     total_replans += robot.replans;
   }

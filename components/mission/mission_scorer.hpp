@@ -20,7 +20,8 @@ namespace icosa::components {
 //
 // At shutdown it writes summary_file (JSON): the POIs observed and G over time, which POIs
 // were ever observed and when first, and per robot the distance driven, its assignments,
-// paths and replans (a path to the same end as the robot's previous one); and picture_file
+// paths and replans (a path to the same end as the robot's previous one), and each POI it
+// reached while assigned to it (came within beta, and when); and picture_file
 // (PNG: obstacles, POIs, planned paths, driven tracks).
 //
 // Parameters: score_period_s 1, track_period_s 0.5 (track sampling), summary_file "",
@@ -44,6 +45,8 @@ class MissionScorer final : public runtime::Component {
     std::vector<std::int32_t> assignments;  // each change
     long paths = 0, replans = 0;
     std::optional<coordination::Vec2> path_end;
+    // Each time it came within beta of the POI it was assigned then: (poi id, sim time).
+    std::vector<std::pair<std::int32_t, double>> reached;
   };
   struct Sample {
     double time_s, global_reward;

@@ -69,7 +69,9 @@ void RouterComponent::on_configure(runtime::Parameters& params) {
   planner_.time_budget_s = params.get_in_range("time_budget_s", 1.0, 1e-3, 600.0);
   planner_.cost_threshold_m = params.get_in_range("cost_threshold_m", 0.0, 0.0, 1e9);
   planner_.shortcut = params.get<bool>("shortcut", true);
-  seed_ = params.get<std::uint64_t>("seed", 1);
+  const auto seed = params.get<std::int64_t>("seed", 1);
+  if (seed < 0) params.fields().child("seed").fail("must not be negative");
+  seed_ = static_cast<std::uint64_t>(seed);
   if (!coordination::seed_ompl(seed_)) {
     log("OMPL was seeded earlier in this process with another seed; RRT*/PRM* draw from "
         "that one");
@@ -92,6 +94,13 @@ void RouterComponent::on_configure(runtime::Parameters& params) {
                       [this](const msg::RobotState& s) { on_state(s); });
 }
 
+RouterComponent::Robot& RouterComponent::robot_entry(std::uint32_t id) {
+  std::lock_guard lock(counts_mutex_);
+  const auto [entry, fresh] = robots_.try_emplace(id);
+  if (fresh) entry->second.tracker = coordination::RouteTracker(tracking_);
+  return entry->second;
+}
+
 bool RouterComponent::routed(std::uint32_t id) const {
   return listed_ids_.empty() ||
          std::find(listed_ids_.begin(), listed_ids_.end(), id) != listed_ids_.end();
@@ -111,10 +120,7 @@ void RouterComponent::on_pois(const msg::PoiSet& set) {
 void RouterComponent::on_assignment(const msg::TaskAssignment& assignment) {
   const std::uint32_t id = assignment.robot_id();
   if (!routed(id)) return;
-  Robot& robot = [&]() -> Robot& {
-    std::lock_guard lock(counts_mutex_);
-    return robots_[id];
-  }();
+  Robot& robot = robot_entry(id);
   if (assignment.poi_id() == robot.poi) return;  // the coordinator repeats itself
   robot.poi = assignment.poi_id();
   robot.tracker.clear();
@@ -128,9 +134,8 @@ void RouterComponent::on_assignment(const msg::TaskAssignment& assignment) {
 
 void RouterComponent::on_state(const msg::RobotState& state) {
   const std::uint32_t id = state.robot_id();
-  const auto found = robots_.find(id);
-  if (found == robots_.end()) return;  // not assigned yet
-  Robot& robot = found->second;
+  if (!routed(id)) return;
+  Robot& robot = robot_entry(id);
   robot.position = Vec2{state.body_pose().position_m().x(), state.body_pose().position_m().y()};
   robot.time_s = runtime::seconds_of(state.stamp());
   if (robot.poi < 0 || pois_.empty()) return;
@@ -201,12 +206,15 @@ void RouterComponent::plan(std::uint32_t id, Robot& robot, const char* reason) {
     robot.retry_at_s = robot.time_s + tracking_.no_progress_s;
     robot.tracker.clear();
     publish_goal(id, *robot.position, tracking_.goal_tolerance_m);
+    robot.reported = true;
     report(runtime::StatusLevel::error,
            fmt::format("no path for robot {} to POI {}: the POI {}; robot {} holds", id, robot.poi,
                        problem, id));
     return;
   }
-  if (robot.holding) report(runtime::StatusLevel::ok, fmt::format("robot {} has a path again", id));
+  if (robot.reported)
+    report(runtime::StatusLevel::ok, fmt::format("robot {} has a path again", id));
+  robot.reported = false;
   robot.holding = false;
   const std::string why = reason;
   ++robot.counts.plans;

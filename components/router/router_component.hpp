@@ -55,6 +55,7 @@ class RouterComponent final : public runtime::Component {
     coordination::RouteTracker tracker;
     bool holding = false;     // no path: held where it stands
     double retry_at_s = 0.0;  // when holding
+    bool reported = false;    // its last plan failed and was reported
     Counts counts;
     std::vector<double> planning_times_s;
   };
@@ -65,6 +66,7 @@ class RouterComponent final : public runtime::Component {
   void on_pois(const msg::PoiSet& pois);
   void on_state(const msg::RobotState& state);
   bool routed(std::uint32_t id) const;
+  Robot& robot_entry(std::uint32_t id);  // created with the tracking settings
   // Plans robot `id` to its POI from its position; false when it could not.
   void plan(std::uint32_t id, Robot& robot, const char* reason);
   void publish_path(std::uint32_t id, const std::vector<coordination::Vec2>& waypoints);

@@ -2,6 +2,7 @@
 
 #include <pthread.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
@@ -15,10 +16,15 @@ sigset_t termination_set() {
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGUSR1);  // request_termination()
   return set;
 }
 
 }  // namespace
+
+const int kEndRequested = SIGUSR1;
+
+void request_termination() { kill(getpid(), SIGUSR1); }  // to the process, not this thread
 
 void block_termination_signals() {
   const sigset_t set = termination_set();

@@ -9,8 +9,13 @@ namespace icosa::runtime {
 // that wait_for_termination() is the only place the signals arrive.
 void block_termination_signals();
 
-// Waits for SIGINT/SIGTERM, or `timeout_s` seconds when given. Returns the
-// signal number, or 0 on timeout.
+// Waits for SIGINT/SIGTERM, request_termination(), or `timeout_s` seconds when given.
+// Returns the signal number (kEndRequested for request_termination), or 0 on timeout.
 int wait_for_termination(std::optional<double> timeout_s);
+
+// Ends wait_for_termination() from any thread: a component whose work is done (a world at
+// the end of its duration, with end_run set) ends the run it is hosted in.
+void request_termination();
+extern const int kEndRequested;
 
 }  // namespace icosa::runtime

@@ -13,6 +13,7 @@ namespace {
 
 constexpr double kTickPeriodS = 0.005;  // wall time between stepping batches
 constexpr double kMaxBatchSimS = 0.05;  // never step more per batch (keeps commands flowing)
+constexpr auto kRepublishPeriod = std::chrono::milliseconds(50);  // lockstep: repeat states
 
 }  // namespace
 
@@ -97,17 +98,24 @@ bool WorldComponent::lockstep_ready() {
     waiting_ = false;
     return true;
   }
-  // Say where we are again for whoever joined late or lost a sample.
-  publish_clock();
-  publish_states();
+  // Say where we are again for whoever joined late or lost a sample, but not at every tick:
+  // a flood of repeats (and the controllers' resent commands) only delays the answer.
   const auto wall = std::chrono::steady_clock::now();
+  if (wall - states_published_at_ > kRepublishPeriod) {
+    publish_clock();
+    publish_states();
+  }
   if (!waiting_) {
     waiting_ = true;
     waiting_since_ = wall;
   } else if (!warned_ && wall - waiting_since_ > std::chrono::seconds(5)) {
     warned_ = true;
+    std::string missing;
+    for (const auto& [id, stamp] : lockstep_commanded_ns_) {
+      if (stamp < now_ns) missing += (missing.empty() ? "" : ", ") + std::to_string(id);
+    }
     log("lockstep: waited 5 s for the muscle_command of t = " + std::to_string(world_->time_s()) +
-        " s (is the robots' controller running?)");
+        " s from robot " + missing + " (is its controller running?)");
   }
   return false;
 }
@@ -123,6 +131,7 @@ void WorldComponent::publish_clock() {
 }
 
 void WorldComponent::publish_states() {
+  states_published_at_ = std::chrono::steady_clock::now();
   const msg::Time stamp = runtime::to_message_time(runtime::from_seconds(world_->time_s()));
   for (std::size_t r = 0; r < world_->robot_count(); ++r) {
     const sim::RobotReading reading = world_->read(r);

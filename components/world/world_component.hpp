@@ -57,7 +57,7 @@ class WorldComponent final : public runtime::Component {
   WorldStepper stepper_;
   std::map<std::uint32_t, std::int64_t> lockstep_commanded_ns_;  // per robot: latest stamp
   long lockstep_every_steps_ = 0;                                // 0: no lockstep
-  std::chrono::steady_clock::time_point waiting_since_;
+  std::chrono::steady_clock::time_point waiting_since_, states_published_at_;
   bool waiting_ = false, warned_ = false;
   runtime::Publisher<msg::Clock> clock_out_;
   runtime::Publisher<msg::RobotState> state_out_;

@@ -1,5 +1,6 @@
 #include "components/world/world_stepper.hpp"
 
+#include "components/runtime/termination_signal.hpp"
 #include "sim/config/config_error.hpp"
 
 namespace icosa::components {
@@ -20,12 +21,20 @@ WorldStepper::WorldStepper(runtime::Parameters& params, double step_s, const Wor
   pacer_ =
       SimPacer(step_s, params.get_in_range("real_time_factor", 1.0, 0.0, 1e6), d.max_batch_sim_s);
   duration_s_ = params.get_in_range("duration_s", 0.0, 0.0, 1e9);
+  end_run_ = params.get<bool>("end_run", false);
+  if (end_run_ && duration_s_ == 0.0) {
+    params.fields().child("end_run").fail("end_run needs a duration_s to end at");
+  }
 }
 
 void WorldStepper::tick(const std::function<bool()>& ready, const std::function<void(long)>& step) {
   for (long due = pacer_.due_steps(); due > 0; --due) {
     const double time_s = static_cast<double>(steps_) * step_s_;
-    if (duration_s_ > 0.0 && time_s >= duration_s_ - 0.5 * step_s_) return;
+    if (duration_s_ > 0.0 && time_s >= duration_s_ - 0.5 * step_s_) {
+      if (end_run_ && !ended_) runtime::request_termination();
+      ended_ = true;
+      return;
+    }
     if (!ready()) return;
     ++steps_;
     step(steps_);

@@ -24,7 +24,8 @@ struct WorldStreams {
 // What both world components (Simbody and rolling) do from their wall timer: pace fixed steps
 // on the wall clock, stop at duration_s, and say after each step which streams are due.
 // Reads the parameters state_rate_hz, clock_rate_hz, real_time_factor (1; 0: as fast as
-// possible) and duration_s (0: no end).
+// possible), duration_s (0: no end) and end_run false (true: reaching duration_s ends the
+// `icosa run` hosting the world, runtime::request_termination).
 class WorldStepper {
  public:
   WorldStepper() = default;
@@ -46,6 +47,7 @@ class WorldStepper {
   SimPacer pacer_;
   double step_s_ = 0.001;
   double duration_s_ = 0.0;
+  bool end_run_ = false, ended_ = false;
   long clock_every_ = 1, state_every_ = 1;
   long steps_ = 0;
 };

@@ -39,6 +39,9 @@ struct RunContext {
   std::string variant;
   int run_index = 0;
   std::uint64_t seed = 0;
+  // The same for every variant of one run index (seed and index only): what a kind draws
+  // from it (POI layouts) is shared by all variants, so they are compared paired.
+  std::uint64_t layout_seed = 0;
   // The experiment's output folder (--out): where a kind may write files of its own, e.g.
   // learned policies (write them with config::write_file_atomically; runs run in parallel).
   std::filesystem::path out_dir;

@@ -176,6 +176,7 @@ RunnerReport run_experiment(const ExperimentFile& file, const ExperimentKind& ki
       context.variant = variants[job.variant];
       context.run_index = job.run_index;
       context.seed = derive_run_seed(file.seed, context.variant, job.run_index);
+      context.layout_seed = derive_run_seed(file.seed, "layout", job.run_index);
       context.out_dir = options.out_dir;
       context.progress = [&fraction, i](double f) {
         fraction[i].store(std::clamp(f, 0.0, 1.0), std::memory_order_relaxed);

@@ -20,7 +20,7 @@ FlopRollController::FlopRollController(std::shared_ptr<const PooledFlopPolicy> p
 std::optional<std::vector<double>> FlopRollController::update(const FlopRollSensing& now,
                                                               const sim::Vec3& goal_m) {
   const sim::TensegrityModel& model = policy_->model();
-  const int face = base_face_from_contacts(model, now.node_in_contact);
+  const int face = base_face_from_contacts(model, now.node_in_contact, now.orientation);
   const bool goal_moved = !goal_ || goal_->x != goal_m.x || goal_->y != goal_m.y;
   if (face >= 0 && (face != face_ || goal_moved)) {
     const FlopState next = flop_state_toward(

@@ -1,6 +1,7 @@
 #include "coordination/locomotion/flop_state.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,30 @@ int base_face_from_contacts(const sim::TensegrityModel& model, const std::vector
     if (std::equal(nodes.begin(), nodes.end(), touching.begin())) return static_cast<int>(f);
   }
   return -1;
+}
+
+int base_face_from_contacts(const sim::TensegrityModel& model, const std::vector<bool>& contact,
+                            const std::array<double, 4>& orientation) {
+  const int exact = base_face_from_contacts(model, contact);
+  if (exact >= 0 || std::count(contact.begin(), contact.end(), true) <= 3) return exact;
+  static const double kDown = -std::cos(25.0 * 3.14159265358979323846 / 180.0);
+  int best = -1;
+  double lowest = kDown;
+  for (std::size_t f = 0; f < model.hull_faces.size(); ++f) {
+    const auto& v = model.hull_faces[f].nodes;
+    if (!contact[v[0]] || !contact[v[1]] || !contact[v[2]]) continue;
+    sim::Vec3 normal =
+        cross(model.nodes[v[1]] - model.nodes[v[0]], model.nodes[v[2]] - model.nodes[v[0]]);
+    const sim::Vec3 centre =
+        (1.0 / 3.0) * (model.nodes[v[0]] + model.nodes[v[1]] + model.nodes[v[2]]);
+    if (dot(normal, centre) < 0.0) normal = -1.0 * normal;  // outward (origin at the centre)
+    const double z = rotate(orientation, (1.0 / norm(normal)) * normal).z;
+    if (z < lowest) {
+      lowest = z;
+      best = static_cast<int>(f);
+    }
+  }
+  return best;
 }
 
 FlopState flop_state_toward(const sim::TensegrityModel& model, int face,

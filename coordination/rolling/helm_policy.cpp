@@ -10,6 +10,31 @@
 #include "coordination/rolling/rolling_poi_domain.hpp"
 
 namespace icosa::coordination {
+namespace {
+
+// Picks the best of a stream of values, equal ones uniformly at random (reservoir sampling:
+// the k-th equal value replaces the pick with probability 1/k). Without a generator the
+// first of equal values stays.
+class TieBreak {
+ public:
+  explicit TieBreak(std::mt19937_64* rng) : rng_(rng) {}
+  // Whether `value` becomes the pick over the current best.
+  bool take(double value, double best) {
+    if (value > best) {
+      equal_ = 1;
+      return true;
+    }
+    if (value < best || rng_ == nullptr) return false;
+    ++equal_;
+    return std::uniform_int_distribution<std::size_t>(0, equal_ - 1)(*rng_) == 0;
+  }
+
+ private:
+  std::mt19937_64* rng_;
+  std::size_t equal_ = 0;
+};
+
+}  // namespace
 
 HelmPolicy::HelmPolicy(TaskStateSpec state, std::size_t agents, SarsaParams params)
     : state_(state), coder_(task_tile_coder(state)) {
@@ -41,12 +66,10 @@ void count_robots_near(std::span<const Poi> pois,
   }
 }
 
-HelmPolicy::TaskPick HelmPolicy::best_task(const sim::rolling::RollingRobot& robot,
-                                           std::size_t agent, std::span<const Poi> pois,
-                                           std::span<const int> near_counts,
-                                           std::span<std::uint32_t> best_features,
-                                           std::size_t keep_poi,
-                                           std::span<std::uint32_t> keep_features) const {
+HelmPolicy::TaskPick HelmPolicy::best_task(
+    const sim::rolling::RollingRobot& robot, std::size_t agent, std::span<const Poi> pois,
+    std::span<const int> near_counts, std::span<std::uint32_t> best_features, std::size_t keep_poi,
+    std::span<std::uint32_t> keep_features, std::mt19937_64* tie_rng) const {
   const LinearSarsa& q = learner(agent);
   const std::size_t active = coder_.active_count();
   std::array<std::uint32_t, 64> features;
@@ -54,6 +77,7 @@ HelmPolicy::TaskPick HelmPolicy::best_task(const sim::rolling::RollingRobot& rob
   const std::span<std::uint32_t> f(features.data(), active);
   const double r2 = state_.density_radius * state_.density_radius;
   TaskPick best{0, -std::numeric_limits<double>::infinity()};
+  TieBreak ties(tie_rng);
   const RobotFrame frame = robot_frame(robot);
   for (std::size_t p = 0; p < pois.size(); ++p) {
     const double dx = pois[p].position.x - robot.x_m;
@@ -64,7 +88,7 @@ HelmPolicy::TaskPick HelmPolicy::best_task(const sim::rolling::RollingRobot& rob
     q.q_all(f, values);
     double v = values[0];
     for (int a = 1; a < kRollingActions; ++a) v = std::max(v, values[static_cast<std::size_t>(a)]);
-    if (v > best.value) {
+    if (ties.take(v, best.value)) {
       best = {p, v};
       std::copy(f.begin(), f.end(), best_features.begin());
     }
@@ -74,14 +98,16 @@ HelmPolicy::TaskPick HelmPolicy::best_task(const sim::rolling::RollingRobot& rob
 }
 
 std::size_t HelmPolicy::choose_task(std::span<const sim::rolling::RollingRobot> robots,
-                                    std::span<const Poi> pois, std::size_t agent) const {
+                                    std::span<const Poi> pois, std::size_t agent,
+                                    std::mt19937_64* tie_rng) const {
   if (pois.empty()) throw std::invalid_argument("HELM policy: no POIs to choose from");
   if (agent >= robots.size()) throw std::invalid_argument("HELM policy: no such robot");
   std::size_t best = 0;
   double best_value = -std::numeric_limits<double>::infinity();
+  TieBreak ties(tie_rng);
   for (std::size_t p = 0; p < pois.size(); ++p) {
     const double v = task_value(robots, pois, agent, p);
-    if (v > best_value) {
+    if (ties.take(v, best_value)) {
       best = p;
       best_value = v;
     }

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <span>
 #include <vector>
 
@@ -42,10 +43,13 @@ class HelmPolicy {
     return learners_[agent % learners_.size()];
   }
 
-  // The POI index robot `agent` picks: the highest max_a Q of its per-task states (ties: the
-  // lowest index). Throws std::invalid_argument when there are no POIs or no such robot.
+  // The POI index robot `agent` picks: the highest max_a Q of its per-task states. Ties
+  // between equal values break uniformly at random with tie_rng (untrained, every task ties:
+  // without it all robots would pick POI 0); without tie_rng, the lowest index. Throws
+  // std::invalid_argument when there are no POIs or no such robot.
   std::size_t choose_task(std::span<const sim::rolling::RollingRobot> robots,
-                          std::span<const Poi> pois, std::size_t agent) const;
+                          std::span<const Poi> pois, std::size_t agent,
+                          std::mt19937_64* tie_rng = nullptr) const;
   // max_a Q(s_p, a) of task `poi` for robot `agent`.
   double task_value(std::span<const sim::rolling::RollingRobot> robots, std::span<const Poi> pois,
                     std::size_t agent, std::size_t poi) const;
@@ -64,7 +68,8 @@ class HelmPolicy {
   TaskPick best_task(const sim::rolling::RollingRobot& robot, std::size_t agent,
                      std::span<const Poi> pois, std::span<const int> near_counts,
                      std::span<std::uint32_t> best_features, std::size_t keep_poi,
-                     std::span<std::uint32_t> keep_features) const;
+                     std::span<std::uint32_t> keep_features,
+                     std::mt19937_64* tie_rng = nullptr) const;
 
  private:
   TaskStateSpec state_;

@@ -42,11 +42,12 @@ RollingExperimentParams parse_rolling_params(const config::YamlField& params) {
   if (!params.defined())
     return parse_rolling_params(
         config::YamlField(YAML::Node(YAML::NodeType::Map), params.file(), params.path()));
-  params.expect_keys({"width",          "height",     "robots",     "pois",        "layout",
-                      "beta",           "speed",      "turn_rad",   "steps",       "start_radius",
-                      "density_radius", "episodes",   "eval_every", "final_evals", "alpha",
-                      "helm_alpha",     "flat_alpha", "gamma",      "epsilon",     "epsilon_final",
-                      "initial_q",      "variants",   "figure",     "save_policy"});
+  params.expect_keys(
+      {"width",          "height",     "robots",     "pois",        "layout",
+       "beta",           "speed",      "turn_rad",   "steps",       "start_radius",
+       "density_radius", "episodes",   "eval_every", "final_evals", "alpha",
+       "helm_alpha",     "flat_alpha", "gamma",      "epsilon",     "epsilon_final",
+       "initial_q",      "variants",   "figure",     "save_policy", "poi_positions"});
   RollingExperimentParams out;
   RollingPoiSpec& s = out.spec;
   s.width = positive(params, "width", s.width);
@@ -54,6 +55,20 @@ RollingExperimentParams parse_rolling_params(const config::YamlField& params) {
   s.robots = static_cast<std::size_t>(at_least_one(params, "robots", 4));
   s.pois = static_cast<std::size_t>(at_least_one(params, "pois", 4));
   if (params.child("layout").defined()) s.layout = parse_poi_layout(params.child("layout"));
+  if (const config::YamlField positions = params.child("poi_positions"); positions.defined()) {
+    if (params.child("layout").defined() || params.child("pois").defined()) {
+      positions.fail("poi_positions replaces layout and pois: give one or the other");
+    }
+    const auto xy = positions.as<std::vector<double>>();
+    if (xy.empty() || xy.size() % 2 != 0) positions.fail("needs x, y pairs: [x0, y0, x1, y1, ...]");
+    for (std::size_t i = 0; i < xy.size(); i += 2) {
+      if (xy[i] < 0 || xy[i] > s.width || xy[i + 1] < 0 || xy[i + 1] > s.height) {
+        positions.fail("POI " + std::to_string(i / 2) + " lies outside the field");
+      }
+      s.positions.push_back({{xy[i], xy[i + 1]}, 1.0});
+    }
+    s.pois = s.positions.size();
+  }
   s.beta = positive(params, "beta", s.beta);
   s.speed = positive(params, "speed", s.speed);
   s.turn_rad = positive(params, "turn_rad", s.turn_rad);
@@ -128,8 +143,8 @@ class RollingPoiExperiment final : public ExperimentKind {
 
   RunResult run(const RunContext& context) const override {
     const RollingVariant variant = rolling_variant_from_string(context.variant);
-    RollingRunOutput out =
-        run_rolling(params_.spec, params_.learning, variant, context.seed, context.progress);
+    RollingRunOutput out = run_rolling(params_.spec, params_.learning, variant, context.seed,
+                                       context.progress, context.layout_seed);
     if (!params_.save_policy.empty() && context.run_index == 0) {
       // a relative path lies in the experiment's output folder (--out)
       const auto path = context.out_dir / policy_path_for(params_.save_policy, context.variant);

@@ -114,7 +114,7 @@ EpisodeStats RollingTeam::helm_episode(RollingPoiDomain& domain, std::mt19937_64
   count_robots_near(pois, domain.robots(), radius, near_);
   for (std::size_t i = 0; i < n; ++i) {
     const auto pick = policy.best_task(domain.robots()[i], i, pois, near_, span_of(features_, i),
-                                       pois.size(), {});
+                                       pois.size(), {}, &rng);
     task_[i] = pick.poi;
     action_[i] = policy.learner(i).choose(span_of(features_, i), rng);
   }
@@ -141,11 +141,15 @@ EpisodeStats RollingTeam::helm_episode(RollingPoiDomain& domain, std::mt19937_64
     count_robots_near(pois, robots, radius, near_);
     for (std::size_t i = 0; i < n; ++i) {
       const auto pick = policy.best_task(robots[i], i, pois, near_, span_of(next_, i), task_[i],
-                                         span_of(keep_, i));
+                                         span_of(keep_, i), &rng);
       LinearSarsa& q = policy.learner(i);
       const int next_action = q.choose(span_of(next_, i), rng);
       if (learn) {
-        q.update(span_of(features_, i), action_[i], reward_[i], span_of(keep_, i), next_action);
+        // SARSA on the task just acted on: its successor state and the action the policy
+        // takes there (the new task's action when the robot stays on it).
+        const int kept_action =
+            pick.poi == task_[i] ? next_action : q.choose(span_of(keep_, i), rng);
+        q.update(span_of(features_, i), action_[i], reward_[i], span_of(keep_, i), kept_action);
       }
       task_[i] = pick.poi;
       action_[i] = next_action;
@@ -215,11 +219,13 @@ EpisodeStats RollingTeam::flat_episode(RollingPoiDomain& domain, std::mt19937_64
 
 RollingRunOutput run_rolling(const RollingPoiSpec& spec, const RollingLearningParams& learning,
                              RollingVariant variant, std::uint64_t seed,
-                             const std::function<void(double)>& progress) {
+                             const std::function<void(double)>& progress,
+                             std::optional<std::uint64_t> layout_seed) {
   if (learning.episodes < 1 || learning.eval_every < 1 || learning.final_evals < 1) {
     throw std::invalid_argument("rolling learning: episodes, eval_every, final_evals must be >= 1");
   }
-  RollingPoiDomain domain(spec, make_rolling_pois(spec, splitmix64(seed ^ 0x706f6973ull)));
+  RollingPoiDomain domain(
+      spec, make_rolling_pois(spec, layout_seed ? *layout_seed : splitmix64(seed ^ 0x706f6973ull)));
   SarsaParams sarsa = learning.sarsa;
   if (variant.method == RollingMethod::helm && learning.helm_alpha)
     sarsa.alpha = *learning.helm_alpha;

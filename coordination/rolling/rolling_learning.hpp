@@ -109,8 +109,11 @@ class RollingTeam {
   std::vector<double> reward_;
 };
 
+// One learning run. The POIs come from layout_seed (the experiment runner gives every
+// variant of one run index the same one: paired comparisons); without it, from seed.
 RollingRunOutput run_rolling(
     const RollingPoiSpec& spec, const RollingLearningParams& learning, RollingVariant variant,
-    std::uint64_t seed, const std::function<void(double)>& progress = [](double) {});
+    std::uint64_t seed, const std::function<void(double)>& progress = [](double) {},
+    std::optional<std::uint64_t> layout_seed = std::nullopt);
 
 }  // namespace icosa::coordination

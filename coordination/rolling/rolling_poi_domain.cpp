@@ -77,6 +77,7 @@ void RollingPoiDomain::step() {
 }
 
 std::vector<Poi> make_rolling_pois(const RollingPoiSpec& spec, std::uint64_t seed) {
+  if (!spec.positions.empty()) return spec.positions;
   return make_poi_layout(spec.layout, spec.pois, spec.width, spec.height, seed);
 }
 

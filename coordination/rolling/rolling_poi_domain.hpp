@@ -24,6 +24,7 @@ struct RollingPoiSpec {
   std::size_t robots = 4;
   std::size_t pois = 4;
   PoiLayout layout = PoiLayout::corners;
+  std::vector<Poi> positions;    // when given: these POIs, not the layout (pois = their count)
   double beta = 10.0;            // observation distance (eq. 6.1), metres
   double speed = 1.0;            // metres per step
   double turn_rad = 0.5;         // the fixed turn of the left / right actions

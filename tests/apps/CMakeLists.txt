@@ -27,3 +27,5 @@ icosa_add_cli_test(test_cli_roll_mpi SOURCES test_cli_roll_mpi.cpp)
 target_compile_definitions(test_cli_roll_mpi PRIVATE ICOSA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 icosa_add_cli_test(test_cli_policy SOURCES test_cli_policy.cpp)
 icosa_add_cli_test(test_cli_roll_mission SOURCES test_cli_roll_mission.cpp)
+# The main mission (issue 12) with three robots: coordinator, router, locomotion, world, scorer.
+icosa_add_cli_test(test_cli_poi_mission SOURCES test_cli_poi_mission.cpp)

@@ -142,4 +142,32 @@ class BackgroundContainer {
   bool stopped_ = false;
 };
 
+inline std::string source(const std::string& path) {
+  return std::string(ICOSA_SOURCE_DIR) + "/" + path;
+}
+
+// A shipped mission file with its config/ paths found from the source tree, the summary file
+// in `dir`, and each (from, to) of `edits` replaced; written into `dir`.
+inline std::string shipped_mission(const std::string& name, const std::filesystem::path& dir,
+                                   const std::filesystem::path& summary,
+                                   const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string mission = icosa::testing::read_text(source("config/missions/" + name + ".yaml"));
+  const auto replace_all = [&](const std::string& from, const std::string& to) {
+    for (auto at = mission.find(from); at != std::string::npos;
+         at = mission.find(from, at + to.size())) {
+      mission.replace(at, from.size(), to);
+    }
+  };
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = mission.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) mission.replace(at, from.size(), to);
+  };
+  replace_all("world_file: config/", "world_file: " + source("config/"));
+  replace_all("policy_file: config/", "policy_file: " + source("config/"));
+  replace("summary_file: runs/" + name + "/summary.json", "summary_file: " + summary.string());
+  for (const auto& [from, to] : edits) replace(from, to);
+  return write_file(dir / (name + ".yaml"), mission);
+}
+
 }  // namespace icosa::cli_testing

@@ -16,26 +16,6 @@ namespace {
 using icosa::testing::CommandResult;
 using icosa::testing::read_text;
 
-std::string source(const std::string& path) { return std::string(ICOSA_SOURCE_DIR) + "/" + path; }
-
-// A shipped mission file with its config/ paths found from the source tree, the summary file
-// in `dir`, and each (from, to) of `edits` replaced; written into `dir`.
-std::string shipped_mission(const std::string& name, const std::filesystem::path& dir,
-                            const std::filesystem::path& summary,
-                            const std::vector<std::pair<std::string, std::string>>& edits) {
-  std::string mission = read_text(source("config/missions/" + name + ".yaml"));
-  const auto replace = [&](const std::string& from, const std::string& to) {
-    const auto at = mission.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) mission.replace(at, from.size(), to);
-  };
-  replace("world_file: config/", "world_file: " + source("config/"));
-  replace("policy_file: config/", "policy_file: " + source("config/"));
-  replace("summary_file: runs/" + name + "/summary.json", "summary_file: " + summary.string());
-  for (const auto& [from, to] : edits) replace(from, to);
-  return write_file(dir / (name + ".yaml"), mission);
-}
-
 TEST(CliRollMission, TheShippedPolicyRollsOverDdsAsItDoesHeadless) {
   TemporaryDirectory dir;
   // The shipped mission, 10 simulated seconds.

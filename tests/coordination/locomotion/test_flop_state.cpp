@@ -1,6 +1,8 @@
 // Flop and roll's state from contact flags and the goal direction (5.2), for every face.
 #include "coordination/locomotion/flop_state.hpp"
 
+#include "sim/world/placement.hpp"
+
 #include <gtest/gtest.h>
 
 #include "sim/geometry/vec3_math.hpp"
@@ -26,6 +28,22 @@ TEST(FlopState, TheBaseFaceIsTheFaceOfTheThreeContacts) {
     EXPECT_EQ(base_face_from_contacts(model, flags({v[0], v[1], v[2], fourth})), -1);
   }
   EXPECT_EQ(base_face_from_contacts(model, flags({0, 1, 2})), -1) << "not a face";
+}
+
+TEST(FlopState, LeaningOnSomethingTheFaceTowardTheGroundIsTheBase) {
+  const sim::TensegrityModel model = sim::load_model_preset("superball");
+  for (std::size_t f = 0; f < 20; ++f) {
+    const auto& v = model.hull_faces[f].nodes;
+    const auto down = sim::face_down_orientation(model, f);
+    const int fourth =
+        (v[0] + 1) % 12 == v[1] || (v[0] + 1) % 12 == v[2] ? (v[0] + 5) % 12 : (v[0] + 1) % 12;
+    const auto touching = flags({v[0], v[1], v[2], fourth});
+    EXPECT_EQ(base_face_from_contacts(model, touching, down), static_cast<int>(f));
+    EXPECT_EQ(base_face_from_contacts(model, flags({v[0], v[1], v[2]}), down), static_cast<int>(f));
+    // Face f turned up: no face with its nodes touching faces the ground.
+    const std::array<double, 4> up{-down[1], down[0], -down[3], down[2]};  // then 180 deg about x
+    EXPECT_EQ(base_face_from_contacts(model, touching, up), -1) << "face " << f;
+  }
 }
 
 TEST(FlopState, TheGoalPicksTheSideItLiesBeyond) {

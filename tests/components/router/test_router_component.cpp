@@ -1,0 +1,245 @@
+// The router on DDS: an assignment becomes a path around the world file's obstacles and a
+// goal at its first waypoint; the goal moves on as the robot reaches waypoints; straying or
+// stalling plans again from where the robot is; no path is a component_status error and a
+// goal where the robot stands.
+#include "components/router/router_component.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "components/runtime/container.hpp"
+#include "components/runtime/message_time.hpp"
+#include "sim/world/world_file.hpp"
+#include "tests/components/container_fixture.hpp"
+#include "tests/components/runtime/probe_component.hpp"
+
+namespace icosa::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using coordination::Vec2;
+
+const std::string kWorld = std::string(ICOSA_SOURCE_DIR) + "/config/worlds/poi_field.yaml";
+
+msg::RobotState state_at(std::uint32_t id, double x, double y, double t) {
+  msg::RobotState state;
+  state.robot_id(id);
+  state.stamp(runtime::to_message_time(runtime::from_seconds(t)));
+  state.body_pose().position_m().x(x);
+  state.body_pose().position_m().y(y);
+  state.body_pose().orientation().w(1.0);
+  return state;
+}
+
+msg::TaskAssignment assign(std::uint32_t id, std::int32_t poi) {
+  msg::TaskAssignment a;
+  a.robot_id(id);
+  a.poi_id(poi);
+  return a;
+}
+
+std::vector<Vec2> points_of(const msg::Path& path) {
+  std::vector<Vec2> out;
+  for (const auto& w : path.waypoints_m()) out.push_back({w.x(), w.y()});
+  return out;
+}
+
+// Probes on every topic the router reads and writes, and the router itself.
+class RouterTest : public ::testing::Test {
+ protected:
+  void start(const std::string& params, const std::vector<std::pair<double, double>>& poi_xy) {
+    for (auto* c : {pois_out_.get(), states_out_.get(), assignments_out_.get(), paths_.get(),
+                    goals_.get(), status_.get()}) {
+      c->configure();
+      c->activate();
+    }
+    msg::PoiSet set;
+    set.observation_radius_m(2.0);
+    for (std::size_t i = 0; i < poi_xy.size(); ++i) {
+      msg::Poi poi;
+      poi.poi_id(static_cast<std::uint32_t>(i));
+      poi.position_m().x(poi_xy[i].first);
+      poi.position_m().y(poi_xy[i].second);
+      poi.value(1.0);
+      set.pois().push_back(poi);
+    }
+    ASSERT_TRUE(pois().publish(set));
+    container_ = std::make_unique<runtime::Container>(
+        container_config("components:\n  - type: router\n    name: router\n    params: {" + params +
+                         "}\n"),
+        builtin_registry());
+    container_->configure();
+    container_->activate();
+    router_ = dynamic_cast<components::RouterComponent*>(container_->components().front().get());
+    ASSERT_NE(router_, nullptr);
+    ASSERT_TRUE(wait_until(
+        [&] { return states().matched_readers() >= 1 && assignments().matched_readers() >= 1; }));
+  }
+
+  Probe<msg::PoiSet>& pois() { return static_cast<Probe<msg::PoiSet>&>(*pois_out_); }
+  Probe<msg::RobotState>& states() { return static_cast<Probe<msg::RobotState>&>(*states_out_); }
+  Probe<msg::TaskAssignment>& assignments() {
+    return static_cast<Probe<msg::TaskAssignment>&>(*assignments_out_);
+  }
+  Probe<msg::Path>& paths() { return static_cast<Probe<msg::Path>&>(*paths_); }
+  Probe<msg::Goal>& goals() { return static_cast<Probe<msg::Goal>&>(*goals_); }
+  Probe<msg::ComponentStatus>& status() {
+    return static_cast<Probe<msg::ComponentStatus>&>(*status_);
+  }
+
+  void TearDown() override {
+    if (container_) container_->shutdown();
+  }
+
+  runtime::ComponentPtr pois_out_ = runtime::make_component<Probe<msg::PoiSet>>(
+      test_context("pois"), runtime::topics::poi_set, runtime::SubscriptionOptions{}, false);
+  runtime::ComponentPtr states_out_ = runtime::make_component<Probe<msg::RobotState>>(
+      test_context("states"), runtime::topics::robot_state, runtime::SubscriptionOptions{}, false);
+  runtime::ComponentPtr assignments_out_ = runtime::make_component<Probe<msg::TaskAssignment>>(
+      test_context("assignments"), runtime::topics::task_assignment, runtime::SubscriptionOptions{},
+      false);
+  runtime::ComponentPtr paths_ =
+      runtime::make_component<Probe<msg::Path>>(test_context("paths"), runtime::topics::path);
+  runtime::ComponentPtr goals_ =
+      runtime::make_component<Probe<msg::Goal>>(test_context("goals"), runtime::topics::goal);
+  runtime::ComponentPtr status_ = runtime::make_component<Probe<msg::ComponentStatus>>(
+      test_context("status"), runtime::topics::component_status);
+  std::unique_ptr<runtime::Container> container_;
+  components::RouterComponent* router_ = nullptr;
+};
+
+TEST_F(RouterTest, PlansAroundTheWallAdvancesTheGoalAndReplansWhenTheRobotStrays) {
+  start("world_file: '" + kWorld + "', bounds_m: [0, 0, 30, 30], margin_m: 0.3, seed: 4",
+        {{15, 3}, {26, 26}});
+  // The wall at y = 8 (x 10-20) lies between (15, 15) and POI 0 at (15, 3).
+  ASSERT_TRUE(states().publish(state_at(2, 15, 15, 0.0)));
+  ASSERT_TRUE(assignments().publish(assign(2, 0)));
+  ASSERT_TRUE(
+      wait_until([&] { return paths().received_count() >= 1 && goals().received_count() >= 1; }));
+  const std::vector<Vec2> path = points_of(paths().received().front());
+  EXPECT_EQ(paths().received().front().robot_id(), 2u);
+  ASSERT_GE(path.size(), 3u) << "a straight line would cross the wall";
+  EXPECT_EQ(path.front(), (Vec2{15, 15}));
+  EXPECT_EQ(path.back(), (Vec2{15, 3}));
+  // An independent map of the same obstacles and inflation: every segment is clear.
+  const coordination::ObstacleMap& map = router_->map();
+  EXPECT_NEAR(map.inflation_m(), components::robot_footprint_radius(kWorld) + 0.3, 1e-12);
+  EXPECT_GT(map.inflation_m(), 1.0);
+  EXPECT_EQ(map.obstacles().size(), 6u);
+  EXPECT_TRUE(map.path_free(path));
+  const msg::Goal first = goals().received().front();
+  EXPECT_EQ((Vec2{first.target_m().x(), first.target_m().y()}), path[1]);
+  EXPECT_DOUBLE_EQ(first.tolerance_m(),
+                   0.75);  // half the waypoint tolerance: passed, not stopped at
+
+  // At the first waypoint: the goal moves to the second.
+  ASSERT_TRUE(states().publish(state_at(2, path[1].x, path[1].y, 10.0)));
+  ASSERT_TRUE(wait_until([&] { return goals().received_count() >= 2; }));
+  const msg::Goal second = goals().received().back();
+  EXPECT_EQ((Vec2{second.target_m().x(), second.target_m().y()}), path[2]);
+  EXPECT_EQ(paths().received_count(), 1u);
+
+  // Pushed 5 m off its segment: a new path from where it is.
+  const Vec2 pushed{path[1].x + (path[1].x < 15 ? -5.0 : 5.0), path[1].y};
+  ASSERT_TRUE(states().publish(state_at(2, pushed.x, pushed.y, 12.0)));
+  ASSERT_TRUE(wait_until([&] { return paths().received_count() >= 2; }));
+  const std::vector<Vec2> again = points_of(paths().received().back());
+  EXPECT_EQ(again.front(), pushed);
+  EXPECT_EQ(again.back(), (Vec2{15, 3}));
+  EXPECT_TRUE(map.path_free(again));
+
+  // A new assignment: a path to the new POI.
+  ASSERT_TRUE(assignments().publish(assign(2, 1)));
+  ASSERT_TRUE(wait_until([&] { return paths().received_count() >= 3; }));
+  EXPECT_EQ(points_of(paths().received().back()).back(), (Vec2{26, 26}));
+  const auto counts = router_->counts().at(2);
+  EXPECT_EQ(counts.plans, 3);
+  EXPECT_EQ(counts.replans_strayed, 1);
+  EXPECT_EQ(counts.replans_assignment, 1);
+  EXPECT_EQ(counts.no_path, 0);
+}
+
+TEST_F(RouterTest, NoProgressForTheStatedTimePlansAgain) {
+  start("world_file: '" + kWorld + "', bounds_m: [0, 0, 30, 30], no_progress_s: 5", {{26, 26}});
+  ASSERT_TRUE(states().publish(state_at(0, 15, 15, 0.0)));
+  ASSERT_TRUE(assignments().publish(assign(0, 0)));
+  ASSERT_TRUE(wait_until([&] { return paths().received_count() >= 1; }));
+  // It rocks in place: no metre of progress in 5 s of sim time.
+  for (double t = 1.0; t <= 4.0; t += 1.0) ASSERT_TRUE(states().publish(state_at(0, 15.2, 15, t)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(paths().received_count(), 1u);
+  ASSERT_TRUE(states().publish(state_at(0, 15.1, 15.1, 5.0)));
+  ASSERT_TRUE(wait_until([&] { return paths().received_count() >= 2; }))
+      << "plans " << router_->counts().at(0).plans << " waypoints reached "
+      << router_->counts().at(0).waypoints_reached << " path size "
+      << paths().received().front().waypoints_m().size();
+  EXPECT_EQ(points_of(paths().received().back()).front(), (Vec2{15.1, 15.1}));
+  EXPECT_EQ(router_->counts().at(0).replans_stalled, 1);
+}
+
+TEST_F(RouterTest, NoPathIsAStatusErrorNamingRobotAndPoiAndTheRobotHolds) {
+  // POI 1 inside a closed ring of walls: unreachable, though itself free.
+  const fs::path world =
+      fs::temp_directory_path() / ("icosa_ring_" + std::to_string(getpid()) + ".yaml");
+  std::ofstream(world) << "obstacles:\n"
+                          "  - box: {centre_m: [20, 24], size_m: [9, 1, 1]}\n"
+                          "  - box: {centre_m: [20, 16], size_m: [9, 1, 1]}\n"
+                          "  - box: {centre_m: [16, 20], size_m: [1, 9, 1]}\n"
+                          "  - box: {centre_m: [24, 20], size_m: [1, 9, 1]}\n"
+                          "robots:\n  - {model: superball, position_m: [5, 5, 0.7]}\n";
+  start("world_file: '" + world.string() +
+            "', bounds_m: [0, 0, 30, 30], robot_radius_m: 0.9, time_budget_s: 0.2",
+        {{3, 3}, {20, 20}});
+  ASSERT_TRUE(states().publish(state_at(4, 5, 5, 0.0)));
+  ASSERT_TRUE(assignments().publish(assign(4, 1)));
+  const auto error_seen = [&] {
+    for (const auto& s : status().received()) {
+      if (s.component_name() == "router" && s.level() == msg::StatusLevel::STATUS_ERROR)
+        return true;
+    }
+    return false;
+  };
+  ASSERT_TRUE(wait_until(error_seen));
+  std::string message;
+  for (const auto& s : status().received()) {
+    if (s.level() == msg::StatusLevel::STATUS_ERROR) message = s.message().to_string();
+  }
+  EXPECT_NE(message.find("robot 4"), std::string::npos) << message;
+  EXPECT_NE(message.find("POI 1"), std::string::npos) << message;
+  EXPECT_NE(message.find("holds"), std::string::npos) << message;
+  // Held: a goal where it stands, and no path.
+  ASSERT_TRUE(wait_until([&] { return goals().received_count() >= 1; }));
+  const msg::Goal hold = goals().received().back();
+  EXPECT_EQ(hold.target_m().x(), 5.0);
+  EXPECT_EQ(hold.target_m().y(), 5.0);
+  EXPECT_EQ(paths().received_count(), 0u);
+  EXPECT_EQ(router_->counts().at(4).no_path, 1);
+  // Reassigned to a reachable POI: a path, and the status is fine again.
+  ASSERT_TRUE(assignments().publish(assign(4, 0)));
+  ASSERT_TRUE(wait_until([&] { return paths().received_count() >= 1; }));
+  ASSERT_TRUE(wait_until([&] {
+    const auto all = status().received();
+    for (auto s = all.rbegin(); s != all.rend(); ++s) {
+      if (s->component_name() == "router") return s->level() == msg::StatusLevel::STATUS_OK;
+    }
+    return false;
+  }));
+  fs::remove(world);
+}
+
+TEST(RouterConfig, MistakesNameTheirField) {
+  expect_configure_error("components:\n  - type: router\n    params: {}\n", "bounds_m",
+                         "bounds_m is required");
+  expect_configure_error(
+      "components:\n  - type: router\n    params: {bounds_m: [0, 0, 30, 30], planner: astar}\n",
+      "planner", "an unknown planner");
+  expect_configure_error("components:\n  - type: router\n    params: {bounds_m: [0, 0, -1, 30]}\n",
+                         "bounds_m", "max below min");
+}
+
+}  // namespace
+}  // namespace icosa::testing
