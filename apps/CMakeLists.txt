@@ -1,1 +1,2 @@
 add_subdirectory(icosa)
+add_subdirectory(cyclone_robot)

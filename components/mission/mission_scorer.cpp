@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "components/runtime/message_time.hpp"
@@ -117,7 +118,7 @@ void MissionScorer::score(double time_s) {
     if (coordination::distance(robot.position, at) < field_->beta())
       robot.reached.push_back({poi, time_s});
   }
-  timeline_.push_back({time_s, g, observed});
+  timeline_.push_back({time_s, g, observed, ever});
   observed_.store(observed);
   ever_.store(ever);
   last_score_s_.store(time_s);
@@ -176,6 +177,13 @@ void MissionScorer::write_summary() const {
   }
   summary["timeline"] = timeline;
   config::write_file_atomically(summary_file_, summary.dump(2) + "\n");
+  // The timeline as CSV too, for plots and spreadsheets.
+  std::string csv = "time_s,pois_observed,pois_ever_observed,global_reward\n";
+  for (const Sample& sample : timeline_) {
+    csv += fmt::format("{},{},{},{}\n", sample.time_s, sample.observed, sample.ever, sample.global_reward);
+  }
+  config::write_file_atomically(
+      std::filesystem::path(summary_file_).replace_extension("").string() + "_timeline.csv", csv);
   log("summary written to " + summary_file_);
 
   if (picture_file_.empty()) return;

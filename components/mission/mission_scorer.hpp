@@ -22,7 +22,8 @@ namespace icosa::components {
 // were ever observed and when first, and per robot the distance driven, its assignments,
 // paths and replans (a path to the same end as the robot's previous one), and each POI it
 // reached while assigned to it (came within beta, and when); and picture_file
-// (PNG: obstacles, POIs, planned paths, driven tracks).
+// (PNG: obstacles, POIs, planned paths, driven tracks), and the timeline as
+// <summary>_timeline.csv (time_s, pois_observed, pois_ever_observed, global_reward).
 //
 // Parameters: score_period_s 1, track_period_s 0.5 (track sampling), summary_file "",
 // picture_file "" (default: summary_file with .png), world_file (obstacles for the picture),
@@ -50,7 +51,7 @@ class MissionScorer final : public runtime::Component {
   };
   struct Sample {
     double time_s, global_reward;
-    std::size_t observed;
+    std::size_t observed, ever;
   };
 
   void on_configure(runtime::Parameters& params) override;

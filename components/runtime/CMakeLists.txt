@@ -14,6 +14,7 @@ add_library(icosa_runtime STATIC
   participant.cpp
   qos_preset.cpp
   sim_clock_feed.cpp
+  sample_source.cpp
   status_announcer.cpp
   subscription.cpp
   termination_signal.cpp

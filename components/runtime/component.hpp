@@ -5,6 +5,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "components/runtime/clock.hpp"
@@ -74,9 +75,18 @@ class Component {
     if (options.robot_id && !MessageTraits<Message>::has_robot_id) {
       throw std::logic_error("topic '" + std::string(spec.name) + "' has no robot_id to filter on");
     }
+    // The callback takes the sample, or the sample and its writer (SampleSource).
+    typename Subscription<Message>::Callback deliver;
+    if constexpr (std::is_invocable_v<Callback, const Message&, const SampleSource&>) {
+      deliver = std::forward<Callback>(callback);
+    } else {
+      deliver = [f = std::forward<Callback>(callback)](const Message& m, const SampleSource&) {
+        f(m);
+      };
+    }
     subscriptions_.push_back(std::make_unique<Subscription<Message>>(
         participant(), *executor_, participant().topic(spec), spec.qos, options,
-        std::function<void(const Message&)>(std::forward<Callback>(callback))));
+        std::move(deliver)));
   }
 
   // Calls `callback` every `period` of this component's clock while active.

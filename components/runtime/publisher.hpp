@@ -4,6 +4,8 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <memory>
 
+#include "components/runtime/sample_source.hpp"
+
 namespace icosa::runtime {
 
 // A typed writer owned by a component. publish() writes only while the
@@ -32,6 +34,9 @@ class Publisher {
   }
 
   bool valid() const { return writer_ != nullptr; }
+
+  // This writer's identity, as subscribers see it in SampleSource.
+  SampleSource source() const { return writer_ == nullptr ? SampleSource{} : source_of(*writer_); }
 
  private:
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;

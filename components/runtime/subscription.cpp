@@ -36,6 +36,12 @@ SubscriptionBase::~SubscriptionBase() {
   if (filter_ != nullptr) participant_.delete_filter(filter_);
 }
 
+SampleSource source_of(const dds::SampleInfo& info) {
+  SampleSource source;
+  for (std::size_t i = 0; i < 16; ++i) source.guid[i] = info.publication_handle.value[i];
+  return source;
+}
+
 int SubscriptionBase::matched_publications() const {
   dds::SubscriptionMatchedStatus status;
   reader_->get_subscription_matched_status(status);

@@ -10,6 +10,7 @@
 
 #include "components/runtime/executor.hpp"
 #include "components/runtime/qos_preset.hpp"
+#include "components/runtime/sample_source.hpp"
 
 namespace icosa::runtime {
 
@@ -56,12 +57,15 @@ class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::ContentFilteredTopic* filter_ = nullptr;
 };
 
+// The writer of a received sample (its publication handle is the writer's GUID).
+SampleSource source_of(const eprosima::fastdds::dds::SampleInfo& info);
+
 template <class Message>
 class Subscription final : public SubscriptionBase {
  public:
+  using Callback = std::function<void(const Message&, const SampleSource&)>;
   Subscription(Participant& participant, Executor& executor, eprosima::fastdds::dds::Topic* topic,
-               QosPreset qos, const SubscriptionOptions& options,
-               std::function<void(const Message&)> callback)
+               QosPreset qos, const SubscriptionOptions& options, Callback callback)
       : SubscriptionBase(participant, executor), callback_(std::move(callback)) {
     attach(topic, qos, options);
   }
@@ -72,15 +76,16 @@ class Subscription final : public SubscriptionBase {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;  // Disposals and unregistrations.
+      const SampleSource source = source_of(info);
       // Inline delivery reads the sample in place; only a queued one is copied.
-      auto deliver = [&] { callback_(sample); };
+      auto deliver = [&] { callback_(sample, source); };
       if (!executor_.try_run_inline(deliver))
-        executor_.post([this, copy = sample] { callback_(copy); });
+        executor_.post([this, copy = sample, source] { callback_(copy, source); });
     }
   }
 
  private:
-  std::function<void(const Message&)> callback_;
+  Callback callback_;
 };
 
 }  // namespace icosa::runtime

@@ -1,5 +1,6 @@
 #include "components/world/world_component.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "components/runtime/message_time.hpp"
@@ -30,9 +31,26 @@ WorldComponent::~WorldComponent() = default;
 void WorldComponent::on_configure(runtime::Parameters& params) {
   require_wall_clock(clock(), name());
   const auto file = params.get<std::string>("world_file", "");
-  world_ =
-      std::make_unique<sim::World>(file.empty() ? default_world_spec() : sim::load_world(file));
+  sim::WorldSpec spec = file.empty() ? default_world_spec() : sim::load_world(file);
+  // simulate: which of the file's robots this world steps (a mission split over several
+  // world processes gives each its share of one world file); their ids default to the indices.
+  const auto simulate = params.get<std::vector<std::uint32_t>>("simulate", {});
+  std::vector<std::uint32_t> default_ids;
+  if (!simulate.empty()) {
+    std::vector<sim::RobotPlacement> kept;
+    for (const std::uint32_t index : simulate) {
+      if (index >= spec.robots.size()) {
+        params.fields().child("simulate").fail("the world file has no robot " + std::to_string(index) +
+                                               " (it has " + std::to_string(spec.robots.size()) + ")");
+      }
+      kept.push_back(spec.robots[index]);
+    }
+    spec.robots = std::move(kept);
+    default_ids = simulate;
+  }
+  world_ = std::make_unique<sim::World>(std::move(spec));
   robot_ids_ = read_robot_ids(params, world_->robot_count());
+  if (!default_ids.empty() && !params.has("robot_ids")) robot_ids_ = default_ids;
   index_of_ = index_robot_ids(robot_ids_);
   const double step_s = world_->spec().step_s;
   stepper_ = WorldStepper(params, step_s, WorldStreams{50.0, 100.0, 0.1, 1000.0, kMaxBatchSimS});
@@ -54,15 +72,71 @@ void WorldComponent::on_configure(runtime::Parameters& params) {
     }
   }
 
+  external_ids_ = params.get<std::vector<std::uint32_t>>("external_robot_ids", {});
+  for (const std::uint32_t id : external_ids_) {
+    if (index_of_.count(id)) {
+      params.fields()
+          .child("external_robot_ids")
+          .fail("robot_id " + std::to_string(id) + " is one of this world's own robot_ids");
+    }
+  }
+  if (!external_ids_.empty() && stepper_.real_time_factor() != 1.0) {
+    params.fields()
+        .child("real_time_factor")
+        .fail("must be 1 in a mission with external robots (external_robot_ids): they move on "
+              "the wall clock, so the simulated ones must too");
+  }
+  follow_clock_ = params.get<bool>("follow_clock", false);
+
   clock_out_ = create_publisher(runtime::topics::clock);
   state_out_ = create_publisher(runtime::topics::robot_state);
   muscles_out_ = create_publisher(runtime::topics::muscle_state);
   create_subscription(runtime::topics::muscle_command,
                       [this](const msg::MuscleCommand& command) { on_command(command); });
+  create_subscription(runtime::topics::robot_state,
+                      [this](const msg::RobotState& state, const runtime::SampleSource& source) {
+                        on_state_seen(state, source);
+                      });
+  if (follow_clock_) {
+    create_subscription(runtime::topics::clock, [this](const msg::Clock& clock) {
+      followed_time_s_ = std::max(followed_time_s_, runtime::seconds_of(clock.sim_time()));
+    });
+  }
   create_timer(runtime::from_seconds(kTickPeriodS), [this] { tick(); });
 }
 
+void WorldComponent::on_state_seen(const msg::RobotState& state,
+                                   const runtime::SampleSource& source) {
+  const std::uint32_t id = state.robot_id();
+  std::string problem;
+  if (index_of_.count(id)) {
+    if (source == state_out_.source()) return;
+    problem = "this world simulates robot " + std::to_string(id) +
+              ", and another writer publishes its robot_state too";
+  } else if (std::find(external_ids_.begin(), external_ids_.end(), id) != external_ids_.end()) {
+    const auto [first, fresh] = external_sources_.try_emplace(id, source);
+    if (fresh || first->second == source) return;
+    problem = "external robot " + std::to_string(id) + "'s robot_state comes from two writers";
+  } else {
+    return;  // a robot of another world: its world checks it
+  }
+  if (!conflicts_reported_.insert({id, source}).second) return;
+  report(runtime::StatusLevel::error,
+         "robot id conflict: " + problem + " (writer " + source.to_string() +
+             "); two sources of one robot's state would be mixed by everyone reading it: "
+             "give one of them another robot_id");
+}
+
 void WorldComponent::on_activate() {
+  std::string ids;
+  for (const std::uint32_t id : robot_ids_) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+  std::string external;
+  for (const std::uint32_t id : external_ids_) {
+    external += (external.empty() ? "" : ", ") + std::to_string(id);
+  }
+  report(runtime::StatusLevel::ok, "simulates robots " + ids +
+                                       (external.empty() ? "" : "; external robots " + external) +
+                                       (follow_clock_ ? "; follows the mission's clock" : ""));
   stepper_.start();
   if (stepper_.steps() == 0) {
     publish_clock();
@@ -85,8 +159,13 @@ void WorldComponent::on_command(const msg::MuscleCommand& command) {
 }
 
 void WorldComponent::tick() {
-  stepper_.tick([this] { return lockstep_ready(); },
-                [this](long taken) { step_and_publish(taken); });
+  const auto ready = [this] { return lockstep_ready(); };
+  const auto step = [this](long taken) { step_and_publish(taken); };
+  if (follow_clock_) {
+    stepper_.tick_to(followed_time_s_, ready, step);
+  } else {
+    stepper_.tick(ready, step);
+  }
 }
 
 bool WorldComponent::lockstep_ready() {
@@ -127,6 +206,7 @@ void WorldComponent::step_and_publish(long taken) {
 }
 
 void WorldComponent::publish_clock() {
+  if (follow_clock_) return;  // another world is the clock source
   clock_out_.publish(clock_sample(world_->time_s(), stepper_.real_time_factor()));
 }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <set>
 #include <vector>
 
 #include "components/runtime/component.hpp"
@@ -32,6 +33,17 @@ sim::WorldSpec default_world_spec();
 // commands stamped at or before one already applied (resent duplicates). A controller that
 // commands on the clock then acts at exactly the steps a headless run uses, so the run on
 // DDS is the headless run, to the last digit.
+//
+// simulate [i, ...]: step only these robots of the world file (default: all); their
+// robot_ids default to the same numbers. Robots from elsewhere and other worlds: external_robot_ids lists the robots of the mission
+// this world does not simulate (real robots, robots of another vendor's DDS); with any, the
+// world refuses a real_time_factor other than 1 (they move on the wall clock, so the
+// mission must too). follow_clock true: another world is the mission's one clock source;
+// this one publishes no clock and steps to the sim time it reads on `clock` (robot ids of
+// the worlds disjoint). At activation the world reports the robot ids it simulates on
+// component_status; a robot_state for one of them from another writer, or for an external
+// robot from a second writer, is reported as a conflict (component_status error), once per
+// robot and writer.
 class WorldComponent final : public runtime::Component {
  public:
   using Component::Component;
@@ -48,6 +60,7 @@ class WorldComponent final : public runtime::Component {
   void publish_clock();
   void publish_states();
   void on_command(const msg::MuscleCommand& command);
+  void on_state_seen(const msg::RobotState& state, const runtime::SampleSource& source);
   // Lockstep: whether every listed robot has been commanded for the current step's instant.
   bool lockstep_ready();
 
@@ -59,6 +72,11 @@ class WorldComponent final : public runtime::Component {
   long lockstep_every_steps_ = 0;                                // 0: no lockstep
   std::chrono::steady_clock::time_point waiting_since_, states_published_at_;
   bool waiting_ = false, warned_ = false;
+  std::vector<std::uint32_t> external_ids_;
+  bool follow_clock_ = false;
+  double followed_time_s_ = 0.0;
+  std::map<std::uint32_t, runtime::SampleSource> external_sources_;  // first writer of each
+  std::set<std::pair<std::uint32_t, runtime::SampleSource>> conflicts_reported_;
   runtime::Publisher<msg::Clock> clock_out_;
   runtime::Publisher<msg::RobotState> state_out_;
   runtime::Publisher<msg::MuscleState> muscles_out_;

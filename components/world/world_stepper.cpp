@@ -1,5 +1,8 @@
 #include "components/world/world_stepper.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "components/runtime/termination_signal.hpp"
 #include "sim/config/config_error.hpp"
 
@@ -13,7 +16,7 @@ void require_wall_clock(const runtime::Clock& clock, const std::string& componen
 }
 
 WorldStepper::WorldStepper(runtime::Parameters& params, double step_s, const WorldStreams& d)
-    : step_s_(step_s) {
+    : step_s_(step_s), max_batch_sim_s_(d.max_batch_sim_s) {
   state_every_ = steps_for_rate(
       params.get_in_range("state_rate_hz", d.state_rate_hz, d.min_rate_hz, d.max_rate_hz), step_s);
   clock_every_ = steps_for_rate(
@@ -28,14 +31,26 @@ WorldStepper::WorldStepper(runtime::Parameters& params, double step_s, const Wor
 }
 
 void WorldStepper::tick(const std::function<bool()>& ready, const std::function<void(long)>& step) {
-  for (long due = pacer_.due_steps(); due > 0; --due) {
+  take(pacer_.due_steps(), ready, step);
+}
+
+void WorldStepper::tick_to(double target_s, const std::function<bool()>& ready,
+                           const std::function<void(long)>& step) {
+  const long behind = static_cast<long>(std::floor(target_s / step_s_ + 1e-9)) - steps_;
+  const long batch = std::max(1L, std::lround(max_batch_sim_s_ / step_s_));
+  take(std::min(behind, batch), ready, step);
+}
+
+void WorldStepper::take(long due, const std::function<bool()>& ready,
+                        const std::function<void(long)>& step) {
+  for (;; --due) {
     const double time_s = static_cast<double>(steps_) * step_s_;
     if (duration_s_ > 0.0 && time_s >= duration_s_ - 0.5 * step_s_) {
       if (end_run_ && !ended_) runtime::request_termination();
       ended_ = true;
       return;
     }
-    if (!ready()) return;
+    if (due <= 0 || !ready()) return;
     ++steps_;
     step(steps_);
   }

@@ -36,6 +36,10 @@ class WorldStepper {
   // done, stopping early at duration_s or when `ready()` says the world must wait (lockstep)
   // until a later tick.
   void tick(const std::function<bool()>& ready, const std::function<void(long taken)>& step);
+  // The same, stepping toward sim time `target_s` (another world's clock) instead of pacing
+  // on the wall clock: the steps that do not pass it, at most one batch per call.
+  void tick_to(double target_s, const std::function<bool()>& ready,
+               const std::function<void(long taken)>& step);
 
   long steps() const { return steps_; }
   // Whether a clock or a state sample is due once `taken` steps are done.
@@ -44,8 +48,11 @@ class WorldStepper {
   double real_time_factor() const { return pacer_.real_time_factor(); }
 
  private:
+  void take(long due, const std::function<bool()>& ready, const std::function<void(long)>& step);
+
   SimPacer pacer_;
   double step_s_ = 0.001;
+  double max_batch_sim_s_ = 0.05;
   double duration_s_ = 0.0;
   bool end_run_ = false, ended_ = false;
   long clock_every_ = 1, state_every_ = 1;

@@ -29,3 +29,8 @@ icosa_add_cli_test(test_cli_policy SOURCES test_cli_policy.cpp)
 icosa_add_cli_test(test_cli_roll_mission SOURCES test_cli_roll_mission.cpp)
 # The main mission (issue 12) with three robots: coordinator, router, locomotion, world, scorer.
 icosa_add_cli_test(test_cli_poi_mission SOURCES test_cli_poi_mission.cpp)
+# Robots from elsewhere (a Cyclone DDS robot in C), id conflicts, two world processes.
+icosa_add_cli_test(test_cli_mixed_missions SOURCES test_cli_mixed_missions.cpp)
+target_compile_definitions(test_cli_mixed_missions
+                           PRIVATE ICOSA_CYCLONE_ROBOT="$<TARGET_FILE:icosa_cyclone_robot>")
+add_dependencies(test_cli_mixed_missions icosa_cyclone_robot)

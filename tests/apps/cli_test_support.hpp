@@ -146,8 +146,9 @@ inline std::string source(const std::string& path) {
   return std::string(ICOSA_SOURCE_DIR) + "/" + path;
 }
 
-// A shipped mission file with its config/ paths found from the source tree, the summary file
-// in `dir`, and each (from, to) of `edits` replaced; written into `dir`.
+// A shipped mission file (config/missions/<name>.yaml) with its config/ paths found from the
+// source tree, its runs/<name>/summary.json moved to `summary` (unless empty), and each
+// (from, to) of `edits` replaced; written into `dir`.
 inline std::string shipped_mission(const std::string& name, const std::filesystem::path& dir,
                                    const std::filesystem::path& summary,
                                    const std::vector<std::pair<std::string, std::string>>& edits) {
@@ -165,9 +166,11 @@ inline std::string shipped_mission(const std::string& name, const std::filesyste
   };
   replace_all("world_file: config/", "world_file: " + source("config/"));
   replace_all("policy_file: config/", "policy_file: " + source("config/"));
-  replace("summary_file: runs/" + name + "/summary.json", "summary_file: " + summary.string());
+  if (!summary.empty()) {
+    replace("summary_file: runs/" + name + "/summary.json", "summary_file: " + summary.string());
+  }
   for (const auto& [from, to] : edits) replace(from, to);
-  return write_file(dir / (name + ".yaml"), mission);
+  return write_file(dir / (std::filesystem::path(name).filename().string() + ".yaml"), mission);
 }
 
 }  // namespace icosa::cli_testing

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+namespace eprosima::fastdds::dds {
+class DataWriter;
+}
+
+namespace icosa::runtime {
+
+// Which writer (of any process, any DDS vendor) wrote a sample: its 16-byte GUID. A
+// component that must know whether a sample is its own, or that two writers publish one
+// robot's state, compares these (Publisher::source(), and subscription callbacks that take
+// a second argument).
+struct SampleSource {
+  std::array<std::uint8_t, 16> guid{};
+  bool operator==(const SampleSource&) const = default;
+  auto operator<=>(const SampleSource&) const = default;
+  // "01.0f.a3...": the GUID in hex, for messages.
+  std::string to_string() const;
+};
+
+SampleSource source_of(const eprosima::fastdds::dds::DataWriter& writer);
+
+}  // namespace icosa::runtime
