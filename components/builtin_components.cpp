@@ -39,8 +39,7 @@ void register_builtin_components(runtime::ComponentRegistry& registry) {
       "helm_coordinator",
       "assigns robots to POIs with a learned HELM policy: task assignments, goals");
   registry.add<RouterComponent>(
-      "router",
-      "routes each robot to its assigned POI around the obstacles (OMPL): paths, goals");
+      "router", "routes each robot to its assigned POI around the obstacles (OMPL): paths, goals");
   registry.add<MissionScorer>(
       "mission_scorer",
       "scores a mission (G of eq. 6.1, POIs observed): mission_score, summary, picture");

@@ -100,8 +100,9 @@ int main(int argc, char** argv) {
     }
   }
   if (!have_start || !(speed > 0.0) || !(rate > 0.0) || domain < 0 || domain > 232) {
-    fprintf(stderr, "icosa_cyclone_robot: needs --start X,Y, a positive --speed and --rate, "
-                    "and a domain in 0-232\n");
+    fprintf(stderr,
+            "icosa_cyclone_robot: needs --start X,Y, a positive --speed and --rate, "
+            "and a domain in 0-232\n");
     return 2;
   }
   signal(SIGINT, on_signal);
@@ -132,7 +133,8 @@ int main(int argc, char** argv) {
   const dds_entity_t goal_reader = dds_create_reader(participant, goal_topic, command, NULL);
   dds_delete_qos(sensor);
   dds_delete_qos(command);
-  if (writer < 0 || clock_reader < 0 || goal_reader < 0) return fail("dds_create_reader/writer", -1);
+  if (writer < 0 || clock_reader < 0 || goal_reader < 0)
+    return fail("dds_create_reader/writer", -1);
 
   printf("icosa_cyclone_robot: robot %u on domain %ld at (%.2f, %.2f), rolling at %.2f m/s\n",
          robot_id, domain, x, y, speed);

@@ -1,8 +1,8 @@
 #include "components/mission/mission_scorer.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <filesystem>
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "components/runtime/message_time.hpp"
@@ -180,7 +180,8 @@ void MissionScorer::write_summary() const {
   // The timeline as CSV too, for plots and spreadsheets.
   std::string csv = "time_s,pois_observed,pois_ever_observed,global_reward\n";
   for (const Sample& sample : timeline_) {
-    csv += fmt::format("{},{},{},{}\n", sample.time_s, sample.observed, sample.ever, sample.global_reward);
+    csv += fmt::format("{},{},{},{}\n", sample.time_s, sample.observed, sample.ever,
+                       sample.global_reward);
   }
   config::write_file_atomically(
       std::filesystem::path(summary_file_).replace_extension("").string() + "_timeline.csv", csv);

@@ -12,8 +12,7 @@ SimClockFeed::SimClockFeed(std::shared_ptr<Participant> participant,
   executor_.set_enabled(true);
   subscription_ = std::make_unique<Subscription<msg::Clock>>(
       *participant_, executor_, participant_->topic(topics::clock), topics::clock.qos,
-      SubscriptionOptions{},
-      [this](const msg::Clock& sample, const SampleSource&) {
+      SubscriptionOptions{}, [this](const msg::Clock& sample, const SampleSource&) {
         clock_->set_time(from_message_time(sample.sim_time()));
       });
 }

@@ -44,9 +44,7 @@ class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
   // While the component is inactive, volatile samples are taken and dropped;
   // latched ones stay in the reader (keep last 1) until activation, so a
   // component that activates later still gets the configuration.
-  bool wait_for_activation() const {
-    return qos_ == QosPreset::latched && !executor_.enabled();
-  }
+  bool wait_for_activation() const { return qos_ == QosPreset::latched && !executor_.enabled(); }
 
   Participant& participant_;
   Executor& executor_;

@@ -40,8 +40,10 @@ void WorldComponent::on_configure(runtime::Parameters& params) {
     std::vector<sim::RobotPlacement> kept;
     for (const std::uint32_t index : simulate) {
       if (index >= spec.robots.size()) {
-        params.fields().child("simulate").fail("the world file has no robot " + std::to_string(index) +
-                                               " (it has " + std::to_string(spec.robots.size()) + ")");
+        params.fields()
+            .child("simulate")
+            .fail("the world file has no robot " + std::to_string(index) + " (it has " +
+                  std::to_string(spec.robots.size()) + ")");
       }
       kept.push_back(spec.robots[index]);
     }
@@ -83,8 +85,9 @@ void WorldComponent::on_configure(runtime::Parameters& params) {
   if (!external_ids_.empty() && stepper_.real_time_factor() != 1.0) {
     params.fields()
         .child("real_time_factor")
-        .fail("must be 1 in a mission with external robots (external_robot_ids): they move on "
-              "the wall clock, so the simulated ones must too");
+        .fail(
+            "must be 1 in a mission with external robots (external_robot_ids): they move on "
+            "the wall clock, so the simulated ones must too");
   }
   follow_clock_ = params.get<bool>("follow_clock", false);
 

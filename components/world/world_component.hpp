@@ -35,11 +35,11 @@ sim::WorldSpec default_world_spec();
 // DDS is the headless run, to the last digit.
 //
 // simulate [i, ...]: step only these robots of the world file (default: all); their
-// robot_ids default to the same numbers. Robots from elsewhere and other worlds: external_robot_ids lists the robots of the mission
-// this world does not simulate (real robots, robots of another vendor's DDS); with any, the
-// world refuses a real_time_factor other than 1 (they move on the wall clock, so the
-// mission must too). follow_clock true: another world is the mission's one clock source;
-// this one publishes no clock and steps to the sim time it reads on `clock` (robot ids of
+// robot_ids default to the same numbers. Robots from elsewhere and other worlds: external_robot_ids
+// lists the robots of the mission this world does not simulate (real robots, robots of another
+// vendor's DDS); with any, the world refuses a real_time_factor other than 1 (they move on the wall
+// clock, so the mission must too). follow_clock true: another world is the mission's one clock
+// source; this one publishes no clock and steps to the sim time it reads on `clock` (robot ids of
 // the worlds disjoint). At activation the world reports the robot ids it simulates on
 // component_status; a robot_state for one of them from another writer, or for an external
 // robot from a second writer, is reported as a conflict (component_status error), once per

@@ -75,8 +75,8 @@ double difference_reward_seen(const PoiField& field, std::span<const Vec2> agent
 double difference_reward_partial(const PoiField& field, std::span<const Vec2> agents,
                                  std::size_t agent, const CellGrid& locations,
                                  const InformationMask& visible) {
-  // Everything at a hidden location is unknown (eq. 6.5: M_-loc drops all of loc's
-  // information): the agents there and the POIs there.
+  // Section 6.1.2: "the information attached to a location is existence of another agent".
+  // A hidden location hides the agents there; the POIs are the mission's, known to all.
   std::vector<Vec2> known;
   known.reserve(agents.size());
   known.push_back(agents[agent]);
@@ -86,11 +86,7 @@ double difference_reward_partial(const PoiField& field, std::span<const Vec2> ag
   std::vector<std::size_t> near;
   field.pois_near(agents[agent], near);
   double d = 0.0;
-  for (const std::size_t p : near) {
-    if (visible.visible(locations.cell_of(field.pois()[p].position))) {
-      d += poi_difference_reward(field, known, 0, p);
-    }
-  }
+  for (const std::size_t p : near) d += poi_difference_reward(field, known, 0, p);
   return d;
 }
 

@@ -32,10 +32,10 @@ double poi_reward(const PoiField& field, RewardKind kind, std::span<const Vec2> 
 // seen(j) true; D_i is computed on that partial state.
 double difference_reward_seen(const PoiField& field, std::span<const Vec2> agents,
                               std::size_t agent, const std::function<bool(std::size_t)>& seen);
-// The same where the information is a mask over the cells of `locations`: what lies in a
-// hidden cell is unknown, both the agents there (not seen) and the POIs there (left out of
-// D_i). The RIS of D holds every cell whose POIs or agents can change D_i, so a mask equal
-// to it gives exactly the full-information D.
+// The same where the information is a mask over the cells of `locations` (section 6.1.2:
+// the information of a location is the presence of other agents there): agents in a hidden
+// cell are not seen; the POIs are known wherever they are. The RIS of D holds every cell
+// whose agents can change D_i, so a mask equal to it gives exactly the full-information D.
 double difference_reward_partial(const PoiField& field, std::span<const Vec2> agents,
                                  std::size_t agent, const CellGrid& locations,
                                  const InformationMask& visible);

@@ -34,7 +34,8 @@ TEST(CliMixedMission, ACycloneRobotIsAssignedRoutedAndCounted) {
   // 1 m/s: it reaches the POI it is given within the 35 s.
   ChildProcess robot({kCycloneRobot, "--robot-id", "10", "--start", "15,15.5", "--speed", "1",
                       "--duration", "60"});
-  const CommandResult ran = run_icosa({"run", file, "--duration", "80"}, {}, std::chrono::seconds(100));
+  const CommandResult ran =
+      run_icosa({"run", file, "--duration", "80"}, {}, std::chrono::seconds(100));
   robot.send_signal(SIGTERM);
   EXPECT_EQ(robot.wait(), 0) << robot.stderr_text();
   ASSERT_EQ(ran.exit_code, 0) << describe(ran);
@@ -60,8 +61,9 @@ TEST(CliMixedMission, ASecondPublisherOfARobotsStateIsAConflict) {
                                       "components:\n"
                                       "  - type: world\n"
                                       "    name: world\n"
-                                      "    params: {world_file: " + source("config/worlds/poi_field.yaml") +
-                                      ", simulate: [0, 1], state_rate_hz: 10}\n");
+                                      "    params: {world_file: " +
+                                          source("config/worlds/poi_field.yaml") +
+                                          ", simulate: [0, 1], state_rate_hz: 10}\n");
   BackgroundContainer world(file, 30.0);
   ASSERT_TRUE(world.wait_until_running()) << world.describe();
   // Another robot claims id 1.
@@ -91,7 +93,8 @@ TEST(CliMixedMission, TwoWorldProcessesMakeOneMission) {
   const std::string b = shipped_mission("poi_mission_split/world_b", b_dir, "",
                                         {{"duration_s: 120", "duration_s: 20"}});
   BackgroundContainer second(b, 90.0);
-  const CommandResult first = run_icosa({"run", a, "--duration", "80"}, {}, std::chrono::seconds(100));
+  const CommandResult first =
+      run_icosa({"run", a, "--duration", "80"}, {}, std::chrono::seconds(100));
   ASSERT_EQ(first.exit_code, 0) << describe(first);
   // The follower ends when the clock it follows reaches its duration.
   ASSERT_TRUE(icosa::testing::wait_until(
@@ -107,18 +110,20 @@ TEST(CliMixedMission, TwoWorldProcessesMakeOneMission) {
     EXPECT_GE(robot.at("paths").get<int>(), 1) << "robot " << id << " was routed";
   }
   double far = 0.0;
-  for (int id = 3; id < 6; ++id) far = std::max(far, robot_entry(seen, id).at("distance_m").get<double>());
+  for (int id = 3; id < 6; ++id)
+    far = std::max(far, robot_entry(seen, id).at("distance_m").get<double>());
   EXPECT_GT(far, 3.0) << "the second world's robots roll";
   EXPECT_TRUE(contains(second.stderr_text(), "follows the mission's clock")) << second.describe();
 }
 
 TEST(CliMixedMission, ExternalRobotsNeedTheWallClock) {
   TemporaryDirectory dir;
-  const std::string file = write_file(dir.path() / "fast.yaml",
-                                      "clock: wall\n"
-                                      "components:\n"
-                                      "  - type: world\n"
-                                      "    params: {external_robot_ids: [10], real_time_factor: 0}\n");
+  const std::string file =
+      write_file(dir.path() / "fast.yaml",
+                 "clock: wall\n"
+                 "components:\n"
+                 "  - type: world\n"
+                 "    params: {external_robot_ids: [10], real_time_factor: 0}\n");
   const CommandResult ran = run_icosa({"run", file, "--duration", "5"});
   expect_user_error(ran, {"real_time_factor", "external robots"});
 }

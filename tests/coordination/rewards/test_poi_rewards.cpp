@@ -74,18 +74,21 @@ TEST(PoiRewards, PartialDifferenceIgnoresHiddenAgents) {
                    difference_reward(field, agents, 0));
 }
 
-// What lies in a hidden cell is unknown: a POI there adds nothing to D_i.
-TEST(PoiRewards, PartialDifferenceLeavesOutPoisInHiddenCells) {
+// Section 6.1.2: a location's information is the presence of other agents there; the POIs
+// are known wherever they are, so a POI in a hidden cell still counts in D_i.
+TEST(PoiRewards, PartialDifferenceKnowsPoisInHiddenCells) {
   const PoiField field({{{0, 0}, 1.0}, {{3, 0}, 2.0}}, 4.0);
   const std::vector<Vec2> agents{{1, 0}};  // observes both: 1 * 3 + 2 * 2 = 7
   const CellGrid grid(10.0, 10.0, 1.0);
-  InformationMask visible(grid.size());
-  EXPECT_DOUBLE_EQ(difference_reward_partial(field, agents, 0, grid, visible), 0.0);
-  visible.set(grid.cell_of(field.pois()[1].position));
-  EXPECT_DOUBLE_EQ(difference_reward_partial(field, agents, 0, grid, visible), 4.0);
-  visible.set(grid.cell_of(field.pois()[0].position));
-  EXPECT_DOUBLE_EQ(difference_reward_partial(field, agents, 0, grid, visible),
-                   difference_reward(field, agents, 0));
+  InformationMask visible(grid.size());  // nothing visible
+  EXPECT_DOUBLE_EQ(difference_reward_partial(field, agents, 0, grid, visible), 7.0);
+  EXPECT_DOUBLE_EQ(difference_reward(field, agents, 0), 7.0);
+  // A second agent nearer POI 1, hidden: agent 0 believes it observes both alone.
+  const std::vector<Vec2> two{{1, 0}, {3, 0.5}};
+  EXPECT_DOUBLE_EQ(difference_reward_partial(field, two, 0, grid, visible), 7.0);
+  visible.set(grid.cell_of(two[1]));
+  EXPECT_DOUBLE_EQ(difference_reward_partial(field, two, 0, grid, visible),
+                   difference_reward(field, two, 0));
 }
 
 }  // namespace
