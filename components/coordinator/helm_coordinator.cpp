@@ -42,6 +42,12 @@ void HelmCoordinator::on_configure(runtime::Parameters& params) {
   tolerance_m_ = params.get_in_range("goal_tolerance_m", 1.0, 0.0, 1e6);
   listed_ids_ = params.get<std::vector<std::uint32_t>>("robot_ids", {});
   publish_goals_ = params.get<bool>("publish_goals", true);
+  const auto heading_from = params.get<std::string>("heading_from", "motion");
+  if (heading_from != "motion" && heading_from != "orientation") {
+    params.fields().child("heading_from").fail("heading_from is motion or orientation");
+  }
+  heading_from_motion_ = heading_from == "motion";
+  min_motion_m_ = params.get_in_range("min_motion_m", 0.5, 0.0, 1e6);
   tie_rng_.seed(static_cast<std::uint64_t>(params.get<std::int64_t>("seed", 1)));
   for (std::size_t i = 0; i < listed_ids_.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
@@ -91,9 +97,10 @@ void HelmCoordinator::on_state(const msg::RobotState& state) {
   }
   newest_stamp_s_ = std::max(newest_stamp_s_, t);
   Robot& robot = robots_[state.robot_id()];
-  robot.pose = sim::rolling::RollingRobot{state.body_pose().position_m().x(),
-                                          state.body_pose().position_m().y(),
-                                          heading_of(state.body_pose().orientation())};
+  robot.yaw_rad = heading_of(state.body_pose().orientation());
+  robot.pose = sim::rolling::RollingRobot{
+      state.body_pose().position_m().x(), state.body_pose().position_m().y(),
+      robot.motion_heading_rad && heading_from_motion_ ? *robot.motion_heading_rad : robot.yaw_rad};
   robot.stamp_s = t;
   if (!listed_ids_.empty() && have_pois_ && due(next_decision_s_)) decide(next_decision_s_);
 }
@@ -108,6 +115,20 @@ bool HelmCoordinator::due(double time_s) const {
 
 void HelmCoordinator::decide(double time_s) {
   if (pois_.empty() || robots_.empty()) return;
+  for (auto& [id, robot] : robots_) {
+    const coordination::Vec2 at{robot.pose.x_m, robot.pose.y_m};
+    if (robot.at_last_decision &&
+        coordination::distance(at, *robot.at_last_decision) >= min_motion_m_) {
+      robot.motion_heading_rad =
+          std::atan2(at.y - robot.at_last_decision->y, at.x - robot.at_last_decision->x);
+    }
+    if (!robot.at_last_decision ||
+        coordination::distance(at, *robot.at_last_decision) >= min_motion_m_) {
+      robot.at_last_decision = at;
+    }
+    if (heading_from_motion_ && robot.motion_heading_rad)
+      robot.pose.heading_rad = *robot.motion_heading_rad;
+  }
   scratch_robots_.clear();
   for (const auto& [id, robot] : robots_) scratch_robots_.push_back(robot.pose);
   const msg::Time stamp = runtime::to_message_time(runtime::from_seconds(time_s));

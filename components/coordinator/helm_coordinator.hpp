@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -31,6 +32,10 @@ namespace icosa::components {
 // Parameters: policy_file (required; `icosa learn coordinate` writes one),
 // decision_period_s 5, goal_tolerance_m 1, robot_ids (default: every robot
 // seen on robot_state), seed 1 (ties between equal task values break at random),
+// heading_from "motion" (the direction a robot moved since the last decision, once it moved
+// min_motion_m 0.5; its body yaw until then: a tumbling tensegrity's yaw jumps with every
+// flop and says nothing about where it rolls; the rolling world's robots face where they go)
+// or "orientation" (the body yaw),
 // publish_goals true (false where a router turns assignments into
 // paths and goals).
 class HelmCoordinator final : public runtime::Component {
@@ -43,8 +48,11 @@ class HelmCoordinator final : public runtime::Component {
 
  private:
   struct Robot {
-    sim::rolling::RollingRobot pose;
+    sim::rolling::RollingRobot pose;  // heading: see heading_from
+    double yaw_rad = 0.0;             // of the body orientation
     double stamp_s = -1.0;
+    std::optional<coordination::Vec2> at_last_decision;
+    std::optional<double> motion_heading_rad;
   };
 
   void on_configure(runtime::Parameters& params) override;
@@ -57,6 +65,8 @@ class HelmCoordinator final : public runtime::Component {
   double period_s_ = 5.0;
   double tolerance_m_ = 1.0;
   bool publish_goals_ = true;
+  bool heading_from_motion_ = true;
+  double min_motion_m_ = 0.5;
   std::mt19937_64 tie_rng_;
   std::vector<std::uint32_t> listed_ids_;
   std::map<std::uint32_t, Robot> robots_;

@@ -24,6 +24,12 @@ sim::rolling::RollingWorldSpec read_rolling_world_spec(runtime::Parameters& para
   spec.width_m = params.get_in_range("width_m", 50.0, 1e-3, 1e6);
   spec.height_m = params.get_in_range("height_m", 50.0, 1e-3, 1e6);
   spec.speed_m_s = params.get_in_range("speed_m_s", 1.0, 0.0, 1e3);
+  spec.speed_by_heading_m_s = params.get<std::vector<double>>("speed_by_heading_m_s", {});
+  for (const double v : spec.speed_by_heading_m_s) {
+    if (!(v >= 0.0 && v <= 1e3)) {
+      params.fields().child("speed_by_heading_m_s").fail("speeds must lie in [0, 1000] m/s");
+    }
+  }
   spec.max_turn_rad = params.get_in_range("max_turn_rad", 0.1, 0.0, std::numbers::pi);
   spec.step_s = params.get_in_range("step_s", 0.1, 1e-4, 100.0);
 

@@ -1,7 +1,8 @@
 # What the abstraction predicts for config/missions/poi_mission.yaml: the same field, POIs,
 # start positions, HELM policy and scorer, on the low-fidelity rolling world that the policy
-# learned on (robots roll straight to their goal at 0.55 m/s, the shipped flop-and-roll
-# policy's mean speed, turning at most 1 rad/s; no obstacles, no collisions). The coordinator
+# learned on (robots roll straight to their goal at the shipped flop-and-roll policy's
+# measured speed in each direction, config/experiments/poi_mission_policy.yaml, turning at
+# most 1 rad/s; no obstacles, no collisions). The coordinator
 # publishes the POI as each robot's goal (no router).
 #   build/apps/icosa/icosa run config/missions/poi_mission_abstract.yaml --duration 600
 clock: wall
@@ -14,7 +15,8 @@ components:
       height_m: 30
       placement: explicit
       start_positions_m: [15, 20, 11.1, 17.75, 11.1, 13.25, 15, 11, 18.9, 13.25, 18.9, 17.75]
-      speed_m_s: 0.55
+      speed_m_s: 0.561
+      speed_by_heading_m_s: [0.603, 0.464, 0.474, 0.648, 0.685, 0.511, 0.479, 0.694, 0.676, 0.464, 0.492, 0.545]
       step_s: 0.1
       max_turn_rad: 0.1
       real_time_factor: 0

@@ -42,12 +42,15 @@ RollingExperimentParams parse_rolling_params(const config::YamlField& params) {
   if (!params.defined())
     return parse_rolling_params(
         config::YamlField(YAML::Node(YAML::NodeType::Map), params.file(), params.path()));
-  params.expect_keys(
-      {"width",          "height",     "robots",     "pois",        "layout",
-       "beta",           "speed",      "turn_rad",   "steps",       "start_radius",
-       "density_radius", "episodes",   "eval_every", "final_evals", "alpha",
-       "helm_alpha",     "flat_alpha", "gamma",      "epsilon",     "epsilon_final",
-       "initial_q",      "variants",   "figure",     "save_policy", "poi_positions"});
+  params.expect_keys({"width",         "height",          "robots",
+                      "pois",          "layout",          "beta",
+                      "speed",         "turn_rad",        "steps",
+                      "start_radius",  "density_radius",  "episodes",
+                      "eval_every",    "final_evals",     "alpha",
+                      "helm_alpha",    "flat_alpha",      "gamma",
+                      "epsilon",       "epsilon_final",   "initial_q",
+                      "variants",      "figure",          "save_policy",
+                      "poi_positions", "speed_by_heading"});
   RollingExperimentParams out;
   RollingPoiSpec& s = out.spec;
   s.width = positive(params, "width", s.width);
@@ -71,6 +74,13 @@ RollingExperimentParams parse_rolling_params(const config::YamlField& params) {
   }
   s.beta = positive(params, "beta", s.beta);
   s.speed = positive(params, "speed", s.speed);
+  if (const config::YamlField by_heading = params.child("speed_by_heading"); by_heading.defined()) {
+    s.speed_by_heading = by_heading.as<std::vector<double>>();
+    if (s.speed_by_heading.size() < 2) by_heading.fail("needs a speed for at least 2 headings");
+    for (const double v : s.speed_by_heading) {
+      if (!(v >= 0.0)) by_heading.fail("speeds must not be negative");
+    }
+  }
   s.turn_rad = positive(params, "turn_rad", s.turn_rad);
   if (s.turn_rad > 3.14159) params.child("turn_rad").fail("must be below pi");
   s.steps = at_least_one(params, "steps", s.steps);

@@ -22,6 +22,7 @@ sim::rolling::RollingWorldSpec world_spec(const RollingPoiSpec& spec) {
   w.width_m = spec.width;
   w.height_m = spec.height;
   w.speed_m_s = spec.speed;
+  w.speed_by_heading_m_s = spec.speed_by_heading;  // steps are 1 s
   w.max_turn_rad = spec.turn_rad;
   w.step_s = 1.0;
   w.robots.assign(spec.robots, sim::rolling::RollingRobot{spec.width / 2, spec.height / 2, 0.0});

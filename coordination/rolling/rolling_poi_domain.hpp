@@ -24,9 +24,12 @@ struct RollingPoiSpec {
   std::size_t robots = 4;
   std::size_t pois = 4;
   PoiLayout layout = PoiLayout::corners;
-  std::vector<Poi> positions;    // when given: these POIs, not the layout (pois = their count)
-  double beta = 10.0;            // observation distance (eq. 6.1), metres
-  double speed = 1.0;            // metres per step
+  std::vector<Poi> positions;  // when given: these POIs, not the layout (pois = their count)
+  double beta = 10.0;          // observation distance (eq. 6.1), metres
+  double speed = 1.0;          // metres per step
+  // Calibrated to a real gait (empty: `speed` everywhere): metres per step when heading at
+  // k * 360 / n degrees from +x (sim::rolling::RollingWorldSpec::speed_by_heading_m_s).
+  std::vector<double> speed_by_heading;
   double turn_rad = 0.5;         // the fixed turn of the left / right actions
   int steps = 300;               // steps per episode
   double start_radius = 5.0;     // robots start within this distance of the centre

@@ -21,6 +21,9 @@ RollingWorld::RollingWorld(RollingWorldSpec spec) : spec_(std::move(spec)) {
     throw std::invalid_argument("rolling world: the field must have a positive width and height");
   }
   if (!(spec_.speed_m_s >= 0.0)) throw std::invalid_argument("rolling world: negative speed");
+  for (const double v : spec_.speed_by_heading_m_s) {
+    if (!(v >= 0.0)) throw std::invalid_argument("rolling world: negative speed by heading");
+  }
   if (!(spec_.max_turn_rad >= 0.0)) throw std::invalid_argument("rolling world: negative max turn");
   if (!(spec_.step_s > 0.0)) throw std::invalid_argument("rolling world: step must be positive");
   check_robots();
@@ -64,8 +67,19 @@ void RollingWorld::steer_toward(std::size_t robot, double x_m, double y_m) {
 
 void RollingWorld::stop(std::size_t robot, bool stopped) { stopped_.at(robot) = stopped ? 1 : 0; }
 
+double RollingWorld::speed_at(double heading_rad) const {
+  const auto& table = spec_.speed_by_heading_m_s;
+  if (table.empty()) return spec_.speed_m_s;
+  const double pi = std::numbers::pi;
+  double turns = heading_rad / (2.0 * pi);
+  turns -= std::floor(turns);  // [0, 1)
+  const double at = turns * static_cast<double>(table.size());
+  const auto k = static_cast<std::size_t>(std::floor(at)) % table.size();
+  const double f = at - std::floor(at);
+  return (1.0 - f) * table[k] + f * table[(k + 1) % table.size()];
+}
+
 void RollingWorld::step() {
-  const double reach = spec_.speed_m_s * spec_.step_s;
   const double w = spec_.width_m;
   const double h = spec_.height_m;
   for (std::size_t i = 0; i < spec_.robots.size(); ++i) {
@@ -75,6 +89,7 @@ void RollingWorld::step() {
       continue;
     }
     r.heading_rad = wrap_angle(r.heading_rad + turns_[i]);
+    const double reach = speed_at(r.heading_rad) * spec_.step_s;
     const double dx = reach * std::cos(r.heading_rad);
     const double dy = reach * std::sin(r.heading_rad);
     // The fraction of the roll that stays inside the field.

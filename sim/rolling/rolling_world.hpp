@@ -15,7 +15,12 @@ struct RollingRobot {
 struct RollingWorldSpec {
   double width_m = 50.0, height_m = 50.0;  // the field is [0,width] x [0,height]
   double speed_m_s = 1.0;                  // fixed rolling speed
-  double max_turn_rad = 0.5;               // most a robot turns in one step
+  // Calibrated to a real gait (empty: speed_m_s in every direction): the speed [m/s] when
+  // heading at k * 360 / n degrees (from +x toward +y), k = 0..n-1, interpolated linearly
+  // (periodic) in between. Flop and roll, for one, is fast in three directions 120 degrees
+  // apart (docs/results.md).
+  std::vector<double> speed_by_heading_m_s;
+  double max_turn_rad = 0.5;  // most a robot turns in one step
   double step_s = 1.0;
   std::vector<RollingRobot> robots;
 };
@@ -57,6 +62,9 @@ class RollingWorld {
   // A stopped robot neither turns nor rolls (its commanded turn is kept).
   void stop(std::size_t robot, bool stopped);
   bool stopped(std::size_t robot) const { return stopped_[robot] != 0; }
+
+  // The speed at a heading: speed_m_s, or the calibrated profile.
+  double speed_at(double heading_rad) const;
 
   // Each robot turns, then rolls speed*step_s; stays inside the field.
   void step();

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <random>
 #include <set>
 #include <thread>
@@ -215,6 +216,67 @@ TEST(HelmCoordinator, WithoutARobotListDecidesOnCompleteRounds) {
   EXPECT_NE(all[0].robot_id(), all[1].robot_id());
   EXPECT_EQ(all[0].stamp().sec(), 0);
   EXPECT_EQ(all[3].stamp().sec(), 2);
+  fs::remove(policy_file);
+}
+
+// A tumbling robot's body yaw says nothing about where it rolls: the coordinator takes the
+// direction it moved since the last decision as its heading.
+TEST(HelmCoordinator, TheHeadingIsTheDirectionOfMotionNotTheBodyYaw) {
+  const std::vector<coordination::Poi> pois = {
+      {{5, 5}, 1.0}, {{45, 5}, 1.0}, {{45, 45}, 1.0}, {{5, 45}, 1.0}};
+  // A policy for which a robot at (20, 35) heading +y (its motion) picks another POI than
+  // heading +x (its yaw, 0): otherwise the test could not tell them apart.
+  std::uint64_t seed = 1;
+  std::size_t by_motion = 0;
+  for (;; ++seed) {
+    ASSERT_LT(seed, 200u) << "no policy tells the headings apart";
+    const fs::path file = random_policy_file(1, seed);
+    const auto policy = coordination::HelmPolicy::load(file);
+    fs::remove(file);
+    const std::vector<sim::rolling::RollingRobot> moving{{20, 35, std::numbers::pi / 2}};
+    const std::vector<sim::rolling::RollingRobot> yawed{{20, 35, 0.0}};
+    by_motion = policy.choose_task(moving, pois, 0);
+    if (by_motion != policy.choose_task(yawed, pois, 0)) break;
+  }
+  const fs::path policy_file = random_policy_file(1, seed);
+  auto poi_out = runtime::make_component<Probe<msg::PoiSet>>(
+      test_context("pois"), runtime::topics::poi_set, runtime::SubscriptionOptions{}, false);
+  auto state_out = runtime::make_component<Probe<msg::RobotState>>(
+      test_context("states"), runtime::topics::robot_state, runtime::SubscriptionOptions{}, false);
+  auto assignments = runtime::make_component<Probe<msg::TaskAssignment>>(
+      test_context("assignments"), runtime::topics::task_assignment);
+  for (auto* c : {poi_out.get(), state_out.get(), assignments.get()}) {
+    c->configure();
+    c->activate();
+  }
+  msg::PoiSet set;
+  for (std::size_t i = 0; i < pois.size(); ++i) {
+    msg::Poi poi;
+    poi.poi_id(static_cast<std::uint32_t>(i));
+    poi.position_m().x(pois[i].position.x);
+    poi.position_m().y(pois[i].position.y);
+    poi.value(1.0);
+    set.pois().push_back(poi);
+  }
+  ASSERT_TRUE(static_cast<Probe<msg::PoiSet>&>(*poi_out).publish(set));
+  runtime::Container container(
+      container_config("components:\n"
+                       "  - type: helm_coordinator\n"
+                       "    params: {policy_file: '" +
+                       policy_file.string() + "', robot_ids: [2], decision_period_s: 5}\n"),
+      builtin_registry());
+  container.configure();
+  container.activate();
+  auto& states = static_cast<Probe<msg::RobotState>&>(*state_out);
+  auto& assigned = static_cast<Probe<msg::TaskAssignment>&>(*assignments);
+  ASSERT_TRUE(wait_until([&] { return states.matched_readers() >= 1; }));
+  // Body yaw 0 throughout; the robot moves from (20, 30) to (20, 35): along +y.
+  ASSERT_TRUE(states.publish(state_at(2, 20, 30, 0.0, 0.0)));
+  ASSERT_TRUE(wait_until([&] { return assigned.received_count() >= 1; }));
+  ASSERT_TRUE(states.publish(state_at(2, 20, 35, 0.0, 5.0)));
+  ASSERT_TRUE(wait_until([&] { return assigned.received_count() >= 2; }));
+  container.shutdown();
+  EXPECT_EQ(assigned.received().back().poi_id(), static_cast<std::int32_t>(by_motion));
   fs::remove(policy_file);
 }
 

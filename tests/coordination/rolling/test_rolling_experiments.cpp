@@ -7,6 +7,7 @@
 
 #include "coordination/experiments/experiment_kind.hpp"
 #include "coordination/rolling/helm_policy.hpp"
+#include "coordination/rolling/rolling_poi_domain.hpp"
 #include "sim/config/config_error.hpp"
 
 namespace icosa::coordination {
@@ -46,6 +47,31 @@ TEST(RollingExperiments, KindRunsVariantsAndSavesThePolicyOfRunZero) {
   kind->run(context);
   EXPECT_FALSE(std::filesystem::exists(folder / "policies" / "policy_flat-G.json"));
   std::filesystem::remove_all(folder);
+}
+
+TEST(RollingExperiments, ExplicitPoisAndACalibratedSpeedAreRead) {
+  const auto params = parse_rolling_params(
+      params_of("params:\n  width: 30\n  height: 30\n  poi_positions: [4, 4, 26, 26, 15, 3]\n"
+                "  speed_by_heading: [0.6, 0.4, 0.5]\n"));
+  ASSERT_EQ(params.spec.pois, 3u);
+  const auto pois = make_rolling_pois(params.spec, 99);  // the layout seed does not matter
+  ASSERT_EQ(pois.size(), 3u);
+  EXPECT_EQ(pois[2].position.x, 15.0);
+  EXPECT_EQ(pois[2].position.y, 3.0);
+  EXPECT_EQ(params.spec.speed_by_heading, (std::vector<double>{0.6, 0.4, 0.5}));
+  // A robot heading +x in that domain rolls 0.6 m per step.
+  RollingPoiDomain domain(params.spec, pois);
+  domain.reset({sim::rolling::RollingRobot{10, 10, 0.0}, sim::rolling::RollingRobot{20, 20, 0.0},
+                sim::rolling::RollingRobot{5, 20, 0.0}, sim::rolling::RollingRobot{20, 5, 0.0}});
+  for (std::size_t i = 0; i < 4; ++i) domain.act(i, kStraight);
+  domain.step();
+  EXPECT_NEAR(domain.robots()[0].x_m, 10.6, 1e-12);
+  for (const char* bad :
+       {"params:\n  poi_positions: [1, 2, 3]\n", "params:\n  width: 10\n  poi_positions: [11, 2]\n",
+        "params:\n  layout: corners\n  poi_positions: [1, 2]\n",
+        "params:\n  speed_by_heading: [0.5]\n", "params:\n  speed_by_heading: [0.5, -1]\n"}) {
+    EXPECT_THROW(parse_rolling_params(params_of(bad)), config::ConfigError) << bad;
+  }
 }
 
 TEST(RollingExperiments, BadParamsNameTheField) {

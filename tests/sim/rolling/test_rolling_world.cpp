@@ -33,6 +33,29 @@ TEST(RollingWorld, RollsStraightAtTheFixedSpeed) {
   EXPECT_DOUBLE_EQ(world.velocity_y_m_s(0), 0.0);
 }
 
+TEST(RollingWorld, ACalibratedSpeedDependsOnTheHeading) {
+  // Four headings: +x 1 m/s, +y 2, -x 3, -y 4; linear in between, periodic.
+  RollingWorldSpec spec = one_robot(25, 25, kPi / 2);
+  spec.speed_by_heading_m_s = {1.0, 2.0, 3.0, 4.0};
+  spec.step_s = 1.0;
+  RollingWorld world(spec);
+  EXPECT_DOUBLE_EQ(world.speed_at(0.0), 1.0);
+  EXPECT_DOUBLE_EQ(world.speed_at(kPi), 3.0);
+  EXPECT_DOUBLE_EQ(world.speed_at(kPi / 4), 1.5);
+  EXPECT_DOUBLE_EQ(world.speed_at(-kPi / 4), 2.5);  // between -y (4) and +x (1)
+  EXPECT_DOUBLE_EQ(world.speed_at(2 * kPi + kPi / 2), 2.0);
+  world.step();
+  EXPECT_NEAR(world.robots()[0].y_m, 27.0, 1e-12);  // heading +y: 2 m in one second
+  world.set_turn(0, kPi / 2);
+  spec.max_turn_rad = kPi;
+  RollingWorld turning(spec);
+  turning.set_turn(0, kPi / 2);  // now heading -x: 3 m/s
+  turning.step();
+  EXPECT_NEAR(turning.robots()[0].x_m, 22.0, 1e-12);
+  spec.speed_by_heading_m_s = {1.0, -1.0};
+  EXPECT_THROW(RollingWorld{spec}, std::invalid_argument);
+}
+
 TEST(RollingWorld, TurnsFirstThenRolls) {
   // Quarter turns of pi/2 (max turn pi/2): a unit square back to the start.
   RollingWorldSpec spec = one_robot(10, 10, 0);
