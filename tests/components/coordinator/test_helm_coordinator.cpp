@@ -53,6 +53,34 @@ msg::RobotState state_at(std::uint32_t id, double x, double y, double heading, d
   return state;
 }
 
+// A poi_set of these POIs, ids 0, 1, ...
+msg::PoiSet poi_set_of(const std::vector<coordination::Poi>& pois) {
+  msg::PoiSet set;
+  for (std::size_t i = 0; i < pois.size(); ++i) {
+    msg::Poi poi;
+    poi.poi_id(static_cast<std::uint32_t>(i));
+    poi.position_m().x(pois[i].position.x);
+    poi.position_m().y(pois[i].position.y);
+    poi.value(pois[i].value);
+    set.pois().push_back(poi);
+  }
+  return set;
+}
+
+// A started container hosting one helm_coordinator with this policy and more params.
+std::unique_ptr<runtime::Container> started_coordinator(const fs::path& policy_file,
+                                                        const std::string& params) {
+  auto container = std::make_unique<runtime::Container>(
+      container_config("components:\n"
+                       "  - type: helm_coordinator\n"
+                       "    params: {policy_file: '" +
+                       policy_file.string() + "', " + params + "}\n"),
+      builtin_registry());
+  container->configure();
+  container->activate();
+  return container;
+}
+
 TEST(HeadingOf, IsTheYawOfARotationAboutZ) {
   for (double h : {0.0, 0.3, -2.0, 3.0}) {
     msg::Quaternion q;
@@ -174,23 +202,9 @@ TEST(HelmCoordinator, WithoutARobotListDecidesOnCompleteRounds) {
     c->configure();
     c->activate();
   }
-  msg::PoiSet set;
-  for (int i = 0; i < 2; ++i) {
-    msg::Poi poi;
-    poi.poi_id(static_cast<std::uint32_t>(i));
-    poi.position_m().x(10.0 + 30 * i);
-    poi.position_m().y(25.0);
-    set.pois().push_back(poi);
-  }
-  ASSERT_TRUE(static_cast<Probe<msg::PoiSet>&>(*poi_out).publish(set));
-  runtime::Container container(
-      container_config("components:\n"
-                       "  - type: helm_coordinator\n"
-                       "    params: {policy_file: '" +
-                       policy_file.string() + "', decision_period_s: 2}\n"),
-      builtin_registry());
-  container.configure();
-  container.activate();
+  ASSERT_TRUE(static_cast<Probe<msg::PoiSet>&>(*poi_out).publish(
+      poi_set_of({{{10.0, 25.0}, 0.0}, {{40.0, 25.0}, 0.0}})));
+  auto container = started_coordinator(policy_file, "decision_period_s: 2");
   auto& states = static_cast<Probe<msg::RobotState>&>(*state_out);
   auto& assigned = static_cast<Probe<msg::TaskAssignment>&>(*assignments);
   ASSERT_TRUE(wait_until([&] { return states.matched_readers() >= 1; }));
@@ -210,7 +224,7 @@ TEST(HelmCoordinator, WithoutARobotListDecidesOnCompleteRounds) {
   round(2.5);  // completes round 2.0: the decision for t = 2
   ASSERT_TRUE(wait_until([&] { return assigned.received_count() >= 4; }));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  container.shutdown();
+  container->shutdown();
   const auto all = assigned.received();
   ASSERT_EQ(all.size(), 4u);
   EXPECT_NE(all[0].robot_id(), all[1].robot_id());
@@ -249,24 +263,8 @@ TEST(HelmCoordinator, TheHeadingIsTheDirectionOfMotionNotTheBodyYaw) {
     c->configure();
     c->activate();
   }
-  msg::PoiSet set;
-  for (std::size_t i = 0; i < pois.size(); ++i) {
-    msg::Poi poi;
-    poi.poi_id(static_cast<std::uint32_t>(i));
-    poi.position_m().x(pois[i].position.x);
-    poi.position_m().y(pois[i].position.y);
-    poi.value(1.0);
-    set.pois().push_back(poi);
-  }
-  ASSERT_TRUE(static_cast<Probe<msg::PoiSet>&>(*poi_out).publish(set));
-  runtime::Container container(
-      container_config("components:\n"
-                       "  - type: helm_coordinator\n"
-                       "    params: {policy_file: '" +
-                       policy_file.string() + "', robot_ids: [2], decision_period_s: 5}\n"),
-      builtin_registry());
-  container.configure();
-  container.activate();
+  ASSERT_TRUE(static_cast<Probe<msg::PoiSet>&>(*poi_out).publish(poi_set_of(pois)));
+  auto container = started_coordinator(policy_file, "robot_ids: [2], decision_period_s: 5");
   auto& states = static_cast<Probe<msg::RobotState>&>(*state_out);
   auto& assigned = static_cast<Probe<msg::TaskAssignment>&>(*assignments);
   ASSERT_TRUE(wait_until([&] { return states.matched_readers() >= 1; }));
@@ -275,7 +273,7 @@ TEST(HelmCoordinator, TheHeadingIsTheDirectionOfMotionNotTheBodyYaw) {
   ASSERT_TRUE(wait_until([&] { return assigned.received_count() >= 1; }));
   ASSERT_TRUE(states.publish(state_at(2, 20, 35, 0.0, 5.0)));
   ASSERT_TRUE(wait_until([&] { return assigned.received_count() >= 2; }));
-  container.shutdown();
+  container->shutdown();
   EXPECT_EQ(assigned.received().back().poi_id(), static_cast<std::int32_t>(by_motion));
   fs::remove(policy_file);
 }
