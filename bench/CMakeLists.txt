@@ -56,6 +56,6 @@ icosa_strict(bench_learning_speed)
 
 # Planning time per query on the mission map: RRTConnect (baseline) against RRT* (issue 12).
 add_executable(bench_routing_speed routing_speed.cpp)
-target_link_libraries(bench_routing_speed PRIVATE icosa::components icosa::routing icosa_bench_support
+target_link_libraries(bench_routing_speed PRIVATE icosa::routing icosa_bench_support
                                                   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 icosa_strict(bench_routing_speed)

@@ -9,7 +9,6 @@
 #include <random>
 
 #include "bench/bench_support.hpp"
-#include "components/router/router_component.hpp"
 #include "coordination/routing/path_planner.hpp"
 #include "sim/world/world_file.hpp"
 
@@ -40,10 +39,8 @@ int run(int argc, char** argv) {
   bench::check_out_folder(out);
 
   const sim::WorldSpec spec = sim::load_world(world);
-  const auto* terrain = dynamic_cast<const sim::CompositeTerrain*>(spec.terrain.get());
-  const double inflation = components::robot_footprint_radius(world) + margin;
-  const coordination::ObstacleMap map(
-      {0, 0, 30, 30}, terrain ? terrain->obstacles() : std::vector<sim::Obstacle>{}, inflation);
+  const double inflation = coordination::robot_footprint_radius(spec) + margin;
+  const coordination::ObstacleMap map({0, 0, 30, 30}, sim::world_obstacles(spec), inflation);
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> coordinate(0.0, 30.0);
   std::vector<Query> pairs;

@@ -98,9 +98,9 @@ void HelmCoordinator::on_state(const msg::RobotState& state) {
   newest_stamp_s_ = std::max(newest_stamp_s_, t);
   Robot& robot = robots_[state.robot_id()];
   robot.yaw_rad = heading_of(state.body_pose().orientation());
-  robot.pose = sim::rolling::RollingRobot{
-      state.body_pose().position_m().x(), state.body_pose().position_m().y(),
-      robot.motion_heading_rad && heading_from_motion_ ? *robot.motion_heading_rad : robot.yaw_rad};
+  // The heading the policy sees is set at each decision (decide()).
+  robot.pose = sim::rolling::RollingRobot{state.body_pose().position_m().x(),
+                                          state.body_pose().position_m().y(), robot.yaw_rad};
   robot.stamp_s = t;
   if (!listed_ids_.empty() && have_pois_ && due(next_decision_s_)) decide(next_decision_s_);
 }
@@ -116,18 +116,18 @@ bool HelmCoordinator::due(double time_s) const {
 void HelmCoordinator::decide(double time_s) {
   if (pois_.empty() || robots_.empty()) return;
   for (auto& [id, robot] : robots_) {
+    // The direction the robot went since it was last min_motion_m away from here.
     const coordination::Vec2 at{robot.pose.x_m, robot.pose.y_m};
-    if (robot.at_last_decision &&
-        coordination::distance(at, *robot.at_last_decision) >= min_motion_m_) {
+    if (!robot.at_last_decision) {
+      robot.at_last_decision = at;
+    } else if (coordination::distance(at, *robot.at_last_decision) >= min_motion_m_) {
       robot.motion_heading_rad =
           std::atan2(at.y - robot.at_last_decision->y, at.x - robot.at_last_decision->x);
-    }
-    if (!robot.at_last_decision ||
-        coordination::distance(at, *robot.at_last_decision) >= min_motion_m_) {
       robot.at_last_decision = at;
     }
-    if (heading_from_motion_ && robot.motion_heading_rad)
-      robot.pose.heading_rad = *robot.motion_heading_rad;
+    robot.pose.heading_rad = heading_from_motion_ && robot.motion_heading_rad
+                                 ? *robot.motion_heading_rad
+                                 : robot.yaw_rad;
   }
   scratch_robots_.clear();
   for (const auto& [id, robot] : robots_) scratch_robots_.push_back(robot.pose);

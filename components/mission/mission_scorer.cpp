@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -27,10 +28,7 @@ void MissionScorer::on_configure(runtime::Parameters& params) {
   }
   const auto world_file = params.get<std::string>("world_file", "");
   if (!world_file.empty()) {
-    const sim::WorldSpec spec = sim::load_world(world_file);
-    if (const auto* c = dynamic_cast<const sim::CompositeTerrain*>(spec.terrain.get())) {
-      obstacles_ = c->obstacles();
-    }
+    obstacles_ = sim::world_obstacles(sim::load_world(world_file));
   }
   const auto bounds = params.get<std::vector<double>>("bounds_m", {});
   if (!bounds.empty()) {
@@ -63,7 +61,11 @@ void MissionScorer::on_pois(const msg::PoiSet& set) {
 
 void MissionScorer::on_state(const msg::RobotState& state) {
   const double t = runtime::seconds_of(state.stamp());
-  // A state past the score time: the round of states before it is complete.
+  // A state past the score time: the round of states before it is complete. Score times
+  // with no states at all (the scorer started late, a pause) are skipped, not filled in.
+  if (t > next_score_s_ + 2.0 * score_period_s_) {
+    next_score_s_ = score_period_s_ * std::floor((t - kTimeEpsilonS) / score_period_s_);
+  }
   while (field_ && t > next_score_s_ + kTimeEpsilonS && !robots_.empty()) {
     score(next_score_s_);
     next_score_s_ += score_period_s_;

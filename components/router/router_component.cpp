@@ -7,7 +7,6 @@
 
 #include "components/runtime/message_time.hpp"
 #include "sim/config/atomic_file.hpp"
-#include "sim/geometry/vec3_math.hpp"
 #include "sim/world/world_file.hpp"
 
 namespace icosa::components {
@@ -15,28 +14,7 @@ namespace {
 
 using coordination::Vec2;
 
-std::vector<sim::Obstacle> obstacles_of(const sim::WorldSpec& spec) {
-  const auto* composite = dynamic_cast<const sim::CompositeTerrain*>(spec.terrain.get());
-  return composite == nullptr ? std::vector<sim::Obstacle>{} : composite->obstacles();
-}
-
-double footprint_radius(const sim::WorldSpec& spec) {
-  double radius = 0.0;
-  for (const sim::RobotPlacement& robot : spec.robots) {
-    double rod = 0.0;
-    for (const auto& r : robot.model.rods) rod = std::max(rod, r.radius_m);
-    for (const sim::Vec3& node : robot.model.nodes) {
-      radius = std::max(radius, std::hypot(std::hypot(node.x, node.y), node.z) + rod);
-    }
-  }
-  return radius;
-}
-
 }  // namespace
-
-double robot_footprint_radius(const std::string& world_file) {
-  return footprint_radius(sim::load_world(world_file));
-}
 
 RouterComponent::~RouterComponent() = default;
 
@@ -51,8 +29,8 @@ void RouterComponent::on_configure(runtime::Parameters& params) {
   double radius = 1.0;
   if (!world_file.empty()) {
     const sim::WorldSpec spec = sim::load_world(world_file);
-    obstacles = obstacles_of(spec);
-    if (!spec.robots.empty()) radius = footprint_radius(spec);
+    obstacles = sim::world_obstacles(spec);
+    if (!spec.robots.empty()) radius = coordination::robot_footprint_radius(spec);
   }
   radius = params.get_in_range("robot_radius_m", radius, 0.0, 100.0);
   const double margin = params.get_in_range("margin_m", 0.3, 0.0, 100.0);
@@ -113,7 +91,9 @@ void RouterComponent::on_pois(const msg::PoiSet& set) {
   }
   observation_radius_m_ = set.observation_radius_m();
   for (auto& [id, robot] : robots_) {
-    if (robot.poi >= 0 && robot.position && !robot.tracker.has_path()) plan(id, robot, "pois");
+    if (robot.poi >= 0 && robot.position && !robot.tracker.has_path()) {
+      plan(id, robot, PlanReason::pois);
+    }
   }
 }
 
@@ -126,10 +106,10 @@ void RouterComponent::on_assignment(const msg::TaskAssignment& assignment) {
   robot.tracker.clear();
   robot.holding = false;
   if (robot.poi < 0) {
-    if (robot.position) publish_goal(id, *robot.position, tracking_.goal_tolerance_m);
+    if (robot.position) publish_goal(id, robot, *robot.position, tracking_.goal_tolerance_m);
     return;
   }
-  if (robot.position && !pois_.empty()) plan(id, robot, "assignment");
+  if (robot.position && !pois_.empty()) plan(id, robot, PlanReason::assignment);
 }
 
 void RouterComponent::on_state(const msg::RobotState& state) {
@@ -140,11 +120,11 @@ void RouterComponent::on_state(const msg::RobotState& state) {
   robot.time_s = runtime::seconds_of(state.stamp());
   if (robot.poi < 0 || pois_.empty()) return;
   if (robot.holding) {
-    if (robot.time_s >= robot.retry_at_s) plan(id, robot, "retry");
+    if (robot.time_s >= robot.retry_at_s) plan(id, robot, PlanReason::retry);
     return;
   }
   if (!robot.tracker.has_path()) {
-    plan(id, robot, "assignment");
+    plan(id, robot, PlanReason::assignment);
     return;
   }
   switch (robot.tracker.update(*robot.position, robot.time_s)) {
@@ -156,17 +136,17 @@ void RouterComponent::on_state(const msg::RobotState& state) {
       ++robot.counts.waypoints_reached;
       break;
     case coordination::RouteEvent::strayed:
-      plan(id, robot, "strayed");
+      plan(id, robot, PlanReason::strayed);
       break;
     case coordination::RouteEvent::stalled:
-      plan(id, robot, "stalled");
+      plan(id, robot, PlanReason::stalled);
       break;
     case coordination::RouteEvent::none:
       break;
   }
 }
 
-void RouterComponent::plan(std::uint32_t id, Robot& robot, const char* reason) {
+void RouterComponent::plan(std::uint32_t id, Robot& robot, PlanReason reason) {
   const auto poi = pois_.find(robot.poi);
   std::string problem;
   coordination::PlanResult result;
@@ -205,7 +185,7 @@ void RouterComponent::plan(std::uint32_t id, Robot& robot, const char* reason) {
     robot.holding = true;
     robot.retry_at_s = robot.time_s + tracking_.no_progress_s;
     robot.tracker.clear();
-    publish_goal(id, *robot.position, tracking_.goal_tolerance_m);
+    publish_goal(id, robot, *robot.position, tracking_.goal_tolerance_m);
     robot.reported = true;
     report(runtime::StatusLevel::error,
            fmt::format("no path for robot {} to POI {}: the POI {}; robot {} holds", id, robot.poi,
@@ -216,21 +196,21 @@ void RouterComponent::plan(std::uint32_t id, Robot& robot, const char* reason) {
     report(runtime::StatusLevel::ok, fmt::format("robot {} has a path again", id));
   robot.reported = false;
   robot.holding = false;
-  const std::string why = reason;
   ++robot.counts.plans;
-  if (why == "strayed") ++robot.counts.replans_strayed;
-  if (why == "stalled") ++robot.counts.replans_stalled;
-  if (why == "assignment" && robot.counts.plans > 1) ++robot.counts.replans_assignment;
+  if (reason == PlanReason::strayed) ++robot.counts.replans_strayed;
+  if (reason == PlanReason::stalled) ++robot.counts.replans_stalled;
+  if (reason == PlanReason::assignment && robot.counts.plans > 1) ++robot.counts.replans_assignment;
   robot.planning_times_s.push_back(result.planning_time_s);
   robot.tracker.set_path(result.waypoints, robot.time_s);
-  publish_path(id, result.waypoints);
+  publish_path(id, robot, result.waypoints);
   publish_current_goal(id, robot);
 }
 
-void RouterComponent::publish_path(std::uint32_t id, const std::vector<Vec2>& waypoints) {
+void RouterComponent::publish_path(std::uint32_t id, const Robot& robot,
+                                   const std::vector<Vec2>& waypoints) {
   msg::Path path;
   path.robot_id(id);
-  path.stamp(runtime::to_message_time(runtime::from_seconds(robots_.at(id).time_s)));
+  path.stamp(runtime::to_message_time(runtime::from_seconds(robot.time_s)));
   for (const Vec2& w : waypoints) {
     msg::Vector3 v;
     v.x(w.x);
@@ -245,14 +225,15 @@ void RouterComponent::publish_current_goal(std::uint32_t id, const Robot& robot)
   // An intermediate waypoint is passed, not stopped at: the locomotion's tolerance is half
   // the router's, so the router moves the goal on before the robot would stop.
   publish_goal(
-      id, robot.tracker.current_goal(),
+      id, robot, robot.tracker.current_goal(),
       robot.tracker.at_last() ? tracking_.goal_tolerance_m : 0.5 * tracking_.waypoint_tolerance_m);
 }
 
-void RouterComponent::publish_goal(std::uint32_t id, Vec2 target, double tolerance_m) {
+void RouterComponent::publish_goal(std::uint32_t id, const Robot& robot, Vec2 target,
+                                   double tolerance_m) {
   msg::Goal goal;
   goal.robot_id(id);
-  goal.stamp(runtime::to_message_time(runtime::from_seconds(robots_.at(id).time_s)));
+  goal.stamp(runtime::to_message_time(runtime::from_seconds(robot.time_s)));
   goal.target_m().x(target.x);
   goal.target_m().y(target.y);
   goal.target_m().z(0.0);

@@ -60,6 +60,9 @@ class RouterComponent final : public runtime::Component {
     std::vector<double> planning_times_s;
   };
 
+  // Why a robot is planned for (the replans are counted by reason).
+  enum class PlanReason { assignment, pois, strayed, stalled, retry };
+
   void on_configure(runtime::Parameters& params) override;
   void on_shutdown() override;
   void on_assignment(const msg::TaskAssignment& assignment);
@@ -67,10 +70,12 @@ class RouterComponent final : public runtime::Component {
   void on_state(const msg::RobotState& state);
   bool routed(std::uint32_t id) const;
   Robot& robot_entry(std::uint32_t id);  // created with the tracking settings
-  // Plans robot `id` to its POI from its position; false when it could not.
-  void plan(std::uint32_t id, Robot& robot, const char* reason);
-  void publish_path(std::uint32_t id, const std::vector<coordination::Vec2>& waypoints);
-  void publish_goal(std::uint32_t id, coordination::Vec2 target, double tolerance_m);
+  // Plans robot `id` to its POI from its position (a failure is reported and holds it).
+  void plan(std::uint32_t id, Robot& robot, PlanReason reason);
+  void publish_path(std::uint32_t id, const Robot& robot,
+                    const std::vector<coordination::Vec2>& waypoints);
+  void publish_goal(std::uint32_t id, const Robot& robot, coordination::Vec2 target,
+                    double tolerance_m);
   void publish_current_goal(std::uint32_t id, const Robot& robot);
   void write_summary() const;
 
@@ -89,9 +94,5 @@ class RouterComponent final : public runtime::Component {
   runtime::Publisher<msg::Path> paths_out_;
   runtime::Publisher<msg::Goal> goals_out_;
 };
-
-// The radius of a robot seen from above: its nodes' farthest reach from the model centre
-// plus the rod radius.
-double robot_footprint_radius(const std::string& world_file);
 
 }  // namespace icosa::components

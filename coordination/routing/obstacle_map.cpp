@@ -33,6 +33,18 @@ double box_distance(Vec2 p, double hx, double hy) {
 
 }  // namespace
 
+double robot_footprint_radius(const sim::WorldSpec& spec) {
+  double radius = 0.0;
+  for (const sim::RobotPlacement& robot : spec.robots) {
+    double rod = 0.0;
+    for (const auto& r : robot.model.rods) rod = std::max(rod, r.radius_m);
+    for (const sim::Vec3& node : robot.model.nodes) {
+      radius = std::max(radius, std::hypot(std::hypot(node.x, node.y), node.z) + rod);
+    }
+  }
+  return radius;
+}
+
 double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 ab = b - a;
   const double length_sq = ab.x * ab.x + ab.y * ab.y;

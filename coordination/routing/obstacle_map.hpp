@@ -11,6 +11,7 @@
 
 #include "coordination/domains/vec2.hpp"
 #include "sim/world/terrain.hpp"
+#include "sim/world/world_spec.hpp"
 
 namespace icosa::coordination {
 
@@ -54,6 +55,11 @@ class ObstacleMap {
   std::vector<Placed> placed_;
   double inflation_m_;
 };
+
+// The radius of a world's largest robot seen from above: its nodes' farthest reach from the
+// model centre plus the rod radius (what a map inflates obstacles by, before a margin); 0
+// for a world without robots.
+double robot_footprint_radius(const sim::WorldSpec& spec);
 
 // Distance from p to the segment ab.
 double point_segment_distance(Vec2 p, Vec2 a, Vec2 b);

@@ -200,4 +200,9 @@ WorldSpec parse_world(const config::YamlField& root) {
   return spec;
 }
 
+std::vector<Obstacle> world_obstacles(const WorldSpec& spec) {
+  const auto* composite = dynamic_cast<const CompositeTerrain*>(spec.terrain.get());
+  return composite == nullptr ? std::vector<Obstacle>{} : composite->obstacles();
+}
+
 }  // namespace icosa::sim

@@ -35,6 +35,9 @@ namespace icosa::sim {
 WorldSpec load_world(const std::filesystem::path& file);
 WorldSpec parse_world(const config::YamlField& root);
 
+// The static obstacles of a world (those of its terrain's `obstacles:`; none without).
+std::vector<Obstacle> world_obstacles(const WorldSpec& spec);
+
 // A preset name ("superball") or a path to a model file.
 TensegrityModel load_model_by_name(const std::string& name_or_path);
 

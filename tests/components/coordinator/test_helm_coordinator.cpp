@@ -53,6 +53,29 @@ msg::RobotState state_at(std::uint32_t id, double x, double y, double heading, d
   return state;
 }
 
+// What a coordinator test talks through, configured and active: POIs and robot states out,
+// task assignments in.
+struct CoordinatorProbes {
+  CoordinatorProbes() {
+    for (auto* c : {poi_out.get(), state_out.get(), assignments.get()}) {
+      c->configure();
+      c->activate();
+    }
+  }
+  Probe<msg::PoiSet>& pois() { return static_cast<Probe<msg::PoiSet>&>(*poi_out); }
+  Probe<msg::RobotState>& states() { return static_cast<Probe<msg::RobotState>&>(*state_out); }
+  Probe<msg::TaskAssignment>& assigned() {
+    return static_cast<Probe<msg::TaskAssignment>&>(*assignments);
+  }
+
+  runtime::ComponentPtr poi_out = runtime::make_component<Probe<msg::PoiSet>>(
+      test_context("pois"), runtime::topics::poi_set, runtime::SubscriptionOptions{}, false);
+  runtime::ComponentPtr state_out = runtime::make_component<Probe<msg::RobotState>>(
+      test_context("states"), runtime::topics::robot_state, runtime::SubscriptionOptions{}, false);
+  runtime::ComponentPtr assignments = runtime::make_component<Probe<msg::TaskAssignment>>(
+      test_context("assignments"), runtime::topics::task_assignment);
+};
+
 // A poi_set of these POIs, ids 0, 1, ...
 msg::PoiSet poi_set_of(const std::vector<coordination::Poi>& pois) {
   msg::PoiSet set;
@@ -92,18 +115,11 @@ TEST(HeadingOf, IsTheYawOfARotationAboutZ) {
 
 TEST(HelmCoordinator, PublishesOneAssignmentAndGoalPerRobotPerDecision) {
   const fs::path policy_file = random_policy_file(3, 11);
-  auto poi_out = runtime::make_component<Probe<msg::PoiSet>>(
-      test_context("pois"), runtime::topics::poi_set, runtime::SubscriptionOptions{}, false);
-  auto state_out = runtime::make_component<Probe<msg::RobotState>>(
-      test_context("states"), runtime::topics::robot_state, runtime::SubscriptionOptions{}, false);
-  auto assignments = runtime::make_component<Probe<msg::TaskAssignment>>(
-      test_context("assignments"), runtime::topics::task_assignment);
+  CoordinatorProbes probes;
   auto goals =
       runtime::make_component<Probe<msg::Goal>>(test_context("goals"), runtime::topics::goal);
-  for (auto* c : {poi_out.get(), state_out.get(), assignments.get(), goals.get()}) {
-    c->configure();
-    c->activate();
-  }
+  goals->configure();
+  goals->activate();
   // Four POIs with ids that are not their indices.
   const double poi_xy[4][2] = {{5, 5}, {45, 5}, {45, 45}, {5, 45}};
   msg::PoiSet set;
@@ -119,7 +135,7 @@ TEST(HelmCoordinator, PublishesOneAssignmentAndGoalPerRobotPerDecision) {
     pois.push_back(coordination::Poi{{poi_xy[i][0], poi_xy[i][1]}, 1.0});
   }
   // Latched: published before the coordinator exists, it still gets it.
-  ASSERT_TRUE(static_cast<Probe<msg::PoiSet>&>(*poi_out).publish(set));
+  ASSERT_TRUE(probes.pois().publish(set));
 
   runtime::Container container(container_config("components:\n"
                                                 "  - type: helm_coordinator\n"
@@ -130,7 +146,7 @@ TEST(HelmCoordinator, PublishesOneAssignmentAndGoalPerRobotPerDecision) {
                                builtin_registry());
   container.configure();
   container.activate();
-  auto& states = static_cast<Probe<msg::RobotState>&>(*state_out);
+  auto& states = probes.states();
   ASSERT_TRUE(wait_until([&] { return states.matched_readers() >= 1; }));
 
   const std::uint32_t ids[3] = {3, 7, 8};
@@ -142,7 +158,7 @@ TEST(HelmCoordinator, PublishesOneAssignmentAndGoalPerRobotPerDecision) {
           states.publish(state_at(ids[r], robots[r].x_m, robots[r].y_m, robots[r].heading_rad, t)));
     }
   };
-  auto& assigned = static_cast<Probe<msg::TaskAssignment>&>(*assignments);
+  auto& assigned = probes.assigned();
   auto& aimed = static_cast<Probe<msg::Goal>&>(*goals);
   publish_round(0.0);
   ASSERT_TRUE(
@@ -192,21 +208,11 @@ TEST(HelmCoordinator, PublishesOneAssignmentAndGoalPerRobotPerDecision) {
 
 TEST(HelmCoordinator, WithoutARobotListDecidesOnCompleteRounds) {
   const fs::path policy_file = random_policy_file(2, 5);
-  auto poi_out = runtime::make_component<Probe<msg::PoiSet>>(
-      test_context("pois"), runtime::topics::poi_set, runtime::SubscriptionOptions{}, false);
-  auto state_out = runtime::make_component<Probe<msg::RobotState>>(
-      test_context("states"), runtime::topics::robot_state, runtime::SubscriptionOptions{}, false);
-  auto assignments = runtime::make_component<Probe<msg::TaskAssignment>>(
-      test_context("assignments"), runtime::topics::task_assignment);
-  for (auto* c : {poi_out.get(), state_out.get(), assignments.get()}) {
-    c->configure();
-    c->activate();
-  }
-  ASSERT_TRUE(static_cast<Probe<msg::PoiSet>&>(*poi_out).publish(
-      poi_set_of({{{10.0, 25.0}, 0.0}, {{40.0, 25.0}, 0.0}})));
+  CoordinatorProbes probes;
+  ASSERT_TRUE(probes.pois().publish(poi_set_of({{{10.0, 25.0}, 0.0}, {{40.0, 25.0}, 0.0}})));
   auto container = started_coordinator(policy_file, "decision_period_s: 2");
-  auto& states = static_cast<Probe<msg::RobotState>&>(*state_out);
-  auto& assigned = static_cast<Probe<msg::TaskAssignment>&>(*assignments);
+  auto& states = probes.states();
+  auto& assigned = probes.assigned();
   ASSERT_TRUE(wait_until([&] { return states.matched_readers() >= 1; }));
   auto round = [&](double t) {
     ASSERT_TRUE(states.publish(state_at(1, 20, 20, 0.0, t)));
@@ -253,20 +259,11 @@ TEST(HelmCoordinator, TheHeadingIsTheDirectionOfMotionNotTheBodyYaw) {
     if (by_motion != policy.choose_task(yawed, pois, 0)) break;
   }
   const fs::path policy_file = random_policy_file(1, seed);
-  auto poi_out = runtime::make_component<Probe<msg::PoiSet>>(
-      test_context("pois"), runtime::topics::poi_set, runtime::SubscriptionOptions{}, false);
-  auto state_out = runtime::make_component<Probe<msg::RobotState>>(
-      test_context("states"), runtime::topics::robot_state, runtime::SubscriptionOptions{}, false);
-  auto assignments = runtime::make_component<Probe<msg::TaskAssignment>>(
-      test_context("assignments"), runtime::topics::task_assignment);
-  for (auto* c : {poi_out.get(), state_out.get(), assignments.get()}) {
-    c->configure();
-    c->activate();
-  }
-  ASSERT_TRUE(static_cast<Probe<msg::PoiSet>&>(*poi_out).publish(poi_set_of(pois)));
+  CoordinatorProbes probes;
+  ASSERT_TRUE(probes.pois().publish(poi_set_of(pois)));
   auto container = started_coordinator(policy_file, "robot_ids: [2], decision_period_s: 5");
-  auto& states = static_cast<Probe<msg::RobotState>&>(*state_out);
-  auto& assigned = static_cast<Probe<msg::TaskAssignment>&>(*assignments);
+  auto& states = probes.states();
+  auto& assigned = probes.assigned();
   ASSERT_TRUE(wait_until([&] { return states.matched_readers() >= 1; }));
   // Body yaw 0 throughout; the robot moves from (20, 30) to (20, 35): along +y.
   ASSERT_TRUE(states.publish(state_at(2, 20, 30, 0.0, 0.0)));

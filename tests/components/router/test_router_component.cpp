@@ -127,7 +127,8 @@ TEST_F(RouterTest, PlansAroundTheWallAdvancesTheGoalAndReplansWhenTheRobotStrays
   EXPECT_EQ(path.back(), (Vec2{15, 3}));
   // An independent map of the same obstacles and inflation: every segment is clear.
   const coordination::ObstacleMap& map = router_->map();
-  EXPECT_NEAR(map.inflation_m(), components::robot_footprint_radius(kWorld) + 0.3, 1e-12);
+  EXPECT_NEAR(map.inflation_m(),
+              coordination::robot_footprint_radius(sim::load_world(kWorld)) + 0.3, 1e-12);
   EXPECT_GT(map.inflation_m(), 1.0);
   EXPECT_EQ(map.obstacles().size(), 6u);
   EXPECT_TRUE(map.path_free(path));

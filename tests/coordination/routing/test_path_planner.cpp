@@ -13,8 +13,7 @@ namespace {
 
 // The mission map: config/worlds/poi_field.yaml's obstacles on its 30 x 30 m field.
 std::vector<sim::Obstacle> mission_obstacles() {
-  const sim::WorldSpec spec = sim::load_world(ICOSA_SOURCE_DIR "/config/worlds/poi_field.yaml");
-  return dynamic_cast<const sim::CompositeTerrain&>(*spec.terrain).obstacles();
+  return sim::world_obstacles(sim::load_world(ICOSA_SOURCE_DIR "/config/worlds/poi_field.yaml"));
 }
 
 // An independent check (not the map's): the least distance from a segment to an obstacle's
