@@ -11,9 +11,12 @@ endif()
 
 option(ICOSA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ICOSA_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
+# Shared, so component plugins loaded by `icosa run` use the same runtime as the host.
+option(BUILD_SHARED_LIBS "Build icosa's libraries as shared libraries" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(IcosaWarnings)
+include(IcosaLayout)
 
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
@@ -31,6 +34,7 @@ add_subdirectory(sim)
 add_subdirectory(coordination)
 add_subdirectory(components)
 add_subdirectory(apps)
+include(IcosaInstall)
 
 if(ICOSA_BUILD_TESTS)
   enable_testing()

@@ -1,13 +1,14 @@
 include(GoogleTest)
 find_package(GTest REQUIRED)
 
-# icosa_add_gtest(NAME SOURCES s.cpp... [LIBS lib...] [SERIAL])
+# icosa_add_gtest(NAME SOURCES s.cpp... [LIBS lib...] [SERIAL] [FIXTURE name])
 # One GoogleTest binary; every case becomes a CTest test. Each binary gets a
 # DDS domain id of its own (ICOSA_DOMAIN_ID, from 100 up) and a resource lock
 # on it, so `ctest -j` never lets two tests share a domain at the same time.
 # SERIAL: run with no other test at all (for tests that look at /dev/shm).
+# FIXTURE: every case needs this CTest fixture (FIXTURES_REQUIRED) to have run first.
 function(icosa_add_gtest name)
-  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "FIXTURE" "SOURCES;LIBS" ${ARGN})
   get_property(domain GLOBAL PROPERTY ICOSA_NEXT_TEST_DOMAIN)
   if(NOT domain)
     set(domain 100)
@@ -26,6 +27,9 @@ function(icosa_add_gtest name)
                  TIMEOUT 120)
   if(ARG_SERIAL)
     list(APPEND properties RUN_SERIAL TRUE)
+  endif()
+  if(ARG_FIXTURE)
+    list(APPEND properties FIXTURES_REQUIRED ${ARG_FIXTURE})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES PROPERTIES ${properties})
 endfunction()

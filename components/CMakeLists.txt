@@ -1,7 +1,7 @@
 add_subdirectory(runtime)
 
 # Components that ship with icosa, and their registration by name.
-add_library(icosa_components STATIC
+add_library(icosa_components
   builtin_components.cpp
   coordinator/helm_coordinator.cpp
   coordinator/poi_source.cpp

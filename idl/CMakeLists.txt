@@ -4,7 +4,7 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 set(ICOSA_IDL_FILES
   common clock robot_state muscle_state muscle_command goal path poi_set
-  task_assignment mission_score component_status)
+  task_assignment mission_score component_status log)
 
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/icosa/msg)
 set(idl_paths)
@@ -30,9 +30,9 @@ add_custom_command(
   COMMENT "Generating topic types from IDL with fastddsgen"
   VERBATIM)
 
-add_library(icosa_idl STATIC ${gen_sources})
+add_library(icosa_idl ${gen_sources})
 add_library(icosa::idl ALIAS icosa_idl)
-target_include_directories(icosa_idl SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(icosa_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 # The generated sources include their siblings by bare name.
 target_include_directories(icosa_idl PRIVATE ${gen_dir})
 target_link_libraries(icosa_idl PUBLIC fastrtps fastcdr)

@@ -1,6 +1,7 @@
 add_executable(icosa
   cli_common.cpp
   learn_command.cpp
+  log_command.cpp
   main.cpp
   node_command.cpp
   policy_command.cpp
@@ -9,7 +10,8 @@ add_executable(icosa
   sim_command.cpp
   sim_policy.cpp
   policy_trials_command.cpp
-  topic_commands.cpp)
+  topic_commands.cpp
+  topic_follower.cpp)
 target_link_libraries(icosa PRIVATE icosa::components icosa::introspection icosa::sim_world CLI11::CLI11)
 target_link_libraries(icosa PRIVATE icosa::coordination_ris icosa::coordination_experiments)
 target_link_libraries(icosa PRIVATE icosa::coordination_builtin icosa::locomotion

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "components/runtime/component_registry.hpp"
+#include "components/runtime/plugin_loader.hpp"
 #include "components/runtime/termination_signal.hpp"
 #include "sim/config/config_error.hpp"
 
@@ -31,6 +32,9 @@ int run_guarded(const std::function<int()>& body) {
     fmt::print(stderr, "icosa: {}\n", error.what());
     return kExitUsageError;
   } catch (const runtime::UnknownComponentError& error) {
+    fmt::print(stderr, "icosa: {}\n", error.what());
+    return kExitUsageError;
+  } catch (const runtime::PluginError& error) {
     fmt::print(stderr, "icosa: {}\n", error.what());
     return kExitUsageError;
   } catch (const std::exception& error) {

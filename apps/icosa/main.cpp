@@ -3,6 +3,7 @@
 
 #include "apps/icosa/cli_common.hpp"
 #include "apps/icosa/learn_command.hpp"
+#include "apps/icosa/log_command.hpp"
 #include "apps/icosa/node_command.hpp"
 #include "apps/icosa/policy_command.hpp"
 #include "apps/icosa/ris_command.hpp"
@@ -26,5 +27,6 @@ int main(int argc, char** argv) {
   icosa::cli::add_policy_command(app);
   icosa::cli::add_topic_commands(app);
   icosa::cli::add_node_commands(app);
+  icosa::cli::add_log_command(app);
   return icosa::cli::parse_and_run(app, argc, argv);
 }

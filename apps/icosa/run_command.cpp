@@ -3,10 +3,13 @@
 #include <fmt/core.h>
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "apps/icosa/cli_common.hpp"
 #include "components/builtin_components.hpp"
 #include "components/runtime/container.hpp"
+#include "components/runtime/plugin_loader.hpp"
 #include "components/runtime/termination_signal.hpp"
 
 namespace icosa::cli {
@@ -27,7 +30,8 @@ runtime::ComponentRegistry builtin_registry() {
 int run_container(const RunOptions& options) {
   runtime::ContainerConfig config = runtime::load_container_config(options.file);
   config.participant = resolve_participant(options.domain, config.participant);
-  const runtime::ComponentRegistry registry = builtin_registry();
+  runtime::ComponentRegistry registry = builtin_registry();
+  runtime::load_plugins(config, registry);
 
   runtime::Container container(config, registry);
   std::string partitions;
@@ -73,13 +77,22 @@ void add_run_command(CLI::App& app) {
 }
 
 void add_components_command(CLI::App& app) {
+  auto plugins = std::make_shared<std::vector<std::string>>();
   CLI::App* command =
       app.add_subcommand("components", "List the component types a container file can name");
-  command->callback([] {
-    const runtime::ComponentRegistry registry = builtin_registry();
-    for (const auto& [type, entry] : registry.entries()) {
-      fmt::print("{:<18} {}\n", type, entry.description);
-    }
+  command->add_option("--plugin", *plugins,
+                      "also load this component plugin (a shared library; repeatable) and list "
+                      "its types");
+  command->callback([plugins] {
+    run_subcommand([&] {
+      runtime::ComponentRegistry registry = builtin_registry();
+      for (const auto& library : *plugins) runtime::load_component_plugin(library, registry);
+      for (const auto& [type, entry] : registry.entries()) {
+        const std::string origin = entry.origin == "built-in" ? "" : "  [" + entry.origin + "]";
+        fmt::print("{:<18} {}{}\n", type, entry.description, origin);
+      }
+      return kExitOk;
+    });
   });
 }
 

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "apps/icosa/cli_common.hpp"
+#include "apps/icosa/topic_follower.hpp"
 #include "components/introspection/dynamic_json.hpp"
 #include "components/introspection/dynamic_topic_reader.hpp"
 #include "components/introspection/topic_discovery.hpp"
@@ -89,53 +90,18 @@ int list_topics(const ListOptions& options) {
   return kExitOk;
 }
 
-// Samples handed from the DDS listener thread to the command's main loop.
-template <class Item>
-class Mailbox {
- public:
-  void push(Item item) {
-    std::lock_guard lock(mutex_);
-    items_.push_back(std::move(item));
-  }
-  std::deque<Item> take_all() {
-    std::lock_guard lock(mutex_);
-    return std::exchange(items_, {});
-  }
-
- private:
-  std::mutex mutex_;
-  std::deque<Item> items_;
-};
-
 int echo_topic(const EchoOptions& options) {
   const runtime::TopicInfo& topic = require_topic(options.topic, options.robot_id);
   auto participant = runtime::Participant::get_or_create(resolve_participant(options.domain));
-  Mailbox<nlohmann::ordered_json> mailbox;
-  introspection::DynamicTopicReader reader(
-      *participant, topic, options.robot_id,
-      [&](nlohmann::ordered_json s) { mailbox.push(std::move(s)); });
-  const auto start = SteadyClock::now();
-  int printed = 0;
-  while (!options.count || printed < *options.count) {
-    for (auto& sample : mailbox.take_all()) {
-      if (options.json) {
-        fmt::print("{}\n", sample.dump());
-      } else {
-        fmt::print("{}---\n", introspection::to_readable_text(sample));
-      }
-      if (options.count && ++printed >= *options.count) break;
-    }
-    std::fflush(stdout);
-    if (options.count && printed >= *options.count) break;
-    if (options.timeout_s &&
-        std::chrono::duration<double>(SteadyClock::now() - start).count() > *options.timeout_s) {
-      fmt::print(stderr, "icosa: no{} sample on '{}' within {} s (got {})\n",
-                 printed > 0 ? "t every" : "", topic.name, *options.timeout_s, printed);
-      return kExitFailure;
-    }
-    if (interrupted_within(0.02)) break;
-  }
-  return kExitOk;
+  return follow_topic(*participant, topic, options.robot_id, {options.count, options.timeout_s},
+                      [&](const nlohmann::ordered_json& sample) {
+                        if (options.json) {
+                          fmt::print("{}\n", sample.dump());
+                        } else {
+                          fmt::print("{}---\n", introspection::to_readable_text(sample));
+                        }
+                        return true;
+                      });
 }
 
 struct RateStats {

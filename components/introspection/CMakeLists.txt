@@ -1,6 +1,6 @@
 # Tools' view of a running domain: discovery, dynamic (type-object based)
 # reading of any catalog topic, and component listings.
-add_library(icosa_introspection STATIC
+add_library(icosa_introspection
   dynamic_json.cpp
   dynamic_topic_reader.cpp
   node_listing.cpp

@@ -1,7 +1,7 @@
 # The component framework over Fast DDS: participant, QoS presets, typed
 # publishers/subscriptions, executor and clocks, lifecycle, parameters, the
 # registry and the container.
-add_library(icosa_runtime STATIC
+add_library(icosa_runtime
   clock.cpp
   component.cpp
   component_registry.cpp
@@ -9,9 +9,11 @@ add_library(icosa_runtime STATIC
   container_config.cpp
   executor.cpp
   lifecycle.cpp
+  log_publisher.cpp
   message_time.cpp
   parameters.cpp
   participant.cpp
+  plugin_loader.cpp
   qos_preset.cpp
   sim_clock_feed.cpp
   sample_source.cpp
@@ -20,6 +22,7 @@ add_library(icosa_runtime STATIC
   termination_signal.cpp
   topics.cpp)
 add_library(icosa::runtime ALIAS icosa_runtime)
-target_include_directories(icosa_runtime PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(icosa_runtime PUBLIC icosa::idl icosa::config fmt::fmt Threads::Threads)
+target_include_directories(icosa_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(icosa_runtime PUBLIC icosa::idl icosa::config fmt::fmt Threads::Threads
+                                     PRIVATE ${CMAKE_DL_LIBS})
 icosa_strict(icosa_runtime)

@@ -38,7 +38,10 @@ void Component::set_state(LifecycleState state) {
 }
 
 void Component::report(StatusLevel level, const std::string& message) {
-  log(message);
+  log(level == StatusLevel::error     ? LogLevel::error
+      : level == StatusLevel::warning ? LogLevel::warning
+                                      : LogLevel::info,
+      message.empty() ? std::string("status ok") : message);
   std::lock_guard lock(status_mutex_);
   status_level_ = level;
   status_message_ = message;
@@ -121,8 +124,13 @@ void Component::create_timer_hz(double rate_hz, std::function<void()> callback) 
   create_timer(from_seconds(1.0 / rate_hz), std::move(callback));
 }
 
-void Component::log(const std::string& message) const {
-  fmt::print(stderr, "[{}] {}\n", name(), message);
+void Component::log(LogLevel level, const std::string& message) const {
+  if (level == LogLevel::warning || level == LogLevel::error) {
+    fmt::print(stderr, "[{}] {}: {}\n", name(), to_string(level), message);
+  } else {
+    fmt::print(stderr, "[{}] {}\n", name(), message);
+  }
+  participant().log_publisher().publish(level, name(), message, now());
 }
 
 void ShutdownThenDelete::operator()(Component* component) const noexcept {

@@ -11,6 +11,7 @@
 #include "components/runtime/clock.hpp"
 #include "components/runtime/executor.hpp"
 #include "components/runtime/lifecycle.hpp"
+#include "components/runtime/log_publisher.hpp"
 #include "components/runtime/parameters.hpp"
 #include "components/runtime/participant.hpp"
 #include "components/runtime/publisher.hpp"
@@ -96,8 +97,10 @@ class Component {
   Timestamp now() const { return context_.clock->now(); }
   Clock& clock() const { return *context_.clock; }
   Participant& participant() const { return *context_.participant; }
-  // Prints "[name] message" to stderr.
-  void log(const std::string& message) const;
+  // Prints "[name] message" to stderr and publishes it on the topic `log` (stamped with
+  // now(), so sim time under a sim clock), where `icosa log` and other processes see it.
+  void log(const std::string& message) const { log(LogLevel::info, message); }
+  void log(LogLevel level, const std::string& message) const;
   // Logs a problem (or its end: level ok) and announces it on component_status with the
   // component's state, where `icosa node list` and other components see it; it stays the
   // component's status until the next report.

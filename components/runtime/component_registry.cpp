@@ -4,8 +4,11 @@ namespace icosa::runtime {
 
 void ComponentRegistry::add(const std::string& type, const std::string& description,
                             Factory factory) {
-  if (!entries_.emplace(type, Entry{description, std::move(factory)}).second) {
-    throw std::logic_error("component type '" + type + "' is registered twice");
+  const auto [found, added] =
+      entries_.emplace(type, Entry{description, std::move(factory), origin_});
+  if (!added) {
+    throw DuplicateComponentError("component type '" + type + "' from " + origin_ +
+                                  " is already registered by " + found->second.origin);
   }
 }
 

@@ -10,7 +10,7 @@ ContainerConfig load_container_config(const std::filesystem::path& file) {
 
 ContainerConfig parse_container_config(const config::YamlField& root) {
   if (!root.defined()) root.fail("the file is empty; it needs a 'components:' list");
-  root.expect_keys({"domain_id", "partitions", "clock", "components"});
+  root.expect_keys({"domain_id", "partitions", "clock", "plugins", "components"});
 
   ContainerConfig config;
   config.file = root.file();
@@ -33,6 +33,23 @@ ContainerConfig parse_container_config(const config::YamlField& root) {
       config.clock = ClockSource::sim;
     } else {
       field.fail("unknown clock '" + value + "' (expected wall or sim)");
+    }
+  }
+
+  if (const auto list = root.child("plugins"); list.defined()) {
+    list.expect_sequence();
+    const std::filesystem::path folder = std::filesystem::path(root.file()).parent_path();
+    std::set<std::filesystem::path> seen;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const config::YamlField item = list.item(i);
+      std::filesystem::path library = item.as<std::string>();
+      if (library.empty()) item.fail("empty plugin path");
+      // A bare name ("libx.so") is searched like dlopen does; a path is the file's own.
+      if (library.has_parent_path() && library.is_relative()) library = folder / library;
+      if (!seen.insert(library.lexically_normal()).second) {
+        item.fail("plugin " + library.string() + " is listed twice");
+      }
+      config.plugins.push_back(PluginEntry{library, item});
     }
   }
 

@@ -19,10 +19,16 @@ struct ComponentEntry {
   config::YamlField params;      // the entry's `params:` mapping (may be undefined)
 };
 
+struct PluginEntry {
+  std::filesystem::path library;  // relative paths resolved against the file's folder
+  config::YamlField field;        // where it was written, for errors
+};
+
 // A container file:
 //   domain_id: 0            # optional; ICOSA_DOMAIN_ID overrides
 //   partitions: [fleet_a]   # optional; ICOSA_PARTITIONS overrides
 //   clock: wall             # wall | sim (timers follow the clock topic)
+//   plugins: [lib/libmy_components.so]  # optional; shared libraries adding component types
 //   components:
 //     - type: demo_robot    # a registered component type
 //       name: robots        # unique; defaults to the type
@@ -31,6 +37,7 @@ struct ContainerConfig {
   std::string file;
   ParticipantConfig participant;
   ClockSource clock = ClockSource::wall;
+  std::vector<PluginEntry> plugins;
   std::vector<ComponentEntry> components;
 };
 

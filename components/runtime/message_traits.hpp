@@ -12,6 +12,9 @@
 #include "icosa/msg/goal.h"
 #include "icosa/msg/goalPubSubTypes.h"
 #include "icosa/msg/goalTypeObject.h"
+#include "icosa/msg/log.h"
+#include "icosa/msg/logPubSubTypes.h"
+#include "icosa/msg/logTypeObject.h"
 #include "icosa/msg/mission_score.h"
 #include "icosa/msg/mission_scorePubSubTypes.h"
 #include "icosa/msg/mission_scoreTypeObject.h"
@@ -58,6 +61,7 @@ ICOSA_MESSAGE_TRAITS(PoiSet, poi_set, false)
 ICOSA_MESSAGE_TRAITS(TaskAssignment, task_assignment, true)
 ICOSA_MESSAGE_TRAITS(MissionScore, mission_score, false)
 ICOSA_MESSAGE_TRAITS(ComponentStatus, component_status, false)
+ICOSA_MESSAGE_TRAITS(LogEntry, log, false)
 
 #undef ICOSA_MESSAGE_TRAITS
 

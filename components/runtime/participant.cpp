@@ -8,8 +8,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "sim/config/config_error.hpp"
+#include "components/runtime/log_publisher.hpp"
 #include "components/runtime/status_announcer.hpp"
+#include "sim/config/config_error.hpp"
 
 namespace icosa::runtime {
 namespace dds = eprosima::fastdds::dds;
@@ -47,7 +48,7 @@ ParticipantConfig apply_environment(ParticipantConfig config) {
     const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), id);
     if (error != std::errc() || end != value.data() + value.size()) {
       throw config::ConfigError("ICOSA_DOMAIN_ID='" + value + "' is not a domain id (use 0-" +
-                        std::to_string(kMaxDomainId) + ")");
+                                std::to_string(kMaxDomainId) + ")");
     }
     config.domain_id = id;
     config.domain_id_source = "ICOSA_DOMAIN_ID";
@@ -61,8 +62,8 @@ ParticipantConfig apply_environment(ParticipantConfig config) {
 void validate(const ParticipantConfig& config) {
   if (config.domain_id < 0 || config.domain_id > kMaxDomainId) {
     throw config::ConfigError("domain id " + std::to_string(config.domain_id) + " (from " +
-                      config.domain_id_source + ") is out of range: use 0-" +
-                      std::to_string(kMaxDomainId));
+                              config.domain_id_source + ") is out of range: use 0-" +
+                              std::to_string(kMaxDomainId));
   }
 }
 
@@ -126,6 +127,7 @@ Participant::Participant(const ParticipantConfig& config, dds::DomainParticipant
 
 Participant::~Participant() {
   announcer_.reset();
+  log_publisher_.reset();
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
@@ -187,6 +189,22 @@ dds::ContentFilteredTopic* Participant::robot_filter(dds::Topic* topic, std::uin
 void Participant::delete_filter(dds::ContentFilteredTopic* filter) {
   std::lock_guard lock(mutex_);
   participant_->delete_contentfilteredtopic(filter);
+}
+
+LogPublisher& Participant::log_publisher() {
+  // Not under mutex_, as for the announcer.
+  std::call_once(log_once_, [this] { log_publisher_ = std::make_unique<LogPublisher>(*this); });
+  return *log_publisher_;
+}
+
+dds::DataWriter* Participant::create_async_writer(dds::Topic* topic, QosPreset qos) {
+  auto writer_settings = writer_qos(qos);
+  writer_settings.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
+  dds::DataWriter* writer = publisher_->create_datawriter(topic, writer_settings);
+  if (writer == nullptr) {
+    throw std::runtime_error("cannot create the writer of topic '" + topic->get_name() + "'");
+  }
+  return writer;
 }
 
 StatusAnnouncer& Participant::status_announcer() {

@@ -17,6 +17,7 @@
 
 namespace icosa::runtime {
 
+class LogPublisher;
 class StatusAnnouncer;
 
 // Domain ids above this make Fast DDS compute UDP ports beyond 65535.
@@ -87,6 +88,14 @@ class Participant {
 
   // Publishes this process's component lifecycle states (topic component_status).
   StatusAnnouncer& status_announcer();
+  // Publishes this process's components' log lines (topic log); created on first use.
+  LogPublisher& log_publisher();
+
+  // A writer that publishes asynchronously, for writes from component callbacks: a write
+  // delivered in the caller's thread could wait on a DDS lock held by a thread that is
+  // delivering to that very component. Throws when Fast DDS refuses it.
+  eprosima::fastdds::dds::DataWriter* create_async_writer(eprosima::fastdds::dds::Topic* topic,
+                                                          QosPreset qos);
 
   // "<host>/<pid>": how tools name this process.
   const std::string& node_id() const { return node_id_; }
@@ -111,6 +120,8 @@ class Participant {
   int filter_count_ = 0;
   std::once_flag announcer_once_;
   std::unique_ptr<StatusAnnouncer> announcer_;
+  std::once_flag log_once_;
+  std::unique_ptr<LogPublisher> log_publisher_;
 };
 
 }  // namespace icosa::runtime

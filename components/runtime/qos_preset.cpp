@@ -18,6 +18,8 @@ PresetPolicies policies(QosPreset preset) {
       return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 10};
     case QosPreset::latched:
       return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1};
+    case QosPreset::log:
+      return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 100};
   }
   return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 10};
 }
@@ -42,6 +44,8 @@ std::string_view to_string(QosPreset preset) {
       return "command";
     case QosPreset::latched:
       return "latched";
+    case QosPreset::log:
+      return "log";
   }
   return "unknown";
 }

@@ -17,6 +17,8 @@ enum class QosPreset {
   // Configuration that late joiners must still get (POIs, component status):
   // reliable, transient local, keep last 1 per instance.
   latched,
+  // Log lines: reliable, volatile, keep last 100 (bursts of lines are not lost).
+  log,
 };
 
 std::string_view to_string(QosPreset preset);

@@ -48,14 +48,9 @@ msg::StatusLevel to_message(StatusLevel level) {
 
 StatusAnnouncer::StatusAnnouncer(Participant& participant)
     : participant_(participant), process_name_(current_process_name()) {
-  auto* topic = participant_.topic(topics::component_status);
-  // Asynchronous: announce() is called from component callbacks (report()), and a write
-  // that delivered in the caller's thread could wait on a DDS lock held by a thread that is
-  // delivering to that very component.
-  auto qos = writer_qos(topics::component_status.qos);
-  qos.publish_mode().kind = eprosima::fastdds::dds::ASYNCHRONOUS_PUBLISH_MODE;
-  writer_ = participant_.publisher()->create_datawriter(topic, qos);
-  if (writer_ == nullptr) throw std::runtime_error("cannot create the component_status writer");
+  // Asynchronous: announce() is called from component callbacks (report()).
+  writer_ = participant_.create_async_writer(participant_.topic(topics::component_status),
+                                             topics::component_status.qos);
 }
 
 StatusAnnouncer::~StatusAnnouncer() { participant_.publisher()->delete_datawriter(writer_); }

@@ -22,6 +22,7 @@ const std::vector<TopicInfo>& topic_catalog() {
       describe(topics::goal),          describe(topics::path),
       describe(topics::poi_set),       describe(topics::task_assignment),
       describe(topics::mission_score), describe(topics::component_status),
+      describe(topics::log),
   };
   return catalog;
 }

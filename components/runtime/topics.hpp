@@ -30,6 +30,7 @@ inline constexpr TopicSpec<msg::TaskAssignment> task_assignment{"task_assignment
 inline constexpr TopicSpec<msg::MissionScore> mission_score{"mission_score", QosPreset::command};
 inline constexpr TopicSpec<msg::ComponentStatus> component_status{"component_status",
                                                                   QosPreset::latched};
+inline constexpr TopicSpec<msg::LogEntry> log{"log", QosPreset::log};
 }  // namespace topics
 
 // Type-erased description of a topic, for tools that work by topic name.

@@ -1,6 +1,6 @@
 # The rolling-robot POI domain of section 6.2.2 on sim::rolling::RollingWorld, with HELM and
 # the flat quadrant-state learner, and the experiment kind "rolling_poi".
-add_library(icosa_coordination_rolling STATIC
+add_library(icosa_coordination_rolling
   flat_policy.cpp
   helm_policy.cpp
   policy_file.cpp
@@ -10,7 +10,7 @@ add_library(icosa_coordination_rolling STATIC
   rolling_poi_domain.cpp
   task_state.cpp)
 add_library(icosa::coordination_rolling ALIAS icosa_coordination_rolling)
-target_include_directories(icosa_coordination_rolling PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(icosa_coordination_rolling PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(icosa_coordination_rolling
   PUBLIC icosa::coordination_learners icosa::coordination_domains icosa::coordination_rewards
          icosa::coordination_experiments icosa::sim_rolling icosa::config

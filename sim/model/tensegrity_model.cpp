@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "sim/config/config_directory.hpp"
 #include "sim/model/model_origins.hpp"
 
 namespace icosa::sim {
@@ -150,12 +151,7 @@ TensegrityModel load_model_from_string(const std::string& text, const std::strin
   return parse_model(YamlField::load_string(text, file_label));
 }
 
-std::filesystem::path robots_directory() {
-  if (const char* dir = std::getenv("ICOSA_CONFIG_DIR"); dir != nullptr && *dir != '\0') {
-    return std::filesystem::path(dir) / "robots";
-  }
-  return std::filesystem::path(ICOSA_SOURCE_CONFIG_DIR) / "robots";
-}
+std::filesystem::path robots_directory() { return config::config_directory() / "robots"; }
 
 TensegrityModel load_model_preset(const std::string& name) {
   const std::filesystem::path directory = robots_directory();

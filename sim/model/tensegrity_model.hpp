@@ -106,7 +106,8 @@ TensegrityModel load_model(const std::filesystem::path& file);
 // The same from YAML text; `file_label` stands for the file in messages.
 TensegrityModel load_model_from_string(const std::string& text, const std::string& file_label);
 // A preset by name ("superball", "superball-openloop") from the robots
-// directory: $ICOSA_CONFIG_DIR/robots, else the source tree's config/robots.
+// directory: config::config_directory()/robots ($ICOSA_CONFIG_DIR/robots when set, else the
+// install prefix's share/icosa/config/robots; in the build tree, the source tree's presets).
 TensegrityModel load_model_preset(const std::string& name);
 std::filesystem::path robots_directory();
 // Changes a loaded model from a mapping (an experiment's or world's

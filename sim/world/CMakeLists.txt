@@ -1,8 +1,8 @@
 # The Simbody world: robots, muscles with motors, rod-end contact, terrain.
 find_package(Simbody REQUIRED)
-add_library(icosa_sim_world STATIC body_orientation.cpp capsule_contact.hpp episode.cpp placement.cpp reading_json.cpp shaft_contact.cpp step_pool.cpp stick_slip_friction.cpp terrain.cpp world.cpp world_file.cpp)
+add_library(icosa_sim_world body_orientation.cpp capsule_contact.hpp episode.cpp placement.cpp reading_json.cpp shaft_contact.cpp step_pool.cpp stick_slip_friction.cpp terrain.cpp world.cpp world_file.cpp)
 add_library(icosa::sim_world ALIAS icosa_sim_world)
-target_include_directories(icosa_sim_world PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(icosa_sim_world PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 # Simbody's headers are not warning-clean under C++20: include them as SYSTEM.
 target_include_directories(icosa_sim_world SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 target_link_libraries(icosa_sim_world PUBLIC icosa::sim_model nlohmann_json::nlohmann_json PRIVATE SimTKsimbody SimTKmath SimTKcommon)

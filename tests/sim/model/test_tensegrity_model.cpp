@@ -239,7 +239,10 @@ TEST(TensegrityModel, PresetsComeFromIcosaConfigDir) {
     EXPECT_NE(message.find("available: custom"), std::string::npos) << message;
   }
   unsetenv("ICOSA_CONFIG_DIR");
-  EXPECT_EQ(robots_directory(), std::filesystem::path(ICOSA_SOURCE_CONFIG_DIR) / "robots");
+  // Without it: the build tree's share/icosa/config, which mirrors the install layout.
+  const std::filesystem::path fallback = robots_directory();
+  EXPECT_EQ(fallback.parent_path().parent_path().filename(), "icosa") << fallback;
+  EXPECT_TRUE(std::filesystem::is_regular_file(fallback / "superball.yaml")) << fallback;
   std::filesystem::remove_all(dir);
 }
 

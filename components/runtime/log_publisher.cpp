@@ -1,0 +1,57 @@
+#include "components/runtime/log_publisher.hpp"
+
+#include "components/runtime/message_time.hpp"
+#include "components/runtime/participant.hpp"
+
+namespace icosa::runtime {
+namespace {
+
+msg::LogLevel to_message(LogLevel level) {
+  switch (level) {
+    case LogLevel::debug:
+      return msg::LogLevel::LOG_DEBUG;
+    case LogLevel::info:
+      return msg::LogLevel::LOG_INFO;
+    case LogLevel::warning:
+      return msg::LogLevel::LOG_WARNING;
+    case LogLevel::error:
+      return msg::LogLevel::LOG_ERROR;
+  }
+  return msg::LogLevel::LOG_INFO;
+}
+
+}  // namespace
+
+std::string_view to_string(LogLevel level) {
+  switch (level) {
+    case LogLevel::debug:
+      return "debug";
+    case LogLevel::info:
+      return "info";
+    case LogLevel::warning:
+      return "warning";
+    case LogLevel::error:
+      return "error";
+  }
+  return "info";
+}
+
+LogPublisher::LogPublisher(Participant& participant)
+    : participant_(participant),
+      writer_(participant.create_async_writer(participant.topic(topics::log), topics::log.qos)) {}
+
+LogPublisher::~LogPublisher() { participant_.publisher()->delete_datawriter(writer_); }
+
+void LogPublisher::publish(LogLevel level, const std::string& component_name,
+                           const std::string& text, Timestamp stamp) {
+  msg::LogEntry entry;
+  entry.stamp(to_message_time(stamp));
+  entry.level(to_message(level));
+  entry.node(participant_.node_id());
+  entry.component_name(component_name.substr(0, 128));
+  entry.text(text.substr(0, 1024));
+  std::lock_guard lock(mutex_);
+  writer_->write(&entry);
+}
+
+}  // namespace icosa::runtime

@@ -1,0 +1,13 @@
+#pragma once
+
+#include <filesystem>
+
+namespace icosa::config {
+
+// Where icosa's shipped configuration (robot presets, example worlds and missions) lives:
+// $ICOSA_CONFIG_DIR when set, else `share/icosa/config` of the prefix this library was
+// installed to (found from the library's own location, so an installed tree can move). The
+// build tree mirrors that layout, so programs run from it find the source tree's config/.
+std::filesystem::path config_directory();
+
+}  // namespace icosa::config

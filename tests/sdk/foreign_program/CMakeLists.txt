@@ -1,0 +1,33 @@
+# A plain Fast DDS program that does not link icosa: it generates its own types from the
+# installed IDL (share/icosa/idl) and sets its QoS from docs/runtime.md's topic table. The
+# contract a real robot's software follows (tests/sdk/test_sdk.cpp runs it beside icosa).
+cmake_minimum_required(VERSION 3.22)
+project(foreign_robot LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+set(ICOSA_IDL_DIR "" CACHE PATH "the installed IDL: <prefix>/share/icosa/idl")
+if(NOT EXISTS ${ICOSA_IDL_DIR}/robot_state.idl)
+  message(FATAL_ERROR "ICOSA_IDL_DIR=${ICOSA_IDL_DIR} has no robot_state.idl")
+endif()
+
+set(gen ${CMAKE_CURRENT_BINARY_DIR}/types)
+set(idl_names common robot_state muscle_command)
+set(sources)
+set(idl_files)
+foreach(name IN LISTS idl_names)
+  list(APPEND idl_files ${ICOSA_IDL_DIR}/${name}.idl)
+  list(APPEND sources ${gen}/${name}.cxx ${gen}/${name}PubSubTypes.cxx ${gen}/${name}TypeObject.cxx)
+endforeach()
+# -typeobject: the types carry XTypes type objects, so icosa's content filters
+# (`icosa topic echo --robot`) can evaluate on this writer's side (docs/runtime.md).
+add_custom_command(OUTPUT ${sources}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
+  COMMAND ${FASTDDSGEN} -replace -typeobject -d ${gen} -I ${ICOSA_IDL_DIR} ${idl_files}
+  DEPENDS ${idl_files} VERBATIM)
+
+add_executable(foreign_robot foreign_robot.cpp ${sources})
+target_include_directories(foreign_robot PRIVATE ${gen})
+target_link_libraries(foreign_robot PRIVATE fastrtps fastcdr)
