@@ -7,7 +7,7 @@ include(CMakePackageConfigHelpers)
 # Everything a user may link: the exported name drops the icosa_ prefix (icosa::runtime).
 set(ICOSA_EXPORTED_LIBRARIES
   icosa_config icosa_sim_geometry icosa_sim_model icosa_sim_world icosa_sim_rolling icosa_sim
-  icosa_idl icosa_runtime icosa_introspection icosa_components
+  icosa_idl icosa_security icosa_runtime icosa_introspection icosa_components
   icosa_coordination_domains icosa_coordination_rewards icosa_coordination_ris
   icosa_coordination_learners icosa_coordination_stateless icosa_coordination_rolling
   icosa_coordination_experiments icosa_coordination_builtin icosa_coevolution icosa_locomotion

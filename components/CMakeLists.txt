@@ -1,3 +1,4 @@
+add_subdirectory(security)
 add_subdirectory(runtime)
 
 # Components that ship with icosa, and their registration by name.

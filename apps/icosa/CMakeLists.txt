@@ -7,12 +7,14 @@ add_executable(icosa
   policy_command.cpp
   ris_command.cpp
   run_command.cpp
+  security_command.cpp
   sim_command.cpp
   sim_policy.cpp
   policy_trials_command.cpp
   topic_commands.cpp
   topic_follower.cpp)
-target_link_libraries(icosa PRIVATE icosa::components icosa::introspection icosa::sim_world CLI11::CLI11)
+target_link_libraries(icosa PRIVATE icosa::components icosa::introspection icosa::sim_world
+                            icosa::security CLI11::CLI11)
 target_link_libraries(icosa PRIVATE icosa::coordination_ris icosa::coordination_experiments)
 target_link_libraries(icosa PRIVATE icosa::coordination_builtin icosa::locomotion
   icosa::locomotion_mpi)

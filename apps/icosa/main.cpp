@@ -8,6 +8,7 @@
 #include "apps/icosa/policy_command.hpp"
 #include "apps/icosa/ris_command.hpp"
 #include "apps/icosa/run_command.hpp"
+#include "apps/icosa/security_command.hpp"
 #include "apps/icosa/sim_command.hpp"
 #include "apps/icosa/topic_commands.hpp"
 #include "components/runtime/termination_signal.hpp"
@@ -28,5 +29,6 @@ int main(int argc, char** argv) {
   icosa::cli::add_topic_commands(app);
   icosa::cli::add_node_commands(app);
   icosa::cli::add_log_command(app);
+  icosa::cli::add_security_commands(app);
   return icosa::cli::parse_and_run(app, argc, argv);
 }

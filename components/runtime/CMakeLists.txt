@@ -17,6 +17,7 @@ add_library(icosa_runtime
   qos_preset.cpp
   sim_clock_feed.cpp
   sample_source.cpp
+  security_properties.cpp
   status_announcer.cpp
   subscription.cpp
   termination_signal.cpp
@@ -24,5 +25,5 @@ add_library(icosa_runtime
 add_library(icosa::runtime ALIAS icosa_runtime)
 target_include_directories(icosa_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(icosa_runtime PUBLIC icosa::idl icosa::config fmt::fmt Threads::Threads
-                                     PRIVATE ${CMAKE_DL_LIBS})
+                                     PRIVATE icosa::security ${CMAKE_DL_LIBS})
 icosa_strict(icosa_runtime)

@@ -106,8 +106,17 @@ eprosima::fastdds::dds::DataWriter* Component::make_writer(eprosima::fastdds::dd
                                                            QosPreset qos) {
   auto* writer = participant().publisher()->create_datawriter(topic, writer_qos(qos));
   if (writer == nullptr) {
-    throw std::runtime_error("component '" + name() + "': cannot create a writer on topic '" +
-                             topic->get_name() + "'");
+    const auto& security = participant().config().security;
+    std::string partitions;
+    for (const auto& p : participant().config().partitions) {
+      partitions += (partitions.empty() ? "" : ",") + p;
+    }
+    throw std::runtime_error(
+        "component '" + name() + "': cannot create a writer on topic '" + topic->get_name() + "'" +
+        (security ? " in partitions [" + partitions + "]: the DDS Security permissions of '" +
+                        security->identity + "' (" + security->dir + "/permissions/" +
+                        security->identity + ".xml) do not allow it"
+                  : std::string()));
   }
   writers_.push_back(writer);
   return writer;

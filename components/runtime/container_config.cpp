@@ -10,7 +10,7 @@ ContainerConfig load_container_config(const std::filesystem::path& file) {
 
 ContainerConfig parse_container_config(const config::YamlField& root) {
   if (!root.defined()) root.fail("the file is empty; it needs a 'components:' list");
-  root.expect_keys({"domain_id", "partitions", "clock", "plugins", "components"});
+  root.expect_keys({"domain_id", "partitions", "clock", "security", "plugins", "components"});
 
   ContainerConfig config;
   config.file = root.file();
@@ -24,6 +24,18 @@ ContainerConfig parse_container_config(const config::YamlField& root) {
   }
   if (const auto field = root.child("partitions"); field.defined()) {
     config.participant.partitions = field.as<std::vector<std::string>>();
+  }
+  if (const auto field = root.child("security"); field.defined()) {
+    field.expect_keys({"dir", "identity"});
+    const auto dir = field.child("dir");
+    const auto identity = field.child("identity");
+    if (!dir.defined() || !identity.defined()) {
+      field.fail("security needs 'dir:' (from `icosa security init`) and 'identity:'");
+    }
+    std::filesystem::path path = dir.as<std::string>();
+    if (path.is_relative()) path = std::filesystem::path(root.file()).parent_path() / path;
+    config.participant.security =
+        SecurityConfig{path.string(), identity.as<std::string>(), root.file()};
   }
   if (const auto field = root.child("clock"); field.defined()) {
     const auto value = field.as<std::string>();

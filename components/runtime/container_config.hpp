@@ -29,6 +29,7 @@ struct PluginEntry {
 //   partitions: [fleet_a]   # optional; ICOSA_PARTITIONS overrides
 //   clock: wall             # wall | sim (timers follow the clock topic)
 //   plugins: [lib/libmy_components.so]  # optional; shared libraries adding component types
+//   security: {dir: secure, identity: robot}  # optional; DDS Security (icosa security init)
 //   components:
 //     - type: demo_robot    # a registered component type
 //       name: robots        # unique; defaults to the type

@@ -9,7 +9,9 @@
 #include <stdexcept>
 
 #include "components/runtime/log_publisher.hpp"
+#include "components/runtime/security_properties.hpp"
 #include "components/runtime/status_announcer.hpp"
+#include "components/security/security_files.hpp"
 #include "sim/config/config_error.hpp"
 
 namespace icosa::runtime {
@@ -56,6 +58,15 @@ ParticipantConfig apply_environment(ParticipantConfig config) {
   if (const char* text = std::getenv("ICOSA_PARTITIONS"); text != nullptr) {
     config.partitions = split_commas(text);
   }
+  const char* dir = std::getenv("ICOSA_SECURITY_DIR");
+  const char* identity = std::getenv("ICOSA_SECURITY_IDENTITY");
+  const bool has_dir = dir != nullptr && *dir != '\0';
+  const bool has_identity = identity != nullptr && *identity != '\0';
+  if (has_dir != has_identity) {
+    throw config::ConfigError(
+        "set both ICOSA_SECURITY_DIR and ICOSA_SECURITY_IDENTITY, or neither");
+  }
+  if (has_dir) config.security = SecurityConfig{dir, identity, "ICOSA_SECURITY_DIR"};
   return config;
 }
 
@@ -79,11 +90,16 @@ std::shared_ptr<Participant> Participant::make(const ParticipantConfig& config,
 std::shared_ptr<Participant> Participant::get_or_create(const ParticipantConfig& config) {
   std::lock_guard lock(process_mutex);
   if (auto existing = process_participant.lock()) {
+    const auto identity = [](const ParticipantConfig& c) {
+      return c.security ? c.security->dir + "/" + c.security->identity : std::string();
+    };
     if (existing->config_.domain_id != config.domain_id ||
-        existing->config_.partitions != config.partitions) {
+        existing->config_.partitions != config.partitions ||
+        identity(existing->config_) != identity(config)) {
       throw std::logic_error("this process already has a participant on domain " +
                              std::to_string(existing->config_.domain_id) +
-                             " with other partitions; a process has one participant");
+                             " with other partitions or security; a process has one "
+                             "participant");
     }
     return existing;
   }
@@ -104,12 +120,23 @@ Participant::Participant(const ParticipantConfig& config, dds::DomainParticipant
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(config.name + "/" + std::to_string(getpid()));
+  if (config.security) {
+    // Checked here first: Fast DDS itself only refuses the participant, with log lines.
+    security::check_security_files(config.security->dir, config.security->identity);
+    for (auto& [name, value] : security_properties(
+             security::security_files(config.security->dir, config.security->identity))) {
+      qos.properties().properties().emplace_back(name, value);
+    }
+  }
   participant_ = factory->create_participant(
       static_cast<dds::DomainId_t>(config.domain_id), qos, listener,
       listener != nullptr ? dds::StatusMask::all() : dds::StatusMask::none());
   if (participant_ == nullptr) {
-    throw std::runtime_error("Fast DDS could not create a participant on domain " +
-                             std::to_string(config.domain_id));
+    throw std::runtime_error(
+        "Fast DDS could not create a participant on domain " + std::to_string(config.domain_id) +
+        (config.security ? " with the security identity '" + config.security->identity + "' of " +
+                               config.security->dir + " (see Fast DDS's messages above)"
+                         : std::string()));
   }
   dds::PublisherQos publisher_qos = dds::PUBLISHER_QOS_DEFAULT;
   dds::SubscriberQos subscriber_qos = dds::SUBSCRIBER_QOS_DEFAULT;

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,14 @@ class StatusAnnouncer;
 // Domain ids above this make Fast DDS compute UDP ports beyond 65535.
 inline constexpr int kMaxDomainId = 232;
 
+// DDS Security for a participant: a directory `icosa security init` wrote and the identity
+// (one of the participants it named) this process authenticates as.
+struct SecurityConfig {
+  std::string dir;
+  std::string identity;
+  std::string source;  // where it was set ("file.yaml:4", "ICOSA_SECURITY_DIR"), for errors
+};
+
 struct ParticipantConfig {
   int domain_id = 0;
   // Publisher/subscriber partitions; empty is the default partition.
@@ -31,9 +40,12 @@ struct ParticipantConfig {
   std::string name = "icosa";
   // Where domain_id came from, for error messages ("default", a file, ...).
   std::string domain_id_source = "default";
+  // Authentication, access control and encryption (DDS Security); none when unset.
+  std::optional<SecurityConfig> security;
 };
 
-// Applies ICOSA_DOMAIN_ID and ICOSA_PARTITIONS (comma separated) over `config`.
+// Applies ICOSA_DOMAIN_ID, ICOSA_PARTITIONS (comma separated) and ICOSA_SECURITY_DIR with
+// ICOSA_SECURITY_IDENTITY (both or neither) over `config`.
 // Throws config::ConfigError for a value that is not a domain id.
 ParticipantConfig apply_environment(ParticipantConfig config);
 // Throws config::ConfigError when the domain id is outside 0..kMaxDomainId.

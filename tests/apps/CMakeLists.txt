@@ -15,6 +15,8 @@ endfunction()
 icosa_add_cli_test(test_cli_errors SOURCES test_cli_errors.cpp)
 # topic/node introspection against a running demo; run --duration.
 icosa_add_cli_test(test_cli_introspection SOURCES test_cli_introspection.cpp)
+# DDS Security: `icosa security init`, secured containers and tools, refused writers.
+icosa_add_cli_test(test_cli_security SOURCES test_cli_security.cpp)
 # `icosa log` against a container whose components log.
 icosa_add_cli_test(test_cli_log SOURCES test_cli_log.cpp)
 # Looks at /dev/shm, so nothing else may run beside it.

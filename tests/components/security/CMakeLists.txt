@@ -1,0 +1,1 @@
+icosa_add_gtest(test_security_init SOURCES test_security_init.cpp LIBS icosa::security)
