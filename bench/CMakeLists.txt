@@ -11,7 +11,7 @@ icosa_strict(icosa_bench_support)
 # Ping-pong round trip of MuscleState: the component runtime against raw Fast DDS,
 # in one process and between two (the binary re-executes itself for the pong side).
 add_executable(bench_runtime_latency runtime_latency.cpp)
-target_link_libraries(bench_runtime_latency PRIVATE icosa::runtime icosa_bench_support CLI11::CLI11
+target_link_libraries(bench_runtime_latency PRIVATE icosa::runtime icosa::security icosa_bench_support CLI11::CLI11
                                                     nlohmann_json::nlohmann_json)
 icosa_strict(bench_runtime_latency)
 

@@ -26,9 +26,11 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -46,6 +48,7 @@
 #include "components/runtime/qos_preset.hpp"
 #include "components/runtime/termination_signal.hpp"
 #include "components/runtime/topics.hpp"
+#include "components/security/security_init.hpp"
 
 namespace icosa::bench {
 namespace {
@@ -450,6 +453,8 @@ struct Options {
   double timeout_ms = 200;
   bool pong = false;
   int parent = 0;
+  std::string security_dir;  // secured: identities bench_ping / bench_pong from this folder
+  int security_pairs = 0;    // > 0: compare secured with unsecured runs, this many pairs
 };
 
 QosPreset parse_qos(const std::string& name) {
@@ -458,6 +463,9 @@ QosPreset parse_qos(const std::string& name) {
 
 runtime::ParticipantConfig participant_config(const Options& options, std::string name) {
   runtime::ParticipantConfig config;
+  if (!options.security_dir.empty()) {
+    config.security = runtime::SecurityConfig{options.security_dir, name, "--security-dir"};
+  }
   config.domain_id = 199;  // Out of the way of the tests' domains.
   config = runtime::apply_environment(config);
   if (options.domain >= 0) {
@@ -498,9 +506,19 @@ int run_ping(const Options& options) {
 
   std::unique_ptr<SelfProcess> child;
   if (two_process) {
-    child = std::make_unique<SelfProcess>(std::vector<std::string>{
-        "bench_runtime_latency", "--pong", "--domain", std::to_string(config.domain_id), "--qos",
-        options.qos, "--parent", std::to_string(getpid())});
+    std::vector<std::string> arguments{"bench_runtime_latency",
+                                       "--pong",
+                                       "--domain",
+                                       std::to_string(config.domain_id),
+                                       "--qos",
+                                       options.qos,
+                                       "--parent",
+                                       std::to_string(getpid())};
+    // Secured, the pong side authenticates with its own identity from the same folder.
+    if (!options.security_dir.empty()) {
+      arguments.insert(arguments.end(), {"--security-dir", options.security_dir});
+    }
+    child = std::make_unique<SelfProcess>(arguments);
   }
   auto peer_alive = [&] { return !child || child->alive(); };
 
@@ -626,6 +644,101 @@ int run_ping(const Options& options) {
 }  // namespace
 }  // namespace icosa::bench
 
+namespace icosa::bench {
+namespace {
+
+// Secured against unsecured: the benchmark run again as a child, alternately plain and with
+// DDS Security (fresh identities in a temporary folder), `pairs` times; the ratio of the
+// runtime path's median round trip, secured/unsecured, per mode and pair.
+int run_security_comparison(const Options& options) {
+  check_out_folder(options.out);
+  char pattern[] = "/tmp/icosa_bench_security_XXXXXX";
+  if (mkdtemp(pattern) == nullptr) throw std::runtime_error("mkdtemp failed");
+  const std::filesystem::path dir(pattern);
+  security::SecurityInitOptions keys;
+  keys.dir = dir / "keys";
+  keys.participants = {"bench_latency_ping", "bench_latency_pong"};
+  keys.commanders = keys.participants;
+  keys.valid_from = std::chrono::system_clock::now() - std::chrono::minutes(5);
+  keys.valid_until = keys.valid_from + std::chrono::hours(24);
+  security::init_security(keys);
+
+  char self[4096] = {};
+  if (readlink("/proc/self/exe", self, sizeof(self) - 1) <= 0) {
+    throw std::runtime_error("cannot find this benchmark's binary");
+  }
+  const auto run_child = [&](bool secured, int pair) {
+    const std::filesystem::path out =
+        dir / ((secured ? "secured_" : "plain_") + std::to_string(pair) + ".json");
+    std::string command = std::string(self) + " --rounds " + std::to_string(options.rounds) +
+                          " --block " + std::to_string(options.block) + " --warmup " +
+                          std::to_string(options.warmup) + " --qos " + options.qos + " --mode " +
+                          options.mode + " --out " + out.string();
+    if (options.domain >= 0) command += " --domain " + std::to_string(options.domain);
+    if (secured) command += " --security-dir " + keys.dir.string();
+    fmt::print(stderr, "[bench] pair {}/{}: {}\n", pair + 1, options.security_pairs,
+               secured ? "secured" : "unsecured");
+    if (std::system((command + " > /dev/null").c_str()) != 0) {
+      throw std::runtime_error("the " + std::string(secured ? "secured" : "unsecured") +
+                               " run failed: " + command);
+    }
+    std::ifstream in(out);
+    return nlohmann::json::parse(in)["results"];
+  };
+
+  nlohmann::json pairs = nlohmann::json::array();
+  std::map<std::string, std::vector<double>> ratios;
+  for (int pair = 0; pair < options.security_pairs; ++pair) {
+    // Alternate which goes first, so that drifts in machine load reach both equally.
+    const bool secured_first = pair % 2 == 1;
+    nlohmann::json first = run_child(secured_first, pair);
+    nlohmann::json second = run_child(!secured_first, pair);
+    const nlohmann::json& plain = secured_first ? second : first;
+    const nlohmann::json& secured = secured_first ? first : second;
+    nlohmann::json row = nlohmann::json::object();
+    for (const auto& [mode, result] : plain.items()) {
+      const double plain_us = result["runtime"]["median_us"];
+      const double secured_us = secured[mode]["runtime"]["median_us"];
+      ratios[mode].push_back(secured_us / plain_us);
+      row[mode] = {{"unsecured_median_us", plain_us},
+                   {"secured_median_us", secured_us},
+                   {"ratio", secured_us / plain_us}};
+    }
+    pairs.push_back(row);
+  }
+  std::filesystem::remove_all(dir);
+
+  fmt::print(
+      "Secured (DDS Security: PKI-DH, access control, AES-GCM) / unsecured median round "
+      "trip, runtime path, qos {}, {} rounds per run\n",
+      options.qos, options.rounds);
+  fmt::print("{:<12} {:>6} {:>16} {:>16} {:>8}\n", "mode", "pair", "unsecured_us", "secured_us",
+             "ratio");
+  for (std::size_t pair = 0; pair < pairs.size(); ++pair) {
+    for (const auto& [mode, row] : pairs[pair].items()) {
+      fmt::print("{:<12} {:>6} {:>16.2f} {:>16.2f} {:>8.3f}\n", mode, pair + 1,
+                 row["unsecured_median_us"].get<double>(), row["secured_median_us"].get<double>(),
+                 row["ratio"].get<double>());
+    }
+  }
+  nlohmann::json summary = nlohmann::json::object();
+  for (const auto& [mode, values] : ratios) {
+    summary[mode] = {{"median_ratio", median_of(values)}};
+    fmt::print("{:<12} median ratio secured/unsecured over {} pairs: {:.3f}\n", mode, values.size(),
+               median_of(values));
+  }
+  if (!options.out.empty()) {
+    write_report(
+        options.out, "runtime_latency_security",
+        {{"qos", options.qos}, {"rounds", options.rounds}, {"pairs", options.security_pairs}},
+        {{"pairs", pairs}, {"summary", summary}});
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace icosa::bench
+
 int main(int argc, char** argv) {
   using namespace icosa::bench;
   Options options;
@@ -655,10 +768,19 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, std::numeric_limits<int>::max()))
       ->capture_default_str();
   app.add_option("--out", options.out, "Also write the results to this JSON file");
+  app.add_option("--security-dir", options.security_dir,
+                 "Run secured: DDS Security with the identities bench_latency_ping and "
+                 "bench_latency_pong from this folder (icosa security init)");
+  app.add_option("--security-pairs", options.security_pairs,
+                 "Compare secured with unsecured: this many pairs of runs, alternating")
+      ->check(CLI::Range(1, 100));
   // Internal: how the benchmark starts its own pong process.
   app.add_flag("--pong", options.pong)->group("");
   app.add_option("--parent", options.parent)->group("");
   CLI11_PARSE(app, argc, argv);
 
-  return run_guarded([&] { return options.pong ? run_pong(options) : run_ping(options); });
+  return run_guarded([&] {
+    if (options.security_pairs > 0) return run_security_comparison(options);
+    return options.pong ? run_pong(options) : run_ping(options);
+  });
 }

@@ -27,14 +27,29 @@ Container::Container(const ContainerConfig& config, const ComponentRegistry& reg
 Container::~Container() { shutdown(); }
 
 void Container::configure() {
-  for (std::size_t i = 0; i < components_.size(); ++i) {
-    Parameters params(config_.components[i].params);
-    components_[i]->configure(params);
+  // Every component reads and checks its parameters before any activates (activate() is a
+  // separate step): one bad parameter stops the start with nothing running. The ones already
+  // configured are shut down at once, so their entities do not linger until destruction.
+  try {
+    for (std::size_t i = 0; i < components_.size(); ++i) {
+      Parameters params(config_.components[i].params);
+      components_[i]->configure(params);
+    }
+  } catch (...) {
+    shutdown();
+    throw;
   }
 }
 
 void Container::activate() {
-  for (auto& component : components_) component->activate();
+  // All or nothing: a component that fails to activate deactivates the ones before it.
+  std::size_t activated = 0;
+  try {
+    for (; activated < components_.size(); ++activated) components_[activated]->activate();
+  } catch (...) {
+    while (activated > 0) components_[--activated]->deactivate();
+    throw;
+  }
 }
 
 void Container::deactivate() {

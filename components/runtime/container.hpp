@@ -18,8 +18,11 @@ class Container {
   Container(const ContainerConfig& config, const ComponentRegistry& registry);
   ~Container();
 
-  // Configures every component in file order; a config::ConfigError names the entry.
+  // Configures every component in file order (each reads and checks its parameters and
+  // creates its entities; none runs yet); a config::ConfigError names the entry, and every
+  // component is then shut down: nothing is left half-started.
   void configure();
+  // Activates them in file order; if one fails, those before it are deactivated again.
   void activate();
   void deactivate();
   // Shuts every component down in reverse order; safe to call twice.

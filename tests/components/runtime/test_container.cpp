@@ -102,6 +102,32 @@ TEST(Container, BadParameterFailsConfigureWithItsLocation) {
   }
 }
 
+// The check comes before anything runs: a bad parameter in the last entry leaves the first
+// component (a robot that would publish at 50 Hz) finalized, having published nothing.
+TEST(Container, ABadParameterAnywhereStartsNothing) {
+  auto listener = runtime::make_component<Probe<msg::RobotState>>(test_context("listener"),
+                                                                  runtime::topics::robot_state);
+  listener->configure();
+  listener->activate();
+  const auto config = config_from(
+      "components:\n"
+      "  - type: demo_robot\n    params: {robot_ids: [5], rate_hz: 50}\n"
+      "  - type: flow_monitor\n    params: {report_period_s: -1}\n");
+  runtime::Container container(config, test_registry());
+  try {
+    container.configure();
+    FAIL() << "a bad parameter was accepted";
+  } catch (const config::ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("components[1].params.report_period_s"),
+              std::string::npos)
+        << error.what();
+  }
+  ASSERT_TRUE(container.components().empty() ||
+              container.components()[0]->state() == runtime::LifecycleState::finalized);
+  std::this_thread::sleep_for(300ms);
+  EXPECT_EQ(static_cast<Probe<msg::RobotState>&>(*listener).received_count(), 0u);
+}
+
 TEST(Container, SimClockDrivesTimers) {
   const auto config =
       config_from("clock: sim\ncomponents:\n  - type: ticker\n    params: {rate_hz: 10}\n");
