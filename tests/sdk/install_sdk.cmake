@@ -21,3 +21,9 @@ run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/foreign_program -B ${WORK_DIR}/foreign
     -DICOSA_IDL_DIR=${PREFIX}/share/icosa/idl -DCMAKE_BUILD_TYPE=RelWithDebInfo)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/foreign -j 2)
 message(STATUS "built the foreign program in ${WORK_DIR}/foreign")
+
+# The same program as a user who skipped fastddsgen's -typeobject gets it.
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/foreign_program -B ${WORK_DIR}/foreign_plain
+    -DICOSA_IDL_DIR=${PREFIX}/share/icosa/idl -DWITH_TYPE_OBJECTS=OFF
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo)
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/foreign_plain -j 2)

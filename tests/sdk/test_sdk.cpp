@@ -19,6 +19,7 @@ const fs::path kProjects = ICOSA_SDK_PROJECTS;
 const fs::path kPlugin = kProjects / "plugin" / "libspeed_watcher.so";
 const fs::path kDuplicatePlugin = kProjects / "plugin" / "libduplicate_type.so";
 const fs::path kForeignRobot = kProjects / "foreign" / "foreign_robot";
+const fs::path kPlainForeignRobot = kProjects / "foreign_plain" / "foreign_robot";
 
 std::string domain_id() { return std::to_string(ICOSA_TEST_DOMAIN_ID); }
 
@@ -178,6 +179,22 @@ TEST(Sdk, ForeignFastDdsProgramExchangesSamplesWithComponents) {
   ASSERT_TRUE(in.good()) << container.describe();
   const auto flows = nlohmann::json::parse(in);
   EXPECT_GT(flows["topics"]["robot_state"]["per_robot"]["7"].get<int>(), 10) << flows.dump();
+}
+
+// Without -typeobject too, icosa's robot filter works on a foreign writer: with its type
+// information kept out of discovery (the contract), the reader filters, nothing is logged.
+TEST(Sdk, RobotFilterWorksOnWritersWithoutTypeObjects) {
+  icosa::testing::ChildProcess seven({kPlainForeignRobot.string(), domain_id(), "7", "5"});
+  icosa::testing::ChildProcess eight({kPlainForeignRobot.string(), domain_id(), "8", "5"});
+  const auto echo = run_icosa({"topic", "echo", "robot_state", "--robot", "8", "--json", "--count",
+                               "10", "--timeout", "10", "--domain", domain_id()});
+  ASSERT_EQ(echo.exit_code, 0) << describe(echo);
+  for (const auto& line : lines_of(echo.out)) {
+    EXPECT_EQ(nlohmann::json::parse(line)["robot_id"], 8) << line;
+  }
+  seven.wait(15s);
+  eight.wait(15s);
+  EXPECT_FALSE(contains(eight.stderr_text(), "No TypeObject")) << eight.stderr_text();
 }
 
 }  // namespace

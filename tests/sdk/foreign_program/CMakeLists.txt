@@ -22,12 +22,23 @@ foreach(name IN LISTS idl_names)
   list(APPEND sources ${gen}/${name}.cxx ${gen}/${name}PubSubTypes.cxx ${gen}/${name}TypeObject.cxx)
 endforeach()
 # -typeobject: the types carry XTypes type objects, so icosa's content filters
-# (`icosa topic echo --robot`) can evaluate on this writer's side (docs/runtime.md).
+# (`icosa topic echo --robot`) can evaluate on this writer's side (docs/runtime.md). OFF
+# builds the program a user who skipped the flag gets (the SDK test runs both).
+option(WITH_TYPE_OBJECTS "generate the types with -typeobject" ON)
+set(typeobject_flag)
+if(WITH_TYPE_OBJECTS)
+  set(typeobject_flag -typeobject)
+else()
+  list(FILTER sources EXCLUDE REGEX "TypeObject\\.cxx$")
+endif()
 add_custom_command(OUTPUT ${sources}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
-  COMMAND ${FASTDDSGEN} -replace -typeobject -d ${gen} -I ${ICOSA_IDL_DIR} ${idl_files}
+  COMMAND ${FASTDDSGEN} -replace ${typeobject_flag} -d ${gen} -I ${ICOSA_IDL_DIR} ${idl_files}
   DEPENDS ${idl_files} VERBATIM)
 
 add_executable(foreign_robot foreign_robot.cpp ${sources})
+if(WITH_TYPE_OBJECTS)
+  target_compile_definitions(foreign_robot PRIVATE WITH_TYPE_OBJECTS)
+endif()
 target_include_directories(foreign_robot PRIVATE ${gen})
 target_link_libraries(foreign_robot PRIVATE fastrtps fastcdr)

@@ -19,9 +19,11 @@
 #include <thread>
 
 #include "muscle_commandPubSubTypes.h"
-#include "muscle_commandTypeObject.h"
 #include "robot_statePubSubTypes.h"
+#ifdef WITH_TYPE_OBJECTS
+#include "muscle_commandTypeObject.h"
 #include "robot_stateTypeObject.h"
+#endif
 
 using namespace eprosima::fastdds::dds;
 
@@ -34,12 +36,21 @@ int main(int argc, char** argv) {
   const unsigned robot_id = static_cast<unsigned>(std::atoi(argv[2]));
   const double seconds = std::atof(argv[3]);
 
+#ifdef WITH_TYPE_OBJECTS
   registerrobot_stateTypes();  // the type objects of -typeobject
   registermuscle_commandTypes();
+#endif
   auto* factory = DomainParticipantFactory::get_instance();
   DomainParticipant* participant = factory->create_participant(domain, PARTICIPANT_QOS_DEFAULT);
   TypeSupport state_type(new icosa::msg::RobotStatePubSubType());
   TypeSupport command_type(new icosa::msg::MuscleCommandPubSubType());
+  // Keep the type objects local (for filters evaluated here), out of discovery: Cyclone DDS
+  // rejects readers that send type information, and Fast DDS 2.9 can crash building dynamic
+  // types from type objects it receives (docs/runtime.md).
+  for (TypeSupport* type : {&state_type, &command_type}) {
+    (*type)->auto_fill_type_information(false);
+    (*type)->auto_fill_type_object(false);
+  }
   state_type.register_type(participant);
   command_type.register_type(participant);
   Topic* state_topic =
