@@ -60,6 +60,29 @@ const runtime::TopicInfo& require_topic(const std::string& name,
   return *info;
 }
 
+// The catalog (topic_table.hpp), with no DDS: the table docs/runtime.md shows.
+int list_topic_types(bool markdown) {
+  if (markdown) {
+    fmt::print(
+        "| topic | type | key | QoS preset | reliability | durability | history | rate | "
+        "what |\n|---|---|---|---|---|---|---|---|---|\n");
+  }
+  for (const auto& topic : runtime::topic_catalog()) {
+    const auto qos = runtime::describe(topic.qos);
+    std::string type(topic.type_name);
+    type = type.substr(type.rfind(':') + 1);
+    if (markdown) {
+      fmt::print("| `{}` | `{}` | {} | {} | {} | {} | {} | {} | {} |\n", topic.name, type,
+                 topic.key, runtime::to_string(topic.qos), qos.reliability, qos.durability,
+                 qos.history, topic.rate, topic.description);
+    } else {
+      fmt::print("{:<18} {:<16} {:<12} {:<12} {}\n", topic.name, type, topic.key,
+                 runtime::to_string(topic.qos), topic.description);
+    }
+  }
+  return kExitOk;
+}
+
 int list_topics(const ListOptions& options) {
   introspection::TopicDiscovery discovery;
   auto participant =
@@ -180,6 +203,12 @@ void add_topic_commands(CLI::App& app) {
   list_cmd->add_flag("--json", list->json, "print JSON");
   add_domain_option(*list_cmd, list->domain);
   list_cmd->callback([list] { run_subcommand([&] { return list_topics(*list); }); });
+
+  auto markdown = std::make_shared<bool>(false);
+  CLI::App* types_cmd = topic->add_subcommand(
+      "types", "List icosa's topics with their types, keys, QoS and rates (no DDS needed)");
+  types_cmd->add_flag("--markdown", *markdown, "the table of docs/runtime.md");
+  types_cmd->callback([markdown] { run_subcommand([&] { return list_topic_types(*markdown); }); });
 
   auto echo = std::make_shared<EchoOptions>();
   CLI::App* echo_cmd = topic->add_subcommand("echo", "Print the samples of a topic as they arrive");

@@ -50,6 +50,13 @@ std::string_view to_string(QosPreset preset) {
   return "unknown";
 }
 
+QosDescription describe(QosPreset preset) {
+  const PresetPolicies p = policies(preset);
+  return {p.reliability == dds::RELIABLE_RELIABILITY_QOS ? "reliable" : "best effort",
+          p.durability == dds::TRANSIENT_LOCAL_DURABILITY_QOS ? "transient local" : "volatile",
+          "keep last " + std::to_string(p.depth)};
+}
+
 dds::DataWriterQos writer_qos(QosPreset preset) {
   return apply(dds::DataWriterQos(dds::DATAWRITER_QOS_DEFAULT), preset);
 }

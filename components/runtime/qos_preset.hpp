@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <string>
 #include <string_view>
 
 namespace icosa::runtime {
@@ -22,6 +23,14 @@ enum class QosPreset {
 };
 
 std::string_view to_string(QosPreset preset);
+
+// A preset in words, for documentation and tools: "best effort", "volatile", "keep last 5".
+struct QosDescription {
+  std::string reliability;
+  std::string durability;
+  std::string history;
+};
+QosDescription describe(QosPreset preset);
 
 eprosima::fastdds::dds::DataWriterQos writer_qos(QosPreset preset);
 eprosima::fastdds::dds::DataReaderQos reader_qos(QosPreset preset);

@@ -6,24 +6,27 @@ namespace icosa::runtime {
 namespace {
 
 template <class Message>
-TopicInfo describe(const TopicSpec<Message>& spec) {
+TopicInfo describe(const TopicSpec<Message>& spec, std::string_view key, std::string_view rate,
+                   std::string_view description) {
   using Traits = MessageTraits<Message>;
   static typename Traits::PubSubType support;
-  return TopicInfo{spec.name, support.getName(), spec.qos, Traits::has_robot_id,
-                   &Traits::register_type_object};
+  return TopicInfo{spec.name,
+                   support.getName(),
+                   spec.qos,
+                   Traits::has_robot_id,
+                   &Traits::register_type_object,
+                   key,
+                   rate,
+                   description};
 }
 
 }  // namespace
 
 const std::vector<TopicInfo>& topic_catalog() {
-  static const std::vector<TopicInfo> catalog{
-      describe(topics::clock),         describe(topics::robot_state),
-      describe(topics::muscle_state),  describe(topics::muscle_command),
-      describe(topics::goal),          describe(topics::path),
-      describe(topics::poi_set),       describe(topics::task_assignment),
-      describe(topics::mission_score), describe(topics::component_status),
-      describe(topics::log),
-  };
+#define ICOSA_DESCRIBE(topic, Type, idl_file, key, qos, rate, what) \
+  describe(topics::topic, key, rate, what),
+  static const std::vector<TopicInfo> catalog{ICOSA_TOPIC_TABLE(ICOSA_DESCRIBE)};
+#undef ICOSA_DESCRIBE
   return catalog;
 }
 

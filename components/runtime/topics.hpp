@@ -16,21 +16,12 @@ struct TopicSpec {
   QosPreset qos;
 };
 
-// The icosa topics. Robot data is one topic per kind, keyed by robot_id.
+// The icosa topics (topic_table.hpp). Robot data is one topic per kind, keyed by robot_id.
 namespace topics {
-inline constexpr TopicSpec<msg::Clock> clock{"clock", QosPreset::sensor_data};
-inline constexpr TopicSpec<msg::RobotState> robot_state{"robot_state", QosPreset::sensor_data};
-inline constexpr TopicSpec<msg::MuscleState> muscle_state{"muscle_state", QosPreset::sensor_data};
-inline constexpr TopicSpec<msg::MuscleCommand> muscle_command{"muscle_command", QosPreset::command};
-inline constexpr TopicSpec<msg::Goal> goal{"goal", QosPreset::command};
-inline constexpr TopicSpec<msg::Path> path{"path", QosPreset::command};
-inline constexpr TopicSpec<msg::PoiSet> poi_set{"poi_set", QosPreset::latched};
-inline constexpr TopicSpec<msg::TaskAssignment> task_assignment{"task_assignment",
-                                                                QosPreset::command};
-inline constexpr TopicSpec<msg::MissionScore> mission_score{"mission_score", QosPreset::command};
-inline constexpr TopicSpec<msg::ComponentStatus> component_status{"component_status",
-                                                                  QosPreset::latched};
-inline constexpr TopicSpec<msg::LogEntry> log{"log", QosPreset::log};
+#define ICOSA_TOPIC_SPEC(topic, Type, idl_file, key, qos, rate, what) \
+  inline constexpr TopicSpec<msg::Type> topic{#topic, QosPreset::qos};
+ICOSA_TOPIC_TABLE(ICOSA_TOPIC_SPEC)
+#undef ICOSA_TOPIC_SPEC
 }  // namespace topics
 
 // Type-erased description of a topic, for tools that work by topic name.
@@ -40,6 +31,9 @@ struct TopicInfo {
   QosPreset qos;
   bool has_robot_id;
   void (*register_type_object)();
+  std::string_view key;          // "robot_id", "-" or the key fields in words
+  std::string_view rate;         // who publishes it how often
+  std::string_view description;  // what it carries
 };
 
 // Every topic above, in a stable order.

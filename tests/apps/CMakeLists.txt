@@ -17,6 +17,8 @@ icosa_add_cli_test(test_cli_errors SOURCES test_cli_errors.cpp)
 icosa_add_cli_test(test_cli_introspection SOURCES test_cli_introspection.cpp)
 # DDS Security: `icosa security init`, secured containers and tools, refused writers.
 icosa_add_cli_test(test_cli_security SOURCES test_cli_security.cpp)
+# `icosa topic types` and docs/runtime.md's topic table, both from topic_table.hpp.
+icosa_add_cli_test(test_cli_topic_table SOURCES test_cli_topic_table.cpp)
 # `icosa log` against a container whose components log.
 icosa_add_cli_test(test_cli_log SOURCES test_cli_log.cpp)
 # Looks at /dev/shm, so nothing else may run beside it.
