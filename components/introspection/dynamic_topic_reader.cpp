@@ -1,4 +1,5 @@
 #include "components/introspection/dynamic_topic_reader.hpp"
+#include "components/runtime/dds_qos.hpp"
 
 #include <fastrtps/types/DynamicData.h>
 #include <fastrtps/types/DynamicDataFactory.h>

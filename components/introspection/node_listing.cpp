@@ -1,4 +1,5 @@
 #include "components/introspection/node_listing.hpp"
+#include "components/runtime/dds_qos.hpp"
 
 #include <algorithm>
 #include <fastdds/dds/subscriber/DataReader.hpp>

@@ -21,6 +21,7 @@ add_library(icosa_runtime
   status_announcer.cpp
   subscription.cpp
   termination_signal.cpp
+  writer_handle.cpp
   topics.cpp)
 add_library(icosa::runtime ALIAS icosa_runtime)
 target_include_directories(icosa_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

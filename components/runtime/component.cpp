@@ -4,7 +4,12 @@
 
 #include <cmath>
 
+#include "components/runtime/dds_qos.hpp"
+#include "components/runtime/log_publisher.hpp"
+#include "components/runtime/participant.hpp"
 #include "components/runtime/status_announcer.hpp"
+#include "components/runtime/subscription.hpp"
+#include "components/runtime/writer_handle.hpp"
 
 namespace icosa::runtime {
 
@@ -98,12 +103,13 @@ void Component::release_entities() {
   active_->store(false, std::memory_order_release);
   executor_->stop();
   subscriptions_.clear();
-  for (auto* writer : writers_) participant().publisher()->delete_datawriter(writer);
+  for (auto& writer : writers_) participant().publisher()->delete_datawriter(writer->native());
   writers_.clear();
 }
 
-eprosima::fastdds::dds::DataWriter* Component::make_writer(eprosima::fastdds::dds::Topic* topic,
-                                                           QosPreset qos) {
+WriterHandle* Component::make_writer(std::string_view topic_name, const MessageType& type,
+                                     QosPreset qos) {
+  auto* topic = participant().topic(topic_name, type);
   auto* writer = participant().publisher()->create_datawriter(topic, writer_qos(qos));
   if (writer == nullptr) {
     const auto& security = participant().config().security;
@@ -118,8 +124,18 @@ eprosima::fastdds::dds::DataWriter* Component::make_writer(eprosima::fastdds::dd
                         security->identity + ".xml) do not allow it"
                   : std::string()));
   }
-  writers_.push_back(writer);
-  return writer;
+  writers_.push_back(std::make_unique<WriterHandle>(writer));
+  return writers_.back().get();
+}
+
+void Component::add_subscription(std::string_view topic, const MessageType& type, QosPreset qos,
+                                 const SubscriptionOptions& options, ErasedDelivery delivery) {
+  if (options.robot_id && !type.has_robot_id) {
+    throw std::logic_error("topic '" + std::string(topic) + "' has no robot_id to filter on");
+  }
+  subscriptions_.push_back(std::make_unique<Subscription>(participant(), *executor_,
+                                                          participant().topic(topic, type), qos,
+                                                          options, std::move(delivery)));
 }
 
 void Component::create_timer(Timestamp period, std::function<void()> callback) {

@@ -1,7 +1,7 @@
 #pragma once
 
 #include <atomic>
-#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -11,15 +11,20 @@
 #include "components/runtime/clock.hpp"
 #include "components/runtime/executor.hpp"
 #include "components/runtime/lifecycle.hpp"
-#include "components/runtime/log_publisher.hpp"
+#include "components/runtime/log_level.hpp"
 #include "components/runtime/parameters.hpp"
-#include "components/runtime/participant.hpp"
 #include "components/runtime/publisher.hpp"
-#include "components/runtime/status_announcer.hpp"
-#include "components/runtime/subscription.hpp"
+#include "components/runtime/sample_source.hpp"
+#include "components/runtime/status_level.hpp"
+#include "components/runtime/subscription_options.hpp"
 #include "components/runtime/topics.hpp"
 
 namespace icosa::runtime {
+
+// The process's DDS participant (participant.hpp: for tools that need Fast DDS itself) and
+// the runtime's reader: components reach DDS only through this interface.
+class Participant;
+class SubscriptionBase;
 
 // What a component is given by whoever hosts it.
 struct ComponentContext {
@@ -67,27 +72,15 @@ class Component {
 
   template <class Message>
   Publisher<Message> create_publisher(const TopicSpec<Message>& spec) {
-    return Publisher<Message>(make_writer(participant().topic(spec), spec.qos), active_);
+    return Publisher<Message>(make_writer(spec.name, message_type<Message>(), spec.qos), active_);
   }
 
+  // `callback` takes the sample, or the sample and its writer (SampleSource).
   template <class Message, class Callback>
   void create_subscription(const TopicSpec<Message>& spec, Callback&& callback,
                            const SubscriptionOptions& options = {}) {
-    if (options.robot_id && !MessageTraits<Message>::has_robot_id) {
-      throw std::logic_error("topic '" + std::string(spec.name) + "' has no robot_id to filter on");
-    }
-    // The callback takes the sample, or the sample and its writer (SampleSource).
-    typename Subscription<Message>::Callback deliver;
-    if constexpr (std::is_invocable_v<Callback, const Message&, const SampleSource&>) {
-      deliver = std::forward<Callback>(callback);
-    } else {
-      deliver = [f = std::forward<Callback>(callback)](const Message& m, const SampleSource&) {
-        f(m);
-      };
-    }
-    subscriptions_.push_back(std::make_unique<Subscription<Message>>(
-        participant(), *executor_, participant().topic(spec), spec.qos, options,
-        std::move(deliver)));
+    add_subscription(spec.name, message_type<Message>(), spec.qos, options,
+                     erase_delivery<Message>(std::forward<Callback>(callback)));
   }
 
   // Calls `callback` every `period` of this component's clock while active.
@@ -109,8 +102,9 @@ class Component {
  private:
   void require_state(LifecycleState expected, const char* transition) const;
   void set_state(LifecycleState state);
-  eprosima::fastdds::dds::DataWriter* make_writer(eprosima::fastdds::dds::Topic* topic,
-                                                  QosPreset qos);
+  WriterHandle* make_writer(std::string_view topic, const MessageType& type, QosPreset qos);
+  void add_subscription(std::string_view topic, const MessageType& type, QosPreset qos,
+                        const SubscriptionOptions& options, ErasedDelivery delivery);
   void release_entities();
 
   ComponentContext context_;
@@ -121,7 +115,7 @@ class Component {
   std::shared_ptr<std::atomic<bool>> active_ = std::make_shared<std::atomic<bool>>(false);
   std::unique_ptr<Executor> executor_;
   std::vector<std::unique_ptr<SubscriptionBase>> subscriptions_;
-  std::vector<eprosima::fastdds::dds::DataWriter*> writers_;
+  std::vector<std::unique_ptr<WriterHandle>> writers_;
 };
 
 // Components are owned through this pointer: it shuts the component down

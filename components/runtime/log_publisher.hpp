@@ -5,14 +5,11 @@
 #include <string>
 
 #include "components/runtime/clock.hpp"
+#include "components/runtime/log_level.hpp"
 
 namespace icosa::runtime {
 
 class Participant;
-
-// How much a log line matters (the `log` topic's level).
-enum class LogLevel { debug, info, warning, error };
-std::string_view to_string(LogLevel level);
 
 // Publishes this process's components' log lines on the topic `log` (one writer per
 // process; see Component::log). Asynchronous, like the status writer: components log from

@@ -1,4 +1,5 @@
 #include "components/runtime/participant.hpp"
+#include "components/runtime/dds_qos.hpp"
 
 #include <unistd.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -157,6 +158,22 @@ Participant::~Participant() {
   log_publisher_.reset();
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::Topic* Participant::topic(std::string_view name, const MessageType& type) {
+  std::lock_guard lock(mutex_);
+  const std::string type_name(type.type_name);
+  if (!registered_types_.count(type_name)) {
+    type.register_type_object();
+    register_type_locked(dds::TypeSupport(static_cast<dds::TopicDataType*>(type.make_support())));
+  }
+  return topic_locked(std::string(name), type_name);
+}
+
+dds::TypeSupport Participant::registered_type(const std::string& type_name) {
+  std::lock_guard lock(mutex_);
+  const auto found = registered_types_.find(type_name);
+  return found == registered_types_.end() ? dds::TypeSupport() : found->second;
 }
 
 dds::TypeSupport Participant::register_type(dds::TypeSupport type) {

@@ -74,17 +74,14 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
 
-  // The topic for `spec`, registering its type on first use.
+  // The topic `name` of `type`, registering the type on first use.
+  eprosima::fastdds::dds::Topic* topic(std::string_view name, const MessageType& type);
   template <class Message>
   eprosima::fastdds::dds::Topic* topic(const TopicSpec<Message>& spec) {
-    using Traits = MessageTraits<Message>;
-    std::lock_guard lock(mutex_);
-    if (!registered_types_.count(typename Traits::PubSubType().getName())) {
-      Traits::register_type_object();
-      register_type_locked(eprosima::fastdds::dds::TypeSupport(new typename Traits::PubSubType()));
-    }
-    return topic_locked(std::string(spec.name), typename Traits::PubSubType().getName());
+    return topic(spec.name, message_type<Message>());
   }
+  // The support registered for a type name (empty when none is).
+  eprosima::fastdds::dds::TypeSupport registered_type(const std::string& type_name);
 
   // Registers a type support (e.g. a dynamic type) once, and returns the
   // support registered under its name: a second support of the same name is

@@ -1,5 +1,7 @@
 #include "components/runtime/qos_preset.hpp"
 
+#include "components/runtime/dds_qos.hpp"
+
 namespace icosa::runtime {
 namespace dds = eprosima::fastdds::dds;
 namespace {

@@ -1,7 +1,5 @@
 #pragma once
 
-#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
-#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <string>
 #include <string_view>
 
@@ -31,8 +29,5 @@ struct QosDescription {
   std::string history;
 };
 QosDescription describe(QosPreset preset);
-
-eprosima::fastdds::dds::DataWriterQos writer_qos(QosPreset preset);
-eprosima::fastdds::dds::DataReaderQos reader_qos(QosPreset preset);
 
 }  // namespace icosa::runtime

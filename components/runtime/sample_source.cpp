@@ -1,7 +1,5 @@
 #include "components/runtime/sample_source.hpp"
 
-#include <fastdds/dds/publisher/DataWriter.hpp>
-
 #include <fmt/format.h>
 
 namespace icosa::runtime {
@@ -12,14 +10,6 @@ std::string SampleSource::to_string() const {
     out += fmt::format("{}{:02x}", i == 0 ? "" : (i == 12 ? "|" : "."), guid[i]);
   }
   return out;
-}
-
-SampleSource source_of(const eprosima::fastdds::dds::DataWriter& writer) {
-  const auto& g = writer.guid();
-  SampleSource source;
-  for (std::size_t i = 0; i < 12; ++i) source.guid[i] = g.guidPrefix.value[i];
-  for (std::size_t i = 0; i < 4; ++i) source.guid[12 + i] = g.entityId.value[i];
-  return source;
 }
 
 }  // namespace icosa::runtime

@@ -4,10 +4,6 @@
 #include <cstdint>
 #include <string>
 
-namespace eprosima::fastdds::dds {
-class DataWriter;
-}
-
 namespace icosa::runtime {
 
 // Which writer (of any process, any DDS vendor) wrote a sample: its 16-byte GUID. A
@@ -21,7 +17,5 @@ struct SampleSource {
   // "01.0f.a3...": the GUID in hex, for messages.
   std::string to_string() const;
 };
-
-SampleSource source_of(const eprosima::fastdds::dds::DataWriter& writer);
 
 }  // namespace icosa::runtime

@@ -10,11 +10,11 @@ SimClockFeed::SimClockFeed(std::shared_ptr<Participant> participant,
       clock_(std::move(clock)),
       executor_(std::make_shared<WallClock>(), "sim_clock_feed") {
   executor_.set_enabled(true);
-  subscription_ = std::make_unique<Subscription<msg::Clock>>(
+  subscription_ = std::make_unique<Subscription>(
       *participant_, executor_, participant_->topic(topics::clock), topics::clock.qos,
-      SubscriptionOptions{}, [this](const msg::Clock& sample, const SampleSource&) {
+      SubscriptionOptions{}, erase_delivery<msg::Clock>([this](const msg::Clock& sample) {
         clock_->set_time(from_message_time(sample.sim_time()));
-      });
+      }));
 }
 
 SimClockFeed::~SimClockFeed() {

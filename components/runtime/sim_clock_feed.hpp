@@ -22,7 +22,7 @@ class SimClockFeed {
   std::shared_ptr<Participant> participant_;
   std::shared_ptr<SimClock> clock_;
   Executor executor_;
-  std::unique_ptr<Subscription<msg::Clock>> subscription_;
+  std::unique_ptr<Subscription> subscription_;
 };
 
 }  // namespace icosa::runtime

@@ -5,13 +5,11 @@
 #include <string>
 
 #include "components/runtime/lifecycle.hpp"
+#include "components/runtime/status_level.hpp"
 
 namespace icosa::runtime {
 
 class Participant;
-
-// A component's own report: fine, or a problem worth a person's attention.
-enum class StatusLevel { ok, warning, error };
 
 // Announces every hosted component and its lifecycle state on the latched
 // topic component_status, keyed by (node, component), so `icosa node list`

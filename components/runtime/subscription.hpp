@@ -5,24 +5,21 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <functional>
 #include <optional>
 
 #include "components/runtime/executor.hpp"
 #include "components/runtime/qos_preset.hpp"
 #include "components/runtime/sample_source.hpp"
+#include "components/runtime/subscription_options.hpp"
 
 namespace icosa::runtime {
 
 class Participant;
 
-struct SubscriptionOptions {
-  // Deliver only this robot's samples (a DDS content filter on robot_id, so
-  // other robots' samples are dropped before they reach the callback).
-  std::optional<std::uint32_t> robot_id;
-};
-
-// Owns one DataReader and hands its samples to a component's executor.
+// Owns one DataReader and hands its samples to a component's executor (runtime side only;
+// components create subscriptions through Component::create_subscription).
 class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
  public:
   ~SubscriptionBase() override;
@@ -58,32 +55,18 @@ class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
 // The writer of a received sample (its publication handle is the writer's GUID).
 SampleSource source_of(const eprosima::fastdds::dds::SampleInfo& info);
 
-template <class Message>
+// A subscription of any topic type: samples are taken into buffers of the registered type
+// support and handed to the component's typed callback through `delivery` (the template side
+// of Component::create_subscription), inline when the component is idle, else as a copy.
 class Subscription final : public SubscriptionBase {
  public:
-  using Callback = std::function<void(const Message&, const SampleSource&)>;
   Subscription(Participant& participant, Executor& executor, eprosima::fastdds::dds::Topic* topic,
-               QosPreset qos, const SubscriptionOptions& options, Callback callback)
-      : SubscriptionBase(participant, executor), callback_(std::move(callback)) {
-    attach(topic, qos, options);
-  }
-
-  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
-    if (wait_for_activation()) return;
-    Message sample;
-    eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;  // Disposals and unregistrations.
-      const SampleSource source = source_of(info);
-      // Inline delivery reads the sample in place; only a queued one is copied.
-      auto deliver = [&] { callback_(sample, source); };
-      if (!executor_.try_run_inline(deliver))
-        executor_.post([this, copy = sample, source] { callback_(copy, source); });
-    }
-  }
+               QosPreset qos, const SubscriptionOptions& options, ErasedDelivery delivery);
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
 
  private:
-  Callback callback_;
+  eprosima::fastdds::dds::TypeSupport type_;
+  ErasedDelivery delivery_;
 };
 
 }  // namespace icosa::runtime

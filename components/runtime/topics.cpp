@@ -1,9 +1,23 @@
 #include "components/runtime/topics.hpp"
 
+#include "components/runtime/message_traits.hpp"
+
 #include <string>
 
 namespace icosa::runtime {
 namespace {
+
+template <class Message>
+MessageType make_message_type() {
+  using Traits = MessageTraits<Message>;
+  static const std::string name = typename Traits::PubSubType().getName();
+  return MessageType{name, Traits::has_robot_id,
+                     []() -> void* {
+                       return static_cast<eprosima::fastdds::dds::TopicDataType*>(
+                           new typename Traits::PubSubType());
+                     },
+                     &Traits::register_type_object};
+}
 
 template <class Message>
 TopicInfo describe(const TopicSpec<Message>& spec, std::string_view key, std::string_view rate,
@@ -21,6 +35,15 @@ TopicInfo describe(const TopicSpec<Message>& spec, std::string_view key, std::st
 }
 
 }  // namespace
+
+#define ICOSA_DEFINE_MESSAGE_TYPE(topic, Type, idl_file, key, qos, rate, what) \
+  template <>                                                                  \
+  const MessageType& message_type<msg::Type>() {                               \
+    static const MessageType type = make_message_type<msg::Type>();            \
+    return type;                                                               \
+  }
+ICOSA_TOPIC_TABLE(ICOSA_DEFINE_MESSAGE_TYPE)
+#undef ICOSA_DEFINE_MESSAGE_TYPE
 
 const std::vector<TopicInfo>& topic_catalog() {
 #define ICOSA_DESCRIBE(topic, Type, idl_file, key, qos, rate, what) \

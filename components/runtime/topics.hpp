@@ -3,10 +3,29 @@
 #include <string_view>
 #include <vector>
 
-#include "components/runtime/message_traits.hpp"
 #include "components/runtime/qos_preset.hpp"
+#include "components/runtime/topic_table.hpp"
+#include "icosa/msg/all_types.h"
 
 namespace icosa::runtime {
+
+// A topic type as DDS knows it. Its Fast DDS support classes live in the runtime (topics.cpp),
+// so this header and the component interface carry no Fast DDS type.
+struct MessageType {
+  std::string_view type_name;      // "icosa::msg::RobotState"
+  bool has_robot_id;               // content filters by robot apply
+  void* (*make_support)();         // a new eprosima::fastdds::dds::TopicDataType, as void*
+  void (*register_type_object)();  // its XTypes type object (needed by content filters)
+};
+
+// Every topic type's MessageType (one specialization per line of the topic table).
+template <class Message>
+const MessageType& message_type();
+#define ICOSA_DECLARE_MESSAGE_TYPE(topic, Type, idl_file, key, qos, rate, what) \
+  template <>                                                                   \
+  const MessageType& message_type<msg::Type>();
+ICOSA_TOPIC_TABLE(ICOSA_DECLARE_MESSAGE_TYPE)
+#undef ICOSA_DECLARE_MESSAGE_TYPE
 
 // A topic: its name, its type (the template argument) and its QoS preset.
 template <class Message>

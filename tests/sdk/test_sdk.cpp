@@ -37,6 +37,19 @@ TEST(Sdk, InstallsTheLayoutTheDocsDescribe) {
   EXPECT_TRUE(fs::exists(kPlugin)) << "the fixture did not build the plugin project";
 }
 
+// The component interface carries no Fast DDS type: compiling the plugin (which includes
+// component.hpp and plugin.hpp) read no DDS entity or QoS header. Generated messages still
+// use Fast DDS's bounded string utility (fastrtps/utils/fixed_size_string.hpp).
+TEST(Sdk, TheComponentInterfaceIncludesNoFastDdsApi) {
+  const std::string depends = icosa::testing::read_text(
+      kProjects / "plugin/CMakeFiles/speed_watcher.dir/speed_watcher.cpp.o.d");
+  ASSERT_FALSE(depends.empty()) << "no dependency file of the plugin's compilation";
+  EXPECT_TRUE(contains(depends, "components/runtime/component.hpp")) << depends;
+  for (const char* api : {"/fastdds/dds/", "/fastdds/rtps/", "/fastrtps/types/"}) {
+    EXPECT_FALSE(contains(depends, api)) << "the plugin's compilation includes " << api;
+  }
+}
+
 // Presets come from the prefix the libraries sit in, not from the source tree: a moved copy
 // of the prefix reads its own share/icosa/config.
 TEST(Sdk, InstalledProgramsFindPresetsThroughTheirPrefix) {

@@ -8,6 +8,7 @@
 #include <fastrtps/types/TypeObjectFactory.h>
 #include <gtest/gtest.h>
 
+#include "components/runtime/message_traits.hpp"
 #include "components/runtime/topics.hpp"
 
 namespace icosa::introspection {

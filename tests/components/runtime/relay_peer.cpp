@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 
 #include "components/runtime/component.hpp"
+#include "components/runtime/participant.hpp"
 #include "components/runtime/termination_signal.hpp"
 
 namespace {
