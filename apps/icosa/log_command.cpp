@@ -35,7 +35,6 @@ int level_index(const std::string& name) {
 
 // The sample's level: the dynamic type gives the enumerator's name ("LOG_WARNING").
 int level_of(const nlohmann::ordered_json& value) {
-  if (value.is_number()) return value.get<int>();
   std::string name = value.get<std::string>();
   if (name.rfind("LOG_", 0) == 0) name = name.substr(4);
   for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

@@ -67,7 +67,7 @@ int init(const InitOptions& options) {
   fmt::print("icosa security: wrote {} identities to {} (details in security.json)\n",
              options.participants.size(), options.dir);
   fmt::print("  only [{}] may write muscle_command and goal in partition '{}'\n",
-             fmt::format("{}", fmt::join(options.commanders, ", ")), options.partition);
+             fmt::join(options.commanders, ", "), options.partition);
   fmt::print("  keep {}/ca/ (the CAs' keys) off the robots\n", options.dir);
   return kExitOk;
 }

@@ -170,12 +170,6 @@ dds::Topic* Participant::topic(std::string_view name, const MessageType& type) {
   return topic_locked(std::string(name), type_name);
 }
 
-dds::TypeSupport Participant::registered_type(const std::string& type_name) {
-  std::lock_guard lock(mutex_);
-  const auto found = registered_types_.find(type_name);
-  return found == registered_types_.end() ? dds::TypeSupport() : found->second;
-}
-
 dds::TypeSupport Participant::register_type(dds::TypeSupport type) {
   std::lock_guard lock(mutex_);
   const std::string name = type.get_type_name();

@@ -80,8 +80,6 @@ class Participant {
   eprosima::fastdds::dds::Topic* topic(const TopicSpec<Message>& spec) {
     return topic(spec.name, message_type<Message>());
   }
-  // The support registered for a type name (empty when none is).
-  eprosima::fastdds::dds::TypeSupport registered_type(const std::string& type_name);
 
   // Registers a type support (e.g. a dynamic type) once, and returns the
   // support registered under its name: a second support of the same name is

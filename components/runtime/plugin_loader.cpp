@@ -38,8 +38,7 @@ std::vector<std::string> load_component_plugin(const std::filesystem::path& libr
                       ": no icosa_register_components (define it with ICOSA_COMPONENT_PLUGIN "
                       "from components/runtime/plugin.hpp)");
   }
-  if (abi() != kPluginAbiVersion) {
-    const int found = abi();
+  if (const int found = abi(); found != kPluginAbiVersion) {
     dlclose(handle);
     throw PluginError("plugin " + name + ": built for plugin ABI " + std::to_string(found) +
                       ", this icosa has ABI " + std::to_string(kPluginAbiVersion) +
@@ -48,17 +47,19 @@ std::vector<std::string> load_component_plugin(const std::filesystem::path& libr
 
   std::set<std::string> before;
   for (const auto& [type, entry] : registry.entries()) before.insert(type);
+  // Types added from here on are this plugin's, until the scope ends (also by a throw).
+  struct OriginScope {
+    ComponentRegistry& registry;
+    ~OriginScope() { registry.set_origin("built-in"); }
+  } scope{registry};
   registry.set_origin("plugin " + name);
   try {
     register_components(registry);
   } catch (const DuplicateComponentError& error) {
-    registry.set_origin("built-in");
     throw PluginError(error.what());  // It names the plugin already.
   } catch (const std::exception& error) {
-    registry.set_origin("built-in");
     throw PluginError("plugin " + name + ": registration failed: " + error.what());
   }
-  registry.set_origin("built-in");
   std::vector<std::string> added;
   for (const auto& [type, entry] : registry.entries()) {
     if (before.count(type) == 0) added.push_back(type);

@@ -46,33 +46,27 @@ SampleSource source_of(const dds::SampleInfo& info) {
 Subscription::Subscription(Participant& participant, Executor& executor, dds::Topic* topic,
                            QosPreset qos, const SubscriptionOptions& options,
                            ErasedDelivery delivery)
-    : SubscriptionBase(participant, executor),
-      type_(participant.registered_type(topic->get_type_name())),
-      delivery_(std::move(delivery)) {
-  if (type_.empty()) {
-    throw std::logic_error("topic '" + std::string(topic->get_name()) + "': type " +
-                           topic->get_type_name() + " is not registered");
-  }
+    : SubscriptionBase(participant, executor), delivery_(std::move(delivery)) {
   attach(topic, qos, options);
 }
 
 void Subscription::on_data_available(dds::DataReader* reader) {
   if (wait_for_activation()) return;
-  // One buffer per call: Fast DDS may call this from two receive threads at once.
-  std::unique_ptr<void, std::function<void(void*)>> sample(
-      type_.create_data(), [this](void* data) { type_.delete_data(data); });
-  dds::SampleInfo info;
-  while (reader->take_next_sample(sample.get(), &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;  // Disposals and unregistrations.
-    const SampleSource source = source_of(info);
-    // Inline delivery reads the sample in place; only a queued one is copied.
-    auto deliver = [&] { delivery_.deliver(sample.get(), source); };
-    if (!executor_.try_run_inline(deliver)) {
-      executor_.post([this, copy = delivery_.copy(sample.get()), source] {
-        delivery_.deliver(copy.get(), source);
-      });
+  // One buffer per call, on the stack: Fast DDS may call this from two threads at once.
+  delivery_.with_sample([&](void* sample) {
+    dds::SampleInfo info;
+    while (reader->take_next_sample(sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;  // Disposals and unregistrations.
+      const SampleSource source = source_of(info);
+      // Inline delivery reads the sample in place; only a queued one is copied.
+      auto deliver = [&] { delivery_.deliver(sample, source); };
+      if (!executor_.try_run_inline(deliver)) {
+        executor_.post([this, copy = delivery_.copy(sample), source] {
+          delivery_.deliver(copy.get(), source);
+        });
+      }
     }
-  }
+  });
 }
 
 int SubscriptionBase::matched_publications() const {

@@ -5,7 +5,6 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <functional>
 #include <optional>
 
@@ -55,9 +54,9 @@ class SubscriptionBase : public eprosima::fastdds::dds::DataReaderListener {
 // The writer of a received sample (its publication handle is the writer's GUID).
 SampleSource source_of(const eprosima::fastdds::dds::SampleInfo& info);
 
-// A subscription of any topic type: samples are taken into buffers of the registered type
-// support and handed to the component's typed callback through `delivery` (the template side
-// of Component::create_subscription), inline when the component is idle, else as a copy.
+// A subscription of any topic type: samples are taken into a buffer of their type and handed to the
+// component's typed callback through `delivery` (the template side of
+// Component::create_subscription), inline when the component is idle, else as a copy.
 class Subscription final : public SubscriptionBase {
  public:
   Subscription(Participant& participant, Executor& executor, eprosima::fastdds::dds::Topic* topic,
@@ -65,7 +64,6 @@ class Subscription final : public SubscriptionBase {
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
 
  private:
-  eprosima::fastdds::dds::TypeSupport type_;
   ErasedDelivery delivery_;
 };
 

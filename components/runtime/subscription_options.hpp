@@ -18,9 +18,12 @@ struct SubscriptionOptions {
 };
 
 // A typed callback with its type erased, so the DDS side of a subscription is compiled once
-// in the runtime: `deliver` casts the sample back to its message type, `copy` makes a copy
-// that outlives the DDS buffer (for a callback queued to the component's thread).
+// in the runtime: `with_sample` hands `use` a sample of the message type on its stack (a
+// buffer to take into, as a typed subscription would have: no allocation per delivery),
+// `deliver` casts the sample back to its type, `copy` makes a copy that outlives the buffer
+// (for a callback queued to the component's thread).
 struct ErasedDelivery {
+  void (*with_sample)(const std::function<void(void* sample)>& use);
   std::function<void(const void* sample, const SampleSource& source)> deliver;
   std::function<std::shared_ptr<const void>(const void* sample)> copy;
 };
@@ -29,15 +32,21 @@ struct ErasedDelivery {
 // `(const Message&, const SampleSource&)` (who wrote the sample).
 template <class Message, class Callback>
 ErasedDelivery erase_delivery(Callback&& callback) {
-  std::function<void(const Message&, const SampleSource&)> typed;
-  if constexpr (std::is_invocable_v<Callback, const Message&, const SampleSource&>) {
-    typed = std::forward<Callback>(callback);
-  } else {
-    typed = [f = std::forward<Callback>(callback)](const Message& m, const SampleSource&) { f(m); };
-  }
-  return ErasedDelivery{[typed = std::move(typed)](const void* sample, const SampleSource& source) {
-                          typed(*static_cast<const Message*>(sample), source);
+  // The callback itself is captured (one indirection per sample, not two).
+  auto deliver = [f = std::forward<Callback>(callback)](const void* sample,
+                                                        const SampleSource& source) mutable {
+    const Message& message = *static_cast<const Message*>(sample);
+    if constexpr (std::is_invocable_v<decltype(f)&, const Message&, const SampleSource&>) {
+      f(message, source);
+    } else {
+      f(message);
+    }
+  };
+  return ErasedDelivery{[](const std::function<void(void*)>& use) {
+                          Message sample;
+                          use(&sample);
                         },
+                        std::move(deliver),
                         [](const void* sample) -> std::shared_ptr<const void> {
                           return std::make_shared<Message>(*static_cast<const Message*>(sample));
                         }};

@@ -179,12 +179,6 @@ bool key_matches(X509* certificate, EVP_PKEY* key) {
   return ok;
 }
 
-std::string subject_of(X509* certificate) {
-  Bio out(BIO_new(BIO_s_mem()));
-  X509_NAME_print_ex(out.get(), X509_get_subject_name(certificate), 0, XN_FLAG_RFC2253);
-  return read_bio(out.get());
-}
-
 std::string not_after_text(X509* certificate) {
   Bio out(BIO_new(BIO_s_mem()));
   ASN1_TIME_print(out.get(), X509_get0_notAfter(certificate));

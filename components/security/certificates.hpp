@@ -48,7 +48,6 @@ bool smime_verifies(const std::filesystem::path& smime_file, X509* ca);
 // Problems found checking a certificate, in words; empty when it is fine.
 std::string certificate_problem(X509* certificate, X509* issuer, TimePoint now);
 bool key_matches(X509* certificate, EVP_PKEY* key);
-std::string subject_of(X509* certificate);
 std::string not_after_text(X509* certificate);
 
 }  // namespace icosa::security

@@ -23,6 +23,17 @@ const fs::path kPlainForeignRobot = kProjects / "foreign_plain" / "foreign_robot
 
 std::string domain_id() { return std::to_string(ICOSA_TEST_DOMAIN_ID); }
 
+// `icosa topic echo robot_state --robot ID` prints `count` samples, all of robot ID.
+void expect_echo_shows_only_robot(int robot_id, int count) {
+  const auto echo =
+      run_icosa({"topic", "echo", "robot_state", "--robot", std::to_string(robot_id), "--json",
+                 "--count", std::to_string(count), "--timeout", "10", "--domain", domain_id()});
+  ASSERT_EQ(echo.exit_code, 0) << describe(echo);
+  for (const auto& line : lines_of(echo.out)) {
+    EXPECT_EQ(nlohmann::json::parse(line)["robot_id"], robot_id) << line;
+  }
+}
+
 TEST(Sdk, InstallsTheLayoutTheDocsDescribe) {
   for (const fs::path& part :
        {fs::path("bin/icosa"), fs::path("include/icosa/components/runtime/component.hpp"),
@@ -175,12 +186,7 @@ TEST(Sdk, ForeignFastDdsProgramExchangesSamplesWithComponents) {
 
   icosa::testing::ChildProcess robot({kForeignRobot.string(), domain_id(), "7", "6"});
   // icosa's content filter on robot_id works on the foreign writer.
-  const auto echo = run_icosa({"topic", "echo", "robot_state", "--robot", "7", "--json", "--count",
-                               "3", "--timeout", "10", "--domain", domain_id()});
-  ASSERT_EQ(echo.exit_code, 0) << describe(echo);
-  for (const auto& line : lines_of(echo.out)) {
-    EXPECT_EQ(nlohmann::json::parse(line)["robot_id"], 7) << line;
-  }
+  ASSERT_NO_FATAL_FAILURE(expect_echo_shows_only_robot(7, 3));
   EXPECT_EQ(robot.wait(20s), 0) << "robot stdout:\n"
                                 << robot.stdout_text() << "robot stderr:\n"
                                 << robot.stderr_text();
@@ -199,12 +205,7 @@ TEST(Sdk, ForeignFastDdsProgramExchangesSamplesWithComponents) {
 TEST(Sdk, RobotFilterWorksOnWritersWithoutTypeObjects) {
   icosa::testing::ChildProcess seven({kPlainForeignRobot.string(), domain_id(), "7", "5"});
   icosa::testing::ChildProcess eight({kPlainForeignRobot.string(), domain_id(), "8", "5"});
-  const auto echo = run_icosa({"topic", "echo", "robot_state", "--robot", "8", "--json", "--count",
-                               "10", "--timeout", "10", "--domain", domain_id()});
-  ASSERT_EQ(echo.exit_code, 0) << describe(echo);
-  for (const auto& line : lines_of(echo.out)) {
-    EXPECT_EQ(nlohmann::json::parse(line)["robot_id"], 8) << line;
-  }
+  ASSERT_NO_FATAL_FAILURE(expect_echo_shows_only_robot(8, 10));
   seven.wait(15s);
   eight.wait(15s);
   EXPECT_FALSE(contains(eight.stderr_text(), "No TypeObject")) << eight.stderr_text();
