@@ -59,3 +59,17 @@ add_executable(bench_routing_speed routing_speed.cpp)
 target_link_libraries(bench_routing_speed PRIVATE icosa::routing icosa_bench_support
                                                   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 icosa_strict(bench_routing_speed)
+
+# Recorder throughput against a counting reader, and the player's timing error (issue 14).
+add_executable(bench_recording recording.cpp)
+target_link_libraries(bench_recording PRIVATE icosa::recorder icosa_bench_support CLI11::CLI11
+                                              nlohmann_json::nlohmann_json fmt::fmt)
+icosa_strict(bench_recording)
+
+# Frames per second of the viewer page in headless Chromium: 24 robots against one (issue 14).
+add_executable(bench_viewer_fps viewer_fps.cpp)
+target_link_libraries(bench_viewer_fps PRIVATE icosa::recorder icosa_bench_support
+                                               icosa_headless_chromium CLI11::CLI11 fmt::fmt)
+target_compile_definitions(bench_viewer_fps PRIVATE ICOSA_CLI="$<TARGET_FILE:icosa>")
+add_dependencies(bench_viewer_fps icosa)
+icosa_strict(bench_viewer_fps)

@@ -7,7 +7,7 @@ include(CMakePackageConfigHelpers)
 # Everything a user may link: the exported name drops the icosa_ prefix (icosa::runtime).
 set(ICOSA_EXPORTED_LIBRARIES
   icosa_config icosa_sim_geometry icosa_sim_model icosa_sim_world icosa_sim_rolling icosa_sim
-  icosa_idl icosa_security icosa_runtime icosa_introspection icosa_components
+  icosa_idl icosa_security icosa_runtime icosa_introspection icosa_recorder icosa_viewer icosa_components
   icosa_coordination_domains icosa_coordination_rewards icosa_coordination_ris
   icosa_coordination_learners icosa_coordination_stateless icosa_coordination_rolling
   icosa_coordination_experiments icosa_coordination_builtin icosa_coevolution icosa_locomotion
@@ -34,6 +34,9 @@ install(DIRECTORY ${PROJECT_BINARY_DIR}/idl/generated/icosa DESTINATION ${CMAKE_
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/idl/ DESTINATION ${ICOSA_INSTALL_DATADIR}/idl
         FILES_MATCHING PATTERN "*.idl")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/ DESTINATION ${ICOSA_INSTALL_DATADIR}/config)
+# The viewer page and the one npm package it loads (three.js), served by `icosa view`.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/components/viewer/web/ DESTINATION ${ICOSA_INSTALL_DATADIR}/viewer
+        PATTERN "node_modules/.package-lock.json" EXCLUDE PATTERN ".gitignore" EXCLUDE)
 
 install(EXPORT icosaTargets NAMESPACE icosa:: DESTINATION ${ICOSA_INSTALL_CMAKEDIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/icosaConfig.cmake.in

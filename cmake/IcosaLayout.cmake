@@ -14,6 +14,8 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/config ${CMAKE_BINARY_DIR}/${ICOSA_INSTAL
      SYMBOLIC)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/idl ${CMAKE_BINARY_DIR}/${ICOSA_INSTALL_DATADIR}/idl
      SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/components/viewer/web
+     ${CMAKE_BINARY_DIR}/${ICOSA_INSTALL_DATADIR}/viewer SYMBOLIC)
 
 # Installed programs and libraries find icosa's libraries beside them, wherever the prefix is.
 file(RELATIVE_PATH bindir_to_libdir /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR})

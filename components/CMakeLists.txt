@@ -19,6 +19,7 @@ add_library(icosa_components
   world/robot_ids.cpp
   world/sim_pacer.cpp
   world/world_component.cpp
+  world/world_map_sample.cpp
   world/world_stepper.cpp)
 add_library(icosa::components ALIAS icosa_components)
 target_link_libraries(icosa_components PUBLIC icosa::runtime icosa::sim_geometry icosa::sim_world
@@ -29,3 +30,5 @@ target_link_libraries(icosa_components PUBLIC icosa::runtime icosa::sim_geometry
 icosa_strict(icosa_components)
 
 add_subdirectory(introspection)
+add_subdirectory(recorder)
+add_subdirectory(viewer)

@@ -14,14 +14,28 @@ for package in "${packages[@]}"; do
     missing+=("$package")
   fi
 done
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
 if ((${#missing[@]} > 0)); then
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
   echo "setup: installing ${missing[*]}"
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 else
   echo "setup: all ${#packages[@]} Debian packages present"
+fi
+
+# The viewer page's npm packages (three.js), pinned by its package-lock.json. npm comes with
+# Node (Debian's `npm` package when no Node is installed).
+if ! command -v npm > /dev/null; then
+  echo "setup: installing npm"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends npm
+fi
+web="$root/components/viewer/web"
+if [ ! -f "$web/node_modules/three/build/three.module.js" ] ||
+   [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; then
+  echo "setup: npm ci in components/viewer/web"
+  npm ci --prefix "$web" --no-audit --no-fund --loglevel=error
 fi
 
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null

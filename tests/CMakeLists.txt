@@ -4,6 +4,15 @@ target_include_directories(icosa_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(icosa_test_support PUBLIC icosa::runtime GTest::gtest)
 icosa_strict(icosa_test_support)
 
+# A real headless Chromium driven over the DevTools protocol (the viewer's tests; also the
+# viewer's frame-rate benchmark, so it does not link GoogleTest).
+find_package(Boost 1.74 REQUIRED)
+add_library(icosa_headless_chromium STATIC support/headless_chromium.cpp)
+target_include_directories(icosa_headless_chromium PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(icosa_headless_chromium PUBLIC nlohmann_json::nlohmann_json
+                                              PRIVATE Boost::boost Threads::Threads)
+icosa_strict(icosa_headless_chromium)
+
 add_subdirectory(components)
 add_subdirectory(sim)
 add_subdirectory(coordination)

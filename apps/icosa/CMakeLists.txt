@@ -1,9 +1,11 @@
 add_executable(icosa
+  bag_info_command.cpp
   cli_common.cpp
   learn_command.cpp
   log_command.cpp
   main.cpp
   node_command.cpp
+  play_command.cpp
   policy_command.cpp
   ris_command.cpp
   run_command.cpp
@@ -11,10 +13,12 @@ add_executable(icosa
   sim_command.cpp
   sim_policy.cpp
   policy_trials_command.cpp
+  record_command.cpp
   topic_commands.cpp
-  topic_follower.cpp)
+  topic_follower.cpp
+  view_command.cpp)
 target_link_libraries(icosa PRIVATE icosa::components icosa::introspection icosa::sim_world
-                            icosa::security CLI11::CLI11)
+                            icosa::security icosa::recorder icosa::viewer CLI11::CLI11)
 target_link_libraries(icosa PRIVATE icosa::coordination_ris icosa::coordination_experiments)
 target_link_libraries(icosa PRIVATE icosa::coordination_builtin icosa::locomotion
   icosa::locomotion_mpi)

@@ -4,6 +4,7 @@
 
 #include "components/runtime/component_registry.hpp"
 #include "components/runtime/plugin_loader.hpp"
+#include "components/recorder/bag_error.hpp"
 #include "components/runtime/termination_signal.hpp"
 #include "components/security/security_error.hpp"
 #include "sim/config/config_error.hpp"
@@ -36,6 +37,9 @@ int run_guarded(const std::function<int()>& body) {
     fmt::print(stderr, "icosa: {}\n", error.what());
     return kExitUsageError;
   } catch (const runtime::PluginError& error) {
+    fmt::print(stderr, "icosa: {}\n", error.what());
+    return kExitUsageError;
+  } catch (const recorder::BagError& error) {
     fmt::print(stderr, "icosa: {}\n", error.what());
     return kExitUsageError;
   } catch (const security::SecurityError& error) {

@@ -1,6 +1,7 @@
 // icosa: one command line for running and inspecting icosa systems.
 #include <CLI/CLI.hpp>
 
+#include "apps/icosa/bag_commands.hpp"
 #include "apps/icosa/cli_common.hpp"
 #include "apps/icosa/learn_command.hpp"
 #include "apps/icosa/log_command.hpp"
@@ -11,6 +12,7 @@
 #include "apps/icosa/security_command.hpp"
 #include "apps/icosa/sim_command.hpp"
 #include "apps/icosa/topic_commands.hpp"
+#include "apps/icosa/view_command.hpp"
 #include "components/runtime/termination_signal.hpp"
 
 int main(int argc, char** argv) {
@@ -30,5 +32,9 @@ int main(int argc, char** argv) {
   icosa::cli::add_node_commands(app);
   icosa::cli::add_log_command(app);
   icosa::cli::add_security_commands(app);
+  icosa::cli::add_record_command(app);
+  icosa::cli::add_play_command(app);
+  icosa::cli::add_bag_commands(app);
+  icosa::cli::add_view_command(app);
   return icosa::cli::parse_and_run(app, argc, argv);
 }

@@ -33,4 +33,6 @@
   X(component_status, ComponentStatus, component_status, "node, component_name", latched,        \
     "on each lifecycle change and report()",                                                     \
     "lifecycle and health (ok/warning/error + message) of every hosted component")               \
-  X(log, LogEntry, log, "-", log, "on each log()", "level, node, component, text, stamp")
+  X(log, LogEntry, log, "-", log, "on each log()", "level, node, component, text, stamp")      \
+  X(world_map, WorldMap, world_map, "-", latched, "world: once when it activates",             \
+    "terrain height grid, obstacles, each robot's rods and cables")

@@ -26,6 +26,7 @@ TopicInfo describe(const TopicSpec<Message>& spec, std::string_view key, std::st
   static typename Traits::PubSubType support;
   return TopicInfo{spec.name,
                    support.getName(),
+                   &message_type<Message>(),
                    spec.qos,
                    Traits::has_robot_id,
                    &Traits::register_type_object,

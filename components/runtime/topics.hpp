@@ -47,6 +47,7 @@ ICOSA_TOPIC_TABLE(ICOSA_TOPIC_SPEC)
 struct TopicInfo {
   std::string_view name;
   std::string_view type_name;  // DDS type name, e.g. "icosa::msg::RobotState"
+  const MessageType* type;     // its support classes (tools that read and write raw samples)
   QosPreset qos;
   bool has_robot_id;
   void (*register_type_object)();

@@ -6,6 +6,7 @@
 #include "components/runtime/message_time.hpp"
 #include "components/world/robot_ids.hpp"
 #include "components/world/sim_pacer.hpp"
+#include "components/world/world_map_sample.hpp"
 #include "sim/world/placement.hpp"
 #include "sim/world/world_file.hpp"
 
@@ -94,6 +95,7 @@ void WorldComponent::on_configure(runtime::Parameters& params) {
   clock_out_ = create_publisher(runtime::topics::clock);
   state_out_ = create_publisher(runtime::topics::robot_state);
   muscles_out_ = create_publisher(runtime::topics::muscle_state);
+  map_out_ = create_publisher(runtime::topics::world_map);
   create_subscription(runtime::topics::muscle_command,
                       [this](const msg::MuscleCommand& command) { on_command(command); });
   create_subscription(runtime::topics::robot_state,
@@ -140,6 +142,8 @@ void WorldComponent::on_activate() {
   report(runtime::StatusLevel::ok, "simulates robots " + ids +
                                        (external.empty() ? "" : "; external robots " + external) +
                                        (follow_clock_ ? "; follows the mission's clock" : ""));
+  // Latched: a viewer or recorder that joins later still gets it.
+  map_out_.publish(world_map_sample(world_->spec(), robot_ids_));
   stepper_.start();
   if (stepper_.steps() == 0) {
     publish_clock();

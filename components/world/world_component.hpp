@@ -80,6 +80,7 @@ class WorldComponent final : public runtime::Component {
   runtime::Publisher<msg::Clock> clock_out_;
   runtime::Publisher<msg::RobotState> state_out_;
   runtime::Publisher<msg::MuscleState> muscles_out_;
+  runtime::Publisher<msg::WorldMap> map_out_;
 };
 
 }  // namespace icosa::components

@@ -10,4 +10,8 @@ namespace icosa::config {
 // build tree mirrors that layout, so programs run from it find the source tree's config/.
 std::filesystem::path config_directory();
 
+// `share/icosa` of the prefix this library was installed to (or the build tree's mirror of
+// it): the shipped config, IDL and viewer page lie under it.
+std::filesystem::path shared_data_directory();
+
 }  // namespace icosa::config

@@ -19,6 +19,13 @@ icosa_add_cli_test(test_cli_introspection SOURCES test_cli_introspection.cpp)
 icosa_add_cli_test(test_cli_security SOURCES test_cli_security.cpp)
 # `icosa topic types` and docs/runtime.md's topic table, both from topic_table.hpp.
 icosa_add_cli_test(test_cli_topic_table SOURCES test_cli_topic_table.cpp)
+# `icosa record`, `bag info` and `play` against a demo container; a recorder killed with SIGKILL.
+icosa_add_cli_test(test_cli_bag SOURCES test_cli_bag.cpp)
+# `icosa view` in headless Chromium while the POI mission runs: counters and a screenshot.
+find_package(PNG REQUIRED)
+icosa_add_cli_test(test_cli_view SOURCES test_cli_view.cpp)
+target_link_libraries(test_cli_view PRIVATE icosa_headless_chromium PNG::PNG)
+target_compile_definitions(test_cli_view PRIVATE ICOSA_SCREENSHOT="${CMAKE_BINARY_DIR}/viewer_screenshot.png")
 # `icosa log` against a container whose components log.
 icosa_add_cli_test(test_cli_log SOURCES test_cli_log.cpp)
 # Looks at /dev/shm, so nothing else may run beside it.

@@ -1,0 +1,78 @@
+#include <fmt/core.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "apps/icosa/bag_commands.hpp"
+#include "apps/icosa/cli_common.hpp"
+#include "components/recorder/bag_player.hpp"
+#include "components/runtime/termination_signal.hpp"
+#include "coordination/experiments/progress_line.hpp"
+
+namespace icosa::cli {
+namespace {
+
+struct PlayCommandOptions {
+  std::string bag;
+  recorder::PlayOptions play;
+  DomainOptions domain;
+};
+
+int play(const PlayCommandOptions& options) {
+  auto participant = runtime::Participant::get_or_create(resolve_participant(options.domain));
+  recorder::BagPlayer player(*participant, options.bag, options.play);
+  std::string topics;
+  for (const auto& name : player.played_topics()) topics += (topics.empty() ? "" : ", ") + name;
+  fmt::print(stderr, "play: {} ({:.1f} s) at rate {}: {}{}\n", options.bag, player.duration_s(),
+             options.play.rate, topics.empty() ? "no topic" : topics,
+             options.play.loop ? ", looping (Ctrl-C stops)" : "");
+  for (const auto& skipped : player.skipped_topics()) {
+    fmt::print(stderr, "play: skipping {}: not an icosa topic of that type\n", skipped);
+  }
+  coordination::ProgressPrinter progress(stderr, coordination::is_terminal(stderr));
+  int printed = 0;
+  const auto stats = player.play(
+      [] { return runtime::wait_for_termination(0.0) != 0; },
+      [&](const recorder::PlayProgress& where) {
+        // Every 250 ms on a terminal, every 2 s into a file.
+        if (!progress.terminal() && printed++ % 8 != 0) return;
+        const double percent =
+            where.duration_s > 0 ? 100.0 * where.position_s / where.duration_s : 100.0;
+        progress.print(fmt::format("play: {:.1f} / {:.1f} s ({:.0f} %)  {} samples{}",
+                                   where.position_s, where.duration_s, percent, where.published,
+                                   where.pass > 1 ? fmt::format("  pass {}", where.pass) : ""));
+      });
+  progress.finish();
+  fmt::print(
+      "play: {} samples published; lateness median {:.0f} us, p99 {:.0f} us, max {:.0f} us\n",
+      stats.published, stats.lateness_median_us, stats.lateness_p99_us, stats.lateness_max_us);
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_play_command(CLI::App& app) {
+  auto options = std::make_shared<PlayCommandOptions>();
+  CLI::App* command = app.add_subcommand(
+      "play", "Republish a bag's samples with their recorded timing, as live components would");
+  command->add_option("bag", options->bag, "The bag file (from `icosa record`)")->required();
+  command->add_option("--rate", options->play.rate, "Speed factor (2: twice as fast)")
+      ->check(positive());
+  command->add_flag("--loop", options->play.loop, "Start again at the end until Ctrl-C");
+  command->add_option("--topics", options->play.topics, "Play only these topics");
+  command
+      ->add_option("--start-offset", options->play.start_offset_s,
+                   "Skip this many seconds of the bag's start (latched topics still go out)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_flag("--clock", options->play.clock,
+                    "Also publish the recorded clock (off: a live world's clock is not disturbed)");
+  command
+      ->add_option("--delay", options->play.delay_s,
+                   "Seconds to wait for readers to discover the player before the first sample")
+      ->check(CLI::NonNegativeNumber);
+  add_domain_option(*command, options->domain);
+  command->callback([options] { run_subcommand([&] { return play(*options); }); });
+}
+
+}  // namespace icosa::cli

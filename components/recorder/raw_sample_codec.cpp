@@ -1,0 +1,39 @@
+#include "components/recorder/raw_sample_codec.hpp"
+
+#include <cstring>
+#include <stdexcept>
+
+namespace icosa::recorder {
+
+RawSampleCodec::RawSampleCodec(eprosima::fastdds::dds::TypeSupport support)
+    : support_(std::move(support)),
+      sample_(support_->createData()),
+      payload_(support_->m_typeSize) {}
+
+RawSampleCodec::~RawSampleCodec() { support_->deleteData(sample_); }
+
+std::span<const std::uint8_t> RawSampleCodec::serialize(void* sample) {
+  const std::uint32_t size = support_->getSerializedSizeProvider(sample)();
+  if (payload_.max_size < size) payload_.reserve(size);
+  std::memset(payload_.data, 0, payload_.max_size);
+  payload_.length = 0;
+  payload_.pos = 0;
+  if (!support_->serialize(sample, &payload_)) {
+    throw std::runtime_error("cannot serialize a " + std::string(support_->getName()));
+  }
+  return {payload_.data, payload_.length};
+}
+
+bool RawSampleCodec::deserialize(std::span<const std::uint8_t> cdr, void* sample) {
+  if (cdr.size() > payload_.max_size) payload_.reserve(static_cast<std::uint32_t>(cdr.size()));
+  std::memcpy(payload_.data, cdr.data(), cdr.size());
+  payload_.length = static_cast<std::uint32_t>(cdr.size());
+  payload_.pos = 0;
+  try {
+    return support_->deserialize(&payload_, sample);
+  } catch (const std::exception&) {  // Fast CDR throws on truncated input
+    return false;
+  }
+}
+
+}  // namespace icosa::recorder

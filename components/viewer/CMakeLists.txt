@@ -1,0 +1,15 @@
+# `icosa view`: the scene model (robots, terrain, POIs, paths, score) from live samples or a
+# bag, served over HTTP and the Foxglove WebSocket protocol (Boost.Beast) to the three.js page
+# in web/ (its npm packages installed by scripts/setup.sh).
+find_package(Boost 1.74 REQUIRED)
+add_library(icosa_viewer
+  bag_scene_source.cpp
+  foxglove_scene.cpp
+  foxglove_server.cpp
+  sample_feed.cpp
+  scene_model.cpp
+  viewer_service.cpp)
+add_library(icosa::viewer ALIAS icosa_viewer)
+target_link_libraries(icosa_viewer PUBLIC icosa::recorder icosa::config nlohmann_json::nlohmann_json
+                                   PRIVATE Boost::boost Threads::Threads)
+icosa_strict(icosa_viewer)

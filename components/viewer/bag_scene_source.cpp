@@ -1,0 +1,129 @@
+#include "components/viewer/bag_scene_source.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+
+#include "components/recorder/bag_reader.hpp"
+#include "components/viewer/sample_feed.hpp"
+#include "components/viewer/scene_model.hpp"
+
+namespace icosa::viewer {
+namespace {
+using SteadyClock = std::chrono::steady_clock;
+constexpr auto kPollPeriod = std::chrono::milliseconds(20);
+}  // namespace
+
+BagSceneSource::BagSceneSource(const std::filesystem::path& bag, SceneModel& model,
+                               std::mutex& model_mutex)
+    : file_(bag),
+      reader_(std::make_unique<recorder::BagReader>(bag)),
+      feed_(std::make_unique<SampleFeed>(model)),
+      model_mutex_(model_mutex),
+      model_(model) {
+  const auto summary = reader_->summary();
+  start_ns_ = summary.start_ns;
+  end_ns_ = summary.end_ns;
+  position_ns_ = start_ns_;
+  thread_ = std::thread([this] { run(); });
+}
+
+BagSceneSource::~BagSceneSource() {
+  {
+    std::lock_guard lock(command_mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void BagSceneSource::seek(double position_s) {
+  const auto target = start_ns_ + static_cast<std::int64_t>(std::max(0.0, position_s) * 1e9);
+  {
+    std::lock_guard lock(command_mutex_);
+    seek_to_ = std::min(target, end_ns_);
+  }
+  wake_.notify_all();
+}
+
+void BagSceneSource::pause() {
+  playing_ = false;
+  wake_.notify_all();
+}
+
+void BagSceneSource::play() {
+  {
+    std::lock_guard lock(command_mutex_);
+    if (position_ns_ >= end_ns_) seek_to_ = start_ns_;  // play at the end starts over
+  }
+  playing_ = true;
+  wake_.notify_all();
+}
+
+nlohmann::json BagSceneSource::status() const {
+  return {{"mode", "bag"},
+          {"bag", file_.string()},
+          {"duration_s", static_cast<double>(end_ns_ - start_ns_) * 1e-9},
+          {"position_s", static_cast<double>(position_ns_ - start_ns_) * 1e-9},
+          {"playing", playing_.load()},
+          {"rate", 1.0}};
+}
+
+void BagSceneSource::rebuild_until(std::int64_t until_ns) {
+  std::map<std::int64_t, std::string> names;
+  for (const auto& topic : reader_->topics()) names[topic.id] = topic.name;
+  std::lock_guard lock(model_mutex_);
+  model_.clear_dynamic();
+  auto cursor = reader_->messages_before(until_ns, {});
+  while (auto message = cursor.next()) feed_->feed(names[message->topic_id], message->data);
+  position_ns_ = until_ns;
+}
+
+void BagSceneSource::run() {
+  std::map<std::int64_t, std::string> names;
+  for (const auto& topic : reader_->topics()) names[topic.id] = topic.name;
+  for (;;) {
+    // From position_ns_: anchor the bag's time to the wall clock and feed in order.
+    auto cursor = reader_->messages(position_ns_, {});
+    const std::int64_t anchor_ns = position_ns_;
+    const auto anchor_wall = SteadyClock::now();
+    bool restart = false;
+    std::optional<recorder::BagMessage> message = cursor.next();
+    while (!restart) {
+      std::unique_lock lock(command_mutex_);
+      if (stopping_) return;
+      if (seek_to_) {
+        const std::int64_t target = *seek_to_;
+        seek_to_.reset();
+        lock.unlock();
+        rebuild_until(target);
+        restart = true;
+        break;
+      }
+      if (!playing_ || !message) {
+        if (!message) {
+          playing_ = false;
+          position_ns_ = end_ns_;
+        }
+        wake_.wait_for(lock, kPollPeriod);
+        if (playing_ && !message) restart = true;  // play() from the end: seek_to_ is set
+        if (playing_ && message && !seek_to_) restart = true;  // resumed: re-anchor
+        continue;
+      }
+      const auto due = anchor_wall + std::chrono::nanoseconds(message->timestamp_ns - anchor_ns);
+      if (SteadyClock::now() < due) {
+        wake_.wait_until(lock, std::min(due, SteadyClock::now() + kPollPeriod));
+        continue;
+      }
+      lock.unlock();
+      {
+        std::lock_guard model_lock(model_mutex_);
+        feed_->feed(names[message->topic_id], message->data);
+      }
+      position_ns_ = message->timestamp_ns;
+      message = cursor.next();
+    }
+  }
+}
+
+}  // namespace icosa::viewer

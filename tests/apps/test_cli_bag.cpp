@@ -1,0 +1,123 @@
+// `icosa record`, `icosa bag info` and `icosa play` as a user runs them, against a demo
+// container: counts, a recorder killed with SIGKILL, and errors.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "tests/apps/cli_test_support.hpp"
+
+namespace icosa::cli_testing {
+namespace {
+
+std::int64_t unix_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+nlohmann::json bag_info(const std::filesystem::path& bag) {
+  const auto result = run_icosa({"bag", "info", bag.string(), "--json"});
+  EXPECT_EQ(result.exit_code, 0) << describe(result);
+  return nlohmann::json::parse(result.out);
+}
+
+std::uint64_t count_of(const nlohmann::json& info, const std::string& topic) {
+  for (const auto& entry : info["topics"]) {
+    if (entry["name"] == topic) return entry["count"].get<std::uint64_t>();
+  }
+  return 0;
+}
+
+class CliBag : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    container_ = std::make_unique<BackgroundContainer>(fixture("small_demo.yaml"));
+    ASSERT_TRUE(container_->wait_until_running()) << container_->describe();
+  }
+  TemporaryDirectory dir_;
+  std::unique_ptr<BackgroundContainer> container_;
+};
+
+TEST_F(CliBag, RecordsForADurationAndInfoCountsEveryTopic) {
+  const auto bag = dir_.path() / "demo.db3";
+  const auto result = run_icosa({"record", "--topics", "robot_state", "muscle_command", "clock",
+                                 "-o", bag.string(), "--duration", "3"});
+  ASSERT_EQ(result.exit_code, 0) << describe(result);
+  EXPECT_TRUE(contains(result.err, "record: ")) << result.err;  // progress lines
+  const auto info = bag_info(bag);
+  EXPECT_TRUE(info["closed"].get<bool>());
+  // Three robots at 20 Hz for about 3 s; commands at 2 Hz per robot; a 20 Hz clock.
+  EXPECT_GT(count_of(info, "robot_state"), 120u);
+  EXPECT_LT(count_of(info, "robot_state"), 200u);
+  EXPECT_GT(count_of(info, "muscle_command"), 10u);
+  EXPECT_GT(count_of(info, "clock"), 40u);
+  EXPECT_EQ(
+      info["messages"].get<std::uint64_t>(),
+      count_of(info, "robot_state") + count_of(info, "muscle_command") + count_of(info, "clock"));
+  EXPECT_NEAR(info["duration_s"].get<double>(), 3.0, 0.6);
+  // The summary line agrees with the bag.
+  EXPECT_TRUE(contains(result.out,
+                       std::to_string(info["messages"].get<std::uint64_t>()) + " samples written"))
+      << result.out;
+  // The text form, as ros2 bag info prints it.
+  const auto text = run_icosa({"bag", "info", bag.string()});
+  ASSERT_EQ(text.exit_code, 0) << describe(text);
+  EXPECT_TRUE(contains(text.out, "Topic: robot_state | Type: icosa::msg::RobotState | Count: " +
+                                     std::to_string(count_of(info, "robot_state"))))
+      << text.out;
+  EXPECT_TRUE(contains(text.out, "Duration:")) << text.out;
+}
+
+TEST_F(CliBag, ARecorderKilledWithSigkillLeavesAReadableBagShortOfAtMostOneSecond) {
+  const auto bag = dir_.path() / "killed.db3";
+  icosa::testing::ChildProcess recorder({icosa_path(), "record", "--all", "-o", bag.string()});
+  std::this_thread::sleep_for(3s);
+  const std::int64_t killed_at = unix_ns();
+  recorder.send_signal(SIGKILL);
+  EXPECT_EQ(recorder.wait(), 128 + SIGKILL);
+  const auto info = bag_info(bag);
+  EXPECT_FALSE(info["closed"].get<bool>());
+  EXPECT_GT(count_of(info, "robot_state"), 60u);
+  // The last stored sample arrived within a second of the kill.
+  EXPECT_LT(killed_at - info["end_ns"].get<std::int64_t>(), 1'000'000'000) << info.dump();
+}
+
+TEST_F(CliBag, PlayRepublishesWhatAnotherProcessReceives) {
+  const auto bag = dir_.path() / "goal.db3";
+  ASSERT_EQ(
+      run_icosa({"record", "--topics", "muscle_command", "-o", bag.string(), "--duration", "2"})
+          .exit_code,
+      0);
+  container_->stop(SIGINT);  // from here on only the player publishes muscle_command
+  icosa::testing::ChildProcess echo(
+      {icosa_path(), "topic", "echo", "muscle_command", "--count", "3", "--timeout", "20"});
+  std::this_thread::sleep_for(1s);
+  const auto played = run_icosa({"play", bag.string(), "--delay", "1"});
+  ASSERT_EQ(played.exit_code, 0) << describe(played);
+  EXPECT_TRUE(contains(played.out, "samples published")) << played.out;
+  EXPECT_EQ(echo.wait(20s), 0) << echo.stderr_text();
+  EXPECT_TRUE(contains(echo.stdout_text(), "target_rest_lengths_m")) << echo.stdout_text();
+}
+
+TEST(CliBagErrors, MistakesAreOneLineUsageErrors) {
+  TemporaryDirectory dir;
+  const auto missing = run_icosa({"bag", "info", (dir.path() / "none.db3").string()});
+  EXPECT_EQ(missing.exit_code, 2) << describe(missing);
+  EXPECT_TRUE(contains(missing.err, "none.db3: no such bag file")) << missing.err;
+  const auto neither = run_icosa({"record", "-o", (dir.path() / "x.db3").string()});
+  EXPECT_EQ(neither.exit_code, 2) << describe(neither);
+  EXPECT_TRUE(contains(neither.err, "--topics NAME... or --all")) << neither.err;
+  const auto unknown =
+      run_icosa({"record", "--topics", "robot_stat", "-o", (dir.path() / "x.db3").string()});
+  EXPECT_EQ(unknown.exit_code, 2) << describe(unknown);
+  EXPECT_TRUE(contains(unknown.err, "no topic 'robot_stat'")) << unknown.err;
+  const auto play = run_icosa({"play", (dir.path() / "none.db3").string()});
+  EXPECT_EQ(play.exit_code, 2) << describe(play);
+  EXPECT_EQ(lines_of(play.err).size(), 1u) << play.err;
+}
+
+}  // namespace
+}  // namespace icosa::cli_testing

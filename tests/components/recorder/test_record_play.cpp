@@ -1,0 +1,178 @@
+// Record, then play while recording again: the second bag holds the same samples byte for
+// byte, with the same relative timing within kTimingToleranceMs. Real Fast DDS, one process.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <filesystem>
+#include <map>
+#include <thread>
+
+#include "components/recorder/bag_player.hpp"
+#include "components/recorder/bag_reader.hpp"
+#include "components/recorder/topic_recorder.hpp"
+#include "components/runtime/dds_qos.hpp"
+#include "tests/support/test_support.hpp"
+
+namespace icosa::recorder {
+namespace {
+namespace dds = eprosima::fastdds::dds;
+
+// Sleep jitter on a loaded 2-core machine: every replayed sample lies within this of its
+// recorded time, measured from the bag's first sample.
+constexpr double kTimingToleranceMs = 25.0;
+
+std::vector<const runtime::TopicInfo*> recorded_topics() {
+  return {runtime::find_topic("robot_state"), runtime::find_topic("muscle_command"),
+          runtime::find_topic("poi_set")};
+}
+
+template <class Message>
+dds::DataWriter* source_writer(runtime::Participant& participant,
+                               const runtime::TopicSpec<Message>& spec) {
+  return participant.publisher()->create_datawriter(participant.topic(spec),
+                                                    runtime::writer_qos(spec.qos));
+}
+
+int matched(dds::DataWriter* writer) {
+  dds::PublicationMatchedStatus status;
+  writer->get_publication_matched_status(status);
+  return status.current_count;
+}
+
+struct Recorded {
+  std::map<std::string, std::vector<std::vector<std::uint8_t>>> data;
+  std::map<std::string, std::vector<double>> relative_ms;  // from the bag's first sample
+};
+
+Recorded read_bag(const std::filesystem::path& file) {
+  BagReader reader(file);
+  std::map<std::int64_t, std::string> names;
+  for (const auto& topic : reader.topics()) names[topic.id] = topic.name;
+  Recorded out;
+  auto cursor = reader.messages();
+  std::int64_t first = -1;
+  while (auto message = cursor.next()) {
+    if (first < 0) first = message->timestamp_ns;
+    out.data[names[message->topic_id]].push_back(message->data);
+    out.relative_ms[names[message->topic_id]].push_back((message->timestamp_ns - first) * 1e-6);
+  }
+  return out;
+}
+
+std::uint64_t total(const TopicRecorder& recorder) {
+  std::uint64_t sum = 0;
+  for (const auto& count : recorder.counts()) sum += count.samples;
+  return sum;
+}
+
+TEST(RecordPlay, ReplayReproducesEverySampleByteForByteWithItsTiming) {
+  auto participant = testing::test_participant();
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("icosa_record_play_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const auto first_bag = dir / "first.db3", second_bag = dir / "second.db3";
+
+  auto* states = source_writer(*participant, runtime::topics::robot_state);
+  auto* commands = source_writer(*participant, runtime::topics::muscle_command);
+  auto* pois = source_writer(*participant, runtime::topics::poi_set);
+  std::uint64_t published = 0;
+  {
+    TopicRecorder recorder(*participant, recorded_topics(), first_bag);
+    ASSERT_TRUE(testing::wait_until(
+        [&] { return matched(states) > 0 && matched(commands) > 0 && matched(pois) > 0; }));
+    msg::PoiSet poi_set;
+    poi_set.observation_radius_m(4.0);
+    for (std::uint32_t i = 0; i < 5; ++i) {
+      msg::Poi poi;
+      poi.poi_id(i);
+      poi.position_m().x(i * 1.5);
+      poi.value(1.0 + i);
+      poi_set.pois().push_back(poi);
+    }
+    pois->write(&poi_set);
+    ++published;
+    // 1.5 s at 100 Hz: three robots' states, and a command every 50 ms.
+    const auto start = std::chrono::steady_clock::now();
+    for (int step = 0; step < 150; ++step) {
+      std::this_thread::sleep_until(start + std::chrono::milliseconds(10 * step));
+      for (std::uint32_t robot = 0; robot < 3; ++robot) {
+        msg::RobotState state;
+        state.robot_id(robot);
+        state.stamp().sec(step / 100);
+        state.stamp().nanosec(static_cast<std::uint32_t>((step % 100) * 10000000));
+        state.body_pose().position_m().x(std::sin(step * 0.1) + robot);
+        state.rod_end_in_contact()[step % 12] = true;
+        state.base_face(static_cast<std::int16_t>(step % 20));
+        states->write(&state);
+        ++published;
+      }
+      if (step % 5 == 0) {
+        msg::MuscleCommand command;
+        command.robot_id(step % 3);
+        command.target_rest_lengths_m()[step % 24] = 0.5 + step * 0.001;
+        commands->write(&command);
+        ++published;
+      }
+    }
+    ASSERT_TRUE(testing::wait_until([&] { return total(recorder) == published; }))
+        << total(recorder) << " of " << published;
+  }
+  // The sources go before the second recording: the latched POIs would reach it otherwise.
+  participant->publisher()->delete_datawriter(states);
+  participant->publisher()->delete_datawriter(commands);
+  participant->publisher()->delete_datawriter(pois);
+
+  PlayStats stats;
+  {
+    TopicRecorder recorder(*participant, recorded_topics(), second_bag);
+    PlayOptions options;
+    options.delay_s = 1.0;
+    BagPlayer player(*participant, first_bag, options);
+    stats = player.play([] { return false; }, nullptr);
+    EXPECT_EQ(stats.published, published);
+    ASSERT_TRUE(testing::wait_until([&] { return total(recorder) == published; }))
+        << total(recorder) << " of " << published;
+  }
+  const Recorded first = read_bag(first_bag), second = read_bag(second_bag);
+  ASSERT_EQ(first.data.size(), 3u);
+  double worst_ms = 0.0;
+  for (const auto& [topic, samples] : first.data) {
+    ASSERT_EQ(second.data.at(topic).size(), samples.size()) << topic;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      ASSERT_EQ(second.data.at(topic)[i], samples[i]) << topic << " sample " << i;
+      worst_ms = std::max(
+          worst_ms, std::abs(second.relative_ms.at(topic)[i] - first.relative_ms.at(topic)[i]));
+    }
+  }
+  EXPECT_LT(worst_ms, kTimingToleranceMs);
+  std::cout << "replayed " << published << " samples; worst timing difference " << worst_ms
+            << " ms; player lateness median " << stats.lateness_median_us << " us\n";
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RecordPlay, PlayerRefusesTopicsTheBagLacks) {
+  auto participant = testing::test_participant();
+  const auto bag = std::filesystem::temp_directory_path() /
+                   ("icosa_play_refuse_" + std::to_string(::getpid()) + ".db3");
+  std::filesystem::remove(bag);
+  { TopicRecorder recorder(*participant, {runtime::find_topic("goal")}, bag); }
+  PlayOptions options;
+  options.topics = {"robot_state"};
+  try {
+    BagPlayer player(*participant, bag, options);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("has no topic 'robot_state' (it has goal)"),
+              std::string::npos)
+        << error.what();
+  }
+  options.topics = {};
+  options.clock = true;
+  EXPECT_THROW(BagPlayer(*participant, bag, options), std::runtime_error);
+  std::filesystem::remove(bag);
+}
+
+}  // namespace
+}  // namespace icosa::recorder

@@ -1,0 +1,231 @@
+// `icosa view`'s server with a real WebSocket client (Boost.Beast): the Foxglove handshake,
+// advertise, subscribe and a foxglove.SceneUpdate of a robot published on DDS; the page over
+// HTTP; a bag's playback and seek.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <boost/asio/connect.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <filesystem>
+#include <thread>
+
+#include "components/recorder/bag_writer.hpp"
+#include "components/recorder/raw_sample_codec.hpp"
+#include "components/runtime/dds_qos.hpp"
+#include "components/viewer/viewer_service.hpp"
+#include "tests/support/test_support.hpp"
+
+namespace icosa::viewer {
+namespace {
+
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+using tcp = asio::ip::tcp;
+namespace dds = eprosima::fastdds::dds;
+
+std::filesystem::path web_root() {
+  return std::filesystem::path(ICOSA_SOURCE_DIR) / "components/viewer/web";
+}
+
+ViewerOptions options_for(std::optional<std::filesystem::path> bag = std::nullopt) {
+  ViewerOptions options;
+  options.server.port = 0;
+  options.server.web_root = web_root();
+  options.bag = std::move(bag);
+  return options;
+}
+
+msg::RobotState robot(std::uint32_t id, double x) {
+  msg::RobotState state;
+  state.robot_id(id);
+  for (int n = 0; n < 12; ++n) {
+    state.rod_end_positions_m()[n].x(x + n * 0.1);
+    state.rod_end_positions_m()[n].z(0.5);
+  }
+  state.body_pose().position_m().x(x);
+  return state;
+}
+
+// A Foxglove client: handshake, then JSON ops and binary messages.
+class FoxgloveClient {
+ public:
+  explicit FoxgloveClient(unsigned short port) : ws_(io_) {
+    tcp::resolver resolver(io_);
+    asio::connect(ws_.next_layer(), resolver.resolve("127.0.0.1", std::to_string(port)));
+    ws_.set_option(websocket::stream_base::decorator([](websocket::request_type& request) {
+      request.set(http::field::sec_websocket_protocol, "foxglove.websocket.v1");
+    }));
+    ws_.handshake(response_, "127.0.0.1", "/");
+  }
+  std::string subprotocol() const {
+    return std::string(response_[http::field::sec_websocket_protocol]);
+  }
+  // The next frame: text as is, binary as its bytes.
+  std::pair<bool, std::string> read() {
+    beast::flat_buffer buffer;
+    ws_.read(buffer);
+    return {ws_.got_text(), beast::buffers_to_string(buffer.data())};
+  }
+  nlohmann::json read_op() {
+    const auto [text, body] = read();
+    EXPECT_TRUE(text);
+    return nlohmann::json::parse(body);
+  }
+  void send(const nlohmann::json& op) {
+    ws_.text(true);
+    ws_.write(asio::buffer(op.dump()));
+  }
+  // Reads binary messages until `accept` takes one's payload (up to `limit` frames).
+  bool read_message_until(std::uint32_t subscription,
+                          const std::function<bool(const nlohmann::json&)>& accept,
+                          int limit = 400) {
+    for (int i = 0; i < limit; ++i) {
+      const auto [text, body] = read();
+      if (text) continue;
+      EXPECT_GE(body.size(), 13u);
+      EXPECT_EQ(static_cast<std::uint8_t>(body[0]), 0x01);
+      std::uint32_t id = 0;
+      for (int b = 0; b < 4; ++b)
+        id |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(body[1 + b])) << (8 * b);
+      if (id != subscription) continue;
+      if (accept(nlohmann::json::parse(body.substr(13)))) return true;
+    }
+    return false;
+  }
+
+ private:
+  asio::io_context io_;
+  websocket::stream<tcp::socket> ws_;
+  websocket::response_type response_;
+};
+
+std::uint32_t channel_of(const nlohmann::json& advertise, const std::string& topic) {
+  for (const auto& channel : advertise["channels"]) {
+    if (channel["topic"] == topic) return channel["id"].get<std::uint32_t>();
+  }
+  ADD_FAILURE() << "no channel " << topic << " in " << advertise.dump();
+  return 0;
+}
+
+TEST(ViewerService, SpeaksFoxgloveAndSendsTheSceneOfLiveRobots) {
+  auto participant = testing::test_participant();
+  auto* writer = participant->publisher()->create_datawriter(
+      participant->topic(runtime::topics::robot_state),
+      runtime::writer_qos(runtime::QosPreset::sensor_data));
+  ViewerService service(options_for(), participant);
+  FoxgloveClient client(service.port());
+  EXPECT_EQ(client.subprotocol(), "foxglove.websocket.v1");
+  const auto info = client.read_op();
+  EXPECT_EQ(info["op"], "serverInfo");
+  EXPECT_EQ(info["supportedEncodings"], nlohmann::json::array({"json"}));
+  const auto advertise = client.read_op();
+  ASSERT_EQ(advertise["op"], "advertise");
+  const std::uint32_t scene = channel_of(advertise, "/scene");
+  for (const auto& channel : advertise["channels"]) {
+    if (channel["id"] == scene) {
+      EXPECT_EQ(channel["schemaName"], "foxglove.SceneUpdate");
+      EXPECT_EQ(channel["encoding"], "json");
+    }
+  }
+  client.send({{"op", "subscribe"}, {"subscriptions", {{{"id", 42}, {"channelId", scene}}}}});
+  std::atomic<bool> publishing{true};
+  std::thread publisher([&] {
+    for (int i = 0; publishing; ++i) {
+      auto state = robot(3, i * 0.01);
+      writer->write(&state);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  nlohmann::json robot_entity;
+  const bool got = client.read_message_until(42, [&](const nlohmann::json& update) {
+    for (const auto& entity : update["entities"]) {
+      if (entity["id"] == "robot/3") robot_entity = entity;
+    }
+    return !robot_entity.is_null();
+  });
+  publishing = false;
+  publisher.join();
+  ASSERT_TRUE(got);
+  EXPECT_EQ(robot_entity["cylinders"].size(), 6u);
+  EXPECT_EQ(robot_entity["frame_id"], "world");
+  participant->publisher()->delete_datawriter(writer);
+}
+
+TEST(ViewerService, ServesThePageAndThreeJsButNothingOutsideIt) {
+  ViewerService service(options_for(), testing::test_participant());
+  asio::io_context io;
+  const auto get = [&](const std::string& target) {
+    tcp::socket socket(io);
+    tcp::resolver resolver(io);
+    asio::connect(socket, resolver.resolve("127.0.0.1", std::to_string(service.port())));
+    http::request<http::empty_body> request{http::verb::get, target, 11};
+    request.set(http::field::host, "127.0.0.1");
+    http::write(socket, request);
+    beast::flat_buffer buffer;
+    http::response<http::string_body> response;
+    http::read(socket, buffer, response);
+    return response;
+  };
+  const auto page = get("/");
+  EXPECT_EQ(page.result(), http::status::ok);
+  EXPECT_NE(page.body().find("three"), std::string::npos);  // its import map
+  EXPECT_EQ(page[http::field::content_type], "text/html; charset=utf-8");
+  const auto three = get("/vendor/three/build/three.module.js");
+  EXPECT_EQ(three.result(), http::status::ok);
+  EXPECT_GT(three.body().size(), 100000u);
+  EXPECT_EQ(get("/../CMakeLists.txt").result(), http::status::not_found);
+  EXPECT_EQ(get("/no_such_file.js").result(), http::status::not_found);
+}
+
+TEST(ViewerService, PlaysABagAndSeeksInIt) {
+  const auto bag = std::filesystem::temp_directory_path() /
+                   ("icosa_view_bag_" + std::to_string(::getpid()) + ".db3");
+  {
+    recorder::BagWriter writer(bag, true);
+    const auto* info = runtime::find_topic("robot_state");
+    const auto id = writer.add_topic({0, "robot_state", std::string(info->type_name), "cdr", ""});
+    recorder::RawSampleCodec codec(
+        dds::TypeSupport(static_cast<dds::TopicDataType*>(info->type->make_support())));
+    // 20 s of one robot moving along x (1 m/s) at 10 Hz.
+    for (int i = 0; i <= 200; ++i) {
+      auto state = robot(5, i * 0.1);
+      writer.write(id, 1'000'000'000'000 + i * 100'000'000LL, codec.serialize(&state));
+    }
+  }
+  ViewerService service(options_for(bag), nullptr);
+  FoxgloveClient client(service.port());
+  client.read_op();
+  const auto advertise = client.read_op();
+  const std::uint32_t playback = channel_of(advertise, "/icosa/playback");
+  const std::uint32_t metrics = channel_of(advertise, "/icosa/metrics");
+  client.send({{"op", "subscribe"},
+               {"subscriptions",
+                {{{"id", 1}, {"channelId", playback}}, {{"id", 2}, {"channelId", metrics}}}}});
+  ASSERT_TRUE(client.read_message_until(1, [](const nlohmann::json& status) {
+    return status["mode"] == "bag" && std::abs(status["duration_s"].get<double>() - 20.0) < 1e-6;
+  }));
+  client.send({{"op", "icosa.seek"}, {"position_s", 15.0}});
+  // After the seek the robot stands near x = 15 (at 1 m/s, a little later while it plays on).
+  double x = -1;
+  ASSERT_TRUE(client.read_message_until(2,
+                                        [&](const nlohmann::json& m) {
+                                          if (m["robots"].empty()) return false;
+                                          x = m["robots"][0]["x_m"].get<double>();
+                                          return x >= 14.9;
+                                        }))
+      << "robot at x = " << x;
+  EXPECT_LT(x, 17.0);
+  client.send({{"op", "icosa.pause"}});
+  ASSERT_TRUE(client.read_message_until(
+      1, [](const nlohmann::json& status) { return status["playing"] == false; }));
+  std::filesystem::remove(bag);
+}
+
+}  // namespace
+}  // namespace icosa::viewer
