@@ -36,7 +36,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/idl/ DESTINATION ${ICOSA_INSTALL_DATADIR
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/ DESTINATION ${ICOSA_INSTALL_DATADIR}/config)
 # The viewer page and the one npm package it loads (three.js), served by `icosa view`.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/components/viewer/web/ DESTINATION ${ICOSA_INSTALL_DATADIR}/viewer
-        PATTERN "node_modules/.package-lock.json" EXCLUDE PATTERN ".gitignore" EXCLUDE)
+        PATTERN "node_modules/.package-lock.json" EXCLUDE PATTERN "node_modules/three/src" EXCLUDE
+        PATTERN ".gitignore" EXCLUDE)
 
 install(EXPORT icosaTargets NAMESPACE icosa:: DESTINATION ${ICOSA_INSTALL_CMAKEDIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/icosaConfig.cmake.in

@@ -1,10 +1,13 @@
 #include "apps/icosa/cli_common.hpp"
 
+#include <algorithm>
+#include <chrono>
+
 #include <fmt/core.h>
 
+#include "components/recorder/bag_error.hpp"
 #include "components/runtime/component_registry.hpp"
 #include "components/runtime/plugin_loader.hpp"
-#include "components/recorder/bag_error.hpp"
 #include "components/runtime/termination_signal.hpp"
 #include "components/security/security_error.hpp"
 #include "sim/config/config_error.hpp"
@@ -97,5 +100,21 @@ int parse_and_run(CLI::App& app, int argc, char** argv) {
 }
 
 bool interrupted_within(double seconds) { return runtime::wait_for_termination(seconds) != 0; }
+
+void run_until_stopped(double duration_s, double period_s,
+                       const std::function<void(double elapsed_s)>& tick) {
+  const auto start = std::chrono::steady_clock::now();
+  for (;;) {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    double wait_s = period_s;
+    if (duration_s > 0) {
+      if (elapsed >= duration_s) return;
+      wait_s = std::min(wait_s, duration_s - elapsed);
+    }
+    if (interrupted_within(wait_s)) return;
+    tick(elapsed + wait_s);
+  }
+}
 
 }  // namespace icosa::cli

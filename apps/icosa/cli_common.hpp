@@ -43,4 +43,9 @@ void run_subcommand(const std::function<int()>& body);
 // Waits up to `seconds` for SIGINT/SIGTERM; true when one arrived.
 bool interrupted_within(double seconds);
 
+// Calls `tick(elapsed_s)` every `period_s` until SIGINT/SIGTERM or, when `duration_s` > 0, until
+// that many seconds have passed (the last wait is cut short to end on time).
+void run_until_stopped(double duration_s, double period_s,
+                       const std::function<void(double elapsed_s)>& tick);
+
 }  // namespace icosa::cli

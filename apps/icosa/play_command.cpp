@@ -58,7 +58,8 @@ void add_play_command(CLI::App& app) {
       "play", "Republish a bag's samples with their recorded timing, as live components would");
   command->add_option("bag", options->bag, "The bag file (from `icosa record`)")->required();
   command->add_option("--rate", options->play.rate, "Speed factor (2: twice as fast)")
-      ->check(positive());
+      ->check(positive())
+      ->capture_default_str();
   command->add_flag("--loop", options->play.loop, "Start again at the end until Ctrl-C");
   command->add_option("--topics", options->play.topics, "Play only these topics");
   command
@@ -70,7 +71,8 @@ void add_play_command(CLI::App& app) {
   command
       ->add_option("--delay", options->play.delay_s,
                    "Seconds to wait for readers to discover the player before the first sample")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   add_domain_option(*command, options->domain);
   command->callback([options] { run_subcommand([&] { return play(*options); }); });
 }

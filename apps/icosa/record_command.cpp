@@ -1,6 +1,5 @@
 #include <fmt/core.h>
 
-#include <chrono>
 #include <ctime>
 #include <memory>
 #include <string>
@@ -68,20 +67,11 @@ int record(const RecordOptions& options) {
   recorder::TopicRecorder recorder(*participant, topics, bag, options.overwrite);
   coordination::ProgressPrinter progress(stderr, coordination::is_terminal(stderr));
   const double period_s = progress.terminal() ? 0.5 : 2.0;
-  const auto start = std::chrono::steady_clock::now();
   fmt::print(stderr, "record: {} topic(s) into {}{}; Ctrl-C stops\n", topics.size(), bag,
              options.duration_s > 0 ? fmt::format(" for {} s", options.duration_s) : "");
-  for (;;) {
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    double wait_s = period_s;
-    if (options.duration_s > 0) {
-      if (elapsed >= options.duration_s) break;
-      wait_s = std::min(wait_s, options.duration_s - elapsed);
-    }
-    if (interrupted_within(wait_s)) break;
-    progress.print(fmt::format("record: {:.1f} s  {}", elapsed + wait_s, counts_text(recorder)));
-  }
+  run_until_stopped(options.duration_s, period_s, [&](double elapsed_s) {
+    progress.print(fmt::format("record: {:.1f} s  {}", elapsed_s, counts_text(recorder)));
+  });
   recorder.stop();
   progress.finish();
   fmt::print("record: {} samples written to {} ({})\n", recorder.samples_written(), bag,

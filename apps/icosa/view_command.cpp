@@ -2,7 +2,6 @@
 
 #include <fmt/core.h>
 
-#include <chrono>
 #include <memory>
 #include <string>
 
@@ -45,23 +44,12 @@ int view(ViewCommandOptions options) {
              service.port(), options.viewer.bag ? "bag " + options.bag : "live from the domain",
              host, service.port());
   std::fflush(stdout);
-  const auto start = std::chrono::steady_clock::now();
   std::size_t clients = 0;
-  for (;;) {
-    double wait_s = 1.0;
-    if (options.duration_s > 0) {
-      const double left =
-          options.duration_s -
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (left <= 0) break;
-      wait_s = std::min(wait_s, left);
-    }
-    if (interrupted_within(wait_s)) break;
-    if (service.clients() != clients) {
-      clients = service.clients();
-      fmt::print(stderr, "view: {} client(s) connected\n", clients);
-    }
-  }
+  run_until_stopped(options.duration_s, 1.0, [&](double) {
+    if (service.clients() == clients) return;
+    clients = service.clients();
+    fmt::print(stderr, "view: {} client(s) connected\n", clients);
+  });
   return kExitOk;
 }
 
@@ -74,14 +62,17 @@ void add_view_command(CLI::App& app) {
       "Serve the 3D viewer (robots, cables by tension, terrain, POIs, paths, score, plots) to a "
       "browser, live from the domain or from a bag; speaks the Foxglove WebSocket protocol");
   command->add_option("--port", options->viewer.server.port,
-                      "TCP port for HTTP and WebSocket (0: any free one, printed)");
+                      "TCP port for HTTP and WebSocket (0: any free one, printed)")
+      ->capture_default_str();
   command->add_option("--host", options->viewer.server.host,
-                      "Address to listen on (0.0.0.0: every interface)");
+                      "Address to listen on (0.0.0.0: every interface)")
+      ->capture_default_str();
   command->add_option("--bag", options->bag, "Show a bag (from `icosa record`) with a time slider");
   command->add_option("--web-root", options->web_root,
                       "The viewer page's folder (default: share/icosa/viewer)");
   command->add_option("--scene-rate", options->viewer.scene_rate_hz, "Scene updates per second")
-      ->check(positive());
+      ->check(positive())
+      ->capture_default_str();
   command->add_option("--duration", options->duration_s, "Stop after this many seconds")
       ->check(positive());
   add_domain_option(*command, options->domain);

@@ -37,7 +37,6 @@ void SceneModel::on_world_map(const msg::WorldMap& map) {
   maps_.erase(std::remove_if(maps_.begin(), maps_.end(), same_world), maps_.end());
   maps_.push_back(map);
   touch("terrain");
-  for (std::size_t i = 0; i < map.obstacles().size(); ++i) touch("obstacles");
   for (const auto& robot : map.robots()) touch("robot/" + std::to_string(robot.robot_id()));
 }
 
@@ -266,7 +265,7 @@ std::optional<nlohmann::json> SceneModel::take_scene_update() {
   }
   nlohmann::json entities = nlohmann::json::array();
   for (const std::string& id : dirty_) {
-    if (id == "terrain" || id == "obstacles") continue;
+    if (id == "terrain") continue;
     const auto slash = id.find('/');
     const std::string kind = id.substr(0, slash);
     if (kind == "pois") continue;
@@ -281,7 +280,7 @@ std::optional<nlohmann::json> SceneModel::take_scene_update() {
       entities.push_back(path_entity(robot_id));
     }
   }
-  if (dirty_.count("terrain") || dirty_.count("obstacles")) {
+  if (dirty_.count("terrain")) {  // the terrain and obstacles entities, from the maps
     for (auto& entity : map_entities()) entities.push_back(std::move(entity));
   }
   if (dirty_.count("pois") && pois_) {

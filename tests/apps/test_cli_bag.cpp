@@ -86,20 +86,24 @@ TEST_F(CliBag, ARecorderKilledWithSigkillLeavesAReadableBagShortOfAtMostOneSecon
 }
 
 TEST_F(CliBag, PlayRepublishesWhatAnotherProcessReceives) {
-  const auto bag = dir_.path() / "goal.db3";
+  const auto bag = dir_.path() / "commands.db3";
   ASSERT_EQ(
       run_icosa({"record", "--topics", "muscle_command", "-o", bag.string(), "--duration", "2"})
           .exit_code,
       0);
+  ASSERT_GE(count_of(bag_info(bag), "muscle_command"), 3u);
   container_->stop(SIGINT);  // from here on only the player publishes muscle_command
-  icosa::testing::ChildProcess echo(
-      {icosa_path(), "topic", "echo", "muscle_command", "--count", "3", "--timeout", "20"});
-  std::this_thread::sleep_for(1s);
-  const auto played = run_icosa({"play", bag.string(), "--delay", "1"});
-  ASSERT_EQ(played.exit_code, 0) << describe(played);
-  EXPECT_TRUE(contains(played.out, "samples published")) << played.out;
-  EXPECT_EQ(echo.wait(20s), 0) << echo.stderr_text();
-  EXPECT_TRUE(contains(echo.stdout_text(), "target_rest_lengths_m")) << echo.stdout_text();
+  // Looping, so that however long the echo takes to discover the player, samples still come.
+  icosa::testing::ChildProcess player(
+      {icosa_path(), "play", bag.string(), "--loop", "--delay", "0.2"});
+  const auto echo =
+      run_icosa({"topic", "echo", "muscle_command", "--count", "3", "--timeout", "30"}, {}, 40s);
+  EXPECT_EQ(echo.exit_code, 0) << describe(echo);
+  EXPECT_TRUE(contains(echo.out, "target_rest_lengths_m")) << echo.out;
+  player.send_signal(SIGINT);
+  EXPECT_EQ(player.wait(), 0) << player.stderr_text();
+  EXPECT_TRUE(contains(player.stdout_text(), "samples published")) << player.stdout_text();
+  EXPECT_TRUE(contains(player.stderr_text(), "looping")) << player.stderr_text();
 }
 
 TEST(CliBagErrors, MistakesAreOneLineUsageErrors) {

@@ -26,14 +26,16 @@ TEST(CliTopicTable, TypesListsEveryTopicWithItsKeyAndPreset) {
   const auto listed = run_icosa({"topic", "types"});
   ASSERT_EQ(listed.exit_code, 0) << describe(listed);
   const auto lines = lines_of(listed.out);
-  EXPECT_EQ(lines.size(), 11u) << listed.out;
-  bool robot_state = false, log = false;
+  EXPECT_EQ(lines.size(), 12u) << listed.out;
+  bool robot_state = false, log = false, world_map = false;
   for (const auto& line : lines) {
     robot_state =
         robot_state || (line.rfind("robot_state ", 0) == 0 && contains(line, "RobotState") &&
                         contains(line, "robot_id") && contains(line, "sensor_data"));
     log = log || (line.rfind("log ", 0) == 0 && contains(line, "LogEntry"));
+    world_map = world_map || (line.rfind("world_map ", 0) == 0 && contains(line, "latched"));
   }
+  EXPECT_TRUE(world_map) << listed.out;
   EXPECT_TRUE(robot_state) << listed.out;
   EXPECT_TRUE(log) << listed.out;
 }

@@ -40,7 +40,9 @@ TEST(Sdk, InstallsTheLayoutTheDocsDescribe) {
         fs::path("include/icosa/components/runtime/plugin.hpp"),
         fs::path("include/icosa/msg/robot_state.h"), fs::path("share/icosa/idl/robot_state.idl"),
         fs::path("share/icosa/config/robots/superball.yaml"),
-        fs::path("share/icosa/config/missions/poi_mission.yaml")}) {
+        fs::path("share/icosa/config/missions/poi_mission.yaml"),
+        fs::path("share/icosa/viewer/index.html"),
+        fs::path("share/icosa/viewer/node_modules/three/build/three.module.js")}) {
     EXPECT_TRUE(fs::exists(kPrefix / part)) << part;
   }
   EXPECT_TRUE(fs::exists(fs::path(ICOSA_SDK_LIBDIR) / "cmake/icosa/icosaConfig.cmake"));
@@ -73,6 +75,11 @@ TEST(Sdk, InstalledProgramsFindPresetsThroughTheirPrefix) {
                                    "--model", "superball", "--time", "0.05", "--out", out.string()},
                                   60s);
   EXPECT_EQ(ok.exit_code, 0) << describe(ok);
+  // The viewer's page and three.js too (share/icosa/viewer).
+  auto view = icosa::testing::run_command(
+      {icosa, "view", "--port", "0", "--duration", "1", "--domain", domain_id()}, 30s);
+  EXPECT_EQ(view.exit_code, 0) << describe(view);
+  EXPECT_TRUE(contains(view.out, "view: http://127.0.0.1:")) << view.out;
 
   fs::remove(moved.path() / "p/share/icosa/config/robots/superball.yaml");
   auto missing =

@@ -144,6 +144,9 @@ HeadlessChromium::HeadlessChromium(const std::string& url, int width, int height
   asio::connect(connection_->ws.next_layer(), resolver.resolve("127.0.0.1", std::to_string(port)));
   connection_->ws.read_message_max(64 << 20);
   connection_->ws.handshake("127.0.0.1:" + std::to_string(port), page_path);
+  // --window-size sizes the window, browser frame included: the page gets exactly this.
+  call("Emulation.setDeviceMetricsOverride",
+       {{"width", width}, {"height", height}, {"deviceScaleFactor", 1}, {"mobile", false}});
 }
 
 HeadlessChromium::~HeadlessChromium() {
