@@ -6,6 +6,9 @@ namespace icosa::runtime {
 namespace dds = eprosima::fastdds::dds;
 namespace {
 
+// Fast DDS reads a resource limit of 0 or less as "no limit".
+constexpr int32_t kUnlimitedResources = 0;
+
 struct PresetPolicies {
   dds::ReliabilityQosPolicyKind reliability;
   dds::DurabilityQosPolicyKind durability;
@@ -33,6 +36,12 @@ Qos apply(Qos qos, QosPreset preset) {
   qos.durability().kind = p.durability;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = p.depth;
+  // Fast DDS keeps at most 10 instances per writer and reader by default: on a topic keyed by
+  // robot_id, writes for an 11th robot fail and a reader drops its samples. A mission's robot
+  // count is open, so instances are not limited; the depth bounds the samples of each.
+  qos.resource_limits().max_instances = kUnlimitedResources;
+  qos.resource_limits().max_samples = kUnlimitedResources;
+  qos.resource_limits().max_samples_per_instance = p.depth;
   return qos;
 }
 

@@ -44,6 +44,26 @@ TEST(PubSub, MuscleStatesArriveIntactAndInOrder) {
   for (int i = 0; i < 50; ++i) EXPECT_EQ(received[i], distinct_muscle_state(i % 5, i)) << i;
 }
 
+// Fast DDS's default resource limits hold 10 instances: a keyed topic must carry more robots.
+TEST(PubSub, OneWriterCarriesTwentyFourRobots) {
+  for (const QosPreset preset : {QosPreset::sensor_data, QosPreset::command}) {
+    const TopicSpec<msg::MuscleState> topic{preset == QosPreset::command ? "test/many_robots_command"
+                                                                          : "test/many_robots_sensor",
+                                            preset};
+    auto sender = probe("sender", topic, {}, false);
+    auto receiver = probe("receiver", topic);
+    start(sender);
+    start(receiver);
+    auto& out = as_probe<msg::MuscleState>(sender);
+    ASSERT_TRUE(wait_until([&] { return out.matched_readers() >= 1; }));
+    for (std::uint32_t robot = 0; robot < 24; ++robot) {
+      ASSERT_TRUE(out.publish(distinct_muscle_state(robot, 1))) << "robot " << robot;
+    }
+    auto& in = as_probe<msg::MuscleState>(receiver);
+    ASSERT_TRUE(wait_until([&] { return in.received_count() == 24; })) << in.received_count();
+  }
+}
+
 TEST(PubSub, RobotStateWithNestedArraysArrivesIntact) {
   constexpr TopicSpec<msg::RobotState> topic{"test/intact_robots", QosPreset::command};
   auto sender = probe("sender", topic, {}, false);
