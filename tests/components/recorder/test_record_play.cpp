@@ -11,6 +11,9 @@
 
 #include "components/recorder/bag_player.hpp"
 #include "components/recorder/bag_reader.hpp"
+#include "components/recorder/bag_writer.hpp"
+#include "components/recorder/raw_sample_codec.hpp"
+#include "components/recorder/raw_topic_reader.hpp"
 #include "components/recorder/topic_recorder.hpp"
 #include "components/runtime/dds_qos.hpp"
 #include "tests/support/test_support.hpp"
@@ -149,6 +152,78 @@ TEST(RecordPlay, ReplayReproducesEverySampleByteForByteWithItsTiming) {
   EXPECT_LT(worst_ms, kTimingToleranceMs);
   std::cout << "replayed " << published << " samples; worst timing difference " << worst_ms
             << " ms; player lateness median " << stats.lateness_median_us << " us\n";
+  std::filesystem::remove_all(dir);
+}
+
+// A bag written directly: every 100 ms for 2 s a clock and a robot_state; the POIs at the start.
+std::filesystem::path write_timeline_bag(const std::filesystem::path& file) {
+  BagWriter bag(file, true);
+  const auto codec = [](const char* topic) {
+    return std::make_unique<RawSampleCodec>(dds::TypeSupport(
+        static_cast<dds::TopicDataType*>(runtime::find_topic(topic)->type->make_support())));
+  };
+  auto clock_codec = codec("clock"), state_codec = codec("robot_state"),
+       poi_codec = codec("poi_set");
+  const auto clock_id = bag.add_topic({0, "clock", "icosa::msg::Clock", "cdr", ""});
+  const auto state_id = bag.add_topic({0, "robot_state", "icosa::msg::RobotState", "cdr", ""});
+  const auto poi_id = bag.add_topic({0, "poi_set", "icosa::msg::PoiSet", "cdr", ""});
+  const std::int64_t start = receive_time_ns();
+  msg::PoiSet pois;
+  pois.observation_radius_m(3.0);
+  bag.write(poi_id, start, poi_codec->serialize(&pois));
+  for (int i = 0; i <= 20; ++i) {
+    msg::Clock clock;
+    clock.sim_time().sec(i);
+    msg::RobotState state;
+    state.robot_id(1);
+    state.base_face(static_cast<std::int16_t>(i));
+    bag.write(clock_id, start + i * 100'000'000LL, clock_codec->serialize(&clock));
+    bag.write(state_id, start + i * 100'000'000LL, state_codec->serialize(&state));
+  }
+  return file;
+}
+
+TEST(RecordPlay, RateOffsetAndClockShapeWhatIsPlayed) {
+  auto participant = testing::test_participant();
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("icosa_play_options_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const auto bag = write_timeline_bag(dir / "timeline.db3");
+  const std::vector<const runtime::TopicInfo*> topics{runtime::find_topic("clock"),
+                                                      runtime::find_topic("robot_state"),
+                                                      runtime::find_topic("poi_set")};
+  const auto replay = [&](PlayOptions options, const std::string& name) {
+    {
+      TopicRecorder recorder(*participant, topics, dir / name);
+      options.delay_s = 1.0;
+      BagPlayer player(*participant, bag, options);
+      const auto stats = player.play([] { return false; }, nullptr);
+      EXPECT_TRUE(testing::wait_until([&] { return total(recorder) == stats.published; }))
+          << total(recorder) << " of " << stats.published;
+    }
+    return read_bag(dir / name);
+  };
+  PlayOptions offset_and_rate;
+  offset_and_rate.start_offset_s = 1.0;
+  offset_and_rate.rate = 2.0;
+  const Recorded fast = replay(offset_and_rate, "fast.db3");
+  // From 1.0 s on: 11 states; the POIs (latched, before the offset) still go out; no clock.
+  ASSERT_EQ(fast.data.count("robot_state"), 1u);
+  EXPECT_EQ(fast.data.at("robot_state").size(), 11u);
+  EXPECT_EQ(fast.data.at("poi_set").size(), 1u);
+  EXPECT_EQ(fast.data.count("clock"), 0u);
+  // The second of bag time from 1.0 s to 2.0 s plays in half a second.
+  const auto& times = fast.relative_ms.at("robot_state");
+  EXPECT_NEAR(times.back() - times.front(), 500.0, kTimingToleranceMs);
+  EXPECT_NEAR(times[1] - times[0], 50.0, kTimingToleranceMs);
+
+  PlayOptions with_clock;
+  with_clock.clock = true;
+  with_clock.topics = {"clock"};
+  const Recorded clocks = replay(with_clock, "clock.db3");
+  ASSERT_EQ(clocks.data.count("clock"), 1u);
+  EXPECT_EQ(clocks.data.at("clock").size(), 21u);
+  EXPECT_EQ(clocks.data.count("robot_state"), 0u);
   std::filesystem::remove_all(dir);
 }
 
