@@ -118,6 +118,9 @@ TEST(CliBagErrors, MistakesAreOneLineUsageErrors) {
       run_icosa({"record", "--topics", "robot_stat", "-o", (dir.path() / "x.db3").string()});
   EXPECT_EQ(unknown.exit_code, 2) << describe(unknown);
   EXPECT_TRUE(contains(unknown.err, "no topic 'robot_stat'")) << unknown.err;
+  const auto view = run_icosa({"view", "--port", "0", "--bag", (dir.path() / "none.db3").string()});
+  EXPECT_EQ(view.exit_code, 2) << describe(view);
+  EXPECT_TRUE(contains(view.err, "none.db3: no such bag file")) << view.err;
   const auto play = run_icosa({"play", (dir.path() / "none.db3").string()});
   EXPECT_EQ(play.exit_code, 2) << describe(play);
   EXPECT_EQ(lines_of(play.err).size(), 1u) << play.err;
