@@ -34,5 +34,5 @@
     "on each lifecycle change and report()",                                                     \
     "lifecycle and health (ok/warning/error + message) of every hosted component")               \
   X(log, LogEntry, log, "-", log, "on each log()", "level, node, component, text, stamp")      \
-  X(world_map, WorldMap, world_map, "-", latched, "world: once when it activates",             \
+  X(world_map, WorldMap, world_map, "world", latched, "world: once when it activates",             \
     "terrain height grid, obstacles, each robot's rods and cables")

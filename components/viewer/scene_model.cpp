@@ -29,10 +29,9 @@ double distance_xy(const msg::Vector3& a, const msg::Vector3& b) {
 }  // namespace
 
 void SceneModel::on_world_map(const msg::WorldMap& map) {
-  // A world republishing its map replaces its own earlier one (same robots).
+  // A world republishing its map replaces its own earlier one.
   const auto same_world = [&](const msg::WorldMap& other) {
-    return !other.robots().empty() && !map.robots().empty() &&
-           other.robots().front().robot_id() == map.robots().front().robot_id();
+    return other.world().to_string() == map.world().to_string();
   };
   maps_.erase(std::remove_if(maps_.begin(), maps_.end(), same_world), maps_.end());
   maps_.push_back(map);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "components/runtime/message_time.hpp"
+#include "components/runtime/participant.hpp"
 #include "components/world/robot_ids.hpp"
 #include "components/world/sim_pacer.hpp"
 #include "components/world/world_map_sample.hpp"
@@ -143,7 +144,8 @@ void WorldComponent::on_activate() {
                                        (external.empty() ? "" : "; external robots " + external) +
                                        (follow_clock_ ? "; follows the mission's clock" : ""));
   // Latched: a viewer or recorder that joins later still gets it.
-  map_out_.publish(world_map_sample(world_->spec(), robot_ids_));
+  map_out_.publish(
+      world_map_sample(participant().node_id() + "/" + name(), world_->spec(), robot_ids_));
   stepper_.start();
   if (stepper_.steps() == 0) {
     publish_clock();

@@ -96,9 +96,10 @@ msg::RobotStructure robot_structure(const sim::TensegrityModel& model, std::uint
 
 }  // namespace
 
-msg::WorldMap world_map_sample(const sim::WorldSpec& spec,
+msg::WorldMap world_map_sample(const std::string& world, const sim::WorldSpec& spec,
                                const std::vector<std::uint32_t>& robot_ids) {
   msg::WorldMap map;
+  map.world(world);
   const std::vector<sim::Obstacle> obstacles = sim::world_obstacles(spec);
   add_terrain_grid(map, spec, obstacles);
   const auto* composite = dynamic_cast<const sim::CompositeTerrain*>(spec.terrain.get());

@@ -4,7 +4,9 @@
 // README's picture comes from it).
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <thread>
 
 #include "tests/apps/cli_test_support.hpp"
@@ -68,6 +70,35 @@ TEST(CliView, TheBrowserShowsTheRunningMissionsRobots) {
   }
   EXPECT_GT(orange_pixels, 300) << "screenshot " << png;
   std::cout << "viewer: " << orange_pixels << " orange pixels in the middle of " << png << "\n";
+}
+
+// world_map is keyed by the world: a reader that joins after two worlds started gets both maps.
+TEST(CliView, EveryWorldsMapReachesALateReader) {
+  TemporaryDirectory dir;
+  const auto world = [&](const std::string& name, int robot_id) {
+    return write_file(dir.path() / (name + ".yaml"),
+                      "clock: wall\ncomponents:\n  - type: world\n    name: " + name +
+                          "\n    params: {robot_ids: [" + std::to_string(robot_id) + "]}\n");
+  };
+  BackgroundContainer first(world("world_a", 0), 60);
+  BackgroundContainer second(world("world_b", 1), 60);
+  ASSERT_TRUE(first.wait_until_running(30s)) << first.describe();
+  ASSERT_TRUE(second.wait_until_running(30s)) << second.describe();
+  const auto echo =
+      run_icosa({"topic", "echo", "world_map", "--json", "--count", "2", "--timeout", "20"});
+  ASSERT_EQ(echo.exit_code, 0) << describe(echo);
+  std::set<std::string> worlds;
+  std::set<int> robots;
+  for (const auto& line : lines_of(echo.out)) {
+    const auto map = nlohmann::json::parse(line);
+    worlds.insert(map["world"].get<std::string>());
+    for (const auto& robot : map["robots"]) robots.insert(robot["robot_id"].get<int>());
+  }
+  EXPECT_EQ(worlds.size(), 2u) << echo.out.substr(0, 2000);
+  EXPECT_EQ(robots, (std::set<int>{0, 1}));
+  for (const auto& name : worlds) {
+    EXPECT_TRUE(contains(name, "/world_a") || contains(name, "/world_b")) << name;
+  }
 }
 
 }  // namespace

@@ -137,6 +137,28 @@ TEST(SceneModel, TerrainAndObstaclesFromTheWorldMap) {
   EXPECT_DOUBLE_EQ((*obstacles)["cylinders"][0]["size"]["x"], 1.0);
 }
 
+TEST(SceneModel, KeepsOneMapPerWorld) {
+  SceneModel model;
+  msg::WorldMap a = map_with_one_robot();
+  a.world("host/1/world_a");
+  msg::WorldMap b = map_with_one_robot();
+  b.world("host/2/world_b");
+  b.robots()[0].robot_id(8);
+  model.on_world_map(a);
+  model.on_world_map(b);
+  model.on_world_map(a);  // world a again: replaces its own map
+  const auto scene = model.full_scene();
+  const nlohmann::json* terrain = entity_named(scene, "terrain");
+  ASSERT_NE(terrain, nullptr);
+  EXPECT_EQ((*terrain)["triangles"].size(), 2u);  // a's and b's, once each
+  model.on_robot_state(state_at(0.0, 8));         // robot 8's cables come from b's map
+  const auto update = model.take_scene_update();
+  ASSERT_TRUE(update);
+  const nlohmann::json* robot = entity_named(*update, "robot/8");
+  ASSERT_NE(robot, nullptr);
+  EXPECT_EQ((*robot)["lines"].size(), 1u);
+}
+
 TEST(SceneModel, PoisShowWhoObservesAndWhoIsAssigned) {
   SceneModel model;
   msg::PoiSet pois;
