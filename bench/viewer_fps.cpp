@@ -26,7 +26,6 @@
 namespace {
 
 using namespace icosa;
-namespace dds = eprosima::fastdds::dds;
 
 struct Options {
   int robots = 24;
@@ -71,8 +70,7 @@ Shape six_bar() {
 }
 
 recorder::RawSampleCodec codec_for(const char* topic) {
-  return recorder::RawSampleCodec(dds::TypeSupport(
-      static_cast<dds::TopicDataType*>(runtime::find_topic(topic)->type->make_support())));
+  return recorder::RawSampleCodec(*runtime::find_topic(topic));
 }
 
 // 60 s of `robots` robots on a grid, each rolling along x and turning about y.

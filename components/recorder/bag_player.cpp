@@ -32,11 +32,6 @@ double percentile(std::vector<double>& values, double fraction) {
 
 }  // namespace
 
-struct BagPlayer::Channel {
-  std::int64_t bag_topic_id;
-  std::unique_ptr<RawTopicWriter> writer;
-};
-
 BagPlayer::BagPlayer(runtime::Participant& participant, const std::filesystem::path& bag,
                      PlayOptions options)
     : reader_(std::make_unique<BagReader>(bag)), options_(std::move(options)) {
@@ -62,8 +57,12 @@ BagPlayer::BagPlayer(runtime::Participant& participant, const std::filesystem::p
       skipped_.push_back(topic.name + " (" + topic.type + ")");
       continue;
     }
-    channels_.push_back(std::make_unique<Channel>(
-        Channel{topic.id, std::make_unique<RawTopicWriter>(participant, *info)}));
+    writers_.push_back(std::make_unique<RawTopicWriter>(participant, *info));
+    const auto id = static_cast<std::size_t>(topic.id);
+    if (writer_of_.size() <= id) writer_of_.resize(id + 1, nullptr);
+    writer_of_[id] = writers_.back().get();
+    played_ids_.push_back(topic.id);
+    if (info->qos == runtime::QosPreset::latched) latched_ids_.push_back(topic.id);
   }
   const BagSummary summary = reader_->summary();
   start_ns_ = summary.start_ns;
@@ -76,44 +75,37 @@ double BagPlayer::duration_s() const { return static_cast<double>(end_ns_ - star
 
 std::vector<std::string> BagPlayer::played_topics() const {
   std::vector<std::string> names;
-  for (const auto& channel : channels_) names.emplace_back(channel->writer->topic().name);
+  for (const auto& writer : writers_) names.emplace_back(writer->topic().name);
   return names;
 }
 
 std::uint64_t BagPlayer::publish_latched_before(std::int64_t before_ns) {
-  std::vector<std::int64_t> latched;
-  for (const auto& channel : channels_) {
-    if (channel->writer->topic().qos == runtime::QosPreset::latched) {
-      latched.push_back(channel->bag_topic_id);
-    }
-  }
-  if (latched.empty()) return 0;
+  if (latched_ids_.empty()) return 0;
   std::uint64_t published = 0;
-  auto cursor = reader_->messages_before(before_ns, latched);
-  while (auto message = cursor.next()) {
-    for (const auto& channel : channels_) {
-      if (channel->bag_topic_id == message->topic_id)
-        published += channel->writer->write(message->data);
-    }
-  }
+  auto cursor = reader_->messages_before(before_ns, latched_ids_);
+  while (auto message = cursor.next())
+    published += writer_of(message->topic_id).write(message->data);
   return published;
+}
+
+RawTopicWriter& BagPlayer::writer_of(std::int64_t bag_topic_id) const {
+  return *writer_of_[static_cast<std::size_t>(bag_topic_id)];
 }
 
 PlayStats BagPlayer::play(const std::function<bool()>& stop,
                           const std::function<void(const PlayProgress&)>& progress) {
   PlayStats stats;
-  std::vector<double> lateness_us;
-  std::vector<RawTopicWriter*> writer_of;  // by bag topic id
-  std::vector<std::int64_t> ids;
-  for (const auto& channel : channels_) {
-    const auto id = static_cast<std::size_t>(channel->bag_topic_id);
-    if (writer_of.size() <= id) writer_of.resize(id + 1, nullptr);
-    writer_of[id] = channel->writer.get();
-    ids.push_back(channel->bag_topic_id);
-  }
-  if (ids.empty()) return stats;
+  if (played_ids_.empty()) return stats;
   std::this_thread::sleep_for(std::chrono::duration<double>(options_.delay_s));
 
+  std::vector<double> lateness_us;  // of this pass (a looping player must not grow)
+  const auto finish = [&] {
+    stats.lateness_max_us =
+        lateness_us.empty() ? 0.0 : *std::max_element(lateness_us.begin(), lateness_us.end());
+    stats.lateness_p99_us = percentile(lateness_us, 0.99);
+    stats.lateness_median_us = percentile(lateness_us, 0.5);
+    return stats;
+  };
   const auto offset_ns = static_cast<std::int64_t>(options_.start_offset_s * 1e9);
   const std::int64_t from_ns = start_ns_ + offset_ns;
   PlayProgress where{0.0, duration_s(), 0, 1};
@@ -126,19 +118,20 @@ PlayStats BagPlayer::play(const std::function<bool()>& stop,
     if (progress) progress(where);
   };
   for (bool again = true; again && !stop(); ++where.pass) {
+    lateness_us.clear();
     stats.published += publish_latched_before(from_ns);
     const auto wall_start = SteadyClock::now();
-    auto cursor = reader_->messages(from_ns, ids);
+    auto cursor = reader_->messages(from_ns, played_ids_);
     while (auto message = cursor.next()) {
       const auto due =
           wall_start + std::chrono::nanoseconds(static_cast<std::int64_t>(
                            static_cast<double>(message->timestamp_ns - from_ns) / options_.rate));
       while (SteadyClock::now() < due) {
-        if (stop()) return stats;
+        if (stop()) return finish();
         report(message->timestamp_ns);
         std::this_thread::sleep_until(std::min(due, SteadyClock::now() + kPollPeriod));
       }
-      if (writer_of[static_cast<std::size_t>(message->topic_id)]->write(message->data)) {
+      if (writer_of(message->topic_id).write(message->data)) {
         ++stats.published;
         lateness_us.push_back(
             std::chrono::duration<double, std::micro>(SteadyClock::now() - due).count());
@@ -150,11 +143,7 @@ PlayStats BagPlayer::play(const std::function<bool()>& stop,
   where.position_s = duration_s();
   where.published = stats.published;
   if (progress) progress(where);
-  stats.lateness_max_us =
-      lateness_us.empty() ? 0.0 : *std::max_element(lateness_us.begin(), lateness_us.end());
-  stats.lateness_p99_us = percentile(lateness_us, 0.99);
-  stats.lateness_median_us = percentile(lateness_us, 0.5);
-  return stats;
+  return finish();
 }
 
 }  // namespace icosa::recorder

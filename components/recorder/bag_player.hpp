@@ -34,7 +34,8 @@ struct PlayProgress {
 
 struct PlayStats {
   std::uint64_t published = 0;
-  // How late each sample went out against its recorded time (scaled by the rate) [us].
+  // How late each sample went out against its recorded time (scaled by the rate) [us]; with
+  // --loop, over the last pass through the bag.
   double lateness_median_us = 0.0;
   double lateness_p99_us = 0.0;
   double lateness_max_us = 0.0;
@@ -62,12 +63,14 @@ class BagPlayer {
   const std::vector<std::string>& skipped_topics() const { return skipped_; }
 
  private:
-  struct Channel;
   std::uint64_t publish_latched_before(std::int64_t before_ns);
+  RawTopicWriter& writer_of(std::int64_t bag_topic_id) const;
 
   std::unique_ptr<BagReader> reader_;
   PlayOptions options_;
-  std::vector<std::unique_ptr<Channel>> channels_;
+  std::vector<std::unique_ptr<RawTopicWriter>> writers_;
+  std::vector<RawTopicWriter*> writer_of_;  // by bag topic id; null for topics not played
+  std::vector<std::int64_t> played_ids_, latched_ids_;
   std::vector<std::string> skipped_;
   std::int64_t start_ns_ = 0, end_ns_ = 0;
 };

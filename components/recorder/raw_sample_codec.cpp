@@ -5,6 +5,14 @@
 
 namespace icosa::recorder {
 
+eprosima::fastdds::dds::TypeSupport new_support(const runtime::TopicInfo& topic) {
+  return eprosima::fastdds::dds::TypeSupport(
+      static_cast<eprosima::fastdds::dds::TopicDataType*>(topic.type->make_support()));
+}
+
+RawSampleCodec::RawSampleCodec(const runtime::TopicInfo& topic)
+    : RawSampleCodec(new_support(topic)) {}
+
 RawSampleCodec::RawSampleCodec(eprosima::fastdds::dds::TypeSupport support)
     : support_(std::move(support)),
       sample_(support_->createData()),

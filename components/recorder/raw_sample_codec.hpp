@@ -6,7 +6,12 @@
 #include <span>
 #include <vector>
 
+#include "components/runtime/topics.hpp"
+
 namespace icosa::recorder {
+
+// A new (unregistered) support of a catalog topic's type.
+eprosima::fastdds::dds::TypeSupport new_support(const runtime::TopicInfo& topic);
 
 // Turns samples of one registered type into the CDR bytes DDS sends (encapsulation header
 // first) and back. The payload buffer is zeroed before each serialization, so a sample's bytes
@@ -14,6 +19,8 @@ namespace icosa::recorder {
 class RawSampleCodec {
  public:
   explicit RawSampleCodec(eprosima::fastdds::dds::TypeSupport support);
+  // With a support of its own: for bytes that never meet a participant (bags, the viewer).
+  explicit RawSampleCodec(const runtime::TopicInfo& topic);
   ~RawSampleCodec();
   RawSampleCodec(const RawSampleCodec&) = delete;
   RawSampleCodec& operator=(const RawSampleCodec&) = delete;

@@ -13,8 +13,7 @@ namespace dds = eprosima::fastdds::dds;
 dds::TypeSupport registered_support(runtime::Participant& participant,
                                     const runtime::TopicInfo& topic) {
   participant.topic(topic.name, *topic.type);  // registers the type on first use
-  return participant.register_type(
-      dds::TypeSupport(static_cast<dds::TopicDataType*>(topic.type->make_support())));
+  return participant.register_type(new_support(topic));
 }
 
 std::int64_t receive_time_ns() {

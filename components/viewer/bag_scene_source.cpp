@@ -21,6 +21,7 @@ BagSceneSource::BagSceneSource(const std::filesystem::path& bag, SceneModel& mod
       feed_(std::make_unique<SampleFeed>(model)),
       model_mutex_(model_mutex),
       model_(model) {
+  for (const auto& topic : reader_->topics()) topic_names_[topic.id] = topic.name;
   const auto summary = reader_->summary();
   start_ns_ = summary.start_ns;
   end_ns_ = summary.end_ns;
@@ -70,18 +71,14 @@ nlohmann::json BagSceneSource::status() const {
 }
 
 void BagSceneSource::rebuild_until(std::int64_t until_ns) {
-  std::map<std::int64_t, std::string> names;
-  for (const auto& topic : reader_->topics()) names[topic.id] = topic.name;
   std::lock_guard lock(model_mutex_);
   model_.clear_dynamic();
   auto cursor = reader_->messages_before(until_ns, {});
-  while (auto message = cursor.next()) feed_->feed(names[message->topic_id], message->data);
+  while (auto message = cursor.next()) feed_->feed(topic_names_[message->topic_id], message->data);
   position_ns_ = until_ns;
 }
 
 void BagSceneSource::run() {
-  std::map<std::int64_t, std::string> names;
-  for (const auto& topic : reader_->topics()) names[topic.id] = topic.name;
   for (;;) {
     // From position_ns_: anchor the bag's time to the wall clock and feed in order.
     auto cursor = reader_->messages(position_ns_, {});
@@ -118,7 +115,7 @@ void BagSceneSource::run() {
       lock.unlock();
       {
         std::lock_guard model_lock(model_mutex_);
-        feed_->feed(names[message->topic_id], message->data);
+        feed_->feed(topic_names_[message->topic_id], message->data);
       }
       position_ns_ = message->timestamp_ns;
       message = cursor.next();

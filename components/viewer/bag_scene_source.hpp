@@ -3,6 +3,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -41,6 +42,7 @@ class BagSceneSource {
   std::filesystem::path file_;
   std::unique_ptr<recorder::BagReader> reader_;
   std::unique_ptr<SampleFeed> feed_;
+  std::map<std::int64_t, std::string> topic_names_;  // by bag topic id
   std::mutex& model_mutex_;
   SceneModel& model_;
   std::int64_t start_ns_ = 0, end_ns_ = 0;

@@ -5,48 +5,62 @@
 #include "components/viewer/scene_model.hpp"
 
 namespace icosa::viewer {
-namespace dds = eprosima::fastdds::dds;
+namespace {
+
+template <class Message, void (SceneModel::*on_sample)(const Message&)>
+void deliver(SceneModel& model, const void* sample) {
+  (model.*on_sample)(*static_cast<const Message*>(sample));
+}
+
+// Each viewed topic and the model's handler of its samples.
+struct Route {
+  const char* topic;
+  void (*deliver)(SceneModel&, const void*);
+};
+constexpr Route kRoutes[] = {
+    {"world_map", &deliver<msg::WorldMap, &SceneModel::on_world_map>},
+    {"robot_state", &deliver<msg::RobotState, &SceneModel::on_robot_state>},
+    {"muscle_state", &deliver<msg::MuscleState, &SceneModel::on_muscle_state>},
+    {"poi_set", &deliver<msg::PoiSet, &SceneModel::on_poi_set>},
+    {"path", &deliver<msg::Path, &SceneModel::on_path>},
+    {"task_assignment", &deliver<msg::TaskAssignment, &SceneModel::on_task_assignment>},
+    {"mission_score", &deliver<msg::MissionScore, &SceneModel::on_mission_score>},
+    {"clock", &deliver<msg::Clock, &SceneModel::on_clock>},
+};
+
+}  // namespace
+
+struct SampleFeed::Decoder {
+  recorder::RawSampleCodec codec;
+  void (*deliver)(SceneModel&, const void*);
+};
 
 const std::vector<std::string>& viewed_topics() {
-  static const std::vector<std::string> names{"world_map",     "robot_state", "muscle_state",
-                                              "poi_set",       "path",        "task_assignment",
-                                              "mission_score", "clock"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const Route& route : kRoutes) out.emplace_back(route.topic);
+    return out;
+  }();
   return names;
 }
 
 SampleFeed::SampleFeed(SceneModel& model) : model_(model) {
-  for (const auto& name : viewed_topics()) {
-    const runtime::TopicInfo* info = runtime::find_topic(name);
-    codecs_.emplace(name, std::make_unique<recorder::RawSampleCodec>(dds::TypeSupport(
-                              static_cast<dds::TopicDataType*>(info->type->make_support()))));
+  for (const Route& route : kRoutes) {
+    // The codec is neither copied nor moved: the decoder is built in place.
+    decoders_.emplace(route.topic, std::unique_ptr<Decoder>(new Decoder{
+                                       recorder::RawSampleCodec(*runtime::find_topic(route.topic)),
+                                       route.deliver}));
   }
 }
 
 SampleFeed::~SampleFeed() = default;
 
 bool SampleFeed::feed(std::string_view topic, std::span<const std::uint8_t> cdr) {
-  const auto found = codecs_.find(topic);
-  if (found == codecs_.end()) return false;
-  recorder::RawSampleCodec& codec = *found->second;
-  if (!codec.deserialize(cdr, codec.sample())) return false;
-  void* sample = codec.sample();
-  if (topic == "robot_state") {
-    model_.on_robot_state(*static_cast<msg::RobotState*>(sample));
-  } else if (topic == "muscle_state") {
-    model_.on_muscle_state(*static_cast<msg::MuscleState*>(sample));
-  } else if (topic == "world_map") {
-    model_.on_world_map(*static_cast<msg::WorldMap*>(sample));
-  } else if (topic == "poi_set") {
-    model_.on_poi_set(*static_cast<msg::PoiSet*>(sample));
-  } else if (topic == "path") {
-    model_.on_path(*static_cast<msg::Path*>(sample));
-  } else if (topic == "task_assignment") {
-    model_.on_task_assignment(*static_cast<msg::TaskAssignment*>(sample));
-  } else if (topic == "mission_score") {
-    model_.on_mission_score(*static_cast<msg::MissionScore*>(sample));
-  } else if (topic == "clock") {
-    model_.on_clock(*static_cast<msg::Clock*>(sample));
-  }
+  const auto found = decoders_.find(topic);
+  if (found == decoders_.end()) return false;
+  Decoder& decoder = *found->second;
+  if (!decoder.codec.deserialize(cdr, decoder.codec.sample())) return false;
+  decoder.deliver(model_, decoder.codec.sample());
   return true;
 }
 

@@ -8,10 +8,6 @@
 #include <string_view>
 #include <vector>
 
-namespace icosa::recorder {
-class RawSampleCodec;
-}
-
 namespace icosa::viewer {
 
 class SceneModel;
@@ -28,8 +24,9 @@ class SampleFeed {
   bool feed(std::string_view topic, std::span<const std::uint8_t> cdr);
 
  private:
+  struct Decoder;  // a topic's codec and the model's handler of its samples
   SceneModel& model_;
-  std::map<std::string, std::unique_ptr<recorder::RawSampleCodec>, std::less<>> codecs_;
+  std::map<std::string, std::unique_ptr<Decoder>, std::less<>> decoders_;
 };
 
 }  // namespace icosa::viewer

@@ -37,9 +37,6 @@ class SceneModel {
   // {"sim_time_s", "robots": [{id, speed_m_s, energy_j, x_m, y_m}], "score": {...} | null}.
   nlohmann::json metrics() const;
 
-  double sim_time_s() const { return sim_time_s_; }
-  std::size_t robot_count() const { return robots_.size(); }
-
  private:
   struct Robot {
     std::optional<msg::RobotState> state;

@@ -159,8 +159,7 @@ TEST(RecordPlay, ReplayReproducesEverySampleByteForByteWithItsTiming) {
 std::filesystem::path write_timeline_bag(const std::filesystem::path& file) {
   BagWriter bag(file, true);
   const auto codec = [](const char* topic) {
-    return std::make_unique<RawSampleCodec>(dds::TypeSupport(
-        static_cast<dds::TopicDataType*>(runtime::find_topic(topic)->type->make_support())));
+    return std::make_unique<RawSampleCodec>(*runtime::find_topic(topic));
   };
   auto clock_codec = codec("clock"), state_codec = codec("robot_state"),
        poi_codec = codec("poi_set");

@@ -27,7 +27,6 @@ namespace beast = boost::beast;
 namespace http = beast::http;
 namespace websocket = beast::websocket;
 using tcp = asio::ip::tcp;
-namespace dds = eprosima::fastdds::dds;
 
 std::filesystem::path web_root() {
   return std::filesystem::path(ICOSA_SOURCE_DIR) / "components/viewer/web";
@@ -190,8 +189,7 @@ TEST(ViewerService, PlaysABagAndSeeksInIt) {
     recorder::BagWriter writer(bag, true);
     const auto* info = runtime::find_topic("robot_state");
     const auto id = writer.add_topic({0, "robot_state", std::string(info->type_name), "cdr", ""});
-    recorder::RawSampleCodec codec(
-        dds::TypeSupport(static_cast<dds::TopicDataType*>(info->type->make_support())));
+    recorder::RawSampleCodec codec(*info);
     // 20 s of one robot moving along x (1 m/s) at 10 Hz.
     for (int i = 0; i <= 200; ++i) {
       auto state = robot(5, i * 0.1);
