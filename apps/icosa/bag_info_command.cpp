@@ -1,6 +1,6 @@
 #include <fmt/core.h>
 
-#include <ctime>
+#include <algorithm>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -8,6 +8,7 @@
 #include "apps/icosa/bag_commands.hpp"
 #include "apps/icosa/cli_common.hpp"
 #include "components/recorder/bag_reader.hpp"
+#include "components/recorder/bag_timeline.hpp"
 
 namespace icosa::cli {
 namespace {
@@ -16,15 +17,6 @@ struct InfoOptions {
   std::string bag;
   bool json = false;
 };
-
-// "Dec 17 2026 15:40:01.123456789 (1797608401.123456789)", local time as ros2 bag info shows.
-std::string time_text(std::int64_t ns) {
-  const std::time_t seconds = static_cast<std::time_t>(ns / 1000000000);
-  const long nanos = static_cast<long>(ns % 1000000000);
-  char text[64];
-  std::strftime(text, sizeof text, "%b %e %Y %H:%M:%S", std::localtime(&seconds));
-  return fmt::format("{}.{:09d} ({}.{:09d})", text, nanos, static_cast<long long>(seconds), nanos);
-}
 
 std::string size_text(std::uint64_t bytes) {
   if (bytes >= (1ull << 30))
@@ -39,6 +31,11 @@ std::string size_text(std::uint64_t bytes) {
 int info(const InfoOptions& options) {
   recorder::BagReader reader(options.bag);
   const recorder::BagSummary summary = reader.summary();
+  // The timeline `icosa play` uses (with its default --max-gap): so a bag whose timestamps jump
+  // shows it here, before anyone plays it.
+  const auto timeline =
+      recorder::BagTimeline::of(reader, recorder::max_gap_ns_of(recorder::kDefaultMaxGapS));
+  const auto& gaps = timeline.gaps();
   if (options.json) {
     nlohmann::ordered_json topics = nlohmann::ordered_json::array();
     for (const auto& entry : summary.topics) {
@@ -47,16 +44,22 @@ int info(const InfoOptions& options) {
                         {"serialization_format", entry.topic.serialization_format},
                         {"count", entry.count}});
     }
-    fmt::print("{}\n", nlohmann::ordered_json{{"file", summary.file.string()},
-                                              {"size_bytes", summary.size_bytes},
-                                              {"storage_identifier", "sqlite3"},
-                                              {"duration_s", summary.duration_s()},
-                                              {"start_ns", summary.start_ns},
-                                              {"end_ns", summary.end_ns},
-                                              {"messages", summary.messages},
-                                              {"closed", summary.closed},
-                                              {"topics", topics}}
-                           .dump(2));
+    fmt::print("{}\n",
+               nlohmann::ordered_json{
+                   {"file", summary.file.string()},
+                   {"size_bytes", summary.size_bytes},
+                   {"storage_identifier", "sqlite3"},
+                   {"duration_s", summary.duration_s()},
+                   {"start_ns", summary.start_ns},
+                   {"end_ns", summary.end_ns},
+                   {"messages", summary.messages},
+                   {"closed", summary.closed},
+                   {"max_gap_s", recorder::kDefaultMaxGapS},
+                   {"long_gaps", gaps.size()},
+                   {"longest_gap_s", static_cast<double>(timeline.longest_gap_ns()) * 1e-9},
+                   {"play_duration_s", static_cast<double>(timeline.duration_ns()) * 1e-9},
+                   {"topics", topics}}
+                   .dump(2));
     return kExitOk;
   }
   fmt::print("Files:             {}\n", summary.file.string());
@@ -64,8 +67,23 @@ int info(const InfoOptions& options) {
   fmt::print("Storage id:        sqlite3\n");
   fmt::print("Duration:          {:.3f}s\n", summary.duration_s());
   if (summary.messages > 0) {
-    fmt::print("Start:             {}\n", time_text(summary.start_ns));
-    fmt::print("End:               {}\n", time_text(summary.end_ns));
+    fmt::print("Start:             {}\n", recorder::bag_time_text(summary.start_ns));
+    fmt::print("End:               {}\n", recorder::bag_time_text(summary.end_ns));
+  }
+  if (!gaps.empty()) {
+    const auto longest =
+        std::max_element(gaps.begin(), gaps.end(),
+                         [](const auto& a, const auto& b) { return a.length_ns < b.length_ns; });
+    std::string topic = "?";
+    for (const auto& entry : summary.topics) {
+      if (entry.topic.id == longest->topic_id) topic = entry.topic.name;
+    }
+    fmt::print(
+        "Gaps:              {} longer than {} s (the longest {}, before the {} sample at {}); "
+        "`icosa play` plays each as {} s (--max-gap), {:.3f}s in all\n",
+        gaps.size(), recorder::kDefaultMaxGapS, recorder::gap_text(longest->length_ns), topic,
+        recorder::bag_time_text(longest->timestamp_ns), recorder::kDefaultMaxGapS,
+        static_cast<double>(timeline.duration_ns()) * 1e-9);
   }
   fmt::print("Messages:          {}\n", summary.messages);
   fmt::print(

@@ -1,7 +1,11 @@
 #include "apps/icosa/cli_common.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 
 #include <fmt/core.h>
 
@@ -71,7 +75,36 @@ CLI::Validator positive() {
       "POSITIVE");
 }
 
+std::optional<double> finite_number(const std::string& text) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+void require_finite_numbers(CLI::App& app) {
+  const CLI::Validator finite(
+      [](std::string& text) {
+        double value = 0.0;
+        // Text CLI11 cannot read as a number is left to its own conversion error.
+        if (CLI::detail::lexical_cast(text, value) && !finite_number(text)) {
+          return "must be a finite number, got " + text;
+        }
+        return std::string();
+      },
+      "");
+  for (CLI::Option* option : app.get_options()) {
+    if (option->get_type_name().find("FLOAT") != std::string::npos) option->check(finite);
+  }
+  for (CLI::App* command : app.get_subcommands({})) require_finite_numbers(*command);
+}
+
 int parse_and_run(CLI::App& app, int argc, char** argv) {
+  require_finite_numbers(app);
   try {
     app.parse(argc, argv);
     // A command group (icosa, icosa topic, ...) given without its command.

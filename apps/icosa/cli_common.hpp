@@ -32,6 +32,13 @@ int run_guarded(const std::function<int()>& body);
 // A CLI11 check that a number is > 0 ("must be positive, got -3").
 CLI::Validator positive();
 
+// The whole of `text` as a finite number, or nullopt ("nan", "inf", "1e999", "3m" are not).
+std::optional<double> finite_number(const std::string& text);
+
+// Gives every floating-point option of `app` and its subcommands a check that the value is
+// finite: CLI11 reads "nan" and "inf" as numbers, and NaN passes every range check.
+void require_finite_numbers(CLI::App& app);
+
 // Parses the command line and runs the chosen subcommand. Help exits 0; a
 // malformed command line prints one line and exits kExitUsageError.
 int parse_and_run(CLI::App& app, int argc, char** argv);

@@ -20,7 +20,7 @@ struct NodeListOptions {
 int list_nodes(const NodeListOptions& options) {
   auto participant = runtime::Participant::get_or_create(resolve_participant(options.domain));
   const auto records = introspection::list_components(
-      *participant, std::chrono::milliseconds(static_cast<int>(options.wait_s * 1000)));
+      *participant, std::chrono::milliseconds(static_cast<long>(options.wait_s * 1000)));
   if (options.json) {
     nlohmann::ordered_json out = nlohmann::ordered_json::array();
     for (const auto& r : records) {
@@ -62,7 +62,10 @@ void add_node_commands(CLI::App& app) {
   auto options = std::make_shared<NodeListOptions>();
   CLI::App* list =
       node->add_subcommand("list", "List processes, their components and lifecycle states");
-  list->add_option("--wait", options->wait_s, "seconds to collect announcements")
+  list->add_option("--wait", options->wait_s,
+                   "seconds to collect announcements at least (longer while writers found "
+                   "late are still delivering, up to 5 s more)")
+      ->check(CLI::Range(0.0, 3600.0))
       ->capture_default_str();
   list->add_flag("--json", options->json, "print JSON");
   add_domain_option(*list, options->domain);

@@ -41,8 +41,17 @@ int run_container(const RunOptions& options) {
              config.components.size(), options.file, config.participant.domain_id,
              partitions.empty() ? "" : " partitions " + partitions,
              config.clock == runtime::ClockSource::sim ? "sim" : "wall");
-  container.configure();
-  container.activate();
+  // Ctrl-C while thousands of components start is honoured between components.
+  int start_signal = 0;
+  const auto stop_requested = [&] { return (start_signal = runtime::poll_termination()) != 0; };
+  try {
+    container.configure(stop_requested);
+    container.activate(stop_requested);
+  } catch (const runtime::StartInterrupted&) {
+    container.shutdown();
+    fmt::print("signal received while starting; stopped cleanly\n");
+    return kExitOk;
+  }
   for (const auto& component : container.components()) {
     fmt::print("  {} ({}): {}\n", component->name(), component->type(),
                runtime::to_string(component->state()));

@@ -56,8 +56,11 @@ sim::WorldSpec world_from(const SimOptions& options) {
   }
   if (options.no_gravity) spec.gravity = false;
   if (options.terrain.rfind("incline:", 0) == 0) {
-    spec.terrain =
-        std::make_shared<sim::InclineTerrain>(std::stod(options.terrain.substr(8)) * M_PI / 180.0);
+    const auto degrees = finite_number(options.terrain.substr(8));
+    if (!degrees) {
+      throw config::ConfigError("--terrain '" + options.terrain + "': use incline:DEGREES");
+    }
+    spec.terrain = std::make_shared<sim::InclineTerrain>(*degrees * M_PI / 180.0);
   } else if (options.terrain != "flat") {
     throw config::ConfigError("--terrain '" + options.terrain + "': use flat or incline:DEGREES");
   }
@@ -76,12 +79,10 @@ void apply_rest_lengths(const SimOptions& options, sim::World& world) {
         throw config::ConfigError("--rest-length '" + item + "': use MUSCLE=METRES or all=METRES");
       }
       const std::string which = item.substr(0, equals);
-      double value = 0.0;
-      try {
-        value = std::stod(item.substr(equals + 1));
-      } catch (const std::exception&) {
-        throw config::ConfigError("--rest-length '" + item + "': not a length in metres");
-      }
+      const auto length = finite_number(item.substr(equals + 1));
+      if (!length)
+        throw config::ConfigError("--rest-length '" + item + "': not a finite length in metres");
+      const double value = *length;
       if (which == "all") {
         std::fill(targets.begin(), targets.end(), value);
         mask = muscles >= 32 ? 0xFFFFFFFFu : (1u << muscles) - 1;

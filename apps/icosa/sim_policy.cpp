@@ -3,6 +3,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "apps/icosa/cli_common.hpp"
 #include "coordination/locomotion/flop_roll_playback.hpp"
 #include "sim/config/config_error.hpp"
 
@@ -10,18 +11,13 @@ namespace icosa::cli {
 
 sim::Vec3 goal_of(const std::string& text) {
   const auto comma = text.find(',');
-  try {
-    if (comma == std::string::npos) throw std::invalid_argument(text);
-    std::size_t used = 0;
-    const std::string first = text.substr(0, comma), rest = text.substr(comma + 1);
-    const double x = std::stod(first, &used);
-    if (used != first.size()) throw std::invalid_argument(text);
-    const double y = std::stod(rest, &used);
-    if (used != rest.size()) throw std::invalid_argument(text);
-    return sim::Vec3{x, y, 0.0};
-  } catch (const std::exception&) {
-    throw config::ConfigError("--goal '" + text + "': use X,Y in metres (e.g. --goal 20,0)");
+  const auto x = finite_number(text.substr(0, comma));
+  const auto y = comma == std::string::npos ? std::nullopt : finite_number(text.substr(comma + 1));
+  if (!x || !y) {
+    throw config::ConfigError("--goal '" + text +
+                              "': use X,Y in metres, finite numbers (e.g. --goal 20,0)");
   }
+  return sim::Vec3{*x, *y, 0.0};
 }
 
 SimPolicy::SimPolicy(const std::string& file, const std::vector<std::string>& goals,

@@ -199,6 +199,7 @@ void add_topic_commands(CLI::App& app) {
   CLI::App* list_cmd =
       topic->add_subcommand("list", "List the topics that writers or readers on the domain use");
   list_cmd->add_option("--wait", list->wait_s, "seconds to listen for discovery")
+      ->check(CLI::Range(0.0, 3600.0))
       ->capture_default_str();
   list_cmd->add_flag("--json", list->json, "print JSON");
   add_domain_option(*list_cmd, list->domain);

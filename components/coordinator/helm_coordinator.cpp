@@ -14,6 +14,11 @@ namespace {
 using runtime::seconds_of;
 
 constexpr double kTimeEpsilonS = 1e-9;
+// A state more than this many decision periods (and at least kMinJumpS) away from the newest
+// accepted one is off the timeline: states come many times per decision period, so even a
+// lost stretch of them is far shorter.
+constexpr double kJumpPeriods = 10.0;
+constexpr double kMinJumpS = 60.0;
 
 }  // namespace
 
@@ -68,14 +73,46 @@ void HelmCoordinator::on_configure(runtime::Parameters& params) {
 void HelmCoordinator::on_pois(const msg::PoiSet& set) {
   pois_.clear();
   poi_ids_.clear();
+  std::size_t skipped = 0;
   for (const msg::Poi& poi : set.pois()) {
+    if (!all_finite(poi)) {  // untrusted input: a NaN position would reach the policy
+      ++skipped;
+      continue;
+    }
     pois_.push_back(coordination::Poi{
         coordination::Vec2{poi.position_m().x(), poi.position_m().y()}, poi.value()});
     poi_ids_.push_back(static_cast<std::int32_t>(poi.poi_id()));
   }
+  if (skipped > 0) {
+    report(runtime::StatusLevel::warning,
+           "left " + std::to_string(skipped) + " of the poi_set's " +
+               std::to_string(set.pois().size()) +
+               " POIs out: their position or value is not a finite number");
+  }
   have_pois_ = true;
   // States that came first: decide now if they complete a round.
-  if (!listed_ids_.empty() && due(next_decision_s_)) decide(next_decision_s_);
+  if (!listed_ids_.empty() && due(next_decision_s())) decide(next_decision_s());
+}
+
+std::string HelmCoordinator::off_timeline(double t) const {
+  if (newest_stamp_s_ < 0.0) return "";  // the first state: nothing to compare it with
+  const double jump_s = std::max(kJumpPeriods * period_s_, kMinJumpS);
+  if (t > newest_stamp_s_ + jump_s || t + jump_s < newest_stamp_s_) {
+    return "stamped " + std::to_string(t) + " s, more than " + std::to_string(jump_s) +
+           " s from the newest state (" + std::to_string(newest_stamp_s_) + " s)";
+  }
+  if (t + kTimeEpsilonS < next_decision_s() - period_s_) {
+    return "stamped " + std::to_string(t) + " s, before the round decided last (" +
+           std::to_string(next_decision_s() - period_s_) + " s)";
+  }
+  return "";
+}
+
+void HelmCoordinator::drop_state(std::uint32_t robot_id, const std::string& why) {
+  if (!dropped_states_.count(robot_id)) return;
+  report(runtime::StatusLevel::warning, "dropped a robot_state of robot " +
+                                            std::to_string(robot_id) + ": " + why +
+                                            " (later ones are dropped and counted silently)");
 }
 
 void HelmCoordinator::on_state(const msg::RobotState& state) {
@@ -85,15 +122,32 @@ void HelmCoordinator::on_state(const msg::RobotState& state) {
     for (const auto id : listed_ids_) listed = listed || id == state.robot_id();
     if (!listed) return;
   }
-  if (t + kTimeEpsilonS < next_decision_s_ - period_s_) {
-    next_decision_s_ = 0.0;  // the world went back (a reset): start over
+  // Untrusted input: numbers the policy cannot use, and stamps off the timeline.
+  if (!all_finite(state) || !std::isfinite(t) || t < 0.0) {
+    drop_state(state.robot_id(), std::isfinite(t) && t < 0.0
+                                     ? "stamped before sim time 0"
+                                     : "a pose or velocity that is not a finite number");
+    return;
+  }
+  if (const std::string why = off_timeline(t); !why.empty()) {
+    if (++outliers_in_a_row_ < kOutlierRun) {
+      drop_state(state.robot_id(), why);
+      return;
+    }
+    // States keep coming off the timeline: the world went back (a reset) or the stamps moved
+    // on for good (a bag that loops or skips). Start over from this one.
+    log("robot_state stamps moved to " + std::to_string(t) + " s (" + std::to_string(kOutlierRun) +
+        " in a row off the timeline): starting over");
+    robots_.clear();
+    next_round_ = 0;
     newest_stamp_s_ = -1.0;
   }
+  outliers_in_a_row_ = 0;
   // Without a robot list, a state newer than the newest one held means the
   // newest round is complete: decide on it if it is at or after the decision time.
   if (listed_ids_.empty() && have_pois_ && t > newest_stamp_s_ + kTimeEpsilonS &&
-      newest_stamp_s_ + kTimeEpsilonS >= next_decision_s_) {
-    decide(next_decision_s_);
+      newest_stamp_s_ + kTimeEpsilonS >= next_decision_s()) {
+    decide(next_decision_s());
   }
   newest_stamp_s_ = std::max(newest_stamp_s_, t);
   Robot& robot = robots_[state.robot_id()];
@@ -102,7 +156,7 @@ void HelmCoordinator::on_state(const msg::RobotState& state) {
   robot.pose = sim::rolling::RollingRobot{state.body_pose().position_m().x(),
                                           state.body_pose().position_m().y(), robot.yaw_rad};
   robot.stamp_s = t;
-  if (!listed_ids_.empty() && have_pois_ && due(next_decision_s_)) decide(next_decision_s_);
+  if (!listed_ids_.empty() && have_pois_ && due(next_decision_s())) decide(next_decision_s());
 }
 
 bool HelmCoordinator::due(double time_s) const {
@@ -151,10 +205,14 @@ void HelmCoordinator::decide(double time_s) {
     goals_out_.publish(goal);
   }
   ++decisions_;
-  // The next decision time after the newest state.
+  // The next decision time after the newest state: the first whole period past it, found by
+  // arithmetic (stamps are accepted only near the timeline, but a loop of one period at a
+  // time would still be as long as the stamp is far from 0).
   double newest = time_s;
   for (const auto& [id, robot] : robots_) newest = std::max(newest, robot.stamp_s);
-  while (next_decision_s_ <= newest + kTimeEpsilonS) next_decision_s_ += period_s_;
+  const auto past_newest =
+      static_cast<std::int64_t>(std::floor((newest + kTimeEpsilonS) / period_s_)) + 1;
+  next_round_ = std::max(next_round_ + 1, past_newest);
 }
 
 }  // namespace icosa::components

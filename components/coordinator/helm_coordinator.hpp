@@ -1,12 +1,15 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "components/finite_sample.hpp"
 #include "components/runtime/component.hpp"
 #include "coordination/domains/poi_field.hpp"
 #include "coordination/rolling/helm_policy.hpp"
@@ -38,6 +41,19 @@ namespace icosa::components {
 // or "orientation" (the body yaw),
 // publish_goals true (false where a router turns assignments into
 // paths and goals).
+//
+// Untrusted input (any program may publish robot_state and poi_set): a robot_state with a
+// number that is not finite, or stamped before sim time 0, is dropped, and so is one off the
+// coordinator's timeline: stamped more than max(10 decision periods, 60 s) ahead of or behind
+// the newest state it accepted, or before the round it decided last (a stale or foreign
+// state: it neither moves the next decision nor resets the rounds). Only kOutlierRun (5) such
+// states in a row, with no state on the timeline between them, mean the timeline itself
+// moved (the world went back: a reset; a bag that loops or skips): the coordinator then
+// starts over as if it had just started (robots forgotten, the next decision for time 0).
+// Each dropped state is counted and the first of each robot reported as a component_status
+// warning. The very first state it sees has nothing to be compared with: a forged first
+// stamp is accepted, and left behind by the run rule once the real states come. POIs whose
+// position or value is not finite are left out of the poi_set (reported once per set).
 class HelmCoordinator final : public runtime::Component {
  public:
   using Component::Component;
@@ -45,6 +61,10 @@ class HelmCoordinator final : public runtime::Component {
 
   // Decisions taken so far (read after shutdown, or from callbacks).
   long decisions() const { return decisions_; }
+  // robot_state samples dropped (not finite, or off the timeline); any thread.
+  long dropped_states() const { return dropped_states_.total(); }
+  // How many states off the timeline in a row move the timeline (see above).
+  static constexpr int kOutlierRun = 5;
 
  private:
   struct Robot {
@@ -60,6 +80,12 @@ class HelmCoordinator final : public runtime::Component {
   void on_pois(const msg::PoiSet& pois);
   bool due(double stamp_s) const;
   void decide(double time_s);
+  // The sim time of the next decision: a whole number of periods.
+  double next_decision_s() const { return static_cast<double>(next_round_) * period_s_; }
+  // Why a state stamped t is off the timeline ("" when it is on it).
+  std::string off_timeline(double t) const;
+  // Counts a dropped state; reports the first of its robot.
+  void drop_state(std::uint32_t robot_id, const std::string& why);
 
   std::unique_ptr<coordination::HelmPolicy> policy_;
   double period_s_ = 5.0;
@@ -73,9 +99,11 @@ class HelmCoordinator final : public runtime::Component {
   std::vector<coordination::Poi> pois_;
   std::vector<std::int32_t> poi_ids_;
   bool have_pois_ = false;
-  double next_decision_s_ = 0.0;
+  std::int64_t next_round_ = 0;  // the next decision is for next_round_ * period_s_
   double newest_stamp_s_ = -1.0;
-  long decisions_ = 0;
+  int outliers_in_a_row_ = 0;
+  std::atomic<long> decisions_{0};
+  DroppedSamples dropped_states_;
   std::vector<sim::rolling::RollingRobot> scratch_robots_;
   runtime::Publisher<msg::TaskAssignment> assignments_out_;
   runtime::Publisher<msg::Goal> goals_out_;

@@ -6,7 +6,6 @@
 #include "components/runtime/message_time.hpp"
 
 namespace icosa::components {
-
 void DemoRobot::on_configure(runtime::Parameters& params) {
   const auto ids = params.get<std::vector<std::uint32_t>>("robot_ids", {0});
   rate_hz_ = params.get_in_range("rate_hz", 20.0, 0.1, 1000.0);
@@ -33,6 +32,14 @@ void DemoRobot::on_configure(runtime::Parameters& params) {
 void DemoRobot::on_command(const msg::MuscleCommand& command) {
   const auto found = index_of_.find(command.robot_id());
   if (found == index_of_.end()) return;  // Another host's robot.
+  if (!all_finite(command)) {  // untrusted input: a NaN target would spread to muscle_state
+    if (dropped_commands_.count(command.robot_id())) {
+      report(runtime::StatusLevel::warning,
+             "dropped a muscle_command for robot " + std::to_string(command.robot_id()) +
+                 " with a target that is not a finite number: it keeps its last targets");
+    }
+    return;
+  }
   Robot& robot = robots_[found->second];
   for (std::size_t i = 0; i < robot.targets_m.size(); ++i) {
     if (command.active_mask() & (1u << i)) robot.targets_m[i] = command.target_rest_lengths_m()[i];

@@ -4,6 +4,7 @@
 #include <map>
 #include <vector>
 
+#include "components/finite_sample.hpp"
 #include "components/runtime/component.hpp"
 #include "sim/geometry/icosahedron.hpp"
 
@@ -46,6 +47,7 @@ class DemoRobot final : public runtime::Component {
   bool started_ = false;
   runtime::Publisher<msg::RobotState> state_out_;
   runtime::Publisher<msg::MuscleState> muscles_out_;
+  DroppedSamples dropped_commands_;  // non-finite muscle_commands, warned once per robot
 };
 
 }  // namespace icosa::components

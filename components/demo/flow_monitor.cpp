@@ -57,7 +57,7 @@ std::string FlowMonitor::summary_line() const {
   return line;
 }
 
-void FlowMonitor::on_shutdown() {
+void FlowMonitor::on_finish() {
   fmt::print("\nWhat flowed (seen by '{}'):\n", name());
   fmt::print("  {:<16} {:>8}  {}\n", "topic", "samples", "per robot");
   for (const auto& [topic, flow] : flows_) {

@@ -29,7 +29,7 @@ class FlowMonitor final : public runtime::Component {
 
  private:
   void on_configure(runtime::Parameters& params) override;
-  void on_shutdown() override;
+  void on_finish() override;
   void count(const std::string& topic, std::uint32_t robot_id);
   std::string summary_line() const;
   void write_summary_file() const;

@@ -20,8 +20,9 @@ struct ComponentRecord {
   std::string message;
 };
 
-// Collects the announcements for `wait` (late-joiner delivery of the latched
-// topic), and returns the live components sorted by node and name.
+// Collects the announcements for at least `wait` (late-joiner delivery of the latched
+// topic), then until every writer matched so far has delivered and none matched for 0.3 s
+// (at most 5 s more), and returns the live components sorted by node and name.
 std::vector<ComponentRecord> list_components(runtime::Participant& participant,
                                              std::chrono::milliseconds wait);
 

@@ -1,7 +1,9 @@
 #include "components/locomotion/flop_roll_locomotion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "components/runtime/message_time.hpp"
 #include "coordination/locomotion/flop_roll_policy.hpp"
@@ -35,7 +37,8 @@ void FlopRollLocomotion::on_configure(runtime::Parameters& params) {
   policy_ = std::make_shared<locomotion::PooledFlopPolicy>(model, policy.lengths);
   actuated_ = locomotion::actuated_mask(policy.actuated_muscles, model.muscles.size());
   driver_.emplace(policy_);
-  period_ns_ = runtime::from_seconds(policy.control_period_s).count();
+  // The policy file holds control_period_s to at least 1e-4 s; never a period of 0 ns here.
+  period_ns_ = std::max<std::int64_t>(1, runtime::from_seconds(policy.control_period_s).count());
   robot_id_ = params.get<std::uint32_t>("robot_id", 0);
   tolerance_m_ = params.get_in_range("tolerance_m", 1.0, 0.0, 1e6);
   summary_file_ = params.get<std::string>("summary_file", "");
@@ -71,7 +74,21 @@ void FlopRollLocomotion::route_to(locomotion::FlopRollRoute route) {
   reached_.store(false);
 }
 
+template <class Message>
+bool FlopRollLocomotion::trusted(const Message& sample, DroppedSamples& dropped,
+                                 const char* topic) {
+  if (all_finite(sample)) return true;
+  if (dropped.count(robot_id_)) {
+    report(runtime::StatusLevel::warning,
+           std::string("dropped a ") + topic + " for robot " + std::to_string(robot_id_) +
+               " with a number that is not finite (NaN or infinity): the robot keeps its route "
+               "(later ones are dropped and counted silently)");
+  }
+  return false;
+}
+
 void FlopRollLocomotion::on_goal(const msg::Goal& goal) {
+  if (!trusted(goal, dropped_goals_, "goal")) return;
   const double tolerance = goal.tolerance_m() > 0.0 ? goal.tolerance_m() : tolerance_m_;
   const sim::Vec3 target = vec_of(goal.target_m());
   if (driver_->has_route() && driver_->route().waypoints.size() == 1 &&
@@ -84,7 +101,7 @@ void FlopRollLocomotion::on_goal(const msg::Goal& goal) {
 }
 
 void FlopRollLocomotion::on_path(const msg::Path& path) {
-  if (path.waypoints_m().empty()) return;
+  if (path.waypoints_m().empty() || !trusted(path, dropped_paths_, "path")) return;
   locomotion::FlopRollRoute route;
   route.tolerance_m = tolerance_m_;
   for (const auto& w : path.waypoints_m()) route.waypoints.push_back({vec_of(w), std::nullopt});
@@ -92,6 +109,7 @@ void FlopRollLocomotion::on_path(const msg::Path& path) {
 }
 
 void FlopRollLocomotion::on_state(const msg::RobotState& state) {
+  if (!trusted(state, dropped_states_, "robot_state")) return;
   const std::int64_t now_ns = runtime::from_message_time(state.stamp()).count();
   const double now_s = runtime::seconds_of(state.stamp());
   locomotion::FlopRollSensing sensing;
@@ -137,7 +155,7 @@ void FlopRollLocomotion::publish(std::int64_t stamp_ns) {
   ++commands_;
 }
 
-void FlopRollLocomotion::on_shutdown() {
+void FlopRollLocomotion::on_finish() {
   if (!summary_file_.empty()) write_summary();
 }
 

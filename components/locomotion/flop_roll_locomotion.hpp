@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "components/finite_sample.hpp"
 #include "components/runtime/component.hpp"
 #include "coordination/locomotion/flop_roll_driver.hpp"
 
@@ -28,6 +29,11 @@ namespace icosa::components {
 // tolerance can leave it circling the goal),
 // summary_file "" (else written at shutdown: start and end, distance_to_goal_m at the start
 // and the end, reached and when, commands, faces entered).
+//
+// Untrusted input (any program may publish goal, path and robot_state): a goal, a path or a
+// robot_state with a number that is not finite (a NaN target or waypoint, a NaN pose) is
+// dropped (the robot keeps its route and last command), counted, and reported as a
+// component_status warning at the first of each topic.
 class FlopRollLocomotion final : public runtime::Component {
  public:
   using Component::Component;
@@ -36,15 +42,22 @@ class FlopRollLocomotion final : public runtime::Component {
   long commands_sent() const { return commands_.load(); }
   double last_state_time_s() const { return last_state_time_s_.load(); }
   bool reached() const { return reached_.load(); }
+  // Goal, path and robot_state samples dropped as not finite.
+  long dropped_samples() const {
+    return dropped_goals_.total() + dropped_paths_.total() + dropped_states_.total();
+  }
 
  private:
   void on_configure(runtime::Parameters& params) override;
-  void on_shutdown() override;
+  void on_finish() override;
   void on_state(const msg::RobotState& state);
   void on_goal(const msg::Goal& goal);
   void on_path(const msg::Path& path);
   void route_to(locomotion::FlopRollRoute route);
   void publish(std::int64_t stamp_ns);
+  // Whether `sample` is finite throughout; counts and (the first time) reports it when not.
+  template <class Message>
+  bool trusted(const Message& sample, DroppedSamples& dropped, const char* topic);
   void write_summary() const;
 
   std::shared_ptr<const locomotion::PooledFlopPolicy> policy_;
@@ -66,6 +79,7 @@ class FlopRollLocomotion final : public runtime::Component {
   std::atomic<long> commands_{0};
   std::atomic<double> last_state_time_s_{-1.0};
   std::atomic<bool> reached_{false};
+  DroppedSamples dropped_goals_, dropped_paths_, dropped_states_;
   runtime::Publisher<msg::MuscleCommand> out_;
 };
 

@@ -72,7 +72,7 @@ double OpenLoopLocomotion::distance_m() const {
   return std::hypot(last_->x - first_->x, last_->y - first_->y);
 }
 
-void OpenLoopLocomotion::on_shutdown() {
+void OpenLoopLocomotion::on_finish() {
   if (!summary_file_.empty()) write_summary();
 }
 

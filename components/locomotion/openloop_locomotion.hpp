@@ -37,7 +37,7 @@ class OpenLoopLocomotion final : public runtime::Component {
   };
 
   void on_configure(runtime::Parameters& params) override;
-  void on_shutdown() override;
+  void on_finish() override;
   void on_clock(const msg::Clock& clock);
   void on_state(const msg::RobotState& state);
   void command(long instant);

@@ -65,13 +65,14 @@ std::string draw_mission(const std::filesystem::path& png, const MissionDrawing&
   std::string script = fmt::format(
       "# Top-down picture of a mission; run `gnuplot {}.gp` here to redraw it.\n"
       "set terminal pngcairo size {},{} font 'sans,10'\n"
-      "set output '{}'\n"
+      "set output {}\n"
       "set title {}\n"
       "set size ratio -1\n"
       "set xrange [{}:{}]\nset yrange [{}:{}]\n"
       "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset key outside right top\n",
-      stem, pixels_x + 200, pixels_y, png.filename().string(), coordination::gnuplot_string(title),
-      d.bounds.min_x, d.bounds.max_x, d.bounds.min_y, d.bounds.max_y);
+      stem, pixels_x + 200, pixels_y, coordination::gnuplot_string(png.filename().string()),
+      coordination::gnuplot_string(title), d.bounds.min_x, d.bounds.max_x, d.bounds.min_y,
+      d.bounds.max_y);
   int object = 1;
   for (const sim::Obstacle& o : d.obstacles) {
     const auto corners = outline(o);
@@ -88,12 +89,12 @@ std::string draw_mission(const std::filesystem::path& png, const MissionDrawing&
         object++, poi.position.x, poi.position.y, d.observation_radius_m);
   }
   script += fmt::format(
-      "plot '{0}.dat' index {1} with points pt 7 ps 1.6 lc rgb '#2ca02c' title 'POI', \\\n"
+      "plot {0} index {1} with points pt 7 ps 1.6 lc rgb '#2ca02c' title 'POI', \\\n"
       "     '' index {2} using 1:2:3 with lines dt 2 lw 1.2 lc variable title 'planned paths', \\\n"
       "     '' index {3} using 1:2:3 with lines lw 2 lc variable title 'driven tracks', \\\n"
       "     '' index {4} using 1:2:3 with points pt 5 ps 1.2 lc variable title 'starts'\n",
-      stem, static_cast<int>(kPois), static_cast<int>(kPaths), static_cast<int>(kTracks),
-      static_cast<int>(kStarts));
+      coordination::gnuplot_string(stem + ".dat"), static_cast<int>(kPois),
+      static_cast<int>(kPaths), static_cast<int>(kTracks), static_cast<int>(kStarts));
   config::write_file_atomically(files.script, script);
 
   const auto gnuplot = coordination::find_gnuplot();

@@ -49,14 +49,23 @@ void MissionScorer::on_configure(runtime::Parameters& params) {
 }
 
 void MissionScorer::on_pois(const msg::PoiSet& set) {
+  // poi_set is latched: a restarted POI source sends it again. The same set changes nothing;
+  // a changed set keeps the first-observed times of the POIs it still holds (by id).
+  if (last_poi_set_ && *last_poi_set_ == set) return;
+  last_poi_set_ = set;
   std::vector<coordination::Poi> pois;
-  poi_ids_.clear();
+  std::vector<std::uint32_t> ids;
+  std::vector<std::optional<double>> first;
   for (const msg::Poi& poi : set.pois()) {
     pois.push_back({{poi.position_m().x(), poi.position_m().y()}, poi.value()});
-    poi_ids_.push_back(poi.poi_id());
+    ids.push_back(poi.poi_id());
+    const auto known = std::find(poi_ids_.begin(), poi_ids_.end(), poi.poi_id());
+    first.push_back(known == poi_ids_.end() ? std::nullopt
+                                            : first_observed_s_[known - poi_ids_.begin()]);
   }
   field_.emplace(std::move(pois), set.observation_radius_m());
-  first_observed_s_.assign(poi_ids_.size(), std::nullopt);
+  poi_ids_ = std::move(ids);
+  first_observed_s_ = std::move(first);
 }
 
 void MissionScorer::on_state(const msg::RobotState& state) {
@@ -132,7 +141,7 @@ void MissionScorer::score(double time_s) {
   out_.publish(out);
 }
 
-void MissionScorer::on_shutdown() {
+void MissionScorer::on_finish() {
   if (!summary_file_.empty()) write_summary();
 }
 

@@ -18,12 +18,15 @@ namespace icosa::components {
 // value * max(0, beta - the nearest robot's distance)) and how many POIs some robot observes
 // (is strictly within beta of). Every robot on robot_state counts, simulated or not.
 //
-// At shutdown it writes summary_file (JSON): the POIs observed and G over time, which POIs
-// were ever observed and when first, and per robot the distance driven, its assignments,
-// paths and replans (a path to the same end as the robot's previous one), and each POI it
-// reached while assigned to it (came within beta, and when); and picture_file
-// (PNG: obstacles, POIs, planned paths, driven tracks), and the timeline as
-// <summary>_timeline.csv (time_s, pois_observed, pois_ever_observed, global_reward).
+// A repeated poi_set (a restarted POI source) changes nothing; a changed one keeps the
+// first-observed times of the POIs it still holds.
+//
+// At shutdown, if it ran, it writes summary_file (JSON): the POIs observed and G over time, which
+// POIs were ever observed and when first, and per robot the distance driven, its assignments, paths
+// and replans (a path to the same end as the robot's previous one), and each POI it reached while
+// assigned to it (came within beta, and when); and picture_file (PNG: obstacles, POIs, planned
+// paths, driven tracks), and the timeline as <summary>_timeline.csv (time_s, pois_observed,
+// pois_ever_observed, global_reward).
 //
 // Parameters: score_period_s 1, track_period_s 0.5 (track sampling), summary_file "",
 // picture_file "" (default: summary_file with .png), world_file (obstacles for the picture),
@@ -55,7 +58,7 @@ class MissionScorer final : public runtime::Component {
   };
 
   void on_configure(runtime::Parameters& params) override;
-  void on_shutdown() override;
+  void on_finish() override;
   void on_state(const msg::RobotState& state);
   void on_pois(const msg::PoiSet& set);
   void on_path(const msg::Path& path);
@@ -73,6 +76,7 @@ class MissionScorer final : public runtime::Component {
   std::map<std::uint32_t, std::vector<std::vector<coordination::Vec2>>> paths_;
   std::vector<Sample> timeline_;
   std::vector<std::optional<double>> first_observed_s_;
+  std::optional<msg::PoiSet> last_poi_set_;  // the latched set last applied
   double next_score_s_ = 0.0;
   std::atomic<std::size_t> observed_{0}, ever_{0};
   std::atomic<double> last_score_s_{-1.0};

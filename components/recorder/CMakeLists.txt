@@ -4,6 +4,7 @@ find_package(SQLite3 REQUIRED)
 add_library(icosa_recorder
   bag_player.cpp
   bag_reader.cpp
+  bag_timeline.cpp
   bag_writer.cpp
   raw_sample_codec.cpp
   raw_topic_reader.cpp

@@ -1,6 +1,8 @@
 #include "components/recorder/raw_sample_codec.hpp"
 
+#include <fastcdr/exceptions/Exception.h>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 namespace icosa::recorder {
@@ -33,14 +35,20 @@ std::span<const std::uint8_t> RawSampleCodec::serialize(void* sample) {
 }
 
 bool RawSampleCodec::deserialize(std::span<const std::uint8_t> cdr, void* sample) {
+  // The bytes may be anyone's (a bag is untrusted input): no sample is shorter than its
+  // encapsulation header, and none longer than a payload can say.
+  if (cdr.size() < 4 || cdr.size() > std::numeric_limits<std::uint32_t>::max()) return false;
   if (cdr.size() > payload_.max_size) payload_.reserve(static_cast<std::uint32_t>(cdr.size()));
   std::memcpy(payload_.data, cdr.data(), cdr.size());
   payload_.length = static_cast<std::uint32_t>(cdr.size());
   payload_.pos = 0;
   try {
+    // false: the generated code caught Fast CDR's NotEnoughMemoryException (truncated bytes).
     return support_->deserialize(&payload_, sample);
-  } catch (const std::exception&) {  // Fast CDR throws on truncated input
-    return false;
+  } catch (const eprosima::fastcdr::exception::Exception&) {
+    return false;  // BadParamException: no CDR encapsulation, a bad length
+  } catch (const std::exception&) {
+    return false;  // a sequence length that asks for more memory than there is
   }
 }
 

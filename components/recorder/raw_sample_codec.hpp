@@ -28,7 +28,8 @@ class RawSampleCodec {
   // The codec's own sample buffer (of the registered type), for take and write.
   void* sample() { return sample_; }
   std::span<const std::uint8_t> serialize(void* sample);
-  // false when the bytes are no sample of this type.
+  // false when the bytes are no sample of this type (too short, no CDR encapsulation, truncated,
+  // a length past their end); never throws for any bytes.
   bool deserialize(std::span<const std::uint8_t> cdr, void* sample);
 
  private:

@@ -22,9 +22,9 @@ RawTopicWriter::RawTopicWriter(runtime::Participant& participant, const runtime:
 
 RawTopicWriter::~RawTopicWriter() { participant_.publisher()->delete_datawriter(writer_); }
 
-bool RawTopicWriter::write(std::span<const std::uint8_t> cdr) {
-  if (!codec_.deserialize(cdr, codec_.sample())) return false;
-  return writer_->write(codec_.sample());
+RawTopicWriter::WriteResult RawTopicWriter::write(std::span<const std::uint8_t> cdr) {
+  if (!codec_.deserialize(cdr, codec_.sample())) return WriteResult::undecodable;
+  return writer_->write(codec_.sample()) ? WriteResult::written : WriteResult::refused;
 }
 
 int RawTopicWriter::matched_readers() const {

@@ -17,8 +17,12 @@ class RawTopicWriter {
   RawTopicWriter(const RawTopicWriter&) = delete;
   RawTopicWriter& operator=(const RawTopicWriter&) = delete;
 
-  // false when the bytes are no sample of the topic's type (nothing is written).
-  bool write(std::span<const std::uint8_t> cdr);
+  enum class WriteResult {
+    written,
+    undecodable,  // the bytes are no sample of the topic's type: nothing is written
+    refused,      // Fast DDS did not write the sample
+  };
+  WriteResult write(std::span<const std::uint8_t> cdr);
   // Readers matched now.
   int matched_readers() const;
   const runtime::TopicInfo& topic() const { return topic_; }

@@ -4,16 +4,19 @@
 
 #include <stdexcept>
 
+#include "components/recorder/bag_error.hpp"
+
 namespace icosa::recorder {
 
-SqliteDatabase::SqliteDatabase(const std::filesystem::path& file, Mode mode) : file_(file) {
+SqliteDatabase::SqliteDatabase(const std::filesystem::path& file, Mode mode, bool input)
+    : file_(file), input_(input) {
   const int flags =
       mode == Mode::create ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE : SQLITE_OPEN_READONLY;
   if (sqlite3_open_v2(file.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK) {
     const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
-    throw std::runtime_error(file.string() + ": cannot open: " + message);
+    fail("cannot open: " + message);
   }
   // A bag being written by a live recorder is read while it grows.
   sqlite3_busy_timeout(db_, 2000);
@@ -32,7 +35,15 @@ void SqliteDatabase::execute(const std::string& sql) {
 
 std::int64_t SqliteDatabase::last_insert_rowid() { return sqlite3_last_insert_rowid(db_); }
 
+std::string SqliteDatabase::check(const std::string& sql) {
+  sqlite3_stmt* statement = nullptr;
+  const int result = sqlite3_prepare_v2(db_, sql.c_str(), -1, &statement, nullptr);
+  sqlite3_finalize(statement);
+  return result == SQLITE_OK ? std::string() : std::string(sqlite3_errmsg(db_));
+}
+
 void SqliteDatabase::fail(const std::string& what) const {
+  if (input_) throw BagError(file_.string() + ": " + what);
   throw std::runtime_error(file_.string() + ": " + what);
 }
 
@@ -56,8 +67,12 @@ SqliteStatement& SqliteStatement::bind(int index, const std::string& value) {
 }
 
 SqliteStatement& SqliteStatement::bind(int index, std::span<const std::uint8_t> blob) {
+  if (blob.empty()) {  // a null pointer would bind NULL, not an empty blob
+    sqlite3_bind_zeroblob(statement_, index, 0);
+    return *this;
+  }
   // STATIC: the caller keeps the bytes until run() (writes bind and run in one call).
-  sqlite3_bind_blob(statement_, index, blob.data(), static_cast<int>(blob.size()), SQLITE_STATIC);
+  sqlite3_bind_blob64(statement_, index, blob.data(), blob.size(), SQLITE_STATIC);
   return *this;
 }
 
@@ -76,6 +91,21 @@ void SqliteStatement::run() {
 void SqliteStatement::reset() {
   sqlite3_reset(statement_);
   sqlite3_clear_bindings(statement_);
+}
+
+SqliteStatement::Type SqliteStatement::type(int column) const {
+  switch (sqlite3_column_type(statement_, column)) {
+    case SQLITE_INTEGER:
+      return Type::integer;
+    case SQLITE_FLOAT:
+      return Type::real;
+    case SQLITE_TEXT:
+      return Type::text;
+    case SQLITE_BLOB:
+      return Type::blob;
+    default:
+      return Type::null;
+  }
 }
 
 std::int64_t SqliteStatement::integer(int column) const {

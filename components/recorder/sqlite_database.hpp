@@ -15,12 +15,16 @@ namespace icosa::recorder {
 class SqliteDatabase {
  public:
   enum class Mode { create, read_only };
-  SqliteDatabase(const std::filesystem::path& file, Mode mode);
+  // `input`: the file is a user's input (a bag to read), so its errors (not a database, a
+  // damaged page) are BagError, which the CLI reports as a usage error.
+  SqliteDatabase(const std::filesystem::path& file, Mode mode, bool input = false);
   ~SqliteDatabase();
   SqliteDatabase(const SqliteDatabase&) = delete;
   SqliteDatabase& operator=(const SqliteDatabase&) = delete;
 
   void execute(const std::string& sql);
+  // Why `sql` cannot be prepared ("no such table: messages"), or "" when it can.
+  std::string check(const std::string& sql);
   std::int64_t last_insert_rowid();
   sqlite3* handle() { return db_; }
   const std::filesystem::path& file() const { return file_; }
@@ -29,6 +33,7 @@ class SqliteDatabase {
  private:
   std::filesystem::path file_;
   sqlite3* db_ = nullptr;
+  bool input_ = false;
 };
 
 // One prepared statement; bind from 1, columns from 0.
@@ -48,6 +53,9 @@ class SqliteStatement {
   void run();
   void reset();
 
+  // A column's storage class in this row (SQLite columns hold any type, whatever the schema).
+  enum class Type { integer, real, text, blob, null };
+  Type type(int column) const;
   std::int64_t integer(int column) const;
   std::string text(int column) const;
   std::span<const std::uint8_t> blob(int column) const;

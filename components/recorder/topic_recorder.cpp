@@ -1,6 +1,8 @@
 #include "components/recorder/topic_recorder.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "components/recorder/bag_writer.hpp"
@@ -58,8 +60,10 @@ void TopicRecorder::drain_loop() {
     }
     for (const Pending& sample : batch) {
       writer_->write(sample.topic_id, sample.receive_ns, sample.data);
-      if (first_ns_ == 0) first_ns_ = sample.receive_ns;
-      last_ns_ = sample.receive_ns;
+      // The earliest and the latest: the wall clock may step back while it records.
+      first_ns_ = any_written_ ? std::min(first_ns_, sample.receive_ns) : sample.receive_ns;
+      last_ns_ = any_written_ ? std::max(last_ns_, sample.receive_ns) : sample.receive_ns;
+      any_written_ = true;
     }
     writer_->commit();
     written_.fetch_add(batch.size());
@@ -93,10 +97,14 @@ std::string TopicRecorder::metadata_json() const {
   for (const auto& count : counts()) {
     topics.push_back({{"name", count.name}, {"message_count", count.samples}});
   }
-  return nlohmann::ordered_json{
-      {"storage_identifier", "sqlite3"},  {"recorder", "icosa record"},
-      {"starting_time_ns", first_ns_},    {"duration_ns", last_ns_ - first_ns_},
-      {"message_count", written_.load()}, {"topics", topics}}
+  // last >= first; unsigned, as any two int64 are at most 2^64 - 1 apart (capped to int64).
+  const std::uint64_t span =
+      static_cast<std::uint64_t>(last_ns_) - static_cast<std::uint64_t>(first_ns_);
+  const auto duration_ns = static_cast<std::int64_t>(
+      std::min<std::uint64_t>(span, std::numeric_limits<std::int64_t>::max()));
+  return nlohmann::ordered_json{{"storage_identifier", "sqlite3"},  {"recorder", "icosa record"},
+                                {"starting_time_ns", first_ns_},    {"duration_ns", duration_ns},
+                                {"message_count", written_.load()}, {"topics", topics}}
       .dump(2);
 }
 

@@ -63,7 +63,8 @@ class TopicRecorder {
   std::vector<std::int64_t> topic_ids_;
   std::unique_ptr<std::atomic<std::uint64_t>[]> received_;
   std::atomic<std::uint64_t> written_{0};
-  std::int64_t first_ns_ = 0, last_ns_ = 0;
+  std::int64_t first_ns_ = 0, last_ns_ = 0;  // earliest and latest receive time written
+  bool any_written_ = false;
 
   std::mutex mutex_;
   std::condition_variable wake_;

@@ -139,6 +139,16 @@ void RollingWorldComponent::on_activate() {
 void RollingWorldComponent::on_goal(const msg::Goal& goal) {
   const auto found = index_of_.find(goal.robot_id());
   if (found == index_of_.end()) return;  // a robot of another world (or a real one)
+  // Untrusted input: steering toward a NaN target makes the robot's own position NaN.
+  if (!all_finite(goal)) {
+    if (dropped_goals_.count(goal.robot_id())) {
+      report(runtime::StatusLevel::warning,
+             "dropped a goal for robot " + std::to_string(goal.robot_id()) +
+                 " whose target or tolerance is not a finite number: it keeps its last goal "
+                 "(later ones for it are dropped and counted silently)");
+    }
+    return;
+  }
   goals_[found->second] =
       Goal{true, goal.target_m().x(), goal.target_m().y(), std::max(0.0, goal.tolerance_m())};
 }

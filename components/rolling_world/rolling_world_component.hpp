@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "components/finite_sample.hpp"
 #include "components/runtime/component.hpp"
 #include "components/world/world_stepper.hpp"
 #include "sim/rolling/rolling_world.hpp"
@@ -39,6 +40,10 @@ sim::rolling::RollingWorldSpec read_rolling_world_spec(runtime::Parameters& para
 // 0..N-1), idle "stop", state_rate_hz 10, clock_rate_hz 10,
 // real_time_factor 1 (0: as fast as possible), duration_s 0 (0: no end).
 // It keeps pace on the wall clock, so host it with `clock: wall`.
+//
+// Untrusted input (any program may publish a goal): a goal whose target or tolerance is not
+// finite is dropped (the robot keeps its last goal), counted, and reported as a
+// component_status warning at the first of each robot.
 class RollingWorldComponent final : public runtime::Component {
  public:
   using Component::Component;
@@ -46,6 +51,8 @@ class RollingWorldComponent final : public runtime::Component {
 
   // The world as stepped so far (read from callbacks, or after shutdown).
   const sim::rolling::RollingWorld* world() const { return world_.get(); }
+  // Goals for this world's robots dropped as not finite (any thread).
+  long dropped_goals() const { return dropped_goals_.total(); }
 
  private:
   struct Goal {
@@ -67,6 +74,7 @@ class RollingWorldComponent final : public runtime::Component {
   std::vector<double> previous_heading_;
   bool roll_when_idle_ = false;
   WorldStepper stepper_;
+  DroppedSamples dropped_goals_;
   runtime::Publisher<msg::Clock> clock_out_;
   runtime::Publisher<msg::RobotState> state_out_;
 };

@@ -85,11 +85,34 @@ bool RouterComponent::routed(std::uint32_t id) const {
 }
 
 void RouterComponent::on_pois(const msg::PoiSet& set) {
+  // Untrusted input (any program may publish a poi_set): POIs whose numbers are not finite are
+  // left out (a robot assigned one has no path to it), and an observation radius that is not
+  // a finite length >= 0 counts as 0 (the robot must reach the POI itself). A huge finite one
+  // is fine: the obstacle map bounds its search (ObstacleMap::nearest_free).
   pois_.clear();
+  std::size_t skipped = 0;
   for (const msg::Poi& poi : set.pois()) {
+    if (!all_finite(poi)) {
+      ++skipped;
+      continue;
+    }
     pois_[static_cast<std::int32_t>(poi.poi_id())] = {poi.position_m().x(), poi.position_m().y()};
   }
-  observation_radius_m_ = set.observation_radius_m();
+  const double radius = set.observation_radius_m();
+  const bool radius_ok = std::isfinite(radius) && radius >= 0.0;
+  observation_radius_m_ = radius_ok ? radius : 0.0;
+  if (skipped > 0 || !radius_ok) {
+    std::string problem;
+    if (skipped > 0) {
+      problem = fmt::format("left {} of its {} POIs out (not finite numbers)", skipped,
+                            set.pois().size());
+    }
+    if (!radius_ok) {
+      problem += fmt::format("{}took observation_radius_m {} as 0 (not a finite length >= 0)",
+                             problem.empty() ? "" : "; ", radius);
+    }
+    report(runtime::StatusLevel::warning, "poi_set: " + problem);
+  }
   for (auto& [id, robot] : robots_) {
     if (robot.poi >= 0 && robot.position && !robot.tracker.has_path()) {
       plan(id, robot, PlanReason::pois);
@@ -115,6 +138,15 @@ void RouterComponent::on_assignment(const msg::TaskAssignment& assignment) {
 void RouterComponent::on_state(const msg::RobotState& state) {
   const std::uint32_t id = state.robot_id();
   if (!routed(id)) return;
+  if (!all_finite(state.body_pose().position_m())) {  // untrusted input: no plan from NaN
+    if (dropped_states_.count(id)) {
+      report(runtime::StatusLevel::warning,
+             fmt::format("dropped a robot_state of robot {}: its position is not a finite "
+                         "number (later ones are dropped silently)",
+                         id));
+    }
+    return;
+  }
   Robot& robot = robot_entry(id);
   robot.position = Vec2{state.body_pose().position_m().x(), state.body_pose().position_m().y()};
   robot.time_s = runtime::seconds_of(state.stamp());
@@ -248,7 +280,7 @@ std::map<std::uint32_t, RouterComponent::Counts> RouterComponent::counts() const
   return out;
 }
 
-void RouterComponent::on_shutdown() {
+void RouterComponent::on_finish() {
   if (!summary_file_.empty()) write_summary();
 }
 

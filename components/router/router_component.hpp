@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "components/finite_sample.hpp"
 #include "components/runtime/component.hpp"
 #include "coordination/routing/obstacle_map.hpp"
 #include "coordination/routing/path_planner.hpp"
@@ -64,7 +65,7 @@ class RouterComponent final : public runtime::Component {
   enum class PlanReason { assignment, pois, strayed, stalled, retry };
 
   void on_configure(runtime::Parameters& params) override;
-  void on_shutdown() override;
+  void on_finish() override;
   void on_assignment(const msg::TaskAssignment& assignment);
   void on_pois(const msg::PoiSet& pois);
   void on_state(const msg::RobotState& state);
@@ -93,6 +94,7 @@ class RouterComponent final : public runtime::Component {
   mutable std::mutex counts_mutex_;
   runtime::Publisher<msg::Path> paths_out_;
   runtime::Publisher<msg::Goal> goals_out_;
+  DroppedSamples dropped_states_;  // non-finite robot_states, warned once per robot
 };
 
 }  // namespace icosa::components

@@ -8,6 +8,7 @@ add_library(icosa_runtime
   container.cpp
   container_config.cpp
   executor.cpp
+  fastdds_log_capture.cpp
   lifecycle.cpp
   log_publisher.cpp
   message_time.cpp

@@ -1,5 +1,7 @@
 #include "components/runtime/component.hpp"
 
+#include <exception>
+
 #include <fmt/core.h>
 
 #include <cmath>
@@ -77,7 +79,13 @@ void Component::activate() {
     throw;
   }
   set_state(LifecycleState::active);
+  ran_.store(true, std::memory_order_release);
   for (auto& subscription : subscriptions_) subscription->deliver_pending();
+}
+
+void Component::roll_back_activation() {
+  if (state() == LifecycleState::active) deactivate();
+  ran_.store(false, std::memory_order_release);
 }
 
 void Component::deactivate() {
@@ -93,10 +101,27 @@ void Component::shutdown() {
   if (executor_->in_callback()) {
     throw LifecycleError("component '" + name() + "': cannot shut down from its own callback");
   }
-  if (state() == LifecycleState::active) deactivate();
-  if (state() == LifecycleState::inactive) executor_->run_exclusive([&] { on_shutdown(); });
+  // The entities are released and the component finalized even when a hook throws (a
+  // summary that cannot be written): the failure is passed on after that.
+  std::exception_ptr failure;
+  try {
+    if (state() == LifecycleState::active) deactivate();
+    if (state() == LifecycleState::inactive) {
+      executor_->run_exclusive([&] {
+        try {
+          if (ran()) on_finish();
+        } catch (...) {
+          failure = std::current_exception();  // on_shutdown still releases what it holds
+        }
+        on_shutdown();
+      });
+    }
+  } catch (...) {
+    failure = std::current_exception();
+  }
   release_entities();
   set_state(LifecycleState::finalized);
+  if (failure) std::rethrow_exception(failure);
 }
 
 void Component::release_entities() {

@@ -57,8 +57,15 @@ class Component {
   void activate();
   // active -> inactive
   void deactivate();
-  // any -> finalized (deactivates first). Safe to call twice.
+  // any -> finalized (deactivates first). Safe to call twice. Calls on_finish() first when
+  // the component ran, then on_shutdown().
   void shutdown();
+  // Undoes an activate() that was part of a start that failed as a whole (the container's all
+  // or nothing): the component deactivates and counts as never having run.
+  void roll_back_activation();
+
+  // True once activate() succeeded and was not rolled back: the component has results.
+  bool ran() const { return ran_.load(std::memory_order_acquire); }
 
   LifecycleState state() const { return state_.load(std::memory_order_acquire); }
   const std::string& name() const { return context_.name; }
@@ -69,6 +76,10 @@ class Component {
   virtual void on_activate() {}
   virtual void on_deactivate() {}
   virtual void on_shutdown() {}
+  // Writes what the run produced (summaries, results): called once at shutdown, and only when
+  // the component ran, so a start that failed leaves earlier results untouched. Write files
+  // with config::write_file_atomically, so a crash mid-write leaves the old file whole.
+  virtual void on_finish() {}
 
   template <class Message>
   Publisher<Message> create_publisher(const TopicSpec<Message>& spec) {
@@ -112,6 +123,7 @@ class Component {
   StatusLevel status_level_ = StatusLevel::ok;
   std::string status_message_;
   std::atomic<LifecycleState> state_{LifecycleState::unconfigured};
+  std::atomic<bool> ran_{false};
   std::shared_ptr<std::atomic<bool>> active_ = std::make_shared<std::atomic<bool>>(false);
   std::unique_ptr<Executor> executor_;
   std::vector<std::unique_ptr<SubscriptionBase>> subscriptions_;

@@ -1,5 +1,10 @@
 #include "components/runtime/container.hpp"
 
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
 namespace icosa::runtime {
 
 Container::Container(const ContainerConfig& config, const ComponentRegistry& registry)
@@ -24,30 +29,51 @@ Container::Container(const ContainerConfig& config, const ComponentRegistry& reg
   }
 }
 
-Container::~Container() { shutdown(); }
+Container::~Container() {
+  try {
+    shutdown();
+  } catch (const std::exception& error) {
+    // Already reported by shutdown(); a destructor must not throw (std::terminate).
+  }
+}
 
-void Container::configure() {
+void Container::configure(const StopCheck& stop) {
   // Every component reads and checks its parameters before any activates (activate() is a
   // separate step): one bad parameter stops the start with nothing running. The ones already
   // configured are shut down at once, so their entities do not linger until destruction.
   try {
     for (std::size_t i = 0; i < components_.size(); ++i) {
+      if (stop && stop()) throw StartInterrupted("stopped while configuring");
       Parameters params(config_.components[i].params);
       components_[i]->configure(params);
     }
   } catch (...) {
-    shutdown();
+    try {
+      shutdown();
+    } catch (const std::exception&) {
+      // Reported by shutdown(); the reason the start failed is the error to pass on.
+    }
     throw;
   }
 }
 
-void Container::activate() {
+void Container::activate(const StopCheck& stop) {
   // All or nothing: a component that fails to activate deactivates the ones before it.
   std::size_t activated = 0;
   try {
-    for (; activated < components_.size(); ++activated) components_[activated]->activate();
+    for (; activated < components_.size(); ++activated) {
+      if (stop && stop()) throw StartInterrupted("stopped while activating");
+      components_[activated]->activate();
+    }
   } catch (...) {
-    while (activated > 0) components_[--activated]->deactivate();
+    while (activated > 0) {
+      try {
+        components_[--activated]->roll_back_activation();
+      } catch (const std::exception& error) {
+        std::fprintf(stderr, "icosa: component '%s' failed to deactivate: %s\n",
+                     components_[activated]->name().c_str(), error.what());
+      }
+    }
     throw;
   }
 }
@@ -59,9 +85,22 @@ void Container::deactivate() {
 }
 
 void Container::shutdown() {
-  for (auto it = components_.rbegin(); it != components_.rend(); ++it) (*it)->shutdown();
+  // Every component is shut down even when one fails (a summary it cannot write): the others'
+  // results and DDS entities must not be left behind. The first failure is thrown at the end.
+  std::optional<std::string> first_failure;
+  for (auto it = components_.rbegin(); it != components_.rend(); ++it) {
+    try {
+      (*it)->shutdown();
+    } catch (const std::exception& error) {
+      const std::string line =
+          "component '" + (*it)->name() + "' failed to shut down: " + error.what();
+      std::fprintf(stderr, "icosa: %s\n", line.c_str());
+      if (!first_failure) first_failure = line;
+    }
+  }
   components_.clear();
   clock_feed_.reset();
+  if (first_failure) throw std::runtime_error(*first_failure);
 }
 
 }  // namespace icosa::runtime

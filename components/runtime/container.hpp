@@ -1,6 +1,8 @@
 #pragma once
 
+#include <functional>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "components/runtime/component.hpp"
@@ -13,17 +15,28 @@ namespace icosa::runtime {
 // Hosts the components a container file names, on the process's participant.
 // Construction checks every type name first (an unknown one fails before any
 // DDS entity exists), then creates the components unconfigured.
+// Thrown by configure()/activate() when their stop check asked to stop (Ctrl-C while a large
+// container starts): everything started so far has been shut down again.
+class StartInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class Container {
  public:
+  // Asked between components while starting; true stops the start (StartInterrupted).
+  using StopCheck = std::function<bool()>;
+
   Container(const ContainerConfig& config, const ComponentRegistry& registry);
   ~Container();
 
   // Configures every component in file order (each reads and checks its parameters and
   // creates its entities; none runs yet); a config::ConfigError names the entry, and every
   // component is then shut down: nothing is left half-started.
-  void configure();
-  // Activates them in file order; if one fails, those before it are deactivated again.
-  void activate();
+  void configure(const StopCheck& stop = {});
+  // Activates them in file order; if one fails, those before it are deactivated again (and
+  // count as never having run: they write no results).
+  void activate(const StopCheck& stop = {});
   void deactivate();
   // Shuts every component down in reverse order; safe to call twice.
   void shutdown();

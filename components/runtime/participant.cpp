@@ -9,9 +9,11 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "components/runtime/fastdds_log_capture.hpp"
 #include "components/runtime/log_publisher.hpp"
 #include "components/runtime/security_properties.hpp"
 #include "components/runtime/status_announcer.hpp"
+#include "components/security/security_error.hpp"
 #include "components/security/security_files.hpp"
 #include "sim/config/config_error.hpp"
 
@@ -129,15 +131,23 @@ Participant::Participant(const ParticipantConfig& config, dds::DomainParticipant
       qos.properties().properties().emplace_back(name, value);
     }
   }
+  const FastddsLogCapture fastdds_errors;
   participant_ = factory->create_participant(
       static_cast<dds::DomainId_t>(config.domain_id), qos, listener,
       listener != nullptr ? dds::StatusMask::all() : dds::StatusMask::none());
   if (participant_ == nullptr) {
-    throw std::runtime_error(
-        "Fast DDS could not create a participant on domain " + std::to_string(config.domain_id) +
-        (config.security ? " with the security identity '" + config.security->identity + "' of " +
-                               config.security->dir + " (see Fast DDS's messages above)"
-                         : std::string()));
+    const std::string where =
+        "Fast DDS could not create a participant on domain " + std::to_string(config.domain_id);
+    const std::string reason = fastdds_errors.last_error("SECURITY");
+    if (!config.security) {
+      throw std::runtime_error(where + (reason.empty() ? std::string() : ": " + reason));
+    }
+    // Our checks passed, yet Fast DDS refuses the files (permissions that allow nothing, say):
+    // the user's to fix, as a bad file is.
+    throw security::SecurityError(
+        where + " with the security identity '" + config.security->identity + "' of " +
+        config.security->dir + ": " +
+        (reason.empty() ? std::string("Fast DDS logged no reason") : reason));
   }
   dds::PublisherQos publisher_qos = dds::PUBLISHER_QOS_DEFAULT;
   dds::SubscriberQos subscriber_qos = dds::SUBSCRIBER_QOS_DEFAULT;

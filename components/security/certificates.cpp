@@ -140,14 +140,15 @@ std::string smime_sign(const std::string& text, X509* signer, EVP_PKEY* signer_k
   return read_bio(out.get());
 }
 
-bool smime_verifies(const std::filesystem::path& smime_file, X509* ca) {
+std::optional<std::string> smime_verified_content(const std::filesystem::path& smime_file,
+                                                  X509* ca) {
   Bio in = open_file(smime_file, "r");
   BIO* content = nullptr;
   std::unique_ptr<PKCS7, Pkcs7Deleter> p7(SMIME_read_PKCS7(in.get(), &content));
   Bio content_owner(content);
   if (!p7) {
     ERR_clear_error();
-    return false;
+    return std::nullopt;
   }
   X509_STORE* store = X509_STORE_new();
   X509_STORE_add_cert(store, ca);
@@ -155,7 +156,8 @@ bool smime_verifies(const std::filesystem::path& smime_file, X509* ca) {
   const int ok = PKCS7_verify(p7.get(), nullptr, store, content, out.get(), PKCS7_TEXT);
   X509_STORE_free(store);
   ERR_clear_error();
-  return ok == 1;
+  if (ok != 1) return std::nullopt;
+  return read_bio(out.get());
 }
 
 std::string certificate_problem(X509* certificate, X509* issuer, TimePoint now) {
@@ -182,6 +184,14 @@ bool key_matches(X509* certificate, EVP_PKEY* key) {
 std::string not_after_text(X509* certificate) {
   Bio out(BIO_new(BIO_s_mem()));
   ASN1_TIME_print(out.get(), X509_get0_notAfter(certificate));
+  return read_bio(out.get());
+}
+
+std::string subject_name(X509* certificate) {
+  Bio out(BIO_new(BIO_s_mem()));
+  // Fast DDS's PKI-DH prints subjects so (UTF-8 kept as it is, not escaped).
+  X509_NAME_print_ex(out.get(), X509_get_subject_name(certificate), 0,
+                     XN_FLAG_RFC2253 & ~ASN1_STRFLGS_ESC_MSB);
   return read_bio(out.get());
 }
 

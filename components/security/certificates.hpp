@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 // X.509 identities and S/MIME signatures for DDS Security, on OpenSSL's libcrypto. Only
@@ -42,12 +43,17 @@ Certificate read_certificate(const std::filesystem::path& file);
 // The clear-signed S/MIME message of `text` (as `openssl smime -sign -text` writes it), the
 // form Fast DDS reads governance and permissions documents in.
 std::string smime_sign(const std::string& text, X509* signer, EVP_PKEY* signer_key);
-// Whether `smime_file` is a valid signature by `ca` (its content is not returned).
-bool smime_verifies(const std::filesystem::path& smime_file, X509* ca);
+// The signed content of `smime_file` (its text/plain MIME header removed, lines ending in
+// CRLF as S/MIME signs text) when it is a valid signature by `ca`; nullopt when it is not (or
+// not S/MIME at all).
+std::optional<std::string> smime_verified_content(const std::filesystem::path& smime_file,
+                                                  X509* ca);
 
 // Problems found checking a certificate, in words; empty when it is fine.
 std::string certificate_problem(X509* certificate, X509* issuer, TimePoint now);
 bool key_matches(X509* certificate, EVP_PKEY* key);
 std::string not_after_text(X509* certificate);
+// The certificate's subject as Fast DDS reads it, in RFC 2253 text ("CN=robot1").
+std::string subject_name(X509* certificate);
 
 }  // namespace icosa::security

@@ -1,9 +1,84 @@
 #include "components/security/security_files.hpp"
 
+#include <ctime>
+#include <optional>
+#include <tuple>
+#include <utility>
+
 #include "components/security/certificates.hpp"
+#include "components/security/permissions_document.hpp"
 #include "components/security/security_error.hpp"
 
 namespace icosa::security {
+namespace {
+
+// The content of `document`, which must be signed by the permissions CA.
+std::string verified_document(const std::filesystem::path& document,
+                              const std::filesystem::path& ca_file, X509* ca) {
+  std::optional<std::string> content = smime_verified_content(document, ca);
+  if (!content) {
+    throw SecurityError("security: " + document.string() + " is not signed by the permissions CA " +
+                        ca_file.string());
+  }
+  return std::move(*content);
+}
+
+std::chrono::system_clock::time_point grant_time(const std::filesystem::path& document,
+                                                 const char* element, const std::string& text) {
+  const auto time = parse_xml_time(text);
+  if (!time) {
+    throw SecurityError("security: " + document.string() + ": <" + element + "> '" + text +
+                        "' is not an XML dateTime (like 2024-05-01T12:00:00)");
+  }
+  return *time;
+}
+
+std::string utc_text(std::chrono::system_clock::time_point t) {
+  const std::time_t seconds = std::chrono::system_clock::to_time_t(t);
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  char text[32];
+  std::strftime(text, sizeof(text), "%Y-%m-%d %H:%M:%S UTC", &utc);
+  return text;
+}
+
+// Why `grant` is not valid `now` ("" when it is).
+std::string validity_problem(const std::filesystem::path& document, const PermissionsGrant& grant,
+                             std::chrono::system_clock::time_point now) {
+  if (!grant.not_before.empty()) {
+    const auto from = grant_time(document, "not_before", grant.not_before);
+    if (now < from) return "only from " + utc_text(from) + " on: not valid yet";
+  }
+  if (!grant.not_after.empty()) {
+    const auto until = grant_time(document, "not_after", grant.not_after);
+    if (now > until) return "only until " + utc_text(until) + ": expired";
+  }
+  return "";
+}
+
+// Fast DDS uses the first grant whose subject is the identity certificate's and which is
+// valid now.
+void check_grant(const SecurityFiles& files, const std::string& permissions,
+                 const std::string& subject, std::chrono::system_clock::time_point now) {
+  std::string granted;
+  std::string problem;
+  for (const PermissionsGrant& grant : permissions_grants(permissions)) {
+    granted += (granted.empty() ? "'" : ", '") + grant.subject_name + "'";
+    if (!same_distinguished_name(grant.subject_name, subject)) continue;
+    const std::string why = validity_problem(files.permissions, grant, now);
+    if (why.empty()) return;
+    if (problem.empty()) problem = why;
+  }
+  if (!problem.empty()) {
+    throw SecurityError("security: " + files.permissions.string() + " grants '" + subject + "' " +
+                        problem);
+  }
+  throw SecurityError("security: " + files.permissions.string() + " grants the subject " +
+                      (granted.empty() ? std::string("(none)") : granted) + ", not '" + subject +
+                      "' of the identity " + files.identity_certificate.string());
+}
+
+}  // namespace
 
 SecurityFiles security_files(const std::filesystem::path& dir, const std::string& identity) {
   const std::filesystem::path root = std::filesystem::absolute(dir).lexically_normal();
@@ -41,12 +116,10 @@ void check_security_files(const std::filesystem::path& dir, const std::string& i
     throw SecurityError("security: " + files.private_key.string() + " is not the key of " +
                         files.identity_certificate.string());
   }
-  for (const auto& document : {files.governance, files.permissions}) {
-    if (!smime_verifies(document, permissions_ca.get())) {
-      throw SecurityError("security: " + document.string() +
-                          " is not signed by the permissions CA " + files.permissions_ca.string());
-    }
-  }
+  verified_document(files.governance, files.permissions_ca, permissions_ca.get());
+  const std::string permissions =
+      verified_document(files.permissions, files.permissions_ca, permissions_ca.get());
+  check_grant(files, permissions, subject_name(certificate.get()), now);
 }
 
 }  // namespace icosa::security

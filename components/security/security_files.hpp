@@ -22,8 +22,10 @@ struct SecurityFiles {
 SecurityFiles security_files(const std::filesystem::path& dir, const std::string& identity);
 
 // Checks `identity`'s files before a participant uses them: present, readable, within their
-// validity, signed by their CAs, key matching certificate. Throws SecurityError with one line
-// naming the file (Fast DDS itself would only refuse to create the participant).
+// validity, signed by their CAs, key matching certificate, and permissions whose grant is for
+// the identity certificate's subject (not another participant's) and valid now. Throws
+// SecurityError with one line naming the file (Fast DDS itself would only refuse to create
+// the participant).
 void check_security_files(const std::filesystem::path& dir, const std::string& identity);
 
 }  // namespace icosa::security

@@ -4,11 +4,13 @@
 find_package(Boost 1.74 REQUIRED)
 add_library(icosa_viewer
   bag_scene_source.cpp
+  foxglove_client_message.cpp
   foxglove_scene.cpp
   foxglove_server.cpp
   sample_feed.cpp
   scene_model.cpp
-  viewer_service.cpp)
+  viewer_service.cpp
+  web_path.cpp)
 add_library(icosa::viewer ALIAS icosa_viewer)
 target_link_libraries(icosa_viewer PUBLIC icosa::recorder icosa::config nlohmann_json::nlohmann_json
                                    PRIVATE Boost::boost Threads::Threads)

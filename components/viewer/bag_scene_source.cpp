@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "components/recorder/bag_reader.hpp"
@@ -18,6 +20,8 @@ BagSceneSource::BagSceneSource(const std::filesystem::path& bag, SceneModel& mod
                                std::mutex& model_mutex)
     : file_(bag),
       reader_(std::make_unique<recorder::BagReader>(bag)),
+      timeline_(
+          recorder::BagTimeline::of(*reader_, recorder::max_gap_ns_of(recorder::kDefaultMaxGapS))),
       feed_(std::make_unique<SampleFeed>(model)),
       model_mutex_(model_mutex),
       model_(model) {
@@ -39,10 +43,14 @@ BagSceneSource::~BagSceneSource() {
 }
 
 void BagSceneSource::seek(double position_s) {
-  const auto target = start_ns_ + static_cast<std::int64_t>(std::max(0.0, position_s) * 1e9);
+  if (std::isnan(position_s)) return;  // a client's nonsense: nothing to seek to
+  // Clamped in seconds of play time before the cast: a huge position would overflow int64.
+  const double duration_s = static_cast<double>(timeline_.duration_ns()) * 1e-9;
+  const double at_s = std::clamp(position_s, 0.0, duration_s);
+  const auto target = timeline_.timestamp_at(static_cast<std::int64_t>(at_s * 1e9));
   {
     std::lock_guard lock(command_mutex_);
-    seek_to_ = std::min(target, end_ns_);
+    seek_to_ = target ? std::min(*target, end_ns_) : end_ns_;
   }
   wake_.notify_all();
 }
@@ -62,12 +70,16 @@ void BagSceneSource::play() {
 }
 
 nlohmann::json BagSceneSource::status() const {
-  return {{"mode", "bag"},
-          {"bag", file_.string()},
-          {"duration_s", static_cast<double>(end_ns_ - start_ns_) * 1e-9},
-          {"position_s", static_cast<double>(position_ns_ - start_ns_) * 1e-9},
-          {"playing", playing_.load()},
-          {"rate", 1.0}};
+  nlohmann::json status = {
+      {"mode", "bag"},
+      {"bag", file_.string()},
+      {"duration_s", static_cast<double>(timeline_.duration_ns()) * 1e-9},
+      {"position_s", static_cast<double>(timeline_.play_ns(position_ns_.load())) * 1e-9},
+      {"playing", playing_.load()},
+      {"rate", 1.0}};
+  std::lock_guard lock(command_mutex_);
+  if (!error_.empty()) status["error"] = error_;
+  return status;
 }
 
 void BagSceneSource::rebuild_until(std::int64_t until_ns) {
@@ -79,10 +91,24 @@ void BagSceneSource::rebuild_until(std::int64_t until_ns) {
 }
 
 void BagSceneSource::run() {
+  try {
+    play_from_position();
+  } catch (const std::exception& error) {
+    // A bag that went bad while it plays (a damaged page, a row that no longer reads): the
+    // viewer stays up with what it has shown, and says why playback stopped.
+    std::fprintf(stderr, "icosa view: %s: playback stopped: %s\n", file_.string().c_str(),
+                 error.what());
+    std::lock_guard lock(command_mutex_);
+    error_ = error.what();
+    playing_ = false;
+  }
+}
+
+void BagSceneSource::play_from_position() {
   for (;;) {
-    // From position_ns_: anchor the bag's time to the wall clock and feed in order.
+    // From position_ns_: anchor the bag's play time to the wall clock and feed in order.
     auto cursor = reader_->messages(position_ns_, {});
-    const std::int64_t anchor_ns = position_ns_;
+    const std::int64_t anchor_play_ns = timeline_.play_ns(position_ns_);
     const auto anchor_wall = SteadyClock::now();
     bool restart = false;
     std::optional<recorder::BagMessage> message = cursor.next();
@@ -107,7 +133,8 @@ void BagSceneSource::run() {
         if (playing_ && message && !seek_to_) restart = true;  // resumed: re-anchor
         continue;
       }
-      const auto due = anchor_wall + std::chrono::nanoseconds(message->timestamp_ns - anchor_ns);
+      const auto due = anchor_wall + std::chrono::nanoseconds(
+                                         timeline_.play_ns(message->timestamp_ns) - anchor_play_ns);
       if (SteadyClock::now() < due) {
         wake_.wait_until(lock, std::min(due, SteadyClock::now() + kPollPeriod));
         continue;

@@ -1,6 +1,10 @@
 #include "components/viewer/foxglove_server.hpp"
 
+#include "components/viewer/foxglove_client_message.hpp"
+#include "components/viewer/web_path.hpp"
+
 #include <unistd.h>
+#include <algorithm>
 #include <atomic>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/strand.hpp>
@@ -28,6 +32,7 @@ using tcp = asio::ip::tcp;
 constexpr const char* kSubprotocol = "foxglove.websocket.v1";
 constexpr std::size_t kMaxQueuedMessages = 400;  // about 10 s of scene updates at 20 Hz + metrics
 constexpr std::uint8_t kMessageDataOpcode = 0x01;
+constexpr std::size_t kMaxClientMessageBytes = 1 << 20;  // client ops are small JSON
 
 std::string content_type(const std::filesystem::path& file) {
   const std::string ext = file.extension().string();
@@ -38,24 +43,6 @@ std::string content_type(const std::filesystem::path& file) {
   if (ext == ".png") return "image/png";
   if (ext == ".svg") return "image/svg+xml";
   return "application/octet-stream";
-}
-
-// The file a request path names under the web root, or nullopt (no such file, or outside).
-std::optional<std::filesystem::path> resolve(const std::filesystem::path& root,
-                                             std::string target) {
-  target = target.substr(0, target.find_first_of("?#"));
-  if (target.empty() || target == "/") target = "/index.html";
-  if (target.find("..") != std::string::npos || target.front() != '/') return std::nullopt;
-  std::filesystem::path file;
-  const std::string vendor = "/vendor/";
-  if (target.rfind(vendor, 0) == 0) {
-    file = root / "node_modules" / target.substr(vendor.size());
-  } else {
-    file = root / target.substr(1);
-  }
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(file, error)) return std::nullopt;
-  return file;
 }
 
 bool asks_for_foxglove(const http::request<http::string_body>& request) {
@@ -92,6 +79,7 @@ class FoxgloveServer::Impl::WebSocketSession
 
   void start(http::request<http::string_body> request) {
     const bool foxglove = asks_for_foxglove(request);
+    ws_.read_message_max(kMaxClientMessageBytes);
     ws_.set_option(
         websocket::stream_base::decorator([foxglove](websocket::response_type& response) {
           response.set(http::field::server, "icosa view");
@@ -132,24 +120,52 @@ class FoxgloveServer::Impl::WebSocketSession
     server_.session_count = server_.sessions.size();
   }
 
+  // A bad message is answered with the protocol's status message; no client message can end
+  // the server (the catch-all is the last line of defence behind parse_client_message's checks).
   void on_text(const std::string& text) {
-    const nlohmann::json op = nlohmann::json::parse(text, nullptr, false);
-    if (!op.is_object() || !op.contains("op")) return;
-    const std::string name = op["op"].is_string() ? op["op"].get<std::string>() : "";
-    if (name == "subscribe" && op["subscriptions"].is_array()) {
-      for (const auto& entry : op["subscriptions"]) {
-        if (!entry.contains("id") || !entry.contains("channelId")) continue;
-        const auto subscription = entry["id"].get<std::uint32_t>();
-        const auto channel = entry["channelId"].get<std::uint32_t>();
-        subscriptions_[subscription] = channel;
-        if (server_.initial) {
-          if (auto first = server_.initial(channel)) send_message(subscription, 0, *first);
+    try {
+      apply(parse_client_message(text));
+    } catch (const std::exception& error) {
+      send_text(status_message(StatusLevel::error, error.what()));
+    }
+  }
+
+  void apply(const ClientMessage& op) {
+    switch (op.kind) {
+      case ClientMessage::Kind::subscribe:
+        for (const auto& entry : op.subscriptions) subscribe(entry.id, entry.channel_id);
+        break;
+      case ClientMessage::Kind::unsubscribe:
+        for (const auto id : op.subscription_ids) {
+          if (subscriptions_.erase(id) == 0) {
+            send_text(status_message(StatusLevel::warning,
+                                     "unsubscribe: no subscription " + std::to_string(id)));
+          }
         }
-      }
-    } else if (name == "unsubscribe" && op["subscriptionIds"].is_array()) {
-      for (const auto& id : op["subscriptionIds"]) subscriptions_.erase(id.get<std::uint32_t>());
-    } else if (server_.on_op) {
-      server_.on_op(op);
+        break;
+      case ClientMessage::Kind::extension:
+        if (server_.on_op) server_.on_op(op.message);
+        break;
+    }
+  }
+
+  void subscribe(std::uint32_t subscription, std::uint32_t channel) {
+    const bool known = std::any_of(server_.channels.begin(), server_.channels.end(),
+                                   [&](const Channel& c) { return c.id == channel; });
+    if (!known) {
+      send_text(
+          status_message(StatusLevel::error, "subscribe: no channel " + std::to_string(channel)));
+      return;
+    }
+    if (subscriptions_.count(subscription) != 0) {
+      send_text(status_message(
+          StatusLevel::error,
+          "subscribe: subscription id " + std::to_string(subscription) + " is already in use"));
+      return;
+    }
+    subscriptions_[subscription] = channel;
+    if (server_.initial) {
+      if (auto first = server_.initial(channel)) send_message(subscription, 0, *first);
     }
   }
 
@@ -222,9 +238,11 @@ class FoxgloveServer::Impl::HttpSession
     response->keep_alive(request_.keep_alive());
     response->set(http::field::server, "icosa view");
     response->set(http::field::cache_control, "no-cache");
-    const auto file = request_.method() == http::verb::get
-                          ? resolve(server_.options.web_root, std::string(request_.target()))
-                          : std::nullopt;
+    const auto file =
+        request_.method() == http::verb::get
+            ? resolve_web_path(server_.options.web_root,
+                               std::string_view(request_.target().data(), request_.target().size()))
+            : std::nullopt;
     if (file) {
       std::ifstream in(*file, std::ios::binary);
       std::ostringstream content;

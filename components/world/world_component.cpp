@@ -156,6 +156,15 @@ void WorldComponent::on_activate() {
 void WorldComponent::on_command(const msg::MuscleCommand& command) {
   const auto found = index_of_.find(command.robot_id());
   if (found == index_of_.end()) return;  // a robot of another world (or a real one)
+  if (!all_finite(command)) {
+    if (dropped_commands_.count(command.robot_id())) {
+      report(runtime::StatusLevel::warning,
+             "dropped a muscle_command for robot " + std::to_string(command.robot_id()) +
+                 " with a target that is not a finite number (NaN or infinity): the robot "
+                 "keeps its last targets (later ones for it are dropped and counted silently)");
+    }
+    return;
+  }
   if (const auto locked = lockstep_commanded_ns_.find(command.robot_id());
       locked != lockstep_commanded_ns_.end()) {
     const std::int64_t stamp = runtime::from_message_time(command.stamp()).count();

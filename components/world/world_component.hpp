@@ -7,6 +7,7 @@
 #include <set>
 #include <vector>
 
+#include "components/finite_sample.hpp"
 #include "components/runtime/component.hpp"
 #include "components/world/world_stepper.hpp"
 #include "sim/world/world.hpp"
@@ -44,6 +45,12 @@ sim::WorldSpec default_world_spec();
 // component_status; a robot_state for one of them from another writer, or for an external
 // robot from a second writer, is reported as a conflict (component_status error), once per
 // robot and writer.
+//
+// Untrusted input (muscle_command comes from any program on the domain): a command with a
+// target that is not finite (NaN, infinity; any of its 24, masked or not) is dropped whole,
+// as if it never came (in lockstep it does not count as the robot's command for the instant),
+// counted, and reported as a component_status warning at the first of each robot. The
+// robot keeps its last targets; the world and every other robot go on.
 class WorldComponent final : public runtime::Component {
  public:
   using Component::Component;
@@ -51,6 +58,8 @@ class WorldComponent final : public runtime::Component {
 
   // Sim time reached so far (read from callbacks, or after shutdown).
   double sim_time_s() const { return world_ ? world_->time_s() : 0.0; }
+  // muscle_command samples for this world's robots dropped as not finite (any thread).
+  long dropped_commands() const { return dropped_commands_.total(); }
 
  private:
   void on_configure(runtime::Parameters& params) override;
@@ -77,6 +86,7 @@ class WorldComponent final : public runtime::Component {
   double followed_time_s_ = 0.0;
   std::map<std::uint32_t, runtime::SampleSource> external_sources_;  // first writer of each
   std::set<std::pair<std::uint32_t, runtime::SampleSource>> conflicts_reported_;
+  DroppedSamples dropped_commands_;
   runtime::Publisher<msg::Clock> clock_out_;
   runtime::Publisher<msg::RobotState> state_out_;
   runtime::Publisher<msg::MuscleState> muscles_out_;

@@ -9,6 +9,8 @@
 #include "coordination/experiments/experiment_kind.hpp"
 #include "coordination/experiments/run_seed.hpp"
 #include "sim/config/config_error.hpp"
+#include "sim/config/text_file.hpp"
+#include "sim/config/yaml_bounds.hpp"
 
 namespace icosa::coordination {
 namespace {
@@ -103,15 +105,9 @@ ExperimentFile parse(const config::YamlField& root, std::string text,
 }  // namespace
 
 ExperimentFile load_experiment_file(const std::filesystem::path& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw config::ConfigError(path.string() + ": is a folder, not an experiment file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw config::ConfigError(path.string() + ": cannot open file (does it exist?)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  ExperimentFile file = parse_experiment_file(text.str(), path.string());
+  ExperimentFile file = parse_experiment_file(
+      config::read_text_file(path, "experiment file", config::YamlLimits{}.max_bytes + 1),
+      path.string());
   file.path = path;
   return file;
 }

@@ -55,14 +55,39 @@ std::vector<std::string> checked_variants(const ExperimentKind& kind) {
   return variants;
 }
 
+// The first entry under `runs` that is not a run record (runs/<variant>/run_<n>.json) or a
+// folder of them, if any.
+std::optional<std::filesystem::path> foreign_file_in(const std::filesystem::path& runs) {
+  std::error_code error;
+  if (!std::filesystem::is_directory(runs, error)) return std::nullopt;
+  for (auto it = std::filesystem::recursive_directory_iterator(runs, error);
+       !error && it != std::filesystem::recursive_directory_iterator(); it.increment(error)) {
+    const std::filesystem::path& path = it->path();
+    if (it->is_directory(error) && !it->is_symlink(error) && it.depth() == 0) continue;
+    const std::string name = path.filename().string();
+    const bool record =
+        it.depth() == 1 && it->is_regular_file(error) && name.rfind("run_", 0) == 0 &&
+        (path.extension() == ".json" || name.find(".json.tmp") != std::string::npos);
+    if (!record) return path;
+  }
+  return std::nullopt;
+}
+
 // Refuses an output folder made from a different experiment file; --fresh clears it.
 void prepare_out_dir(const ExperimentFile& file, const RunnerOptions& options) {
   const std::filesystem::path manifest = options.out_dir / "experiment.json";
+  std::error_code error;
   if (options.fresh) {
+    // Only run records this runner wrote are cleared: `--out ~ --fresh` must not delete ~/runs.
+    if (const auto stranger = foreign_file_in(options.out_dir / "runs")) {
+      throw config::ConfigError(fmt::format(
+          "{}: --fresh clears only the run records of an experiment, and this folder holds {}; "
+          "refusing to delete it (choose another --out)",
+          (options.out_dir / "runs").string(), stranger->string()));
+    }
     std::filesystem::remove_all(options.out_dir / "runs");
     std::filesystem::remove(manifest);
   }
-  std::error_code error;
   if (std::filesystem::exists(manifest, error)) {
     std::string previous;
     try {

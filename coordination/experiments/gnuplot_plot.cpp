@@ -41,12 +41,15 @@ std::optional<std::filesystem::path> find_gnuplot() {
 }
 
 std::string gnuplot_string(const std::string& text) {
-  std::string quoted = "\"";
+  // Single quotes: gnuplot substitutes `command` inside double-quoted strings (a file or title
+  // holding backquotes would run a shell command) but takes single-quoted text literally; a
+  // quote inside is doubled.
+  std::string quoted = "'";
   for (const char c : text) {
-    if (c == '"' || c == '\\') quoted += '\\';
-    quoted += c == '\n' ? ' ' : c;
+    if (c == '\'') quoted += '\'';
+    quoted += (c == '\n' || c == '\r') ? ' ' : c;
   }
-  return quoted + "\"";
+  return quoted + "'";
 }
 
 std::optional<PlotFiles> write_plot_script(const std::filesystem::path& dir, const PlotSpec& spec,

@@ -3,6 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "coordination/locomotion/policy_period.hpp"
 #include "sim/config/yaml_field.hpp"
 
 namespace icosa::locomotion {
@@ -30,8 +31,7 @@ FlopRollPolicy load_flop_roll_policy(const std::filesystem::path& file) {
   if (!model.defined()) model.fail("model is required");
   policy.model = model.as<std::string>();
   if (const auto control = root.child("control_period_s"); control.defined()) {
-    policy.control_period_s = control.as<double>();
-    if (!(policy.control_period_s > 0.0)) control.fail("control_period_s must be positive");
+    policy.control_period_s = read_policy_period(control);
   }
   if (const auto score = root.child("episode_score_m"); score.defined()) {
     policy.episode_score_m = score.as<double>();

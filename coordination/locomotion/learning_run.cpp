@@ -11,6 +11,7 @@
 
 #include "coordination/experiments/gnuplot_plot.hpp"
 #include "sim/config/atomic_file.hpp"
+#include "sim/config/text_file.hpp"
 #include "sim/world/placement.hpp"
 #include "sim/world/world_file.hpp"
 
@@ -28,13 +29,6 @@ void read(const config::YamlField& root, const char* key, T& value) {
   } else {
     value = field.as<T>();
   }
-}
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 const char* kCurveHeader = "generation,episodes,best_m,mean_m,infeasible_fraction,best_so_far_m\n";
@@ -99,7 +93,7 @@ LearningExperiment read_learning_experiment(const std::filesystem::path& file,
   }
   LearningExperiment e;
   e.kind = kind;
-  e.source_text = read_text(file);
+  e.source_text = config::read_text_file(file, "experiment file");
   read(root, "model", e.model);
   read(root, "episode_s", e.episode_s);
   read(root, "control_period_s", e.control_period_s);
@@ -186,7 +180,7 @@ RunReport run_learning(const LearningExperiment& e, TeamRunner& runner,
   std::string curve = kCurveHeader;
   std::optional<coevolution::Coevolution> learner;
   if (options.resume && fs::exists(checkpoint)) {
-    const auto state = nlohmann::json::parse(read_text(checkpoint));
+    const auto state = nlohmann::json::parse(config::read_text_file(checkpoint, "checkpoint"));
     if (state.at("experiment").get<std::string>() != e.source_text) {
       throw config::ConfigError(checkpoint.string() +
                                 ": the run here was started from a different experiment file");

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "coordination/locomotion/policy_period.hpp"
 #include "sim/config/yaml_field.hpp"
 
 namespace icosa::locomotion {
@@ -20,11 +21,9 @@ OpenLoopPolicy load_openloop_policy(const std::filesystem::path& file) {
   policy.model = model.as<std::string>();
   const config::YamlField period = root.child("period_s");
   if (!period.defined()) period.fail("period_s is required");
-  policy.period_s = period.as<double>();
-  if (!(policy.period_s > 0.0)) period.fail("period_s must be positive");
+  policy.period_s = read_policy_period(period);
   if (const auto control = root.child("control_period_s"); control.defined()) {
-    policy.control_period_s = control.as<double>();
-    if (!(policy.control_period_s > 0.0)) control.fail("control_period_s must be positive");
+    policy.control_period_s = read_policy_period(control);
   }
   if (const auto score = root.child("episode_score_m"); score.defined()) {
     policy.episode_score_m = score.as<double>();

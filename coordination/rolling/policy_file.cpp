@@ -7,6 +7,7 @@
 #include "coordination/rolling/rolling_poi_domain.hpp"
 #include "sim/config/atomic_file.hpp"
 #include "sim/config/config_error.hpp"
+#include "sim/config/text_file.hpp"
 
 namespace icosa::coordination {
 
@@ -65,12 +66,9 @@ void save_policy_file(const std::filesystem::path& file, const nlohmann::json& j
 }
 
 nlohmann::json read_policy_json(const std::filesystem::path& file, const std::string& label) {
-  std::ifstream in(file);
-  if (!in) throw config::ConfigError(file.string() + ": cannot read the " + label + " file");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = config::read_text_file(file, label + " file");
   try {
-    return nlohmann::json::parse(text.str());
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     fail_policy_file(file, std::string("not valid JSON: ") + e.what());
   }

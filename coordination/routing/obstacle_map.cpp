@@ -133,15 +133,37 @@ bool ObstacleMap::path_free(std::span<const Vec2> waypoints) const {
 }
 
 std::optional<Vec2> ObstacleMap::nearest_free(Vec2 p, double max_m, double step_m) const {
+  if (!(step_m > 0.0) || !std::isfinite(step_m)) {
+    throw std::invalid_argument("nearest_free: the ring step must be a positive length");
+  }
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::isnan(max_m)) return std::nullopt;
   if (point_free(p)) return p;
-  for (int ring = 1; ring * step_m <= max_m + 1e-12; ++ring) {
-    const double r = ring * step_m;
-    const int around =
-        std::max(8, static_cast<int>(std::ceil(2.0 * std::numbers::pi * r / step_m)));
+  // No ring wider than the farthest corner of the field holds a point of it.
+  const double reach =
+      std::hypot(std::max(std::abs(p.x - bounds_.min_x), std::abs(p.x - bounds_.max_x)),
+                 std::max(std::abs(p.y - bounds_.min_y), std::abs(p.y - bounds_.max_y)));
+  max_m = std::min(max_m, reach);
+  if (!std::isfinite(max_m)) return std::nullopt;  // p beyond any double distance of the field
+  // Rings 1..n of about 2 pi k points each: about pi n^2 points in all. Past the budget, the
+  // rings that fit it, spread over max_m.
+  const auto budget_rings =
+      static_cast<long>(std::sqrt(static_cast<double>(kMaxProbes) / std::numbers::pi));
+  long rings = 0;
+  if (max_m / step_m > static_cast<double>(budget_rings) + 1.0) {
+    rings = budget_rings;
+    step_m = max_m / static_cast<double>(rings);
+  } else {
+    // Every ring of radius ring * step_m <= max_m (to 1e-12 m).
+    while (static_cast<double>(rings + 1) * step_m <= max_m + 1e-12) ++rings;
+  }
+  for (long ring = 1; ring <= rings; ++ring) {
+    const double r = static_cast<double>(ring) * step_m;
+    const long around = std::max(8L, static_cast<long>(std::ceil(2.0 * std::numbers::pi * ring)));
     std::optional<Vec2> best;
     double best_clearance = 0.0;
-    for (int k = 0; k < around; ++k) {
-      const double angle = 2.0 * std::numbers::pi * k / around;
+    for (long k = 0; k < around; ++k) {
+      const double angle =
+          2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(around);
       const Vec2 q{p.x + r * std::cos(angle), p.y + r * std::sin(angle)};
       if (!in_field(q)) continue;
       const double c = clearance(q);

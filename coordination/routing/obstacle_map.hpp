@@ -37,8 +37,14 @@ class ObstacleMap {
   // Every point of the segment is free (exact: distances between convex shapes).
   bool segment_free(Vec2 a, Vec2 b) const;
   bool path_free(std::span<const Vec2> waypoints) const;
-  // The free point nearest p within max_m (searched on rings of step_m), or nullopt.
+  // The free point nearest p within max_m (searched on rings of step_m), or nullopt. The
+  // search is bounded whatever the numbers (max_m may come from another program): max_m is cut
+  // to the distance from p to the field's farthest corner (no wider ring meets the field), and
+  // a search of more than kMaxProbes points takes as many rings as that budget allows, spread
+  // over max_m (coarser than step_m). nullopt for a p or a max_m that is NaN or infinite
+  // (+infinity: the cut applies); std::invalid_argument for a step_m that is not positive.
   std::optional<Vec2> nearest_free(Vec2 p, double max_m, double step_m = 0.1) const;
+  static constexpr long kMaxProbes = 250'000;
 
  private:
   struct Placed {

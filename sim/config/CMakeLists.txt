@@ -1,6 +1,7 @@
 # Reading users' YAML with errors that name file, line and field. The lowest
 # layer: sim/, the runtime and the apps all use it.
-add_library(icosa_config atomic_file.cpp config_directory.cpp config_error.cpp yaml_field.cpp)
+add_library(icosa_config atomic_file.cpp config_directory.cpp config_error.cpp text_file.cpp
+                         yaml_bounds.cpp yaml_field.cpp)
 add_library(icosa::config ALIAS icosa_config)
 target_include_directories(icosa_config PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(icosa_config PUBLIC yaml-cpp PRIVATE ${CMAKE_DL_LIBS})

@@ -1,5 +1,9 @@
 #include "sim/config/yaml_field.hpp"
 
+#include "sim/config/text_file.hpp"
+#include "sim/config/yaml_bounds.hpp"
+
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <sstream>
@@ -87,16 +91,14 @@ YamlField::YamlField(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
 YamlField YamlField::load_file(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file.string() + ": cannot open file (does it exist?)");
-  std::stringstream text;
-  text << in.rdbuf();
-  return load_string(text.str(), file.string());
+  return load_string(read_text_file(file, "YAML file", YamlLimits{}.max_bytes + 1), file.string());
 }
 
 YamlField YamlField::load_string(const std::string& text, std::string file_label) {
+  check_yaml_size(text, file_label);
   try {
     YAML::Node root = YAML::Load(text);  // before file_label can be moved from
+    check_yaml_tree(root, file_label);
     return YamlField(std::move(root), std::move(file_label), "");
   } catch (const YAML::ParserException& error) {
     throw ConfigError(ConfigLocation{file_label, error.mark.line + 1, error.mark.column + 1, ""},
@@ -142,7 +144,11 @@ std::uint32_t YamlField::as<std::uint32_t>() const {
 }
 template <>
 double YamlField::as<double>() const {
-  return convert_scalar<double>(*this);
+  // YAML's .nan and .inf pass every `value < min || value > max` check: refused here, once,
+  // for every number icosa reads from a file.
+  const double value = convert_scalar<double>(*this);
+  if (!std::isfinite(value)) fail("expected a finite number, got " + scalar_preview(node_));
+  return value;
 }
 template <>
 std::string YamlField::as<std::string>() const {

@@ -741,7 +741,17 @@ void World::set_targets(std::size_t robot, const std::vector<double>& targets_m,
                         std::uint32_t mask) {
   RobotRuntime& runtime = impl_->runtimes.at(robot);
   const MotorSpec& motor = impl_->spec.robots[robot].model.motor;
-  for (std::size_t i = 0; i < runtime.targets_m.size() && i < targets_m.size() && i < 32; ++i) {
+  const std::size_t count = std::min({runtime.targets_m.size(), targets_m.size(), std::size_t{32}});
+  // std::clamp passes a NaN through, and one NaN target makes the next step unstable for
+  // every robot of the world: refused whole, before any target changes.
+  for (std::size_t i = 0; i < count; ++i) {
+    if ((mask & (1u << i)) && !std::isfinite(targets_m[i])) {
+      throw std::invalid_argument("robot " + std::to_string(robot) + ", muscle " +
+                                  std::to_string(i) + ": the motor target " +
+                                  std::to_string(targets_m[i]) + " is not a finite length");
+    }
+  }
+  for (std::size_t i = 0; i < count; ++i) {
     if (mask & (1u << i)) {
       runtime.targets_m[i] =
           std::clamp(targets_m[i], motor.min_rest_length_m, motor.max_rest_length_m);

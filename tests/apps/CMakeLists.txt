@@ -47,3 +47,5 @@ icosa_add_cli_test(test_cli_mixed_missions SOURCES test_cli_mixed_missions.cpp)
 target_compile_definitions(test_cli_mixed_missions
                            PRIVATE ICOSA_CYCLONE_ROBOT="$<TARGET_FILE:icosa_cyclone_robot>")
 add_dependencies(test_cli_mixed_missions icosa_cyclone_robot)
+# Untrusted input (issue 22): alias bombs, non-finite numbers, failed starts beside results.
+icosa_add_cli_test(test_cli_bad_input SOURCES test_cli_bad_input.cpp)

@@ -175,5 +175,46 @@ TEST_F(CliSecurity, ExpiredCorruptOrForgedFilesStopTheStartWithOneLine) {
       {"nobody.pem", "icosa security init"});
 }
 
+TEST_F(CliSecurity, AnotherParticipantsPermissionsStopTheCheckAndTheStartWithOneLine) {
+  // Signed by the right CA, so only the grant's subject tells they are the commander's.
+  fs::copy_file(keys() / "permissions" / "commander.p7s", keys() / "permissions" / "robot.p7s",
+                fs::copy_options::overwrite_existing);
+  expect_user_error(run_icosa({"security", "check", keys().string(), "--identity", "robot"}),
+                    {"robot.p7s", "grants the subject 'CN=commander'", "not 'CN=robot'"});
+  expect_user_error(run_icosa({"run", robot_container(), "--duration", "5"}, {}, 10s),
+                    {"robot.p7s", "'CN=commander'", "'CN=robot'"});
+  const auto untouched =
+      run_icosa({"security", "check", keys().string(), "--identity", "commander"});
+  EXPECT_EQ(untouched.exit_code, 0) << describe(untouched);
+}
+
+TEST_F(CliSecurity, AStartFastDdsRefusesSaysWhyInOneLine) {
+  // The robot's grant re-signed with the permissions CA's key, its allow rules made deny
+  // rules: every file passes our checks, but Fast DDS refuses a participant that may do
+  // nothing. (Fast DDS 2.9 does not refuse one whose rules name other domains only, and gives
+  // no reason for the refusals our checks catch first.)
+  std::string grant = icosa::testing::read_text(keys() / "permissions" / "robot.xml");
+  for (const std::string tag : {"<allow_rule>", "</allow_rule>"}) {
+    for (auto at = grant.find(tag); at != std::string::npos; at = grant.find(tag)) {
+      grant.replace(at, tag.size(), tag[1] == '/' ? "</deny_rule>" : "<deny_rule>");
+    }
+  }
+  const auto xml = write_file(dir_.path() / "robot_denied.xml", grant);
+  const auto sign =
+      icosa::testing::run_command({"/usr/bin/openssl", "smime", "-sign", "-text", "-in", xml,
+                                   "-signer", (keys() / "permissions_ca.pem").string(), "-inkey",
+                                   (keys() / "ca" / "permissions_ca.key").string(), "-out",
+                                   (keys() / "permissions" / "robot.p7s").string()});
+  ASSERT_EQ(sign.exit_code, 0) << describe(sign);
+  const auto check = run_icosa({"security", "check", keys().string(), "--identity", "robot"});
+  ASSERT_EQ(check.exit_code, 0) << describe(check);
+
+  const auto refused = run_icosa({"run", robot_container(), "--duration", "5"}, {}, 10s);
+  expect_user_error(refused, {"could not create a participant on domain", "identity 'robot'",
+                              "Not found a rule allowing to use the domain_id"});
+  EXPECT_FALSE(contains(refused.err, "see Fast DDS's messages above")) << refused.err;
+  EXPECT_FALSE(contains(refused.err, ".cpp:")) << "Fast DDS's source location: " << refused.err;
+}
+
 }  // namespace
 }  // namespace icosa::cli_testing

@@ -17,3 +17,4 @@ icosa_add_gtest(test_stick_slip_friction SOURCES world/test_stick_slip_friction.
 icosa_add_gtest(test_friction SOURCES world/test_friction.cpp LIBS icosa::sim_world)
 icosa_add_gtest(test_collisions SOURCES world/test_collisions.cpp LIBS icosa::sim_world)
 icosa_add_gtest(test_faults SOURCES world/test_faults.cpp LIBS icosa::sim_world)
+icosa_add_gtest(test_yaml_limits SOURCES config/test_yaml_limits.cpp LIBS icosa::config)

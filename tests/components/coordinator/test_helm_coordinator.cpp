@@ -275,6 +275,147 @@ TEST(HelmCoordinator, TheHeadingIsTheDirectionOfMotionNotTheBodyYaw) {
   fs::remove(policy_file);
 }
 
+// The stamps of the assignments received so far, in order of arrival.
+std::vector<double> assignment_stamps(Probe<msg::TaskAssignment>& assigned) {
+  std::vector<double> out;
+  for (const auto& a : assigned.received()) out.push_back(runtime::seconds_of(a.stamp()));
+  return out;
+}
+
+// The warnings `component` logged (each report() is logged too; the log topic keeps every
+// line, where component_status keeps only the latest).
+std::vector<std::string> warnings_of(Probe<msg::LogEntry>& log, const std::string& component) {
+  std::vector<std::string> out;
+  for (const auto& entry : log.received()) {
+    if (entry.component_name() == component && entry.level() == msg::LogLevel::LOG_WARNING) {
+      out.push_back(entry.text().to_string());
+    }
+  }
+  return out;
+}
+
+// Issue 22: a robot_state stamped 2^31 s (any program can send one) made the decision loop
+// step period by period up to it: with decision_period_s 0.001, some 2e12 times. Such a stamp
+// is now off the timeline and dropped, and the coordinator keeps deciding at every period.
+TEST(HelmCoordinator, AForeignFarFutureStampIsDroppedAndDecisionsKeepTheirRate) {
+  const fs::path policy_file = random_policy_file(2, 3);
+  CoordinatorProbes probes;
+  auto log =
+      runtime::make_component<Probe<msg::LogEntry>>(test_context("log"), runtime::topics::log);
+  log->configure();
+  log->activate();
+  ASSERT_TRUE(probes.pois().publish(poi_set_of({{{10.0, 25.0}, 1.0}, {{40.0, 25.0}, 1.0}})));
+  auto container = started_coordinator(policy_file, "robot_ids: [3, 7], decision_period_s: 0.001");
+  const auto& coordinator =
+      dynamic_cast<const components::HelmCoordinator&>(*container->components()[0]);
+  auto& states = probes.states();
+  auto& assigned = probes.assigned();
+  ASSERT_TRUE(wait_until([&] { return states.matched_readers() >= 1; }));
+  // One round per millisecond of sim time: one decision each.
+  for (int k = 0; k < 6; ++k) {
+    const double t = 0.001 * k;
+    ASSERT_TRUE(states.publish(state_at(3, 20, 20, 0.0, t)));
+    if (k == 2) {  // robot 3 again, from another program: stamped 2^31 - 1 s
+      msg::RobotState forged = state_at(3, 20, 20, 0.0, 0.0);
+      forged.stamp().sec(2147483647);
+      ASSERT_TRUE(states.publish(forged));
+    }
+    if (k == 3) {  // robot 7 with a NaN position
+      ASSERT_TRUE(states.publish(state_at(7, std::nan(""), 30, 1.0, t)));
+    }
+    ASSERT_TRUE(states.publish(state_at(7, 30, 30, 1.0, t)));
+    // Round by round (the first also waits for the latched poi_set to arrive).
+    ASSERT_TRUE(wait_until([&] { return assigned.received_count() >= 2u * (k + 1); }))
+        << assigned.received_count() << " assignments after round " << k;
+  }
+  EXPECT_TRUE(wait_until([&] { return coordinator.dropped_states() == 2; }))
+      << coordinator.dropped_states();
+  auto& logged = static_cast<Probe<msg::LogEntry>&>(*log);
+  EXPECT_TRUE(wait_until([&] { return warnings_of(logged, "helm_coordinator").size() >= 2; }));
+  container->shutdown();
+  const auto warnings = warnings_of(logged, "helm_coordinator");
+  const auto stamps = assignment_stamps(assigned);
+  ASSERT_EQ(stamps.size(), 12u);
+  for (std::size_t i = 0; i < stamps.size(); ++i) {
+    EXPECT_NEAR(stamps[i], 0.001 * static_cast<double>(i / 2), 1e-9) << "assignment " << i;
+  }
+  EXPECT_EQ(coordinator.decisions(), 6);
+  ASSERT_EQ(warnings.size(), 2u) << "one per robot";
+  EXPECT_NE(warnings[0].find("robot 3"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("2147483647"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[1].find("robot 7"), std::string::npos) << warnings[1];
+  EXPECT_NE(warnings[1].find("finite"), std::string::npos) << warnings[1];
+  fs::remove(policy_file);
+}
+
+// Issue 22: one foreign state stamped before the current round used to reset the rounds (an
+// extra decision for time 0). It is dropped now; only kOutlierRun such states in a row (the
+// world really went back) start the rounds over.
+TEST(HelmCoordinator, AForeignOldStampDoesNotResetTheRoundsButAWorldResetDoes) {
+  static_assert(components::HelmCoordinator::kOutlierRun == 5, "the rounds below count on 5");
+  const fs::path policy_file = random_policy_file(2, 9);
+  CoordinatorProbes probes;
+  ASSERT_TRUE(probes.pois().publish(poi_set_of({{{10.0, 25.0}, 1.0}, {{40.0, 25.0}, 1.0}})));
+  auto container = started_coordinator(policy_file, "robot_ids: [3, 7], decision_period_s: 5");
+  auto& states = probes.states();
+  auto& assigned = probes.assigned();
+  ASSERT_TRUE(wait_until([&] { return states.matched_readers() >= 1; }));
+  const auto round = [&](double t) {
+    ASSERT_TRUE(states.publish(state_at(3, 20, 20, 0.0, t)));
+    ASSERT_TRUE(states.publish(state_at(7, 30, 30, 1.0, t)));
+  };
+  round(0.0);  // decides for 0 (once the latched poi_set is in)
+  ASSERT_TRUE(wait_until([&] { return assigned.received_count() >= 2; }));
+  round(5.0);  // decides for 5
+  ASSERT_TRUE(wait_until([&] { return assigned.received_count() >= 4; }));
+  round(6.0);
+  ASSERT_TRUE(states.publish(state_at(3, 20, 20, 0.0, 1.0)));  // foreign: before the round at 5
+  round(7.0);
+  round(10.0);  // decides for 10
+  ASSERT_TRUE(wait_until([&] { return assigned.received_count() >= 6; }));
+  // The world goes back to 0: the fifth state in a row off the timeline starts over, and
+  // the round it completes is decided, for time 0.
+  round(0.0);
+  round(0.1);
+  round(0.2);
+  ASSERT_TRUE(wait_until([&] { return assigned.received_count() >= 8; }));
+  round(0.3);  // within the period: nothing more to decide (and nothing sent to wait for)
+  round(5.0);  // decides for 5
+  ASSERT_TRUE(wait_until([&] { return assigned.received_count() >= 10; }));
+  container->shutdown();
+  const std::vector<double> expected = {0, 0, 5, 5, 10, 10, 0, 0, 5, 5};
+  EXPECT_EQ(assignment_stamps(assigned), expected);
+  fs::remove(policy_file);
+}
+
+// The first state has nothing to be compared with: a forged one stamped 2^31 s, seen first,
+// used to hold every later round back for good (none was ever newer). The real states that
+// follow are off its timeline, and kOutlierRun of them in a row start the rounds over.
+TEST(HelmCoordinator, AForgedFirstStampIsLeftBehindByTheRealStates) {
+  const fs::path policy_file = random_policy_file(2, 5);
+  CoordinatorProbes probes;
+  ASSERT_TRUE(probes.pois().publish(poi_set_of({{{10.0, 25.0}, 0.0}, {{40.0, 25.0}, 0.0}})));
+  auto container = started_coordinator(policy_file, "decision_period_s: 2");
+  auto& states = probes.states();
+  auto& assigned = probes.assigned();
+  ASSERT_TRUE(wait_until([&] { return states.matched_readers() >= 1; }));
+  msg::RobotState forged = state_at(1, 20, 20, 0.0, 0.0);
+  forged.stamp().sec(2147483647);
+  ASSERT_TRUE(states.publish(forged));
+  // Rounds of the real robots 1 and 4, one every 0.5 s of sim time, until one is decided.
+  double t = 0.0;
+  const auto decided = [&] { return assigned.received_count() >= 2; };
+  for (; t < 20.0 && !decided(); t += 0.5) {
+    ASSERT_TRUE(states.publish(state_at(1, 20, 20, 0.0, t)));
+    ASSERT_TRUE(states.publish(state_at(4, 30, 30, 1.0, t)));
+    wait_until(decided, std::chrono::milliseconds(200));
+  }
+  ASSERT_TRUE(decided()) << "no decision by t = " << t << " s";
+  container->shutdown();
+  for (const double stamp : assignment_stamps(assigned)) EXPECT_LT(stamp, 20.0);
+  fs::remove(policy_file);
+}
+
 TEST(HelmCoordinator, MissingPolicyFileIsAClearError) {
   for (const std::string& params : {std::string("{decision_period_s: 5}"),
                                     std::string("{policy_file: /nonexistent/helm.json}")}) {

@@ -2,9 +2,12 @@
 // targets at their speed and stop there; the monitor counts what flowed.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "components/runtime/container.hpp"
 #include "components/runtime/message_time.hpp"
@@ -64,6 +67,69 @@ components:
   for (const auto& state : states) {
     EXPECT_NEAR(state.tensions_n()[0], 3000.0 * (state.lengths_m()[0] - 0.8), 1e-9);
   }
+}
+
+// Issue 22: a NaN target (from any program) became the robot's rest length and went out on
+// muscle_state. It is dropped; the robot keeps its targets and obeys the next good command.
+TEST(DemoRobot, NonFiniteCommandsAreDropped) {
+  runtime::Container container(container_config(R"(
+components:
+  - type: demo_robot
+    name: robots
+    params: {robot_ids: [4, 6], rate_hz: 50, motor_speed_m_s: 0.5, initial_rest_length_m: 0.8}
+)"),
+                               builtin_registry());
+  container.configure();
+  container.activate();
+  auto commander = runtime::make_component<Probe<msg::MuscleCommand>>(
+      test_context("commander"), runtime::topics::muscle_command, runtime::SubscriptionOptions{},
+      false);
+  auto watcher = runtime::make_component<Probe<msg::MuscleState>>(test_context("watcher"),
+                                                                  runtime::topics::muscle_state);
+  auto status = runtime::make_component<Probe<msg::ComponentStatus>>(
+      test_context("status"), runtime::topics::component_status);
+  for (auto* c : {commander.get(), watcher.get(), status.get()}) {
+    c->configure();
+    c->activate();
+  }
+  auto& out = static_cast<Probe<msg::MuscleCommand>&>(*commander);
+  auto& in = static_cast<Probe<msg::MuscleState>&>(*watcher);
+  ASSERT_TRUE(wait_until([&] { return out.matched_readers() >= 1; }));
+  const auto command = [](std::uint32_t id, double target) {
+    msg::MuscleCommand c;
+    c.robot_id(id);
+    c.target_rest_lengths_m()[5] = target;
+    c.active_mask(1u << 5);
+    return c;
+  };
+  ASSERT_TRUE(out.publish(command(4, std::nan(""))));
+  ASSERT_TRUE(out.publish(command(4, -HUGE_VAL)));
+  ASSERT_TRUE(out.publish(command(6, 1.0)));
+  ASSERT_TRUE(out.publish(command(4, 0.9)));  // after the bad ones: they were read by then
+  const auto latest = [&](std::uint32_t id) {
+    const auto states = in.received();
+    for (auto s = states.rbegin(); s != states.rend(); ++s) {
+      if (s->robot_id() == id) return *s;
+    }
+    return msg::MuscleState{};
+  };
+  ASSERT_TRUE(wait_until([&] {
+    return latest(4).robot_id() == 4 && std::abs(latest(4).rest_lengths_m()[5] - 0.9) < 1e-12 &&
+           std::abs(latest(6).rest_lengths_m()[5] - 1.0) < 1e-12;
+  }));
+  std::vector<std::string> warnings;
+  for (const auto& s : static_cast<Probe<msg::ComponentStatus>&>(*status).received()) {
+    if (s.component_name() == "robots" && s.level() == msg::StatusLevel::STATUS_WARNING) {
+      warnings.push_back(s.message().to_string());
+    }
+  }
+  container.shutdown();
+  for (const auto& state : in.received()) {
+    for (const double rest : state.rest_lengths_m()) ASSERT_TRUE(std::isfinite(rest));
+    for (const double tension : state.tensions_n()) ASSERT_TRUE(std::isfinite(tension));
+  }
+  ASSERT_FALSE(warnings.empty());
+  EXPECT_NE(warnings.back().find("robot 4"), std::string::npos) << warnings.back();
 }
 
 TEST(FlowMonitor, CountsPerRobotAndWritesItsSummary) {

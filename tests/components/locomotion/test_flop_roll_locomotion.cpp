@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "components/runtime/container.hpp"
 #include "coordination/locomotion/flop_roll_playback.hpp"
@@ -111,6 +114,80 @@ TEST(FlopRollLocomotion, AGoalOverDdsIsReachedAndTheRobotStops) {
       << "within the tolerance when it stopped, and it stays near";
   EXPECT_GT(summary.at("distance_to_goal_m").at("start").get<double>(), 3.0);
   EXPECT_LT(summary.at("reached_time_s").get<double>(), 40.0);
+  fs::remove_all(f.dir);
+}
+
+// Issue 22: a goal or path with a NaN (from any program) replaced the robot's route. Both are
+// dropped now, counted and reported; the robot keeps its route and its commands go on.
+TEST(FlopRollLocomotion, NonFiniteGoalsAndPathsAreDroppedAndTheRouteStays) {
+  const Files f = write_files("untrusted");
+  auto goals = runtime::make_component<Probe<msg::Goal>>(
+      test_context("goals"), runtime::topics::goal, runtime::SubscriptionOptions{}, false);
+  auto paths = runtime::make_component<Probe<msg::Path>>(
+      test_context("paths"), runtime::topics::path, runtime::SubscriptionOptions{}, false);
+  for (auto* c : {goals.get(), paths.get()}) {
+    c->configure();
+    c->activate();
+  }
+  auto& goal_out = static_cast<Probe<msg::Goal>&>(*goals);
+  auto& path_out = static_cast<Probe<msg::Path>&>(*paths);
+  const auto summary =
+      run(f, 3.0, ", goal_m: [2, -3], tolerance_m: 0.6", [&](runtime::Container& container) {
+        ASSERT_TRUE(wait_until(
+            [&] { return goal_out.matched_readers() >= 1 && path_out.matched_readers() >= 1; }));
+        msg::Goal goal;
+        goal.robot_id(3);
+        goal.target_m().x(std::nan(""));
+        goal.target_m().y(1.0);
+        goal.tolerance_m(0.6);
+        ASSERT_TRUE(goal_out.publish(goal));
+        msg::Path path;
+        path.robot_id(3);
+        for (const double x : {1.0, HUGE_VAL}) {
+          msg::Vector3 w;
+          w.x(x);
+          w.y(1.0);
+          path.waypoints_m().push_back(w);
+        }
+        ASSERT_TRUE(path_out.publish(path));
+        const auto& roller =
+            static_cast<const components::FlopRollLocomotion&>(*container.components()[1]);
+        ASSERT_TRUE(wait_until([&] { return roller.dropped_samples() == 2; }))
+            << roller.dropped_samples();
+      });
+  EXPECT_EQ(summary.at("goal_m"), nlohmann::json::parse("[2.0, -3.0]")) << summary.dump();
+  EXPECT_EQ(summary.at("tolerance_m").get<double>(), 0.6);
+  EXPECT_TRUE(std::isfinite(summary.at("distance_to_goal_m").at("end").get<double>()));
+  EXPECT_GE(summary.at("commands").get<long>(), 30) << "one per 0.1 s over 3 s";
+  fs::remove_all(f.dir);
+}
+
+// Issue 22: control_period_s 1e-10 made the control period 0 ns, and the first robot_state
+// divided by it (SIGFPE). The policy file is refused, naming file, line and field.
+TEST(FlopRollLocomotion, ATinyControlPeriodIsAConfigErrorNamingTheField) {
+  const Files f = write_files("tiny_period");
+  std::ifstream in(kPolicy);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = "control_period_s: 0.10000000000000001";
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(), "control_period_s: 1e-10");
+  const fs::path policy = f.dir / "tiny.yaml";
+  std::ofstream(policy) << text;
+  runtime::Container container(
+      container_config("clock: wall\ncomponents:\n  - type: flop_roll_locomotion\n"
+                       "    params: {policy_file: " +
+                       policy.string() + "}\n"),
+      builtin_registry());
+  try {
+    container.configure();
+    ADD_FAILURE() << "a control period of 1e-10 s was accepted";
+  } catch (const config::ConfigError& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find(policy.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("control_period_s"), std::string::npos) << what;
+    EXPECT_NE(what.find("0.0001"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << "one line: " << what;
+  }
   fs::remove_all(f.dir);
 }
 

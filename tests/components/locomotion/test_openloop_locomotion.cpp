@@ -6,7 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "components/runtime/container.hpp"
 #include "components/world/world_component.hpp"
@@ -111,6 +113,39 @@ TEST(OpenLoopLocomotion, BadParametersNameTheirField) {
       "clock: wall\ncomponents:\n  - type: world\n    params: {robot_ids: [3], "
       "lockstep_robot_ids: [4]}\n",
       "lockstep_robot_ids", "locked to a robot the world does not have");
+  fs::remove_all(f.dir);
+}
+
+// Issue 22: period_s and control_period_s of 1e-10 s (0 ns) were accepted; a controller
+// divides sim time by them. Refused, naming file, line and field, on one line.
+TEST(OpenLoopLocomotion, TinyPeriodsAreConfigErrorsNamingTheField) {
+  const Files f = write_files("tiny_periods");
+  std::ifstream in(f.policy);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::string key : {"period_s: ", "control_period_s: "}) {
+    std::string bad = text;
+    const std::size_t at = bad.find("\n" + key);
+    ASSERT_NE(at, std::string::npos) << key;
+    const std::size_t end = bad.find('\n', at + 1);
+    bad.replace(at + 1, end - at - 1, key + "1e-10");
+    const fs::path policy = f.dir / "tiny.yaml";
+    std::ofstream(policy) << bad;
+    runtime::Container container(
+        container_config("clock: wall\ncomponents:\n  - type: openloop_locomotion\n"
+                         "    params: {policy_file: " +
+                         policy.string() + "}\n"),
+        builtin_registry());
+    try {
+      container.configure();
+      ADD_FAILURE() << key << "1e-10 was accepted";
+    } catch (const config::ConfigError& error) {
+      const std::string what = error.what();
+      EXPECT_NE(what.find(policy.string()), std::string::npos) << what;
+      EXPECT_NE(what.find("'" + key.substr(0, key.size() - 2) + "'"), std::string::npos) << what;
+      EXPECT_NE(what.find("0.0001"), std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << "one line: " << what;
+    }
+  }
   fs::remove_all(f.dir);
 }
 

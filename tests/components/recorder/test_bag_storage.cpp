@@ -7,7 +7,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "components/recorder/bag_error.hpp"
 #include "components/recorder/bag_reader.hpp"
@@ -125,6 +127,165 @@ TEST_F(BagStorage, UserMistakesAreBagErrorsNamingTheFile) {
   { BagWriter writer(existing); }
   EXPECT_THROW(BagWriter writer(existing), BagError);
   EXPECT_NO_THROW(BagWriter writer(existing, /*overwrite=*/true));
+}
+
+// Runs SQL on a bag file.
+void run_sql(const std::filesystem::path& file, const std::string& statements) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  char* error = nullptr;
+  EXPECT_EQ(sqlite3_exec(db, statements.c_str(), nullptr, nullptr, &error), SQLITE_OK)
+      << (error != nullptr ? error : "") << " in: " << statements;
+  sqlite3_free(error);
+  sqlite3_close(db);
+}
+
+// What reading the whole bag throws: "BagError: ..." (a user's bad input, exit status 2), "other:
+// ..." (anything else), or "" when it reads.
+std::string read_error(const std::filesystem::path& file) {
+  try {
+    BagReader reader(file);
+    reader.summary();
+    auto cursor = reader.messages(std::numeric_limits<std::int64_t>::min());
+    while (cursor.next()) {
+    }
+    return "";
+  } catch (const BagError& error) {
+    return std::string("BagError: ") + error.what();
+  } catch (const std::exception& error) {
+    return std::string("other: ") + error.what();
+  }
+}
+
+TEST_F(BagStorage, AnEmptySampleIsStoredAsAnEmptyBlob) {
+  // Binding an empty span's null pointer bound NULL, which the NOT NULL column refused.
+  const auto file = dir_ / "empty.db3";
+  {
+    BagWriter writer(file);
+    const auto id = writer.add_topic({0, "clock", "icosa::msg::Clock", "cdr", ""});
+    writer.write(id, 5, std::vector<std::uint8_t>{});
+  }
+  BagReader reader(file);
+  auto cursor = reader.messages();
+  const auto message = cursor.next();
+  ASSERT_TRUE(message);
+  EXPECT_TRUE(message->data.empty());
+}
+
+TEST_F(BagStorage, TheSpanOfExtremeTimestampsDoesNotOverflow) {
+  const auto file = dir_ / "extreme.db3";
+  {
+    BagWriter writer(file);
+    const auto id = writer.add_topic({0, "clock", "icosa::msg::Clock", "cdr", ""});
+    writer.write(id, std::numeric_limits<std::int64_t>::max(), bytes({1}));
+    writer.write(id, std::numeric_limits<std::int64_t>::min(), bytes({2}));
+  }
+  BagReader reader(file);
+  const BagSummary summary = reader.summary();
+  EXPECT_EQ(summary.start_ns, std::numeric_limits<std::int64_t>::min());
+  EXPECT_EQ(summary.end_ns, std::numeric_limits<std::int64_t>::max());
+  // 2^64 - 1 ns; `end - start` in int64 overflowed (to -1 ns).
+  EXPECT_NEAR(summary.duration_s(), 18446744073.709551615, 1.0);
+}
+
+TEST_F(BagStorage, BrokenBagsAreBagErrorsNamingTheBagAndTheDefect) {
+  struct Defect {
+    const char* sql;
+    bool relaxed;  // the tables lose their NOT NULL constraints first
+    const char* expected;
+  };
+  const std::vector<Defect> defects{
+      {"DROP TABLE messages", false, "not an icosa bag: no such table: messages"},
+      {"DROP TABLE topics", false, "not an icosa bag: no such table: topics"},
+      {"DROP TABLE metadata", false, "not an icosa bag: no such table: metadata"},
+      {"ALTER TABLE topics DROP COLUMN serialization_format", false,
+       "not an icosa bag: no such column: serialization_format"},
+      {"UPDATE messages SET topic_id = 7 WHERE id = 2", false,
+       "message 2 has topic_id 7, which no topic has (1 such message)"},
+      {"UPDATE messages SET topic_id = NULL WHERE id = 1", true, "message 1: its topic_id is NULL"},
+      {"UPDATE messages SET timestamp = NULL WHERE id = 2", true,
+       "message 2: its timestamp is NULL"},
+      {"UPDATE messages SET timestamp = 1.5 WHERE id = 2", false,
+       "message 2: its timestamp is real, not an integer"},
+      {"UPDATE messages SET data = NULL WHERE id = 3", true, "message 3: its data is NULL"},
+      {"UPDATE messages SET data = 12 WHERE id = 3", false,
+       "message 3: its data is integer, not a blob"},
+      {"UPDATE topics SET name = NULL", true, "topic 1: its name is NULL"},
+      {"UPDATE topics SET serialization_format = NULL", true,
+       "topic 1: its serialization_format is NULL"},
+      {"UPDATE topics SET offered_qos_profiles = NULL", true,
+       "topic 1: its offered_qos_profiles is NULL"},
+      {"UPDATE topics SET name = ''", false, "topic 1: its name is empty"},
+      {"INSERT INTO topics (name, type, serialization_format, offered_qos_profiles) VALUES "
+       "('clock', 'icosa::msg::Clock', 'cdr', '')",
+       false, "topic 2: its name 'clock' is topic 1's too"},
+  };
+  for (const auto& defect : defects) {
+    SCOPED_TRACE(defect.sql);
+    const auto file = dir_ / "broken.db3";
+    std::filesystem::remove(file);
+    {
+      BagWriter writer(file);
+      const auto id = writer.add_topic({0, "clock", "icosa::msg::Clock", "cdr", ""});
+      for (int i = 0; i < 3; ++i) writer.write(id, 100 + i, bytes({i}));
+    }
+    ASSERT_EQ(read_error(file), "");
+    if (defect.relaxed) {
+      run_sql(file,
+              "CREATE TABLE m2(id INTEGER PRIMARY KEY, topic_id INTEGER, timestamp INTEGER, "
+              "data BLOB); INSERT INTO m2 SELECT * FROM messages; DROP TABLE messages; "
+              "ALTER TABLE m2 RENAME TO messages;"
+              "CREATE TABLE t2(id INTEGER PRIMARY KEY, name TEXT, type TEXT, "
+              "serialization_format TEXT, offered_qos_profiles TEXT); INSERT INTO t2 SELECT * "
+              "FROM topics; DROP TABLE topics; ALTER TABLE t2 RENAME TO topics;");
+    }
+    run_sql(file, defect.sql);
+    const std::string error = read_error(file);
+    EXPECT_EQ(error.rfind("BagError: " + file.string() + ": ", 0), 0u) << error;
+    EXPECT_NE(error.find(defect.expected), std::string::npos) << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;  // one line
+  }
+}
+
+TEST_F(BagStorage, ADamagedPageIsABagError) {
+  const auto file = dir_ / "damaged.db3";
+  {
+    BagWriter writer(file);
+    const auto id = writer.add_topic({0, "clock", "icosa::msg::Clock", "cdr", ""});
+    for (int i = 0; i < 2000; ++i) writer.write(id, i, std::vector<std::uint8_t>(100, 7));
+  }
+  ASSERT_GT(std::filesystem::file_size(file), 40u * 4096u);
+  {
+    std::fstream bytes(file, std::ios::in | std::ios::out | std::ios::binary);
+    bytes.seekp(20 * 4096);
+    const std::string garbage(4096, '\xff');
+    bytes.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+  }
+  const std::string error = read_error(file);
+  EXPECT_EQ(error.rfind("BagError: " + file.string() + ": ", 0), 0u) << error;
+}
+
+TEST_F(BagStorage, ACursorRefusesARowThatGoesBadWhileItReads) {
+  // A bag still being written can gain rows after summary() looked: the cursor checks each row.
+  const auto file = dir_ / "growing.db3";
+  {
+    BagWriter writer(file);
+    const auto id = writer.add_topic({0, "clock", "icosa::msg::Clock", "cdr", ""});
+    for (int i = 0; i < 3; ++i) writer.write(id, 100 + i, bytes({i}));
+  }
+  BagReader reader(file);
+  reader.summary();
+  run_sql(file, "INSERT INTO messages (topic_id, timestamp, data) VALUES (5, 200, X'00')");
+  auto cursor = reader.messages();
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(cursor.next());
+  try {
+    cursor.next();
+    FAIL() << "no error";
+  } catch (const BagError& error) {
+    EXPECT_NE(std::string(error.what()).find("message 4 has topic_id 5, which no topic has"),
+              std::string::npos)
+        << error.what();
+  }
 }
 
 TEST_F(BagStorage, AKilledWriterLeavesEveryCommittedBatch) {

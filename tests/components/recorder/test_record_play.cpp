@@ -226,6 +226,78 @@ TEST(RecordPlay, RateOffsetAndClockShapeWhatIsPlayed) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(RecordPlay, PlaysInTimeOrderShortensLongGapsAndCountsWhatDoesNotDecode) {
+  auto participant = testing::test_participant();
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("icosa_play_jumpy_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const auto bag = dir / "jumpy.db3";
+  RawSampleCodec codec(*runtime::find_topic("robot_state"));
+  const auto state = [&](int face) {
+    msg::RobotState sample;
+    sample.robot_id(1);
+    sample.base_face(static_cast<std::int16_t>(face));
+    const auto bytes = codec.serialize(&sample);
+    return std::vector<std::uint8_t>(bytes.begin(), bytes.end());
+  };
+  constexpr std::int64_t kMs = 1'000'000, kHour = 3'600'000 * kMs;
+  const std::int64_t start = receive_time_ns();
+  {
+    BagWriter writer(bag, true);
+    const auto id = writer.add_topic({0, "robot_state", "icosa::msg::RobotState", "cdr", ""});
+    // Faces 0..5 every 50 ms, stored out of order; 6 and 7 an hour later; two truncated samples.
+    for (const int face : {3, 0, 5, 1, 4, 2})
+      writer.write(id, start + face * 50 * kMs, state(face));
+    writer.write(id, start + kHour + 50 * kMs, state(7));
+    writer.write(id, start + kHour, state(6));
+    const auto good = state(9);
+    const std::vector<std::uint8_t> truncated(good.begin(), good.begin() + 8);
+    writer.write(id, start + 10 * kMs, truncated);
+    writer.write(id, start + kHour + 10 * kMs, truncated);
+  }
+  std::vector<std::string> warnings;
+  PlayStats stats;
+  {
+    TopicRecorder recorder(*participant, {runtime::find_topic("robot_state")}, dir / "replay.db3");
+    PlayOptions options;
+    options.delay_s = 1.0;
+    options.max_gap_s = 0.3;
+    BagPlayer player(*participant, bag, options);
+    // 250 ms, the hour played as 300 ms, 50 ms.
+    EXPECT_NEAR(player.duration_s(), 0.6, 1e-9);
+    ASSERT_EQ(player.timeline().gaps().size(), 1u);
+    EXPECT_EQ(player.timeline().gaps()[0].timestamp_ns, start + kHour);
+    stats = player.play([] { return false; }, nullptr,
+                        [&](const std::string& line) { warnings.push_back(line); });
+    EXPECT_EQ(stats.published, 8u);
+    EXPECT_TRUE(testing::wait_until([&] { return total(recorder) == stats.published; }))
+        << total(recorder) << " of " << stats.published;
+  }
+  EXPECT_EQ(stats.undecodable, 2u);
+  EXPECT_EQ(stats.undecodable_by_topic, (std::map<std::string, std::uint64_t>{{"robot_state", 2}}));
+  ASSERT_EQ(warnings.size(), 1u);  // once per topic
+  EXPECT_NE(warnings[0].find(bag.string() + ": a robot_state sample at "), std::string::npos)
+      << warnings[0];
+  EXPECT_NE(warnings[0].find("(8 bytes) does not decode as icosa::msg::RobotState"),
+            std::string::npos)
+      << warnings[0];
+
+  const Recorded replay = read_bag(dir / "replay.db3");
+  ASSERT_EQ(replay.data.at("robot_state").size(), 8u);
+  std::vector<int> faces;
+  for (const auto& bytes : replay.data.at("robot_state")) {
+    msg::RobotState sample;
+    ASSERT_TRUE(codec.deserialize(bytes, &sample));
+    faces.push_back(sample.base_face());
+  }
+  EXPECT_EQ(faces, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7}));  // time order, not row order
+  const auto& times = replay.relative_ms.at("robot_state");
+  EXPECT_NEAR(times[1] - times[0], 50.0, kTimingToleranceMs);
+  EXPECT_NEAR(times[6] - times[5], 300.0, kTimingToleranceMs);  // the hour, shortened
+  EXPECT_NEAR(times[7] - times[6], 50.0, kTimingToleranceMs);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RecordPlay, PlayerRefusesTopicsTheBagLacks) {
   auto participant = testing::test_participant();
   const auto bag = std::filesystem::temp_directory_path() /

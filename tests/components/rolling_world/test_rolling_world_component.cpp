@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "components/runtime/container.hpp"
 #include "components/runtime/message_time.hpp"
@@ -163,6 +165,87 @@ components:
       EXPECT_GE(sample.body_pose().position_m().y(), 39.0);
     }
   }
+}
+
+// Issue 22: a goal with a NaN target (from any program) was steered toward, and the robot's
+// own position became NaN. It is dropped, counted and reported; the robot keeps its last
+// goal (none: it holds still), the others go on, and its next good goal is followed.
+TEST(RollingWorldComponent, NonFiniteGoalsAreDroppedAndTheRobotKeepsItsOwn) {
+  auto goals = runtime::make_component<Probe<msg::Goal>>(
+      test_context("goals"), runtime::topics::goal, runtime::SubscriptionOptions{}, false);
+  auto watcher = runtime::make_component<Probe<msg::RobotState>>(test_context("watcher"),
+                                                                 runtime::topics::robot_state);
+  auto status = runtime::make_component<Probe<msg::ComponentStatus>>(
+      test_context("status"), runtime::topics::component_status);
+  for (auto* c : {goals.get(), watcher.get(), status.get()}) {
+    c->configure();
+    c->activate();
+  }
+  runtime::Container container(container_config(R"(
+components:
+  - type: rolling_world
+    name: world
+    params:
+      robot_ids: [1, 2]
+      placement: explicit
+      start_positions_m: [10, 10, 40, 40]
+      real_time_factor: 100
+      state_rate_hz: 10
+)"),
+                               builtin_registry());
+  container.configure();
+  auto& out = static_cast<Probe<msg::Goal>&>(*goals);
+  ASSERT_TRUE(wait_until([&] { return out.matched_readers() >= 1; }));
+  container.activate();
+  const auto& world =
+      dynamic_cast<const components::RollingWorldComponent&>(*container.components()[0]);
+  const auto goal = [](std::uint32_t id, double x, double y, double tolerance) {
+    msg::Goal g;
+    g.robot_id(id);
+    g.target_m().x(x);
+    g.target_m().y(y);
+    g.tolerance_m(tolerance);
+    return g;
+  };
+  ASSERT_TRUE(out.publish(goal(1, std::nan(""), 20, 1.5)));
+  ASSERT_TRUE(out.publish(goal(1, 30, 20, std::nan(""))));
+  ASSERT_TRUE(out.publish(goal(2, 35, 45, 1.5)));
+  auto& in = static_cast<Probe<msg::RobotState>&>(*watcher);
+  auto latest = [&](std::uint32_t id) {
+    const auto samples = in.received();
+    for (auto it = samples.rbegin(); it != samples.rend(); ++it) {
+      if (it->robot_id() == id) return *it;
+    }
+    return msg::RobotState{};
+  };
+  const auto gap = [&](std::uint32_t id, double x, double y) {
+    const auto state = latest(id);
+    return std::hypot(state.body_pose().position_m().x() - x,
+                      state.body_pose().position_m().y() - y);
+  };
+  ASSERT_TRUE(wait_until([&] { return latest(2).robot_id() == 2 && gap(2, 35, 45) <= 1.5; },
+                         std::chrono::seconds(30)));
+  EXPECT_EQ(world.dropped_goals(), 2);
+  EXPECT_EQ(latest(1).body_pose().position_m().x(), 10.0) << "robot 1 held still";
+  EXPECT_EQ(latest(1).body_pose().position_m().y(), 10.0);
+  // Its next good goal is followed.
+  ASSERT_TRUE(out.publish(goal(1, 14, 13, 1.0)));
+  ASSERT_TRUE(wait_until([&] { return latest(1).robot_id() == 1 && gap(1, 14, 13) <= 1.0; },
+                         std::chrono::seconds(30)));
+  std::vector<std::string> warnings;
+  for (const auto& s : static_cast<Probe<msg::ComponentStatus>&>(*status).received()) {
+    if (s.component_name() == "world" && s.level() == msg::StatusLevel::STATUS_WARNING) {
+      warnings.push_back(s.message().to_string());
+    }
+  }
+  container.shutdown();
+  for (const auto& sample : in.received()) {
+    ASSERT_TRUE(std::isfinite(sample.body_pose().position_m().x()));
+    ASSERT_TRUE(std::isfinite(sample.body_pose().position_m().y()));
+    ASSERT_TRUE(std::isfinite(sample.body_pose().orientation().z()));
+  }
+  ASSERT_EQ(warnings.size(), 1u) << "once per robot";
+  EXPECT_NE(warnings[0].find("robot 1"), std::string::npos) << warnings[0];
 }
 
 TEST(RollingWorldComponent, BadParametersNameTheField) {

@@ -8,8 +8,11 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <string>
 
 #include "components/runtime/container.hpp"
 #include "components/runtime/message_time.hpp"
@@ -230,6 +233,67 @@ TEST_F(RouterTest, NoPathIsAStatusErrorNamingRobotAndPoiAndTheRobotHolds) {
     return false;
   }));
   fs::remove(world);
+}
+
+// Issue 22: a poi_set from any program with observation_radius_m 1e6 made nearest_free walk
+// some 1e7 rings of up to 6e7 points around a POI with no free point near it (one outside the
+// field, or a NaN one). The search is bounded now and non-finite POIs are left out with a
+// warning: robots sent to such POIs hold, every other robot still gets its path.
+TEST_F(RouterTest, AHugeObservationRadiusOrANonFinitePoiHangsNothing) {
+  auto log =
+      runtime::make_component<Probe<msg::LogEntry>>(test_context("log"), runtime::topics::log);
+  log->configure();
+  log->activate();
+  start("world_file: '" + kWorld + "', bounds_m: [0, 0, 30, 30], margin_m: 0.3", {{26, 26}});
+  msg::PoiSet set;
+  set.observation_radius_m(1e6);
+  const double xy[4][2] = {{-5e4, 15}, {std::nan(""), 5}, {26, 26}, {15, 8}};
+  for (std::uint32_t i = 0; i < 4; ++i) {
+    msg::Poi poi;
+    poi.poi_id(i);
+    poi.position_m().x(xy[i][0]);  // 0: far outside the field; 1: NaN; 3: inside the wall
+    poi.position_m().y(xy[i][1]);
+    poi.value(1.0);
+    set.pois().push_back(poi);
+  }
+  ASSERT_TRUE(pois().publish(set));
+  auto& logged = static_cast<Probe<msg::LogEntry>&>(*log);
+  const auto poi_warning = [&] {
+    for (const auto& entry : logged.received()) {
+      if (entry.component_name() == "router" && entry.level() == msg::LogLevel::LOG_WARNING &&
+          entry.text().to_string().find("poi_set") != std::string::npos) {
+        return entry.text().to_string();
+      }
+    }
+    return std::string();
+  };
+  ASSERT_TRUE(wait_until([&] { return !poi_warning().empty(); })) << "the new poi_set is read";
+  EXPECT_NE(poi_warning().find("1 of its 4 POIs"), std::string::npos) << poi_warning();
+  // The robots with bad POIs first: before the fix the router never got past them.
+  const std::pair<std::uint32_t, std::int32_t> robot_poi[4] = {{2, 0}, {4, 1}, {6, 2}, {8, 3}};
+  for (const auto& [id, poi] : robot_poi) {
+    ASSERT_TRUE(states().publish(state_at(id, 5.0 + id, 25, 0.0)));
+    ASSERT_TRUE(assignments().publish(assign(id, poi)));
+  }
+  const auto path_of = [&](std::uint32_t id) -> std::optional<msg::Path> {
+    for (const auto& p : paths().received()) {
+      if (p.robot_id() == id) return p;
+    }
+    return std::nullopt;
+  };
+  ASSERT_TRUE(wait_until([&] { return path_of(6) && path_of(8); }, std::chrono::seconds(30)));
+  ASSERT_TRUE(wait_until([&] {
+    const auto counts = router_->counts();
+    return counts.count(2) && counts.at(2).no_path >= 1 && counts.count(4) &&
+           counts.at(4).no_path >= 1;
+  }));
+  EXPECT_EQ(points_of(*path_of(6)).back(), (Vec2{26, 26}));
+  // The POI inside the wall: a free point near it, found within the field.
+  const Vec2 near_wall = points_of(*path_of(8)).back();
+  EXPECT_TRUE(router_->map().point_free(near_wall));
+  EXPECT_LT(coordination::distance(near_wall, Vec2{15, 8}), 3.0);
+  EXPECT_FALSE(path_of(2)) << "no path to a POI 50 km outside the field";
+  EXPECT_FALSE(path_of(4)) << "no path to a NaN POI";
 }
 
 TEST(RouterConfig, MistakesNameTheirField) {

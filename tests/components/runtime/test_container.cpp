@@ -29,10 +29,27 @@ class Ticker final : public runtime::Component {
   }
 };
 
+// Counts on_finish() calls (a component writing its results); `fail` makes it throw there.
+std::atomic<int> finished{0};
+
+class Finisher final : public runtime::Component {
+ public:
+  using Component::Component;
+
+ private:
+  void on_configure(runtime::Parameters& params) override { fail_ = params.get("fail", false); }
+  void on_finish() override {
+    if (fail_) throw std::runtime_error("cannot write results: disk full");
+    finished.fetch_add(1);
+  }
+  bool fail_ = false;
+};
+
 runtime::ComponentRegistry test_registry() {
   runtime::ComponentRegistry registry;
   components::register_builtin_components(registry);
   registry.add<Ticker>("ticker", "counts timer fires");
+  registry.add<Finisher>("finisher", "counts on_finish calls");
   return registry;
 }
 
@@ -126,6 +143,60 @@ TEST(Container, ABadParameterAnywhereStartsNothing) {
               container.components()[0]->state() == runtime::LifecycleState::finalized);
   std::this_thread::sleep_for(300ms);
   EXPECT_EQ(static_cast<Probe<msg::RobotState>&>(*listener).received_count(), 0u);
+}
+
+TEST(Container, ShutdownGoesOnWhenAComponentFails) {
+  finished = 0;
+  runtime::Container container(config_from(R"(
+components:
+  - {type: finisher, name: first}
+  - {type: finisher, name: broken, params: {fail: true}}
+  - {type: finisher, name: last}
+)"),
+                               test_registry());
+  container.configure();
+  container.activate();
+  try {
+    container.shutdown();
+    ADD_FAILURE() << "a failing on_finish was not reported";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("'broken'"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("disk full"), std::string::npos) << error.what();
+  }
+  EXPECT_EQ(finished, 2) << "the components beside the broken one must still finish";
+  EXPECT_TRUE(container.components().empty());
+  EXPECT_NO_THROW(container.shutdown());
+}
+
+// Results are written only by components that ran: not after a failed configure, not after
+// an interrupted start.
+TEST(Container, OnlyComponentsThatRanWriteResults) {
+  finished = 0;
+  {
+    runtime::Container container(
+        config_from("components:\n  - {type: finisher}\n  - {type: ticker, params: {rate: 1}}\n"),
+        test_registry());
+    EXPECT_THROW(container.configure(), config::ConfigError);
+  }
+  EXPECT_EQ(finished, 0);
+  {
+    runtime::Container container(
+        config_from("components:\n  - {type: finisher, name: a}\n  - {type: finisher, name: b}\n"),
+        test_registry());
+    int asked = 0;
+    container.configure();
+    EXPECT_THROW(container.activate([&] { return ++asked == 2; }), runtime::StartInterrupted);
+    EXPECT_FALSE(container.components()[0]->ran()) << "a rolled-back activation did not run";
+    container.shutdown();
+  }
+  EXPECT_EQ(finished, 0);
+  {
+    runtime::Container container(config_from("components:\n  - {type: finisher}\n"),
+                                 test_registry());
+    container.configure();
+    container.activate();
+  }
+  EXPECT_EQ(finished, 1) << "a component that ran finishes at shutdown";
 }
 
 TEST(Container, SimClockDrivesTimers) {

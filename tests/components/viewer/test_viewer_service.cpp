@@ -17,16 +17,11 @@
 #include "components/recorder/raw_sample_codec.hpp"
 #include "components/runtime/dds_qos.hpp"
 #include "components/viewer/viewer_service.hpp"
+#include "tests/components/viewer/foxglove_client.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace icosa::viewer {
 namespace {
-
-namespace asio = boost::asio;
-namespace beast = boost::beast;
-namespace http = beast::http;
-namespace websocket = beast::websocket;
-using tcp = asio::ip::tcp;
 
 std::filesystem::path web_root() {
   return std::filesystem::path(ICOSA_SOURCE_DIR) / "components/viewer/web";
@@ -50,59 +45,6 @@ msg::RobotState robot(std::uint32_t id, double x) {
   state.body_pose().position_m().x(x);
   return state;
 }
-
-// A Foxglove client: handshake, then JSON ops and binary messages.
-class FoxgloveClient {
- public:
-  explicit FoxgloveClient(unsigned short port) : ws_(io_) {
-    tcp::resolver resolver(io_);
-    asio::connect(ws_.next_layer(), resolver.resolve("127.0.0.1", std::to_string(port)));
-    ws_.set_option(websocket::stream_base::decorator([](websocket::request_type& request) {
-      request.set(http::field::sec_websocket_protocol, "foxglove.websocket.v1");
-    }));
-    ws_.handshake(response_, "127.0.0.1", "/");
-  }
-  std::string subprotocol() const {
-    return std::string(response_[http::field::sec_websocket_protocol]);
-  }
-  // The next frame: text as is, binary as its bytes.
-  std::pair<bool, std::string> read() {
-    beast::flat_buffer buffer;
-    ws_.read(buffer);
-    return {ws_.got_text(), beast::buffers_to_string(buffer.data())};
-  }
-  nlohmann::json read_op() {
-    const auto [text, body] = read();
-    EXPECT_TRUE(text);
-    return nlohmann::json::parse(body);
-  }
-  void send(const nlohmann::json& op) {
-    ws_.text(true);
-    ws_.write(asio::buffer(op.dump()));
-  }
-  // Reads binary messages until `accept` takes one's payload (up to `limit` frames).
-  bool read_message_until(std::uint32_t subscription,
-                          const std::function<bool(const nlohmann::json&)>& accept,
-                          int limit = 400) {
-    for (int i = 0; i < limit; ++i) {
-      const auto [text, body] = read();
-      if (text) continue;
-      EXPECT_GE(body.size(), 13u);
-      EXPECT_EQ(static_cast<std::uint8_t>(body[0]), 0x01);
-      std::uint32_t id = 0;
-      for (int b = 0; b < 4; ++b)
-        id |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(body[1 + b])) << (8 * b);
-      if (id != subscription) continue;
-      if (accept(nlohmann::json::parse(body.substr(13)))) return true;
-    }
-    return false;
-  }
-
- private:
-  asio::io_context io_;
-  websocket::stream<tcp::socket> ws_;
-  websocket::response_type response_;
-};
 
 std::uint32_t channel_of(const nlohmann::json& advertise, const std::string& topic) {
   for (const auto& channel : advertise["channels"]) {
@@ -158,19 +100,7 @@ TEST(ViewerService, SpeaksFoxgloveAndSendsTheSceneOfLiveRobots) {
 
 TEST(ViewerService, ServesThePageAndThreeJsButNothingOutsideIt) {
   ViewerService service(options_for(), testing::test_participant());
-  asio::io_context io;
-  const auto get = [&](const std::string& target) {
-    tcp::socket socket(io);
-    tcp::resolver resolver(io);
-    asio::connect(socket, resolver.resolve("127.0.0.1", std::to_string(service.port())));
-    http::request<http::empty_body> request{http::verb::get, target, 11};
-    request.set(http::field::host, "127.0.0.1");
-    http::write(socket, request);
-    beast::flat_buffer buffer;
-    http::response<http::string_body> response;
-    http::read(socket, buffer, response);
-    return response;
-  };
+  const auto get = [&](const std::string& target) { return http_get(service.port(), target); };
   const auto page = get("/");
   EXPECT_EQ(page.result(), http::status::ok);
   EXPECT_NE(page.body().find("three"), std::string::npos);  // its import map

@@ -4,7 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include "components/runtime/container.hpp"
 #include "components/runtime/message_time.hpp"
@@ -105,6 +112,89 @@ components:
     EXPECT_GE(change, -1e-9) << "moved away from the target";
     EXPECT_DOUBLE_EQ(samples[i].rest_lengths_m()[9], 0.9) << "unmasked muscle moved";
   }
+}
+
+// Issue 22: one NaN muscle_command (from any program) used to stop the whole world for every
+// robot (std::clamp let it through, every later step threw "unstable"). It is dropped at the
+// edge, counted and reported once per robot; the world steps on, every robot still obeys.
+TEST(WorldComponent, NonFiniteMuscleCommandsAreDroppedAndTheWorldStepsOn) {
+  const std::filesystem::path world_file =
+      std::filesystem::temp_directory_path() /
+      ("icosa_two_robots_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(world_file) << "robots:\n  - {model: superball, position_m: [0, 0, 0.7]}\n"
+                               "  - {model: superball, position_m: [5, 0, 0.7]}\n";
+  auto commander = runtime::make_component<Probe<msg::MuscleCommand>>(
+      test_context("commander"), runtime::topics::muscle_command, runtime::SubscriptionOptions{},
+      false);
+  auto watcher = runtime::make_component<Probe<msg::MuscleState>>(test_context("watcher"),
+                                                                  runtime::topics::muscle_state);
+  auto status = runtime::make_component<Probe<msg::ComponentStatus>>(
+      test_context("status"), runtime::topics::component_status);
+  for (auto* c : {commander.get(), watcher.get(), status.get()}) {
+    c->configure();
+    c->activate();
+  }
+  runtime::Container container(
+      container_config("components:\n  - type: world\n    name: world\n    params: "
+                       "{world_file: '" +
+                       world_file.string() +
+                       "', robot_ids: [3, 5], real_time_factor: 0, state_rate_hz: 50}\n"),
+      builtin_registry());
+  container.configure();
+  auto& out = static_cast<Probe<msg::MuscleCommand>&>(*commander);
+  ASSERT_TRUE(wait_until([&] { return out.matched_readers() >= 1; }));
+  container.activate();
+  const auto& world = dynamic_cast<const components::WorldComponent&>(*container.components()[0]);
+  const auto command = [](std::uint32_t id, double target, double other) {
+    msg::MuscleCommand c;
+    c.robot_id(id);
+    c.target_rest_lengths_m()[2] = target;
+    c.target_rest_lengths_m()[9] = other;  // mask bit clear, but part of the sample
+    c.active_mask(1u << 2);
+    return c;
+  };
+  // Robot 3: a NaN target, then an infinite one where its bit is clear; robot 5: a good one.
+  ASSERT_TRUE(out.publish(command(3, std::nan(""), 0.9)));
+  ASSERT_TRUE(out.publish(command(3, 0.8, HUGE_VAL)));
+  ASSERT_TRUE(out.publish(command(5, 0.8, 0.9)));
+  auto& in = static_cast<Probe<msg::MuscleState>&>(*watcher);
+  const auto latest = [&](std::uint32_t id) {
+    const auto samples = in.received();
+    for (auto s = samples.rbegin(); s != samples.rend(); ++s) {
+      if (s->robot_id() == id) return *s;
+    }
+    return msg::MuscleState{};
+  };
+  // Robot 5 reaches its target and the world's time goes on well past the bad commands.
+  ASSERT_TRUE(wait_until(
+      [&] {
+        const auto five = latest(5);
+        return five.robot_id() == 5 && std::abs(five.rest_lengths_m()[2] - 0.8) < 1e-9 &&
+               seconds_of(latest(3).stamp()) > 1.0;
+      },
+      std::chrono::seconds(60)))
+      << "the world stopped at " << world.sim_time_s() << " s";
+  EXPECT_EQ(world.dropped_commands(), 2);
+  EXPECT_DOUBLE_EQ(latest(3).rest_lengths_m()[2], 0.9) << "robot 3 kept its target";
+  for (const auto& sample : in.received()) {
+    for (const double l : sample.rest_lengths_m()) ASSERT_TRUE(std::isfinite(l));
+  }
+  // Robot 3 still obeys a good command.
+  ASSERT_TRUE(out.publish(command(3, 0.8, 0.9)));
+  ASSERT_TRUE(wait_until([&] { return std::abs(latest(3).rest_lengths_m()[2] - 0.8) < 1e-9; },
+                         std::chrono::seconds(60)));
+  // One warning, naming the robot and what was wrong.
+  std::vector<std::string> warnings;
+  for (const auto& s : static_cast<Probe<msg::ComponentStatus>&>(*status).received()) {
+    if (s.component_name() == "world" && s.level() == msg::StatusLevel::STATUS_WARNING) {
+      warnings.push_back(s.message().to_string());
+    }
+  }
+  container.shutdown();
+  std::filesystem::remove(world_file);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("robot 3"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("finite"), std::string::npos) << warnings[0];
 }
 
 }  // namespace

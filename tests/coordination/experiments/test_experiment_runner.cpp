@@ -179,6 +179,23 @@ TEST_F(RunnerTest, AChangedFileIsRefusedUnlessFresh) {
   EXPECT_NO_THROW(run(file("{points: 4}", 2, 2), options("out")));  // the new version stays
 }
 
+// --out ~ --fresh must not delete ~/runs: only a folder of run records is cleared.
+TEST_F(RunnerTest, FreshRefusesToDeleteAFolderItDidNotWrite) {
+  const auto precious = root_ / "home" / "runs" / "thesis" / "chapter1.tex";
+  std::filesystem::create_directories(precious.parent_path());
+  std::ofstream(precious) << "years of work\n";
+  RunnerOptions fresh = options("home");
+  fresh.fresh = true;
+  try {
+    run(file("{points: 4}", 2, 1), fresh);
+    ADD_FAILURE() << "--fresh deleted a folder it did not write";
+  } catch (const config::ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("refusing to delete"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_TRUE(std::filesystem::exists(precious));
+}
+
 TEST_F(RunnerTest, SeedsDifferPerRunAndAreStable) {
   const ExperimentFile f = file("{points: 2}", 5, 9);
   auto kind = kind_of(f);

@@ -47,8 +47,11 @@ Aggregate two_variants(std::size_t points) {
   return aggregate_runs({"helm_D", "flat \"G\""}, {{&runs[0], &runs[1]}, {&runs[2], &runs[3]}});
 }
 
-TEST(GnuplotString, EscapesQuotesAndBackslashes) {
-  EXPECT_EQ(gnuplot_string("a \"b\" \\c"), "\"a \\\"b\\\" \\\\c\"");
+// Single-quoted: gnuplot takes the text literally (no `command` substitution, no escapes); a
+// single quote inside is doubled, a line break becomes a space.
+TEST(GnuplotString, QuotesSoThatTheTextStaysText) {
+  EXPECT_EQ(gnuplot_string("a \"b\" \\c"), "'a \"b\" \\c'");
+  EXPECT_EQ(gnuplot_string("it's `x`\n"), "'it''s `x` '");
 }
 
 TEST(WritePlotScript, OneDataBlockPerVariantAndErrorBars) {
@@ -63,9 +66,9 @@ TEST(WritePlotScript, OneDataBlockPerVariantAndErrorBars) {
       << data;
   const std::string script = read_text(files->script);
   EXPECT_NE(script.find("set terminal pngcairo"), std::string::npos);
-  EXPECT_NE(script.find("set output \"fig.png\""), std::string::npos);
+  EXPECT_NE(script.find("set output 'fig.png'"), std::string::npos);
   EXPECT_NE(script.find("index 0 using 1:2:3 with yerrorlines"), std::string::npos) << script;
-  EXPECT_NE(script.find("title \"flat \\\"G\\\"\""), std::string::npos) << script;
+  EXPECT_NE(script.find("title 'flat \"G\"'"), std::string::npos) << script;
   EXPECT_EQ(script.find(dir.path().string()), std::string::npos) << "paths must be relative";
 }
 
@@ -98,6 +101,23 @@ TEST(RunGnuplot, DrawsThePng) {
   png.read(magic, 8);
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
   EXPECT_GT(std::filesystem::file_size(files->png), 1000u);
+}
+
+// gnuplot runs `commands` found in double-quoted strings: a title or file name from a user must
+// stay text (single quotes, a quote inside doubled).
+TEST(RunGnuplot, BackquotesAndQuotesInTitlesStayText) {
+  const auto gnuplot = find_gnuplot();
+  if (!gnuplot) GTEST_SKIP() << "gnuplot is not installed (apt-get install gnuplot-nox)";
+  TempDir dir;
+  const auto marker = dir.path() / "ran";
+  const std::string title = "it's `touch " + marker.string() + "`";
+  const auto files =
+      write_plot_script(dir.path(), PlotSpec{"fig", title, "x", "y", "G"}, two_variants(5));
+  ASSERT_TRUE(files);
+  EXPECT_NE(read_text(files->script).find("set title 'it''s `touch "), std::string::npos);
+  EXPECT_EQ(run_gnuplot(*gnuplot, *files), "");
+  EXPECT_TRUE(std::filesystem::exists(files->png));
+  EXPECT_FALSE(std::filesystem::exists(marker)) << "the title ran a shell command";
 }
 
 TEST(RunGnuplot, ABrokenScriptIsReported) {

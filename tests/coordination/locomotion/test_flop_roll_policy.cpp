@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "sim/config/config_error.hpp"
 #include "sim/world/world_file.hpp"
@@ -64,6 +67,37 @@ TEST(FlopRollPolicy, MistakesNameTheirField) {
   short_one.actuated_muscles = {3, 30};  // a muscle the robot lacks
   EXPECT_THROW(check_policy_fits(short_one, sim::load_model_preset("superball")),
                std::invalid_argument);
+}
+
+// Issue 22: a controller divides sim time by the control period in nanoseconds: 1e-10 s was
+// 0 ns (SIGFPE on the first state). Periods outside [1e-4, 1e4] s name their field.
+TEST(FlopRollPolicy, AControlPeriodOutsideItsRangeNamesTheField) {
+  FlopRollPolicy policy{
+      "superball", 0.1, 0.0, {std::vector<double>(24, 0.9), std::vector<double>(24, 0.9)}, {}};
+  for (const double period : {1e-10, 0.0, -0.1, 5e-5, 2e4}) {
+    policy.control_period_s = period;
+    const std::string text = policy_text(policy);
+    const auto line =
+        1 + std::count(text.begin(), text.begin() + text.find("control_period_s"), '\n');
+    const auto file = write("period", text);
+    try {
+      load_flop_roll_policy(file);
+      ADD_FAILURE() << "control_period_s " << period << " was accepted";
+    } catch (const config::ConfigError& error) {
+      const std::string what = error.what();
+      EXPECT_NE(what.find(file.string() + ":" + std::to_string(line) + ":"), std::string::npos)
+          << what;
+      EXPECT_NE(what.find("field 'control_period_s'"), std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+    std::filesystem::remove(file);
+  }
+  for (const double period : {1e-4, 0.1, 1e4}) {
+    policy.control_period_s = period;
+    const auto file = write("period_ok", policy_text(policy));
+    EXPECT_EQ(load_flop_roll_policy(file).control_period_s, period);
+    std::filesystem::remove(file);
+  }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace icosa::coordination {
 namespace {
@@ -73,6 +74,28 @@ TEST(ObstacleMap, NearestFreeMovesAPointOutOfTheInflation) {
   EXPECT_NEAR(distance(*moved, {5, 5}), 1.55, 1e-9);  // the first ring (0.3 m) that clears 1.5
   EXPECT_FALSE(map.nearest_free({5, 5}, 1.0));        // nothing free within 1 m of the centre
   EXPECT_THROW(ObstacleMap({0, 0, 0, 20}, {}, 0.5), std::invalid_argument);
+}
+
+// Issue 22: the radius may come from another program (a poi_set's observation_radius_m):
+// the search is cut to the field's reach and to a budget of points, whatever the numbers.
+TEST(ObstacleMap, NearestFreeIsBoundedWhateverTheRadius) {
+  // One box covering all of the field but a rim of 0.5 m: the search must go wide.
+  const ObstacleMap map({0, 0, 30, 30}, {sim::Obstacle::box(15, 15, 29, 29, 1)}, 0.0);
+  EXPECT_FALSE(map.nearest_free({15, 15}, 1.0)) << "nothing free within 1 m";
+  const auto found = map.nearest_free({15, 15}, 1e9);  // cut to the field's farthest corner
+  ASSERT_TRUE(found);
+  EXPECT_TRUE(map.point_free(*found));
+  EXPECT_GT(distance(*found, {15, 15}), 14.5);
+  EXPECT_LT(distance(*found, {15, 15}), 14.5 + 0.1 + 1e-9) << "still the first ring of 0.1 m";
+  EXPECT_TRUE(map.nearest_free({15, 15}, HUGE_VAL));
+  // Far outside the field: some 1e300 rings of 0.1 m before; now a budget of points.
+  EXPECT_FALSE(map.nearest_free({1e300, 1e300}, 1e308));
+  if (const auto far = map.nearest_free({-5e4, 15}, 1e6)) {
+    EXPECT_TRUE(map.point_free(*far)) << "whatever it finds is free";
+  }
+  EXPECT_FALSE(map.nearest_free({std::nan(""), 15}, 10.0));
+  EXPECT_FALSE(map.nearest_free({15, 15}, std::nan("")));
+  EXPECT_THROW(map.nearest_free({15, 15}, 1.0, 0.0), std::invalid_argument);
 }
 
 }  // namespace

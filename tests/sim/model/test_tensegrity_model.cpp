@@ -292,7 +292,7 @@ TEST(TensegrityModel, RejectsTubeMassFractionOutsideZeroToOne) {
                        "rods[4] (rod4)", "got -0.1"});
   expect_error(
       replaced(base_yaml(), "radius_m: 0.02}", "radius_m: 0.02, tube_mass_fraction: .nan}"),
-      {"tube_mass_fraction must lie in [0, 1]"});
+      {"rod_defaults.tube_mass_fraction", "expected a finite number, got '.nan'"});
 }
 
 TEST(TensegrityModel, BaseYamlIsValid) {

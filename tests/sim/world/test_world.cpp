@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
+#include <vector>
 
 #include "sim/world/placement.hpp"
 #include "tests/sim/world/world_fixtures.hpp"
@@ -99,6 +101,28 @@ TEST(World, MotorMovesRestLengthAtItsSpeedAndStopsAtTarget) {
     ASSERT_NEAR(r.muscles[3].rest_length_m, expected, 1e-12) << "step " << i;
     ASSERT_DOUBLE_EQ(r.muscles[4].rest_length_m, model.muscles[4].rest_length_m);
   }
+}
+
+// Issue 22: std::clamp lets a NaN through, and one NaN target made every later step throw
+// "unstable". The setter refuses a target that is not finite, whole: no target changes.
+TEST(World, NonFiniteMotorTargetsAreRefusedAndChangeNothing) {
+  const TensegrityModel model = superball();
+  World world(single_robot_world(model, 5.0, false));
+  const double start = model.muscles[3].rest_length_m;
+  for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    std::vector<double> targets(24, 0.0);
+    targets[2] = start - 0.1;  // a good target before the bad one: not applied either
+    targets[3] = bad;
+    EXPECT_THROW(world.set_targets(0, targets, (1u << 2) | (1u << 3)), std::invalid_argument)
+        << bad;
+    targets[2] = bad;  // a bad target whose bit is clear is not a target: accepted
+    targets[3] = start - 0.1;
+    EXPECT_NO_THROW(world.set_targets(0, targets, 1u << 3)) << bad;
+  }
+  for (int i = 0; i < 500; ++i) world.step();  // steps on: no NaN got in
+  const RobotReading r = world.read(0);
+  EXPECT_NEAR(r.muscles[3].rest_length_m, start - 0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(r.muscles[2].rest_length_m, model.muscles[2].rest_length_m);
 }
 
 TEST(World, CableOverTheTensionLimitIsReleased) {

@@ -30,7 +30,10 @@ TEST(WorldFile, ActuationNoiseGoesUpTo300Percent) {
       const std::string message = error.what();
       EXPECT_EQ(message.rfind("w.yaml:2:", 0), 0u) << message;
       EXPECT_NE(message.find("'actuation_noise_percent'"), std::string::npos) << message;
-      EXPECT_NE(message.find("must lie in [0, 300]"), std::string::npos) << message;
+      const bool nan = std::string(bad) == ".nan";
+      EXPECT_NE(message.find(nan ? "expected a finite number" : "must lie in [0, 300]"),
+                std::string::npos)
+          << message;
     }
   }
 }
