@@ -84,11 +84,12 @@ ComponentRecord record_of(const msg::ComponentStatus& status) {
 
 std::vector<ComponentRecord> list_components(runtime::Participant& participant,
                                              std::chrono::milliseconds wait) {
-  // Listening for `wait` alone missed processes under load: their writers matched late and
-  // their latched announcements had not arrived yet. So after `wait` the listing goes on
-  // until every matched writer has delivered and no writer matched for a moment, up to
+  // Listening for `wait` alone missed processes: some participants are discovered up to a
+  // second after the others (measured: 3 of 4 within 20 ms, the fourth 0.9 s later), and a
+  // writer's latched announcements arrive after it matched. So after `wait` the listing goes
+  // on until every matched writer has delivered and no writer matched for kQuiet, up to
   // kLongestExtra more.
-  constexpr auto kQuiet = std::chrono::milliseconds(300);
+  constexpr auto kQuiet = std::chrono::milliseconds(1000);
   constexpr auto kLongestExtra = std::chrono::seconds(5);
   constexpr auto kPoll = std::chrono::milliseconds(20);
   const auto& spec = runtime::topics::component_status;

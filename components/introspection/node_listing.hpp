@@ -21,7 +21,7 @@ struct ComponentRecord {
 };
 
 // Collects the announcements for at least `wait` (late-joiner delivery of the latched
-// topic), then until every writer matched so far has delivered and none matched for 0.3 s
+// topic), then until every writer matched so far has delivered and none matched for 1 s
 // (at most 5 s more), and returns the live components sorted by node and name.
 std::vector<ComponentRecord> list_components(runtime::Participant& participant,
                                              std::chrono::milliseconds wait);

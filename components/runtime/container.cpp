@@ -88,6 +88,16 @@ void Container::shutdown() {
   // Every component is shut down even when one fails (a summary it cannot write): the others'
   // results and DDS entities must not be left behind. The first failure is thrown at the end.
   std::optional<std::string> first_failure;
+  // Everything stops publishing first: with thousands of components, the ones still active
+  // kept the CPU busy with samples while the others released their entities (a 3,000-robot
+  // container took minutes to shut down).
+  for (auto it = components_.rbegin(); it != components_.rend(); ++it) {
+    try {
+      if ((*it)->state() == LifecycleState::active) (*it)->deactivate();
+    } catch (const std::exception&) {
+      // shutdown() below deactivates again and reports what fails.
+    }
+  }
   for (auto it = components_.rbegin(); it != components_.rend(); ++it) {
     try {
       (*it)->shutdown();

@@ -166,5 +166,47 @@ TEST(CliBadInput, AFailedStartKeepsTheLastRunsResults) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "summary_timeline.csv"));
 }
 
+// A container of `robots` demo robots, one component each.
+std::string many_robots(const std::filesystem::path& dir, int robots) {
+  std::string text = "components:\n";
+  for (int i = 0; i < robots; ++i) {
+    text += "  - {type: demo_robot, name: r" + std::to_string(i) + ", params: {robot_ids: [" +
+            std::to_string(i) + "]}}\n";
+  }
+  return write_file(dir / "many.yaml", text);
+}
+
+// Thousands of components: they all stop publishing before any releases its entities, so the
+// container ends soon after its duration (3,000 demo robots took minutes, ignoring SIGTERM).
+TEST(CliBadInput, AThousandComponentsStopAfterTheirDuration) {
+  TemporaryDirectory dir;
+  const CommandResult result =
+      run_icosa({"run", many_robots(dir.path(), 1000), "--duration", "1"}, {}, 120s);
+  EXPECT_EQ(result.exit_code, 0) << describe(result);
+  EXPECT_TRUE(contains(result.out, "stopped cleanly")) << describe(result);
+}
+
+bool termination_signals_blocked(int pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("SigBlk:", 0) == 0) {
+      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+      return (mask & (1ull << (SIGTERM - 1))) != 0;
+    }
+  }
+  return false;
+}
+
+TEST(CliBadInput, SigtermWhileAThousandComponentsStartStopsThem) {
+  TemporaryDirectory dir;
+  icosa::testing::ChildProcess child({icosa_path(), "run", many_robots(dir.path(), 1000)});
+  // Once main() has blocked the signal it is ours to honour (before, it would just kill).
+  ASSERT_TRUE(
+      icosa::testing::wait_until([&] { return termination_signals_blocked(child.pid()); }, 10s));
+  child.send_signal(SIGTERM);
+  EXPECT_EQ(child.wait(60s), 0) << child.stdout_text() << child.stderr_text();
+  EXPECT_TRUE(contains(child.stdout_text(), "stopped cleanly")) << child.stdout_text();
+}
+
 }  // namespace
 }  // namespace icosa::cli_testing

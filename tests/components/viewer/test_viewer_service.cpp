@@ -11,6 +11,7 @@
 #include <boost/beast/websocket.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <filesystem>
+#include <limits>
 #include <thread>
 
 #include "components/recorder/bag_writer.hpp"
@@ -110,6 +111,40 @@ TEST(ViewerService, ServesThePageAndThreeJsButNothingOutsideIt) {
   EXPECT_GT(three.body().size(), 100000u);
   EXPECT_EQ(get("/../CMakeLists.txt").result(), http::status::not_found);
   EXPECT_EQ(get("/no_such_file.js").result(), http::status::not_found);
+}
+
+// A stray message a century after the rest: the bag plays in play time (the gap as 10 s), so
+// its duration is 20 s + 10 s, not a century, and a seek past the end is clamped.
+TEST(ViewerService, ABagWithAStrayTimestampPlaysInPlayTime) {
+  const auto bag = std::filesystem::temp_directory_path() /
+                   ("icosa_view_stray_" + std::to_string(::getpid()) + ".db3");
+  {
+    recorder::BagWriter writer(bag, true);
+    const auto* info = runtime::find_topic("robot_state");
+    const auto id = writer.add_topic({0, "robot_state", std::string(info->type_name), "cdr", ""});
+    recorder::RawSampleCodec codec(*info);
+    for (int i = 0; i <= 200; ++i) {
+      auto state = robot(5, i * 0.1);
+      writer.write(id, 1'000'000'000'000 + i * 100'000'000LL, codec.serialize(&state));
+    }
+    auto stray = robot(5, 99.0);
+    writer.write(id, std::numeric_limits<std::int64_t>::max(), codec.serialize(&stray));
+  }
+  ViewerService service(options_for(bag), nullptr);
+  FoxgloveClient client(service.port());
+  client.read_op();
+  const std::uint32_t playback = channel_of(client.read_op(), "/icosa/playback");
+  client.send({{"op", "subscribe"}, {"subscriptions", {{{"id", 1}, {"channelId", playback}}}}});
+  ASSERT_TRUE(client.read_message_until(1, [](const nlohmann::json& status) {
+    return status["mode"] == "bag" && std::abs(status["duration_s"].get<double>() - 30.0) < 1e-6;
+  }));
+  client.send({{"op", "icosa.seek"}, {"position_s", 1e300}});
+  ASSERT_TRUE(client.read_message_until(1, [](const nlohmann::json& status) {
+    return status["position_s"].get<double>() <= 30.0 + 1e-6 &&
+           status["position_s"].get<double>() >= 29.0;
+  }));
+  EXPECT_EQ(service.clients(), 1u);
+  std::filesystem::remove(bag);
 }
 
 TEST(ViewerService, PlaysABagAndSeeksInIt) {
