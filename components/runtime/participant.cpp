@@ -123,6 +123,12 @@ Participant::Participant(const ParticipantConfig& config, dds::DomainParticipant
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(config.name + "/" + std::to_string(getpid()));
+  // A new participant does not always hear the others answer its first announcements; it then
+  // learns of them at their next periodic one (Fast DDS's default: every 3 s), and `icosa node
+  // list --wait 1.5` missed one to four of four steady processes in 1-4 of 12 calls. Every 1 s
+  // bounds that (measured: 24 of 24 calls saw all four); one small packet per second each.
+  qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
+      eprosima::fastrtps::Duration_t(1, 0);
   if (config.security) {
     // Checked here first: Fast DDS itself only refuses the participant, with log lines.
     security::check_security_files(config.security->dir, config.security->identity);

@@ -9,6 +9,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,29 @@ TEST_F(CliIntrospection, NodeListJsonParses) {
                                                          {"robots", "demo_robot"},
                                                          {"commander", "demo_commander"},
                                                          {"monitor", "flow_monitor"}}));
+}
+
+// Four steady processes: every listing names all four. A listing that stopped at --wait
+// missed one to four of them in 1-4 of 12 calls: a new participant sometimes learns of the
+// others only at their periodic announcement, and a writer's latched announcements arrive
+// after it matched (see Participant and list_components).
+TEST_F(CliIntrospection, NodeListSeesEverySteadyProcessEachTime) {
+  std::vector<std::unique_ptr<BackgroundContainer>> more;
+  for (int i = 0; i < 3; ++i) {
+    more.push_back(std::make_unique<BackgroundContainer>(fixture("small_demo.yaml")));
+  }
+  std::set<int> pids{container_->pid()};
+  for (const auto& c : more) {
+    ASSERT_TRUE(c->wait_until_running()) << c->describe();
+    pids.insert(c->pid());
+  }
+  for (int call = 0; call < 6; ++call) {
+    const CommandResult result = run_icosa({"node", "list", "--json", "--wait", "0.5"});
+    ASSERT_EQ(result.exit_code, 0) << describe(result);
+    std::set<int> seen;
+    for (const auto& r : nlohmann::json::parse(result.out)) seen.insert(r.at("pid").get<int>());
+    for (const int pid : pids) EXPECT_EQ(seen.count(pid), 1u) << "call " << call << ": pid " << pid;
+  }
 }
 
 TEST_F(CliIntrospection, EchoJsonFiltersByRobot) {
