@@ -13,6 +13,7 @@
 #include <ctime>
 
 #include "components/security/security_error.hpp"
+#include "sim/config/atomic_file.hpp"
 
 namespace icosa::security {
 namespace {
@@ -99,18 +100,20 @@ Certificate make_certificate(const std::string& common_name, EVP_PKEY* key, X509
   return certificate;
 }
 
+// PEM text in memory, then one atomic write: `security init --force` never leaves a key or a
+// certificate half written, and a key is created 0600 (a private key is for its owner only).
 void write_key(const std::filesystem::path& file, EVP_PKEY* key) {
-  Bio bio = open_file(file, "w");
-  if (PEM_write_bio_PrivateKey(bio.get(), key, nullptr, nullptr, 0, nullptr, nullptr) == 0) {
+  Bio pem(BIO_new(BIO_s_mem()));
+  if (PEM_write_bio_PrivateKey(pem.get(), key, nullptr, nullptr, 0, nullptr, nullptr) == 0) {
     fail("cannot write " + file.string());
   }
-  bio.reset();
-  ::chmod(file.c_str(), 0600);  // A private key is for its owner only.
+  config::write_file_atomically(file, read_bio(pem.get()), 0600);
 }
 
 void write_certificate(const std::filesystem::path& file, X509* certificate) {
-  Bio bio = open_file(file, "w");
-  if (PEM_write_bio_X509(bio.get(), certificate) == 0) fail("cannot write " + file.string());
+  Bio pem(BIO_new(BIO_s_mem()));
+  if (PEM_write_bio_X509(pem.get(), certificate) == 0) fail("cannot write " + file.string());
+  config::write_file_atomically(file, read_bio(pem.get()));
 }
 
 Key read_key(const std::filesystem::path& file) {

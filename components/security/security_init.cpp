@@ -9,6 +9,7 @@
 #include "components/security/certificates.hpp"
 #include "components/security/security_error.hpp"
 #include "components/security/security_files.hpp"
+#include "sim/config/atomic_file.hpp"
 
 namespace icosa::security {
 namespace {
@@ -38,9 +39,11 @@ void check_name(const std::string& name) {
 }
 
 void write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  if (!out) throw SecurityError("security: cannot write " + file.string());
+  try {
+    config::write_file_atomically(file, text);
+  } catch (const std::runtime_error& error) {
+    throw SecurityError("security: " + std::string(error.what()));
+  }
 }
 
 std::string topic_list(const std::vector<std::string>& topics) {
