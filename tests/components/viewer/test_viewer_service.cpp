@@ -113,23 +113,30 @@ TEST(ViewerService, ServesThePageAndThreeJsButNothingOutsideIt) {
   EXPECT_EQ(get("/no_such_file.js").result(), http::status::not_found);
 }
 
+// A bag of 20 s of one robot moving along x (1 m/s) at 10 Hz, and optionally one more sample
+// stamped `stray_ns`.
+void write_robot_bag(const std::filesystem::path& bag,
+                     std::optional<std::int64_t> stray_ns = std::nullopt) {
+  recorder::BagWriter writer(bag, true);
+  const auto* info = runtime::find_topic("robot_state");
+  const auto id = writer.add_topic({0, "robot_state", std::string(info->type_name), "cdr", ""});
+  recorder::RawSampleCodec codec(*info);
+  for (int i = 0; i <= 200; ++i) {
+    auto state = robot(5, i * 0.1);
+    writer.write(id, 1'000'000'000'000 + i * 100'000'000LL, codec.serialize(&state));
+  }
+  if (stray_ns) {
+    auto stray = robot(5, 99.0);
+    writer.write(id, *stray_ns, codec.serialize(&stray));
+  }
+}
+
 // A stray message a century after the rest: the bag plays in play time (the gap as 10 s), so
 // its duration is 20 s + 10 s, not a century, and a seek past the end is clamped.
 TEST(ViewerService, ABagWithAStrayTimestampPlaysInPlayTime) {
   const auto bag = std::filesystem::temp_directory_path() /
                    ("icosa_view_stray_" + std::to_string(::getpid()) + ".db3");
-  {
-    recorder::BagWriter writer(bag, true);
-    const auto* info = runtime::find_topic("robot_state");
-    const auto id = writer.add_topic({0, "robot_state", std::string(info->type_name), "cdr", ""});
-    recorder::RawSampleCodec codec(*info);
-    for (int i = 0; i <= 200; ++i) {
-      auto state = robot(5, i * 0.1);
-      writer.write(id, 1'000'000'000'000 + i * 100'000'000LL, codec.serialize(&state));
-    }
-    auto stray = robot(5, 99.0);
-    writer.write(id, std::numeric_limits<std::int64_t>::max(), codec.serialize(&stray));
-  }
+  write_robot_bag(bag, std::numeric_limits<std::int64_t>::max());
   ViewerService service(options_for(bag), nullptr);
   FoxgloveClient client(service.port());
   client.read_op();
@@ -150,17 +157,7 @@ TEST(ViewerService, ABagWithAStrayTimestampPlaysInPlayTime) {
 TEST(ViewerService, PlaysABagAndSeeksInIt) {
   const auto bag = std::filesystem::temp_directory_path() /
                    ("icosa_view_bag_" + std::to_string(::getpid()) + ".db3");
-  {
-    recorder::BagWriter writer(bag, true);
-    const auto* info = runtime::find_topic("robot_state");
-    const auto id = writer.add_topic({0, "robot_state", std::string(info->type_name), "cdr", ""});
-    recorder::RawSampleCodec codec(*info);
-    // 20 s of one robot moving along x (1 m/s) at 10 Hz.
-    for (int i = 0; i <= 200; ++i) {
-      auto state = robot(5, i * 0.1);
-      writer.write(id, 1'000'000'000'000 + i * 100'000'000LL, codec.serialize(&state));
-    }
-  }
+  write_robot_bag(bag);
   ViewerService service(options_for(bag), nullptr);
   FoxgloveClient client(service.port());
   client.read_op();
