@@ -7,15 +7,19 @@ namespace {
 
 constexpr std::size_t kMaxEntries = 4096;  // more subscriptions than channels is a bad client
 
+// `value` as an unsigned 32-bit integer; `where` names it in the error.
+std::uint32_t as_u32(const nlohmann::json& value, const std::string& where) {
+  if (!value.is_number_unsigned() ||
+      value.get<std::uint64_t>() > std::numeric_limits<std::uint32_t>::max()) {
+    throw ClientMessageError(where + ": expected an unsigned 32-bit integer, got " + value.dump());
+  }
+  return value.get<std::uint32_t>();
+}
+
 std::uint32_t u32_field(const nlohmann::json& object, const char* key, const std::string& where) {
   const auto found = object.find(key);
   if (found == object.end()) throw ClientMessageError(where + ": missing \"" + key + "\"");
-  if (!found->is_number_unsigned() ||
-      found->get<std::uint64_t>() > std::numeric_limits<std::uint32_t>::max()) {
-    throw ClientMessageError(where + "." + key + ": expected an unsigned 32-bit integer, got " +
-                             found->dump());
-  }
-  return found->get<std::uint32_t>();
+  return as_u32(*found, where + "." + key);
 }
 
 const nlohmann::json& array_field(const nlohmann::json& op, const char* key) {
@@ -48,13 +52,8 @@ ClientMessage unsubscribe(const nlohmann::json& op) {
   parsed.kind = ClientMessage::Kind::unsubscribe;
   const auto& list = array_field(op, "subscriptionIds");
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const auto& id = list[i];
-    if (!id.is_number_unsigned() ||
-        id.get<std::uint64_t>() > std::numeric_limits<std::uint32_t>::max()) {
-      throw ClientMessageError("unsubscribe.subscriptionIds[" + std::to_string(i) +
-                               "]: expected an unsigned 32-bit integer, got " + id.dump());
-    }
-    parsed.subscription_ids.push_back(id.get<std::uint32_t>());
+    parsed.subscription_ids.push_back(
+        as_u32(list[i], "unsubscribe.subscriptionIds[" + std::to_string(i) + "]"));
   }
   return parsed;
 }

@@ -4,14 +4,13 @@
 #include <vector>
 
 #include "sim/config/config_error.hpp"
+#include "sim/config/yaml_field.hpp"
 
 namespace icosa::config {
 namespace {
 
 ConfigLocation location_of(const YAML::Node& node, const std::string& file) {
-  const YAML::Mark mark = node.Mark();
-  return mark.line >= 0 ? ConfigLocation{file, mark.line + 1, mark.column + 1, ""}
-                        : ConfigLocation{file, 0, 0, ""};
+  return YamlField(node, file, "").location();
 }
 
 }  // namespace
