@@ -18,12 +18,14 @@ nlohmann::ordered_json to_json(const RobotReading& r) {
   out["infeasible"] = r.infeasible;
   out["contacts"] = {{"shafts_on_ground", r.shaft_contacts},
                      {"own_rod_pairs", r.rod_contacts},
-                     {"other_robot_rod_pairs", r.robot_contacts}};
+                     {"other_robot_rod_pairs", r.robot_contacts},
+                     {"rod_ends_and_shafts_on_obstacles", r.obstacle_contacts}};
   auto& nodes = out["nodes"] = nlohmann::ordered_json::array();
   for (std::size_t n = 0; n < r.nodes_m.size(); ++n) {
     nodes.push_back({{"position_m", xyz(r.nodes_m[n])},
                      {"in_contact", static_cast<bool>(r.node_in_contact[n])},
                      {"slipping", n < r.node_slipping.size() && r.node_slipping[n]},
+                     {"on_obstacle", n < r.node_on_obstacle.size() && r.node_on_obstacle[n]},
                      {"contact_force_n", r.node_contact_force_n[n]}});
   }
   auto& muscles = out["muscles"] = nlohmann::ordered_json::array();

@@ -29,9 +29,12 @@ struct RobotReading {
   std::vector<bool> node_in_contact;
   std::vector<double> node_contact_force_n;
   std::vector<bool> node_slipping;  // in contact and sliding (friction at its dynamic limit)
-  int shaft_contacts = 0;           // rods touching the ground between their ends
-  int rod_contacts = 0;             // pairs of this robot's rods touching each other
-  int robot_contacts = 0;           // pairs of a rod of this robot and one of another touching
+  // In contact, and the contact is with an obstacle (not the ground).
+  std::vector<bool> node_on_obstacle;
+  int shaft_contacts = 0;     // rods touching the ground between their ends
+  int rod_contacts = 0;       // pairs of this robot's rods touching each other
+  int robot_contacts = 0;     // pairs of a rod of this robot and one of another touching
+  int obstacle_contacts = 0;  // rod ends and shafts touching an obstacle
   int base_face = -1;  // index into the model's hull_faces; -1 unless exactly 3 contacts form one
   std::vector<MuscleReading> muscles;
   double kinetic_energy_j = 0.0;

@@ -21,13 +21,15 @@ Vec3 normal_from_slope(double hx, double hy) {
 // give the same terrain everywhere.
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
-// The sphere of `radius` at `p` against a solid that reaches down from `top`
-// over a footprint. `outside` is p's horizontal offset from the footprint's
-// nearest point (zero inside); inside the footprint `wall_gap` is p's distance
-// to the nearest side and `wall_dir` the unit horizontal direction out of it.
+// The sphere of `radius` at `p` against an obstacle's solid that reaches down
+// from `top` over a footprint. `outside` is p's horizontal offset from the
+// footprint's nearest point (zero inside); inside the footprint `wall_gap` is
+// p's distance to the nearest side and `wall_dir` the unit horizontal
+// direction out of it.
 SurfaceContact solid_contact(const Vec3& p, double radius, double top, double out_x, double out_y,
                              bool inside, double wall_gap, double wall_x, double wall_y) {
   SurfaceContact c;
+  c.obstacle = true;
   if (!inside || p.z >= top) {
     // Apart from the solid: the clearance to its nearest point (top face,
     // side wall or edge).

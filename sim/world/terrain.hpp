@@ -15,6 +15,9 @@ namespace icosa::sim {
 struct SurfaceContact {
   Vec3 normal{0.0, 0.0, 1.0};
   double depth = 0.0;
+  // The sphere meets an obstacle's solid, not the ground (a controller tells a
+  // robot leaning on a box from one standing on flat ground by it).
+  bool obstacle = false;
 };
 
 // Where a capsule a-b (a rod: its axis swept by its radius) touches the ground

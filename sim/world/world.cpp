@@ -71,6 +71,7 @@ struct RobotRuntime {
   mutable std::vector<double> contact_force_n;  // per slot
   mutable std::vector<double> penetration_m;    // per slot
   mutable std::vector<bool> slipping;           // per slot
+  mutable std::vector<bool> on_obstacle;        // per slot: the contact is an obstacle's
   mutable std::vector<FrictionAnchor> next_anchors;
   mutable std::vector<SimTK::Vec3> next_anchor_station_m;
   mutable int rod_contacts = 0;           // pairs of this robot's rods touching
@@ -212,6 +213,7 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
     runtime_.contact_force_n[slot] = 0.0;
     runtime_.penetration_m[slot] = 0.0;
     runtime_.slipping[slot] = false;
+    runtime_.on_obstacle[slot] = false;
     runtime_.next_anchors[slot] = FrictionAnchor{};
     runtime_.next_anchor_station_m[slot] = SimTK::Vec3(0);
   }
@@ -259,6 +261,7 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
     runtime_.contact_force_n[slot] = normal_force;
     runtime_.penetration_m[slot] = surface.depth;
     runtime_.slipping[slot] = friction.anchor.slipping;
+    runtime_.on_obstacle[slot] = surface.obstacle;
     runtime_.next_anchors[slot] = friction.anchor;
     runtime_.next_anchor_station_m[slot] = station;
     const double stretch =
@@ -480,6 +483,7 @@ struct World::Impl {
       runtime.contact_force_n.assign(slots, 0.0);
       runtime.penetration_m.assign(slots, 0.0);
       runtime.slipping.assign(slots, false);
+      runtime.on_obstacle.assign(slots, false);
       runtime.next_anchors.assign(slots, FrictionAnchor{});
       runtime.next_anchor_station_m.assign(slots, SimTK::Vec3(0));
       SimTK::Force::Custom(shard.forces, new RobotForces(shard.matter, model, robot_bodies,
@@ -831,10 +835,14 @@ RobotReading World::read(std::size_t robot) const {
     out.node_in_contact.push_back(contact);
     out.node_contact_force_n.push_back(runtime.contact_force_n[n]);
     out.node_slipping.push_back(contact && runtime.slipping[n]);
+    out.node_on_obstacle.push_back(contact && runtime.on_obstacle[n]);
     if (contact) touching.push_back(static_cast<int>(n));
   }
   for (std::size_t k = 0; k < model.rods.size(); ++k) {
     out.shaft_contacts += runtime.penetration_m[model.nodes.size() + k] > 0.0 ? 1 : 0;
+  }
+  for (std::size_t slot = 0; slot < runtime.on_obstacle.size(); ++slot) {
+    out.obstacle_contacts += runtime.on_obstacle[slot] ? 1 : 0;
   }
   out.rod_contacts = runtime.rod_contacts;
   out.robot_contacts = runtime.robot_contacts;

@@ -176,5 +176,49 @@ TEST(Collisions, RobotContactGivesTheSameResultOnAnyNumberOfThreads) {
   }
 }
 
+// A superball dropped with one end of its base face over a low box: that end
+// lands on the box (an obstacle contact), the other ends on the ground (not).
+TEST(Collisions, ReadingsTellObstacleContactsFromGroundContacts) {
+  const TensegrityModel model = testing::superball_preset();
+  const WorldSpec flat = testing::single_robot_world(model, 0.75);
+  const RobotReading start = World(flat).read(0);
+  std::size_t lowest = 0;
+  for (std::size_t n = 0; n < start.nodes_m.size(); ++n) {
+    if (start.nodes_m[n].z < start.nodes_m[lowest].z) lowest = n;
+  }
+  // The box begins 10 cm short of the lowest end (toward -x) and reaches far to +x.
+  const double box_from_x = start.nodes_m[lowest].x - 0.1;
+  WorldSpec on_box = flat;
+  on_box.terrain = std::make_shared<CompositeTerrain>(
+      std::make_shared<FlatTerrain>(),
+      std::vector<Obstacle>{Obstacle::box(box_from_x + 1.5, 0.0, 3.0, 4.0, 0.05)});
+
+  World world(on_box), ground(flat);
+  world.advance(1.0);
+  ground.advance(1.0);
+  const RobotReading r = world.read(0);
+  ASSERT_TRUE(r.node_in_contact[lowest]);
+  EXPECT_TRUE(r.node_on_obstacle[lowest]) << "the end on the box";
+  const double radius = model.rods[0].radius_m;
+  int on_obstacle = 0, on_ground = 0;
+  for (std::size_t n = 0; n < r.nodes_m.size(); ++n) {
+    if (r.node_on_obstacle[n]) {
+      ++on_obstacle;
+      EXPECT_TRUE(r.node_in_contact[n]) << "node " << n;
+      EXPECT_GT(r.nodes_m[n].x, box_from_x - radius) << "node " << n << " is off the box";
+    } else if (r.node_in_contact[n]) {
+      ++on_ground;
+      EXPECT_LT(r.nodes_m[n].x, box_from_x) << "node " << n << " touches the box";
+    }
+  }
+  EXPECT_GT(on_ground, 0) << "the test means nothing unless some end stands on the ground";
+  EXPECT_GE(r.obstacle_contacts, on_obstacle);
+
+  const RobotReading g = ground.read(0);
+  EXPECT_GE(testing::contact_count(g), 3);
+  EXPECT_EQ(g.obstacle_contacts, 0);
+  for (const bool b : g.node_on_obstacle) EXPECT_FALSE(b);
+}
+
 }  // namespace
 }  // namespace icosa::sim
