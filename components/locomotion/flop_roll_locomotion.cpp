@@ -118,6 +118,9 @@ void FlopRollLocomotion::on_state(const msg::RobotState& state) {
   const auto& q = state.body_pose().orientation();
   sensing.orientation = {q.w(), q.x(), q.y(), q.z()};
   sensing.position_m = vec_of(state.body_pose().position_m());
+  sensing.leaning = state.robot_contacts() > 0 ||
+                    std::any_of(state.rod_end_on_obstacle().begin(),
+                                state.rod_end_on_obstacle().end(), [](bool b) { return b; });
   if (!start_m_) {
     start_m_ = sensing.position_m;
     start_time_s_ = now_s;

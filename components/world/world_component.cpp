@@ -255,8 +255,10 @@ void WorldComponent::publish_states() {
       state.rod_end_positions_m()[n].z(reading.nodes_m[n].z);
       state.rod_end_in_contact()[n] = reading.node_in_contact[n];
       state.rod_end_contact_force_n()[n] = reading.node_contact_force_n[n];
+      state.rod_end_on_obstacle()[n] = reading.node_on_obstacle[n];
     }
     state.base_face(static_cast<int16_t>(reading.base_face));
+    state.robot_contacts(static_cast<uint16_t>(std::clamp(reading.robot_contacts, 0, 0xFFFF)));
     state_out_.publish(state);
 
     msg::MuscleState muscles;

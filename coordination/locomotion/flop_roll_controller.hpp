@@ -21,6 +21,9 @@ struct FlopRollSensing {
   std::vector<bool> node_in_contact;                      // one per rod end
   std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0};  // model frame to world (w, x, y, z)
   sim::Vec3 position_m;                                   // centre of mass, world frame
+  // A rod end on an obstacle, or a rod against another robot's. Only then do more than three
+  // contacts mean "resting on a face and leaning": on open ground they mean mid-flop.
+  bool leaning = false;
 };
 
 class FlopRollController {

@@ -1,12 +1,17 @@
 #include "coordination/locomotion/flop_roll_playback.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace icosa::locomotion {
 FlopRollSensing sensing_of(const sim::RobotReading& reading) {
-  return FlopRollSensing{reading.node_in_contact, reading.orientation, reading.centre_of_mass_m};
+  const bool leaning = reading.robot_contacts > 0 ||
+                       std::any_of(reading.node_on_obstacle.begin(), reading.node_on_obstacle.end(),
+                                   [](bool b) { return b; });
+  return FlopRollSensing{reading.node_in_contact, reading.orientation, reading.centre_of_mass_m,
+                         leaning};
 }
 
 void drive_robot(sim::World& world, std::size_t r, FlopRollDriver& driver, std::uint32_t actuated) {

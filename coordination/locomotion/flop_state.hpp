@@ -15,8 +15,8 @@ namespace icosa::locomotion {
 // The hull face the robot rests on: the face whose three nodes are exactly the rod ends in
 // contact; -1 otherwise (fewer or more contacts, or three that are not a face: mid-flop).
 int base_face_from_contacts(const sim::TensegrityModel& model, const std::vector<bool>& contact);
-// The same, and with more than three contacts (a rod end also touching an obstacle or
-// another robot) the face, of those whose three nodes all touch, that faces the ground: its
+// The same, and with more than three contacts (for a robot that leans: a rod end also touching
+// an obstacle or another robot; FlopRollSensing::leaning) the face, of those whose three nodes all touch, that faces the ground: its
 // outward normal, turned by the body orientation (w, x, y, z), within 25 degrees of straight
 // down. Without it a robot leaning on an obstacle would never act again.
 int base_face_from_contacts(const sim::TensegrityModel& model, const std::vector<bool>& contact,

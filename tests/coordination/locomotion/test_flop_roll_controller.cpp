@@ -90,6 +90,39 @@ TEST(FlopRollController, TheStateIsChosenOnLandingAndHeldUntilTheNextFace) {
   EXPECT_EQ(controller.faces_entered(), 2u);
 }
 
+// Four rod ends down, one more than a face. On open ground that is a flop under way: the state
+// holds (the fallback firing here cut the shipped gait from 36.2 m to 25.7 m, commit 167ca0e).
+// Leaning on an obstacle or another robot, the face under it is found from the orientation.
+TEST(FlopRollController, FourContactsChooseAFaceOnlyWhenTheRobotLeans) {
+  const auto model = sim::load_model_preset("superball");
+  const int face = static_cast<int>(sim::first_equilateral_face(model));
+  const int next = (face + 7) % 20;
+  const auto& v = model.hull_faces[next].nodes;
+  FlopRollSensing four = on_face(model, next);
+  for (std::size_t n = 0; n < four.node_in_contact.size(); ++n) {
+    if (n != static_cast<std::size_t>(v[0]) && n != static_cast<std::size_t>(v[1]) &&
+        n != static_cast<std::size_t>(v[2])) {
+      four.node_in_contact[n] = true;  // one rod end more
+      break;
+    }
+  }
+  for (const bool leaning : {false, true}) {
+    FlopRollController controller(test_policy(model));
+    controller.update(on_face(model, face), goal_over(model, face, 0));
+    const FlopState before = *controller.state();
+    four.leaning = leaning;
+    controller.update(four, goal_over(model, face, 0));
+    if (leaning) {
+      EXPECT_EQ(controller.face(), next) << "the face turned down, found from the orientation";
+      EXPECT_EQ(controller.faces_entered(), 2u);
+    } else {
+      EXPECT_EQ(controller.face(), face) << "mid-flop on open ground: the state holds";
+      EXPECT_EQ(*controller.state(), before);
+      EXPECT_EQ(controller.faces_entered(), 1u);
+    }
+  }
+}
+
 TEST(FlopRollController, TheGoalIsTurnedIntoTheRobotsFrame) {
   // A robot yawed by 90 degrees sees a goal on the world's +x axis on its own -y axis.
   const double h = std::sqrt(0.5);
