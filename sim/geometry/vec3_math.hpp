@@ -6,7 +6,8 @@
 #include "sim/geometry/icosahedron.hpp"
 
 // The few vector operations the contact geometry needs, on the plain Vec3 of
-// sim/ (Simbody stays in world.cpp). Kept C++17-clean: world.cpp includes it.
+// sim/ (Simbody stays in sim/world's shard.cpp and robot_forces.cpp). Kept
+// C++17-clean: those two files include it.
 namespace icosa::sim {
 
 inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }

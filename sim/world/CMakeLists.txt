@@ -1,15 +1,20 @@
 # The Simbody world: robots, muscles with motors, rod-end contact, terrain.
 find_package(Simbody REQUIRED)
-add_library(icosa_sim_world body_orientation.cpp capsule_contact.hpp episode.cpp placement.cpp reading_json.cpp shaft_contact.cpp step_pool.cpp stick_slip_friction.cpp terrain.cpp world.cpp world_file.cpp)
+add_library(icosa_sim_world
+  body_orientation.cpp capsule_contact.hpp episode.cpp muscle_motors.cpp node_attachment.cpp
+  placement.cpp reading_json.cpp robot_collisions.cpp robot_forces.cpp shaft_contact.cpp shard.cpp
+  step_pool.cpp stick_slip_friction.cpp terrain.cpp world.cpp world_file.cpp world_reading.cpp
+  world_state.cpp)
 add_library(icosa::sim_world ALIAS icosa_sim_world)
 target_include_directories(icosa_sim_world PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 # Simbody's headers are not warning-clean under C++20: include them as SYSTEM.
 target_include_directories(icosa_sim_world SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 target_link_libraries(icosa_sim_world PUBLIC icosa::sim_model nlohmann_json::nlohmann_json PRIVATE SimTKsimbody SimTKmath SimTKcommon)
 icosa_strict(icosa_sim_world)
-# The one file that includes Simbody is C++17 (Simbody 3.7's headers hit
-# C++20's rewritten comparisons: ambiguous operator== in simmath) and keeps
-# NDEBUG undefined: Debian built Simbody without it, and StateImpl's inline
-# members change layout with NDEBUG, so a -DNDEBUG build crashes in
-# realizeTopology (one definition rule).
-set_source_files_properties(world.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17;-UNDEBUG")
+# The two files that include Simbody (through simtk_convert.hpp) are C++17
+# (Simbody 3.7's headers hit C++20's rewritten comparisons: ambiguous
+# operator== in simmath) and keep NDEBUG undefined: Debian built Simbody
+# without it, and StateImpl's inline members change layout with NDEBUG, so a
+# -DNDEBUG build crashes in realizeTopology (one definition rule). Each costs
+# about 5 s to compile: keep Simbody out of every other file.
+set_source_files_properties(robot_forces.cpp shard.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17;-UNDEBUG")

@@ -12,8 +12,7 @@ namespace icosa::sim {
 // closed form with unit quaternions). A tensegrity has no rigid body frame: this
 // is the orientation of the robot as a whole, exact for an undeformed robot and
 // the best rigid fit of a deformed one. Returns a unit quaternion (w, x, y, z)
-// with w >= 0; identity when fewer than three nodes are given. (C++17: the
-// Simbody file world.cpp calls it.)
+// with w >= 0; identity when fewer than three nodes are given.
 std::array<double, 4> best_fit_orientation(const std::vector<Vec3>& model_nodes,
                                            const std::vector<Vec3>& world_nodes);
 

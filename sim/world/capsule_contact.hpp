@@ -4,7 +4,7 @@
 
 #include "sim/geometry/segment_closest.hpp"
 
-// Kept C++17-clean: world.cpp (the Simbody file) includes it.
+// Kept C++17-clean: robot_forces.cpp (a Simbody file) includes it.
 namespace icosa::sim {
 
 // The normal force law of every contact in the world: Hunt-Crossley with a

@@ -13,7 +13,7 @@ namespace icosa::sim {
 // A fixed set of threads that run `task(0) .. task(n-1)` together and return
 // when all are done: the world steps its independent shards this way every
 // step, so the threads persist (starting one per step would cost more than
-// the step). The caller runs task 0 itself. Valid C++17 (world.cpp uses it).
+// the step). The caller runs task 0 itself.
 class StepPool {
  public:
   explicit StepPool(std::size_t tasks);

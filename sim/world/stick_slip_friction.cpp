@@ -1,5 +1,7 @@
 #include "sim/world/stick_slip_friction.hpp"
 
+#include "sim/geometry/vec3_math.hpp"
+
 namespace icosa::sim {
 
 FrictionResult stick_slip_friction(const FrictionParameters& p, const FrictionAnchor& anchor,

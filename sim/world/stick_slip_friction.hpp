@@ -1,8 +1,8 @@
 #pragma once
 
-#include "sim/geometry/vec3_math.hpp"
+#include "sim/geometry/icosahedron.hpp"
 
-// Kept C++17-clean: world.cpp (the Simbody file) includes it.
+// Kept C++17-clean: the Simbody files include it (through world_state.hpp).
 namespace icosa::sim {
 
 // Coulomb friction with a true static regime: a contact that touches down is

@@ -69,23 +69,31 @@ Vec3 InclineTerrain::normal(double, double) const { return normal_; }
 // ---------------------------------------------------------------- hills
 
 HillsTerrain::HillsTerrain(const HillsSpec& spec) : spec_(spec) {
-  const double extent = spec.extent_m;
-  const double mean_radius = spec.hill_radius_m;
   if (!(spec.max_grade_rad >= 0.0 && spec.max_grade_rad < 0.5 * M_PI)) {
     throw std::invalid_argument("hills: max grade must lie in [0, 90) degrees");
   }
+  const double extent = spec.extent_m, mean_radius = spec.hill_radius_m;
   if (!(mean_radius > 0.0) || !(extent >= 2.5 * mean_radius) || !(extent <= 100.0 * mean_radius)) {
     throw std::invalid_argument(
         "hills: need hill radius > 0 and 2.5 <= extent / hill radius <= 100");
   }
+  draw_bumps();
+  index_bumps();
+  // Scale to the requested grade.
+  const double best = steepest_slope_sq();
+  const double scale = best > 0.0 ? std::tan(spec.max_grade_rad) / std::sqrt(best) : 0.0;
+  for (Bump& bump : bumps_) bump.amplitude *= scale;
+}
 
+void HillsTerrain::draw_bumps() {
   // Bumps cover the hilly square about twice over: rolling ground with few
   // flat gaps. Each lies wholly inside the square, so outside it z = 0.
   constexpr double kCoverage = 2.0;
+  const double extent = spec_.extent_m, mean_radius = spec_.hill_radius_m;
   const double inner = extent - 2.0 * mean_radius;
   const auto count = static_cast<std::size_t>(
       std::max(1.0, std::round(kCoverage * inner * inner / (M_PI * mean_radius * mean_radius))));
-  std::mt19937_64 rng(spec.seed);
+  std::mt19937_64 rng(spec_.seed);
   bumps_.reserve(count);
   for (std::size_t i = 0; i < count; ++i) {
     const double radius = mean_radius * (0.75 + 0.5 * uniform01(rng));
@@ -96,18 +104,21 @@ HillsTerrain::HillsTerrain(const HillsSpec& spec) : spec_(spec) {
     const double sign = uniform01(rng) < 0.5 ? -1.0 : 1.0;
     bumps_.push_back({x, y, radius * radius, sign * size});
   }
+}
 
+void HillsTerrain::index_bumps() {
   // Cells of half a hill radius: a lookup then visits a handful of bumps.
-  cell_m_ = 0.5 * mean_radius;
+  const double extent = spec_.extent_m;
+  cell_m_ = 0.5 * spec_.hill_radius_m;
   cells_per_side_ = static_cast<int>(std::ceil(extent / cell_m_));
   cells_.assign(static_cast<std::size_t>(cells_per_side_) * cells_per_side_, {});
+  auto index = [&](double v) {
+    return std::clamp(static_cast<int>(std::floor((v + 0.5 * extent) / cell_m_)), 0,
+                      cells_per_side_ - 1);
+  };
   for (std::size_t b = 0; b < bumps_.size(); ++b) {
     const Bump& bump = bumps_[b];
     const double r = std::sqrt(bump.radius_sq);
-    auto index = [&](double v) {
-      return std::clamp(static_cast<int>(std::floor((v + 0.5 * extent) / cell_m_)), 0,
-                        cells_per_side_ - 1);
-    };
     for (int j = index(bump.y - r); j <= index(bump.y + r); ++j) {
       for (int i = index(bump.x - r); i <= index(bump.x + r); ++i) {
         // Keep the bump only where its disc meets the cell.
@@ -121,16 +132,19 @@ HillsTerrain::HillsTerrain(const HillsSpec& spec) : spec_(spec) {
       }
     }
   }
+}
 
-  // Scale to the requested grade. |grad h| is sampled on a grid much finer
-  // than a hill, and each grid peak near the largest is climbed by compass
-  // search to the exact local maximum.
-  auto slope_sq = [&](double x, double y) {
-    double h = 0.0, hx = 0.0, hy = 0.0;
-    evaluate(x, y, h, hx, hy);
-    return hx * hx + hy * hy;
-  };
-  const double spacing = 0.75 * mean_radius / 16.0;
+double HillsTerrain::slope_sq(double x, double y) const {
+  double h = 0.0, hx = 0.0, hy = 0.0;
+  evaluate(x, y, h, hx, hy);
+  return hx * hx + hy * hy;
+}
+
+// |grad h|^2 is sampled on a grid much finer than a hill, and each grid peak
+// near the largest is climbed to the exact local maximum.
+double HillsTerrain::steepest_slope_sq() const {
+  const double extent = spec_.extent_m;
+  const double spacing = 0.75 * spec_.hill_radius_m / 16.0;
   const int n = static_cast<int>(std::ceil(extent / spacing)) + 1;
   const double step = extent / (n - 1);
   std::vector<float> grid(static_cast<std::size_t>(n) * n);
@@ -142,10 +156,11 @@ HillsTerrain::HillsTerrain(const HillsSpec& spec) : spec_(spec) {
       grid_best = std::max(grid_best, value);
     }
   }
+  auto at = [&](int i, int j) { return grid[static_cast<std::size_t>(j) * n + i]; };
   double best = grid_best;
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
-      const float value = grid[static_cast<std::size_t>(j) * n + i];
+      const float value = at(i, j);
       // The grid misses a peak by well under 10% of the slope: climb only
       // those that could beat the best.
       if (value < 0.8 * grid_best) continue;
@@ -154,32 +169,35 @@ HillsTerrain::HillsTerrain(const HillsSpec& spec) : spec_(spec) {
         for (int di = -1; di <= 1 && peak; ++di) {
           const int ii = i + di, jj = j + dj;
           if (ii < 0 || jj < 0 || ii >= n || jj >= n) continue;
-          peak = grid[static_cast<std::size_t>(jj) * n + ii] <= value;
+          peak = at(ii, jj) <= value;
         }
       }
-      if (!peak) continue;
-      double x = -0.5 * extent + i * step, y = -0.5 * extent + j * step;
-      double here = slope_sq(x, y);
-      double move = step;
-      for (int iteration = 0; iteration < 10000 && move > 1e-9 * mean_radius; ++iteration) {
-        double next_x = x, next_y = y, next = here;
-        for (int dj = -1; dj <= 1; ++dj) {
-          for (int di = -1; di <= 1; ++di) {
-            const double v = slope_sq(x + di * move, y + dj * move);
-            if (v > next) next = v, next_x = x + di * move, next_y = y + dj * move;
-          }
-        }
-        if (next > here) {
-          x = next_x, y = next_y, here = next;
-        } else {
-          move *= 0.5;
-        }
-      }
-      best = std::max(best, here);
+      if (peak)
+        best = std::max(best, climb(-0.5 * extent + i * step, -0.5 * extent + j * step, step));
     }
   }
-  const double scale = best > 0.0 ? std::tan(spec.max_grade_rad) / std::sqrt(best) : 0.0;
-  for (Bump& bump : bumps_) bump.amplitude *= scale;
+  return best;
+}
+
+// Compass search from (x, y), starting with moves of `move`: the local
+// maximum of |grad h|^2.
+double HillsTerrain::climb(double x, double y, double move) const {
+  double here = slope_sq(x, y);
+  for (int iteration = 0; iteration < 10000 && move > 1e-9 * spec_.hill_radius_m; ++iteration) {
+    double next_x = x, next_y = y, next = here;
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        const double v = slope_sq(x + di * move, y + dj * move);
+        if (v > next) next = v, next_x = x + di * move, next_y = y + dj * move;
+      }
+    }
+    if (next > here) {
+      x = next_x, y = next_y, here = next;
+    } else {
+      move *= 0.5;
+    }
+  }
+  return here;
 }
 
 const std::vector<std::uint32_t>* HillsTerrain::cell_at(double x, double y) const {

@@ -7,7 +7,7 @@
 
 #include "sim/geometry/icosahedron.hpp"
 
-// Kept C++17-clean: world.cpp (the Simbody file) is compiled as C++17.
+// Kept C++17-clean: the Simbody files (shard.cpp, robot_forces.cpp) are C++17.
 namespace icosa::sim {
 
 // Where a sphere touches the ground: the unit normal out of the ground and
@@ -110,8 +110,16 @@ class HillsTerrain final : public Terrain {
   struct Bump {
     double x, y, radius_sq, amplitude;
   };
+  // The construction: bumps drawn from the seed, listed per grid cell.
+  void draw_bumps();
+  void index_bumps();
+  // The largest |grad h|^2 of the unscaled bumps, and the local maximum of it
+  // a compass search finds from (x, y) with first moves of `move`.
+  double steepest_slope_sq() const;
+  double climb(double x, double y, double move) const;
   // h and its gradient at (x, y), summed over the bumps near it.
   void evaluate(double x, double y, double& h, double& hx, double& hy) const;
+  double slope_sq(double x, double y) const;
   const std::vector<std::uint32_t>* cell_at(double x, double y) const;
 
   HillsSpec spec_;

@@ -2,6 +2,7 @@
 
 #include "sim/world/placement.hpp"
 
+#include <array>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -125,10 +126,10 @@ std::shared_ptr<const Terrain> parse_terrain(const config::YamlField& terrain) {
   type_field.fail("unknown terrain '" + type + "' (expected flat, incline or hills)");
 }
 
-WorldSpec parse_world(const config::YamlField& root) {
-  root.expect_keys({"step_s", "gravity", "seed", "actuation_noise_percent", "motor_speed_factor",
-                    "threads", "terrain", "obstacles", "robots"});
-  WorldSpec spec;
+namespace {
+
+// The world-wide settings: step, noise, motor speed, threads, gravity, seed.
+void parse_settings(const config::YamlField& root, WorldSpec& spec) {
   spec.step_s = number_in(root, "step_s", 1e-6, 0.1, 0.001);
   // 0-300 %: the range of the dissertation's noise experiments (5.3.5).
   spec.actuation_noise_percent = number_in(root, "actuation_noise_percent", 0.0, 300.0, 0.0);
@@ -138,64 +139,86 @@ WorldSpec parse_world(const config::YamlField& root) {
   if (const auto field = root.child("seed"); field.defined()) {
     spec.seed = static_cast<std::uint64_t>(field.as<std::int64_t>());
   }
+}
+
+// `obstacles:` on the terrain parsed so far (none: the terrain as it is).
+std::shared_ptr<const Terrain> with_obstacles(std::shared_ptr<const Terrain> terrain,
+                                              const config::YamlField& obstacles) {
+  obstacles.expect_sequence();
+  std::vector<Obstacle> parsed;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    parsed.push_back(parse_obstacle(obstacles.item(i)));
+  }
+  if (parsed.empty()) return terrain;
+  return std::make_shared<CompositeTerrain>(std::move(terrain), std::move(parsed));
+}
+
+// face: the hull face turned down (an index, or `equilateral` for the first
+// equilateral face, where learners start), then yaw_deg about the vertical;
+// without a face the model frame as given, turned by yaw_deg.
+std::array<double, 4> parse_orientation(const config::YamlField& entry,
+                                        const TensegrityModel& model) {
+  const auto yaw = entry.child("yaw_deg");
+  const auto face = entry.child("face");
+  if (!face.defined()) {
+    if (!yaw.defined()) return {1.0, 0.0, 0.0, 0.0};
+    const double half = yaw.as<double>() * M_PI / 360.0;
+    return {std::cos(half), 0.0, 0.0, std::sin(half)};
+  }
+  const std::size_t count = model.hull_faces.size();
+  std::size_t index = 0;
+  if (face.as<std::string>() == "equilateral") {
+    index = first_equilateral_face(model);
+  } else {
+    const auto number = face.as<std::int64_t>();
+    if (number < 0 || static_cast<std::size_t>(number) >= count) {
+      face.fail("face must be equilateral or 0-" + std::to_string(count - 1));
+    }
+    index = static_cast<std::size_t>(number);
+  }
+  const std::array<double, 4> down = face_down_orientation(model, index);
+  return yaw.defined() ? with_yaw(down, yaw.as<double>() * M_PI / 180.0) : down;
+}
+
+RobotPlacement parse_robot(const config::YamlField& entry) {
+  entry.expect_keys({"model", "position_m", "face", "yaw_deg", "model_overrides"});
+  RobotPlacement placement;
+  const config::YamlField model = entry.child("model");
+  try {
+    placement.model = load_model_by_name(model.defined() ? model.as<std::string>() : "superball");
+  } catch (const config::ConfigError& error) {
+    model.fail(error.what());
+  }
+  if (const auto overrides = entry.child("model_overrides"); overrides.defined()) {
+    apply_overrides(placement.model, overrides);
+  }
+  if (const auto position = entry.child("position_m"); position.defined()) {
+    const auto xyz = position.as<std::vector<double>>();
+    if (xyz.size() != 3) position.fail("expected [x, y, z]");
+    placement.position_m = {xyz[0], xyz[1], xyz[2]};
+  }
+  placement.orientation = parse_orientation(entry, placement.model);
+  return placement;
+}
+
+}  // namespace
+
+WorldSpec parse_world(const config::YamlField& root) {
+  root.expect_keys({"step_s", "gravity", "seed", "actuation_noise_percent", "motor_speed_factor",
+                    "threads", "terrain", "obstacles", "robots"});
+  WorldSpec spec;
+  parse_settings(root, spec);
   if (const auto terrain = root.child("terrain"); terrain.defined()) {
     spec.terrain = parse_terrain(terrain);
   }
   if (const auto obstacles = root.child("obstacles"); obstacles.defined()) {
-    obstacles.expect_sequence();
-    std::vector<Obstacle> parsed;
-    for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      parsed.push_back(parse_obstacle(obstacles.item(i)));
-    }
-    if (!parsed.empty()) {
-      spec.terrain = std::make_shared<CompositeTerrain>(spec.terrain, std::move(parsed));
-    }
+    spec.terrain = with_obstacles(spec.terrain, obstacles);
   }
   const config::YamlField robots = root.child("robots");
   if (!robots.defined()) root.fail("missing 'robots:' list");
   robots.expect_sequence();
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    const config::YamlField entry = robots.item(i);
-    entry.expect_keys({"model", "position_m", "face", "yaw_deg", "model_overrides"});
-    RobotPlacement placement;
-    const config::YamlField model = entry.child("model");
-    try {
-      placement.model = load_model_by_name(model.defined() ? model.as<std::string>() : "superball");
-    } catch (const config::ConfigError& error) {
-      model.fail(error.what());
-    }
-    if (const auto overrides = entry.child("model_overrides"); overrides.defined()) {
-      apply_overrides(placement.model, overrides);
-    }
-    if (const auto position = entry.child("position_m"); position.defined()) {
-      const auto xyz = position.as<std::vector<double>>();
-      if (xyz.size() != 3) position.fail("expected [x, y, z]");
-      placement.position_m = {xyz[0], xyz[1], xyz[2]};
-    }
-    // face: the hull face turned down (an index, or `equilateral` for the first equilateral
-    // face, where learners start); without it the model frame as given.
-    if (const auto face = entry.child("face"); face.defined()) {
-      const std::size_t count = placement.model.hull_faces.size();
-      std::size_t index = 0;
-      if (face.as<std::string>() == "equilateral") {
-        index = first_equilateral_face(placement.model);
-      } else {
-        const auto number = face.as<std::int64_t>();
-        if (number < 0 || static_cast<std::size_t>(number) >= count) {
-          face.fail("face must be equilateral or 0-" + std::to_string(count - 1));
-        }
-        index = static_cast<std::size_t>(number);
-      }
-      placement.orientation = face_down_orientation(placement.model, index);
-      if (const auto yaw = entry.child("yaw_deg"); yaw.defined()) {
-        placement.orientation = with_yaw(placement.orientation, yaw.as<double>() * M_PI / 180.0);
-      }
-    } else if (const auto yaw = entry.child("yaw_deg"); yaw.defined()) {
-      const double half = yaw.as<double>() * M_PI / 360.0;
-      placement.orientation = {std::cos(half), 0.0, 0.0, std::sin(half)};
-    }
-    spec.robots.push_back(std::move(placement));
-  }
+  for (std::size_t i = 0; i < robots.size(); ++i)
+    spec.robots.push_back(parse_robot(robots.item(i)));
   if (spec.robots.empty()) robots.fail("a world needs at least one robot");
   return spec;
 }

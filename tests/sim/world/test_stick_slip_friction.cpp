@@ -1,6 +1,8 @@
 // The stick-slip friction law on its own: holds to mu_s Fn, slides at mu_d Fn.
 #include "sim/world/stick_slip_friction.hpp"
 
+#include "sim/geometry/vec3_math.hpp"
+
 #include <gtest/gtest.h>
 
 namespace icosa::sim {
