@@ -6,6 +6,10 @@ add_library(icosa_coordination_experiments
   experiment_kind.cpp
   experiment_runner.cpp
   gnuplot_plot.cpp
+  gnuplot_run.cpp
+  gnuplot_script.cpp
+  parallel_for.cpp
+  periodic_reporter.cpp
   progress_line.cpp
   run_record.cpp
   run_seed.cpp

@@ -6,17 +6,16 @@
 
 #include <algorithm>
 #include <chrono>
-#include <condition_variable>
 #include <exception>
 #include <fstream>
-#include <map>
-#include <mutex>
+#include <memory>
 #include <set>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "coordination/experiments/gnuplot_plot.hpp"
+#include "coordination/experiments/parallel_for.hpp"
+#include "coordination/experiments/periodic_reporter.hpp"
 #include "coordination/experiments/progress_line.hpp"
 #include "coordination/experiments/run_record.hpp"
 #include "coordination/experiments/run_seed.hpp"
@@ -126,204 +125,181 @@ void check_result(const RunResult& result) {
   }
 }
 
-}  // namespace
-
-RunnerReport run_experiment(const ExperimentFile& file, const ExperimentKind& kind,
-                            const RunnerOptions& options) {
-  RunnerReport report;
-  const std::vector<std::string> variants = checked_variants(kind);
-  const int runs = options.runs.value_or(file.runs);
-  if (runs < 1) throw config::ConfigError("--runs must be at least 1");
-  int threads = options.threads.value_or(file.threads);
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-
-  prepare_out_dir(file, options);
-
-  // Finished runs are read back; the rest become jobs.
-  std::vector<std::vector<std::optional<RunResult>>> results(
-      variants.size(), std::vector<std::optional<RunResult>>(static_cast<std::size_t>(runs)));
-  std::vector<std::size_t> loaded_per_variant(variants.size(), 0);
+// The runs of one experiment: those finished before (read back) and the jobs left to run.
+struct Session {
+  std::vector<std::string> variants;
+  int runs = 0;
+  std::vector<std::vector<std::optional<RunResult>>> results;  // [variant][run index]
+  std::vector<std::size_t> loaded_per_variant;
   std::vector<Job> jobs;
-  for (int k = 0; k < runs; ++k) {
-    for (std::size_t v = 0; v < variants.size(); ++v) {
-      const auto path = run_record_path(options.out_dir, variants[v], k);
-      std::optional<RunRecord> record;
-      try {
-        record = load_run_record(path);
-      } catch (const std::exception& error) {
-        warn(options, report, std::string(error.what()) + "; running it again");
-      }
-      if (record && record->fingerprint != file.fingerprint) {
-        throw config::ConfigError(fmt::format(
-            "{}: made from a different version of {} (its kind, seed or params changed); "
-            "rerun with --fresh to discard the old runs, or choose another --out",
-            path.string(), file.path.string()));
-      }
-      if (record && (record->variant != variants[v] || record->run_index != k)) {
-        warn(options, report, path.string() + ": holds another run; running it again");
-        record.reset();
-      }
-      if (record) {
-        results[v][static_cast<std::size_t>(k)] = std::move(record->result);
-        ++loaded_per_variant[v];
+  std::unique_ptr<std::atomic<double>[]> fraction;  // per job, in [0, 1]
+  std::atomic<std::size_t> finished{0};             // jobs done in this session
+  Clock::time_point start = Clock::now();
+};
+
+// The finished run `k` of variant `v` in the output folder, if it is there and sound.
+std::optional<RunRecord> finished_run(const ExperimentFile& file, const RunnerOptions& options,
+                                      RunnerReport& report, const std::string& variant, int k) {
+  const auto path = run_record_path(options.out_dir, variant, k);
+  std::optional<RunRecord> record;
+  try {
+    record = load_run_record(path);
+  } catch (const std::exception& error) {
+    warn(options, report, std::string(error.what()) + "; running it again");
+  }
+  if (record && record->fingerprint != file.fingerprint) {
+    throw config::ConfigError(
+        fmt::format("{}: made from a different version of {} (its kind, seed or params changed); "
+                    "rerun with --fresh to discard the old runs, or choose another --out",
+                    path.string(), file.path.string()));
+  }
+  if (record && (record->variant != variant || record->run_index != k)) {
+    warn(options, report, path.string() + ": holds another run; running it again");
+    record.reset();
+  }
+  return record;
+}
+
+// Finished runs are read back; the rest become jobs.
+void load_finished_runs(const ExperimentFile& file, const RunnerOptions& options,
+                        RunnerReport& report, Session& session) {
+  const std::size_t variants = session.variants.size();
+  session.results.assign(
+      variants, std::vector<std::optional<RunResult>>(static_cast<std::size_t>(session.runs)));
+  session.loaded_per_variant.assign(variants, 0);
+  for (int k = 0; k < session.runs; ++k) {
+    for (std::size_t v = 0; v < variants; ++v) {
+      if (auto record = finished_run(file, options, report, session.variants[v], k)) {
+        session.results[v][static_cast<std::size_t>(k)] = std::move(record->result);
+        ++session.loaded_per_variant[v];
         ++report.runs_loaded;
       } else {
-        jobs.push_back({v, k});
+        session.jobs.push_back({v, k});
       }
     }
   }
-  write_manifest(file, options, variants);
-  report.runs_total = variants.size() * static_cast<std::size_t>(runs);
-  threads = std::max(1, std::min(threads, static_cast<int>(jobs.size())));
-  report.threads = threads;
+  session.fraction = std::make_unique<std::atomic<double>[]>(session.jobs.size());
+  for (std::size_t i = 0; i < session.jobs.size(); ++i) session.fraction[i].store(0.0);
+}
 
-  // The pool: each worker takes the next job until none is left, a stop is asked or a
-  // run failed.
-  std::vector<std::atomic<double>> fraction(jobs.size());
-  for (auto& f : fraction) f.store(0.0);
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> finished{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr failure;
-  std::string failure_context;
-  std::mutex mutex;  // failure, and the reporter's wake-ups
-  std::condition_variable wake;
-  bool workers_done = false;
-  const auto start = Clock::now();
-
-  auto stop_asked = [&] { return options.stop != nullptr && options.stop->load(); };
-  auto worker = [&] {
-    while (!failed.load() && !stop_asked()) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= jobs.size()) break;
-      const Job& job = jobs[i];
-      RunContext context;
-      context.variant = variants[job.variant];
-      context.run_index = job.run_index;
-      context.seed = derive_run_seed(file.seed, context.variant, job.run_index);
-      context.layout_seed = derive_run_seed(file.seed, "layout", job.run_index);
-      context.out_dir = options.out_dir;
-      context.progress = [&fraction, i](double f) {
-        fraction[i].store(std::clamp(f, 0.0, 1.0), std::memory_order_relaxed);
-      };
-      try {
-        const auto run_start = Clock::now();
-        RunResult result = kind.run(context);
-        check_result(result);
-        RunRecord record{context.variant,
-                         job.run_index,
-                         context.seed,
-                         file.fingerprint,
-                         std::chrono::duration<double>(Clock::now() - run_start).count(),
-                         result};
-        save_run_record(run_record_path(options.out_dir, context.variant, job.run_index), record);
-        results[job.variant][static_cast<std::size_t>(job.run_index)] = std::move(result);
-        fraction[i].store(1.0);
-        finished.fetch_add(1);
-      } catch (...) {
-        const std::lock_guard lock(mutex);
-        if (!failure) {
-          failure = std::current_exception();
-          failure_context = fmt::format("variant '{}' run {}", context.variant, job.run_index);
-        }
-        failed.store(true);
-      }
-      wake.notify_all();
-    }
+// Runs one job and saves its record at once (so a restart resumes after it).
+void run_job(const ExperimentFile& file, const ExperimentKind& kind, const RunnerOptions& options,
+             Session& session, std::size_t i) {
+  const Job& job = session.jobs[i];
+  RunContext context;
+  context.variant = session.variants[job.variant];
+  context.run_index = job.run_index;
+  context.seed = derive_run_seed(file.seed, context.variant, job.run_index);
+  context.layout_seed = derive_run_seed(file.seed, "layout", job.run_index);
+  context.out_dir = options.out_dir;
+  std::atomic<double>& fraction = session.fraction[i];
+  context.progress = [&fraction](double f) {
+    fraction.store(std::clamp(f, 0.0, 1.0), std::memory_order_relaxed);
   };
+  const auto run_start = Clock::now();
+  RunResult result = kind.run(context);
+  check_result(result);
+  RunRecord record{context.variant,
+                   job.run_index,
+                   context.seed,
+                   file.fingerprint,
+                   std::chrono::duration<double>(Clock::now() - run_start).count(),
+                   result};
+  save_run_record(run_record_path(options.out_dir, context.variant, job.run_index), record);
+  session.results[job.variant][static_cast<std::size_t>(job.run_index)] = std::move(result);
+  fraction.store(1.0);
+  session.finished.fetch_add(1);
+}
 
-  // The progress line: refreshed in place on a terminal, a line every 5 s otherwise.
+ProgressSnapshot snapshot_of(const Session& session, const RunnerReport& report) {
+  ProgressSnapshot s;
+  s.jobs_total = report.runs_total;
+  s.jobs_done = report.runs_loaded + session.finished.load();
+  s.variants = session.variants;
+  std::vector<double> done(session.variants.size());
+  for (std::size_t v = 0; v < session.variants.size(); ++v) {
+    done[v] = static_cast<double>(session.loaded_per_variant[v]);
+  }
+  double fractions = 0.0;
+  for (std::size_t i = 0; i < session.jobs.size(); ++i) {
+    const double f = session.fraction[i].load(std::memory_order_relaxed);
+    done[session.jobs[i].variant] += f;
+    fractions += f;
+  }
+  for (const double d : done) s.variant_fraction.push_back(d / session.runs);
+  s.session_fraction =
+      session.jobs.empty() ? 1.0 : fractions / static_cast<double>(session.jobs.size());
+  s.elapsed_s = std::chrono::duration<double>(Clock::now() - session.start).count();
+  return s;
+}
+
+void print_start(const ExperimentFile& file, const RunnerOptions& options,
+                 const RunnerReport& report, const Session& session) {
+  if (options.log == nullptr) return;
+  fmt::print(options.log,
+             "icosa learn coordinate: {} ({}): {} variants x {} runs; {} finished before, {} "
+             "to run on {} threads -> {}\n",
+             file.path.string(), file.kind, session.variants.size(), session.runs,
+             report.runs_loaded, session.jobs.size(), report.threads, options.out_dir.string());
+  std::fflush(options.log);
+}
+
+// A failed run, rethrown naming its variant and run (a user error as it is).
+[[noreturn]] void rethrow_failure(const JobFailure& failure, const Session& session) {
+  const Job& job = session.jobs[failure.index];
+  try {
+    std::rethrow_exception(failure.error);
+  } catch (const config::ConfigError&) {
+    throw;
+  } catch (const std::exception& error) {
+    throw std::runtime_error(fmt::format("variant '{}' run {}: {}", session.variants[job.variant],
+                                         job.run_index, error.what()));
+  }
+}
+
+// The pool: each worker takes the next job until none is left, a stop is asked or a run
+// failed. The progress line is refreshed in place on a terminal, a line every 5 s otherwise.
+void run_jobs(const ExperimentFile& file, const ExperimentKind& kind, const RunnerOptions& options,
+              RunnerReport& report, Session& session) {
   const bool terminal = options.log_is_terminal.value_or(is_terminal(options.log));
   const double period = options.progress_period_s.value_or(terminal ? 0.25 : 5.0);
   ProgressPrinter printer(options.log, terminal);
   const std::size_t width = terminal ? terminal_width(options.log) - 1 : 200;
-  auto snapshot = [&] {
-    ProgressSnapshot s;
-    s.jobs_total = report.runs_total;
-    s.jobs_done = report.runs_loaded + finished.load();
-    s.variants = variants;
-    std::vector<double> done(variants.size());
-    for (std::size_t v = 0; v < variants.size(); ++v) {
-      done[v] = static_cast<double>(loaded_per_variant[v]);
-    }
-    double session = 0.0;
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-      const double f = fraction[i].load(std::memory_order_relaxed);
-      done[jobs[i].variant] += f;
-      session += f;
-    }
-    for (const double d : done) s.variant_fraction.push_back(d / runs);
-    s.session_fraction = jobs.empty() ? 1.0 : session / static_cast<double>(jobs.size());
-    s.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
-    return s;
+  const auto print_progress = [&] {
+    printer.print(format_progress_line(snapshot_of(session, report), width));
   };
-
-  if (options.log != nullptr) {
-    fmt::print(options.log,
-               "icosa learn coordinate: {} ({}): {} variants x {} runs; {} finished before, {} "
-               "to run on {} threads -> {}\n",
-               file.path.string(), file.kind, variants.size(), runs, report.runs_loaded,
-               jobs.size(), threads, options.out_dir.string());
-    std::fflush(options.log);
-  }
-  std::thread reporter;
-  if (!jobs.empty() && options.log != nullptr) {
-    reporter = std::thread([&] {
-      std::unique_lock lock(mutex);
-      while (!workers_done) {
-        wake.wait_for(lock, std::chrono::duration<double>(period), [&] { return workers_done; });
-        if (workers_done) break;
-        lock.unlock();
-        printer.print(format_progress_line(snapshot(), width));
-        lock.lock();
-      }
-    });
-  }
-  {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads && !jobs.empty(); ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
-  {
-    const std::lock_guard lock(mutex);
-    workers_done = true;
-  }
-  wake.notify_all();
-  if (reporter.joinable()) {
-    reporter.join();
-    printer.print(format_progress_line(snapshot(), width));
+  std::optional<PeriodicReporter> reporter;
+  if (!session.jobs.empty() && options.log != nullptr) reporter.emplace(period, print_progress);
+  JobFailure failure;
+  parallel_for(
+      session.jobs.size(), report.threads,
+      [&](std::size_t i) {
+        run_job(file, kind, options, session, i);
+        if (reporter) reporter->wake();
+      },
+      [&] { return options.stop != nullptr && options.stop->load(); }, &failure);
+  if (reporter) {
+    reporter->stop();
+    print_progress();
     printer.finish();
   }
-  report.runs_done = finished.load();
+  report.runs_done = session.finished.load();
+  if (failure.error) rethrow_failure(failure, session);
+}
 
-  if (failure) {
-    try {
-      std::rethrow_exception(failure);
-    } catch (const config::ConfigError&) {
-      throw;
-    } catch (const std::exception& error) {
-      throw std::runtime_error(failure_context + ": " + error.what());
-    }
-  }
-  report.interrupted = report.runs_loaded + report.runs_done < report.runs_total;
-
-  // Aggregates over every finished run, in run-index order.
-  std::vector<std::vector<const RunResult*>> finished_runs(variants.size());
+// Writes curves.csv, summary.csv and summary.json of the finished runs, in run-index order;
+// false when no run has finished.
+bool write_aggregates(const RunnerOptions& options, const Session& session, RunnerReport& report) {
+  std::vector<std::vector<const RunResult*>> finished_runs(session.variants.size());
   std::size_t any = 0;
-  for (std::size_t v = 0; v < variants.size(); ++v) {
-    for (const auto& result : results[v]) {
+  for (std::size_t v = 0; v < session.variants.size(); ++v) {
+    for (const auto& result : session.results[v]) {
       if (result) finished_runs[v].push_back(&*result);
     }
     any += finished_runs[v].size();
   }
-  if (any == 0) {
-    if (options.report != nullptr && report.interrupted) {
-      fmt::print(options.report, "interrupted: 0 of {} runs finished\n", report.runs_total);
-      std::fflush(options.report);
-    }
-    return report;
-  }
-  report.aggregate = aggregate_runs(variants, finished_runs);
+  if (any == 0) return false;
+  report.aggregate = aggregate_runs(session.variants, finished_runs);
   const auto write = [&](const std::string& name, const std::string& content) {
     config::write_file_atomically(options.out_dir / name, content);
     report.written.push_back(options.out_dir / name);
@@ -331,52 +307,84 @@ RunnerReport run_experiment(const ExperimentFile& file, const ExperimentKind& ki
   write("curves.csv", curves_csv(report.aggregate));
   write("summary.csv", summary_csv(report.aggregate));
   write("summary.json", summary_json(report.aggregate).dump(2) + "\n");
+  return true;
+}
 
-  if (options.plots) {
-    const auto gnuplot = options.gnuplot ? options.gnuplot : find_gnuplot();
-    const bool have_gnuplot = gnuplot && access(gnuplot->c_str(), X_OK) == 0;
-    bool warned = false;
-    for (const PlotSpec& spec : kind.plots()) {
-      const auto files = write_plot_script(options.out_dir, spec, report.aggregate);
-      if (!files) {
-        warn(
-            options, report,
-            fmt::format("plot {}: no run returned a curve named '{}'", spec.file_stem, spec.curve));
-        continue;
+// One figure per PlotSpec; without gnuplot only the data and scripts (and one warning).
+void draw_plots(const ExperimentKind& kind, const RunnerOptions& options, RunnerReport& report) {
+  const auto gnuplot = options.gnuplot ? options.gnuplot : find_gnuplot();
+  const bool have_gnuplot = gnuplot && access(gnuplot->c_str(), X_OK) == 0;
+  bool warned = false;
+  for (const PlotSpec& spec : kind.plots()) {
+    const auto files = write_plot_script(options.out_dir, spec, report.aggregate);
+    if (!files) {
+      warn(options, report,
+           fmt::format("plot {}: no run returned a curve named '{}'", spec.file_stem, spec.curve));
+      continue;
+    }
+    report.written.push_back(files->data);
+    report.written.push_back(files->script);
+    if (!have_gnuplot) {
+      if (!warned) {
+        warn(options, report,
+             "gnuplot not found: the CSV files and plot scripts are written but no PNG; "
+             "install it with 'sudo apt-get install gnuplot-nox' and run the .gp scripts");
       }
-      report.written.push_back(files->data);
-      report.written.push_back(files->script);
-      if (!have_gnuplot) {
-        if (!warned) {
-          warn(options, report,
-               "gnuplot not found: the CSV files and plot scripts are written but no PNG; "
-               "install it with 'sudo apt-get install gnuplot-nox' and run the .gp scripts");
-        }
-        warned = true;
-        continue;
-      }
-      const std::string problem = run_gnuplot(*gnuplot, *files);
-      if (problem.empty()) {
-        report.plots.push_back(files->png);
-        report.written.push_back(files->png);
-      } else {
-        warn(options, report, problem);
-      }
+      warned = true;
+      continue;
+    }
+    const std::string problem = run_gnuplot(*gnuplot, *files);
+    if (problem.empty()) {
+      report.plots.push_back(files->png);
+      report.written.push_back(files->png);
+    } else {
+      warn(options, report, problem);
     }
   }
+}
 
-  if (options.report != nullptr) {
-    if (report.interrupted) {
-      fmt::print(options.report, "interrupted: {} of {} runs finished (rerun to resume)\n",
-                 report.runs_loaded + report.runs_done, report.runs_total);
-    }
-    fmt::print(options.report, "{}", summary_table(report.aggregate));
-    fmt::print(options.report, "wrote {} files in {}: curves.csv, summary.csv, summary.json",
-               report.written.size(), options.out_dir.string());
-    if (!report.plots.empty()) fmt::print(options.report, ", {} plots", report.plots.size());
-    fmt::print(options.report, "\n");
-    std::fflush(options.report);
+// The summary table and the files written, on options.report.
+void print_summary(const RunnerOptions& options, const RunnerReport& report) {
+  if (options.report == nullptr) return;
+  if (report.interrupted) {
+    fmt::print(options.report, "interrupted: {} of {} runs finished (rerun to resume)\n",
+               report.runs_loaded + report.runs_done, report.runs_total);
   }
+  fmt::print(options.report, "{}", summary_table(report.aggregate));
+  fmt::print(options.report, "wrote {} files in {}: curves.csv, summary.csv, summary.json",
+             report.written.size(), options.out_dir.string());
+  if (!report.plots.empty()) fmt::print(options.report, ", {} plots", report.plots.size());
+  fmt::print(options.report, "\n");
+  std::fflush(options.report);
+}
+
+}  // namespace
+
+RunnerReport run_experiment(const ExperimentFile& file, const ExperimentKind& kind,
+                            const RunnerOptions& options) {
+  RunnerReport report;
+  Session session;
+  session.variants = checked_variants(kind);
+  session.runs = options.runs.value_or(file.runs);
+  if (session.runs < 1) throw config::ConfigError("--runs must be at least 1");
+  prepare_out_dir(file, options);
+  load_finished_runs(file, options, report, session);
+  write_manifest(file, options, session.variants);
+  report.runs_total = session.variants.size() * static_cast<std::size_t>(session.runs);
+  report.threads = worker_count(options.threads.value_or(file.threads), session.jobs.size());
+  print_start(file, options, report, session);
+  session.start = Clock::now();
+  run_jobs(file, kind, options, report, session);
+  report.interrupted = report.runs_loaded + report.runs_done < report.runs_total;
+  if (!write_aggregates(options, session, report)) {
+    if (options.report != nullptr && report.interrupted) {
+      fmt::print(options.report, "interrupted: 0 of {} runs finished\n", report.runs_total);
+      std::fflush(options.report);
+    }
+    return report;
+  }
+  if (options.plots) draw_plots(kind, options, report);
+  print_summary(options, report);
   return report;
 }
 

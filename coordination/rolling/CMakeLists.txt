@@ -1,14 +1,17 @@
 # The rolling-robot POI domain of section 6.2.2 on sim::rolling::RollingWorld, with HELM and
 # the flat quadrant-state learner, and the experiment kind "rolling_poi".
 add_library(icosa_coordination_rolling
+  flat_learning.cpp
   flat_policy.cpp
+  helm_learning.cpp
   helm_policy.cpp
   policy_file.cpp
   quadrant_state.cpp
   rolling_experiments.cpp
   rolling_learning.cpp
   rolling_poi_domain.cpp
-  task_state.cpp)
+  task_state.cpp
+  team_episode.cpp)
 add_library(icosa::coordination_rolling ALIAS icosa_coordination_rolling)
 target_include_directories(icosa_coordination_rolling PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(icosa_coordination_rolling

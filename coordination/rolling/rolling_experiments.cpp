@@ -36,6 +36,92 @@ double in_unit(const config::YamlField& params, const char* key, double fallback
   return value;
 }
 
+// poi_positions: [x0, y0, x1, y1, ...] inside the field, instead of layout and pois.
+void read_poi_positions(const config::YamlField& params, RollingPoiSpec& s) {
+  const config::YamlField positions = params.child("poi_positions");
+  if (!positions.defined()) return;
+  if (params.child("layout").defined() || params.child("pois").defined()) {
+    positions.fail("poi_positions replaces layout and pois: give one or the other");
+  }
+  const auto xy = positions.as<std::vector<double>>();
+  if (xy.empty() || xy.size() % 2 != 0) positions.fail("needs x, y pairs: [x0, y0, x1, y1, ...]");
+  for (std::size_t i = 0; i < xy.size(); i += 2) {
+    if (xy[i] < 0 || xy[i] > s.width || xy[i + 1] < 0 || xy[i + 1] > s.height) {
+      positions.fail("POI " + std::to_string(i / 2) + " lies outside the field");
+    }
+    s.positions.push_back({{xy[i], xy[i + 1]}, 1.0});
+  }
+  s.pois = s.positions.size();
+}
+
+void read_speed_by_heading(const config::YamlField& params, RollingPoiSpec& s) {
+  const config::YamlField by_heading = params.child("speed_by_heading");
+  if (!by_heading.defined()) return;
+  s.speed_by_heading = by_heading.as<std::vector<double>>();
+  if (s.speed_by_heading.size() < 2) by_heading.fail("needs a speed for at least 2 headings");
+  for (const double v : s.speed_by_heading) {
+    if (!(v >= 0.0)) by_heading.fail("speeds must not be negative");
+  }
+}
+
+// The field, its POIs and how the robots move.
+RollingPoiSpec read_domain(const config::YamlField& params) {
+  RollingPoiSpec s;
+  s.width = positive(params, "width", s.width);
+  s.height = positive(params, "height", s.height);
+  s.robots = static_cast<std::size_t>(at_least_one(params, "robots", 4));
+  s.pois = static_cast<std::size_t>(at_least_one(params, "pois", 4));
+  if (params.child("layout").defined()) s.layout = parse_poi_layout(params.child("layout"));
+  read_poi_positions(params, s);
+  s.beta = positive(params, "beta", s.beta);
+  s.speed = positive(params, "speed", s.speed);
+  read_speed_by_heading(params, s);
+  s.turn_rad = positive(params, "turn_rad", s.turn_rad);
+  if (s.turn_rad > 3.14159) params.child("turn_rad").fail("must be below pi");
+  s.steps = at_least_one(params, "steps", s.steps);
+  s.start_radius = read_or(params, "start_radius", s.start_radius);
+  if (!(s.start_radius >= 0.0)) params.child("start_radius").fail("must not be negative");
+  s.density_radius = positive(params, "density_radius", s.beta);
+  return s;
+}
+
+RollingLearningParams read_learning(const config::YamlField& params) {
+  RollingLearningParams l;
+  l.episodes = at_least_one(params, "episodes", l.episodes);
+  l.eval_every = at_least_one(params, "eval_every", l.eval_every);
+  l.final_evals = at_least_one(params, "final_evals", l.final_evals);
+  l.sarsa.alpha = in_unit(params, "alpha", l.sarsa.alpha, true);
+  if (params.child("helm_alpha").defined()) {
+    l.helm_alpha = in_unit(params, "helm_alpha", l.sarsa.alpha, true);
+  }
+  if (params.child("flat_alpha").defined()) {
+    l.flat_alpha = in_unit(params, "flat_alpha", l.sarsa.alpha, true);
+  }
+  l.sarsa.gamma = in_unit(params, "gamma", l.sarsa.gamma, false);
+  l.sarsa.epsilon = in_unit(params, "epsilon", l.sarsa.epsilon, false);
+  l.epsilon_final = in_unit(params, "epsilon_final", l.epsilon_final, false);
+  l.sarsa.initial_q = read_or(params, "initial_q", l.sarsa.initial_q);
+  return l;
+}
+
+std::vector<std::string> read_variants(const config::YamlField& params) {
+  const config::YamlField variants = params.child("variants");
+  if (!variants.defined()) return {"helm-D", "helm-G", "helm-L", "flat-D", "flat-G", "flat-L"};
+  variants.expect_sequence();
+  if (variants.size() == 0) variants.fail("needs at least one variant");
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < variants.size(); ++k) {
+    const auto name = variants.item(k).as<std::string>();
+    try {
+      rolling_variant_from_string(name);
+    } catch (const std::invalid_argument& e) {
+      variants.item(k).fail(e.what());
+    }
+    names.push_back(name);
+  }
+  return names;
+}
+
 }  // namespace
 
 RollingExperimentParams parse_rolling_params(const config::YamlField& params) {
@@ -52,79 +138,14 @@ RollingExperimentParams parse_rolling_params(const config::YamlField& params) {
                       "variants",      "figure",          "save_policy",
                       "poi_positions", "speed_by_heading"});
   RollingExperimentParams out;
-  RollingPoiSpec& s = out.spec;
-  s.width = positive(params, "width", s.width);
-  s.height = positive(params, "height", s.height);
-  s.robots = static_cast<std::size_t>(at_least_one(params, "robots", 4));
-  s.pois = static_cast<std::size_t>(at_least_one(params, "pois", 4));
-  if (params.child("layout").defined()) s.layout = parse_poi_layout(params.child("layout"));
-  if (const config::YamlField positions = params.child("poi_positions"); positions.defined()) {
-    if (params.child("layout").defined() || params.child("pois").defined()) {
-      positions.fail("poi_positions replaces layout and pois: give one or the other");
-    }
-    const auto xy = positions.as<std::vector<double>>();
-    if (xy.empty() || xy.size() % 2 != 0) positions.fail("needs x, y pairs: [x0, y0, x1, y1, ...]");
-    for (std::size_t i = 0; i < xy.size(); i += 2) {
-      if (xy[i] < 0 || xy[i] > s.width || xy[i + 1] < 0 || xy[i + 1] > s.height) {
-        positions.fail("POI " + std::to_string(i / 2) + " lies outside the field");
-      }
-      s.positions.push_back({{xy[i], xy[i + 1]}, 1.0});
-    }
-    s.pois = s.positions.size();
-  }
-  s.beta = positive(params, "beta", s.beta);
-  s.speed = positive(params, "speed", s.speed);
-  if (const config::YamlField by_heading = params.child("speed_by_heading"); by_heading.defined()) {
-    s.speed_by_heading = by_heading.as<std::vector<double>>();
-    if (s.speed_by_heading.size() < 2) by_heading.fail("needs a speed for at least 2 headings");
-    for (const double v : s.speed_by_heading) {
-      if (!(v >= 0.0)) by_heading.fail("speeds must not be negative");
-    }
-  }
-  s.turn_rad = positive(params, "turn_rad", s.turn_rad);
-  if (s.turn_rad > 3.14159) params.child("turn_rad").fail("must be below pi");
-  s.steps = at_least_one(params, "steps", s.steps);
-  s.start_radius = read_or(params, "start_radius", s.start_radius);
-  if (!(s.start_radius >= 0.0)) params.child("start_radius").fail("must not be negative");
-  s.density_radius = positive(params, "density_radius", s.beta);
-
-  RollingLearningParams& l = out.learning;
-  l.episodes = at_least_one(params, "episodes", l.episodes);
-  l.eval_every = at_least_one(params, "eval_every", l.eval_every);
-  l.final_evals = at_least_one(params, "final_evals", l.final_evals);
-  l.sarsa.alpha = in_unit(params, "alpha", l.sarsa.alpha, true);
-  if (params.child("helm_alpha").defined()) {
-    l.helm_alpha = in_unit(params, "helm_alpha", l.sarsa.alpha, true);
-  }
-  if (params.child("flat_alpha").defined()) {
-    l.flat_alpha = in_unit(params, "flat_alpha", l.sarsa.alpha, true);
-  }
-  l.sarsa.gamma = in_unit(params, "gamma", l.sarsa.gamma, false);
-  l.sarsa.epsilon = in_unit(params, "epsilon", l.sarsa.epsilon, false);
-  l.epsilon_final = in_unit(params, "epsilon_final", l.epsilon_final, false);
-  l.sarsa.initial_q = read_or(params, "initial_q", l.sarsa.initial_q);
-
-  const config::YamlField variants = params.child("variants");
-  if (variants.defined()) {
-    variants.expect_sequence();
-    if (variants.size() == 0) variants.fail("needs at least one variant");
-    for (std::size_t k = 0; k < variants.size(); ++k) {
-      const auto name = variants.item(k).as<std::string>();
-      try {
-        rolling_variant_from_string(name);
-      } catch (const std::invalid_argument& e) {
-        variants.item(k).fail(e.what());
-      }
-      out.variants.push_back(name);
-    }
-  } else {
-    out.variants = {"helm-D", "helm-G", "helm-L", "flat-D", "flat-G", "flat-L"};
-  }
+  out.spec = read_domain(params);
+  out.learning = read_learning(params);
+  out.variants = read_variants(params);
   out.figure = read_or<std::string>(params, "figure", out.figure);
   out.save_policy = read_or<std::string>(params, "save_policy", "");
   // Fail now, not after the runs, on a spec the domain rejects.
   try {
-    RollingPoiDomain check(s, make_rolling_pois(s, 1));
+    RollingPoiDomain check(out.spec, make_rolling_pois(out.spec, 1));
   } catch (const std::invalid_argument& e) {
     params.fail(e.what());
   }

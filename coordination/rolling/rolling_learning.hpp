@@ -23,6 +23,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,7 @@
 #include "coordination/rolling/flat_policy.hpp"
 #include "coordination/rolling/helm_policy.hpp"
 #include "coordination/rolling/rolling_poi_domain.hpp"
+#include "coordination/rolling/team_learner.hpp"
 
 namespace icosa::coordination {
 
@@ -56,14 +58,6 @@ struct RollingLearningParams {
   std::optional<double> helm_alpha, flat_alpha;
 };
 
-struct EpisodeStats {
-  double score = 0.0;             // sum over the steps of G (eq. 6.1)
-  std::size_t pois_observed = 0;  // at the end of the episode
-  // Robots adding nothing to G at the end of the episode (shadowing another at its POI, or
-  // observing none); what keeps a team from observing as many POIs as it has robots.
-  std::size_t redundant_robots = 0;
-};
-
 struct RollingRunOutput {
   std::vector<double> episodes;  // x of the curves: learning episodes done
   std::vector<double> score;
@@ -83,30 +77,23 @@ struct RollingRunOutput {
 TaskStateSpec task_state_spec(const RollingPoiSpec& spec);
 QuadrantStateSpec quadrant_state_spec(const RollingPoiSpec& spec);
 
-// The learning team of one variant: policy plus the per-step buffers (no allocation per
-// step). episode() runs one episode on `domain`, learning when `learn`.
+// The learning team of one variant: its policy in the learner of its method
+// (helm_learning.hpp, flat_learning.hpp). episode() runs one episode on `domain`, learning
+// when `learn`.
 class RollingTeam {
  public:
   RollingTeam(const RollingPoiSpec& spec, RollingVariant variant, SarsaParams params);
   EpisodeStats episode(RollingPoiDomain& domain, std::mt19937_64& rng, bool learn);
   void set_epsilon(double epsilon);
   RollingVariant variant() const { return variant_; }
-  std::optional<HelmPolicy>& helm() { return helm_; }
-  std::optional<FlatPolicy>& flat() { return flat_; }
+  HelmPolicy* helm() { return helm_; }  // nullptr for the flat learner
+  FlatPolicy* flat() { return flat_; }  // nullptr for HELM
 
  private:
-  // The learning loops; they return the score, episode() adds the end-of-episode counts.
-  EpisodeStats helm_episode(RollingPoiDomain& domain, std::mt19937_64& rng, bool learn);
-  EpisodeStats flat_episode(RollingPoiDomain& domain, std::mt19937_64& rng, bool learn);
-
   RollingVariant variant_;
-  std::optional<HelmPolicy> helm_;
-  std::optional<FlatPolicy> flat_;
-  std::size_t active_ = 0;
-  std::vector<std::uint32_t> features_, next_, keep_;
-  std::vector<int> near_, action_;
-  std::vector<std::size_t> task_;
-  std::vector<double> reward_;
+  std::unique_ptr<TeamLearner> learner_;
+  HelmPolicy* helm_ = nullptr;  // in learner_
+  FlatPolicy* flat_ = nullptr;
 };
 
 // One learning run. The POIs come from layout_seed (the experiment runner gives every
