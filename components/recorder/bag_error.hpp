@@ -1,14 +1,14 @@
 #pragma once
 
-#include <stdexcept>
+#include "sim/config/user_error.hpp"
 
 namespace icosa::recorder {
 
 // A mistake a user can make with a bag (no such file, not a bag, a topic it lacks, an output
 // that exists): the CLI prints it as one line and exits with the usage-error status.
-class BagError : public std::runtime_error {
+class BagError : public config::UserError {
  public:
-  using std::runtime_error::runtime_error;
+  using config::UserError::UserError;
 };
 
 }  // namespace icosa::recorder

@@ -7,13 +7,14 @@
 #include <vector>
 
 #include "components/runtime/component.hpp"
+#include "sim/config/user_error.hpp"
 
 namespace icosa::runtime {
 
 // Thrown for a component type nobody registered; the message lists the known ones.
-class UnknownComponentError : public std::runtime_error {
+class UnknownComponentError : public config::UserError {
  public:
-  using std::runtime_error::runtime_error;
+  using config::UserError::UserError;
 };
 
 // A type name registered twice (by two plugins, or a plugin and icosa itself).

@@ -1,19 +1,20 @@
 #include "components/runtime/lifecycle.hpp"
 
+#include "sim/config/enum_names.hpp"
+
 namespace icosa::runtime {
 
-std::string_view to_string(LifecycleState state) {
-  switch (state) {
-    case LifecycleState::unconfigured:
-      return "unconfigured";
-    case LifecycleState::inactive:
-      return "inactive";
-    case LifecycleState::active:
-      return "active";
-    case LifecycleState::finalized:
-      return "finalized";
-  }
-  return "unknown";
-}
+namespace {
+
+constexpr config::EnumNames<LifecycleState, 4> kStateNames{
+    "lifecycle state",
+    {{LifecycleState::unconfigured, "unconfigured"},
+     {LifecycleState::inactive, "inactive"},
+     {LifecycleState::active, "active"},
+     {LifecycleState::finalized, "finalized"}}};
+
+}  // namespace
+
+std::string_view to_string(LifecycleState state) { return kStateNames.name_of(state, "unknown"); }
 
 }  // namespace icosa::runtime

@@ -2,9 +2,16 @@
 
 #include "components/runtime/message_time.hpp"
 #include "components/runtime/participant.hpp"
+#include "sim/config/enum_names.hpp"
 
 namespace icosa::runtime {
 namespace {
+
+constexpr config::EnumNames<LogLevel, 4> kLevelNames{"log level",
+                                                     {{LogLevel::debug, "debug"},
+                                                      {LogLevel::info, "info"},
+                                                      {LogLevel::warning, "warning"},
+                                                      {LogLevel::error, "error"}}};
 
 msg::LogLevel to_message(LogLevel level) {
   switch (level) {
@@ -22,19 +29,7 @@ msg::LogLevel to_message(LogLevel level) {
 
 }  // namespace
 
-std::string_view to_string(LogLevel level) {
-  switch (level) {
-    case LogLevel::debug:
-      return "debug";
-    case LogLevel::info:
-      return "info";
-    case LogLevel::warning:
-      return "warning";
-    case LogLevel::error:
-      return "error";
-  }
-  return "info";
-}
+std::string_view to_string(LogLevel level) { return kLevelNames.name_of(level, "info"); }
 
 LogPublisher::LogPublisher(Participant& participant)
     : participant_(participant),

@@ -7,14 +7,15 @@
 
 #include "components/runtime/component_registry.hpp"
 #include "components/runtime/container_config.hpp"
+#include "sim/config/user_error.hpp"
 
 namespace icosa::runtime {
 
 // A plugin that cannot be used: missing library, missing registration function, another ABI,
 // or a component type name that is already taken. The message is one line naming the library.
-class PluginError : public std::runtime_error {
+class PluginError : public config::UserError {
  public:
-  using std::runtime_error::runtime_error;
+  using config::UserError::UserError;
 };
 
 // Loads `library` (see plugin.hpp) and lets it add its component types to `registry`; returns

@@ -1,10 +1,17 @@
 #include "components/runtime/qos_preset.hpp"
 
 #include "components/runtime/dds_qos.hpp"
+#include "sim/config/enum_names.hpp"
 
 namespace icosa::runtime {
 namespace dds = eprosima::fastdds::dds;
 namespace {
+
+constexpr config::EnumNames<QosPreset, 4> kPresetNames{"QoS preset",
+                                                       {{QosPreset::sensor_data, "sensor_data"},
+                                                        {QosPreset::command, "command"},
+                                                        {QosPreset::latched, "latched"},
+                                                        {QosPreset::log, "log"}}};
 
 // Fast DDS reads a resource limit of 0 or less as "no limit".
 constexpr int32_t kUnlimitedResources = 0;
@@ -47,19 +54,7 @@ Qos apply(Qos qos, QosPreset preset) {
 
 }  // namespace
 
-std::string_view to_string(QosPreset preset) {
-  switch (preset) {
-    case QosPreset::sensor_data:
-      return "sensor_data";
-    case QosPreset::command:
-      return "command";
-    case QosPreset::latched:
-      return "latched";
-    case QosPreset::log:
-      return "log";
-  }
-  return "unknown";
-}
+std::string_view to_string(QosPreset preset) { return kPresetNames.name_of(preset, "unknown"); }
 
 QosDescription describe(QosPreset preset) {
   const PresetPolicies p = policies(preset);

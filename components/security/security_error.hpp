@@ -1,14 +1,14 @@
 #pragma once
 
-#include <stdexcept>
+#include "sim/config/user_error.hpp"
 
 namespace icosa::security {
 
 // Security files that are missing, unreadable, expired or not signed by their CA. The
 // message is one line naming the file.
-class SecurityError : public std::runtime_error {
+class SecurityError : public config::UserError {
  public:
-  using std::runtime_error::runtime_error;
+  using config::UserError::UserError;
 };
 
 }  // namespace icosa::security

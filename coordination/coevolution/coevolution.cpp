@@ -7,10 +7,19 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/config/enum_names.hpp"
+
 namespace icosa::coevolution {
 namespace {
 
 constexpr double kUnscored = -std::numeric_limits<double>::infinity();  // Algorithm 3's MIN
+
+constexpr config::EnumNames<FitnessAssignment, 4> kAssignmentNames{
+    "fitness assignment",
+    {{FitnessAssignment::historical_average, "historical_average"},
+     {FitnessAssignment::standard, "standard"},
+     {FitnessAssignment::lenient, "lenient"},
+     {FitnessAssignment::hall_of_fame, "hall_of_fame"}}};
 
 double mean_of(const std::vector<double>& v) {
   return v.empty() ? kUnscored : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
@@ -19,26 +28,11 @@ double mean_of(const std::vector<double>& v) {
 }  // namespace
 
 FitnessAssignment fitness_assignment_from(const std::string& name) {
-  if (name == "historical_average") return FitnessAssignment::historical_average;
-  if (name == "standard") return FitnessAssignment::standard;
-  if (name == "lenient") return FitnessAssignment::lenient;
-  if (name == "hall_of_fame") return FitnessAssignment::hall_of_fame;
-  throw std::invalid_argument("unknown fitness assignment '" + name +
-                              "' (historical_average, standard, lenient, hall_of_fame)");
+  return kAssignmentNames.parse(name);
 }
 
 std::string to_string(FitnessAssignment assignment) {
-  switch (assignment) {
-    case FitnessAssignment::historical_average:
-      return "historical_average";
-    case FitnessAssignment::standard:
-      return "standard";
-    case FitnessAssignment::lenient:
-      return "lenient";
-    case FitnessAssignment::hall_of_fame:
-      return "hall_of_fame";
-  }
-  return "?";
+  return std::string(kAssignmentNames.name_of(assignment));
 }
 
 void validate(const CoevolutionSpec& spec) {

@@ -5,20 +5,21 @@
 #include <random>
 #include <stdexcept>
 
+#include "sim/config/enum_names.hpp"
+
 namespace icosa::coordination {
 namespace {
 
-constexpr const char* kLayoutNames = "corners, one_corner, uniform or concentrated";
+constexpr config::EnumNames<PoiLayout, 4> kLayoutNames{"POI layout",
+                                                       {{PoiLayout::corners, "corners"},
+                                                        {PoiLayout::one_corner, "one_corner"},
+                                                        {PoiLayout::uniform, "uniform"},
+                                                        {PoiLayout::concentrated, "concentrated"}},
+                                                       {": use ", ", ", " or ", ""}};
 
 }  // namespace
 
-PoiLayout poi_layout_from_string(const std::string& name) {
-  if (name == "corners") return PoiLayout::corners;
-  if (name == "one_corner") return PoiLayout::one_corner;
-  if (name == "uniform") return PoiLayout::uniform;
-  if (name == "concentrated") return PoiLayout::concentrated;
-  throw std::invalid_argument("unknown POI layout '" + name + "': use " + kLayoutNames);
-}
+PoiLayout poi_layout_from_string(const std::string& name) { return kLayoutNames.parse(name); }
 
 PoiLayout parse_poi_layout(const config::YamlField& field) {
   const auto name = field.as<std::string>();
@@ -30,17 +31,7 @@ PoiLayout parse_poi_layout(const config::YamlField& field) {
 }
 
 std::string to_string(PoiLayout layout) {
-  switch (layout) {
-    case PoiLayout::corners:
-      return "corners";
-    case PoiLayout::one_corner:
-      return "one_corner";
-    case PoiLayout::uniform:
-      return "uniform";
-    case PoiLayout::concentrated:
-      return "concentrated";
-  }
-  return "unknown";
+  return std::string(kLayoutNames.name_of(layout, "unknown"));
 }
 
 std::vector<Poi> make_poi_layout(PoiLayout layout, std::size_t count, double width, double height,

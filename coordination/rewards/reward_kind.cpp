@@ -2,14 +2,19 @@
 
 #include <stdexcept>
 
-namespace icosa::coordination {
+#include "sim/config/enum_names.hpp"
 
-RewardKind reward_kind_from_string(const std::string& name) {
-  if (name == "G") return RewardKind::global;
-  if (name == "L") return RewardKind::local;
-  if (name == "D") return RewardKind::difference;
-  throw std::invalid_argument("unknown reward '" + name + "': use G, L or D");
-}
+namespace icosa::coordination {
+namespace {
+
+constexpr config::EnumNames<RewardKind, 3> kRewardNames{
+    "reward",
+    {{RewardKind::global, "G"}, {RewardKind::local, "L"}, {RewardKind::difference, "D"}},
+    {": use ", ", ", " or ", ""}};
+
+}  // namespace
+
+RewardKind reward_kind_from_string(const std::string& name) { return kRewardNames.parse(name); }
 
 RewardKind parse_reward_kind(const config::YamlField& field) {
   try {
@@ -19,16 +24,6 @@ RewardKind parse_reward_kind(const config::YamlField& field) {
   }
 }
 
-std::string to_string(RewardKind kind) {
-  switch (kind) {
-    case RewardKind::global:
-      return "G";
-    case RewardKind::local:
-      return "L";
-    case RewardKind::difference:
-      return "D";
-  }
-  return "?";
-}
+std::string to_string(RewardKind kind) { return std::string(kRewardNames.name_of(kind)); }
 
 }  // namespace icosa::coordination

@@ -1,5 +1,7 @@
 #include "coordination/routing/path_planner.hpp"
 
+#include "sim/config/enum_names.hpp"
+
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
@@ -88,37 +90,30 @@ void quiet_ompl() {
 
 }  // namespace
 
-PlannerKind parse_planner_kind(const std::string& name) {
-  if (name == "rrt_connect") return PlannerKind::rrt_connect;
-  if (name == "rrt_star") return PlannerKind::rrt_star;
-  if (name == "prm_star") return PlannerKind::prm_star;
-  throw std::invalid_argument("unknown planner '" + name + "' (rrt_connect | rrt_star | prm_star)");
-}
+namespace {
 
-std::string planner_kind_name(PlannerKind kind) {
-  switch (kind) {
-    case PlannerKind::rrt_connect:
-      return "rrt_connect";
-    case PlannerKind::rrt_star:
-      return "rrt_star";
-    case PlannerKind::prm_star:
-      return "prm_star";
-  }
-  return "?";
-}
+constexpr config::EnumNames<PlannerKind, 3> kPlannerNames{
+    "planner",
+    {{PlannerKind::rrt_connect, "rrt_connect"},
+     {PlannerKind::rrt_star, "rrt_star"},
+     {PlannerKind::prm_star, "prm_star"}},
+    {" (", " | ", " | ", ")"}};
+
+constexpr config::EnumNames<PlanStatus, 4> kStatusNames{
+    "plan status",
+    {{PlanStatus::found, "found"},
+     {PlanStatus::start_blocked, "start_blocked"},
+     {PlanStatus::goal_blocked, "goal_blocked"},
+     {PlanStatus::no_path, "no_path"}}};
+
+}  // namespace
+
+PlannerKind parse_planner_kind(const std::string& name) { return kPlannerNames.parse(name); }
+
+std::string planner_kind_name(PlannerKind kind) { return std::string(kPlannerNames.name_of(kind)); }
 
 std::string plan_status_name(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::found:
-      return "found";
-    case PlanStatus::start_blocked:
-      return "start_blocked";
-    case PlanStatus::goal_blocked:
-      return "goal_blocked";
-    case PlanStatus::no_path:
-      return "no_path";
-  }
-  return "?";
+  return std::string(kStatusNames.name_of(status));
 }
 
 bool seed_ompl(std::uint64_t seed) {

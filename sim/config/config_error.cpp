@@ -20,8 +20,8 @@ std::string format_message(const ConfigLocation& where, const std::string& probl
 }  // namespace
 
 ConfigError::ConfigError(ConfigLocation location, const std::string& problem)
-    : std::runtime_error(format_message(location, problem)), location_(std::move(location)) {}
+    : UserError(format_message(location, problem)), location_(std::move(location)) {}
 
-ConfigError::ConfigError(const std::string& problem) : std::runtime_error(problem) {}
+ConfigError::ConfigError(const std::string& problem) : UserError(problem) {}
 
 }  // namespace icosa::config

@@ -1,7 +1,8 @@
 #pragma once
 
-#include <stdexcept>
 #include <string>
+
+#include "sim/config/user_error.hpp"
 
 namespace icosa::config {
 
@@ -16,7 +17,7 @@ struct ConfigLocation {
 
 // An error a user can cause with a file, a flag or an environment variable.
 // what() is one line a person can act on: "file:line:col: field 'x': problem".
-class ConfigError : public std::runtime_error {
+class ConfigError : public UserError {
  public:
   ConfigError(ConfigLocation location, const std::string& problem);
   explicit ConfigError(const std::string& problem);

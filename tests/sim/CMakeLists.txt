@@ -19,4 +19,5 @@ icosa_add_gtest(test_collisions SOURCES world/test_collisions.cpp LIBS icosa::si
 icosa_add_gtest(test_faults SOURCES world/test_faults.cpp LIBS icosa::sim_world)
 icosa_add_gtest(test_yaml_limits SOURCES config/test_yaml_limits.cpp LIBS icosa::config)
 icosa_add_gtest(test_atomic_file SOURCES config/test_atomic_file.cpp LIBS icosa::config)
+icosa_add_gtest(test_enum_names SOURCES config/test_enum_names.cpp LIBS icosa::config)
 icosa_add_gtest(test_world_state SOURCES world/test_world_state.cpp LIBS icosa::sim_world)
