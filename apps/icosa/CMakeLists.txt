@@ -7,6 +7,8 @@ add_executable(icosa
   node_command.cpp
   play_command.cpp
   policy_command.cpp
+  flop_roll_sim_policy.cpp
+  openloop_sim_policy.cpp
   ris_command.cpp
   run_command.cpp
   security_command.cpp
@@ -16,6 +18,7 @@ add_executable(icosa
   record_command.cpp
   topic_commands.cpp
   topic_follower.cpp
+  trajectory_csv.cpp
   view_command.cpp)
 target_link_libraries(icosa PRIVATE icosa::components icosa::introspection icosa::sim_world
                             icosa::security icosa::recorder icosa::viewer CLI11::CLI11)

@@ -28,40 +28,51 @@ std::string size_text(std::uint64_t bytes) {
   return fmt::format("{} B", bytes);
 }
 
-int info(const InfoOptions& options) {
-  recorder::BagReader reader(options.bag);
-  const recorder::BagSummary summary = reader.summary();
-  // The timeline `icosa play` uses (with its default --max-gap): so a bag whose timestamps jump
-  // shows it here, before anyone plays it.
-  const auto timeline =
-      recorder::BagTimeline::of(reader, recorder::max_gap_ns_of(recorder::kDefaultMaxGapS));
-  const auto& gaps = timeline.gaps();
-  if (options.json) {
-    nlohmann::ordered_json topics = nlohmann::ordered_json::array();
-    for (const auto& entry : summary.topics) {
-      topics.push_back({{"name", entry.topic.name},
-                        {"type", entry.topic.type},
-                        {"serialization_format", entry.topic.serialization_format},
-                        {"count", entry.count}});
-    }
-    fmt::print("{}\n",
-               nlohmann::ordered_json{
-                   {"file", summary.file.string()},
-                   {"size_bytes", summary.size_bytes},
-                   {"storage_identifier", "sqlite3"},
-                   {"duration_s", summary.duration_s()},
-                   {"start_ns", summary.start_ns},
-                   {"end_ns", summary.end_ns},
-                   {"messages", summary.messages},
-                   {"closed", summary.closed},
-                   {"max_gap_s", recorder::kDefaultMaxGapS},
-                   {"long_gaps", gaps.size()},
-                   {"longest_gap_s", static_cast<double>(timeline.longest_gap_ns()) * 1e-9},
-                   {"play_duration_s", static_cast<double>(timeline.duration_ns()) * 1e-9},
-                   {"topics", topics}}
-                   .dump(2));
-    return kExitOk;
+nlohmann::ordered_json info_json(const recorder::BagSummary& summary,
+                                 const recorder::BagTimeline& timeline) {
+  nlohmann::ordered_json topics = nlohmann::ordered_json::array();
+  for (const auto& entry : summary.topics) {
+    topics.push_back({{"name", entry.topic.name},
+                      {"type", entry.topic.type},
+                      {"serialization_format", entry.topic.serialization_format},
+                      {"count", entry.count}});
   }
+  return {{"file", summary.file.string()},
+          {"size_bytes", summary.size_bytes},
+          {"storage_identifier", "sqlite3"},
+          {"duration_s", summary.duration_s()},
+          {"start_ns", summary.start_ns},
+          {"end_ns", summary.end_ns},
+          {"messages", summary.messages},
+          {"closed", summary.closed},
+          {"max_gap_s", recorder::kDefaultMaxGapS},
+          {"long_gaps", timeline.gaps().size()},
+          {"longest_gap_s", static_cast<double>(timeline.longest_gap_ns()) * 1e-9},
+          {"play_duration_s", static_cast<double>(timeline.duration_ns()) * 1e-9},
+          {"topics", topics}};
+}
+
+// The line about gaps longer than `icosa play`'s default --max-gap, when there are any.
+void print_gaps(const recorder::BagSummary& summary, const recorder::BagTimeline& timeline) {
+  const auto& gaps = timeline.gaps();
+  if (gaps.empty()) return;
+  const auto longest = std::max_element(gaps.begin(), gaps.end(), [](const auto& a, const auto& b) {
+    return a.length_ns < b.length_ns;
+  });
+  std::string topic = "?";
+  for (const auto& entry : summary.topics) {
+    if (entry.topic.id == longest->topic_id) topic = entry.topic.name;
+  }
+  fmt::print(
+      "Gaps:              {} longer than {} s (the longest {}, before the {} sample at {}); "
+      "`icosa play` plays each as {} s (--max-gap), {:.3f}s in all\n",
+      gaps.size(), recorder::kDefaultMaxGapS, recorder::gap_text(longest->length_ns), topic,
+      recorder::bag_time_text(longest->timestamp_ns), recorder::kDefaultMaxGapS,
+      static_cast<double>(timeline.duration_ns()) * 1e-9);
+}
+
+// The text `ros2 bag info` prints, with the gaps.
+void print_info(const recorder::BagSummary& summary, const recorder::BagTimeline& timeline) {
   fmt::print("Files:             {}\n", summary.file.string());
   fmt::print("Bag size:          {}\n", size_text(summary.size_bytes));
   fmt::print("Storage id:        sqlite3\n");
@@ -70,21 +81,7 @@ int info(const InfoOptions& options) {
     fmt::print("Start:             {}\n", recorder::bag_time_text(summary.start_ns));
     fmt::print("End:               {}\n", recorder::bag_time_text(summary.end_ns));
   }
-  if (!gaps.empty()) {
-    const auto longest =
-        std::max_element(gaps.begin(), gaps.end(),
-                         [](const auto& a, const auto& b) { return a.length_ns < b.length_ns; });
-    std::string topic = "?";
-    for (const auto& entry : summary.topics) {
-      if (entry.topic.id == longest->topic_id) topic = entry.topic.name;
-    }
-    fmt::print(
-        "Gaps:              {} longer than {} s (the longest {}, before the {} sample at {}); "
-        "`icosa play` plays each as {} s (--max-gap), {:.3f}s in all\n",
-        gaps.size(), recorder::kDefaultMaxGapS, recorder::gap_text(longest->length_ns), topic,
-        recorder::bag_time_text(longest->timestamp_ns), recorder::kDefaultMaxGapS,
-        static_cast<double>(timeline.duration_ns()) * 1e-9);
-  }
+  print_gaps(summary, timeline);
   fmt::print("Messages:          {}\n", summary.messages);
   fmt::print(
       "Closed:            {}\n",
@@ -94,6 +91,20 @@ int info(const InfoOptions& options) {
     fmt::print("{}Topic: {} | Type: {} | Count: {} | Serialization Format: {}\n", label,
                entry.topic.name, entry.topic.type, entry.count, entry.topic.serialization_format);
     label = "                   ";
+  }
+}
+
+int info(const InfoOptions& options) {
+  recorder::BagReader reader(options.bag);
+  const recorder::BagSummary summary = reader.summary();
+  // The timeline `icosa play` uses (with its default --max-gap): so a bag whose timestamps jump
+  // shows it here, before anyone plays it.
+  const auto timeline =
+      recorder::BagTimeline::of(reader, recorder::max_gap_ns_of(recorder::kDefaultMaxGapS));
+  if (options.json) {
+    fmt::print("{}\n", info_json(summary, timeline).dump(2));
+  } else {
+    print_info(summary, timeline);
   }
   return kExitOk;
 }

@@ -6,15 +6,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <vector>
 
 #include <fmt/core.h>
 
-#include "components/recorder/bag_error.hpp"
-#include "components/runtime/component_registry.hpp"
-#include "components/runtime/plugin_loader.hpp"
 #include "components/runtime/termination_signal.hpp"
-#include "components/security/security_error.hpp"
-#include "sim/config/config_error.hpp"
+#include "sim/config/name_list.hpp"
+#include "sim/config/user_error.hpp"
 
 namespace icosa::cli {
 
@@ -37,19 +35,7 @@ runtime::ParticipantConfig resolve_participant(const DomainOptions& options,
 int run_guarded(const std::function<int()>& body) {
   try {
     return body();
-  } catch (const config::ConfigError& error) {
-    fmt::print(stderr, "icosa: {}\n", error.what());
-    return kExitUsageError;
-  } catch (const runtime::UnknownComponentError& error) {
-    fmt::print(stderr, "icosa: {}\n", error.what());
-    return kExitUsageError;
-  } catch (const runtime::PluginError& error) {
-    fmt::print(stderr, "icosa: {}\n", error.what());
-    return kExitUsageError;
-  } catch (const recorder::BagError& error) {
-    fmt::print(stderr, "icosa: {}\n", error.what());
-    return kExitUsageError;
-  } catch (const security::SecurityError& error) {
+  } catch (const config::UserError& error) {
     fmt::print(stderr, "icosa: {}\n", error.what());
     return kExitUsageError;
   } catch (const std::exception& error) {
@@ -116,10 +102,10 @@ int parse_and_run(CLI::App& app, int argc, char** argv) {
       }
       const auto choices = group->get_subcommands({});
       if (choices.empty()) break;
-      std::string names;
-      for (const auto* choice : choices) names += (names.empty() ? "" : ", ") + choice->get_name();
+      std::vector<std::string> names;
+      for (const auto* choice : choices) names.push_back(choice->get_name());
       fmt::print(stderr, "icosa: '{}' needs a command: {} (see --help)\n", group->get_name(),
-                 names);
+                 config::join_names(names));
       return kExitUsageError;
     }
   } catch (const CLI::RuntimeError& error) {

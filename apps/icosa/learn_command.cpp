@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "apps/icosa/cli_common.hpp"
+#include "apps/icosa/kind_registry.hpp"
 #include "components/runtime/termination_signal.hpp"
 #include "coordination/builtin_experiments.hpp"
 #include "coordination/experiments/experiment_file.hpp"
@@ -20,6 +21,7 @@
 #include "coordination/locomotion/flop_roll_experiment.hpp"
 #include "coordination/locomotion/mpi_team_runner.hpp"
 #include "coordination/locomotion/openloop_experiment.hpp"
+#include "sim/config/name_list.hpp"
 
 namespace icosa::cli {
 namespace {
@@ -127,30 +129,43 @@ int run_roll_kind(const RollOptions& options, Experiment experiment,
   return learn_roll(options, experiment, kind, &runner);
 }
 
+// Learns with the kind a file names, from the file.
+using RollRunner = std::function<int(const RollOptions&)>;
+
+// A kind of `learn roll` from its experiment loader, its evaluator (what scores a batch, on MPI
+// workers too) with the evaluator's setup, and its learning loop.
+template <class Evaluator, class Experiment, class Setup>
+RollRunner roll_runner(Experiment (*load)(const std::filesystem::path&),
+                       Setup (*setup_of)(const Experiment&),
+                       locomotion::RunReport (*run)(const Experiment&,
+                                                    const locomotion::RunOptions&)) {
+  const RollKind<Experiment> kind{
+      [setup_of](const Experiment& e) -> std::unique_ptr<locomotion::BatchScorer> {
+        return std::make_unique<Evaluator>(setup_of(e));
+      },
+      run};
+  return [load, kind](const RollOptions& options) {
+    return run_roll_kind(options, load(options.file), kind);
+  };
+}
+
+const KindRegistry<RollRunner>& roll_kinds() {
+  static const auto kinds =
+      KindRegistry<RollRunner>("a rolling experiment", " or ")
+          .add("openloop_roll",
+               roll_runner<locomotion::OpenLoopEvaluator>(locomotion::load_openloop_experiment,
+                                                          locomotion::openloop_setup_of,
+                                                          locomotion::run_openloop_experiment))
+          .add("flop_roll",
+               roll_runner<locomotion::FlopRollEvaluator>(locomotion::load_flop_roll_experiment,
+                                                          locomotion::flop_roll_setup_of,
+                                                          locomotion::run_flop_roll_experiment));
+  return kinds;
+}
+
 int run_roll(const RollOptions& options) {
   const std::string kind = locomotion::experiment_kind_of(options.file);
-  if (kind == "openloop_roll") {
-    return run_roll_kind(options, locomotion::load_openloop_experiment(options.file),
-                         RollKind<locomotion::OpenLoopExperiment>{
-                             [](const locomotion::OpenLoopExperiment& e)
-                                 -> std::unique_ptr<locomotion::BatchScorer> {
-                               return std::make_unique<locomotion::OpenLoopEvaluator>(
-                                   locomotion::openloop_setup_of(e));
-                             },
-                             locomotion::run_openloop_experiment});
-  }
-  if (kind == "flop_roll") {
-    return run_roll_kind(options, locomotion::load_flop_roll_experiment(options.file),
-                         RollKind<locomotion::FlopRollExperiment>{
-                             [](const locomotion::FlopRollExperiment& e)
-                                 -> std::unique_ptr<locomotion::BatchScorer> {
-                               return std::make_unique<locomotion::FlopRollEvaluator>(
-                                   locomotion::flop_roll_setup_of(e));
-                             },
-                             locomotion::run_flop_roll_experiment});
-  }
-  throw config::ConfigError(options.file + ": kind " + kind +
-                            " is not a rolling experiment (openloop_roll or flop_roll)");
+  return roll_kinds().find(kind, options.file)(options);
 }
 
 template <class Experiment>
@@ -188,11 +203,8 @@ int learn_roll(const RollOptions& options, const Experiment& experiment,
 }
 
 std::string known_kinds() {
-  std::string names;
-  for (const auto& name : coordination::experiment_kind_names()) {
-    names += (names.empty() ? "" : ", ") + name;
-  }
-  return names.empty() ? "(none built in yet)" : names;
+  const auto names = coordination::experiment_kind_names();
+  return names.empty() ? "(none built in yet)" : config::join_names(names);
 }
 
 }  // namespace

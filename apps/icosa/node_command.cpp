@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/icosa/cli_common.hpp"
+#include "apps/icosa/listing_output.hpp"
 #include "components/introspection/node_listing.hpp"
 
 namespace icosa::cli {
@@ -22,23 +23,16 @@ int list_nodes(const NodeListOptions& options) {
   const auto records = introspection::list_components(
       *participant, std::chrono::milliseconds(static_cast<long>(options.wait_s * 1000)));
   if (options.json) {
-    nlohmann::ordered_json out = nlohmann::ordered_json::array();
-    for (const auto& r : records) {
-      out.push_back({{"node", r.node},
-                     {"process", r.process_name},
-                     {"pid", r.pid},
-                     {"component", r.component},
-                     {"type", r.type},
-                     {"state", r.state},
-                     {"level", r.level},
-                     {"message", r.message}});
-    }
-    fmt::print("{}\n", out.dump(2));
+    print_json_array(records, [](const auto& r) {
+      return nlohmann::ordered_json{{"node", r.node},   {"process", r.process_name},
+                                    {"pid", r.pid},     {"component", r.component},
+                                    {"type", r.type},   {"state", r.state},
+                                    {"level", r.level}, {"message", r.message}};
+    });
     return kExitOk;
   }
   if (records.empty()) {
-    fmt::print("no components seen on domain {} within {} s\n", participant->config().domain_id,
-               options.wait_s);
+    print_nothing_seen("components", participant->config().domain_id, options.wait_s);
     return kExitOk;
   }
   std::string current_node;

@@ -10,6 +10,7 @@
 #include "components/recorder/bag_player.hpp"
 #include "components/runtime/termination_signal.hpp"
 #include "coordination/experiments/progress_line.hpp"
+#include "sim/config/name_list.hpp"
 
 namespace icosa::cli {
 namespace {
@@ -36,8 +37,7 @@ std::string plural(std::uint64_t count, const char* one, const char* many) {
 int play(const PlayCommandOptions& options) {
   auto participant = runtime::Participant::get_or_create(resolve_participant(options.domain));
   recorder::BagPlayer player(*participant, options.bag, options.play);
-  std::string topics;
-  for (const auto& name : player.played_topics()) topics += (topics.empty() ? "" : ", ") + name;
+  const std::string topics = config::join_names(player.played_topics());
   fmt::print(stderr, "play: {} ({:.1f} s) at rate {}: {}{}\n", options.bag, player.duration_s(),
              options.play.rate, topics.empty() ? "no topic" : topics,
              options.play.loop ? ", looping (Ctrl-C stops)" : "");

@@ -130,6 +130,94 @@ plot 'timeline.csv' using 1:8 skip 1 with lines title 'reeling in against tensio
 unset multiplot
 )";
 
+// Everything the analysis plays: one sampled episode, every muscle disabled in turn (motor
+// stopped; cable cut) and the robustness conditions.
+struct AnalysisResults {
+  locomotion::PolicyAnalysis analysis;
+  std::vector<locomotion::TeamOutcome> disabled, cut;
+  std::vector<locomotion::RobustnessResult> robust;
+};
+
+AnalysisResults run_analyses(const AnalyzeOptions& options, const sim::WorldSpec& world,
+                             const locomotion::OpenLoopPolicy& policy) {
+  const auto stage = [](const std::string& what) { fmt::print(stderr, "analyze: {}\n", what); };
+  AnalysisResults results;
+  stage(fmt::format("one {:.0f} s episode, sampled every {} s", options.time_s,
+                    options.sample_period_s));
+  results.analysis =
+      locomotion::analyse_policy(world, policy, options.time_s, options.sample_period_s);
+  stage(fmt::format("2 x {} episodes, one muscle disabled in each (motor stopped; cable cut)",
+                    policy.signals.size()));
+  results.disabled = locomotion::disabled_muscle_outcomes(world, policy, options.time_s);
+  results.cut = locomotion::disabled_muscle_outcomes(world, policy, options.time_s,
+                                                     locomotion::MuscleFailure::cable_cut);
+  stage(fmt::format(
+      "robustness: noise 10 % and 30 % ({} draws each), 5 % incline up and down, half the step",
+      options.runs));
+  results.robust = locomotion::robustness(world, policy, options.time_s,
+                                          locomotion::standard_conditions(options.runs));
+  return results;
+}
+
+// The summary's load figures: mean and max tension over the timeline, mean motor power per
+// muscle.
+struct LoadFigures {
+  double mean_tension_n = 0.0, max_tension_n = 0.0, mean_power_w = 0.0;
+};
+
+LoadFigures load_figures(const locomotion::PolicyAnalysis& analysis) {
+  LoadFigures f;
+  for (const auto& s : analysis.timeline) {
+    f.mean_tension_n += s.mean_tension_n / static_cast<double>(analysis.timeline.size());
+    f.max_tension_n = std::max(f.max_tension_n, s.max_tension_n);
+  }
+  for (const auto& m : analysis.muscles) {
+    f.mean_power_w += m.mean_motor_power_w / static_cast<double>(analysis.muscles.size());
+  }
+  return f;
+}
+
+nlohmann::ordered_json summary_json(const AnalyzeOptions& options, const AnalysisResults& results,
+                                    const LoadFigures& load) {
+  nlohmann::ordered_json summary;
+  summary["policy_file"] = options.policy;
+  summary["time_s"] = options.time_s;
+  summary["distance_m"] = results.analysis.outcome.distance_m;
+  summary["infeasible"] = results.analysis.outcome.infeasible;
+  summary["mean_tension_n"] = load.mean_tension_n;
+  summary["max_tension_n"] = load.max_tension_n;
+  summary["mean_motor_power_per_muscle_w"] = load.mean_power_w;
+  for (const auto& r : results.robust) summary["robustness"][r.condition.name] = r.mean_m;
+  summary["physical"] = locomotion::to_json(results.analysis.checks);
+  return summary;
+}
+
+// analysis.gp, with the intact policy's distance, and its PNGs where gnuplot is installed.
+void write_plots(const std::filesystem::path& out, double intact_distance_m) {
+  std::string script = kPlotScript;
+  script.replace(script.find("INTACT"), 6, fmt::format("{:.6f}", intact_distance_m));
+  config::write_file_atomically(out / "analysis.gp", script);
+  if (const auto gnuplot = coordination::find_gnuplot()) {
+    coordination::PlotFiles files{out / "muscles.csv", out / "analysis.gp", out / "muscles.png"};
+    if (const std::string error = coordination::run_gnuplot(*gnuplot, files); !error.empty()) {
+      fmt::print(stderr, "analyze: gnuplot: {}\n", error);
+    }
+  }
+}
+
+void print_summary(const AnalyzeOptions& options, const AnalysisResults& results,
+                   const LoadFigures& load, const std::filesystem::path& out) {
+  const locomotion::PhysicalChecks& c = results.analysis.checks;
+  fmt::print(
+      "distance {:.3f} m in {:.0f} s{}; mean tension {:.1f} N, max {:.1f} N; motor power "
+      "{:.2f} W per muscle; loaded rod ends slipping {:.1f}% of the time ({:.1f}% of the load), "
+      "sliding {:.2f} m in all; results in {}\n",
+      results.analysis.outcome.distance_m, options.time_s,
+      results.analysis.outcome.infeasible ? " (infeasible)" : "", load.mean_tension_n,
+      load.max_tension_n, load.mean_power_w, 100.0 * c.slipping_fraction,
+      100.0 * c.slipping_load_fraction, c.slip_distance_m, out.string());
+}
+
 int analyze(const AnalyzeOptions& options) {
   const locomotion::OpenLoopPolicy policy = locomotion::load_openloop_policy(options.policy);
   const sim::WorldSpec world = world_for(options, policy);
@@ -138,70 +226,17 @@ int analyze(const AnalyzeOptions& options) {
                                               std::filesystem::path(options.policy).stem()
                                         : std::filesystem::path(options.out_dir);
   std::filesystem::create_directories(out);
-  const auto stage = [](const std::string& what) { fmt::print(stderr, "analyze: {}\n", what); };
   try {
-    stage(fmt::format("one {:.0f} s episode, sampled every {} s", options.time_s,
-                      options.sample_period_s));
-    const auto analysis =
-        locomotion::analyse_policy(world, policy, options.time_s, options.sample_period_s);
-    stage(fmt::format("2 x {} episodes, one muscle disabled in each (motor stopped; cable cut)",
-                      policy.signals.size()));
-    const auto disabled = locomotion::disabled_muscle_outcomes(world, policy, options.time_s);
-    const auto cut = locomotion::disabled_muscle_outcomes(world, policy, options.time_s,
-                                                          locomotion::MuscleFailure::cable_cut);
-    stage(fmt::format(
-        "robustness: noise 10 % and 30 % ({} draws each), 5 % incline up and down, half the step",
-        options.runs));
-    const auto robust = locomotion::robustness(world, policy, options.time_s,
-                                               locomotion::standard_conditions(options.runs));
-    config::write_file_atomically(out / "muscles.csv", muscles_csv(analysis, disabled, cut));
-    config::write_file_atomically(out / "timeline.csv", timeline_csv(analysis));
-    config::write_file_atomically(out / "robustness.csv", robustness_csv(robust));
-    nlohmann::ordered_json summary;
-    summary["policy_file"] = options.policy;
-    summary["time_s"] = options.time_s;
-    summary["distance_m"] = analysis.outcome.distance_m;
-    summary["infeasible"] = analysis.outcome.infeasible;
-    double mean_tension = 0.0, max_tension = 0.0, mean_power = 0.0;
-    for (const auto& s : analysis.timeline) {
-      mean_tension += s.mean_tension_n / static_cast<double>(analysis.timeline.size());
-      max_tension = std::max(max_tension, s.max_tension_n);
-    }
-    for (const auto& m : analysis.muscles) {
-      mean_power += m.mean_motor_power_w / static_cast<double>(analysis.muscles.size());
-    }
-    summary["mean_tension_n"] = mean_tension;
-    summary["max_tension_n"] = max_tension;
-    summary["mean_motor_power_per_muscle_w"] = mean_power;
-    for (const auto& r : robust) summary["robustness"][r.condition.name] = r.mean_m;
-    const locomotion::PhysicalChecks& c = analysis.checks;
-    summary["physical"] = {{"loaded_contact_steps", c.loaded_contact_steps},
-                           {"slipping_fraction_of_loaded_contacts", c.slipping_fraction},
-                           {"slipping_fraction_of_load", c.slipping_load_fraction},
-                           {"slip_distance_m", c.slip_distance_m},
-                           {"rod_contact_steps", c.rod_contact_steps},
-                           {"shaft_contact_steps", c.shaft_contact_steps},
-                           {"deepest_penetration_m", c.deepest_penetration_m},
-                           {"tension_limit_n", c.tension_limit_n},
-                           {"time_over_tension_limit_s", c.time_over_limit_s}};
-    config::write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
-    std::string script = kPlotScript;
-    script.replace(script.find("INTACT"), 6, fmt::format("{:.6f}", analysis.outcome.distance_m));
-    config::write_file_atomically(out / "analysis.gp", script);
-    if (const auto gnuplot = coordination::find_gnuplot()) {
-      coordination::PlotFiles files{out / "muscles.csv", out / "analysis.gp", out / "muscles.png"};
-      if (const std::string error = coordination::run_gnuplot(*gnuplot, files); !error.empty()) {
-        fmt::print(stderr, "analyze: gnuplot: {}\n", error);
-      }
-    }
-    fmt::print(
-        "distance {:.3f} m in {:.0f} s{}; mean tension {:.1f} N, max {:.1f} N; motor power "
-        "{:.2f} W per muscle; loaded rod ends slipping {:.1f}% of the time ({:.1f}% of the load), "
-        "sliding {:.2f} m in all; results in {}\n",
-        analysis.outcome.distance_m, options.time_s,
-        analysis.outcome.infeasible ? " (infeasible)" : "", mean_tension, max_tension, mean_power,
-        100.0 * c.slipping_fraction, 100.0 * c.slipping_load_fraction, c.slip_distance_m,
-        out.string());
+    const AnalysisResults results = run_analyses(options, world, policy);
+    config::write_file_atomically(out / "muscles.csv",
+                                  muscles_csv(results.analysis, results.disabled, results.cut));
+    config::write_file_atomically(out / "timeline.csv", timeline_csv(results.analysis));
+    config::write_file_atomically(out / "robustness.csv", robustness_csv(results.robust));
+    const LoadFigures load = load_figures(results.analysis);
+    config::write_file_atomically(out / "summary.json",
+                                  summary_json(options, results, load).dump(2) + "\n");
+    write_plots(out, results.analysis.outcome.distance_m);
+    print_summary(options, results, load, out);
   } catch (const std::invalid_argument& error) {
     throw config::ConfigError(options.policy + ": " + error.what());
   }

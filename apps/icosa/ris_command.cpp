@@ -140,87 +140,131 @@ std::string plot_script(const std::string& layout, const MultirobotOptions& opti
   return gp.str();
 }
 
-int run_multirobot(MultirobotOptions options) {
-  if (options.out_dir.empty()) throw config::ConfigError("--out: needs an output folder");
-  const co::RewardKind reward = reward_from(options.reward);
-  if (options.layouts.empty())
-    options.layouts = {"corners", "one_corner", "uniform", "concentrated"};
-  std::optional<std::filesystem::path> gnuplot;
-  if (!options.no_plot) {
-    gnuplot = co::find_gnuplot();
-    if (!gnuplot) {
-      throw config::ConfigError(
-          "gnuplot not found on PATH: install gnuplot-nox, or pass --no-plot");
-    }
+co::PoiLayout layout_from(const std::string& name) {
+  try {
+    return co::poi_layout_from_string(name);
+  } catch (const std::invalid_argument& error) {
+    throw config::ConfigError(std::string("--layout: ") + error.what());
   }
-  const std::filesystem::path out(options.out_dir);
+}
+
+// gnuplot, unless --no-plot (then nothing); a ConfigError when it is needed and missing.
+std::optional<std::filesystem::path> plotter(const MultirobotOptions& options) {
+  if (options.no_plot) return std::nullopt;
+  auto gnuplot = co::find_gnuplot();
+  if (!gnuplot) {
+    throw config::ConfigError("gnuplot not found on PATH: install gnuplot-nox, or pass --no-plot");
+  }
+  return gnuplot;
+}
+
+co::Vec2 agent_of(const MultirobotOptions& options) {
   const co::Vec2 agent{options.agent_x.value_or(options.size / 2.0),
                        options.agent_y.value_or(options.size / 2.0)};
   if (agent.x < 0 || agent.x > options.size || agent.y < 0 || agent.y > options.size) {
     throw config::ConfigError("--agent-x/--agent-y: the agent must stand inside the field");
   }
+  return agent;
+}
+
+// One layout's field, grid and the agent's RIS in it: what its files show.
+struct LayoutRis {
+  const std::string& name;
+  const co::PoiField& field;
+  const co::CellGrid& grid;
+  const co::RisTable& table;
+  std::size_t agent_cell;
+  const co::InformationMask& ris;
+};
+
+nlohmann::ordered_json layout_json(const LayoutRis& l, const MultirobotOptions& options,
+                                   co::Vec2 agent) {
+  nlohmann::ordered_json json;
+  json["layout"] = l.name;
+  json["reward"] = options.reward;
+  json["seed"] = options.seed;
+  json["size"] = options.size;
+  json["beta"] = options.beta;
+  json["cell_size"] = options.cell;
+  json["agent"] = {{"x", agent.x}, {"y", agent.y}, {"cell", l.agent_cell}};
+  json["locations"] = l.grid.size();
+  json["ris_cells"] = l.ris.visible_count();
+  json["information_fraction"] = l.ris.fraction();
+  json["effect_evaluations"] = l.table.evaluations();
+  return json;
+}
+
+// ris_<layout>_pois.csv (every POI, and whether its cell is in the RIS), the same into `json`;
+// returns how many are inside.
+std::size_t add_pois(const LayoutRis& l, nlohmann::ordered_json& json, std::string& csv) {
+  csv = "poi,x,y,value,in_ris\n";
+  std::size_t inside = 0;
+  for (std::size_t p = 0; p < l.field.pois().size(); ++p) {
+    const co::Poi& poi = l.field.pois()[p];
+    const bool in = l.ris.visible(l.grid.cell_of(poi.position));
+    inside += in ? 1 : 0;
+    csv += fmt::format("{},{:.6f},{:.6f},{},{}\n", p, poi.position.x, poi.position.y, poi.value,
+                       in ? 1 : 0);
+    json["pois"].push_back(
+        {{"x", poi.position.x}, {"y", poi.position.y}, {"value", poi.value}, {"in_ris", in}});
+  }
+  return inside;
+}
+
+// ris_<layout>_cells.csv: the centre of every cell in the RIS; the same into `json`.
+std::string add_cells(const LayoutRis& l, nlohmann::ordered_json& json) {
+  std::string csv = "x,y\n";
+  for (const std::size_t cell : l.ris.visible_locations()) {
+    const co::Vec2 c = l.grid.centre(cell);
+    csv += fmt::format("{:.6f},{:.6f}\n", c.x, c.y);
+    json["ris_centres"].push_back({c.x, c.y});
+  }
+  return csv;
+}
+
+void write_layout(const LayoutRis& l, const MultirobotOptions& options, co::Vec2 agent,
+                  const std::optional<std::filesystem::path>& gnuplot) {
+  const std::filesystem::path out(options.out_dir);
+  const std::string stem = "ris_" + l.name;
+  nlohmann::ordered_json json = layout_json(l, options, agent);
+  std::string pois_csv;
+  const std::size_t inside = add_pois(l, json, pois_csv);
+  const std::string cells_csv = add_cells(l, json);
+  config::write_file_atomically(out / (stem + ".json"), json.dump(2) + "\n");
+  config::write_file_atomically(out / (stem + "_pois.csv"), pois_csv);
+  config::write_file_atomically(out / (stem + "_cells.csv"), cells_csv);
+  fmt::print("{:<13} RIS {:>5} of {} cells ({:5.1f} %), {} of {} POIs inside\n", l.name,
+             l.ris.visible_count(), l.grid.size(), 100.0 * l.ris.fraction(), inside,
+             l.field.pois().size());
+  if (!gnuplot) return;
+  const co::PlotFiles files{out / (stem + "_cells.csv"), out / (stem + ".gp"),
+                            out / (stem + ".png")};
+  config::write_file_atomically(files.script,
+                                plot_script(l.name, options, agent, l.ris.fraction()));
+  const std::string problem = co::run_gnuplot(*gnuplot, files);
+  if (!problem.empty())
+    throw std::runtime_error("gnuplot failed on " + files.script.string() + ": " + problem);
+}
+
+int run_multirobot(MultirobotOptions options) {
+  if (options.out_dir.empty()) throw config::ConfigError("--out: needs an output folder");
+  const co::RewardKind reward = reward_from(options.reward);
+  if (options.layouts.empty())
+    options.layouts = {"corners", "one_corner", "uniform", "concentrated"};
+  const auto gnuplot = plotter(options);
+  const co::Vec2 agent = agent_of(options);
   for (const std::string& name : options.layouts) {
-    co::PoiLayout layout;
-    try {
-      layout = co::poi_layout_from_string(name);
-    } catch (const std::invalid_argument& error) {
-      throw config::ConfigError(std::string("--layout: ") + error.what());
-    }
+    const co::PoiLayout layout = layout_from(name);
     const co::PoiField field(
         co::make_poi_layout(layout, options.pois, options.size, options.size, options.seed),
         options.beta);
     const co::CellGrid grid(options.size, options.size, options.cell);
     const co::RisTable table = co::make_poi_ris(field, grid, {reward, 1});
-    const std::size_t loc1 = grid.cell_of(agent);
-    const co::InformationMask& ris = table.of(loc1);
-    const std::string stem = "ris_" + name;
-    nlohmann::ordered_json json;
-    json["layout"] = name;
-    json["reward"] = options.reward;
-    json["seed"] = options.seed;
-    json["size"] = options.size;
-    json["beta"] = options.beta;
-    json["cell_size"] = options.cell;
-    json["agent"] = {{"x", agent.x}, {"y", agent.y}, {"cell", loc1}};
-    json["locations"] = grid.size();
-    json["ris_cells"] = ris.visible_count();
-    json["information_fraction"] = ris.fraction();
-    json["effect_evaluations"] = table.evaluations();
-    std::ostringstream pois_csv, cells_csv;
-    pois_csv << "poi,x,y,value,in_ris\n";
-    cells_csv << "x,y\n";
-    std::size_t inside = 0;
-    for (std::size_t p = 0; p < field.pois().size(); ++p) {
-      const co::Poi& poi = field.pois()[p];
-      const bool in = ris.visible(grid.cell_of(poi.position));
-      inside += in ? 1 : 0;
-      pois_csv << fmt::format("{},{:.6f},{:.6f},{},{}\n", p, poi.position.x, poi.position.y,
-                              poi.value, in ? 1 : 0);
-      json["pois"].push_back(
-          {{"x", poi.position.x}, {"y", poi.position.y}, {"value", poi.value}, {"in_ris", in}});
-    }
-    for (const std::size_t cell : ris.visible_locations()) {
-      const co::Vec2 c = grid.centre(cell);
-      cells_csv << fmt::format("{:.6f},{:.6f}\n", c.x, c.y);
-      json["ris_centres"].push_back({c.x, c.y});
-    }
-    config::write_file_atomically(out / (stem + ".json"), json.dump(2) + "\n");
-    config::write_file_atomically(out / (stem + "_pois.csv"), pois_csv.str());
-    config::write_file_atomically(out / (stem + "_cells.csv"), cells_csv.str());
-    fmt::print("{:<13} RIS {:>5} of {} cells ({:5.1f} %), {} of {} POIs inside\n", name,
-               ris.visible_count(), grid.size(), 100.0 * ris.fraction(), inside,
-               field.pois().size());
-    if (gnuplot) {
-      const co::PlotFiles files{out / (stem + "_cells.csv"), out / (stem + ".gp"),
-                                out / (stem + ".png")};
-      config::write_file_atomically(files.script,
-                                    plot_script(name, options, agent, ris.fraction()));
-      const std::string problem = co::run_gnuplot(*gnuplot, files);
-      if (!problem.empty())
-        throw std::runtime_error("gnuplot failed on " + files.script.string() + ": " + problem);
-    }
+    const std::size_t agent_cell = grid.cell_of(agent);
+    write_layout({name, field, grid, table, agent_cell, table.of(agent_cell)}, options, agent,
+                 gnuplot);
   }
-  fmt::print("wrote {}\n", out.string());
+  fmt::print("wrote {}\n", options.out_dir);
   return kExitOk;
 }
 

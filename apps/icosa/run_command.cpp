@@ -11,6 +11,7 @@
 #include "components/runtime/container.hpp"
 #include "components/runtime/plugin_loader.hpp"
 #include "components/runtime/termination_signal.hpp"
+#include "sim/config/name_list.hpp"
 
 namespace icosa::cli {
 namespace {
@@ -34,9 +35,7 @@ int run_container(const RunOptions& options) {
   runtime::load_plugins(config, registry);
 
   runtime::Container container(config, registry);
-  std::string partitions;
-  for (const auto& p : config.participant.partitions)
-    partitions += (partitions.empty() ? "" : ",") + p;
+  const std::string partitions = config::join_names(config.participant.partitions, ",", ",");
   fmt::print("icosa run: {} components from {} on domain {}{}, {} clock\n",
              config.components.size(), options.file, config.participant.domain_id,
              partitions.empty() ? "" : " partitions " + partitions,

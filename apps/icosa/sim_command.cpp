@@ -6,10 +6,10 @@
 #include <cmath>
 #include <memory>
 #include <optional>
-#include <sstream>
 
 #include "apps/icosa/cli_common.hpp"
 #include "apps/icosa/sim_policy.hpp"
+#include "apps/icosa/trajectory_csv.hpp"
 #include "sim/config/atomic_file.hpp"
 #include "sim/config/config_error.hpp"
 #include "sim/world/placement.hpp"
@@ -105,105 +105,101 @@ void apply_rest_lengths(const SimOptions& options, sim::World& world) {
   }
 }
 
-// The header of nodes.csv: time_s, then r{r}_n{n}_x, _y, _z, _contact for
-// every robot r and every node (rod end) n of its model.
-std::string nodes_header(const sim::World& world) {
-  std::string header = "time_s";
-  for (std::size_t r = 0; r < world.robot_count(); ++r) {
-    for (std::size_t n = 0; n < world.spec().robots[r].model.nodes.size(); ++n) {
-      header += fmt::format(",r{0}_n{1}_x,r{0}_n{1}_y,r{0}_n{1}_z,r{0}_n{1}_contact", r, n);
-    }
-  }
-  return header + "\n";
+// The step counts of one run: its length, and how often it samples, reports and controls.
+struct SimSchedule {
+  long steps, record_every, progress_every, control_every;
+};
+
+SimSchedule schedule_of(const SimOptions& options, const sim::World& world,
+                        double control_period_s) {
+  const double step_s = world.spec().step_s;
+  return {static_cast<long>(std::llround(options.time_s / step_s)),
+          std::max(1L, static_cast<long>(std::llround(options.csv_period_s / step_s))),
+          static_cast<long>(std::llround(1.0 / step_s)),
+          std::max(1L, static_cast<long>(std::llround(control_period_s / step_s)))};
 }
 
-int run_sim(SimOptions options) {
-  SimPolicy policy(options.policy, options.goals, options.tolerance_m);
-  if (policy.given()) {
-    // Without --world or --model, the robot the policy was learned on.
-    if (options.world_file.empty() && !options.model_given) options.model = policy.model();
-    // Without --face, the face the learner starts on: the first equilateral one.
-    if (!options.face_given) {
-      options.face = sim::first_equilateral_face(sim::load_model_by_name(options.model));
-    }
+// Without --world or --model, the robot the policy was learned on; without --face, the face
+// the learner starts on: the first equilateral one.
+void take_policy_defaults(const SimPolicy& policy, SimOptions& options) {
+  if (options.world_file.empty() && !options.model_given) options.model = policy.model();
+  if (!options.face_given) {
+    options.face = sim::first_equilateral_face(sim::load_model_by_name(options.model));
   }
-  sim::World world(world_from(options));
-  apply_rest_lengths(options, world);
-  policy.attach(world);
-  const auto play = [&](long instant) { policy.play(world, instant); };
-  std::vector<sim::Vec3> start_com;
-  for (std::size_t r = 0; r < world.robot_count(); ++r) {
-    start_com.push_back(world.read(r).centre_of_mass_m);
-  }
-  const std::filesystem::path out(options.out_dir);
-  std::ostringstream csv;
-  csv << "time_s,robot,com_x_m,com_y_m,com_z_m,speed_m_s,contacts,base_face,kinetic_j,elastic_j,"
-         "gravity_j\n";
-  std::ostringstream nodes_csv;  // one row per sample, every robot's nodes
-  if (options.nodes) nodes_csv << nodes_header(world);
-  auto record = [&] {
-    if (options.nodes) nodes_csv << fmt::format("{:.4f}", world.time_s());
-    for (std::size_t r = 0; r < world.robot_count(); ++r) {
-      const sim::RobotReading s = world.read(r);
-      if (options.nodes) {
-        for (std::size_t n = 0; n < s.nodes_m.size(); ++n) {
-          nodes_csv << fmt::format(",{:.6f},{:.6f},{:.6f},{}", s.nodes_m[n].x, s.nodes_m[n].y,
-                                   s.nodes_m[n].z, s.node_in_contact[n] ? 1 : 0);
-        }
-      }
-      int contacts = 0;
-      for (const bool c : s.node_in_contact) contacts += c ? 1 : 0;
-      csv << fmt::format("{:.4f},{},{:.6f},{:.6f},{:.6f},{:.6f},{},{},{:.6f},{:.6f},{:.6f}\n",
-                         s.time_s, r, s.centre_of_mass_m.x, s.centre_of_mass_m.y,
-                         s.centre_of_mass_m.z,
-                         std::hypot(s.velocity_m_s.x, s.velocity_m_s.y, s.velocity_m_s.z), contacts,
-                         s.base_face, s.kinetic_energy_j, s.elastic_energy_j, s.gravity_energy_j);
-    }
-    if (options.nodes) nodes_csv << "\n";
+}
+
+// Steps the whole run: the policy at every control instant, a sample every record period,
+// progress on stderr once a simulated second.
+void run_steps(sim::World& world, const SimSchedule& schedule, SimPolicy* policy,
+               TrajectoryCsv& csv, double time_s) {
+  const auto play = [&](long instant) {
+    if (policy != nullptr) policy->play(world, instant);
   };
-  const auto steps = static_cast<long>(std::llround(options.time_s / world.spec().step_s));
-  const auto record_every =
-      std::max(1L, static_cast<long>(std::llround(options.csv_period_s / world.spec().step_s)));
-  const auto progress_every = static_cast<long>(std::llround(1.0 / world.spec().step_s));
-  const auto control_every = std::max(
-      1L, static_cast<long>(std::llround(policy.control_period_s() / world.spec().step_s)));
   play(0);
   const auto start = std::chrono::steady_clock::now();
-  record();
-  for (long i = 1; i <= steps; ++i) {
+  csv.record(world);
+  for (long i = 1; i <= schedule.steps; ++i) {
     world.step();
-    if (i % control_every == 0) play(i / control_every);
-    if (i % record_every == 0) record();
-    if (i % progress_every == 0 || i == steps) {
+    if (i % schedule.control_every == 0) play(i / schedule.control_every);
+    if (i % schedule.record_every == 0) csv.record(world);
+    if (i % schedule.progress_every == 0 || i == schedule.steps) {
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       fmt::print(stderr, "\rsim {:.1f}/{:.1f} s  ({:.1f} robot-s per wall-s)", world.time_s(),
-                 options.time_s, world.time_s() * static_cast<double>(world.robot_count()) / wall);
+                 time_s, world.time_s() * static_cast<double>(world.robot_count()) / wall);
     }
   }
   fmt::print(stderr, "\n");
-  nlohmann::ordered_json final_state;
-  final_state["time_s"] = world.time_s();
-  final_state["gravity"] = world.spec().gravity;
+}
+
+// final.json: every robot's reading at the end, its model, the distance its centre of mass
+// moved and the policy's account of its route.
+nlohmann::ordered_json final_state(const sim::World& world, const SimPolicy* policy,
+                                   const std::vector<sim::Vec3>& start_com) {
+  nlohmann::ordered_json state;
+  state["time_s"] = world.time_s();
+  state["gravity"] = world.spec().gravity;
   for (std::size_t r = 0; r < world.robot_count(); ++r) {
     const sim::RobotReading end = world.read(r);
     auto robot = sim::to_json(end);
     robot["model"] = world.spec().robots[r].model.name;
     robot["distance_m"] = std::hypot(end.centre_of_mass_m.x - start_com[r].x,
                                      end.centre_of_mass_m.y - start_com[r].y);
-    policy.describe(r, start_com[r], end.centre_of_mass_m, robot);
-    final_state["robots"].push_back(robot);
+    if (policy != nullptr) policy->describe(r, start_com[r], end.centre_of_mass_m, robot);
+    state["robots"].push_back(robot);
   }
-  config::write_file_atomically(out / "final.json", final_state.dump(2) + "\n");
-  config::write_file_atomically(out / "trajectory.csv", csv.str());
-  if (options.nodes) {
-    config::write_file_atomically(out / "nodes.csv", nodes_csv.str());
+  return state;
+}
+
+void write_sim_files(const std::filesystem::path& out, const nlohmann::ordered_json& state,
+                     const TrajectoryCsv& csv) {
+  config::write_file_atomically(out / "final.json", state.dump(2) + "\n");
+  config::write_file_atomically(out / "trajectory.csv", csv.trajectory());
+  if (csv.has_nodes()) {
+    config::write_file_atomically(out / "nodes.csv", csv.nodes());
     fmt::print("wrote {}, {} and {}\n", (out / "final.json").string(),
                (out / "trajectory.csv").string(), (out / "nodes.csv").string());
   } else {
     fmt::print("wrote {} and {}\n", (out / "final.json").string(),
                (out / "trajectory.csv").string());
   }
+}
+
+int run_sim(SimOptions options) {
+  const auto policy = load_sim_policy(options.policy, {options.goals, options.tolerance_m});
+  if (policy) take_policy_defaults(*policy, options);
+  sim::World world(world_from(options));
+  apply_rest_lengths(options, world);
+  if (policy) policy->attach(world);
+  std::vector<sim::Vec3> start_com;
+  for (std::size_t r = 0; r < world.robot_count(); ++r) {
+    start_com.push_back(world.read(r).centre_of_mass_m);
+  }
+  TrajectoryCsv csv(world, options.nodes);
+  const double control_period_s = policy ? policy->control_period_s() : 0.1;
+  run_steps(world, schedule_of(options, world, control_period_s), policy.get(), csv,
+            options.time_s);
+  write_sim_files(options.out_dir, final_state(world, policy.get(), start_com), csv);
   return world.any_infeasible() ? kExitFailure : kExitOk;
 }
 

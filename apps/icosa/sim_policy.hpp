@@ -1,15 +1,11 @@
 #pragma once
 
-#include <cstdint>
+#include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "coordination/locomotion/flop_roll_driver.hpp"
-#include "coordination/locomotion/flop_roll_policy.hpp"
-#include "coordination/locomotion/openloop_player.hpp"
-#include "coordination/locomotion/openloop_policy.hpp"
 #include "sim/world/world.hpp"
 
 // `icosa sim --policy FILE [--goal X,Y ...]`: the policy every robot plays, open loop or flop
@@ -23,29 +19,39 @@ sim::Vec3 goal_of(const std::string& text);
 
 class SimPolicy {
  public:
-  // No file: no policy (goals are then an error).
-  SimPolicy(const std::string& file, const std::vector<std::string>& goals, double tolerance_m);
-
-  bool given() const { return !file_.empty(); }
-  const std::string& model() const { return model_; }
-  double control_period_s() const { return control_period_s_; }
-
+  virtual ~SimPolicy() = default;
+  // The robot model the policy was learned on.
+  virtual const std::string& model() const = 0;
+  virtual double control_period_s() const = 0;
   // Checks the policy fits every robot and sets up their controllers.
-  void attach(const sim::World& world);
-  void play(sim::World& world, long instant);
-  // final.json's account of robot r's route (nothing for an open-loop policy).
-  void describe(std::size_t r, const sim::Vec3& start, const sim::Vec3& end,
-                nlohmann::ordered_json& robot) const;
-
- private:
-  std::string file_, model_;
-  double control_period_s_ = 0.1;
-  std::optional<locomotion::OpenLoopPolicy> openloop_;
-  std::optional<locomotion::FlopRollPolicy> flop_;
-  locomotion::FlopRollRoute route_;
-  std::optional<locomotion::OpenLoopPlayer> player_;
-  std::vector<locomotion::FlopRollDriver> drivers_;
-  std::vector<std::uint32_t> actuated_;  // per robot, the policy's motor mask
+  virtual void attach(const sim::World& world) = 0;
+  // Sets every robot's targets at control instant `instant`.
+  virtual void play(sim::World& world, long instant) = 0;
+  // final.json's account of robot r's route, from its centre of mass at the start and the end
+  // (nothing by default).
+  virtual void describe(std::size_t /*r*/, const sim::Vec3& /*start*/, const sim::Vec3& /*end*/,
+                        nlohmann::ordered_json& /*robot*/) const {}
 };
+
+// How the policy is played: flop and roll's route (--goal, in order, and --tolerance).
+struct SimPolicyOptions {
+  std::vector<std::string> goals;
+  double tolerance_m = 1.0;
+};
+
+// The policy in `file`, loaded by the registered kind its `kind:` names (an unknown kind is a
+// ConfigError listing the known ones). No file: no policy (goals are then an error).
+std::unique_ptr<SimPolicy> load_sim_policy(const std::string& file,
+                                           const SimPolicyOptions& options);
+
+// The kinds, each in a file of its own.
+std::unique_ptr<SimPolicy> load_openloop_sim_policy(const std::string& file,
+                                                    const SimPolicyOptions& options);
+std::unique_ptr<SimPolicy> load_flop_roll_sim_policy(const std::string& file,
+                                                     const SimPolicyOptions& options);
+
+// Runs `check` (a check_policy_fits) for robot r; its std::invalid_argument becomes a
+// ConfigError naming the file and the robot.
+void check_fits(const std::string& file, std::size_t robot, const std::function<void()>& check);
 
 }  // namespace icosa::cli

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "apps/icosa/cli_common.hpp"
+#include "apps/icosa/listing_output.hpp"
 #include "apps/icosa/topic_follower.hpp"
 #include "components/introspection/dynamic_json.hpp"
 #include "components/introspection/dynamic_topic_reader.hpp"
@@ -91,19 +92,14 @@ int list_topics(const ListOptions& options) {
   const auto topics = discovery.topics();
   participant->native()->set_listener(nullptr);
   if (options.json) {
-    nlohmann::ordered_json out = nlohmann::ordered_json::array();
-    for (const auto& t : topics) {
-      out.push_back({{"topic", t.name},
-                     {"type", t.type_name},
-                     {"writers", t.writers},
-                     {"readers", t.readers}});
-    }
-    fmt::print("{}\n", out.dump(2));
+    print_json_array(topics, [](const auto& t) {
+      return nlohmann::ordered_json{
+          {"topic", t.name}, {"type", t.type_name}, {"writers", t.writers}, {"readers", t.readers}};
+    });
     return kExitOk;
   }
   if (topics.empty()) {
-    fmt::print("no topics seen on domain {} within {} s\n", participant->config().domain_id,
-               options.wait_s);
+    print_nothing_seen("topics", participant->config().domain_id, options.wait_s);
     return kExitOk;
   }
   fmt::print("{:<20} {:<32} {:>7} {:>7}\n", "TOPIC", "TYPE", "WRITERS", "READERS");
@@ -158,34 +154,23 @@ int topic_rate(const HzOptions& options) {
   introspection::DynamicTopicReader reader(
       *participant, topic, options.robot_id,
       [&](nlohmann::ordered_json) { mailbox.push(SteadyClock::now()); });
-  std::deque<SteadyClock::time_point> window;
-  const auto start = SteadyClock::now();
-  auto next_report = start + std::chrono::seconds(1);
-  while (true) {
-    if (interrupted_within(0.02)) break;
+  std::deque<SteadyClock::time_point> window;  // arrival times, stamped as they came
+  run_until_stopped(options.duration_s.value_or(0.0), 1.0, [&](double) {
     for (const auto arrival : mailbox.take_all()) {
       window.push_back(arrival);
       while (window.size() > static_cast<std::size_t>(options.window) + 1) window.pop_front();
     }
-    const auto now = SteadyClock::now();
-    if (now >= next_report) {
-      next_report += std::chrono::seconds(1);
-      const RateStats stats = rate_of(window);
-      if (stats.intervals == 0) {
-        fmt::print("no samples yet on '{}'\n", topic.name);
-      } else {
-        fmt::print(
-            "average rate: {:.3f} Hz  min: {:.4f} s  max: {:.4f} s  std dev: {:.5f} s  window: "
-            "{}\n",
-            stats.rate_hz, stats.min_s, stats.max_s, stats.std_dev_s, stats.intervals);
-      }
-      std::fflush(stdout);
+    const RateStats stats = rate_of(window);
+    if (stats.intervals == 0) {
+      fmt::print("no samples yet on '{}'\n", topic.name);
+    } else {
+      fmt::print(
+          "average rate: {:.3f} Hz  min: {:.4f} s  max: {:.4f} s  std dev: {:.5f} s  window: "
+          "{}\n",
+          stats.rate_hz, stats.min_s, stats.max_s, stats.std_dev_s, stats.intervals);
     }
-    if (options.duration_s &&
-        std::chrono::duration<double>(now - start).count() >= *options.duration_s) {
-      break;
-    }
-  }
+    std::fflush(stdout);
+  });
   return kExitOk;
 }
 

@@ -2,8 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 namespace icosa::locomotion {
+
+nlohmann::ordered_json to_json(const PhysicalChecks& c) {
+  return {{"loaded_contact_steps", c.loaded_contact_steps},
+          {"slipping_fraction_of_loaded_contacts", c.slipping_fraction},
+          {"slipping_fraction_of_load", c.slipping_load_fraction},
+          {"slip_distance_m", c.slip_distance_m},
+          {"rod_contact_steps", c.rod_contact_steps},
+          {"shaft_contact_steps", c.shaft_contact_steps},
+          {"deepest_penetration_m", c.deepest_penetration_m},
+          {"tension_limit_n", c.tension_limit_n},
+          {"time_over_tension_limit_s", c.time_over_limit_s}};
+}
 
 PhysicalCheckRecorder::PhysicalCheckRecorder(const sim::TensegrityModel& model,
                                              const sim::Terrain& terrain, double step_s,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <vector>
 
 #include "sim/model/tensegrity_model.hpp"
@@ -27,6 +28,9 @@ struct PhysicalChecks {
   double tension_limit_n = 0.0;        // the motors' limit (4.1)
   double time_over_limit_s = 0.0;      // some muscle above it (its motor back-driven)
 };
+
+// The checks as the analyses' summary.json writes them (fractions, steps, metres, newtons).
+nlohmann::ordered_json to_json(const PhysicalChecks& checks);
 
 // Accumulates PhysicalChecks from one reading per step.
 class PhysicalCheckRecorder {

@@ -102,6 +102,18 @@ TEST(CliRoll, BadFieldsNameFileLineAndField) {
   expect_user_error(run_icosa({"learn", "roll", k}), {k, "replaced"});
 }
 
+TEST(CliRoll, AnUnknownKindListsTheKnownOnes) {
+  TemporaryDirectory dir;
+  const std::string policy = write_file(dir.path() / "walk.yaml", "kind: walk\n");
+  expect_user_error(
+      run_icosa({"sim", "--policy", policy, "--time", "1", "--out", (dir.path() / "o").string()}),
+      {policy + ": kind walk is not a policy (openloop, flop_roll)"});
+  const std::string experiment = write_file(dir.path() / "hop.yaml", "kind: hop\n");
+  expect_user_error(run_icosa({"learn", "roll", experiment}),
+                    {experiment + ": kind hop is not a rolling experiment (openloop_roll or "
+                                  "flop_roll)"});
+}
+
 TEST(CliRoll, Help) {
   const CommandResult help = run_icosa({"learn", "roll", "--help"});
   EXPECT_EQ(help.exit_code, 0) << describe(help);

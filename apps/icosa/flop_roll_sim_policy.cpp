@@ -1,0 +1,76 @@
+#include <memory>
+
+#include "apps/icosa/sim_policy.hpp"
+#include "coordination/locomotion/flop_roll_driver.hpp"
+#include "coordination/locomotion/flop_roll_playback.hpp"
+#include "coordination/locomotion/flop_roll_policy.hpp"
+#include "sim/config/config_error.hpp"
+
+namespace icosa::cli {
+namespace {
+
+// Every robot rolls along the route by flop and roll, its driver deciding from what the robot
+// senses at each control instant.
+class FlopRollSimPolicy : public SimPolicy {
+ public:
+  FlopRollSimPolicy(std::string file, locomotion::FlopRollPolicy policy,
+                    locomotion::FlopRollRoute route)
+      : file_(std::move(file)), policy_(std::move(policy)), route_(std::move(route)) {}
+
+  const std::string& model() const override { return policy_.model; }
+  double control_period_s() const override { return policy_.control_period_s; }
+
+  void attach(const sim::World& world) override {
+    for (std::size_t r = 0; r < world.robot_count(); ++r) {
+      const sim::TensegrityModel& model = world.spec().robots[r].model;
+      check_fits(file_, r, [&] { locomotion::check_policy_fits(policy_, model); });
+      drivers_.emplace_back(std::make_shared<locomotion::PooledFlopPolicy>(model, policy_.lengths));
+      drivers_.back().set_route(route_);
+      actuated_.push_back(
+          locomotion::actuated_mask(policy_.actuated_muscles, model.muscles.size()));
+    }
+  }
+
+  void play(sim::World& world, long /*instant*/) override {
+    for (std::size_t r = 0; r < drivers_.size(); ++r) {
+      locomotion::drive_robot(world, r, drivers_[r], actuated_[r]);
+    }
+  }
+
+  void describe(std::size_t r, const sim::Vec3& start, const sim::Vec3& end,
+                nlohmann::ordered_json& robot) const override {
+    const auto& driver = drivers_[r];
+    const sim::Vec3& goal = route_.waypoints.back().goal_m;
+    robot["goal_m"] = {goal.x, goal.y};
+    robot["tolerance_m"] = route_.tolerance_m;
+    robot["distance_to_goal_m"] = {{"start", locomotion::horizontal_distance(start, goal)},
+                                   {"end", locomotion::horizontal_distance(end, goal)}};
+    robot["reached"] = driver.reached();
+    if (driver.reached()) robot["reached_time_s"] = driver.reached_time_s();
+    robot["waypoints_passed"] = driver.waypoints_passed();
+    robot["faces_entered"] = driver.controller().faces_entered();
+  }
+
+ private:
+  std::string file_;
+  locomotion::FlopRollPolicy policy_;
+  locomotion::FlopRollRoute route_;
+  std::vector<locomotion::FlopRollDriver> drivers_;
+  std::vector<std::uint32_t> actuated_;  // per robot, the policy's motor mask
+};
+
+}  // namespace
+
+std::unique_ptr<SimPolicy> load_flop_roll_sim_policy(const std::string& file,
+                                                     const SimPolicyOptions& options) {
+  if (options.goals.empty()) {
+    throw config::ConfigError(file + ": a flop_roll policy rolls toward a goal: give --goal X,Y");
+  }
+  locomotion::FlopRollPolicy policy = locomotion::load_flop_roll_policy(file);
+  locomotion::FlopRollRoute route;
+  for (const auto& goal : options.goals) route.waypoints.push_back({goal_of(goal), std::nullopt});
+  route.tolerance_m = options.tolerance_m;
+  return std::make_unique<FlopRollSimPolicy>(file, std::move(policy), std::move(route));
+}
+
+}  // namespace icosa::cli

@@ -1,0 +1,52 @@
+#include <optional>
+
+#include "apps/icosa/sim_policy.hpp"
+#include "coordination/locomotion/openloop_player.hpp"
+#include "coordination/locomotion/openloop_policy.hpp"
+#include "sim/config/config_error.hpp"
+
+namespace icosa::cli {
+namespace {
+
+// Every robot plays the policy's signals: the targets of control instant k.
+class OpenLoopSimPolicy : public SimPolicy {
+ public:
+  OpenLoopSimPolicy(std::string file, locomotion::OpenLoopPolicy policy)
+      : file_(std::move(file)), policy_(std::move(policy)) {}
+
+  const std::string& model() const override { return policy_.model; }
+  double control_period_s() const override { return policy_.control_period_s; }
+
+  void attach(const sim::World& world) override {
+    for (std::size_t r = 0; r < world.robot_count(); ++r) {
+      check_fits(file_, r,
+                 [&] { locomotion::check_policy_fits(policy_, world.spec().robots[r].model); });
+    }
+    player_.emplace(policy_.signals, policy_.control_period_s);
+  }
+
+  void play(sim::World& world, long instant) override {
+    for (std::size_t r = 0; r < world.robot_count(); ++r) {
+      world.set_targets(r, player_->targets_at(instant));
+    }
+  }
+
+ private:
+  std::string file_;
+  locomotion::OpenLoopPolicy policy_;
+  std::optional<locomotion::OpenLoopPlayer> player_;
+};
+
+}  // namespace
+
+std::unique_ptr<SimPolicy> load_openloop_sim_policy(const std::string& file,
+                                                    const SimPolicyOptions& options) {
+  if (!options.goals.empty()) {
+    throw config::ConfigError(file +
+                              ": an open-loop policy rolls no particular way; --goal needs a "
+                              "flop_roll policy");
+  }
+  return std::make_unique<OpenLoopSimPolicy>(file, locomotion::load_openloop_policy(file));
+}
+
+}  // namespace icosa::cli
