@@ -1,14 +1,18 @@
 include(GoogleTest)
 find_package(GTest REQUIRED)
 
-# icosa_add_gtest(NAME SOURCES s.cpp... [LIBS lib...] [SERIAL] [FIXTURE name])
+# icosa_add_gtest(NAME SOURCES s.cpp... [LIBS lib...] [SERIAL] [FIXTURE name] [TIMEOUT s])
 # One GoogleTest binary; every case becomes a CTest test. Each binary gets a
 # DDS domain id of its own (ICOSA_DOMAIN_ID, from 100 up) and a resource lock
 # on it, so `ctest -j` never lets two tests share a domain at the same time.
 # SERIAL: run with no other test at all (for tests that look at /dev/shm).
 # FIXTURE: every case needs this CTest fixture (FIXTURES_REQUIRED) to have run first.
+# TIMEOUT: seconds a case may take (default 120).
 function(icosa_add_gtest name)
-  cmake_parse_arguments(ARG "SERIAL" "FIXTURE" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "FIXTURE;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
   get_property(domain GLOBAL PROPERTY ICOSA_NEXT_TEST_DOMAIN)
   if(NOT domain)
     set(domain 100)
@@ -24,7 +28,7 @@ function(icosa_add_gtest name)
   target_compile_definitions(${name} PRIVATE ICOSA_TEST_DOMAIN_ID=${domain})
   icosa_strict(${name})
   set(properties ENVIRONMENT "ICOSA_DOMAIN_ID=${domain}" RESOURCE_LOCK "dds_domain_${domain}"
-                 TIMEOUT 120)
+                 TIMEOUT ${ARG_TIMEOUT})
   if(ARG_SERIAL)
     list(APPEND properties RUN_SERIAL TRUE)
   endif()

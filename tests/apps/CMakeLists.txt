@@ -1,11 +1,14 @@
 # CLI tests: each binary runs the real `icosa` executable as a child process.
 function(icosa_add_cli_test name)
-  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES" ${ARGN})
-  set(serial)
+  cmake_parse_arguments(ARG "SERIAL" "TIMEOUT" "SOURCES" ${ARGN})
+  set(options)
   if(ARG_SERIAL)
-    set(serial SERIAL)
+    list(APPEND options SERIAL)
   endif()
-  icosa_add_gtest(${name} SOURCES ${ARG_SOURCES} LIBS nlohmann_json::nlohmann_json ${serial})
+  if(ARG_TIMEOUT)
+    list(APPEND options TIMEOUT ${ARG_TIMEOUT})
+  endif()
+  icosa_add_gtest(${name} SOURCES ${ARG_SOURCES} LIBS nlohmann_json::nlohmann_json fmt::fmt ${options})
   target_compile_definitions(${name} PRIVATE ICOSA_CLI="$<TARGET_FILE:icosa>"
                                              ICOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${name} icosa)
@@ -49,3 +52,7 @@ target_compile_definitions(test_cli_mixed_missions
 add_dependencies(test_cli_mixed_missions icosa_cyclone_robot)
 # Untrusted input (issue 22): alias bombs, non-finite numbers, failed starts beside results.
 icosa_add_cli_test(test_cli_bad_input SOURCES test_cli_bad_input.cpp)
+# docs/results.md's figures for the shipped policies, measured again (tests/apps/results_doc.hpp):
+# each case plays its policy for minutes of simulated time on all cores.
+icosa_add_cli_test(test_results_openloop SOURCES test_results_openloop.cpp TIMEOUT 900)
+icosa_add_cli_test(test_results_flop_roll SOURCES test_results_flop_roll.cpp TIMEOUT 900)
