@@ -2,7 +2,6 @@
 
 #include <fmt/core.h>
 
-#include <array>
 #include <cctype>
 #include <memory>
 #include <optional>
@@ -10,12 +9,10 @@
 
 #include "apps/icosa/cli_common.hpp"
 #include "apps/icosa/topic_follower.hpp"
+#include "components/runtime/log_level.hpp"
 
 namespace icosa::cli {
 namespace {
-
-// In the order of msg::LogLevel, whose values the samples carry.
-constexpr std::array<const char*, 4> kLevels{"debug", "info", "warning", "error"};
 
 struct LogOptions {
   std::string min_level = "debug";
@@ -26,11 +23,10 @@ struct LogOptions {
   DomainOptions domain;
 };
 
+// runtime::LogLevel in the order of msg::LogLevel, whose values the samples carry; -1 for none.
 int level_index(const std::string& name) {
-  for (std::size_t i = 0; i < kLevels.size(); ++i) {
-    if (name == kLevels[i]) return static_cast<int>(i);
-  }
-  return -1;
+  const auto level = runtime::log_level_from(name);
+  return level ? static_cast<int>(*level) : -1;
 }
 
 // The sample's level: the dynamic type gives the enumerator's name ("LOG_WARNING").
@@ -55,8 +51,9 @@ int follow_log(const LogOptions& options) {
         if (options.node && node != *options.node) return false;
         const double stamp_s =
             entry["stamp"]["sec"].get<double>() + entry["stamp"]["nanosec"].get<double>() * 1e-9;
-        const char* level_name =
-            level >= 0 && level < static_cast<int>(kLevels.size()) ? kLevels[level] : "?";
+        const std::string level_name =
+            level >= 0 ? std::string(runtime::to_string(static_cast<runtime::LogLevel>(level)))
+                       : "?";
         const std::string text = entry["text"].get<std::string>();
         if (options.json) {
           fmt::print("{}\n", nlohmann::ordered_json{{"stamp_s", stamp_s},
@@ -79,7 +76,7 @@ void add_log_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "log", "Follow what components log on the domain (the topic `log`), as it arrives");
   command->add_option("--level", options->min_level, "only this level and above")
-      ->check(CLI::IsMember({"debug", "info", "warning", "error"}))
+      ->check(CLI::IsMember(runtime::log_level_names()))
       ->capture_default_str();
   command->add_option("--component", options->component, "only this component (its name)");
   command->add_option("--node", options->node, "only this process (\"<host>/<pid>\")");

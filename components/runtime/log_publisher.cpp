@@ -31,6 +31,14 @@ msg::LogLevel to_message(LogLevel level) {
 
 std::string_view to_string(LogLevel level) { return kLevelNames.name_of(level, "info"); }
 
+std::optional<LogLevel> log_level_from(std::string_view name) { return kLevelNames.find(name); }
+
+std::vector<std::string> log_level_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : kLevelNames.entries()) names.emplace_back(entry.name);
+  return names;
+}
+
 LogPublisher::LogPublisher(Participant& participant)
     : participant_(participant),
       writer_(participant.create_async_writer(participant.topic(topics::log), topics::log.qos)) {}

@@ -160,11 +160,8 @@ TEST_F(CliIntrospection, EchoTimesOutWithoutSamples) {
   EXPECT_TRUE(result.out.empty());
 }
 
-TEST_F(CliIntrospection, HzReportsTheConfiguredRate) {
-  const CommandResult result = run_icosa({"topic", "hz", "robot_state", "--duration", "3"});
-  SCOPED_TRACE(describe(result));
-  ASSERT_EQ(result.exit_code, 0);
-  // The last report averages the most samples: 3 robots at 20 Hz is 60 Hz.
+// The rate of `icosa topic hz`'s last report, which averages the most samples (-1: none).
+double last_reported_rate_hz(const CommandResult& result) {
   std::smatch match;
   double rate_hz = -1;
   for (const auto& line : lines_of(result.out)) {
@@ -172,8 +169,16 @@ TEST_F(CliIntrospection, HzReportsTheConfiguredRate) {
       rate_hz = std::stod(match[1]);
     }
   }
-  EXPECT_GT(rate_hz, 30.0);
-  EXPECT_LT(rate_hz, 90.0);
+  return rate_hz;
+}
+
+TEST_F(CliIntrospection, HzReportsTheConfiguredRate) {
+  const CommandResult result = run_icosa({"topic", "hz", "robot_state", "--duration", "3"});
+  SCOPED_TRACE(describe(result));
+  ASSERT_EQ(result.exit_code, 0);
+  // 3 robots at 20 Hz is 60 Hz.
+  EXPECT_GT(last_reported_rate_hz(result), 30.0);
+  EXPECT_LT(last_reported_rate_hz(result), 90.0);
 }
 
 TEST_F(CliIntrospection, HzForOneRobot) {
@@ -181,15 +186,8 @@ TEST_F(CliIntrospection, HzForOneRobot) {
       run_icosa({"topic", "hz", "robot_state", "--robot", "2", "--duration", "3"});
   SCOPED_TRACE(describe(result));
   ASSERT_EQ(result.exit_code, 0);
-  std::smatch match;
-  double rate_hz = -1;
-  for (const auto& line : lines_of(result.out)) {
-    if (std::regex_search(line, match, std::regex("average rate: ([0-9.]+) Hz"))) {
-      rate_hz = std::stod(match[1]);
-    }
-  }
-  EXPECT_GT(rate_hz, 10.0);
-  EXPECT_LT(rate_hz, 30.0);
+  EXPECT_GT(last_reported_rate_hz(result), 10.0);
+  EXPECT_LT(last_reported_rate_hz(result), 30.0);
 }
 
 TEST_F(CliIntrospection, SigintStopsCleanlyWithSummary) {
