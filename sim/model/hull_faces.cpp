@@ -3,18 +3,12 @@
 #include <set>
 #include <utility>
 
+#include "sim/geometry/vec3_math.hpp"
+#include "sim/model/node_pair.hpp"
 #include "sim/model/tensegrity_model.hpp"
 
 namespace icosa::sim {
 namespace {
-
-Vec3 minus(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-
-std::pair<int, int> edge(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
 // The same cyclic order, starting at the smallest index (so faces compare equal).
 std::array<int, 3> canonical(std::array<int, 3> face) {
@@ -38,20 +32,20 @@ std::vector<HullFace> compute_hull_faces(const TensegrityModel& model) {
   const double tolerance = 1e-9 * scale;
 
   std::set<std::pair<int, int>> muscles;
-  for (const auto& muscle : model.muscles) muscles.insert(edge(muscle.node_a, muscle.node_b));
+  for (const auto& muscle : model.muscles) muscles.insert(node_pair(muscle.node_a, muscle.node_b));
 
   std::vector<HullFace> faces;
   for (int i = 0; i < count; ++i) {
     for (int j = i + 1; j < count; ++j) {
       for (int k = j + 1; k < count; ++k) {
-        const Vec3 normal = cross(minus(nodes[j], nodes[i]), minus(nodes[k], nodes[i]));
+        const Vec3 normal = cross(nodes[j] - nodes[i], nodes[k] - nodes[i]);
         const double length = std::sqrt(dot(normal, normal));
         if (length <= 1e-12 * scale * scale) continue;  // collinear
         int above = 0;
         int below = 0;
         for (int m = 0; m < count; ++m) {
           if (m == i || m == j || m == k) continue;
-          const double side = dot(normal, minus(nodes[m], nodes[i])) / length;
+          const double side = dot(normal, nodes[m] - nodes[i]) / length;
           if (side > tolerance) {
             ++above;
           } else if (side < -tolerance) {
@@ -68,7 +62,7 @@ std::vector<HullFace> compute_hull_faces(const TensegrityModel& model) {
             canonical(above == 0 ? std::array<int, 3>{i, j, k} : std::array<int, 3>{i, k, j});
         for (int e = 0; e < 3; ++e) {
           face.muscle_edges +=
-              static_cast<int>(muscles.count(edge(face.nodes[e], face.nodes[(e + 1) % 3])));
+              static_cast<int>(muscles.count(node_pair(face.nodes[e], face.nodes[(e + 1) % 3])));
         }
         faces.push_back(face);
       }

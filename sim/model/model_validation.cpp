@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "sim/model/model_origins.hpp"
+#include "sim/model/node_pair.hpp"
 #include "sim/model/tensegrity_model.hpp"
 
 namespace icosa::sim {
@@ -62,8 +63,6 @@ void check_node_pair(const TensegrityModel& model, const std::string& key, const
     fail_at(model, key + ".nodes", who + ": joins node " + std::to_string(a) + " to itself");
 }
 
-std::pair<int, int> edge(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
-
 void check_nodes(const TensegrityModel& model) {
   if (model.name.empty()) fail_at(model, "name", "the model needs a name");
   if (model.topology != "" && model.topology != "generic" && model.topology != "icosahedron") {
@@ -98,7 +97,7 @@ void check_rods(const TensegrityModel& model) {
           model, key,
           who + ": name '" + rod.name + "' is already used by " + describe_rod(model, it->second));
     }
-    if (const auto [it, fresh] = pairs.emplace(edge(rod.node_a, rod.node_b), i); !fresh) {
+    if (const auto [it, fresh] = pairs.emplace(node_pair(rod.node_a, rod.node_b), i); !fresh) {
       fail_at(model, key + ".nodes",
               who + ": joins the same nodes as " + describe_rod(model, it->second));
     }
@@ -164,7 +163,7 @@ void check_muscles(const TensegrityModel& model) {
   std::map<std::pair<int, int>, std::size_t> pairs;
   std::map<std::pair<int, int>, std::size_t> rods;
   for (std::size_t r = 0; r < model.rods.size(); ++r) {
-    rods.emplace(edge(model.rods[r].node_a, model.rods[r].node_b), r);
+    rods.emplace(node_pair(model.rods[r].node_a, model.rods[r].node_b), r);
   }
   std::map<std::string, std::size_t> names;
   for (std::size_t i = 0; i < model.muscles.size(); ++i) {
@@ -177,7 +176,7 @@ void check_muscles(const TensegrityModel& model) {
               who + ": name '" + muscle.name + "' is already used by " +
                   describe_muscle(model, it->second));
     }
-    const auto nodes = edge(muscle.node_a, muscle.node_b);
+    const auto nodes = node_pair(muscle.node_a, muscle.node_b);
     if (const auto [it, fresh] = pairs.emplace(nodes, i); !fresh) {
       fail_at(model, key + ".nodes",
               who + ": joins nodes " + std::to_string(nodes.first) + " and " +
