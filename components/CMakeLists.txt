@@ -11,13 +11,17 @@ add_library(icosa_components
   demo/demo_robot.cpp
   demo/flow_monitor.cpp
   locomotion/flop_roll_locomotion.cpp
+  locomotion/muscle_command_sample.cpp
   locomotion/openloop_locomotion.cpp
+  locomotion/robot_track.cpp
   mission/mission_picture.cpp
   mission/mission_scorer.cpp
   rolling_world/rolling_world_component.cpp
+  rolling_world/rolling_world_spec.cpp
   router/router_component.cpp
   world/robot_ids.cpp
   world/sim_pacer.cpp
+  world/topic_limits.cpp
   world/world_component.cpp
   world/world_map_sample.cpp
   world/world_stepper.cpp)

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <string>
 
 #include "components/runtime/message_time.hpp"
+#include "components/runtime/robot_ids_parameter.hpp"
 #include "coordination/rolling/helm_policy.hpp"
 
 namespace icosa::components {
@@ -30,22 +30,14 @@ double heading_of(const msg::Quaternion& q) {
 HelmCoordinator::~HelmCoordinator() = default;
 
 void HelmCoordinator::on_configure(runtime::Parameters& params) {
-  if (!params.has("policy_file")) {
-    params.fields().fail("component '" + name() +
-                         "' needs parameter 'policy_file': a HELM policy written by "
-                         "`icosa learn coordinate <experiment.yaml>` with save_policy set");
-  }
-  const auto file = params.require<std::string>("policy_file");
-  const config::YamlField field = params.fields().child("policy_file");
-  if (!std::filesystem::exists(file)) {
-    field.fail("policy file '" + file +
-               "' does not exist (write one with `icosa learn coordinate <experiment.yaml>` "
-               "and save_policy set)");
-  }
+  const auto file = params.require_input_file(
+      "policy_file",
+      "a HELM policy is written by `icosa learn coordinate <experiment.yaml>` with save_policy "
+      "set");
   policy_ = std::make_unique<coordination::HelmPolicy>(coordination::HelmPolicy::load(file));
   period_s_ = params.get_in_range("decision_period_s", 5.0, 1e-3, 1e6);
   tolerance_m_ = params.get_in_range("goal_tolerance_m", 1.0, 0.0, 1e6);
-  listed_ids_ = params.get<std::vector<std::uint32_t>>("robot_ids", {});
+  listed_ids_ = runtime::read_robot_ids(params);
   publish_goals_ = params.get<bool>("publish_goals", true);
   const auto heading_from = params.get<std::string>("heading_from", "motion");
   if (heading_from != "motion" && heading_from != "orientation") {
@@ -54,15 +46,6 @@ void HelmCoordinator::on_configure(runtime::Parameters& params) {
   heading_from_motion_ = heading_from == "motion";
   min_motion_m_ = params.get_in_range("min_motion_m", 0.5, 0.0, 1e6);
   tie_rng_.seed(static_cast<std::uint64_t>(params.get<std::int64_t>("seed", 1)));
-  for (std::size_t i = 0; i < listed_ids_.size(); ++i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      if (listed_ids_[i] == listed_ids_[j]) {
-        params.fields()
-            .child("robot_ids")
-            .fail("robot id " + std::to_string(listed_ids_[i]) + " listed twice");
-      }
-    }
-  }
   assignments_out_ = create_publisher(runtime::topics::task_assignment);
   goals_out_ = create_publisher(runtime::topics::goal);
   create_subscription(runtime::topics::poi_set, [this](const msg::PoiSet& set) { on_pois(set); });

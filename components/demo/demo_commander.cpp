@@ -3,11 +3,12 @@
 #include <cmath>
 
 #include "components/runtime/message_time.hpp"
+#include "components/runtime/robot_ids_parameter.hpp"
 
 namespace icosa::components {
 
 void DemoCommander::on_configure(runtime::Parameters& params) {
-  robot_ids_ = params.get<std::vector<std::uint32_t>>("robot_ids", {0});
+  robot_ids_ = runtime::read_robot_ids(params, "robot_ids", {0});
   const double rate_hz = params.get_in_range("rate_hz", 2.0, 0.01, 1000.0);
   period_s_ = params.get_in_range("period_s", 8.0, 0.01, 1e6);
   min_m_ = params.get_in_range("min_rest_length_m", 0.7, 0.01, 10.0);

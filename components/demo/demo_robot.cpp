@@ -4,10 +4,11 @@
 #include <cmath>
 
 #include "components/runtime/message_time.hpp"
+#include "components/runtime/robot_ids_parameter.hpp"
 
 namespace icosa::components {
 void DemoRobot::on_configure(runtime::Parameters& params) {
-  const auto ids = params.get<std::vector<std::uint32_t>>("robot_ids", {0});
+  const auto ids = runtime::read_robot_ids(params, "robot_ids", {0});
   rate_hz_ = params.get_in_range("rate_hz", 20.0, 0.1, 1000.0);
   radius_m_ = params.get_in_range("circle_radius_m", 2.0, 0.0, 1e4);
   speed_m_s_ = params.get_in_range("speed_m_s", 0.2, 0.0, 100.0);
@@ -15,7 +16,6 @@ void DemoRobot::on_configure(runtime::Parameters& params) {
   stiffness_n_m_ = params.get_in_range("stiffness_n_m", 3000.0, 0.0, 1e7);
   const double rest = params.get_in_range("initial_rest_length_m", 0.85, 0.01, 10.0);
   for (const auto id : ids) {
-    if (index_of_.count(id)) params.fields().child("robot_ids").fail("robot id listed twice");
     index_of_[id] = robots_.size();
     Robot robot{id, {}, {}};
     robot.rest_lengths_m.fill(rest);

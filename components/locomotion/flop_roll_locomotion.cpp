@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "components/locomotion/muscle_command_sample.hpp"
 #include "components/runtime/message_time.hpp"
 #include "coordination/locomotion/flop_roll_policy.hpp"
 #include "sim/config/atomic_file.hpp"
@@ -21,8 +22,7 @@ sim::Vec3 vec_of(const msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
 }  // namespace
 
 void FlopRollLocomotion::on_configure(runtime::Parameters& params) {
-  policy_file_ = params.get<std::string>("policy_file", "");
-  if (policy_file_.empty()) params.fields().child("policy_file").fail("policy_file is required");
+  policy_file_ = params.require_input_file("policy_file").string();
   const locomotion::FlopRollPolicy policy = locomotion::load_flop_roll_policy(policy_file_);
   const sim::TensegrityModel model = sim::load_model_by_name(policy.model);
   try {
@@ -121,11 +121,7 @@ void FlopRollLocomotion::on_state(const msg::RobotState& state) {
   sensing.leaning = state.robot_contacts() > 0 ||
                     std::any_of(state.rod_end_on_obstacle().begin(),
                                 state.rod_end_on_obstacle().end(), [](bool b) { return b; });
-  if (!start_m_) {
-    start_m_ = sensing.position_m;
-    start_time_s_ = now_s;
-  }
-  last_seen_ = sensing;
+  track_.see(now_s, sensing.position_m);
   last_state_time_s_.store(now_s);
   if (driver_->has_route() && !start_distance_m_) {
     start_distance_m_ = locomotion::horizontal_distance(sensing.position_m,
@@ -148,12 +144,7 @@ void FlopRollLocomotion::on_state(const msg::RobotState& state) {
 }
 
 void FlopRollLocomotion::publish(std::int64_t stamp_ns) {
-  msg::MuscleCommand out;
-  out.robot_id(robot_id_);
-  out.stamp(runtime::to_message_time(runtime::Timestamp(stamp_ns)));
-  for (std::size_t m = 0; m < targets_.size(); ++m) out.target_rest_lengths_m()[m] = targets_[m];
-  out.active_mask(mask_);
-  out_.publish(out);
+  out_.publish(muscle_command_sample(robot_id_, runtime::Timestamp(stamp_ns), targets_, mask_));
   last_stamp_ns_ = stamp_ns;
   ++commands_;
 }
@@ -163,28 +154,17 @@ void FlopRollLocomotion::on_finish() {
 }
 
 void FlopRollLocomotion::write_summary() const {
-  nlohmann::ordered_json summary;
-  summary["robot_id"] = robot_id_;
-  summary["policy_file"] = policy_file_;
-  summary["commands"] = commands_.load();
+  nlohmann::ordered_json summary = locomotion_summary(robot_id_, policy_file_, commands_.load());
   summary["faces_entered"] = driver_->controller().faces_entered();
-  if (start_m_ && last_seen_) {
-    const sim::Vec3& a = *start_m_;
-    const sim::Vec3& b = last_seen_->position_m;
-    summary["start_time_s"] = start_time_s_;
-    summary["end_time_s"] = last_state_time_s_.load();
-    summary["start_com_m"] = {a.x, a.y, a.z};
-    summary["end_com_m"] = {b.x, b.y, b.z};
-    summary["distance_m"] = locomotion::horizontal_distance(a, b);
-  }
+  track_.add_to(summary);
   if (driver_->has_route()) {
     const sim::Vec3& goal = driver_->route().waypoints.back().goal_m;
     summary["goal_m"] = {goal.x, goal.y};
     summary["tolerance_m"] = driver_->route().tolerance_m;
-    if (start_distance_m_ && last_seen_) {
+    if (start_distance_m_ && track_.last()) {
       summary["distance_to_goal_m"] = {
           {"start", *start_distance_m_},
-          {"end", locomotion::horizontal_distance(last_seen_->position_m, goal)}};
+          {"end", locomotion::horizontal_distance(track_.last()->com_m, goal)}};
     }
     summary["reached"] = driver_->reached();
     if (driver_->reached()) summary["reached_time_s"] = driver_->reached_time_s();

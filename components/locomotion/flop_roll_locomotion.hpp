@@ -7,6 +7,7 @@
 #include <string>
 
 #include "components/finite_sample.hpp"
+#include "components/locomotion/robot_track.hpp"
 #include "components/runtime/component.hpp"
 #include "coordination/locomotion/flop_roll_driver.hpp"
 
@@ -71,10 +72,8 @@ class FlopRollLocomotion final : public runtime::Component {
   std::int64_t last_stamp_ns_ = -1;
   std::vector<double> targets_;  // the last command (empty: none yet)
   std::uint32_t mask_ = 0;
-  std::uint32_t actuated_ = 0;  // the policy's actuated muscles
-  std::optional<locomotion::FlopRollSensing> last_seen_;
-  std::optional<sim::Vec3> start_m_;
-  double start_time_s_ = 0.0;
+  std::uint32_t actuated_ = 0;              // the policy's actuated muscles
+  RobotTrack track_;                        // every state, in the order they come
   std::optional<double> start_distance_m_;  // to the route's last waypoint, when it was set
   std::atomic<long> commands_{0};
   std::atomic<double> last_state_time_s_{-1.0};

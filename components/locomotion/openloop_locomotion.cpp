@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "components/locomotion/muscle_command_sample.hpp"
 #include "components/runtime/message_time.hpp"
 #include "coordination/locomotion/openloop_policy.hpp"
 #include "sim/config/atomic_file.hpp"
@@ -10,8 +11,7 @@
 namespace icosa::components {
 
 void OpenLoopLocomotion::on_configure(runtime::Parameters& params) {
-  policy_file_ = params.get<std::string>("policy_file", "");
-  if (policy_file_.empty()) params.fields().child("policy_file").fail("policy_file is required");
+  policy_file_ = params.require_input_file("policy_file").string();
   const locomotion::OpenLoopPolicy policy = locomotion::load_openloop_policy(policy_file_);
   constexpr std::size_t kCommandMuscles = 24;  // MuscleCommand's array
   if (policy.signals.size() > kCommandMuscles) {
@@ -32,16 +32,15 @@ void OpenLoopLocomotion::on_configure(runtime::Parameters& params) {
 
 void OpenLoopLocomotion::on_state(const msg::RobotState& state) {
   const auto& p = state.body_pose().position_m();
-  const Seen seen{runtime::seconds_of(state.stamp()), p.x(), p.y(), p.z()};
-  if (!first_) first_ = seen;
-  if (!last_ || seen.time_s >= last_->time_s) {
-    last_ = seen;
-    last_state_time_s_.store(seen.time_s);
+  const double time_s = runtime::seconds_of(state.stamp());
+  if (!track_.last() || time_s >= track_.last()->time_s) {  // a late state is not the end
+    track_.see(time_s, {p.x(), p.y(), p.z()});
+    last_state_time_s_.store(time_s);
   }
 }
 
 void OpenLoopLocomotion::on_clock(const msg::Clock& clock) {
-  if (!first_) return;  // not before we know where the robot starts
+  if (!track_.first()) return;  // not before we know where the robot starts
   const std::int64_t now_ns = runtime::from_message_time(clock.sim_time()).count();
   const long instant = player_->instant_at(now_ns);
   if (instant > last_instant_) {
@@ -56,38 +55,21 @@ void OpenLoopLocomotion::on_clock(const msg::Clock& clock) {
 }
 
 void OpenLoopLocomotion::command(long instant) {
-  msg::MuscleCommand out;
-  out.robot_id(robot_id_);
-  out.stamp(runtime::to_message_time(
-      runtime::from_seconds(static_cast<double>(instant) * player_->control_period_s())));
-  const std::vector<double> targets = player_->targets_at(instant);
-  for (std::size_t m = 0; m < targets.size(); ++m) out.target_rest_lengths_m()[m] = targets[m];
-  out.active_mask(mask_);
-  out_.publish(out);
+  out_.publish(muscle_command_sample(
+      robot_id_, runtime::from_seconds(static_cast<double>(instant) * player_->control_period_s()),
+      player_->targets_at(instant), mask_));
   ++commands_;
 }
 
-double OpenLoopLocomotion::distance_m() const {
-  if (!first_ || !last_) return 0.0;
-  return std::hypot(last_->x - first_->x, last_->y - first_->y);
-}
+double OpenLoopLocomotion::distance_m() const { return track_.distance_m(); }
 
 void OpenLoopLocomotion::on_finish() {
   if (!summary_file_.empty()) write_summary();
 }
 
 void OpenLoopLocomotion::write_summary() const {
-  nlohmann::ordered_json summary;
-  summary["robot_id"] = robot_id_;
-  summary["policy_file"] = policy_file_;
-  summary["commands"] = commands_.load();
-  if (first_ && last_) {
-    summary["start_time_s"] = first_->time_s;
-    summary["end_time_s"] = last_->time_s;
-    summary["start_com_m"] = {first_->x, first_->y, first_->z};
-    summary["end_com_m"] = {last_->x, last_->y, last_->z};
-    summary["distance_m"] = distance_m();
-  }
+  nlohmann::ordered_json summary = locomotion_summary(robot_id_, policy_file_, commands_.load());
+  track_.add_to(summary);
   config::write_file_atomically(summary_file_, summary.dump(2) + "\n");
   log("summary written to " + summary_file_);
 }

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "components/locomotion/robot_track.hpp"
 #include "components/runtime/component.hpp"
 #include "coordination/locomotion/openloop_player.hpp"
 
@@ -31,11 +32,6 @@ class OpenLoopLocomotion final : public runtime::Component {
   double last_state_time_s() const { return last_state_time_s_.load(); }
 
  private:
-  struct Seen {
-    double time_s = 0.0;
-    double x = 0.0, y = 0.0, z = 0.0;
-  };
-
   void on_configure(runtime::Parameters& params) override;
   void on_finish() override;
   void on_clock(const msg::Clock& clock);
@@ -51,7 +47,7 @@ class OpenLoopLocomotion final : public runtime::Component {
   long last_instant_ = -1;
   std::atomic<long> commands_{0};
   std::atomic<double> last_state_time_s_{-1.0};
-  std::optional<Seen> first_, last_;
+  RobotTrack track_;  // the latest state by stamp is its end
   runtime::Publisher<msg::MuscleCommand> out_;
 };
 

@@ -32,14 +32,8 @@ std::vector<Vec2> outline(const sim::Obstacle& o) {
   return corners;
 }
 
-}  // namespace
-
-std::string draw_mission(const std::filesystem::path& png, const MissionDrawing& d,
-                         const std::string& title) {
-  const std::filesystem::path dir = png.parent_path();
-  const std::string stem = png.stem().string();
-  const coordination::PlotFiles files{dir / (stem + ".dat"), dir / (stem + ".gp"), png};
-
+// The data blocks, in Block order.
+std::string mission_data(const MissionDrawing& d) {
   std::string data = "# x y [robot]: POIs, planned paths, driven tracks, starts\n";
   for (const auto& poi : d.pois) data += fmt::format("{} {}\n", poi.position.x, poi.position.y);
   data += "\n\n";
@@ -58,21 +52,12 @@ std::string draw_mission(const std::filesystem::path& png, const MissionDrawing&
   for (const auto& [id, track] : d.tracks) {
     if (!track.empty()) data += fmt::format("{} {} {}\n", track.front().x, track.front().y, id);
   }
-  config::write_file_atomically(files.data, data);
+  return data;
+}
 
-  const double width = d.bounds.max_x - d.bounds.min_x, height = d.bounds.max_y - d.bounds.min_y;
-  const int pixels_x = 900, pixels_y = std::max(300, static_cast<int>(900 * height / width));
-  std::string script = fmt::format(
-      "# Top-down picture of a mission; run `gnuplot {}.gp` here to redraw it.\n"
-      "set terminal pngcairo size {},{} font 'sans,10'\n"
-      "set output {}\n"
-      "set title {}\n"
-      "set size ratio -1\n"
-      "set xrange [{}:{}]\nset yrange [{}:{}]\n"
-      "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset key outside right top\n",
-      stem, pixels_x + 200, pixels_y, coordination::gnuplot_string(png.filename().string()),
-      coordination::gnuplot_string(title), d.bounds.min_x, d.bounds.max_x, d.bounds.min_y,
-      d.bounds.max_y);
+// Obstacles as filled polygons and POIs' observation circles, numbered from 1.
+std::string mission_objects(const MissionDrawing& d) {
+  std::string script;
   int object = 1;
   for (const sim::Obstacle& o : d.obstacles) {
     const auto corners = outline(o);
@@ -88,6 +73,26 @@ std::string draw_mission(const std::filesystem::path& png, const MissionDrawing&
         "back\n",
         object++, poi.position.x, poi.position.y, d.observation_radius_m);
   }
+  return script;
+}
+
+std::string mission_script(const std::filesystem::path& png, const MissionDrawing& d,
+                           const std::string& title) {
+  const std::string stem = png.stem().string();
+  const double width = d.bounds.max_x - d.bounds.min_x, height = d.bounds.max_y - d.bounds.min_y;
+  const int pixels_x = 900, pixels_y = std::max(300, static_cast<int>(900 * height / width));
+  std::string script = fmt::format(
+      "# Top-down picture of a mission; run `gnuplot {}.gp` here to redraw it.\n"
+      "set terminal pngcairo size {},{} font 'sans,10'\n"
+      "set output {}\n"
+      "set title {}\n"
+      "set size ratio -1\n"
+      "set xrange [{}:{}]\nset yrange [{}:{}]\n"
+      "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset key outside right top\n",
+      stem, pixels_x + 200, pixels_y, coordination::gnuplot_string(png.filename().string()),
+      coordination::gnuplot_string(title), d.bounds.min_x, d.bounds.max_x, d.bounds.min_y,
+      d.bounds.max_y);
+  script += mission_objects(d);
   script += fmt::format(
       "plot {0} index {1} with points pt 7 ps 1.6 lc rgb '#2ca02c' title 'POI', \\\n"
       "     '' index {2} using 1:2:3 with lines dt 2 lw 1.2 lc variable title 'planned paths', \\\n"
@@ -95,8 +100,18 @@ std::string draw_mission(const std::filesystem::path& png, const MissionDrawing&
       "     '' index {4} using 1:2:3 with points pt 5 ps 1.2 lc variable title 'starts'\n",
       coordination::gnuplot_string(stem + ".dat"), static_cast<int>(kPois),
       static_cast<int>(kPaths), static_cast<int>(kTracks), static_cast<int>(kStarts));
-  config::write_file_atomically(files.script, script);
+  return script;
+}
 
+}  // namespace
+
+std::string draw_mission(const std::filesystem::path& png, const MissionDrawing& d,
+                         const std::string& title) {
+  const std::filesystem::path dir = png.parent_path();
+  const std::string stem = png.stem().string();
+  const coordination::PlotFiles files{dir / (stem + ".dat"), dir / (stem + ".gp"), png};
+  config::write_file_atomically(files.data, mission_data(d));
+  config::write_file_atomically(files.script, mission_script(png, d, title));
   const auto gnuplot = coordination::find_gnuplot();
   if (!gnuplot) return "gnuplot is not installed";
   return coordination::run_gnuplot(*gnuplot, files);

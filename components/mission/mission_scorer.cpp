@@ -16,6 +16,21 @@ namespace {
 using coordination::Vec2;
 constexpr double kTimeEpsilonS = 1e-9;
 
+// Around everything drawn (when no bounds_m is given).
+coordination::FieldBounds bounds_around(const MissionDrawing& drawing) {
+  coordination::FieldBounds b{1e300, 1e300, -1e300, -1e300};
+  const auto grow = [&b](Vec2 p) {
+    b = {std::min(b.min_x, p.x - 2), std::min(b.min_y, p.y - 2), std::max(b.max_x, p.x + 2),
+         std::max(b.max_y, p.y + 2)};
+  };
+  for (const auto& poi : drawing.pois) grow(poi.position);
+  for (const auto& [id, track] : drawing.tracks)
+    for (const Vec2& p : track) grow(p);
+  for (const auto& o : drawing.obstacles) grow({o.x_m, o.y_m});
+  if (b.max_x <= b.min_x) b = {0, 0, 1, 1};
+  return b;
+}
+
 }  // namespace
 
 void MissionScorer::on_configure(runtime::Parameters& params) {
@@ -26,7 +41,7 @@ void MissionScorer::on_configure(runtime::Parameters& params) {
   if (picture_file_.empty() && !summary_file_.empty()) {
     picture_file_ = std::filesystem::path(summary_file_).replace_extension(".png").string();
   }
-  const auto world_file = params.get<std::string>("world_file", "");
+  const auto world_file = params.get_input_file("world_file");
   if (!world_file.empty()) {
     obstacles_ = sim::world_obstacles(sim::load_world(world_file));
   }
@@ -146,6 +161,19 @@ void MissionScorer::on_finish() {
 }
 
 void MissionScorer::write_summary() const {
+  config::write_file_atomically(summary_file_, summary_json().dump(2) + "\n");
+  write_timeline_csv();
+  log("summary written to " + summary_file_);
+  if (picture_file_.empty()) return;
+  const std::string problem =
+      draw_mission(picture_file_, drawing(),
+                   "POIs observed at the end: " +
+                       std::to_string(timeline_.empty() ? 0 : timeline_.back().observed) + " of " +
+                       std::to_string(poi_ids_.size()));
+  log(problem.empty() ? "picture written to " + picture_file_ : "no picture: " + problem);
+}
+
+nlohmann::ordered_json MissionScorer::summary_json() const {
   nlohmann::ordered_json summary;
   summary["pois_total"] = poi_ids_.size();
   summary["observation_radius_m"] = field_ ? field_->beta() : 0.0;
@@ -165,16 +193,7 @@ void MissionScorer::write_summary() const {
   double total_distance = 0.0;
   long total_replans = 0;
   for (const auto& [id, robot] : robots_) {
-    nlohmann::ordered_json reached = nlohmann::ordered_json::array();
-    for (const auto& [poi, time_s] : robot.reached)
-      reached.push_back({{"poi", poi}, {"time_s", time_s}});
-    robots.push_back({{"robot_id", id},
-                      {"distance_m", robot.distance_m},
-                      {"end_m", {robot.position.x, robot.position.y}},
-                      {"assignments", robot.assignments},
-                      {"paths", robot.paths},
-                      {"replans", robot.replans},
-                      {"reached_assigned", reached}});
+    robots.push_back(robot_json(id, robot));
     total_distance += robot.distance_m;
     total_replans += robot.replans;
   }
@@ -187,7 +206,24 @@ void MissionScorer::write_summary() const {
         {{"time_s", s.time_s}, {"pois_observed", s.observed}, {"global_reward", s.global_reward}});
   }
   summary["timeline"] = timeline;
-  config::write_file_atomically(summary_file_, summary.dump(2) + "\n");
+  return summary;
+}
+
+nlohmann::ordered_json MissionScorer::robot_json(std::uint32_t id, const Robot& robot) {
+  nlohmann::ordered_json reached = nlohmann::ordered_json::array();
+  for (const auto& [poi, time_s] : robot.reached) {
+    reached.push_back({{"poi", poi}, {"time_s", time_s}});
+  }
+  return {{"robot_id", id},
+          {"distance_m", robot.distance_m},
+          {"end_m", {robot.position.x, robot.position.y}},
+          {"assignments", robot.assignments},
+          {"paths", robot.paths},
+          {"replans", robot.replans},
+          {"reached_assigned", reached}};
+}
+
+void MissionScorer::write_timeline_csv() const {
   // The timeline as CSV too, for plots and spreadsheets.
   std::string csv = "time_s,pois_observed,pois_ever_observed,global_reward\n";
   for (const Sample& sample : timeline_) {
@@ -196,9 +232,9 @@ void MissionScorer::write_summary() const {
   }
   config::write_file_atomically(
       std::filesystem::path(summary_file_).replace_extension("").string() + "_timeline.csv", csv);
-  log("summary written to " + summary_file_);
+}
 
-  if (picture_file_.empty()) return;
+MissionDrawing MissionScorer::drawing() const {
   MissionDrawing drawing;
   drawing.obstacles = obstacles_;
   drawing.paths = paths_;
@@ -207,27 +243,8 @@ void MissionScorer::write_summary() const {
     drawing.pois = field_->pois();
     drawing.observation_radius_m = field_->beta();
   }
-  if (bounds_) {
-    drawing.bounds = *bounds_;
-  } else {  // around everything drawn
-    coordination::FieldBounds b{1e300, 1e300, -1e300, -1e300};
-    const auto grow = [&b](Vec2 p) {
-      b = {std::min(b.min_x, p.x - 2), std::min(b.min_y, p.y - 2), std::max(b.max_x, p.x + 2),
-           std::max(b.max_y, p.y + 2)};
-    };
-    for (const auto& poi : drawing.pois) grow(poi.position);
-    for (const auto& [id, track] : drawing.tracks)
-      for (const Vec2& p : track) grow(p);
-    for (const auto& o : obstacles_) grow({o.x_m, o.y_m});
-    if (b.max_x <= b.min_x) b = {0, 0, 1, 1};
-    drawing.bounds = b;
-  }
-  const std::string problem =
-      draw_mission(picture_file_, drawing,
-                   "POIs observed at the end: " +
-                       std::to_string(timeline_.empty() ? 0 : timeline_.back().observed) + " of " +
-                       std::to_string(poi_ids_.size()));
-  log(problem.empty() ? "picture written to " + picture_file_ : "no picture: " + problem);
+  drawing.bounds = bounds_ ? *bounds_ : bounds_around(drawing);
+  return drawing;
 }
 
 }  // namespace icosa::components

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <map>
 #include <mutex>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,6 +66,10 @@ class MissionScorer final : public runtime::Component {
   void on_assignment(const msg::TaskAssignment& assignment);
   void score(double time_s);
   void write_summary() const;
+  nlohmann::ordered_json summary_json() const;
+  static nlohmann::ordered_json robot_json(std::uint32_t id, const Robot& robot);
+  void write_timeline_csv() const;
+  MissionDrawing drawing() const;
 
   double score_period_s_ = 1.0, track_period_s_ = 0.5;
   std::string summary_file_, picture_file_;

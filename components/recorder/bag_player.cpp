@@ -45,6 +45,17 @@ SteadyClock::duration wall_offset(std::int64_t play_ns, double rate) {
   return std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(seconds));
 }
 
+// Why a bag topic cannot be played as icosa's topic of its name; "" when it can.
+std::string unplayable_reason(const BagTopic& topic, const runtime::TopicInfo* info) {
+  if (info == nullptr) return "not an icosa topic";
+  if (info->type_name != topic.type)
+    return "icosa's " + topic.name + " is " + std::string(info->type_name);
+  if (topic.serialization_format != "cdr") {
+    return "serialized as '" + topic.serialization_format + "', not 'cdr'";
+  }
+  return "";
+}
+
 // "10", "0.5": a --max-gap as the user typed it.
 std::string seconds_text(double seconds) {
   char text[32];
@@ -60,6 +71,19 @@ BagPlayer::BagPlayer(runtime::Participant& participant, const std::filesystem::p
       reader_(std::make_unique<BagReader>(bag)),
       options_(std::move(options)),
       timeline_(max_gap_ns_of(options_.max_gap_s)) {
+  check_options();
+  // Every message row is checked here, before any DDS entity exists.
+  const std::vector<PlayedTopic> chosen = choose_topics();
+  timeline_ = BagTimeline::of(*reader_, timeline_.max_gap_ns());
+  for (const auto& [topic, info] : chosen) {
+    writers_.push_back(std::make_unique<RawTopicWriter>(participant, *info));
+    played_.emplace(topic->id, Played{writers_.back().get(), topic->name});
+    played_ids_.push_back(topic->id);
+    if (info->qos == runtime::QosPreset::latched) latched_ids_.push_back(topic->id);
+  }
+}
+
+void BagPlayer::check_options() const {
   // The options are numbers from a command line: NaN and infinities are refused here, so the
   // arithmetic below only meets finite values in range.
   if (!(options_.rate > 0.0) || !std::isfinite(options_.rate)) {
@@ -73,20 +97,18 @@ BagPlayer::BagPlayer(runtime::Participant& participant, const std::filesystem::p
   }
   for (const auto& name : options_.topics) {
     if (reader_->find_topic(name) == nullptr) {
-      throw BagError(bag.string() + ": has no topic '" + name + "' (it has " +
+      throw BagError(bag_.string() + ": has no topic '" + name + "' (it has " +
                      bag_topic_names(*reader_) + ")");
     }
   }
   if (options_.clock && reader_->find_topic("clock") == nullptr) {
-    throw BagError(bag.string() + ": --clock: the bag has no recorded clock topic");
+    throw BagError(bag_.string() + ": --clock: the bag has no recorded clock topic");
   }
-  // Every message row is checked here, before any DDS entity exists.
+}
+
+std::vector<BagPlayer::PlayedTopic> BagPlayer::choose_topics() {
+  std::vector<PlayedTopic> chosen;
   const BagSummary summary = reader_->summary();
-  struct Choice {
-    const BagTopic* topic;
-    const runtime::TopicInfo* info;
-  };
-  std::vector<Choice> chosen;
   for (const auto& entry : summary.topics) {
     const BagTopic& topic = *reader_->find_topic(entry.topic.name);
     const bool named = std::find(options_.topics.begin(), options_.topics.end(), topic.name) !=
@@ -94,14 +116,7 @@ BagPlayer::BagPlayer(runtime::Participant& participant, const std::filesystem::p
     if (!options_.topics.empty() && !named) continue;
     if (topic.name == "clock" && !options_.clock) continue;
     const runtime::TopicInfo* info = runtime::find_topic(topic.name);
-    std::string reason;
-    if (info == nullptr) {
-      reason = "not an icosa topic";
-    } else if (info->type_name != topic.type) {
-      reason = "icosa's " + topic.name + " is " + std::string(info->type_name);
-    } else if (topic.serialization_format != "cdr") {
-      reason = "serialized as '" + topic.serialization_format + "', not 'cdr'";
-    }
+    const std::string reason = unplayable_reason(topic, info);
     if (reason.empty()) {
       chosen.push_back({&topic, info});
       continue;
@@ -112,7 +127,7 @@ BagPlayer::BagPlayer(runtime::Participant& participant, const std::filesystem::p
           : info->type_name != topic.type
               ? "has type " + topic.type + ", not icosa's " + std::string(info->type_name)
               : "is serialized as '" + topic.serialization_format + "', not 'cdr'";
-      throw BagError(bag.string() + ": topic '" + topic.name + "' " + what);
+      throw BagError(bag_.string() + ": topic '" + topic.name + "' " + what);
     }
     skipped_.push_back({topic.name, topic.type, reason, entry.count});
   }
@@ -122,15 +137,9 @@ BagPlayer::BagPlayer(runtime::Participant& participant, const std::filesystem::p
       what +=
           (what.empty() ? "" : "; ") + skipped.name + " (" + skipped.type + "): " + skipped.reason;
     }
-    throw BagError(bag.string() + ": nothing to play: " + what);
+    throw BagError(bag_.string() + ": nothing to play: " + what);
   }
-  timeline_ = BagTimeline::of(*reader_, timeline_.max_gap_ns());
-  for (const auto& [topic, info] : chosen) {
-    writers_.push_back(std::make_unique<RawTopicWriter>(participant, *info));
-    played_.emplace(topic->id, Played{writers_.back().get(), topic->name});
-    played_ids_.push_back(topic->id);
-    if (info->qos == runtime::QosPreset::latched) latched_ids_.push_back(topic->id);
-  }
+  return chosen;
 }
 
 BagPlayer::~BagPlayer() = default;
@@ -211,26 +220,52 @@ std::uint64_t BagPlayer::publish_latched_before(
   return published;
 }
 
+// Where a pass is, for `progress` every kProgressPeriod: the wall time since the pass's start
+// in play time, up to the next message.
+class BagPlayer::ProgressReport {
+ public:
+  ProgressReport(PlayProgress where, std::int64_t offset_ns, double rate,
+                 const std::function<void(const PlayProgress&)>& progress)
+      : where_(where), offset_ns_(offset_ns), rate_(rate), progress_(progress) {}
+
+  void start_pass() { pass_start_ = SteadyClock::now(); }
+  SteadyClock::time_point pass_start() const { return pass_start_; }
+  void next_pass() { ++where_.pass; }
+
+  void report(std::int64_t next_ns, const PlayStats& stats) {
+    const auto now = SteadyClock::now();
+    if (now < next_progress_) return;
+    next_progress_ = now + kProgressPeriod;
+    const double elapsed_s = std::chrono::duration<double>(now - pass_start_).count();
+    where_.position_s = std::min(static_cast<double>(next_ns) * 1e-9,
+                                 static_cast<double>(offset_ns_) * 1e-9 + elapsed_s * rate_);
+    where_.published = stats.published;
+    where_.undecodable = stats.undecodable;
+    if (progress_) progress_(where_);
+  }
+
+  void report_end(double duration_s, const PlayStats& stats) {
+    where_.position_s = duration_s;
+    where_.published = stats.published;
+    where_.undecodable = stats.undecodable;
+    if (progress_) progress_(where_);
+  }
+
+ private:
+  PlayProgress where_;
+  std::int64_t offset_ns_;
+  double rate_;
+  const std::function<void(const PlayProgress&)>& progress_;
+  SteadyClock::time_point next_progress_ = SteadyClock::now();
+  SteadyClock::time_point pass_start_ = SteadyClock::now();
+};
+
 PlayStats BagPlayer::play(const std::function<bool()>& stop,
                           const std::function<void(const PlayProgress&)>& progress,
                           const std::function<void(const std::string&)>& warn) {
   PlayStats stats;
-  if (played_ids_.empty()) return stats;
-  const auto delay_end =
-      SteadyClock::now() + wall_offset(static_cast<std::int64_t>(options_.delay_s * 1e9), 1.0);
-  while (SteadyClock::now() < delay_end) {
-    if (stop()) return stats;
-    std::this_thread::sleep_until(std::min(delay_end, SteadyClock::now() + kPollPeriod));
-  }
-
+  if (played_ids_.empty() || !wait_for_discovery(stop)) return stats;
   std::vector<double> lateness_us;  // of this pass (a looping player must not grow)
-  const auto finish = [&] {
-    stats.lateness_max_us =
-        lateness_us.empty() ? 0.0 : *std::max_element(lateness_us.begin(), lateness_us.end());
-    stats.lateness_p99_us = percentile(lateness_us, 0.99);
-    stats.lateness_median_us = percentile(lateness_us, 0.5);
-    return stats;
-  };
   // The start offset in play time. Compared as doubles first: offset * 1e9 may not fit an
   // int64, and an offset past the end plays no message (only the latched ones before it).
   const std::int64_t duration_ns = timeline_.duration_ns();
@@ -242,51 +277,64 @@ PlayStats BagPlayer::play(const std::function<bool()>& stop,
   const std::optional<std::int64_t> from_ns =
       past_end ? std::nullopt : timeline_.timestamp_at(offset_ns);
 
-  PlayProgress where{0.0, duration_s(), 0, 0, 1};
-  auto next_progress = SteadyClock::now();
-  auto wall_start = SteadyClock::now();
-  // Where the pass is: the wall time since its start in play time, up to the next message.
-  const auto report = [&](std::int64_t next_ns) {
-    const auto now = SteadyClock::now();
-    if (now < next_progress) return;
-    next_progress = now + kProgressPeriod;
-    const double elapsed_s = std::chrono::duration<double>(now - wall_start).count();
-    where.position_s = std::min(static_cast<double>(next_ns) * 1e-9,
-                                static_cast<double>(offset_ns) * 1e-9 + elapsed_s * options_.rate);
-    where.published = stats.published;
-    where.undecodable = stats.undecodable;
-    if (progress) progress(where);
-  };
+  ProgressReport report(PlayProgress{0.0, duration_s(), 0, 0, 1}, offset_ns, options_.rate,
+                        progress);
   for (bool again = true; again && !stop();) {
     lateness_us.clear();
     publish_latched_before(from_ns, stats, warn);
     if (!from_ns) break;
-    wall_start = SteadyClock::now();
-    bool played_any = false;
-    auto cursor = reader_->messages(*from_ns, played_ids_);
-    while (auto message = cursor.next()) {
-      played_any = true;
-      const std::int64_t at_ns = timeline_.play_ns(message->timestamp_ns);
-      const auto due = wall_start + wall_offset(at_ns - offset_ns, options_.rate);
-      while (SteadyClock::now() < due) {
-        if (stop()) return finish();
-        report(at_ns);
-        std::this_thread::sleep_until(std::min(due, SteadyClock::now() + kPollPeriod));
-      }
-      if (publish(*message, stats, warn)) {
-        lateness_us.push_back(
-            std::chrono::duration<double, std::micro>(SteadyClock::now() - due).count());
-      }
-      report(at_ns);
-    }
-    again = options_.loop && played_any;  // looping over nothing would spin
-    if (again) ++where.pass;
+    const std::optional<bool> played_any =
+        play_pass(*from_ns, offset_ns, stop, warn, report, stats, lateness_us);
+    if (!played_any) return with_lateness(stats, lateness_us);  // stopped
+    again = options_.loop && *played_any;                       // looping over nothing would spin
+    if (again) report.next_pass();
   }
-  where.position_s = duration_s();
-  where.published = stats.published;
-  where.undecodable = stats.undecodable;
-  if (progress) progress(where);
-  return finish();
+  report.report_end(duration_s(), stats);
+  return with_lateness(stats, lateness_us);
+}
+
+bool BagPlayer::wait_for_discovery(const std::function<bool()>& stop) const {
+  const auto delay_end =
+      SteadyClock::now() + wall_offset(static_cast<std::int64_t>(options_.delay_s * 1e9), 1.0);
+  while (SteadyClock::now() < delay_end) {
+    if (stop()) return false;
+    std::this_thread::sleep_until(std::min(delay_end, SteadyClock::now() + kPollPeriod));
+  }
+  return true;
+}
+
+std::optional<bool> BagPlayer::play_pass(std::int64_t from_ns, std::int64_t offset_ns,
+                                         const std::function<bool()>& stop,
+                                         const std::function<void(const std::string&)>& warn,
+                                         ProgressReport& report, PlayStats& stats,
+                                         std::vector<double>& lateness_us) {
+  report.start_pass();
+  bool played_any = false;
+  auto cursor = reader_->messages(from_ns, played_ids_);
+  while (auto message = cursor.next()) {
+    played_any = true;
+    const std::int64_t at_ns = timeline_.play_ns(message->timestamp_ns);
+    const auto due = report.pass_start() + wall_offset(at_ns - offset_ns, options_.rate);
+    while (SteadyClock::now() < due) {
+      if (stop()) return std::nullopt;
+      report.report(at_ns, stats);
+      std::this_thread::sleep_until(std::min(due, SteadyClock::now() + kPollPeriod));
+    }
+    if (publish(*message, stats, warn)) {
+      lateness_us.push_back(
+          std::chrono::duration<double, std::micro>(SteadyClock::now() - due).count());
+    }
+    report.report(at_ns, stats);
+  }
+  return played_any;
+}
+
+PlayStats BagPlayer::with_lateness(PlayStats stats, std::vector<double>& lateness_us) {
+  stats.lateness_max_us =
+      lateness_us.empty() ? 0.0 : *std::max_element(lateness_us.begin(), lateness_us.end());
+  stats.lateness_p99_us = percentile(lateness_us, 0.99);
+  stats.lateness_median_us = percentile(lateness_us, 0.5);
+  return stats;
 }
 
 }  // namespace icosa::recorder

@@ -14,6 +14,10 @@
 #include "components/recorder/bag_types.hpp"
 #include "components/runtime/participant.hpp"
 
+namespace icosa::runtime {
+struct TopicInfo;
+}  // namespace icosa::runtime
+
 namespace icosa::recorder {
 
 class BagReader;
@@ -101,6 +105,27 @@ class BagPlayer {
     RawTopicWriter* writer;
     std::string name;
   };
+  // A bag topic chosen for play, with icosa's topic of its name.
+  struct PlayedTopic {
+    const BagTopic* topic;
+    const runtime::TopicInfo* info;
+  };
+  class ProgressReport;
+
+  // Throws BagError for an option out of range, a --topics name or the clock the bag lacks.
+  void check_options() const;
+  // The topics to play (options_.topics, or all but the clock); the others go to skipped_.
+  std::vector<PlayedTopic> choose_topics();
+  // Waits delay_s for discovery; false when `stop` asked first.
+  bool wait_for_discovery(const std::function<bool()>& stop) const;
+  // One pass through the bag from from_ns: whether it played any message, none when `stop`
+  // asked while it waited.
+  std::optional<bool> play_pass(std::int64_t from_ns, std::int64_t offset_ns,
+                                const std::function<bool()>& stop,
+                                const std::function<void(const std::string&)>& warn,
+                                ProgressReport& report, PlayStats& stats,
+                                std::vector<double>& lateness_us);
+  static PlayStats with_lateness(PlayStats stats, std::vector<double>& lateness_us);
   std::uint64_t publish_latched_before(const std::optional<std::int64_t>& before_ns,
                                        PlayStats& stats,
                                        const std::function<void(const std::string&)>& warn);

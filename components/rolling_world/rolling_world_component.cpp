@@ -1,8 +1,6 @@
 #include "components/rolling_world/rolling_world_component.hpp"
 
 #include <cmath>
-#include <numbers>
-#include <random>
 #include <string>
 
 #include "components/runtime/message_time.hpp"
@@ -19,91 +17,12 @@ constexpr long kMinBatchSteps = 20;
 
 }  // namespace
 
-sim::rolling::RollingWorldSpec read_rolling_world_spec(runtime::Parameters& params) {
-  sim::rolling::RollingWorldSpec spec;
-  spec.width_m = params.get_in_range("width_m", 50.0, 1e-3, 1e6);
-  spec.height_m = params.get_in_range("height_m", 50.0, 1e-3, 1e6);
-  spec.speed_m_s = params.get_in_range("speed_m_s", 1.0, 0.0, 1e3);
-  spec.speed_by_heading_m_s = params.get<std::vector<double>>("speed_by_heading_m_s", {});
-  for (const double v : spec.speed_by_heading_m_s) {
-    if (!(v >= 0.0 && v <= 1e3)) {
-      params.fields().child("speed_by_heading_m_s").fail("speeds must lie in [0, 1000] m/s");
-    }
-  }
-  spec.max_turn_rad = params.get_in_range("max_turn_rad", 0.1, 0.0, std::numbers::pi);
-  spec.step_s = params.get_in_range("step_s", 0.1, 1e-4, 100.0);
-
-  const auto ids = params.get<std::vector<std::uint32_t>>("robot_ids", {});
-  const int count = params.get<int>("robot_count", ids.empty() ? 4 : static_cast<int>(ids.size()));
-  if (count < 0 || count > 10000) {
-    params.fields().child("robot_count").fail("must lie in [0, 10000]");
-  }
-  const auto placement = params.get<std::string>("placement", "centre");
-  const double spread = params.get_in_range("spread_m", 2.0, 0.0, 1e6);
-  const auto seed = params.get<std::int64_t>("seed", 1);
-  const auto positions = params.get<std::vector<double>>("start_positions_m", {});
-  const auto headings = params.get<std::vector<double>>("start_headings_rad", {});
-  const double cx = 0.5 * spec.width_m;
-  const double cy = 0.5 * spec.height_m;
-
-  if (placement == "centre" || placement == "center") {
-    for (int i = 0; i < count; ++i) {
-      const double a = 2.0 * std::numbers::pi * i / count;
-      sim::rolling::RollingRobot robot{cx + spread * std::cos(a), cy + spread * std::sin(a),
-                                       sim::rolling::wrap_angle(a)};
-      if (robot.x_m < 0 || robot.x_m > spec.width_m || robot.y_m < 0 || robot.y_m > spec.height_m) {
-        params.fields().child("spread_m").fail("puts robots outside the field");
-      }
-      spec.robots.push_back(robot);
-    }
-  } else if (placement == "random") {
-    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
-    std::uniform_real_distribution<double> x(0.0, spec.width_m), y(0.0, spec.height_m);
-    std::uniform_real_distribution<double> heading(-std::numbers::pi, std::numbers::pi);
-    for (int i = 0; i < count; ++i) {
-      const double px = x(rng);
-      const double py = y(rng);
-      spec.robots.push_back(sim::rolling::RollingRobot{px, py, heading(rng)});
-    }
-  } else if (placement == "explicit") {
-    const auto field = params.fields().child("start_positions_m");
-    if (positions.size() != 2 * static_cast<std::size_t>(count)) {
-      field.fail("gives " + std::to_string(positions.size()) + " numbers; " +
-                 std::to_string(count) + " robots need " + std::to_string(2 * count) +
-                 " (x0, y0, x1, y1, ...)");
-    }
-    if (!headings.empty() && headings.size() != static_cast<std::size_t>(count)) {
-      params.fields().child("start_headings_rad").fail("needs one heading per robot");
-    }
-    for (int i = 0; i < count; ++i) {
-      const double px = positions[2 * i];
-      const double py = positions[2 * i + 1];
-      if (px < 0 || px > spec.width_m || py < 0 || py > spec.height_m) {
-        field.fail("robot " + std::to_string(i) + " at (" + std::to_string(px) + ", " +
-                   std::to_string(py) + ") is outside the field");
-      }
-      spec.robots.push_back(
-          sim::rolling::RollingRobot{px, py, headings.empty() ? 0.0 : headings[i]});
-    }
-  } else {
-    params.fields()
-        .child("placement")
-        .fail("unknown placement '" + placement + "' (known: centre, random, explicit)");
-  }
-  if (placement != "explicit" && (!positions.empty() || !headings.empty())) {
-    params.fields()
-        .child(positions.empty() ? "start_headings_rad" : "start_positions_m")
-        .fail("is only read with placement: explicit");
-  }
-  return spec;
-}
-
 RollingWorldComponent::~RollingWorldComponent() = default;
 
 void RollingWorldComponent::on_configure(runtime::Parameters& params) {
   require_wall_clock(clock(), name());
   world_ = std::make_unique<sim::rolling::RollingWorld>(read_rolling_world_spec(params));
-  robot_ids_ = read_robot_ids(params, world_->size());
+  robot_ids_ = world_robot_ids(params, world_->size());
   index_of_ = index_robot_ids(robot_ids_);
   goals_.assign(world_->size(), Goal{});
   previous_heading_.resize(world_->size());

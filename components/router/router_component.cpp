@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "components/runtime/message_time.hpp"
+#include "components/runtime/robot_ids_parameter.hpp"
 #include "sim/config/atomic_file.hpp"
 #include "sim/world/world_file.hpp"
 
@@ -24,7 +25,7 @@ void RouterComponent::on_configure(runtime::Parameters& params) {
   if (bounds.size() != 4 || !(bounds[2] > bounds[0]) || !(bounds[3] > bounds[1])) {
     bounds_field.fail("needs [min_x, min_y, max_x, max_y] with max above min");
   }
-  const auto world_file = params.get<std::string>("world_file", "");
+  const auto world_file = params.get_input_file("world_file");
   std::vector<sim::Obstacle> obstacles;
   double radius = 1.0;
   if (!world_file.empty()) {
@@ -60,7 +61,7 @@ void RouterComponent::on_configure(runtime::Parameters& params) {
   tracking_.no_progress_s = params.get_in_range("no_progress_s", 30.0, 0.1, 1e6);
   tracking_.progress_m = params.get_in_range("progress_m", 1.0, 0.0, 1e3);
   escape_m_ = params.get_in_range("escape_m", 3.0, 0.0, 1e3);
-  listed_ids_ = params.get<std::vector<std::uint32_t>>("robot_ids", {});
+  listed_ids_ = runtime::read_robot_ids(params);
   summary_file_ = params.get<std::string>("summary_file", "");
 
   paths_out_ = create_publisher(runtime::topics::path);
@@ -179,51 +180,62 @@ void RouterComponent::on_state(const msg::RobotState& state) {
 }
 
 void RouterComponent::plan(std::uint32_t id, Robot& robot, PlanReason reason) {
-  const auto poi = pois_.find(robot.poi);
-  std::string problem;
   coordination::PlanResult result;
-  if (poi == pois_.end()) {
-    problem = "is not in the poi_set";
-  } else {
-    const auto start = map_->nearest_free(*robot.position, escape_m_);
-    const auto goal = map_->nearest_free(poi->second, std::max(0.0, observation_radius_m_ - 0.1));
-    if (!start) {
-      problem = fmt::format(
-          "cannot be left: the robot at ({:.2f}, {:.2f}) is inside an "
-          "obstacle (no free point within {} m)",
-          robot.position->x, robot.position->y, escape_m_);
-    } else if (!goal) {
-      problem = fmt::format(
-          "at ({:.2f}, {:.2f}) lies inside an obstacle (no free point within "
-          "its observation radius)",
-          poi->second.x, poi->second.y);
-    } else {
-      // A seed of its own per query: the same query sequence plans the same paths.
-      const std::uint64_t query_seed = seed_ * 1'000'003ULL + id * 7'919ULL + queries_++;
-      result = coordination::plan_path(*map_, *start, *goal, planner_, query_seed);
-      if (result.status == coordination::PlanStatus::found) {
-        if (!(*start == *robot.position))
-          result.waypoints.insert(result.waypoints.begin(), *robot.position);
-      } else {
-        problem = fmt::format("is out of reach: {} found no path from ({:.2f}, {:.2f}) in {} s",
-                              coordination::planner_kind_name(planner_.kind), start->x, start->y,
-                              planner_.time_budget_s);
-      }
-    }
-  }
+  const std::string problem = find_path(id, robot, result);
   std::lock_guard lock(counts_mutex_);
-  if (!problem.empty()) {
-    ++robot.counts.no_path;
-    robot.holding = true;
-    robot.retry_at_s = robot.time_s + tracking_.no_progress_s;
-    robot.tracker.clear();
-    publish_goal(id, robot, *robot.position, tracking_.goal_tolerance_m);
-    robot.reported = true;
-    report(runtime::StatusLevel::error,
-           fmt::format("no path for robot {} to POI {}: the POI {}; robot {} holds", id, robot.poi,
-                       problem, id));
-    return;
+  if (problem.empty()) {
+    follow(id, robot, reason, result);
+  } else {
+    hold(id, robot, problem);
   }
+}
+
+std::string RouterComponent::find_path(std::uint32_t id, const Robot& robot,
+                                       coordination::PlanResult& result) {
+  const auto poi = pois_.find(robot.poi);
+  if (poi == pois_.end()) return "is not in the poi_set";
+  const auto start = map_->nearest_free(*robot.position, escape_m_);
+  const auto goal = map_->nearest_free(poi->second, std::max(0.0, observation_radius_m_ - 0.1));
+  if (!start) {
+    return fmt::format(
+        "cannot be left: the robot at ({:.2f}, {:.2f}) is inside an "
+        "obstacle (no free point within {} m)",
+        robot.position->x, robot.position->y, escape_m_);
+  }
+  if (!goal) {
+    return fmt::format(
+        "at ({:.2f}, {:.2f}) lies inside an obstacle (no free point within "
+        "its observation radius)",
+        poi->second.x, poi->second.y);
+  }
+  // A seed of its own per query: the same query sequence plans the same paths.
+  const std::uint64_t query_seed = seed_ * 1'000'003ULL + id * 7'919ULL + queries_++;
+  result = coordination::plan_path(*map_, *start, *goal, planner_, query_seed);
+  if (result.status != coordination::PlanStatus::found) {
+    return fmt::format("is out of reach: {} found no path from ({:.2f}, {:.2f}) in {} s",
+                       coordination::planner_kind_name(planner_.kind), start->x, start->y,
+                       planner_.time_budget_s);
+  }
+  if (!(*start == *robot.position)) {
+    result.waypoints.insert(result.waypoints.begin(), *robot.position);
+  }
+  return "";
+}
+
+void RouterComponent::hold(std::uint32_t id, Robot& robot, const std::string& problem) {
+  ++robot.counts.no_path;
+  robot.holding = true;
+  robot.retry_at_s = robot.time_s + tracking_.no_progress_s;
+  robot.tracker.clear();
+  publish_goal(id, robot, *robot.position, tracking_.goal_tolerance_m);
+  robot.reported = true;
+  report(runtime::StatusLevel::error,
+         fmt::format("no path for robot {} to POI {}: the POI {}; robot {} holds", id, robot.poi,
+                     problem, id));
+}
+
+void RouterComponent::follow(std::uint32_t id, Robot& robot, PlanReason reason,
+                             const coordination::PlanResult& result) {
   if (robot.reported)
     report(runtime::StatusLevel::ok, fmt::format("robot {} has a path again", id));
   robot.reported = false;

@@ -73,6 +73,14 @@ class RouterComponent final : public runtime::Component {
   Robot& robot_entry(std::uint32_t id);  // created with the tracking settings
   // Plans robot `id` to its POI from its position (a failure is reported and holds it).
   void plan(std::uint32_t id, Robot& robot, PlanReason reason);
+  // Plans from the robot's free start to its POI's free goal into `result`; what went wrong
+  // (said of the POI), or "" when a path was found.
+  std::string find_path(std::uint32_t id, const Robot& robot, coordination::PlanResult& result);
+  // No path: counts it, holds the robot where it stands and reports the problem.
+  void hold(std::uint32_t id, Robot& robot, const std::string& problem);
+  // A path: counts the plan (by reason), sets it on the tracker and publishes it.
+  void follow(std::uint32_t id, Robot& robot, PlanReason reason,
+              const coordination::PlanResult& result);
   void publish_path(std::uint32_t id, const Robot& robot,
                     const std::vector<coordination::Vec2>& waypoints);
   void publish_goal(std::uint32_t id, const Robot& robot, coordination::Vec2 target,

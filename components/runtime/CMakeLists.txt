@@ -7,6 +7,7 @@ add_library(icosa_runtime
   component_registry.cpp
   container.cpp
   container_config.cpp
+  container_path.cpp
   executor.cpp
   fastdds_log_capture.cpp
   lifecycle.cpp
@@ -16,6 +17,7 @@ add_library(icosa_runtime
   participant.cpp
   plugin_loader.cpp
   qos_preset.cpp
+  robot_ids_parameter.cpp
   sim_clock_feed.cpp
   sample_source.cpp
   security_properties.cpp

@@ -62,6 +62,7 @@ void Component::configure() {
 
 void Component::configure(Parameters& params) {
   require_state(LifecycleState::unconfigured, "configure");
+  params.set_component(name());
   executor_->run_exclusive([&] { on_configure(params); });
   params.reject_unread();
   set_state(LifecycleState::inactive);

@@ -1,6 +1,10 @@
 #include "components/runtime/parameters.hpp"
 
+#include <fstream>
 #include <sstream>
+
+#include "components/runtime/container_path.hpp"
+#include "sim/config/config_directory.hpp"
 
 namespace icosa::runtime {
 
@@ -26,6 +30,34 @@ double Parameters::get_in_range(const std::string& key, double default_value, do
     field.fail(problem.str());
   }
   return value;
+}
+
+std::filesystem::path Parameters::get_input_file(const std::string& key, const std::string& hint) {
+  const config::YamlField field = lookup(key);
+  if (!field.defined()) return {};
+  const std::filesystem::path path = resolve_container_path(field);
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error) || !std::ifstream(path).good()) {
+    field.fail(component_prefix() + "cannot open " + key + " '" + path.string() +
+               "' (a relative path is relative to the file naming it; " + kConfigSubstitution +
+               "/ is " + config::config_directory().string() + ")" +
+               (hint.empty() ? "" : "; " + hint));
+  }
+  return path;
+}
+
+std::filesystem::path Parameters::require_input_file(const std::string& key,
+                                                     const std::string& hint) {
+  if (!has(key)) {
+    lookup(key);
+    fields_.fail(component_prefix() + "missing required parameter '" + key + "'" +
+                 (hint.empty() ? "" : "; " + hint));
+  }
+  return get_input_file(key, hint);
+}
+
+std::string Parameters::component_prefix() const {
+  return component_.empty() ? "" : "component '" + component_ + "': ";
 }
 
 bool Parameters::has(const std::string& key) const { return fields_.child(key).defined(); }

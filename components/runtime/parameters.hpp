@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <set>
 #include <string>
 
@@ -33,7 +34,19 @@ class Parameters {
     return field.as<T>();
   }
 
+  // A file the component reads (world_file, policy_file), resolved where the container file
+  // names it by the one rule for paths in container files (container_path.hpp: relative to
+  // that file; $(icosa_config)/ is the shipped config). A file that is not there is a
+  // config::ConfigError naming the container file, line, component and field, and `hint`
+  // (how to make one). An empty path when the parameter is absent.
+  std::filesystem::path get_input_file(const std::string& key, const std::string& hint = "");
+  // Like get_input_file(), for a file the component cannot do without.
+  std::filesystem::path require_input_file(const std::string& key, const std::string& hint = "");
+
   bool has(const std::string& key) const;
+
+  // The component that reads these parameters, named in the errors of get_input_file().
+  void set_component(std::string name) { component_ = std::move(name); }
 
   // Throws config::ConfigError naming the first key that no get()/require() asked for.
   void reject_unread() const;
@@ -42,8 +55,11 @@ class Parameters {
 
  private:
   config::YamlField lookup(const std::string& key);
+  // "component 'world': " (or "" when unnamed), the start of a problem's text.
+  std::string component_prefix() const;
 
   config::YamlField fields_;
+  std::string component_;
   std::set<std::string> read_;
 };
 

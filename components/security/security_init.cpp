@@ -58,6 +58,70 @@ std::string partition_list(const std::vector<std::string>& patterns) {
   return xml;
 }
 
+// Names, commanders, validity and an existing set: every mistake before a file is written.
+void check_options(const SecurityInitOptions& options) {
+  if (options.participants.empty()) {
+    throw SecurityError("security: name at least one participant");
+  }
+  std::set<std::string> names;
+  for (const auto& name : options.participants) {
+    check_name(name);
+    if (!names.insert(name).second) {
+      throw SecurityError("security: participant '" + name + "' is named twice");
+    }
+  }
+  for (const auto& name : options.commanders) {
+    if (names.count(name) == 0) {
+      throw SecurityError("security: commander '" + name + "' is not one of the participants");
+    }
+  }
+  if (!(options.valid_until > options.valid_from)) {
+    throw SecurityError("security: the validity ends before it starts");
+  }
+  check_name(options.real_robot_partition);
+  if (std::filesystem::exists(options.dir / "identity_ca.pem") && !options.overwrite) {
+    throw SecurityError("security: " + options.dir.string() +
+                        " already holds a security set (--force replaces it)");
+  }
+}
+
+// A certificate authority: its key and self-signed certificate.
+struct Authority {
+  Key key;
+  Certificate certificate;
+};
+
+Authority make_authority(const std::string& name, const SecurityInitOptions& options,
+                         long& serial) {
+  Key key = generate_key();
+  Certificate certificate = make_certificate(name, key.get(), nullptr, nullptr, true,
+                                             options.valid_from, options.valid_until, serial++);
+  return Authority{std::move(key), std::move(certificate)};
+}
+
+// One participant's identity (signed by the identity CA) and grant (signed by the permissions
+// CA); its entry of security.json.
+nlohmann::ordered_json write_participant(const std::string& name,
+                                         const SecurityInitOptions& options,
+                                         const Authority& identity_ca,
+                                         const Authority& permissions_ca, long& serial) {
+  const bool commander = std::find(options.commanders.begin(), options.commanders.end(), name) !=
+                         options.commanders.end();
+  const Key key = generate_key();
+  const Certificate certificate =
+      make_certificate(name, key.get(), identity_ca.certificate.get(), identity_ca.key.get(), false,
+                       options.valid_from, options.valid_until, serial++);
+  const SecurityFiles files = security_files(options.dir, name);
+  write_certificate(files.identity_certificate, certificate.get());
+  write_key(files.private_key, key.get());
+  const std::string grant = permissions_xml(name, commander, options.real_robot_partition,
+                                            options.valid_from, options.valid_until);
+  write_text(options.dir / "permissions" / (name + ".xml"), grant);
+  write_text(files.permissions,
+             smime_sign(grant, permissions_ca.certificate.get(), permissions_ca.key.get()));
+  return {{"name", name}, {"subject", "CN=" + name}, {"commander", commander}};
+}
+
 }  // namespace
 
 std::vector<std::string> all_partitions_but(const std::string& name) {
@@ -147,52 +211,23 @@ std::string permissions_xml(const std::string& participant, bool commander,
 }
 
 void init_security(const SecurityInitOptions& options) {
-  if (options.participants.empty()) {
-    throw SecurityError("security: name at least one participant");
-  }
-  std::set<std::string> names;
-  for (const auto& name : options.participants) {
-    check_name(name);
-    if (!names.insert(name).second) {
-      throw SecurityError("security: participant '" + name + "' is named twice");
-    }
-  }
-  for (const auto& name : options.commanders) {
-    if (names.count(name) == 0) {
-      throw SecurityError("security: commander '" + name + "' is not one of the participants");
-    }
-  }
-  if (!(options.valid_until > options.valid_from)) {
-    throw SecurityError("security: the validity ends before it starts");
-  }
-  check_name(options.real_robot_partition);
+  check_options(options);
   const std::filesystem::path& dir = options.dir;
-  if (std::filesystem::exists(dir / "identity_ca.pem") && !options.overwrite) {
-    throw SecurityError("security: " + dir.string() +
-                        " already holds a security set (--force replaces it)");
-  }
   for (const char* sub : {"", "ca", "identities", "permissions"}) {
     std::filesystem::create_directories(dir / sub);
   }
-
   long serial = 1;
-  const Key identity_ca_key = generate_key();
-  const Certificate identity_ca =
-      make_certificate("icosa identity CA", identity_ca_key.get(), nullptr, nullptr, true,
-                       options.valid_from, options.valid_until, serial++);
-  const Key permissions_ca_key = generate_key();
-  const Certificate permissions_ca =
-      make_certificate("icosa permissions CA", permissions_ca_key.get(), nullptr, nullptr, true,
-                       options.valid_from, options.valid_until, serial++);
-  write_certificate(dir / "identity_ca.pem", identity_ca.get());
-  write_key(dir / "ca" / "identity_ca.key", identity_ca_key.get());
-  write_certificate(dir / "permissions_ca.pem", permissions_ca.get());
-  write_key(dir / "ca" / "permissions_ca.key", permissions_ca_key.get());
+  const Authority identity_ca = make_authority("icosa identity CA", options, serial);
+  const Authority permissions_ca = make_authority("icosa permissions CA", options, serial);
+  write_certificate(dir / "identity_ca.pem", identity_ca.certificate.get());
+  write_key(dir / "ca" / "identity_ca.key", identity_ca.key.get());
+  write_certificate(dir / "permissions_ca.pem", permissions_ca.certificate.get());
+  write_key(dir / "ca" / "permissions_ca.key", permissions_ca.key.get());
 
   const std::string governance = governance_xml();
   write_text(dir / "governance.xml", governance);
   write_text(dir / "governance.p7s",
-             smime_sign(governance, permissions_ca.get(), permissions_ca_key.get()));
+             smime_sign(governance, permissions_ca.certificate.get(), permissions_ca.key.get()));
 
   nlohmann::ordered_json summary{{"valid_from", xml_time(options.valid_from) + "Z"},
                                  {"valid_until", xml_time(options.valid_until) + "Z"},
@@ -200,22 +235,8 @@ void init_security(const SecurityInitOptions& options) {
                                  {"commanded_topics", commanded_topics()},
                                  {"participants", nlohmann::ordered_json::array()}};
   for (const auto& name : options.participants) {
-    const bool commander = std::find(options.commanders.begin(), options.commanders.end(), name) !=
-                           options.commanders.end();
-    const Key key = generate_key();
-    const Certificate certificate =
-        make_certificate(name, key.get(), identity_ca.get(), identity_ca_key.get(), false,
-                         options.valid_from, options.valid_until, serial++);
-    const SecurityFiles files = security_files(dir, name);
-    write_certificate(files.identity_certificate, certificate.get());
-    write_key(files.private_key, key.get());
-    const std::string grant = permissions_xml(name, commander, options.real_robot_partition,
-                                              options.valid_from, options.valid_until);
-    write_text(dir / "permissions" / (name + ".xml"), grant);
-    write_text(files.permissions,
-               smime_sign(grant, permissions_ca.get(), permissions_ca_key.get()));
     summary["participants"].push_back(
-        {{"name", name}, {"subject", "CN=" + name}, {"commander", commander}});
+        write_participant(name, options, identity_ca, permissions_ca, serial));
   }
   write_text(dir / "security.json", summary.dump(2) + "\n");
 }

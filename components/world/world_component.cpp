@@ -5,8 +5,10 @@
 
 #include "components/runtime/message_time.hpp"
 #include "components/runtime/participant.hpp"
+#include "components/runtime/robot_ids_parameter.hpp"
 #include "components/world/robot_ids.hpp"
 #include "components/world/sim_pacer.hpp"
+#include "components/world/topic_limits.hpp"
 #include "components/world/world_map_sample.hpp"
 #include "sim/world/placement.hpp"
 #include "sim/world/world_file.hpp"
@@ -30,35 +32,28 @@ sim::WorldSpec default_world_spec() {
 
 WorldComponent::~WorldComponent() = default;
 
-void WorldComponent::on_configure(runtime::Parameters& params) {
-  require_wall_clock(clock(), name());
-  const auto file = params.get<std::string>("world_file", "");
-  sim::WorldSpec spec = file.empty() ? default_world_spec() : sim::load_world(file);
+std::vector<std::uint32_t> WorldComponent::keep_simulated_robots(runtime::Parameters& params,
+                                                                 sim::WorldSpec& spec) {
   // simulate: which of the file's robots this world steps (a mission split over several
   // world processes gives each its share of one world file); their ids default to the indices.
   const auto simulate = params.get<std::vector<std::uint32_t>>("simulate", {});
-  std::vector<std::uint32_t> default_ids;
-  if (!simulate.empty()) {
-    std::vector<sim::RobotPlacement> kept;
-    for (const std::uint32_t index : simulate) {
-      if (index >= spec.robots.size()) {
-        params.fields()
-            .child("simulate")
-            .fail("the world file has no robot " + std::to_string(index) + " (it has " +
-                  std::to_string(spec.robots.size()) + ")");
-      }
-      kept.push_back(spec.robots[index]);
+  if (simulate.empty()) return {};
+  std::vector<sim::RobotPlacement> kept;
+  for (const std::uint32_t index : simulate) {
+    if (index >= spec.robots.size()) {
+      params.fields()
+          .child("simulate")
+          .fail("the world file has no robot " + std::to_string(index) + " (it has " +
+                std::to_string(spec.robots.size()) + ")");
     }
-    spec.robots = std::move(kept);
-    default_ids = simulate;
+    kept.push_back(spec.robots[index]);
   }
-  world_ = std::make_unique<sim::World>(std::move(spec));
-  robot_ids_ = read_robot_ids(params, world_->robot_count());
-  if (!default_ids.empty() && !params.has("robot_ids")) robot_ids_ = default_ids;
-  index_of_ = index_robot_ids(robot_ids_);
-  const double step_s = world_->spec().step_s;
-  stepper_ = WorldStepper(params, step_s, WorldStreams{50.0, 100.0, 0.1, 1000.0, kMaxBatchSimS});
-  const auto lockstep = params.get<std::vector<std::uint32_t>>("lockstep_robot_ids", {});
+  spec.robots = std::move(kept);
+  return simulate;
+}
+
+void WorldComponent::read_lockstep(runtime::Parameters& params, double step_s) {
+  const auto lockstep = runtime::read_robot_ids(params, "lockstep_robot_ids");
   const double lockstep_period_s = params.get_in_range("lockstep_period_s", 0.1, 1e-6, 1e6);
   for (const std::uint32_t id : lockstep) {
     if (!index_of_.count(id)) {
@@ -75,8 +70,10 @@ void WorldComponent::on_configure(runtime::Parameters& params) {
       params.fields().child("lockstep_period_s").fail("must be a whole number of world steps");
     }
   }
+}
 
-  external_ids_ = params.get<std::vector<std::uint32_t>>("external_robot_ids", {});
+void WorldComponent::read_external_robots(runtime::Parameters& params) {
+  external_ids_ = runtime::read_robot_ids(params, "external_robot_ids");
   for (const std::uint32_t id : external_ids_) {
     if (index_of_.count(id)) {
       params.fields()
@@ -91,6 +88,23 @@ void WorldComponent::on_configure(runtime::Parameters& params) {
             "must be 1 in a mission with external robots (external_robot_ids): they move on "
             "the wall clock, so the simulated ones must too");
   }
+}
+
+void WorldComponent::on_configure(runtime::Parameters& params) {
+  require_wall_clock(clock(), name());
+  const auto file = params.get_input_file("world_file");
+  sim::WorldSpec spec = file.empty() ? default_world_spec() : sim::load_world(file);
+  const std::vector<std::uint32_t> simulated = keep_simulated_robots(params, spec);
+  const std::vector<std::uint32_t> ids = world_robot_ids(params, spec.robots.size(), simulated);
+  check_models_fit_topics(
+      spec, ids, params.has("world_file") ? params.fields().child("world_file") : params.fields());
+  world_ = std::make_unique<sim::World>(std::move(spec));
+  robot_ids_ = ids;
+  index_of_ = index_robot_ids(robot_ids_);
+  const double step_s = world_->spec().step_s;
+  stepper_ = WorldStepper(params, step_s, WorldStreams{50.0, 100.0, 0.1, 1000.0, kMaxBatchSimS});
+  read_lockstep(params, step_s);
+  read_external_robots(params);
   follow_clock_ = params.get<bool>("follow_clock", false);
 
   clock_out_ = create_publisher(runtime::topics::clock);

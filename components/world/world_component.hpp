@@ -72,6 +72,12 @@ class WorldComponent final : public runtime::Component {
   void on_state_seen(const msg::RobotState& state, const runtime::SampleSource& source);
   // Lockstep: whether every listed robot has been commanded for the current step's instant.
   bool lockstep_ready();
+  // on_configure's steps: the file's robots this world steps (`simulate`: their indices,
+  // the default robot_ids; empty: all of them), lockstep and external robots.
+  static std::vector<std::uint32_t> keep_simulated_robots(runtime::Parameters& params,
+                                                          sim::WorldSpec& spec);
+  void read_lockstep(runtime::Parameters& params, double step_s);
+  void read_external_robots(runtime::Parameters& params);
 
   std::unique_ptr<sim::World> world_;
   std::vector<std::uint32_t> robot_ids_;

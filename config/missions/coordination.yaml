@@ -45,7 +45,8 @@ components:
   - type: helm_coordinator
     name: coordinator
     params:
-      policy_file: runs/coordination/helm_policy_helm-D.json
+      # step 1's output: paths are relative to this file (config/missions/)
+      policy_file: ../../runs/coordination/helm_policy_helm-D.json
       decision_period_s: 5    # sim seconds between task choices
       goal_tolerance_m: 2.0   # at least the world's turning radius (speed * step / turn)
   - type: flow_monitor

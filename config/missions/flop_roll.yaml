@@ -9,7 +9,7 @@ components:
   - type: world
     name: world
     params:
-      world_file: config/worlds/roll_openloop.yaml
+      world_file: $(icosa_config)/worlds/roll_openloop.yaml
       robot_ids: [0]
       real_time_factor: 0     # as fast as the lockstep allows
       duration_s: 60
@@ -18,7 +18,7 @@ components:
   - type: flop_roll_locomotion
     name: roller
     params:
-      policy_file: config/policies/flop_roll.yaml
+      policy_file: $(icosa_config)/policies/flop_roll.yaml
       robot_id: 0
       goal_m: [12, 6]
       tolerance_m: 1.0

@@ -14,7 +14,7 @@ components:
   - type: world
     name: world
     params:
-      world_file: config/worlds/poi_field.yaml
+      world_file: $(icosa_config)/worlds/poi_field.yaml
       robot_ids: [0, 1, 2, 3, 4, 5]
       real_time_factor: 0          # as fast as the lockstep allows
       duration_s: 120
@@ -31,14 +31,14 @@ components:
   - type: helm_coordinator
     name: coordinator
     params:
-      policy_file: config/policies/helm_poi_field.json
+      policy_file: $(icosa_config)/policies/helm_poi_field.json
       decision_period_s: 10
       robot_ids: [0, 1, 2, 3, 4, 5]
       publish_goals: false         # the router turns assignments into paths and goals
   - type: router
     name: router
     params:
-      world_file: config/worlds/poi_field.yaml
+      world_file: $(icosa_config)/worlds/poi_field.yaml
       bounds_m: [0, 0, 30, 30]
       margin_m: 1.0                # inflation = the robot's radius (world file) + this: flop and
                                    # roll zigzags up to about a metre off its line
@@ -50,25 +50,25 @@ components:
       summary_file: runs/poi_mission/router.json
   - type: flop_roll_locomotion
     name: roller0
-    params: {policy_file: config/policies/flop_roll.yaml, robot_id: 0, follow: goal}
+    params: {policy_file: $(icosa_config)/policies/flop_roll.yaml, robot_id: 0, follow: goal}
   - type: flop_roll_locomotion
     name: roller1
-    params: {policy_file: config/policies/flop_roll.yaml, robot_id: 1, follow: goal}
+    params: {policy_file: $(icosa_config)/policies/flop_roll.yaml, robot_id: 1, follow: goal}
   - type: flop_roll_locomotion
     name: roller2
-    params: {policy_file: config/policies/flop_roll.yaml, robot_id: 2, follow: goal}
+    params: {policy_file: $(icosa_config)/policies/flop_roll.yaml, robot_id: 2, follow: goal}
   - type: flop_roll_locomotion
     name: roller3
-    params: {policy_file: config/policies/flop_roll.yaml, robot_id: 3, follow: goal}
+    params: {policy_file: $(icosa_config)/policies/flop_roll.yaml, robot_id: 3, follow: goal}
   - type: flop_roll_locomotion
     name: roller4
-    params: {policy_file: config/policies/flop_roll.yaml, robot_id: 4, follow: goal}
+    params: {policy_file: $(icosa_config)/policies/flop_roll.yaml, robot_id: 4, follow: goal}
   - type: flop_roll_locomotion
     name: roller5
-    params: {policy_file: config/policies/flop_roll.yaml, robot_id: 5, follow: goal}
+    params: {policy_file: $(icosa_config)/policies/flop_roll.yaml, robot_id: 5, follow: goal}
   - type: mission_scorer
     name: scorer
     params:
-      world_file: config/worlds/poi_field.yaml
+      world_file: $(icosa_config)/worlds/poi_field.yaml
       bounds_m: [0, 0, 30, 30]
       summary_file: runs/poi_mission/summary.json

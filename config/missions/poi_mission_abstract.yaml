@@ -32,7 +32,7 @@ components:
   - type: helm_coordinator
     name: coordinator
     params:
-      policy_file: config/policies/helm_poi_field.json
+      policy_file: $(icosa_config)/policies/helm_poi_field.json
       decision_period_s: 10
       robot_ids: [0, 1, 2, 3, 4, 5]
       goal_tolerance_m: 1.0
@@ -40,5 +40,5 @@ components:
     name: scorer
     params:
       bounds_m: [0, 0, 30, 30]
-      world_file: config/worlds/poi_field.yaml
+      world_file: $(icosa_config)/worlds/poi_field.yaml
       summary_file: runs/poi_mission_abstract/summary.json

@@ -12,7 +12,7 @@ components:
   - type: world
     name: world
     params:
-      world_file: config/worlds/poi_field.yaml
+      world_file: $(icosa_config)/worlds/poi_field.yaml
       simulate: [0, 1]
       external_robot_ids: [10]
       real_time_factor: 1
@@ -30,27 +30,27 @@ components:
   - type: helm_coordinator
     name: coordinator
     params:
-      policy_file: config/policies/helm_poi_field.json
+      policy_file: $(icosa_config)/policies/helm_poi_field.json
       decision_period_s: 10
       robot_ids: [0, 1, 10]
       publish_goals: false
   - type: router
     name: router
     params:
-      world_file: config/worlds/poi_field.yaml
+      world_file: $(icosa_config)/worlds/poi_field.yaml
       bounds_m: [0, 0, 30, 30]
       margin_m: 1.0
       no_progress_s: 15
       summary_file: runs/poi_mission_cyclone/router.json
   - type: flop_roll_locomotion
     name: roller0
-    params: {policy_file: config/policies/flop_roll.yaml, robot_id: 0, follow: goal}
+    params: {policy_file: $(icosa_config)/policies/flop_roll.yaml, robot_id: 0, follow: goal}
   - type: flop_roll_locomotion
     name: roller1
-    params: {policy_file: config/policies/flop_roll.yaml, robot_id: 1, follow: goal}
+    params: {policy_file: $(icosa_config)/policies/flop_roll.yaml, robot_id: 1, follow: goal}
   - type: mission_scorer
     name: scorer
     params:
-      world_file: config/worlds/poi_field.yaml
+      world_file: $(icosa_config)/worlds/poi_field.yaml
       bounds_m: [0, 0, 30, 30]
       summary_file: runs/poi_mission_cyclone/summary.json

@@ -8,7 +8,7 @@ components:
   - type: world
     name: world
     params:
-      world_file: config/worlds/roll_openloop.yaml
+      world_file: $(icosa_config)/worlds/roll_openloop.yaml
       robot_ids: [0]
       real_time_factor: 0     # as fast as the lockstep allows
       duration_s: 60
@@ -17,6 +17,6 @@ components:
   - type: openloop_locomotion
     name: roller
     params:
-      policy_file: config/policies/openloop_roll.yaml
+      policy_file: $(icosa_config)/policies/openloop_roll.yaml
       robot_id: 0
       summary_file: runs/roll_openloop/summary.json

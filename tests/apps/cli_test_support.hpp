@@ -146,9 +146,9 @@ inline std::string source(const std::string& path) {
   return std::string(ICOSA_SOURCE_DIR) + "/" + path;
 }
 
-// A shipped mission file (config/missions/<name>.yaml) with its config/ paths found from the
-// source tree, its runs/<name>/summary.json moved to `summary` (unless empty), and each
-// (from, to) of `edits` replaced; written into `dir`.
+// A shipped mission file (config/missions/<name>.yaml) with its $(icosa_config)/ paths spelled
+// out as the source tree's config/, its runs/<name>/summary.json moved to `summary` (unless
+// empty), and each (from, to) of `edits` replaced; written into `dir`.
 inline std::string shipped_mission(const std::string& name, const std::filesystem::path& dir,
                                    const std::filesystem::path& summary,
                                    const std::vector<std::pair<std::string, std::string>>& edits) {
@@ -164,8 +164,7 @@ inline std::string shipped_mission(const std::string& name, const std::filesyste
     EXPECT_NE(at, std::string::npos) << from;
     if (at != std::string::npos) mission.replace(at, from.size(), to);
   };
-  replace_all("world_file: config/", "world_file: " + source("config/"));
-  replace_all("policy_file: config/", "policy_file: " + source("config/"));
+  replace_all("$(icosa_config)/", source("config/"));
   if (!summary.empty()) {
     replace("summary_file: runs/" + name + "/summary.json", "summary_file: " + summary.string());
   }

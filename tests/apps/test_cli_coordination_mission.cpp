@@ -35,7 +35,7 @@ std::string mission_with(const std::filesystem::path& policy) {
     EXPECT_NE(at, std::string::npos) << from;
     if (at != std::string::npos) text.replace(at, from.size(), to);
   };
-  replace("policy_file: runs/coordination/helm_policy_helm-D.json",
+  replace("policy_file: ../../runs/coordination/helm_policy_helm-D.json",
           "policy_file: " + policy.string());
   replace("real_time_factor: 5", "real_time_factor: 0");
   return text;

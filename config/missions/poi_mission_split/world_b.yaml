@@ -6,7 +6,7 @@ components:
   - type: world
     name: world_b
     params:
-      world_file: config/worlds/poi_field.yaml
+      world_file: $(icosa_config)/worlds/poi_field.yaml
       simulate: [3, 4, 5]
       follow_clock: true
       duration_s: 120
@@ -14,10 +14,10 @@ components:
       state_rate_hz: 10
   - type: flop_roll_locomotion
     name: roller3
-    params: {policy_file: config/policies/flop_roll.yaml, robot_id: 3, follow: goal}
+    params: {policy_file: $(icosa_config)/policies/flop_roll.yaml, robot_id: 3, follow: goal}
   - type: flop_roll_locomotion
     name: roller4
-    params: {policy_file: config/policies/flop_roll.yaml, robot_id: 4, follow: goal}
+    params: {policy_file: $(icosa_config)/policies/flop_roll.yaml, robot_id: 4, follow: goal}
   - type: flop_roll_locomotion
     name: roller5
-    params: {policy_file: config/policies/flop_roll.yaml, robot_id: 5, follow: goal}
+    params: {policy_file: $(icosa_config)/policies/flop_roll.yaml, robot_id: 5, follow: goal}

@@ -1,4 +1,5 @@
-icosa_add_gtest(test_parameters SOURCES test_parameters.cpp LIBS icosa::runtime)
+icosa_add_gtest(test_parameters SOURCES test_parameters.cpp test_container_path.cpp
+                                         test_robot_ids_parameter.cpp LIBS icosa::runtime)
 icosa_add_gtest(test_container_config SOURCES test_container_config.cpp LIBS icosa::runtime)
 icosa_add_gtest(test_executor SOURCES test_executor.cpp LIBS icosa::runtime)
 icosa_add_gtest(test_pubsub SOURCES test_pubsub.cpp LIBS icosa::runtime)

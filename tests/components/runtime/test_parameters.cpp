@@ -6,20 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "tests/components/runtime/config_error_text.hpp"
+
 namespace icosa::runtime {
 namespace {
 
 Parameters params_from(const std::string& yaml) {
   return Parameters(config::YamlField::load_string(yaml, "robots.yaml").child("params"));
-}
-
-std::string error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const config::ConfigError& error) {
-    return error.what();
-  }
-  return "no error";
 }
 
 TEST(Parameters, ReadsTypedValuesAndDefaults) {
@@ -36,7 +29,7 @@ TEST(Parameters, ReadsTypedValuesAndDefaults) {
 
 TEST(Parameters, WrongTypeNamesFileLineAndField) {
   Parameters params = params_from("params:\n  other: 1\n  rate_hz: fast\n");
-  const std::string message = error_of([&] { params.get<double>("rate_hz", 1.0); });
+  const std::string message = config_error_of([&] { params.get<double>("rate_hz", 1.0); });
   EXPECT_NE(message.find("robots.yaml:3:"), std::string::npos) << message;
   EXPECT_NE(message.find("params.rate_hz"), std::string::npos) << message;
   EXPECT_NE(message.find("expected a number"), std::string::npos) << message;
@@ -46,34 +39,35 @@ TEST(Parameters, WrongTypeNamesFileLineAndField) {
 TEST(Parameters, NegativeValueIsNotAnUnsignedId) {
   Parameters params = params_from("params:\n  robot_ids: [1, -2]\n");
   const std::string message =
-      error_of([&] { params.get<std::vector<std::uint32_t>>("robot_ids", {}); });
+      config_error_of([&] { params.get<std::vector<std::uint32_t>>("robot_ids", {}); });
   EXPECT_NE(message.find("params.robot_ids[1]"), std::string::npos) << message;
 }
 
 TEST(Parameters, OutOfRangeIsRejected) {
   Parameters params = params_from("params:\n  rate_hz: -3\n");
-  const std::string message = error_of([&] { params.get_in_range("rate_hz", 1.0, 0.1, 100.0); });
+  const std::string message =
+      config_error_of([&] { params.get_in_range("rate_hz", 1.0, 0.1, 100.0); });
   EXPECT_NE(message.find("out of range"), std::string::npos) << message;
   EXPECT_NE(message.find("robots.yaml:2:"), std::string::npos) << message;
 }
 
 TEST(Parameters, MissingRequiredParameterIsNamed) {
   Parameters params = params_from("params:\n  a: 1\n");
-  const std::string message = error_of([&] { params.require<int>("robot_count"); });
+  const std::string message = config_error_of([&] { params.require<int>("robot_count"); });
   EXPECT_NE(message.find("missing required parameter 'robot_count'"), std::string::npos) << message;
 }
 
 TEST(Parameters, UnreadKeyIsReportedAsUnknown) {
   Parameters params = params_from("params:\n  rate_hz: 2\n  rat_hz: 3\n");
   params.get<double>("rate_hz", 1.0);
-  const std::string message = error_of([&] { params.reject_unread(); });
+  const std::string message = config_error_of([&] { params.reject_unread(); });
   EXPECT_NE(message.find("params.rat_hz"), std::string::npos) << message;
   EXPECT_NE(message.find("unknown parameter"), std::string::npos) << message;
   EXPECT_NE(message.find("rate_hz"), std::string::npos) << message;  // lists what is read
 }
 
 TEST(Parameters, MalformedYamlNamesFileAndLine) {
-  const std::string message = error_of(
+  const std::string message = config_error_of(
       [] { config::YamlField::load_string("params:\n  rate: 1\n  ids: [1, 2\n", "bad.yaml"); });
   // yaml-cpp reports where it noticed: the end of the unclosed list.
   EXPECT_NE(message.find("bad.yaml:4:1: malformed YAML"), std::string::npos) << message;
@@ -81,7 +75,7 @@ TEST(Parameters, MalformedYamlNamesFileAndLine) {
 
 TEST(Parameters, MissingFileIsOneClearMessage) {
   const std::string message =
-      error_of([] { config::YamlField::load_file("/nonexistent/mission.yaml"); });
+      config_error_of([] { config::YamlField::load_file("/nonexistent/mission.yaml"); });
   EXPECT_NE(message.find("/nonexistent/mission.yaml: cannot open file"), std::string::npos)
       << message;
 }

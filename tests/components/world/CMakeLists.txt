@@ -1,1 +1,3 @@
-icosa_add_gtest(test_world_component SOURCES test_world_component.cpp LIBS icosa::components)
+icosa_add_gtest(test_world_component SOURCES test_world_component.cpp test_mission_file_paths.cpp
+                                              test_topic_limits.cpp
+                LIBS icosa::components)

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/config/yaml_field.hpp"
+
+namespace icosa::sim {
+struct WorldSpec;
+}  // namespace icosa::sim
+
+namespace icosa::components {
+
+// The world publishes every robot whole or not at all: robot_state carries msg::ROD_END_COUNT
+// (12) rod ends and muscle_state / muscle_command msg::MUSCLE_COUNT (24) muscles, fewer than
+// the world can simulate (32 nodes, 16 rods). A robot whose model has more nodes or muscles is
+// a config::ConfigError at `where` naming the robot (its index and robot_id), its model and
+// the limit, before the world starts.
+void check_models_fit_topics(const sim::WorldSpec& spec,
+                             const std::vector<std::uint32_t>& robot_ids,
+                             const config::YamlField& where);
+
+}  // namespace icosa::components
