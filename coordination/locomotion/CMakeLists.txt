@@ -4,7 +4,7 @@ add_library(icosa_locomotion batch_worlds.cpp flop_roll_controller.cpp flop_roll
   flop_roll_experiment.cpp flop_roll_playback.cpp flop_roll_policy.cpp flop_state.cpp
   learning_run.cpp model_symmetry.cpp openloop_evaluator.cpp openloop_experiment.cpp
   openloop_playback.cpp openloop_player.cpp openloop_policy.cpp periodic_signal.cpp physical_checks.cpp
-  flop_roll_trials.cpp policy_analysis.cpp pooled_flop_policy.cpp team_runner.cpp)
+  file_kind.cpp flop_roll_trials.cpp flop_roll_trials_report.cpp policy_analysis.cpp pooled_flop_policy.cpp team_runner.cpp)
 add_library(icosa::locomotion ALIAS icosa_locomotion)
 target_include_directories(icosa_locomotion PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(icosa_locomotion PUBLIC icosa::coevolution icosa::sim_world icosa::coordination_experiments)

@@ -6,20 +6,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "coordination/experiments/run_seed.hpp"
 #include "coordination/locomotion/flop_roll_playback.hpp"
 
 namespace icosa::locomotion {
-namespace {
-
-std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-}  // namespace
-
 std::array<std::vector<double>, 2> pooled_lengths_of(
     const std::vector<const coevolution::Genome*>& team) {
   std::array<std::vector<double>, 2> lengths;
@@ -36,28 +26,23 @@ std::array<std::vector<double>, 2> pooled_lengths_of(
 }
 
 double goal_angle_of(const std::vector<const coevolution::Genome*>& team, std::uint64_t seed) {
-  std::uint64_t h = mix(seed);
+  std::uint64_t h = coordination::splitmix64(seed);
   for (const coevolution::Genome* genome : team) {
-    for (double gene : *genome) h = mix(h ^ std::bit_cast<std::uint64_t>(gene));
+    for (double gene : *genome)
+      h = coordination::splitmix64(h ^ std::bit_cast<std::uint64_t>(gene));
   }
   return 2.0 * std::numbers::pi * static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 
 FlopRollEvaluator::FlopRollEvaluator(FlopRollSetup setup)
-    : setup_(std::move(setup)), worlds_(setup_) {}
-
-FlopRollEvaluator::~FlopRollEvaluator() = default;
+    : BatchWorldScorer(std::move(setup), "flop-and-roll evaluator") {}
 
 std::vector<TeamOutcome> FlopRollEvaluator::score_robots(const TeamGenomes& genomes,
                                                          std::size_t first_stream) {
   const std::size_t count = genomes.size();
   if (count == 0) return {};
-  if (count > setup_.batch) {
-    throw std::invalid_argument("flop-and-roll evaluator: " + std::to_string(count) +
-                                " teams for a batch of " + std::to_string(setup_.batch));
-  }
+  sim::World& world = world_for(count, first_stream);
   const sim::TensegrityModel& model = setup_.robot.model;
-  sim::World& world = worlds_.reset_world(count, first_stream);
   std::vector<FlopRollRobot> robots(count);
   for (std::size_t t = 0; t < count; ++t) {
     const FlopRollPolicy policy{model.name, setup_.control_period_s, 0.0,

@@ -3,10 +3,9 @@
 #include <memory>
 #include <vector>
 
-#include "coordination/locomotion/batch_worlds.hpp"
+#include "coordination/locomotion/batch_world_scorer.hpp"
 #include "coordination/locomotion/flop_roll_policy.hpp"
 #include "coordination/locomotion/pooled_flop_policy.hpp"
-#include "coordination/locomotion/team_runner.hpp"
 
 // Scores teams of pooled flop policies (dissertation 5.3) on the Simbody world: agent m's
 // genome is role m's preferred rest length on the canonical equilateral and isosceles states
@@ -22,19 +21,12 @@ struct FlopRollSetup : BatchEpisodeSetup {
   std::vector<std::size_t> actuated_muscles;  // empty: all (see FlopRollPolicy)
 };
 
-class FlopRollEvaluator final : public BatchScorer {
+class FlopRollEvaluator final : public BatchWorldScorer<FlopRollSetup> {
  public:
   explicit FlopRollEvaluator(FlopRollSetup setup);
-  ~FlopRollEvaluator() override;
 
-  const FlopRollSetup& setup() const { return setup_; }
-  std::size_t batch() const override { return setup_.batch; }
   std::vector<TeamOutcome> score_robots(const TeamGenomes& genomes,
                                         std::size_t first_stream) override;
-
- private:
-  FlopRollSetup setup_;
-  BatchWorlds worlds_;
 };
 
 // The pooled policy a team stands for.

@@ -28,16 +28,15 @@ FlopRollSetup flop_roll_setup_of(const FlopRollExperiment& e) {
 }
 
 RunReport run_flop_roll_experiment(const FlopRollExperiment& e, const RunOptions& options) {
-  std::unique_ptr<FlopRollEvaluator> local;
-  if (!options.runner) local = std::make_unique<FlopRollEvaluator>(flop_roll_setup_of(e));
   const auto write_policy = [&e](const std::vector<coevolution::Genome>& team, double score) {
     std::vector<const coevolution::Genome*> pointers;
     for (const auto& genome : team) pointers.push_back(&genome);
     return policy_text(FlopRollPolicy{e.model, e.control_period_s, score,
                                       pooled_lengths_of(pointers), e.actuated_muscles});
   };
-  return run_learning(e, options.runner ? *options.runner : *local, write_policy,
-                      "distance gained toward the goal in one episode (m)", options);
+  return run_learning_on(
+      e, [&e] { return std::make_unique<FlopRollEvaluator>(flop_roll_setup_of(e)); }, write_policy,
+      "distance gained toward the goal in one episode (m)", options);
 }
 
 }  // namespace icosa::locomotion

@@ -3,6 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "coordination/locomotion/file_kind.hpp"
 #include "coordination/locomotion/policy_period.hpp"
 #include "sim/config/yaml_field.hpp"
 
@@ -12,11 +13,7 @@ constexpr const char* kStateKeys[2] = {"equilateral", "isosceles"};
 }
 
 std::string policy_kind(const std::filesystem::path& file) {
-  const config::YamlField root = config::YamlField::load_file(file);
-  root.expect_map();
-  const config::YamlField kind = root.child("kind");
-  if (!kind.defined()) kind.fail("kind is required (openloop or flop_roll)");
-  return kind.as<std::string>();
+  return kind_of_file(file, "openloop or flop_roll");
 }
 
 FlopRollPolicy load_flop_roll_policy(const std::filesystem::path& file) {

@@ -59,4 +59,9 @@ std::vector<FlopRollTrialResult> run_trials(
 std::vector<FlopRollTrial> chapter5_trials(const sim::WorldSpec& base, const FlopRollPolicy& policy,
                                            std::size_t runs, double tolerance_m);
 
+// The trials whose group starts with one of `prefixes` ("dir" takes directions and
+// directions_far), in their order; all of them when `prefixes` is empty.
+std::vector<FlopRollTrial> trials_in_groups(std::vector<FlopRollTrial> trials,
+                                            const std::vector<std::string>& prefixes);
+
 }  // namespace icosa::locomotion

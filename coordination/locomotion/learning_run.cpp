@@ -9,7 +9,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "coordination/experiments/gnuplot_plot.hpp"
+#include "coordination/experiments/gnuplot_run.hpp"
+#include "coordination/experiments/gnuplot_script.hpp"
+#include "coordination/locomotion/file_kind.hpp"
 #include "sim/config/atomic_file.hpp"
 #include "sim/config/text_file.hpp"
 #include "sim/world/placement.hpp"
@@ -34,71 +36,44 @@ void read(const config::YamlField& root, const char* key, T& value) {
 const char* kCurveHeader = "generation,episodes,best_m,mean_m,infeasible_fraction,best_so_far_m\n";
 
 void write_plot(const std::filesystem::path& dir, const std::string& y_label) {
-  const auto gnuplot = coordination::find_gnuplot();
-  coordination::PlotFiles files{dir / "curve.csv", dir / "curve.gp", dir / "curve.png"};
-  std::ostringstream gp;
-  gp << "set terminal pngcairo size 900,600\nset output 'curve.png'\nset datafile separator ','\n"
-        "set key top left\nset xlabel 'episodes'\nset ylabel '"
-     << y_label
-     << "'\nset y2label 'infeasible fraction'\nset y2tics\nset y2range [0:1]\n"
-        "plot 'curve.csv' using 2:3 skip 1 with lines title 'best team of the generation', \\\n"
-        "     'curve.csv' using 2:4 skip 1 with lines title 'mean team', \\\n"
-        "     'curve.csv' using 2:5 skip 1 axes x1y2 with lines title 'infeasible'\n";
-  config::write_file_atomically(files.script, gp.str());
-  if (gnuplot) coordination::run_gnuplot(*gnuplot, files);
+  coordination::GnuplotScript gp;
+  gp.png_terminal(900, 600)
+      .output("curve.png")
+      .set("datafile separator ','")
+      .set("key top left")
+      .set_text("xlabel", "episodes")
+      .set_text("ylabel", y_label)
+      .set_text("y2label", "infeasible fraction")
+      .set("y2tics")
+      .set("y2range [0:1]")
+      .plot({coordination::PlotSeries::file("curve.csv", "using 2:3 skip 1 with lines")
+                 .titled("best team of the generation"),
+             coordination::PlotSeries::file("curve.csv", "using 2:4 skip 1 with lines")
+                 .titled("mean team"),
+             coordination::PlotSeries::file("curve.csv", "using 2:5 skip 1 axes x1y2 with lines")
+                 .titled("infeasible")});
+  coordination::draw_plot({dir / "curve.csv", dir / "curve.gp", dir / "curve.png"}, gp.text());
 }
 
-}  // namespace
+// The keys every learning experiment has.
+constexpr std::string_view kSharedKeys[] = {"kind",
+                                            "model",
+                                            "episode_s",
+                                            "control_period_s",
+                                            "step_s",
+                                            "actuation_noise_percent",
+                                            "teams_per_generation",
+                                            "population_size",
+                                            "replaced",
+                                            "mutation",
+                                            "fitness",
+                                            "episodes",
+                                            "seed",
+                                            "threads",
+                                            "model_overrides",
+                                            "terrain"};
 
-std::string experiment_kind_of(const std::filesystem::path& file) {
-  const config::YamlField root = config::YamlField::load_file(file);
-  root.expect_map();
-  const config::YamlField kind = root.child("kind");
-  if (!kind.defined()) kind.fail("kind is required (openloop_roll or flop_roll)");
-  return kind.as<std::string>();
-}
-
-sim::RobotPlacement learning_placement(const sim::TensegrityModel& model,
-                                       const sim::Terrain& terrain) {
-  return sim::RobotPlacement{model, sim::Vec3{0.0, 0.0, 0.7 + terrain.height(0.0, 0.0)},
-                             sim::face_down_orientation(model, sim::first_equilateral_face(model))};
-}
-
-LearningExperiment read_learning_experiment(const std::filesystem::path& file,
-                                            const config::YamlField& root, const std::string& kind,
-                                            std::initializer_list<std::string_view> own_keys,
-                                            std::size_t genes) {
-  root.expect_map();
-  std::vector<std::string_view> keys{"kind",
-                                     "model",
-                                     "episode_s",
-                                     "control_period_s",
-                                     "step_s",
-                                     "actuation_noise_percent",
-                                     "teams_per_generation",
-                                     "population_size",
-                                     "replaced",
-                                     "mutation",
-                                     "fitness",
-                                     "episodes",
-                                     "seed",
-                                     "threads",
-                                     "model_overrides",
-                                     "terrain"};
-  keys.insert(keys.end(), own_keys.begin(), own_keys.end());
-  root.expect_keys(keys);
-  const config::YamlField kind_field = root.child("kind");
-  if (!kind_field.defined() || kind_field.as<std::string>() != kind) {
-    kind_field.fail("kind must be " + kind);
-  }
-  LearningExperiment e;
-  e.kind = kind;
-  e.source_text = config::read_text_file(file, "experiment file");
-  read(root, "model", e.model);
-  read(root, "episode_s", e.episode_s);
-  read(root, "control_period_s", e.control_period_s);
-  read(root, "step_s", e.step_s);
-  read(root, "actuation_noise_percent", e.actuation_noise_percent);
+void read_coevolution(const config::YamlField& root, LearningExperiment& e) {
   read(root, "teams_per_generation", e.coevolution.teams_per_generation);
   read(root, "population_size", e.coevolution.population_size);
   read(root, "replaced", e.coevolution.replaced);
@@ -117,6 +92,10 @@ LearningExperiment read_learning_experiment(const std::filesystem::path& file,
       fitness.fail(error.what());
     }
   }
+}
+
+// The episode's times and noise, checked.
+void check_episode(const config::YamlField& root, const LearningExperiment& e) {
   auto positive = [&](const char* key, double value) {
     if (!(value > 0.0)) root.child(key).fail(std::string(key) + " must be positive");
   };
@@ -134,6 +113,11 @@ LearningExperiment read_learning_experiment(const std::filesystem::path& file,
   if (e.actuation_noise_percent < 0.0 || e.actuation_noise_percent > 300.0) {
     root.child("actuation_noise_percent").fail("actuation_noise_percent must lie in 0-300");
   }
+}
+
+// The terrain and the robot (its overrides applied), and the coevolution they imply: one
+// agent per muscle, genes within the motor's range.
+void read_robot(const config::YamlField& root, std::size_t genes, LearningExperiment& e) {
   if (const auto terrain = root.child("terrain"); terrain.defined()) {
     e.terrain = sim::parse_terrain(terrain);
   }
@@ -150,6 +134,43 @@ LearningExperiment read_learning_experiment(const std::filesystem::path& file,
   } catch (const std::invalid_argument& error) {
     root.fail(error.what());
   }
+}
+
+}  // namespace
+
+std::string experiment_kind_of(const std::filesystem::path& file) {
+  return kind_of_file(file, "openloop_roll or flop_roll");
+}
+
+sim::RobotPlacement learning_placement(const sim::TensegrityModel& model,
+                                       const sim::Terrain& terrain) {
+  return sim::RobotPlacement{model, sim::Vec3{0.0, 0.0, 0.7 + terrain.height(0.0, 0.0)},
+                             sim::face_down_orientation(model, sim::first_equilateral_face(model))};
+}
+
+LearningExperiment read_learning_experiment(const std::filesystem::path& file,
+                                            const config::YamlField& root, const std::string& kind,
+                                            std::initializer_list<std::string_view> own_keys,
+                                            std::size_t genes) {
+  root.expect_map();
+  std::vector<std::string_view> keys(std::begin(kSharedKeys), std::end(kSharedKeys));
+  keys.insert(keys.end(), own_keys.begin(), own_keys.end());
+  root.expect_keys(keys);
+  const config::YamlField kind_field = root.child("kind");
+  if (!kind_field.defined() || kind_field.as<std::string>() != kind) {
+    kind_field.fail("kind must be " + kind);
+  }
+  LearningExperiment e;
+  e.kind = kind;
+  e.source_text = config::read_text_file(file, "experiment file");
+  read(root, "model", e.model);
+  read(root, "episode_s", e.episode_s);
+  read(root, "control_period_s", e.control_period_s);
+  read(root, "step_s", e.step_s);
+  read(root, "actuation_noise_percent", e.actuation_noise_percent);
+  read_coevolution(root, e);
+  check_episode(root, e);
+  read_robot(root, genes, e);
   return e;
 }
 
@@ -167,9 +188,11 @@ BatchEpisodeSetup batch_setup_of(const LearningExperiment& e) {
   return setup;
 }
 
-RunReport run_learning(const LearningExperiment& e, TeamRunner& runner,
-                       const PolicyWriter& write_policy, const std::string& y_label,
-                       const RunOptions& options) {
+namespace {
+
+// The learner of a new run (its file saved) or of the checkpoint it resumes, and its curve.
+std::string start_or_resume(const LearningExperiment& e, const RunOptions& options,
+                            std::optional<coevolution::Coevolution>& learner) {
   namespace fs = std::filesystem;
   const fs::path checkpoint = options.out_dir / "checkpoint.json";
   if (!options.resume && fs::exists(checkpoint)) {
@@ -177,8 +200,6 @@ RunReport run_learning(const LearningExperiment& e, TeamRunner& runner,
                               ": a run is already here; use --resume to continue it, or "
                               "another --out");
   }
-  std::string curve = kCurveHeader;
-  std::optional<coevolution::Coevolution> learner;
   if (options.resume && fs::exists(checkpoint)) {
     const auto state = nlohmann::json::parse(config::read_text_file(checkpoint, "checkpoint"));
     if (state.at("experiment").get<std::string>() != e.source_text) {
@@ -186,11 +207,58 @@ RunReport run_learning(const LearningExperiment& e, TeamRunner& runner,
                                 ": the run here was started from a different experiment file");
     }
     learner.emplace(coevolution::Coevolution::restore(e.coevolution, state.at("coevolution")));
-    curve = state.at("curve").get<std::string>();
-  } else {
-    learner.emplace(e.coevolution);
-    config::write_file_atomically(options.out_dir / "config.yaml", e.source_text);
+    return state.at("curve").get<std::string>();
   }
+  learner.emplace(e.coevolution);
+  config::write_file_atomically(options.out_dir / "config.yaml", e.source_text);
+  return kCurveHeader;
+}
+
+GenerationLine line_of(const coevolution::GenerationResult& r,
+                       const coevolution::Coevolution& learner, std::size_t budget,
+                       std::pair<std::size_t, std::size_t> counts,
+                       std::chrono::steady_clock::time_point started) {
+  const auto [episodes, infeasible] = counts;
+  GenerationLine line;
+  line.generation = r.generation;
+  line.episodes = learner.evaluations();
+  line.budget = budget;
+  line.best_m = r.best_score;
+  line.mean_m = r.mean_score;
+  line.infeasible_fraction = episodes ? static_cast<double>(infeasible) / episodes : 0.0;
+  line.best_so_far_m = r.best_so_far;
+  line.elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return line;
+}
+
+std::string curve_row(const GenerationLine& line) {
+  std::ostringstream row;
+  row.precision(10);
+  row << line.generation << ',' << line.episodes << ',' << line.best_m << ',' << line.mean_m << ','
+      << line.infeasible_fraction << ',' << line.best_so_far_m << '\n';
+  return row.str();
+}
+
+// Results first, the checkpoint last: a crash in between repeats one generation.
+void save_generation(const LearningExperiment& e, const coevolution::Coevolution& learner,
+                     const std::string& curve, const PolicyWriter& write_policy,
+                     const std::filesystem::path& out_dir) {
+  config::write_file_atomically(out_dir / "curve.csv", curve);
+  config::write_file_atomically(out_dir / "best_policy.yaml",
+                                write_policy(learner.best_genomes(), learner.best_score()));
+  const nlohmann::json state{
+      {"experiment", e.source_text}, {"curve", curve}, {"coevolution", learner.save()}};
+  config::write_file_atomically(out_dir / "checkpoint.json", state.dump());
+}
+
+}  // namespace
+
+RunReport run_learning(const LearningExperiment& e, TeamRunner& runner,
+                       const PolicyWriter& write_policy, const std::string& y_label,
+                       const RunOptions& options) {
+  std::optional<coevolution::Coevolution> learner;
+  std::string curve = start_or_resume(e, options, learner);
   const auto started = std::chrono::steady_clock::now();
   RunReport report;
   while (learner->evaluations() < e.episodes) {
@@ -199,29 +267,9 @@ RunReport run_learning(const LearningExperiment& e, TeamRunner& runner,
       break;
     }
     const coevolution::GenerationResult r = learner->step(runner.as_team_evaluator());
-    const auto [episodes, infeasible] = runner.take_counts();
-    GenerationLine line;
-    line.generation = r.generation;
-    line.episodes = learner->evaluations();
-    line.budget = e.episodes;
-    line.best_m = r.best_score;
-    line.mean_m = r.mean_score;
-    line.infeasible_fraction = episodes ? static_cast<double>(infeasible) / episodes : 0.0;
-    line.best_so_far_m = r.best_so_far;
-    line.elapsed_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    std::ostringstream row;
-    row.precision(10);
-    row << line.generation << ',' << line.episodes << ',' << line.best_m << ',' << line.mean_m
-        << ',' << line.infeasible_fraction << ',' << line.best_so_far_m << '\n';
-    curve += row.str();
-    // Results first, the checkpoint last: a crash in between repeats one generation.
-    config::write_file_atomically(options.out_dir / "curve.csv", curve);
-    config::write_file_atomically(options.out_dir / "best_policy.yaml",
-                                  write_policy(learner->best_genomes(), learner->best_score()));
-    const nlohmann::json state{
-        {"experiment", e.source_text}, {"curve", curve}, {"coevolution", learner->save()}};
-    config::write_file_atomically(checkpoint, state.dump());
+    const GenerationLine line = line_of(r, *learner, e.episodes, runner.take_counts(), started);
+    curve += curve_row(line);
+    save_generation(e, *learner, curve, write_policy, options.out_dir);
     if (options.progress) options.progress(line);
   }
   write_plot(options.out_dir, y_label);
@@ -229,6 +277,14 @@ RunReport run_learning(const LearningExperiment& e, TeamRunner& runner,
   report.episodes = learner->evaluations();
   report.best_m = learner->best_score();
   return report;
+}
+
+RunReport run_learning_on(const LearningExperiment& e, const LocalRunnerFactory& make_local,
+                          const PolicyWriter& write_policy, const std::string& y_label,
+                          const RunOptions& options) {
+  if (options.runner) return run_learning(e, *options.runner, write_policy, y_label, options);
+  const std::unique_ptr<TeamRunner> local = make_local();
+  return run_learning(e, *local, write_policy, y_label, options);
 }
 
 }  // namespace icosa::locomotion

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <functional>
 #include <initializer_list>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -108,5 +109,11 @@ using PolicyWriter =
 RunReport run_learning(const LearningExperiment& experiment, TeamRunner& runner,
                        const PolicyWriter& write_policy, const std::string& y_label,
                        const RunOptions& options);
+
+// The same on options.runner or, when there is none, on the local scorer make_local() makes.
+using LocalRunnerFactory = std::function<std::unique_ptr<TeamRunner>()>;
+RunReport run_learning_on(const LearningExperiment& experiment,
+                          const LocalRunnerFactory& make_local, const PolicyWriter& write_policy,
+                          const std::string& y_label, const RunOptions& options);
 
 }  // namespace icosa::locomotion

@@ -10,19 +10,13 @@
 namespace icosa::locomotion {
 
 OpenLoopEvaluator::OpenLoopEvaluator(OpenLoopSetup setup)
-    : setup_(std::move(setup)), worlds_(setup_) {}
-
-OpenLoopEvaluator::~OpenLoopEvaluator() = default;
+    : BatchWorldScorer(std::move(setup), "open-loop evaluator") {}
 
 std::vector<TeamOutcome> OpenLoopEvaluator::score_robots(const TeamGenomes& genomes,
                                                          std::size_t first_stream) {
   const std::size_t count = genomes.size();
   if (count == 0) return {};
-  if (count > setup_.batch) {
-    throw std::invalid_argument("open-loop evaluator: " + std::to_string(count) +
-                                " teams for a batch of " + std::to_string(setup_.batch));
-  }
-  sim::World& world = worlds_.reset_world(count, first_stream);
+  sim::World& world = world_for(count, first_stream);
   const sim::MotorSpec& motor = setup_.robot.model.motor;
   const std::size_t muscles = setup_.robot.model.muscles.size();
   std::vector<OpenLoopPlayer> players;

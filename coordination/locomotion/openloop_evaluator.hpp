@@ -4,8 +4,7 @@
 #include <vector>
 
 #include "coordination/coevolution/coevolution.hpp"
-#include "coordination/locomotion/batch_worlds.hpp"
-#include "coordination/locomotion/team_runner.hpp"
+#include "coordination/locomotion/batch_world_scorer.hpp"
 #include "sim/world/world.hpp"
 
 // Scores teams of open-loop signals (dissertation chapter 4) on the Simbody world: agent m's
@@ -22,19 +21,12 @@ struct OpenLoopSetup : BatchEpisodeSetup {
 };
 
 // The local backend: the threads of this process.
-class OpenLoopEvaluator final : public BatchScorer {
+class OpenLoopEvaluator final : public BatchWorldScorer<OpenLoopSetup> {
  public:
   explicit OpenLoopEvaluator(OpenLoopSetup setup);
-  ~OpenLoopEvaluator() override;
 
-  const OpenLoopSetup& setup() const { return setup_; }
-  std::size_t batch() const override { return setup_.batch; }
   std::vector<TeamOutcome> score_robots(const TeamGenomes& genomes,
                                         std::size_t first_stream) override;
-
- private:
-  OpenLoopSetup setup_;
-  BatchWorlds worlds_;
 };
 
 }  // namespace icosa::locomotion

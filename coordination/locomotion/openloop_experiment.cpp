@@ -33,8 +33,6 @@ OpenLoopSetup openloop_setup_of(const OpenLoopExperiment& e) {
 }
 
 RunReport run_openloop_experiment(const OpenLoopExperiment& e, const RunOptions& options) {
-  std::unique_ptr<OpenLoopEvaluator> local;
-  if (!options.runner) local = std::make_unique<OpenLoopEvaluator>(openloop_setup_of(e));
   const auto write_policy = [&e](const std::vector<coevolution::Genome>& team, double score) {
     OpenLoopPolicy policy;
     policy.model = e.model;
@@ -46,8 +44,9 @@ RunReport run_openloop_experiment(const OpenLoopExperiment& e, const RunOptions&
     }
     return policy_text(policy);
   };
-  return run_learning(e, options.runner ? *options.runner : *local, write_policy,
-                      "distance in one episode (m)", options);
+  return run_learning_on(
+      e, [&e] { return std::make_unique<OpenLoopEvaluator>(openloop_setup_of(e)); }, write_policy,
+      "distance in one episode (m)", options);
 }
 
 }  // namespace icosa::locomotion

@@ -11,5 +11,6 @@ icosa_add_gtest(test_flop_roll_controller SOURCES test_flop_roll_controller.cpp 
 icosa_add_gtest(test_flop_roll_policy SOURCES test_flop_roll_policy.cpp LIBS icosa::locomotion)
 icosa_add_gtest(test_flop_roll_experiment SOURCES test_flop_roll_experiment.cpp LIBS icosa::locomotion)
 target_compile_definitions(test_flop_roll_experiment PRIVATE ICOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-icosa_add_gtest(test_flop_roll_trials SOURCES test_flop_roll_trials.cpp LIBS icosa::locomotion)
+icosa_add_gtest(test_flop_roll_trials SOURCES test_flop_roll_trials.cpp test_flop_roll_trials_report.cpp
+  LIBS icosa::locomotion)
 target_compile_definitions(test_flop_roll_trials PRIVATE ICOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
