@@ -14,7 +14,8 @@
     "the world's sim time and real-time factor")                                                 \
   X(robot_state, RobotState, robot_state, "robot_id", sensor_data,                               \
     "world: 50 Hz of sim time per robot (`state_rate_hz`)",                                      \
-    "pose, velocity, 12 rod-end positions, contact flags and normal forces, base face")          \
+    "pose, velocity, 12 rod-end positions, contact flags and normal forces, base face, "         \
+    "obstacle contact flags, robot-robot contacts")                                              \
   X(muscle_state, MuscleState, muscle_state, "robot_id", sensor_data, "world: with robot_state", \
     "24 rest lengths, lengths, tensions")                                                        \
   X(muscle_command, MuscleCommand, muscle_command, "robot_id", command,                          \
