@@ -17,6 +17,7 @@ option(BUILD_SHARED_LIBS "Build icosa's libraries as shared libraries" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(IcosaWarnings)
 include(IcosaLayout)
+include(IcosaLibrary)
 
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)

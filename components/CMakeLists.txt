@@ -2,7 +2,7 @@ add_subdirectory(security)
 add_subdirectory(runtime)
 
 # Components that ship with icosa, and their registration by name.
-add_library(icosa_components
+icosa_add_library(icosa_components SOURCES
   builtin_components.cpp
   coordinator/helm_coordinator.cpp
   coordinator/poi_source.cpp
@@ -24,14 +24,11 @@ add_library(icosa_components
   world/topic_limits.cpp
   world/world_component.cpp
   world/world_map_sample.cpp
-  world/world_stepper.cpp)
-add_library(icosa::components ALIAS icosa_components)
-target_link_libraries(icosa_components PUBLIC icosa::runtime icosa::sim_geometry icosa::sim_world
-                                              icosa::sim_rolling icosa::coordination_domains
-                                              icosa::coordination_rolling icosa::locomotion
-                                              icosa::routing icosa::coordination_experiments
-                                       PRIVATE nlohmann_json::nlohmann_json)
-icosa_strict(icosa_components)
+  world/world_stepper.cpp
+  PUBLIC icosa::runtime icosa::sim_geometry icosa::sim_world icosa::sim_rolling
+         icosa::coordination_domains icosa::coordination_rolling icosa::locomotion icosa::routing
+         icosa::coordination_experiments
+  PRIVATE nlohmann_json::nlohmann_json)
 
 add_subdirectory(introspection)
 add_subdirectory(recorder)

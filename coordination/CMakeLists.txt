@@ -12,9 +12,6 @@ add_subdirectory(locomotion)
 add_subdirectory(routing)
 
 # Every experiment kind that ships with icosa, registered by name for `icosa learn`.
-add_library(icosa_coordination_builtin builtin_experiments.cpp)
-add_library(icosa::coordination_builtin ALIAS icosa_coordination_builtin)
-target_include_directories(icosa_coordination_builtin PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(icosa_coordination_builtin
+icosa_add_library(icosa_coordination_builtin
+  SOURCES builtin_experiments.cpp
   PUBLIC icosa::coordination_experiments icosa::coordination_stateless icosa::coordination_rolling)
-icosa_strict(icosa_coordination_builtin)

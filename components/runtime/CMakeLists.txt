@@ -1,7 +1,7 @@
 # The component framework over Fast DDS: participant, QoS presets, typed
 # publishers/subscriptions, executor and clocks, lifecycle, parameters, the
 # registry and the container.
-add_library(icosa_runtime
+icosa_add_library(icosa_runtime SOURCES
   clock.cpp
   component.cpp
   component_registry.cpp
@@ -25,9 +25,6 @@ add_library(icosa_runtime
   subscription.cpp
   termination_signal.cpp
   writer_handle.cpp
-  topics.cpp)
-add_library(icosa::runtime ALIAS icosa_runtime)
-target_include_directories(icosa_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(icosa_runtime PUBLIC icosa::idl icosa::config fmt::fmt Threads::Threads
-                                     PRIVATE icosa::security ${CMAKE_DL_LIBS})
-icosa_strict(icosa_runtime)
+  topics.cpp
+  PUBLIC icosa::idl icosa::config fmt::fmt Threads::Threads
+  PRIVATE icosa::security ${CMAKE_DL_LIBS})

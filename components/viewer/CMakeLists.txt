@@ -2,7 +2,7 @@
 # bag, served over HTTP and the Foxglove WebSocket protocol (Boost.Beast) to the three.js page
 # in web/ (its npm packages installed by scripts/setup.sh).
 find_package(Boost 1.74 REQUIRED)
-add_library(icosa_viewer
+icosa_add_library(icosa_viewer SOURCES
   bag_scene_source.cpp
   foxglove_client_message.cpp
   foxglove_scene.cpp
@@ -10,8 +10,6 @@ add_library(icosa_viewer
   sample_feed.cpp
   scene_model.cpp
   viewer_service.cpp
-  web_path.cpp)
-add_library(icosa::viewer ALIAS icosa_viewer)
-target_link_libraries(icosa_viewer PUBLIC icosa::recorder icosa::config nlohmann_json::nlohmann_json
-                                   PRIVATE Boost::boost Threads::Threads)
-icosa_strict(icosa_viewer)
+  web_path.cpp
+  PUBLIC icosa::recorder icosa::config nlohmann_json::nlohmann_json
+  PRIVATE Boost::boost Threads::Threads)

@@ -1,6 +1,6 @@
 # The rolling-robot POI domain of section 6.2.2 on sim::rolling::RollingWorld, with HELM and
 # the flat quadrant-state learner, and the experiment kind "rolling_poi".
-add_library(icosa_coordination_rolling
+icosa_add_library(icosa_coordination_rolling SOURCES
   flat_learning.cpp
   flat_policy.cpp
   helm_learning.cpp
@@ -11,11 +11,7 @@ add_library(icosa_coordination_rolling
   rolling_learning.cpp
   rolling_poi_domain.cpp
   task_state.cpp
-  team_episode.cpp)
-add_library(icosa::coordination_rolling ALIAS icosa_coordination_rolling)
-target_include_directories(icosa_coordination_rolling PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(icosa_coordination_rolling
+  team_episode.cpp
   PUBLIC icosa::coordination_learners icosa::coordination_domains icosa::coordination_rewards
          icosa::coordination_experiments icosa::sim_rolling icosa::config
          nlohmann_json::nlohmann_json)
-icosa_strict(icosa_coordination_rolling)
