@@ -6,8 +6,19 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+# Release is -O2, the optimisation every figure in docs/ was measured with (RelWithDebInfo's,
+# without its -g: debug information took a third of the compile time; build with
+# -DCMAKE_BUILD_TYPE=RelWithDebInfo to debug). CMake's own Release default would be -O3.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
+# Unity builds: each target compiles its sources in batches of 8, so the heavy headers
+# (Fast DDS, generated types, nlohmann/json, gtest) are parsed once a batch instead of once a
+# file (docs/benchmarks.md, "Build time"). It also keeps file-local helpers honest: two files
+# of one target may not define the same name in their anonymous namespaces.
+option(ICOSA_UNITY_BUILD "Compile each target's sources in batches (unity build)" ON)
+set(CMAKE_UNITY_BUILD ${ICOSA_UNITY_BUILD})
 
 option(ICOSA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ICOSA_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)

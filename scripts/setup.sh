@@ -38,6 +38,6 @@ if [ ! -f "$web/node_modules/three/build/three.module.js" ] ||
   npm ci --prefix "$web" --no-audit --no-fund --loglevel=error
 fi
 
-cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE="${ICOSA_BUILD_TYPE:-Release}" > /dev/null
 echo "setup: building in $build_dir with $jobs jobs"
 cmake --build "$build_dir" -j "$jobs"

@@ -56,3 +56,4 @@ icosa_add_cli_test(test_cli_bad_input SOURCES test_cli_bad_input.cpp)
 # each case plays its policy for minutes of simulated time on all cores.
 icosa_add_cli_test(test_results_openloop SOURCES test_results_openloop.cpp TIMEOUT 900)
 icosa_add_cli_test(test_results_flop_roll SOURCES test_results_flop_roll.cpp TIMEOUT 900)
+icosa_add_cli_test(test_results_poi_mission SOURCES test_results_poi_mission.cpp TIMEOUT 900)
