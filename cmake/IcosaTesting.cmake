@@ -8,6 +8,12 @@ find_package(GTest REQUIRED)
 # SERIAL: run with no other test at all (for tests that look at /dev/shm).
 # FIXTURE: every case needs this CTest fixture (FIXTURES_REQUIRED) to have run first.
 # TIMEOUT: seconds a case may take (default 120).
+# Test code compiles at -O1 in optimised builds: it is mostly GoogleTest's macros, which take a
+# quarter longer at -O2, and the work a test does runs in the -O2 libraries it calls.
+function(icosa_fast_to_compile target)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+endfunction()
+
 function(icosa_add_gtest name)
   cmake_parse_arguments(ARG "SERIAL" "FIXTURE;TIMEOUT" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_TIMEOUT)
@@ -26,6 +32,7 @@ function(icosa_add_gtest name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE GTest::gtest_main icosa_test_support ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE ICOSA_TEST_DOMAIN_ID=${domain})
+  icosa_fast_to_compile(${name})
   icosa_strict(${name})
   set(properties ENVIRONMENT "ICOSA_DOMAIN_ID=${domain}" RESOURCE_LOCK "dds_domain_${domain}"
                  TIMEOUT ${ARG_TIMEOUT})

@@ -18,3 +18,10 @@ add_subdirectory(sim)
 add_subdirectory(coordination)
 add_subdirectory(apps)
 add_subdirectory(sdk)
+
+# Issue 23's rule for the code (tests and benchmarks aside): no function over 60 lines.
+find_program(ICOSA_PYTHON3 python3 REQUIRED)
+add_test(NAME house.NoFunctionOver60Lines
+         COMMAND ${ICOSA_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --max 60
+                 sim coordination components apps
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
