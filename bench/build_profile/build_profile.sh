@@ -30,7 +30,9 @@ web="components/viewer/web"
 launcher="$root/bench/build_profile/time_command.sh"
 export ICOSA_BUILD_PROFILE_LOG="$out/files.log"
 rm -f "$ICOSA_BUILD_PROFILE_LOG"
-build_type="$(sed -n 's/.*CMAKE_BUILD_TYPE=\([A-Za-z]*\).*/\1/p' "$work/src/scripts/setup.sh" | head -1)"
+# The build type that revision's setup.sh asks for ("RelWithDebInfo" or "${ICOSA_BUILD_TYPE:-Release}").
+build_type="$(grep -o 'CMAKE_BUILD_TYPE=[^ ]*' "$work/src/scripts/setup.sh" | head -1 |
+  sed 's/.*[=-]\([A-Za-z]*\)[}"]*$/\1/')"
 t0=$(date +%s.%N)
 cmake -S "$work/src" -B "$work/build" -DCMAKE_BUILD_TYPE="${build_type:-RelWithDebInfo}" \
   -DCMAKE_CXX_COMPILER_LAUNCHER="$launcher" -DCMAKE_C_COMPILER_LAUNCHER="$launcher" \
