@@ -196,6 +196,67 @@ std::vector<Vec2> tighten_path(const ObstacleMap& map, std::vector<Vec2> path) {
   return path;
 }
 
+namespace {
+
+// The map's plane for OMPL: its bounds, the query's seeded sampler, and the obstacles as the
+// validity and motion checks.
+ob::SpaceInformationPtr space_of(const ObstacleMap& map, std::uint64_t query_seed) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, map.bounds().min_x);
+  bounds.setHigh(0, map.bounds().max_x);
+  bounds.setLow(1, map.bounds().min_y);
+  bounds.setHigh(1, map.bounds().max_y);
+  space->setBounds(bounds);
+  space->setStateSamplerAllocator([query_seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<SeededSampler>(s, query_seed);
+  });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([&map](const ob::State* s) { return map.point_free(point_of(s)); });
+  si->setMotionValidator(std::make_shared<SegmentValidator>(si, map));
+  si->setup();
+  return si;
+}
+
+// From start to goal, as short as may be (stopping early at the cost threshold, if any).
+ob::ProblemDefinitionPtr problem_of(const ob::SpaceInformationPtr& si, Vec2 start, Vec2 goal,
+                                    const PlannerSettings& settings) {
+  ob::ScopedState<ob::RealVectorStateSpace> from(si->getStateSpace()), to(si->getStateSpace());
+  from[0] = start.x;
+  from[1] = start.y;
+  to[0] = goal.x;
+  to[1] = goal.y;
+  auto problem = std::make_shared<ob::ProblemDefinition>(si);
+  problem->setStartAndGoalStates(from, to, 1e-9);
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  // OMPL's default threshold (0) is never met: RRT*/PRM* then use the whole budget.
+  if (settings.cost_threshold_m > 0.0)
+    objective->setCostThreshold(ob::Cost(settings.cost_threshold_m));
+  problem->setOptimizationObjective(objective);
+  return problem;
+}
+
+// The solution's waypoints, its ends exactly the query's, shortcut and tightened when asked.
+std::vector<Vec2> waypoints_of(const ob::ProblemDefinition& problem, const ObstacleMap& map,
+                               Vec2 start, Vec2 goal, bool shortcut) {
+  const auto path = std::static_pointer_cast<og::PathGeometric>(problem.getSolutionPath());
+  std::vector<Vec2> waypoints;
+  for (std::size_t i = 0; i < path->getStateCount(); ++i) {
+    waypoints.push_back(point_of(path->getState(i)));
+  }
+  waypoints.front() = start;
+  waypoints.back() = goal;
+  // Each pass can only shorten the path; a few settle it.
+  for (int pass = 0; shortcut && pass < 8; ++pass) {
+    const double length = path_length(waypoints);
+    waypoints = tighten_path(map, shortcut_path(map, waypoints));
+    if (path_length(waypoints) > length - 1e-4) break;
+  }
+  return waypoints;
+}
+
+}  // namespace
+
 PlanResult plan_path(const ObstacleMap& map, Vec2 start, Vec2 goal, const PlannerSettings& settings,
                      std::uint64_t query_seed) {
   quiet_ompl();
@@ -214,55 +275,15 @@ PlanResult plan_path(const ObstacleMap& map, Vec2 start, Vec2 goal, const Planne
     result.length_m = distance(start, goal);
     return finish(PlanStatus::found);
   }
-
-  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-  ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, map.bounds().min_x);
-  bounds.setHigh(0, map.bounds().max_x);
-  bounds.setLow(1, map.bounds().min_y);
-  bounds.setHigh(1, map.bounds().max_y);
-  space->setBounds(bounds);
-  space->setStateSamplerAllocator([query_seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-    return std::make_shared<SeededSampler>(s, query_seed);
-  });
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker([&map](const ob::State* s) { return map.point_free(point_of(s)); });
-  si->setMotionValidator(std::make_shared<SegmentValidator>(si, map));
-  si->setup();
-
-  ob::ScopedState<ob::RealVectorStateSpace> from(space), to(space);
-  from[0] = start.x;
-  from[1] = start.y;
-  to[0] = goal.x;
-  to[1] = goal.y;
-  auto problem = std::make_shared<ob::ProblemDefinition>(si);
-  problem->setStartAndGoalStates(from, to, 1e-9);
-  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-  // OMPL's default threshold (0) is never met: RRT*/PRM* then use the whole budget.
-  if (settings.cost_threshold_m > 0.0)
-    objective->setCostThreshold(ob::Cost(settings.cost_threshold_m));
-  problem->setOptimizationObjective(objective);
-
+  const ob::SpaceInformationPtr si = space_of(map, query_seed);
+  const ob::ProblemDefinitionPtr problem = problem_of(si, start, goal, settings);
   const ob::PlannerPtr planner = make_planner(settings.kind, si);
   planner->setProblemDefinition(problem);
   planner->setup();
   const ob::PlannerStatus status =
       planner->solve(ob::timedPlannerTerminationCondition(settings.time_budget_s));
   if (status != ob::PlannerStatus::EXACT_SOLUTION) return finish(PlanStatus::no_path);
-
-  const auto path = std::static_pointer_cast<og::PathGeometric>(problem->getSolutionPath());
-  for (std::size_t i = 0; i < path->getStateCount(); ++i) {
-    result.waypoints.push_back(point_of(path->getState(i)));
-  }
-  // The tree's ends are the query's, exactly.
-  result.waypoints.front() = start;
-  result.waypoints.back() = goal;
-  // Each pass can only shorten the path; a few settle it.
-  for (int pass = 0; settings.shortcut && pass < 8; ++pass) {
-    const double length = path_length(result.waypoints);
-    result.waypoints = tighten_path(map, shortcut_path(map, result.waypoints));
-    if (path_length(result.waypoints) > length - 1e-4) break;
-  }
+  result.waypoints = waypoints_of(*problem, map, start, goal, settings.shortcut);
   result.length_m = path_length(result.waypoints);
   return finish(PlanStatus::found);
 }
