@@ -13,6 +13,7 @@
 #include "sim/model/tensegrity_model.hpp"
 #include "sim/world/episode.hpp"
 #include "sim/world/placement.hpp"
+#include "sim/world/world.hpp"
 
 namespace {
 
@@ -24,7 +25,7 @@ double phase_of(std::size_t i, unsigned signal) {
   return static_cast<double>((i * 2654435761u + signal * 40503u) % 1000u) / 1000.0;
 }
 
-Controller square_waves(const MotorSpec& motor, double period_s, unsigned signal) {
+ControlFunction square_waves(const MotorSpec& motor, double period_s, unsigned signal) {
   return [motor, period_s, signal](const RobotReading& now, std::vector<double>& targets,
                                    std::uint32_t& mask) {
     for (std::size_t i = 0; i < targets.size(); ++i) {
@@ -63,14 +64,16 @@ int main(int argc, char** argv) {
     spec.robots.push_back(
         RobotPlacement{model, Vec3{0.0, 0.0, 0.7}, face_down_orientation(model, face)});
     World world(spec);
-    EpisodeSpec episode;
-    episode.duration_s = seconds;
+    const EpisodeSpec episode = episode_of(world, seconds, 0.1);
     double sum = 0.0;
     nlohmann::json distances = nlohmann::json::array();
     fmt::print("damping {:5.1f} N s/m ({:.0f} x preset):", factor * preset_damping, factor);
     for (unsigned signal = 1; signal <= signals; ++signal) {
-      const EpisodeResult r =
-          run_episode(world, square_waves(model.motor, period_s, signal), episode);
+      world.reset();
+      FunctionController controller(square_waves(model.motor, period_s, signal),
+                                    model.muscles.size());
+      Controller* const controllers[] = {&controller};
+      const EpisodeOutcome r = run_episode(world, controllers, episode).at(0);
       fmt::print(" {:.3f}{}", r.distance_m, r.infeasible ? "*" : "");
       sum += r.distance_m;
       distances.push_back(r.distance_m);

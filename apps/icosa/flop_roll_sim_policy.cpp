@@ -1,7 +1,6 @@
 #include <memory>
 
 #include "apps/icosa/sim_policy.hpp"
-#include "coordination/locomotion/flop_roll_driver.hpp"
 #include "coordination/locomotion/flop_roll_playback.hpp"
 #include "coordination/locomotion/flop_roll_policy.hpp"
 #include "sim/config/config_error.hpp"
@@ -24,27 +23,22 @@ class FlopRollSimPolicy : public SimPolicy {
     for (std::size_t r = 0; r < world.robot_count(); ++r) {
       const sim::TensegrityModel& model = world.spec().robots[r].model;
       check_fits(file_, r, [&] { locomotion::check_policy_fits(policy_, model); });
-      drivers_.emplace_back(std::make_shared<locomotion::PooledFlopPolicy>(model, policy_.lengths));
-      drivers_.back().set_route(route_);
-      actuated_.push_back(
-          locomotion::actuated_mask(policy_.actuated_muscles, model.muscles.size()));
+      players_.emplace_back(locomotion::FlopRollRobot{
+          std::make_shared<locomotion::PooledFlopPolicy>(model, policy_.lengths), route_,
+          locomotion::actuated_mask(policy_.actuated_muscles, model.muscles.size())});
     }
   }
 
-  void play(sim::World& world, long /*instant*/) override {
-    for (std::size_t r = 0; r < drivers_.size(); ++r) {
-      locomotion::drive_robot(world, r, drivers_[r], actuated_[r]);
-    }
-  }
+  sim::Controller* controller(std::size_t r) override { return &players_.at(r); }
 
-  void describe(std::size_t r, const sim::Vec3& start, const sim::Vec3& end,
+  void describe(std::size_t r, const sim::EpisodeOutcome& outcome,
                 nlohmann::ordered_json& robot) const override {
-    const auto& driver = drivers_[r];
+    const auto& driver = players_[r].driver();
     const sim::Vec3& goal = route_.waypoints.back().goal_m;
     robot["goal_m"] = {goal.x, goal.y};
     robot["tolerance_m"] = route_.tolerance_m;
-    robot["distance_to_goal_m"] = {{"start", locomotion::horizontal_distance(start, goal)},
-                                   {"end", locomotion::horizontal_distance(end, goal)}};
+    robot["distance_to_goal_m"] = {{"start", outcome.start_distance_to_goal_m},
+                                   {"end", outcome.end_distance_to_goal_m}};
     robot["reached"] = driver.reached();
     if (driver.reached()) robot["reached_time_s"] = driver.reached_time_s();
     robot["waypoints_passed"] = driver.waypoints_passed();
@@ -55,8 +49,7 @@ class FlopRollSimPolicy : public SimPolicy {
   std::string file_;
   locomotion::FlopRollPolicy policy_;
   locomotion::FlopRollRoute route_;
-  std::vector<locomotion::FlopRollDriver> drivers_;
-  std::vector<std::uint32_t> actuated_;  // per robot, the policy's motor mask
+  std::vector<locomotion::FlopRollPlayer> players_;  // per robot, with the policy's motor mask
 };
 
 }  // namespace

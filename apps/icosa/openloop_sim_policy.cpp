@@ -1,6 +1,7 @@
 #include <optional>
 
 #include "apps/icosa/sim_policy.hpp"
+#include "coordination/locomotion/openloop_playback.hpp"
 #include "coordination/locomotion/openloop_player.hpp"
 #include "coordination/locomotion/openloop_policy.hpp"
 #include "sim/config/config_error.hpp"
@@ -23,18 +24,17 @@ class OpenLoopSimPolicy : public SimPolicy {
                  [&] { locomotion::check_policy_fits(policy_, world.spec().robots[r].model); });
     }
     player_.emplace(policy_.signals, policy_.control_period_s);
+    controller_.emplace(*player_);
   }
 
-  void play(sim::World& world, long instant) override {
-    for (std::size_t r = 0; r < world.robot_count(); ++r) {
-      world.set_targets(r, player_->targets_at(instant));
-    }
-  }
+  // One controller for all: it keeps nothing of its own robot.
+  sim::Controller* controller(std::size_t /*r*/) override { return &*controller_; }
 
  private:
   std::string file_;
   locomotion::OpenLoopPolicy policy_;
   std::optional<locomotion::OpenLoopPlayer> player_;
+  std::optional<locomotion::OpenLoopController> controller_;
 };
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "apps/icosa/trajectory_csv.hpp"
 #include "sim/config/atomic_file.hpp"
 #include "sim/config/config_error.hpp"
+#include "sim/world/episode.hpp"
 #include "sim/world/placement.hpp"
 #include "sim/world/reading_json.hpp"
 #include "sim/world/world.hpp"
@@ -128,44 +129,43 @@ void take_policy_defaults(const SimPolicy& policy, SimOptions& options) {
   }
 }
 
-// Steps the whole run: the policy at every control instant, a sample every record period,
+// Runs the whole episode: the policy's controllers at every control instant (the last one
+// included, so final.json shows the policy's last decision), a sample every record period,
 // progress on stderr once a simulated second.
-void run_steps(sim::World& world, const SimSchedule& schedule, SimPolicy* policy,
-               TrajectoryCsv& csv, double time_s) {
-  const auto play = [&](long instant) {
-    if (policy != nullptr) policy->play(world, instant);
-  };
-  play(0);
+std::vector<sim::EpisodeOutcome> run_steps(sim::World& world, const SimSchedule& schedule,
+                                           SimPolicy* policy, TrajectoryCsv& csv, double time_s) {
+  std::vector<sim::Controller*> controllers(world.robot_count(), nullptr);
+  if (policy != nullptr) {
+    for (std::size_t r = 0; r < controllers.size(); ++r) controllers[r] = policy->controller(r);
+  }
   const auto start = std::chrono::steady_clock::now();
-  csv.record(world);
-  for (long i = 1; i <= schedule.steps; ++i) {
-    world.step();
-    if (i % schedule.control_every == 0) play(i / schedule.control_every);
+  const auto sample = [&](long i) {
     if (i % schedule.record_every == 0) csv.record(world);
-    if (i % schedule.progress_every == 0 || i == schedule.steps) {
+    if (i > 0 && (i % schedule.progress_every == 0 || i == schedule.steps)) {
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       fmt::print(stderr, "\rsim {:.1f}/{:.1f} s  ({:.1f} robot-s per wall-s)", world.time_s(),
                  time_s, world.time_s() * static_cast<double>(world.robot_count()) / wall);
     }
-  }
+  };
+  const auto outcomes =
+      sim::run_episode(world, controllers, {schedule.steps, schedule.control_every, true}, sample);
   fmt::print(stderr, "\n");
+  return outcomes;
 }
 
 // final.json: every robot's reading at the end, its model, the distance its centre of mass
 // moved and the policy's account of its route.
 nlohmann::ordered_json final_state(const sim::World& world, const SimPolicy* policy,
-                                   const std::vector<sim::Vec3>& start_com) {
+                                   const std::vector<sim::EpisodeOutcome>& outcomes) {
   nlohmann::ordered_json state;
   state["time_s"] = world.time_s();
   state["gravity"] = world.spec().gravity;
   for (std::size_t r = 0; r < world.robot_count(); ++r) {
-    const sim::RobotReading end = world.read(r);
-    auto robot = sim::to_json(end);
+    auto robot = sim::to_json(world.read(r));
     robot["model"] = world.spec().robots[r].model.name;
-    robot["distance_m"] = std::hypot(end.centre_of_mass_m.x - start_com[r].x,
-                                     end.centre_of_mass_m.y - start_com[r].y);
-    if (policy != nullptr) policy->describe(r, start_com[r], end.centre_of_mass_m, robot);
+    robot["distance_m"] = outcomes[r].distance_m;
+    if (policy != nullptr) policy->describe(r, outcomes[r], robot);
     state["robots"].push_back(robot);
   }
   return state;
@@ -191,15 +191,11 @@ int run_sim(SimOptions options) {
   sim::World world(world_from(options));
   apply_rest_lengths(options, world);
   if (policy) policy->attach(world);
-  std::vector<sim::Vec3> start_com;
-  for (std::size_t r = 0; r < world.robot_count(); ++r) {
-    start_com.push_back(world.read(r).centre_of_mass_m);
-  }
   TrajectoryCsv csv(world, options.nodes);
   const double control_period_s = policy ? policy->control_period_s() : 0.1;
-  run_steps(world, schedule_of(options, world, control_period_s), policy.get(), csv,
-            options.time_s);
-  write_sim_files(options.out_dir, final_state(world, policy.get(), start_com), csv);
+  const auto outcomes = run_steps(world, schedule_of(options, world, control_period_s),
+                                  policy.get(), csv, options.time_s);
+  write_sim_files(options.out_dir, final_state(world, policy.get(), outcomes), csv);
   return world.any_infeasible() ? kExitFailure : kExitOk;
 }
 

@@ -6,12 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "sim/world/episode.hpp"
 #include "sim/world/world.hpp"
 
 // `icosa sim --policy FILE [--goal X,Y ...]`: the policy every robot plays, open loop or flop
-// and roll, set at every control instant k of the headless run: an open-loop player's targets
-// at k, or a flop-and-roll driver's from what the robot senses then (the instants and
-// decisions of the learner's episodes).
+// and roll, as its controller in the episode loop (sim/world/episode.hpp): an open-loop
+// player's targets at control instant k, or a flop-and-roll driver's from what the robot
+// senses then (the instants and decisions of the learner's episodes).
 namespace icosa::cli {
 
 // --goal X,Y as a point; a ConfigError otherwise.
@@ -25,11 +26,10 @@ class SimPolicy {
   virtual double control_period_s() const = 0;
   // Checks the policy fits every robot and sets up their controllers.
   virtual void attach(const sim::World& world) = 0;
-  // Sets every robot's targets at control instant `instant`.
-  virtual void play(sim::World& world, long instant) = 0;
-  // final.json's account of robot r's route, from its centre of mass at the start and the end
-  // (nothing by default).
-  virtual void describe(std::size_t /*r*/, const sim::Vec3& /*start*/, const sim::Vec3& /*end*/,
+  // Robot r's controller (after attach).
+  virtual sim::Controller* controller(std::size_t r) = 0;
+  // final.json's account of robot r's route, from its outcome (nothing by default).
+  virtual void describe(std::size_t /*r*/, const sim::EpisodeOutcome& /*outcome*/,
                         nlohmann::ordered_json& /*robot*/) const {}
 };
 

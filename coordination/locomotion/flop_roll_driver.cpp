@@ -5,10 +5,6 @@
 
 namespace icosa::locomotion {
 
-double horizontal_distance(const sim::Vec3& a, const sim::Vec3& b) {
-  return std::hypot(a.x - b.x, a.y - b.y);
-}
-
 FlopRollDriver::FlopRollDriver(std::shared_ptr<const PooledFlopPolicy> policy)
     : policy_(policy), controller_(policy) {}
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "coordination/locomotion/flop_roll_controller.hpp"
+#include "sim/geometry/vec3_math.hpp"
 
 // A robot's flop and roll along a route: the controller of flop_roll_controller.hpp aimed at
 // the route's current waypoint, moving on when a waypoint is reached (or its time is up), and
@@ -51,7 +52,6 @@ class FlopRollDriver {
   double reached_time_s_ = -1.0;
 };
 
-// The horizontal distance between two points.
-double horizontal_distance(const sim::Vec3& a, const sim::Vec3& b);
+using sim::horizontal_distance;
 
 }  // namespace icosa::locomotion

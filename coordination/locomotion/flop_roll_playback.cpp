@@ -1,11 +1,26 @@
 #include "coordination/locomotion/flop_roll_playback.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace icosa::locomotion {
+namespace {
+
+FlopRollResult result_of(const TeamOutcome& outcome, const FlopRollDriver& driver) {
+  FlopRollResult result;
+  result.outcome = outcome;
+  result.start_distance_to_goal_m = outcome.start_distance_to_goal_m;
+  result.end_distance_to_goal_m = outcome.end_distance_to_goal_m;
+  result.reached = driver.reached();
+  result.reached_time_s = driver.reached_time_s();
+  result.waypoints_passed = driver.waypoints_passed();
+  result.faces_entered = driver.controller().faces_entered();
+  return result;
+}
+
+}  // namespace
+
 FlopRollSensing sensing_of(const sim::RobotReading& reading) {
   const bool leaning = reading.robot_contacts > 0 ||
                        std::any_of(reading.node_on_obstacle.begin(), reading.node_on_obstacle.end(),
@@ -14,12 +29,21 @@ FlopRollSensing sensing_of(const sim::RobotReading& reading) {
                          leaning};
 }
 
-void drive_robot(sim::World& world, std::size_t r, FlopRollDriver& driver, std::uint32_t actuated) {
-  if (driver.reached()) return;  // stopped: no need to read the world
-  const sim::RobotReading now = world.read(r);
-  if (const auto targets = driver.update(sensing_of(now), now.time_s)) {
-    world.set_targets(r, *targets, actuated);
-  }
+FlopRollPlayer::FlopRollPlayer(const FlopRollRobot& robot)
+    : driver_(robot.policy), actuated_(robot.actuated) {
+  driver_.set_route(robot.route);
+}
+
+std::optional<sim::MotorCommand> FlopRollPlayer::control(const sim::ControlInstant& now) {
+  if (driver_.reached()) return std::nullopt;  // stopped: no need to read the world
+  const sim::RobotReading& reading = now.reading();
+  auto targets = driver_.update(sensing_of(reading), reading.time_s);
+  if (!targets) return std::nullopt;
+  return sim::MotorCommand{std::move(*targets), actuated_};
+}
+
+std::optional<sim::Vec3> FlopRollPlayer::goal_m() const {
+  return driver_.route().waypoints.back().goal_m;
 }
 
 std::vector<FlopRollResult> play_flop_roll(sim::World& world,
@@ -30,38 +54,14 @@ std::vector<FlopRollResult> play_flop_roll(sim::World& world,
     throw std::invalid_argument("flop-and-roll playback: " + std::to_string(robots.size()) +
                                 " robots for a world of " + std::to_string(count));
   }
-  std::vector<FlopRollDriver> drivers;
-  std::vector<sim::Vec3> start(count);
-  for (std::size_t r = 0; r < count; ++r) {
-    drivers.emplace_back(robots[r].policy);
-    drivers.back().set_route(robots[r].route);
-    start[r] = world.read(r).centre_of_mass_m;
-  }
-  const long control_every = std::max(1L, std::lround(control_period_s / world.spec().step_s));
-  if (hook) hook(0);
-  for (long i = 0; i < steps; ++i) {
-    if (i % control_every == 0) {
-      for (std::size_t r = 0; r < count; ++r) drive_robot(world, r, drivers[r], robots[r].actuated);
-    }
-    world.step();
-    if (hook) hook(i + 1);
-  }
-  std::vector<FlopRollResult> out(count);
-  for (std::size_t r = 0; r < count; ++r) {
-    const sim::RobotReading end = world.read(r);
-    const sim::Vec3& goal = robots[r].route.waypoints.back().goal_m;
-    FlopRollResult& result = out[r];
-    result.start_distance_to_goal_m = horizontal_distance(start[r], goal);
-    result.end_distance_to_goal_m = horizontal_distance(end.centre_of_mass_m, goal);
-    result.outcome.distance_m = horizontal_distance(start[r], end.centre_of_mass_m);
-    result.outcome.infeasible = end.infeasible;
-    result.outcome.score_m =
-        end.infeasible ? 0.0 : result.start_distance_to_goal_m - result.end_distance_to_goal_m;
-    result.reached = drivers[r].reached();
-    result.reached_time_s = drivers[r].reached_time_s();
-    result.waypoints_passed = drivers[r].waypoints_passed();
-    result.faces_entered = drivers[r].controller().faces_entered();
-  }
+  std::vector<FlopRollPlayer> players(robots.begin(), robots.end());
+  std::vector<sim::Controller*> controllers;
+  for (FlopRollPlayer& player : players) controllers.push_back(&player);
+  const sim::EpisodeSpec spec{steps, sim::control_steps(world, control_period_s)};
+  const auto outcomes = sim::run_episode(world, controllers, spec, hook);
+  std::vector<FlopRollResult> out;
+  for (std::size_t r = 0; r < count; ++r)
+    out.push_back(result_of(outcomes[r], players[r].driver()));
   return out;
 }
 

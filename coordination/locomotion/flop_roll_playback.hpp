@@ -7,10 +7,11 @@
 #include "coordination/locomotion/flop_roll_driver.hpp"
 #include "coordination/locomotion/openloop_playback.hpp"
 #include "coordination/locomotion/team_runner.hpp"
+#include "sim/world/episode.hpp"
 #include "sim/world/world.hpp"
 
-// Steps a world while its robots roll toward their goals by flop and roll: the one loop
-// behind the learner's episodes, `icosa sim --policy --goal` and the chapter 5 analyses.
+// Flop-and-roll drivers in the episode loop (sim/world/episode.hpp): what the learner's
+// episodes, `icosa sim --policy --goal` and the chapter 5 trials play.
 namespace icosa::locomotion {
 
 struct FlopRollRobot {
@@ -19,6 +20,22 @@ struct FlopRollRobot {
   // The muscles commanded (the others keep their start rest length: passive, or a motor that
   // has stopped).
   std::uint32_t actuated = 0xFFFFFFu;
+};
+
+// A robot's flop-and-roll driver as the loop's controller: at every control instant, unless
+// it has stopped, the driver senses the robot (contacts, orientation, position: what
+// robot_state carries) and the actuated muscles take the targets it commands. Its goal is the
+// route's last waypoint.
+class FlopRollPlayer : public sim::Controller {
+ public:
+  explicit FlopRollPlayer(const FlopRollRobot& robot);
+  std::optional<sim::MotorCommand> control(const sim::ControlInstant& now) override;
+  std::optional<sim::Vec3> goal_m() const override;
+  const FlopRollDriver& driver() const { return driver_; }
+
+ private:
+  FlopRollDriver driver_;
+  std::uint32_t actuated_;
 };
 
 struct FlopRollResult {
@@ -30,17 +47,12 @@ struct FlopRollResult {
   std::size_t faces_entered = 0;     // faces the robot rested on, the first landing included
 };
 
-// Plays `steps` steps from the world's current state; robot r is robots[r]. Every control
-// period each robot's driver senses (contacts, orientation, position: what robot_state
-// carries) and commands its targets; once its last waypoint is reached it is commanded the
-// model's rest lengths and stays so (it stops).
+// Plays `steps` steps from the world's current state; robot r is robots[r], a control instant
+// every control period. Once a robot's last waypoint is reached it is commanded the model's
+// rest lengths and stays so (it stops).
 std::vector<FlopRollResult> play_flop_roll(sim::World& world,
                                            const std::vector<FlopRollRobot>& robots, long steps,
                                            double control_period_s, const PlaybackHook& hook = {});
-
-// One control instant of robot r: unless it has stopped, its driver senses the world's
-// reading and the actuated muscles take the targets it commands.
-void drive_robot(sim::World& world, std::size_t r, FlopRollDriver& driver, std::uint32_t actuated);
 
 // What the controller senses of a reading.
 FlopRollSensing sensing_of(const sim::RobotReading& reading);

@@ -14,8 +14,21 @@ namespace {
 
 constexpr int kCoordinator = 0;
 constexpr int kWorkTag = 1;    // doubles: count, first stream, agents, genes, the genes
-constexpr int kResultTag = 2;  // doubles: score, distance, infeasible per team
+constexpr int kResultTag = 2;  // doubles: each team's outcome (kOutcomeDoubles of them)
 constexpr int kStopTag = 3;    // empty
+
+// A team's outcome as doubles, all of it: every backend gives the identical outcome.
+constexpr std::size_t kOutcomeDoubles = 8;
+
+void append_outcome(const TeamOutcome& o, std::vector<double>& reply) {
+  reply.insert(reply.end(), {o.score_m, o.distance_m, o.infeasible ? 1.0 : 0.0, o.infeasible_time_s,
+                             o.end_time_s, o.start_distance_to_goal_m, o.end_distance_to_goal_m,
+                             o.distance_toward_goal_m});
+}
+
+TeamOutcome outcome_at(const double* d) {
+  return TeamOutcome{d[0], d[1], d[2] != 0.0, d[3], d[4], d[5], d[6], d[7]};
+}
 
 void check(int code, const char* what) {
   if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
@@ -102,7 +115,7 @@ std::vector<TeamOutcome> MpiTeamRunner::score_batch(const TeamGenomes& batch) {
     if (count == 0) continue;
     const int rank = static_cast<int>(w) + 1;
     sent[w] = pack(batch, first[w], count, first[w]);
-    received[w].resize(3 * count);
+    received[w].resize(kOutcomeDoubles * count);
     requests.emplace_back();
     check(MPI_Isend(sent[w].data(), static_cast<int>(sent[w].size()), MPI_DOUBLE, rank, kWorkTag,
                     MPI_COMM_WORLD, &requests.back()),
@@ -115,8 +128,8 @@ std::vector<TeamOutcome> MpiTeamRunner::score_batch(const TeamGenomes& batch) {
   wait_politely(requests);
   std::vector<TeamOutcome> out;
   for (std::size_t w = 0; w < workers; ++w) {
-    for (std::size_t i = 0; i + 2 < received[w].size(); i += 3) {
-      out.push_back(TeamOutcome{received[w][i], received[w][i + 1], received[w][i + 2] != 0.0});
+    for (std::size_t i = 0; i + kOutcomeDoubles <= received[w].size(); i += kOutcomeDoubles) {
+      out.push_back(outcome_at(&received[w][i]));
     }
   }
   return out;
@@ -153,7 +166,7 @@ void serve_teams(BatchScorer& scorer) {
     std::vector<double> reply;
     try {
       for (const TeamOutcome& o : scorer.score_robots(pointers, first_stream)) {
-        reply.insert(reply.end(), {o.score_m, o.distance_m, o.infeasible ? 1.0 : 0.0});
+        append_outcome(o, reply);
       }
     } catch (const std::exception& error) {
       MpiSession::abort((std::string("MPI worker: ") + error.what()).c_str());

@@ -1,13 +1,12 @@
 #include "coordination/locomotion/openloop_playback.hpp"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace icosa::locomotion {
 
-long steps_of(const sim::World& world, double time_s) {
-  return static_cast<long>(std::llround(time_s / world.spec().step_s));
+std::optional<sim::MotorCommand> OpenLoopController::control(const sim::ControlInstant& now) {
+  return sim::MotorCommand{player_.targets_at(now.index())};
 }
 
 std::vector<TeamOutcome> play_open_loop(sim::World& world,
@@ -18,32 +17,15 @@ std::vector<TeamOutcome> play_open_loop(sim::World& world,
     throw std::invalid_argument("open-loop playback: " + std::to_string(players.size()) +
                                 " players for " + std::to_string(robots) + " robots");
   }
-  const auto player_of = [&](std::size_t r) -> const OpenLoopPlayer& {
-    return players.size() == 1 ? players[0] : players[r];
-  };
-  const long control_every =
-      std::max(1L, std::lround(players[0].control_period_s() / world.spec().step_s));
-  std::vector<sim::Vec3> start(robots);
-  for (std::size_t r = 0; r < robots; ++r) start[r] = world.read(r).centre_of_mass_m;
-  if (hook) hook(0);
-  for (long i = 0; i < steps; ++i) {
-    if (i % control_every == 0) {
-      for (std::size_t r = 0; r < robots; ++r) {
-        world.set_targets(r, player_of(r).targets_at(i / control_every));
-      }
-    }
-    world.step();
-    if (hook) hook(i + 1);
-  }
-  std::vector<TeamOutcome> out(robots);
+  std::vector<OpenLoopController> controllers;
+  controllers.reserve(players.size());
+  for (const OpenLoopPlayer& player : players) controllers.emplace_back(player);
+  std::vector<sim::Controller*> of_robot;
   for (std::size_t r = 0; r < robots; ++r) {
-    const sim::RobotReading end = world.read(r);
-    out[r].distance_m =
-        std::hypot(end.centre_of_mass_m.x - start[r].x, end.centre_of_mass_m.y - start[r].y);
-    out[r].infeasible = end.infeasible;
-    out[r].score_m = end.infeasible ? 0.0 : out[r].distance_m;
+    of_robot.push_back(&controllers[players.size() == 1 ? 0 : r]);
   }
-  return out;
+  const sim::EpisodeSpec spec{steps, sim::control_steps(world, players[0].control_period_s())};
+  return sim::run_episode(world, of_robot, spec, hook);
 }
 
 }  // namespace icosa::locomotion

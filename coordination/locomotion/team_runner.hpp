@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "coordination/coevolution/coevolution.hpp"
+#include "sim/world/episode.hpp"
 
 // Where a learner's teams are scored: the threads of this process (OpenLoopEvaluator) or
 // MPI ranks (MpiTeamRunner). Every backend gives each team the identical outcome, so the
@@ -15,11 +16,9 @@ namespace icosa::locomotion {
 // genomes[t][m]: agent (muscle) m's genome in team t.
 using TeamGenomes = std::vector<std::vector<const coevolution::Genome*>>;
 
-struct TeamOutcome {
-  double score_m = 0.0;  // what the learner gets: distance_m, or 0 when infeasible
-  double distance_m = 0.0;
-  bool infeasible = false;
-};
+// What a team's episode gave: its robot's outcome in the episode loop (score_m is what the
+// learner gets; 0 when infeasible).
+using TeamOutcome = sim::EpisodeOutcome;
 
 // Scores teams in consecutive batches of at most `batch` (a world's robots; each batch's
 // robots draw noise streams 0, 1, ...), `score_batch` scoring one batch; outcomes in order.

@@ -21,6 +21,10 @@ inline Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+// The distance between a and b seen from above (x and y only).
+inline double horizontal_distance(const Vec3& a, const Vec3& b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 // The part of `v` orthogonal to the unit vector `n`.
 inline Vec3 tangential(const Vec3& v, const Vec3& n) { return v - dot(v, n) * n; }
 

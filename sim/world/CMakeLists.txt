@@ -1,10 +1,10 @@
 # The Simbody world: robots, muscles with motors, rod-end contact, terrain.
 find_package(Simbody REQUIRED)
 add_library(icosa_sim_world
-  body_orientation.cpp capsule_contact.hpp episode.cpp muscle_motors.cpp node_attachment.cpp
-  placement.cpp reading_json.cpp robot_collisions.cpp robot_forces.cpp shaft_contact.cpp shard.cpp
-  step_pool.cpp stick_slip_friction.cpp terrain.cpp world.cpp world_file.cpp world_reading.cpp
-  world_state.cpp)
+  body_orientation.cpp capsule_contact.hpp controller.cpp episode.cpp muscle_motors.cpp
+  node_attachment.cpp placement.cpp reading_json.cpp robot_collisions.cpp robot_forces.cpp
+  shaft_contact.cpp shard.cpp step_pool.cpp stick_slip_friction.cpp terrain.cpp world.cpp
+  world_file.cpp world_reading.cpp world_state.cpp)
 add_library(icosa::sim_world ALIAS icosa_sim_world)
 target_include_directories(icosa_sim_world PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 # Simbody's headers are not warning-clean under C++20: include them as SYSTEM.

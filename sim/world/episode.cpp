@@ -1,78 +1,96 @@
 #include "sim/world/episode.hpp"
 
-#include <atomic>
 #include <cmath>
-#include <thread>
+#include <stdexcept>
+#include <string>
+
+#include "sim/geometry/vec3_math.hpp"
+#include "sim/world/world.hpp"
 
 namespace icosa::sim {
 namespace {
 
-double horizontal_distance(const Vec3& a, const Vec3& b) {
-  return std::hypot(a.x - b.x, a.y - b.y);
+// Each robot at the start: its centre of mass and its controller's goal.
+struct RobotStart {
+  Vec3 centre_of_mass_m;
+  std::optional<Vec3> goal_m;
+};
+
+void control_all(World& world, std::span<Controller* const> controllers, long instant) {
+  for (std::size_t r = 0; r < controllers.size(); ++r) {
+    if (controllers[r] == nullptr) continue;
+    if (const auto command = controllers[r]->control(ControlInstant(world, r, instant))) {
+      world.set_targets(r, command->targets_m, command->mask);
+    }
+  }
+}
+
+// Notes the time of every robot that has turned infeasible since the last call.
+void note_infeasible(const World& world, std::vector<double>& infeasible_time_s) {
+  for (std::size_t r = 0; r < infeasible_time_s.size(); ++r) {
+    if (infeasible_time_s[r] < 0.0 && world.infeasible(r)) infeasible_time_s[r] = world.time_s();
+  }
+}
+
+EpisodeOutcome outcome_of(const RobotStart& start, const RobotReading& end,
+                          double infeasible_time_s) {
+  EpisodeOutcome out;
+  out.distance_m = horizontal_distance(start.centre_of_mass_m, end.centre_of_mass_m);
+  out.infeasible = infeasible_time_s >= 0.0;
+  out.infeasible_time_s = infeasible_time_s;
+  out.end_time_s = end.time_s;
+  if (start.goal_m) {
+    out.start_distance_to_goal_m = horizontal_distance(start.centre_of_mass_m, *start.goal_m);
+    out.end_distance_to_goal_m = horizontal_distance(end.centre_of_mass_m, *start.goal_m);
+    out.distance_toward_goal_m = out.start_distance_to_goal_m - out.end_distance_to_goal_m;
+  }
+  if (!out.infeasible) out.score_m = start.goal_m ? out.distance_toward_goal_m : out.distance_m;
+  return out;
 }
 
 }  // namespace
 
-EpisodeResult run_episode(World& world, const Controller& controller, const EpisodeSpec& spec) {
-  world.reset();
-  EpisodeResult result;
-  const double dt = world.spec().step_s;
-  const auto steps = static_cast<long>(std::llround(spec.duration_s / dt));
-  const auto control_every =
-      std::max(1L, static_cast<long>(std::llround(spec.control_period_s / dt)));
-  const auto record_every =
-      std::max(1L, static_cast<long>(std::llround(spec.trajectory_period_s / dt)));
-  const Vec3 start = world.read(0).centre_of_mass_m;
-  std::vector<double> targets(world.spec().robots[0].model.muscles.size(), 0.0);
-  for (long i = 0; i <= steps; ++i) {
-    const bool control = i % control_every == 0;
-    const bool record = i % record_every == 0 || i == steps;
-    if (control || record) {
-      const RobotReading now = world.read(0);
-      if (record) result.trajectory.push_back({now.time_s, now.centre_of_mass_m});
-      if (control && i < steps) {
-        std::uint32_t mask = 0;
-        controller(now, targets, mask);
-        world.set_targets(0, targets, mask);
-      }
-    }
-    if (world.any_infeasible()) {
-      result.infeasible = true;
-      break;
-    }
-    if (i < steps) world.step();
-  }
-  result.final_reading = world.read(0);
-  const Vec3 end = result.final_reading.centre_of_mass_m;
-  result.distance_m = horizontal_distance(start, end);
-  if (spec.goal_m) {
-    result.distance_toward_goal_m =
-        horizontal_distance(start, *spec.goal_m) - horizontal_distance(end, *spec.goal_m);
-  }
-  result.end_time_s = result.final_reading.time_s;
-  if (!result.infeasible)
-    result.score_m = spec.goal_m ? result.distance_toward_goal_m : result.distance_m;
-  return result;
+long steps_of(const World& world, double time_s) {
+  return static_cast<long>(std::llround(time_s / world.spec().step_s));
 }
 
-std::vector<EpisodeResult> run_episodes(const WorldSpec& world_spec,
-                                        const std::vector<Controller>& controllers,
-                                        const EpisodeSpec& spec, unsigned threads) {
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min<unsigned>(threads, static_cast<unsigned>(controllers.size()));
-  std::vector<EpisodeResult> results(controllers.size());
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    World world(world_spec);  // one System per thread: Simbody states are not shared
-    for (std::size_t i = next++; i < controllers.size(); i = next++) {
-      results[i] = run_episode(world, controllers[i], spec);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  if (!controllers.empty()) worker();
-  for (auto& thread : pool) thread.join();
-  return results;
+long control_steps(const World& world, double control_period_s) {
+  return std::max(1L, steps_of(world, control_period_s));
+}
+
+EpisodeSpec episode_of(const World& world, double duration_s, double control_period_s) {
+  return {steps_of(world, duration_s), control_steps(world, control_period_s)};
+}
+
+std::vector<EpisodeOutcome> run_episode(World& world, std::span<Controller* const> controllers,
+                                        const EpisodeSpec& spec, const EpisodeHook& hook) {
+  const std::size_t robots = world.robot_count();
+  if (controllers.size() != robots) {
+    throw std::invalid_argument("episode: " + std::to_string(controllers.size()) +
+                                " controllers for " + std::to_string(robots) + " robots");
+  }
+  std::vector<RobotStart> start(robots);
+  for (std::size_t r = 0; r < robots; ++r) {
+    start[r] = {world.read(r).centre_of_mass_m,
+                controllers[r] ? controllers[r]->goal_m() : std::nullopt};
+  }
+  std::vector<double> infeasible_time_s(robots, -1.0);
+  note_infeasible(world, infeasible_time_s);  // a restored state may be infeasible already
+  if (hook) hook(0);
+  for (long i = 0; i < spec.steps; ++i) {
+    if (i % spec.control_every == 0) control_all(world, controllers, i / spec.control_every);
+    world.step();
+    note_infeasible(world, infeasible_time_s);
+    if (hook) hook(i + 1);
+  }
+  if (spec.control_at_end && spec.steps % spec.control_every == 0) {
+    control_all(world, controllers, spec.steps / spec.control_every);
+  }
+  std::vector<EpisodeOutcome> out;
+  for (std::size_t r = 0; r < robots; ++r) {
+    out.push_back(outcome_of(start[r], world.read(r), infeasible_time_s[r]));
+  }
+  return out;
 }
 
 }  // namespace icosa::sim

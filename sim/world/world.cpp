@@ -207,6 +207,10 @@ void World::schedule_impulse(const ScheduledImpulse& impulse) {
   impl_->impulses.push_back(impulse);
 }
 
+bool World::infeasible(std::size_t robot) const {
+  return impl_->runtimes.at(robot).state.infeasible;
+}
+
 bool World::any_infeasible() const {
   return std::any_of(impl_->runtimes.begin(), impl_->runtimes.end(),
                      [](const RobotRuntime& r) { return r.state.infeasible; });

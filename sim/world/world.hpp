@@ -64,6 +64,8 @@ class World {
   void schedule_impulse(const ScheduledImpulse& impulse);
 
   RobotReading read(std::size_t robot) const;
+  // A muscle of the robot went over its tension limit while fully let out (it stays so).
+  bool infeasible(std::size_t robot) const;
   bool any_infeasible() const;
 
  private:

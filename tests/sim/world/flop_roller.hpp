@@ -48,7 +48,8 @@ inline std::map<int, std::vector<Flop>> load_flop_table(const std::string& file)
 // holds that command until the robot rests on another face (or, when it stays on one
 // face for 4 s, lets go and chooses again). A hand-made flop and roll, the
 // rolling gait the step-size test needs before a learned one exists.
-inline Controller flop_roller(const std::map<int, std::vector<Flop>>& table, double min_rest_m) {
+inline ControlFunction flop_roller(const std::map<int, std::vector<Flop>>& table,
+                                   double min_rest_m) {
   struct State {
     int face = -2;
     int muscle = -1;
