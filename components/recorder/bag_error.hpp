@@ -6,9 +6,6 @@ namespace icosa::recorder {
 
 // A mistake a user can make with a bag (no such file, not a bag, a topic it lacks, an output
 // that exists): the CLI prints it as one line and exits with the usage-error status.
-class BagError : public config::UserError {
- public:
-  using config::UserError::UserError;
-};
+using BagError = config::UserErrorKind<struct BagErrorTag>;
 
 }  // namespace icosa::recorder

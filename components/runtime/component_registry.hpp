@@ -12,10 +12,7 @@
 namespace icosa::runtime {
 
 // Thrown for a component type nobody registered; the message lists the known ones.
-class UnknownComponentError : public config::UserError {
- public:
-  using config::UserError::UserError;
-};
+using UnknownComponentError = config::UserErrorKind<struct UnknownComponentErrorTag>;
 
 // A type name registered twice (by two plugins, or a plugin and icosa itself).
 class DuplicateComponentError : public std::logic_error {

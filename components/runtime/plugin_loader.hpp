@@ -13,10 +13,7 @@ namespace icosa::runtime {
 
 // A plugin that cannot be used: missing library, missing registration function, another ABI,
 // or a component type name that is already taken. The message is one line naming the library.
-class PluginError : public config::UserError {
- public:
-  using config::UserError::UserError;
-};
+using PluginError = config::UserErrorKind<struct PluginErrorTag>;
 
 // Loads `library` (see plugin.hpp) and lets it add its component types to `registry`; returns
 // the names it added. A path without '/' is searched as dlopen does (LD_LIBRARY_PATH, ...).

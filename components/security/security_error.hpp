@@ -6,9 +6,6 @@ namespace icosa::security {
 
 // Security files that are missing, unreadable, expired or not signed by their CA. The
 // message is one line naming the file.
-class SecurityError : public config::UserError {
- public:
-  using config::UserError::UserError;
-};
+using SecurityError = config::UserErrorKind<struct SecurityErrorTag>;
 
 }  // namespace icosa::security

@@ -12,4 +12,12 @@ class UserError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A UserError of its own type, for callers that catch just that kind; one line declares it:
+//   using BagError = config::UserErrorKind<struct BagErrorTag>;
+template <class Tag>
+class UserErrorKind : public UserError {
+ public:
+  using UserError::UserError;
+};
+
 }  // namespace icosa::config
