@@ -134,6 +134,15 @@ std::vector<PermissionsGrant> permissions_grants(const std::string& xml) {
   return grants;
 }
 
+std::string format_utc(std::chrono::system_clock::time_point t, const char* format) {
+  const std::time_t seconds = std::chrono::system_clock::to_time_t(t);
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  char text[32];
+  std::strftime(text, sizeof(text), format, &utc);
+  return text;
+}
+
 std::optional<std::chrono::system_clock::time_point> parse_xml_time(const std::string& text) {
   std::tm utc{};
   int consumed = 0;

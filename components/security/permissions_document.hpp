@@ -27,6 +27,10 @@ std::vector<PermissionsGrant> permissions_grants(const std::string& xml);
 // is not one.
 std::optional<std::chrono::system_clock::time_point> parse_xml_time(const std::string& text);
 
+// `t` in UTC as strftime writes it with `format` (at most 31 characters): "%Y-%m-%dT%H:%M:%S"
+// gives the dateTime parse_xml_time reads.
+std::string format_utc(std::chrono::system_clock::time_point t, const char* format);
+
 // Whether two distinguished names in RFC 2253 text ("CN=robot1,O=icosa") name the same
 // subject: the same attributes in the same order, types compared without case, whitespace
 // around '=' and ',' ignored.

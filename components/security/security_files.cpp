@@ -1,6 +1,5 @@
 #include "components/security/security_files.hpp"
 
-#include <ctime>
 #include <optional>
 #include <tuple>
 #include <utility>
@@ -34,12 +33,7 @@ std::chrono::system_clock::time_point grant_time(const std::filesystem::path& do
 }
 
 std::string utc_text(std::chrono::system_clock::time_point t) {
-  const std::time_t seconds = std::chrono::system_clock::to_time_t(t);
-  std::tm utc{};
-  gmtime_r(&seconds, &utc);
-  char text[32];
-  std::strftime(text, sizeof(text), "%Y-%m-%d %H:%M:%S UTC", &utc);
-  return text;
+  return format_utc(t, "%Y-%m-%d %H:%M:%S UTC");
 }
 
 // Why `grant` is not valid `now` ("" when it is).

@@ -1,12 +1,12 @@
 #include "components/security/security_init.hpp"
 
 #include <algorithm>
-#include <ctime>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "components/security/certificates.hpp"
+#include "components/security/permissions_document.hpp"
 #include "components/security/security_error.hpp"
 #include "components/security/security_files.hpp"
 #include "sim/config/atomic_file.hpp"
@@ -19,12 +19,7 @@ constexpr const char* kDomains =
     "<domains><id_range><min>0</min><max>232</max></id_range></domains>";
 
 std::string xml_time(std::chrono::system_clock::time_point t) {
-  const std::time_t seconds = std::chrono::system_clock::to_time_t(t);
-  std::tm utc{};
-  gmtime_r(&seconds, &utc);
-  char text[32];
-  std::strftime(text, sizeof(text), "%Y-%m-%dT%H:%M:%S", &utc);
-  return text;
+  return format_utc(t, "%Y-%m-%dT%H:%M:%S");
 }
 
 void check_name(const std::string& name) {
