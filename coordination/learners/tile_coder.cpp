@@ -58,20 +58,8 @@ TileCoder::TileCoder(std::vector<TileVariable> variables, int tiles, int tilings
   }
 }
 
-namespace {
-
-// Position of `value` in tile widths from min, clamped into [0, tiles).
-inline double tile_position(double value, double min, double inverse_width, double top_below) {
-  const double u = (value - min) * inverse_width;
-  if (!(u >= 0.0)) return 0.0;  // also NaN
-  return u > top_below ? top_below : u;
-}
-
-}  // namespace
-
 int TileCoder::tile_index(std::size_t variable, int tiling, double value) const {
-  const double u =
-      tile_position(value, variables_[variable].min, inverse_width_[variable], top_below_);
+  const double u = tile_position(variable, value);
   // Shifted by the tiling's offset (t / tilings of a tile): in [0, tiles + 1).
   return std::min(static_cast<int>(u + offsets_[static_cast<std::size_t>(tiling)]), tiles_);
 }
@@ -84,29 +72,8 @@ void TileCoder::active_features(std::span<const double> state, std::span<std::ui
                                 ") or the output has the wrong size");
   }
   std::array<double, kMaxVariables> u;
-  for (std::size_t i = 0; i < n; ++i) {
-    u[i] = tile_position(state[i], variables_[i].min, inverse_width_[i], top_below_);
-  }
-  const std::size_t side = static_cast<std::size_t>(tiles_) + 1;
-  const auto tile = [&](std::size_t i, std::size_t t) {
-    return static_cast<std::size_t>(std::min(static_cast<int>(u[i] + offsets_[t]), tiles_));
-  };
-  const std::size_t tilings = static_cast<std::size_t>(tilings_);
-  if (mode_ == TilingMode::joint) {
-    const std::size_t per_tiling = feature_count_ / tilings;
-    for (std::size_t t = 0; t < tilings; ++t) {
-      std::size_t index = t * per_tiling;
-      for (std::size_t i = 0; i < n; ++i) index += tile(i, t) * strides_[i];
-      out[t] = static_cast<std::uint32_t>(index);
-    }
-  } else {
-    std::size_t k = 0;
-    for (std::size_t t = 0; t < tilings; ++t) {
-      for (std::size_t i = 0; i < n; ++i, ++k) {
-        out[k] = static_cast<std::uint32_t>((t * n + i) * side + tile(i, t));
-      }
-    }
-  }
+  for (std::size_t i = 0; i < n; ++i) u[i] = tile_position(i, state[i]);
+  features_at(u, n, out.data());
 }
 
 void TileCoder::active_features(std::span<const double> state,

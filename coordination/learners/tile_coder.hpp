@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 namespace icosa::coordination {
@@ -67,6 +68,17 @@ class TileCoder {
   static TileCoder from_json(const nlohmann::json& json);
 
  private:
+  // Position of `value` in tile widths from `variable`'s min, clamped into [0, tiles).
+  double tile_position(std::size_t variable, double value) const {
+    const double u = (value - variables_[variable].min) * inverse_width_[variable];
+    if (!(u >= 0.0)) return 0.0;  // also NaN
+    return u > top_below_ ? top_below_ : u;
+  }
+  // The active features of the tile positions `u` of `n` variables into `out`; `n` is a
+  // std::integral_constant where the count is known at compile time (the inlined path).
+  template <class Positions, class Count>
+  void features_at(const Positions& u, Count n, std::uint32_t* out) const;
+
   std::vector<TileVariable> variables_;
   std::vector<double> inverse_width_;  // tiles / (max - min) per variable
   std::vector<double> offsets_;        // t / tilings per tiling
@@ -81,14 +93,8 @@ class TileCoder {
 
 const char* to_string(TilingMode mode);
 
-template <std::size_t N>
-void TileCoder::active_features_fixed(const std::array<double, N>& state,
-                                      std::uint32_t* out) const {
-  std::array<double, N> u;
-  for (std::size_t i = 0; i < N; ++i) {
-    const double x = (state[i] - variables_[i].min) * inverse_width_[i];
-    u[i] = !(x >= 0.0) ? 0.0 : (x > top_below_ ? top_below_ : x);
-  }
+template <class Positions, class Count>
+void TileCoder::features_at(const Positions& u, Count n, std::uint32_t* out) const {
   const std::size_t tilings = static_cast<std::size_t>(tilings_);
   const auto tile = [&](std::size_t i, std::size_t t) {
     const int k = static_cast<int>(u[i] + offsets_[t]);
@@ -98,17 +104,25 @@ void TileCoder::active_features_fixed(const std::array<double, N>& state,
     const std::size_t per_tiling = feature_count_ / tilings;
     for (std::size_t t = 0; t < tilings; ++t) {
       std::size_t index = t * per_tiling;
-      for (std::size_t i = 0; i < N; ++i) index += tile(i, t) * strides_[i];
+      for (std::size_t i = 0; i < n; ++i) index += tile(i, t) * strides_[i];
       out[t] = static_cast<std::uint32_t>(index);
     }
   } else {
     const std::size_t side = static_cast<std::size_t>(tiles_) + 1;
     for (std::size_t t = 0, k = 0; t < tilings; ++t) {
-      for (std::size_t i = 0; i < N; ++i, ++k) {
-        out[k] = static_cast<std::uint32_t>((t * N + i) * side + tile(i, t));
+      for (std::size_t i = 0; i < n; ++i, ++k) {
+        out[k] = static_cast<std::uint32_t>((t * n + i) * side + tile(i, t));
       }
     }
   }
+}
+
+template <std::size_t N>
+void TileCoder::active_features_fixed(const std::array<double, N>& state,
+                                      std::uint32_t* out) const {
+  std::array<double, N> u;
+  for (std::size_t i = 0; i < N; ++i) u[i] = tile_position(i, state[i]);
+  features_at(u, std::integral_constant<std::size_t, N>{}, out);
 }
 
 }  // namespace icosa::coordination
