@@ -244,25 +244,18 @@ double HillsTerrain::max_slope() const { return std::tan(spec_.max_grade_rad); }
 
 Obstacle Obstacle::box(double x, double y, double size_x, double size_y, double height,
                        double yaw_rad) {
-  Obstacle o;
-  o.shape = Shape::box;
-  o.x_m = x;
-  o.y_m = y;
-  o.size_x_m = size_x;
-  o.size_y_m = size_y;
-  o.height_m = height;
-  o.yaw_rad = yaw_rad;
-  return o;
+  return Obstacle{.shape = Shape::box,
+                  .x_m = x,
+                  .y_m = y,
+                  .size_x_m = size_x,
+                  .size_y_m = size_y,
+                  .yaw_rad = yaw_rad,
+                  .height_m = height};
 }
 
 Obstacle Obstacle::cylinder(double x, double y, double radius, double height) {
-  Obstacle o;
-  o.shape = Shape::cylinder;
-  o.x_m = x;
-  o.y_m = y;
-  o.radius_m = radius;
-  o.height_m = height;
-  return o;
+  return Obstacle{
+      .shape = Shape::cylinder, .x_m = x, .y_m = y, .radius_m = radius, .height_m = height};
 }
 
 CompositeTerrain::CompositeTerrain(std::shared_ptr<const Terrain> base,
