@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "coordination/locomotion/file_kind.hpp"
+#include "coordination/locomotion/flow_list.hpp"
 #include "coordination/locomotion/policy_period.hpp"
 #include "sim/config/yaml_field.hpp"
 
@@ -103,18 +104,14 @@ std::string policy_text(const FlopRollPolicy& policy) {
       << "\ncontrol_period_s: " << policy.control_period_s
       << "\nepisode_score_m: " << policy.episode_score_m << '\n';
   for (int s = 0; s < 2; ++s) {
-    out << kStateKeys[s] << ": [";
-    for (std::size_t m = 0; m < policy.lengths[s].size(); ++m) {
-      out << (m ? ", " : "") << policy.lengths[s][m];
-    }
-    out << "]\n";
+    out << kStateKeys[s] << ": ";
+    write_flow_list(out, policy.lengths[s]);
+    out << '\n';
   }
   if (!policy.actuated_muscles.empty()) {
-    out << "actuated_muscles: [";
-    for (std::size_t i = 0; i < policy.actuated_muscles.size(); ++i) {
-      out << (i ? ", " : "") << policy.actuated_muscles[i];
-    }
-    out << "]\n";
+    out << "actuated_muscles: ";
+    write_flow_list(out, policy.actuated_muscles);
+    out << '\n';
   }
   return out.str();
 }

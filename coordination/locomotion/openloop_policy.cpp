@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "coordination/locomotion/flow_list.hpp"
 #include "coordination/locomotion/policy_period.hpp"
 #include "sim/config/yaml_field.hpp"
 
@@ -59,11 +60,9 @@ std::string policy_text(const OpenLoopPolicy& policy) {
       << "\ncontrol_period_s: " << policy.control_period_s
       << "\nepisode_score_m: " << policy.episode_score_m << "\nsignals:\n";
   for (const PeriodicSignal& signal : policy.signals) {
-    out << "  - [";
-    for (std::size_t k = 0; k < signal.preferred_m.size(); ++k) {
-      out << (k ? ", " : "") << signal.preferred_m[k];
-    }
-    out << "]\n";
+    out << "  - ";
+    write_flow_list(out, signal.preferred_m);
+    out << '\n';
   }
   return out.str();
 }
