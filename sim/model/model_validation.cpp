@@ -63,6 +63,21 @@ void check_node_pair(const TensegrityModel& model, const std::string& key, const
     fail_at(model, key + ".nodes", who + ": joins node " + std::to_string(a) + " to itself");
 }
 
+// What every rod and muscle (`member`, the index-th of its list) is checked for first: its
+// nodes (check_node_pair), and a name no earlier one of its list has (`names` holds theirs;
+// `describe` names the one that has it).
+template <class Member>
+void check_nodes_and_name(const TensegrityModel& model, const std::string& key,
+                          const std::string& who, const Member& member, std::size_t index,
+                          std::map<std::string, std::size_t>& names,
+                          std::string (*describe)(const TensegrityModel&, std::size_t)) {
+  check_node_pair(model, key, who, member.node_a, member.node_b);
+  if (const auto [it, fresh] = names.emplace(member.name, index); !fresh) {
+    fail_at(model, key,
+            who + ": name '" + member.name + "' is already used by " + describe(model, it->second));
+  }
+}
+
 void check_nodes(const TensegrityModel& model) {
   if (model.name.empty()) fail_at(model, "name", "the model needs a name");
   if (model.topology != "" && model.topology != "generic" && model.topology != "icosahedron") {
@@ -91,12 +106,7 @@ void check_rods(const TensegrityModel& model) {
     const RodSpec& rod = model.rods[i];
     const std::string key = index_key("rods", i);
     const std::string who = describe_rod(model, i);
-    check_node_pair(model, key, who, rod.node_a, rod.node_b);
-    if (const auto [it, fresh] = names.emplace(rod.name, i); !fresh) {
-      fail_at(
-          model, key,
-          who + ": name '" + rod.name + "' is already used by " + describe_rod(model, it->second));
-    }
+    check_nodes_and_name(model, key, who, rod, i, names, describe_rod);
     if (const auto [it, fresh] = pairs.emplace(node_pair(rod.node_a, rod.node_b), i); !fresh) {
       fail_at(model, key + ".nodes",
               who + ": joins the same nodes as " + describe_rod(model, it->second));
@@ -170,12 +180,7 @@ void check_muscles(const TensegrityModel& model) {
     const MuscleSpec& muscle = model.muscles[i];
     const std::string key = index_key("muscles", i);
     const std::string who = describe_muscle(model, i);
-    check_node_pair(model, key, who, muscle.node_a, muscle.node_b);
-    if (const auto [it, fresh] = names.emplace(muscle.name, i); !fresh) {
-      fail_at(model, key,
-              who + ": name '" + muscle.name + "' is already used by " +
-                  describe_muscle(model, it->second));
-    }
+    check_nodes_and_name(model, key, who, muscle, i, names, describe_muscle);
     const auto nodes = node_pair(muscle.node_a, muscle.node_b);
     if (const auto [it, fresh] = pairs.emplace(nodes, i); !fresh) {
       fail_at(model, key + ".nodes",

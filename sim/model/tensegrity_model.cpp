@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <string_view>
+#include <vector>
 
 #include "sim/config/config_directory.hpp"
 #include "sim/model/model_origins.hpp"
@@ -63,54 +65,70 @@ void read_nodes(TensegrityModel& model, const YamlField& root) {
   }
 }
 
-void read_rods(TensegrityModel& model, const YamlField& root) {
-  const YamlField defaults = root.child("rod_defaults");
-  if (defaults.defined()) defaults.expect_keys({"mass_kg", "radius_m", "tube_mass_fraction"});
-  const YamlField rods = require(root, "rods", "a list of {name, nodes: [a, b]}");
-  rods.expect_sequence();
-  record_origin(model, "rods", rods);
-  for (std::size_t i = 0; i < rods.size(); ++i) {
-    const YamlField entry = rods.item(i);
-    entry.expect_keys({"name", "nodes", "mass_kg", "radius_m", "tube_mass_fraction"});
+// How rods: and muscles: read one entry (already checked for its keys, its origin recorded).
+using ReadMember = void (*)(TensegrityModel& model, const YamlField& entry, const std::string& key,
+                            std::size_t index, const YamlField& defaults);
+
+// What rods: and muscles: share: root's `defaults_key` (keys checked against default_keys),
+// then its list `list_key` of {name, nodes: [a, b], ...} entries, each checked against
+// entry_keys and its origin recorded before `read` reads it.
+void read_members(TensegrityModel& model, const YamlField& root, const std::string& list_key,
+                  const std::string& defaults_key,
+                  const std::vector<std::string_view>& default_keys,
+                  const std::vector<std::string_view>& entry_keys, ReadMember read) {
+  const YamlField defaults = root.child(defaults_key);
+  if (defaults.defined()) defaults.expect_keys(default_keys);
+  const YamlField list = require(root, list_key, "a list of {name, nodes: [a, b]}");
+  list.expect_sequence();
+  record_origin(model, list_key, list);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YamlField entry = list.item(i);
+    entry.expect_keys(entry_keys);
     const std::string key = entry.path();
     record_origin(model, key, entry);
-    RodSpec rod;
-    rod.name = read_name(entry, "rod" + std::to_string(i));
-    std::tie(rod.node_a, rod.node_b) = read_node_pair(model, key, entry);
-    read_with_default(model, key + ".mass_kg", entry, defaults, "mass_kg", rod.mass_kg);
-    read_with_default(model, key + ".radius_m", entry, defaults, "radius_m", rod.radius_m);
-    read_with_default(model, key + ".tube_mass_fraction", entry, defaults, "tube_mass_fraction",
-                      rod.tube_mass_fraction);
-    model.rods.push_back(rod);
+    read(model, entry, key, i, defaults);
   }
 }
 
-void read_muscles(TensegrityModel& model, const YamlField& root) {
-  const YamlField defaults = root.child("muscle_defaults");
-  if (defaults.defined()) defaults.expect_keys({"stiffness_n_m", "damping_n_s_m", "rest_length_m"});
-  const YamlField muscles = require(root, "muscles", "a list of {name, nodes: [a, b]}");
-  muscles.expect_sequence();
-  record_origin(model, "muscles", muscles);
-  for (std::size_t i = 0; i < muscles.size(); ++i) {
-    const YamlField entry = muscles.item(i);
-    entry.expect_keys(
-        {"name", "nodes", "stiffness_n_m", "damping_n_s_m", "rest_length_m", "enabled"});
-    const std::string key = entry.path();
-    record_origin(model, key, entry);
-    MuscleSpec muscle;
-    muscle.name = read_name(entry, "m" + std::to_string(i));
-    std::tie(muscle.node_a, muscle.node_b) = read_node_pair(model, key, entry);
-    read_with_default(model, key + ".stiffness_n_m", entry, defaults, "stiffness_n_m",
-                      muscle.stiffness_n_m);
-    read_with_default(model, key + ".damping_n_s_m", entry, defaults, "damping_n_s_m",
-                      muscle.damping_n_s_m);
-    read_with_default(model, key + ".rest_length_m", entry, defaults, "rest_length_m",
-                      muscle.rest_length_m);
-    if (const YamlField enabled = entry.child("enabled"); enabled.defined()) {
-      muscle.enabled = enabled.as<bool>();
-    }
-    model.muscles.push_back(muscle);
+void read_rod(TensegrityModel& model, const YamlField& entry, const std::string& key,
+              std::size_t index, const YamlField& defaults) {
+  RodSpec rod;
+  rod.name = read_name(entry, "rod" + std::to_string(index));
+  std::tie(rod.node_a, rod.node_b) = read_node_pair(model, key, entry);
+  read_with_default(model, key + ".mass_kg", entry, defaults, "mass_kg", rod.mass_kg);
+  read_with_default(model, key + ".radius_m", entry, defaults, "radius_m", rod.radius_m);
+  read_with_default(model, key + ".tube_mass_fraction", entry, defaults, "tube_mass_fraction",
+                    rod.tube_mass_fraction);
+  model.rods.push_back(rod);
+}
+
+void read_muscle(TensegrityModel& model, const YamlField& entry, const std::string& key,
+                 std::size_t index, const YamlField& defaults) {
+  MuscleSpec muscle;
+  muscle.name = read_name(entry, "m" + std::to_string(index));
+  std::tie(muscle.node_a, muscle.node_b) = read_node_pair(model, key, entry);
+  read_with_default(model, key + ".stiffness_n_m", entry, defaults, "stiffness_n_m",
+                    muscle.stiffness_n_m);
+  read_with_default(model, key + ".damping_n_s_m", entry, defaults, "damping_n_s_m",
+                    muscle.damping_n_s_m);
+  read_with_default(model, key + ".rest_length_m", entry, defaults, "rest_length_m",
+                    muscle.rest_length_m);
+  if (const YamlField enabled = entry.child("enabled"); enabled.defined()) {
+    muscle.enabled = enabled.as<bool>();
   }
+  model.muscles.push_back(muscle);
+}
+
+void read_rods(TensegrityModel& model, const YamlField& root) {
+  read_members(model, root, "rods", "rod_defaults", {"mass_kg", "radius_m", "tube_mass_fraction"},
+               {"name", "nodes", "mass_kg", "radius_m", "tube_mass_fraction"}, read_rod);
+}
+
+void read_muscles(TensegrityModel& model, const YamlField& root) {
+  read_members(model, root, "muscles", "muscle_defaults",
+               {"stiffness_n_m", "damping_n_s_m", "rest_length_m"},
+               {"name", "nodes", "stiffness_n_m", "damping_n_s_m", "rest_length_m", "enabled"},
+               read_muscle);
 }
 
 TensegrityModel parse_model(const YamlField& root) {
