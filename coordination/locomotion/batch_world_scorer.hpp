@@ -11,7 +11,7 @@ namespace icosa::locomotion {
 
 // What the local batch evaluators (open loop, flop and roll) share: their setup, its batch
 // size, and the reset world of a batch share. A subclass turns genomes into robots and plays
-// them in that world (score_robots).
+// them in that world (play_teams).
 template <class Setup>
 class BatchWorldScorer : public BatchScorer {
  public:
@@ -22,16 +22,21 @@ class BatchWorldScorer : public BatchScorer {
   const Setup& setup() const { return setup_; }
   std::size_t batch() const override { return setup_.batch; }
 
- protected:
-  // The world of `teams` teams (at most batch()), reset, their noise streams from
-  // first_stream.
-  sim::World& world_for(std::size_t teams, std::size_t first_stream) {
-    if (teams > setup_.batch) {
-      throw std::invalid_argument(name_ + ": " + std::to_string(teams) + " teams for a batch of " +
-                                  std::to_string(setup_.batch));
+  // The teams' robots in the reset world of `genomes.size()` teams (at most batch()), their
+  // noise streams from first_stream.
+  std::vector<TeamOutcome> score_robots(const TeamGenomes& genomes,
+                                        std::size_t first_stream) final {
+    if (genomes.empty()) return {};
+    if (genomes.size() > setup_.batch) {
+      throw std::invalid_argument(name_ + ": " + std::to_string(genomes.size()) +
+                                  " teams for a batch of " + std::to_string(setup_.batch));
     }
-    return worlds_.reset_world(teams, first_stream);
+    return play_teams(worlds_.reset_world(genomes.size(), first_stream), genomes);
   }
+
+ protected:
+  // Team t's robot is robot t of `world`.
+  virtual std::vector<TeamOutcome> play_teams(sim::World& world, const TeamGenomes& genomes) = 0;
 
   Setup setup_;
 

@@ -37,11 +37,9 @@ double goal_angle_of(const std::vector<const coevolution::Genome*>& team, std::u
 FlopRollEvaluator::FlopRollEvaluator(FlopRollSetup setup)
     : BatchWorldScorer(std::move(setup), "flop-and-roll evaluator") {}
 
-std::vector<TeamOutcome> FlopRollEvaluator::score_robots(const TeamGenomes& genomes,
-                                                         std::size_t first_stream) {
+std::vector<TeamOutcome> FlopRollEvaluator::play_teams(sim::World& world,
+                                                       const TeamGenomes& genomes) {
   const std::size_t count = genomes.size();
-  if (count == 0) return {};
-  sim::World& world = world_for(count, first_stream);
   const sim::TensegrityModel& model = setup_.robot.model;
   std::vector<FlopRollRobot> robots(count);
   for (std::size_t t = 0; t < count; ++t) {

@@ -25,8 +25,8 @@ class FlopRollEvaluator final : public BatchWorldScorer<FlopRollSetup> {
  public:
   explicit FlopRollEvaluator(FlopRollSetup setup);
 
-  std::vector<TeamOutcome> score_robots(const TeamGenomes& genomes,
-                                        std::size_t first_stream) override;
+ protected:
+  std::vector<TeamOutcome> play_teams(sim::World& world, const TeamGenomes& genomes) override;
 };
 
 // The pooled policy a team stands for.

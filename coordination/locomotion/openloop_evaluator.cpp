@@ -12,11 +12,9 @@ namespace icosa::locomotion {
 OpenLoopEvaluator::OpenLoopEvaluator(OpenLoopSetup setup)
     : BatchWorldScorer(std::move(setup), "open-loop evaluator") {}
 
-std::vector<TeamOutcome> OpenLoopEvaluator::score_robots(const TeamGenomes& genomes,
-                                                         std::size_t first_stream) {
+std::vector<TeamOutcome> OpenLoopEvaluator::play_teams(sim::World& world,
+                                                       const TeamGenomes& genomes) {
   const std::size_t count = genomes.size();
-  if (count == 0) return {};
-  sim::World& world = world_for(count, first_stream);
   const sim::MotorSpec& motor = setup_.robot.model.motor;
   const std::size_t muscles = setup_.robot.model.muscles.size();
   std::vector<OpenLoopPlayer> players;

@@ -25,8 +25,8 @@ class OpenLoopEvaluator final : public BatchWorldScorer<OpenLoopSetup> {
  public:
   explicit OpenLoopEvaluator(OpenLoopSetup setup);
 
-  std::vector<TeamOutcome> score_robots(const TeamGenomes& genomes,
-                                        std::size_t first_stream) override;
+ protected:
+  std::vector<TeamOutcome> play_teams(sim::World& world, const TeamGenomes& genomes) override;
 };
 
 }  // namespace icosa::locomotion
