@@ -11,12 +11,12 @@
 namespace icosa::runtime {
 namespace {
 
-Parameters params_from(const std::string& yaml) {
+Parameters runtime_params_from(const std::string& yaml) {
   return Parameters(config::YamlField::load_string(yaml, "robots.yaml").child("params"));
 }
 
 TEST(Parameters, ReadsTypedValuesAndDefaults) {
-  Parameters params = params_from(
+  Parameters params = runtime_params_from(
       "params:\n  rate_hz: 12.5\n  robot_ids: [3, 4]\n  name: alpha\n  verbose: true\n");
   EXPECT_DOUBLE_EQ(params.get<double>("rate_hz", 1.0), 12.5);
   EXPECT_EQ(params.get<std::vector<std::uint32_t>>("robot_ids", {}),
@@ -28,7 +28,7 @@ TEST(Parameters, ReadsTypedValuesAndDefaults) {
 }
 
 TEST(Parameters, WrongTypeNamesFileLineAndField) {
-  Parameters params = params_from("params:\n  other: 1\n  rate_hz: fast\n");
+  Parameters params = runtime_params_from("params:\n  other: 1\n  rate_hz: fast\n");
   const std::string message = config_error_of([&] { params.get<double>("rate_hz", 1.0); });
   EXPECT_NE(message.find("robots.yaml:3:"), std::string::npos) << message;
   EXPECT_NE(message.find("params.rate_hz"), std::string::npos) << message;
@@ -37,14 +37,14 @@ TEST(Parameters, WrongTypeNamesFileLineAndField) {
 }
 
 TEST(Parameters, NegativeValueIsNotAnUnsignedId) {
-  Parameters params = params_from("params:\n  robot_ids: [1, -2]\n");
+  Parameters params = runtime_params_from("params:\n  robot_ids: [1, -2]\n");
   const std::string message =
       config_error_of([&] { params.get<std::vector<std::uint32_t>>("robot_ids", {}); });
   EXPECT_NE(message.find("params.robot_ids[1]"), std::string::npos) << message;
 }
 
 TEST(Parameters, OutOfRangeIsRejected) {
-  Parameters params = params_from("params:\n  rate_hz: -3\n");
+  Parameters params = runtime_params_from("params:\n  rate_hz: -3\n");
   const std::string message =
       config_error_of([&] { params.get_in_range("rate_hz", 1.0, 0.1, 100.0); });
   EXPECT_NE(message.find("out of range"), std::string::npos) << message;
@@ -52,13 +52,13 @@ TEST(Parameters, OutOfRangeIsRejected) {
 }
 
 TEST(Parameters, MissingRequiredParameterIsNamed) {
-  Parameters params = params_from("params:\n  a: 1\n");
+  Parameters params = runtime_params_from("params:\n  a: 1\n");
   const std::string message = config_error_of([&] { params.require<int>("robot_count"); });
   EXPECT_NE(message.find("missing required parameter 'robot_count'"), std::string::npos) << message;
 }
 
 TEST(Parameters, UnreadKeyIsReportedAsUnknown) {
-  Parameters params = params_from("params:\n  rate_hz: 2\n  rat_hz: 3\n");
+  Parameters params = runtime_params_from("params:\n  rate_hz: 2\n  rat_hz: 3\n");
   params.get<double>("rate_hz", 1.0);
   const std::string message = config_error_of([&] { params.reject_unread(); });
   EXPECT_NE(message.find("params.rat_hz"), std::string::npos) << message;
