@@ -113,12 +113,10 @@ int info(const InfoOptions& options) {
 
 void add_bag_commands(CLI::App& app) {
   CLI::App* bag = app.add_subcommand("bag", "Inspect bags written by `icosa record`");
-  auto options = std::make_shared<InfoOptions>();
-  CLI::App* command =
-      bag->add_subcommand("info", "Duration, start, end and per-topic type and count of a bag");
+  auto [command, options] = add_command<InfoOptions>(
+      *bag, "info", "Duration, start, end and per-topic type and count of a bag", info);
   command->add_option("bag", options->bag, "The bag file")->required();
   command->add_flag("--json", options->json, "Print JSON instead of text");
-  command->callback([options] { run_subcommand([&] { return info(*options); }); });
 }
 
 }  // namespace icosa::cli

@@ -2,8 +2,10 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "components/runtime/participant.hpp"
 
@@ -32,6 +34,13 @@ int run_guarded(const std::function<int()>& body);
 // A CLI11 check that a number is > 0 ("must be positive, got -3").
 CLI::Validator positive();
 
+// An option whose value must be > 0, its default shown in --help.
+template <class T>
+CLI::Option* add_positive_option(CLI::App& command, const std::string& name, T& value,
+                                 const std::string& description) {
+  return command.add_option(name, value, description)->capture_default_str()->check(positive());
+}
+
 // The whole of `text` as a finite number, or nullopt ("nan", "inf", "1e999", "3m" are not).
 std::optional<double> finite_number(const std::string& text);
 
@@ -46,6 +55,20 @@ int parse_and_run(CLI::App& app, int argc, char** argv);
 // Runs `body` guarded and hands a non-zero exit code to CLI11 (which main()
 // returns): the shape of every subcommand callback.
 void run_subcommand(const std::function<int()>& body);
+
+// The shape of every subcommand: `name` under `parent` with an Options the caller's flags fill
+// in, and `run(options)` as its guarded body (run_subcommand). The command's callback holds
+// the options, so they live as long as the command.
+template <class Options, class Run>
+std::pair<CLI::App*, std::shared_ptr<Options>> add_command(CLI::App& parent,
+                                                           const std::string& name,
+                                                           const std::string& description,
+                                                           Run run) {
+  auto options = std::make_shared<Options>();
+  CLI::App* command = parent.add_subcommand(name, description);
+  command->callback([options, run] { run_subcommand([&] { return run(*options); }); });
+  return {command, options};
+}
 
 // Waits up to `seconds` for SIGINT/SIGTERM; true when one arrived.
 bool interrupted_within(double seconds);

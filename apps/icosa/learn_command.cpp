@@ -213,12 +213,12 @@ void add_learn_command(CLI::App& app) {
   coordination::register_coordination_experiments();
   CLI::App* learn = app.add_subcommand("learn", "Learning experiments (see docs/coordination.md)");
 
-  auto options = std::make_shared<CoordinateOptions>();
-  CLI::App* coordinate = learn->add_subcommand(
-      "coordinate",
+  auto [coordinate, options] = add_command<CoordinateOptions>(
+      *learn, "coordinate",
       "Run a coordination experiment file: every variant's statistical runs in parallel "
       "(resumable), then curves.csv with standard errors, summary.csv/json, a summary table "
-      "and gnuplot figures");
+      "and gnuplot figures",
+      run_coordinate);
   coordinate->footer("Experiment kinds: " + known_kinds() +
                      "\nExamples: config/experiments/*.yaml. Ctrl-C stops after the runs in "
                      "progress; the same command resumes.");
@@ -237,15 +237,14 @@ void add_learn_command(CLI::App& app) {
   coordinate->add_flag("--fresh", options->fresh,
                        "discard the finished runs in the output folder and start over");
   coordinate->add_flag("--no-plots", options->no_plots, "write the CSV files only, no figures");
-  coordinate->callback([options] { run_subcommand([&] { return run_coordinate(*options); }); });
 
-  auto roll_options = std::make_shared<RollOptions>();
-  CLI::App* roll = learn->add_subcommand(
-      "roll",
+  auto [roll, roll_options] = add_command<RollOptions>(
+      *learn, "roll",
       "Learn rolling by cooperative coevolution: open-loop signals (kind openloop_roll, "
       "dissertation chapter 4) or flop and roll toward a goal (kind flop_roll, chapter 5); one "
       "population per muscle (or role), random teams scored on the Simbody world; writes "
-      "curve.csv, best_policy.yaml, a plot and a checkpoint every generation");
+      "curve.csv, best_policy.yaml, a plot and a checkpoint every generation",
+      run_roll);
   roll->footer(
       "The experiment file's keys: coordination/locomotion/learning_run.hpp, "
       "openloop_experiment.hpp and flop_roll_experiment.hpp; examples: "
@@ -262,7 +261,6 @@ void add_learn_command(CLI::App& app) {
   roll->add_option("--threads", roll_options->threads,
                    "threads stepping the world, 0 = all cores (default: the file's; under "
                    "mpirun 1 per rank)");
-  roll->callback([roll_options] { run_subcommand([&] { return run_roll(*roll_options); }); });
 }
 
 }  // namespace icosa::cli

@@ -72,9 +72,9 @@ int follow_log(const LogOptions& options) {
 }  // namespace
 
 void add_log_command(CLI::App& app) {
-  auto options = std::make_shared<LogOptions>();
-  CLI::App* command = app.add_subcommand(
-      "log", "Follow what components log on the domain (the topic `log`), as it arrives");
+  auto [command, options] = add_command<LogOptions>(
+      app, "log", "Follow what components log on the domain (the topic `log`), as it arrives",
+      follow_log);
   command->add_option("--level", options->min_level, "only this level and above")
       ->check(CLI::IsMember(runtime::log_level_names()))
       ->capture_default_str();
@@ -88,7 +88,6 @@ void add_log_command(CLI::App& app) {
                    "fail if --count lines do not arrive within this many seconds")
       ->check(positive());
   add_domain_option(*command, options->domain);
-  command->callback([options] { run_subcommand([&] { return follow_log(*options); }); });
 }
 
 }  // namespace icosa::cli

@@ -53,9 +53,8 @@ int list_nodes(const NodeListOptions& options) {
 void add_node_commands(CLI::App& app) {
   CLI::App* node = app.add_subcommand("node", "Inspect the processes hosting components");
   node->require_subcommand(0, 1);  // parse_and_run names a missing one
-  auto options = std::make_shared<NodeListOptions>();
-  CLI::App* list =
-      node->add_subcommand("list", "List processes, their components and lifecycle states");
+  auto [list, options] = add_command<NodeListOptions>(
+      *node, "list", "List processes, their components and lifecycle states", list_nodes);
   list->add_option("--wait", options->wait_s,
                    "seconds to collect announcements at least (longer while writers found "
                    "late are still delivering, up to 5 s more)")
@@ -63,7 +62,6 @@ void add_node_commands(CLI::App& app) {
       ->capture_default_str();
   list->add_flag("--json", options->json, "print JSON");
   add_domain_option(*list, options->domain);
-  list->callback([options] { run_subcommand([&] { return list_nodes(*options); }); });
 }
 
 }  // namespace icosa::cli

@@ -93,9 +93,9 @@ int play(const PlayCommandOptions& options) {
 }  // namespace
 
 void add_play_command(CLI::App& app) {
-  auto options = std::make_shared<PlayCommandOptions>();
-  CLI::App* command = app.add_subcommand(
-      "play", "Republish a bag's samples with their recorded timing, as live components would");
+  auto [command, options] = add_command<PlayCommandOptions>(
+      app, "play", "Republish a bag's samples with their recorded timing, as live components would",
+      play);
   command->add_option("bag", options->bag, "The bag file (from `icosa record`)")->required();
   command->add_option("--rate", options->play.rate, "Speed factor (2: twice as fast)")
       ->check(positive())
@@ -120,7 +120,6 @@ void add_play_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   add_domain_option(*command, options->domain);
-  command->callback([options] { run_subcommand([&] { return play(*options); }); });
 }
 
 }  // namespace icosa::cli

@@ -248,13 +248,13 @@ int analyze(const AnalyzeOptions& options) {
 void add_policy_command(CLI::App& app) {
   CLI::App* policy = app.add_subcommand("policy", "Inspect learned policies");
   policy->require_subcommand(1);
-  auto options = std::make_shared<AnalyzeOptions>();
-  CLI::App* analyze_command = policy->add_subcommand(
-      "analyze",
+  auto [analyze_command, options] = add_command<AnalyzeOptions>(
+      *policy, "analyze",
       "Play an open-loop policy and report what it does (dissertation 4.4-4.5): per-muscle "
       "signal ranges, rest against actual lengths, tensions, energy and motor power over time, "
       "the distance with each muscle disabled (Figure 4.9), and robustness to 10 %/30 % "
-      "actuation noise and a 5 % incline");
+      "actuation noise and a 5 % incline",
+      analyze);
   analyze_command->footer(
       "Writes muscles.csv, timeline.csv, robustness.csv, summary.json and analysis.gp "
       "(muscles.png, timeline.png with gnuplot). Example: icosa policy analyze "
@@ -273,7 +273,6 @@ void add_policy_command(CLI::App& app) {
       ->check(positive());
   analyze_command->add_option("--runs", options->runs, "noise draws per noise level (default 10)")
       ->check(CLI::PositiveNumber);
-  analyze_command->callback([options] { run_subcommand([&] { return analyze(*options); }); });
   add_policy_trials_command(*policy);
 }
 

@@ -64,12 +64,12 @@ int run_trials_command(const TrialsOptions& options) {
 }  // namespace
 
 void add_policy_trials_command(CLI::App& policy) {
-  auto options = std::make_shared<TrialsOptions>();
-  CLI::App* command = policy.add_subcommand(
-      "trials",
+  auto [command, options] = add_command<TrialsOptions>(
+      policy, "trials",
       "Play a flop_roll policy in the experiments of dissertation 5.3.1-5.3.5: goals in 12 "
       "directions, three consecutive targets, a 20 % incline and 33 % hills, slower motors, two "
-      "sideways pushes, each motor stopped, actuation noise 0-200 %");
+      "sideways pushes, each motor stopped, actuation noise 0-200 %",
+      run_trials_command);
   command->footer(
       "Writes trials.csv (one row per trial), paths.csv (centre of mass every 0.25 s), "
       "summary.json and trials.gp (directions.png, direction_paths.png, targets.png, "
@@ -88,7 +88,6 @@ void add_policy_trials_command(CLI::App& policy) {
   command->add_option("--group", options->groups,
                       "only these trial groups (directions, targets, terrain, checks, motor_speed, "
                       "impulses, disabled, noise; repeatable)");
-  command->callback([options] { run_subcommand([&] { return run_trials_command(*options); }); });
 }
 
 }  // namespace icosa::cli

@@ -82,11 +82,11 @@ int record(const RecordOptions& options) {
 }  // namespace
 
 void add_record_command(CLI::App& app) {
-  auto options = std::make_shared<RecordOptions>();
-  CLI::App* command = app.add_subcommand(
-      "record",
+  auto [command, options] = add_command<RecordOptions>(
+      app, "record",
       "Record topics of the domain into a bag: one SQLite file (rosbag2's sqlite3 layout) with "
-      "every sample's CDR bytes and receive time. Ctrl-C (or --duration) stops it");
+      "every sample's CDR bytes and receive time. Ctrl-C (or --duration) stops it",
+      record);
   command->add_option("--topics", options->topics, "Topics to record (see `icosa topic types`)");
   command->add_flag("--all", options->all, "Record every icosa topic");
   command->add_option("-o,--output", options->output,
@@ -95,7 +95,6 @@ void add_record_command(CLI::App& app) {
       ->check(positive());
   command->add_flag("--overwrite", options->overwrite, "Replace the output if it exists");
   add_domain_option(*command, options->domain);
-  command->callback([options] { run_subcommand([&] { return record(*options); }); });
 }
 
 }  // namespace icosa::cli

@@ -111,33 +111,46 @@ struct MultirobotOptions {
   std::string out_dir;
   bool no_plot = false;
 };
+// A number as the RIS files write it (an ostream's default: 6 significant digits).
+std::string number_text(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
 
 std::string plot_script(const std::string& layout, const MultirobotOptions& options, co::Vec2 agent,
                         double fraction) {
   const std::string stem = "ris_" + layout;
-  std::ostringstream gp;
-  gp << "set terminal pngcairo size 800,800\n"
-     << "set output '" << stem << ".png'\n"
-     << "set datafile separator ','\n"
-     << "set title "
-     << co::gnuplot_string(
-            fmt::format("RIS ({}) of an agent at ({:.1f}, {:.1f}), layout {}: {:.1f} % of the "
-                        "field",
-                        options.reward, agent.x, agent.y, layout, 100.0 * fraction))
-     << "\n"
-     << "set size square\n"
-     << "set xrange [0:" << options.size << "]\nset yrange [0:" << options.size << "]\n"
-     << "set key outside bottom center horizontal\n"
-     << "half = " << options.cell / 2.0 << "\n"
-     << "plot '" << stem << "_cells.csv' skip 1 using 1:2:($1-half):($1+half):($2-half):($2+half) "
-     << "with boxxyerror fillstyle solid 0.35 noborder linecolor rgb '#9b59b6' title 'RIS', \\\n"
-     << "     '" << stem << "_pois.csv' skip 1 using 2:($5==1 ? $3 : 1/0) with points pt 7 ps 1.5 "
-     << "lc rgb 'black' title 'POI in the RIS', \\\n"
-     << "     '" << stem << "_pois.csv' skip 1 using 2:($5==0 ? $3 : 1/0) with points pt 7 ps 1.5 "
-     << "lc rgb 'red' title 'POI outside the RIS', \\\n"
-     << "     '-' using 1:2 with points pt 2 ps 3 lw 3 lc rgb 'blue' title 'agent'\n"
-     << agent.x << "," << agent.y << "\ne\n";
-  return gp.str();
+  const std::string range = "[0:" + number_text(options.size) + "]";
+  const char* poi = "with points pt 7 ps 1.5 lc rgb";
+  co::GnuplotScript gp;
+  gp.png_terminal(800, 800)
+      .output(stem + ".png")
+      .set("datafile separator ','")
+      .set_text("title", fmt::format("RIS ({}) of an agent at ({:.1f}, {:.1f}), layout {}: {:.1f} "
+                                     "% of the field",
+                                     options.reward, agent.x, agent.y, layout, 100.0 * fraction))
+      .set("size square")
+      .set("xrange " + range)
+      .set("yrange " + range)
+      .set("key outside bottom center horizontal")
+      .command("half = " + number_text(options.cell / 2.0))
+      .plot(
+          {co::PlotSeries::file(stem + "_cells.csv",
+                                "skip 1 using 1:2:($1-half):($1+half):($2-half):($2+half) with "
+                                "boxxyerror fillstyle solid 0.35 noborder linecolor rgb '#9b59b6'")
+               .titled("RIS"),
+           co::PlotSeries::file(
+               stem + "_pois.csv",
+               std::string("skip 1 using 2:($5==1 ? $3 : 1/0) ") + poi + " 'black'")
+               .titled("POI in the RIS"),
+           co::PlotSeries::file(stem + "_pois.csv",
+                                std::string("skip 1 using 2:($5==0 ? $3 : 1/0) ") + poi + " 'red'")
+               .titled("POI outside the RIS"),
+           co::PlotSeries::rows({number_text(agent.x) + "," + number_text(agent.y)},
+                                "using 1:2 with points pt 2 ps 3 lw 3 lc rgb 'blue'")
+               .titled("agent")});
+  return gp.text();
 }
 
 co::PoiLayout layout_from(const std::string& name) {
@@ -274,39 +287,26 @@ void add_ris_command(CLI::App& app) {
   CLI::App* ris = app.add_subcommand(
       "ris", "Discover Reward Interaction Spaces (Algorithm 4): Table 6.1, Figure 6.4");
 
-  auto bar = std::make_shared<BarOptions>();
-  CLI::App* bar_command =
-      ris->add_subcommand("bar", "The RIS of every day of the bar problem (Table 6.1)");
-  bar_command->add_option("--days", bar->days, "days in a week")
-      ->capture_default_str()
-      ->check(positive());
-  bar_command->add_option("--capacity", bar->capacity, "bar capacity c in f(x) = x e^(-x/c)")
-      ->capture_default_str()
-      ->check(positive());
+  auto [bar_command, bar] = add_command<BarOptions>(
+      *ris, "bar", "The RIS of every day of the bar problem (Table 6.1)", run_bar);
+  add_positive_option(*bar_command, "--days", bar->days, "days in a week");
+  add_positive_option(*bar_command, "--capacity", bar->capacity,
+                      "bar capacity c in f(x) = x e^(-x/c)");
   bar_command->add_option("--reward", bar->reward, "reward whose RIS is found: D, G or L")
       ->capture_default_str();
   bar_command->add_option("--out", bar->out_dir, "also write bar_ris.csv and bar_ris.json here");
-  bar_command->callback([bar] { run_subcommand([&] { return run_bar(*bar); }); });
 
-  auto multi = std::make_shared<MultirobotOptions>();
-  CLI::App* multi_command = ris->add_subcommand(
-      "multirobot",
-      "The RIS of an agent in the POI field for given layouts: JSON, CSV and a PNG (Fig. 6.4)");
+  auto [multi_command, multi] = add_command<MultirobotOptions>(
+      *ris, "multirobot",
+      "The RIS of an agent in the POI field for given layouts: JSON, CSV and a PNG (Fig. 6.4)",
+      run_multirobot);
   multi_command->add_option("--layout", multi->layouts,
                             "corners, one_corner, uniform or concentrated (repeatable; default: "
                             "all four)");
-  multi_command->add_option("--pois", multi->pois, "POI count")
-      ->capture_default_str()
-      ->check(positive());
-  multi_command->add_option("--size", multi->size, "field side W (the field is W x W)")
-      ->capture_default_str()
-      ->check(positive());
-  multi_command->add_option("--beta", multi->beta, "observation distance beta (eq. 6.1)")
-      ->capture_default_str()
-      ->check(positive());
-  multi_command->add_option("--cell", multi->cell, "location cell size")
-      ->capture_default_str()
-      ->check(positive());
+  add_positive_option(*multi_command, "--pois", multi->pois, "POI count");
+  add_positive_option(*multi_command, "--size", multi->size, "field side W (the field is W x W)");
+  add_positive_option(*multi_command, "--beta", multi->beta, "observation distance beta (eq. 6.1)");
+  add_positive_option(*multi_command, "--cell", multi->cell, "location cell size");
   multi_command->add_option("--seed", multi->seed, "layout seed")->capture_default_str();
   multi_command->add_option("--reward", multi->reward, "reward whose RIS is found: D, G or L")
       ->capture_default_str();
@@ -314,7 +314,6 @@ void add_ris_command(CLI::App& app) {
   multi_command->add_option("--agent-y", multi->agent_y, "agent y (default: the centre)");
   multi_command->add_option("--out", multi->out_dir, "output folder (required)");
   multi_command->add_flag("--no-plot", multi->no_plot, "write JSON and CSV only, no gnuplot PNG");
-  multi_command->callback([multi] { run_subcommand([&] { return run_multirobot(*multi); }); });
 }
 
 }  // namespace icosa::cli

@@ -73,15 +73,14 @@ int run_container(const RunOptions& options) {
 }  // namespace
 
 void add_run_command(CLI::App& app) {
-  auto options = std::make_shared<RunOptions>();
-  CLI::App* command = app.add_subcommand(
-      "run", "Host the components named in a container file until Ctrl-C (or --duration)");
+  auto [command, options] = add_command<RunOptions>(
+      app, "run", "Host the components named in a container file until Ctrl-C (or --duration)",
+      run_container);
   command->add_option("file", options->file, "container YAML file (see config/missions/)")
       ->required();
   command->add_option("--duration", options->duration_s, "stop after this many seconds")
       ->check(positive());
   add_domain_option(*command, options->domain);
-  command->callback([options] { run_subcommand([&] { return run_container(*options); }); });
 }
 
 void add_components_command(CLI::App& app) {

@@ -84,10 +84,9 @@ void add_security_commands(CLI::App& app) {
   CLI::App* group = app.add_subcommand("security", "Create and check DDS Security files");
   group->require_subcommand(0, 1);
 
-  auto init_options = std::make_shared<InitOptions>();
-  CLI::App* init_cmd = group->add_subcommand(
-      "init",
-      "Create CAs, one identity per participant, governance and permissions (signed) in DIR");
+  auto [init_cmd, init_options] = add_command<InitOptions>(
+      *group, "init",
+      "Create CAs, one identity per participant, governance and permissions (signed) in DIR", init);
   init_cmd->add_option("dir", init_options->dir, "output directory")->required();
   init_cmd
       ->add_option("--participants", init_options->participants,
@@ -100,23 +99,19 @@ void add_security_commands(CLI::App& app) {
       ->delimiter(',');
   init_cmd->add_option("--partition", init_options->partition, "the real robots' partition")
       ->capture_default_str();
-  init_cmd->add_option("--days", init_options->days, "validity in days from now")
-      ->capture_default_str()
-      ->check(positive());
+  add_positive_option(*init_cmd, "--days", init_options->days, "validity in days from now");
   init_cmd->add_option("--valid-from", init_options->valid_from,
                        "start of validity, UTC (default: now)");
   init_cmd->add_option("--valid-until", init_options->valid_until,
                        "end of validity, UTC (default: --days after the start)");
   init_cmd->add_flag("--force", init_options->force, "replace an existing set in DIR");
-  init_cmd->callback([init_options] { run_subcommand([&] { return init(*init_options); }); });
 
-  auto check_options = std::make_shared<CheckOptions>();
-  CLI::App* check_cmd = group->add_subcommand(
-      "check", "Check one identity's files: present, valid now, signed by their CAs");
+  auto [check_cmd, check_options] = add_command<CheckOptions>(
+      *group, "check", "Check one identity's files: present, valid now, signed by their CAs",
+      check);
   check_cmd->add_option("dir", check_options->dir, "directory from `icosa security init`")
       ->required();
   check_cmd->add_option("--identity", check_options->identity, "participant name")->required();
-  check_cmd->callback([check_options] { run_subcommand([&] { return check(*check_options); }); });
 }
 
 }  // namespace icosa::cli

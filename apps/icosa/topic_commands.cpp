@@ -180,24 +180,21 @@ void add_topic_commands(CLI::App& app) {
   CLI::App* topic = app.add_subcommand("topic", "Inspect topics on the DDS domain");
   topic->require_subcommand(0, 1);  // parse_and_run names a missing one
 
-  auto list = std::make_shared<ListOptions>();
-  CLI::App* list_cmd =
-      topic->add_subcommand("list", "List the topics that writers or readers on the domain use");
+  auto [list_cmd, list] = add_command<ListOptions>(
+      *topic, "list", "List the topics that writers or readers on the domain use", list_topics);
   list_cmd->add_option("--wait", list->wait_s, "seconds to listen for discovery")
       ->check(CLI::Range(0.0, 3600.0))
       ->capture_default_str();
   list_cmd->add_flag("--json", list->json, "print JSON");
   add_domain_option(*list_cmd, list->domain);
-  list_cmd->callback([list] { run_subcommand([&] { return list_topics(*list); }); });
 
-  auto markdown = std::make_shared<bool>(false);
-  CLI::App* types_cmd = topic->add_subcommand(
-      "types", "List icosa's topics with their types, keys, QoS and rates (no DDS needed)");
+  auto [types_cmd, markdown] = add_command<bool>(
+      *topic, "types", "List icosa's topics with their types, keys, QoS and rates (no DDS needed)",
+      list_topic_types);
   types_cmd->add_flag("--markdown", *markdown, "the table of docs/runtime.md");
-  types_cmd->callback([markdown] { run_subcommand([&] { return list_topic_types(*markdown); }); });
 
-  auto echo = std::make_shared<EchoOptions>();
-  CLI::App* echo_cmd = topic->add_subcommand("echo", "Print the samples of a topic as they arrive");
+  auto [echo_cmd, echo] = add_command<EchoOptions>(
+      *topic, "echo", "Print the samples of a topic as they arrive", echo_topic);
   echo_cmd->add_option("topic", echo->topic, "topic name (see `icosa topic list`)")->required();
   echo_cmd->add_option("--robot", echo->robot_id, "only this robot_id (a DDS content filter)");
   echo_cmd->add_flag("--json", echo->json, "one JSON object per line");
@@ -207,20 +204,15 @@ void add_topic_commands(CLI::App& app) {
                    "fail if --count samples do not arrive within this many seconds")
       ->check(positive());
   add_domain_option(*echo_cmd, echo->domain);
-  echo_cmd->callback([echo] { run_subcommand([&] { return echo_topic(*echo); }); });
 
-  auto hz = std::make_shared<HzOptions>();
-  CLI::App* hz_cmd = topic->add_subcommand(
-      "hz", "Print the rate at which a topic's samples arrive, once a second");
+  auto [hz_cmd, hz] = add_command<HzOptions>(
+      *topic, "hz", "Print the rate at which a topic's samples arrive, once a second", topic_rate);
   hz_cmd->add_option("topic", hz->topic, "topic name")->required();
   hz_cmd->add_option("--robot", hz->robot_id, "only this robot_id");
-  hz_cmd->add_option("--window", hz->window, "intervals averaged")
-      ->capture_default_str()
-      ->check(positive());
+  add_positive_option(*hz_cmd, "--window", hz->window, "intervals averaged");
   hz_cmd->add_option("--duration", hz->duration_s, "stop after this many seconds")
       ->check(positive());
   add_domain_option(*hz_cmd, hz->domain);
-  hz_cmd->callback([hz] { run_subcommand([&] { return topic_rate(*hz); }); });
 }
 
 }  // namespace icosa::cli

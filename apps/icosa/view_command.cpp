@@ -56,16 +56,18 @@ int view(ViewCommandOptions options) {
 }  // namespace
 
 void add_view_command(CLI::App& app) {
-  auto options = std::make_shared<ViewCommandOptions>();
-  CLI::App* command = app.add_subcommand(
-      "view",
+  auto [command, options] = add_command<ViewCommandOptions>(
+      app, "view",
       "Serve the 3D viewer (robots, cables by tension, terrain, POIs, paths, score, plots) to a "
-      "browser, live from the domain or from a bag; speaks the Foxglove WebSocket protocol");
-  command->add_option("--port", options->viewer.server.port,
-                      "TCP port for HTTP and WebSocket (0: any free one, printed)")
+      "browser, live from the domain or from a bag; speaks the Foxglove WebSocket protocol",
+      view);
+  command
+      ->add_option("--port", options->viewer.server.port,
+                   "TCP port for HTTP and WebSocket (0: any free one, printed)")
       ->capture_default_str();
-  command->add_option("--host", options->viewer.server.host,
-                      "Address to listen on (0.0.0.0: every interface)")
+  command
+      ->add_option("--host", options->viewer.server.host,
+                   "Address to listen on (0.0.0.0: every interface)")
       ->capture_default_str();
   command->add_option("--bag", options->bag, "Show a bag (from `icosa record`) with a time slider");
   command->add_option("--web-root", options->web_root,
@@ -76,7 +78,6 @@ void add_view_command(CLI::App& app) {
   command->add_option("--duration", options->duration_s, "Stop after this many seconds")
       ->check(positive());
   add_domain_option(*command, options->domain);
-  command->callback([options] { run_subcommand([&] { return view(*options); }); });
 }
 
 }  // namespace icosa::cli

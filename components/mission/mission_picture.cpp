@@ -56,51 +56,61 @@ std::string mission_data(const MissionDrawing& d) {
 }
 
 // Obstacles as filled polygons and POIs' observation circles, numbered from 1.
-std::string mission_objects(const MissionDrawing& d) {
-  std::string script;
+void add_mission_objects(coordination::GnuplotScript& gp, const MissionDrawing& d) {
   int object = 1;
   for (const sim::Obstacle& o : d.obstacles) {
     const auto corners = outline(o);
-    script += fmt::format("set object {} polygon from {},{}", object++, corners[0].x, corners[0].y);
+    std::string polygon =
+        fmt::format("object {} polygon from {},{}", object++, corners[0].x, corners[0].y);
     for (std::size_t k = 1; k < corners.size(); ++k) {
-      script += fmt::format(" to {},{}", corners[k].x, corners[k].y);
+      polygon += fmt::format(" to {},{}", corners[k].x, corners[k].y);
     }
-    script += " fs solid 0.6 fc rgb '#555555' lw 0 back\n";
+    gp.set(polygon + " fs solid 0.6 fc rgb '#555555' lw 0 back");
   }
   for (const auto& poi : d.pois) {
-    script += fmt::format(
-        "set object {} circle at {},{} size {} fs transparent solid 0.12 fc rgb '#2ca02c' lw 0 "
-        "back\n",
-        object++, poi.position.x, poi.position.y, d.observation_radius_m);
+    gp.set(fmt::format(
+        "object {} circle at {},{} size {} fs transparent solid 0.12 fc rgb '#2ca02c' lw 0 back",
+        object++, poi.position.x, poi.position.y, d.observation_radius_m));
   }
-  return script;
+}
+
+// Data block `block` of the mission's data file, drawn as `how`.
+std::string block_drawn(Block block, const char* how) {
+  return fmt::format("index {} {}", static_cast<int>(block), how);
 }
 
 std::string mission_script(const std::filesystem::path& png, const MissionDrawing& d,
                            const std::string& title) {
+  using coordination::PlotSeries;
   const std::string stem = png.stem().string();
   const double width = d.bounds.max_x - d.bounds.min_x, height = d.bounds.max_y - d.bounds.min_y;
   const int pixels_x = 900, pixels_y = std::max(300, static_cast<int>(900 * height / width));
-  std::string script = fmt::format(
-      "# Top-down picture of a mission; run `gnuplot {}.gp` here to redraw it.\n"
-      "set terminal pngcairo size {},{} font 'sans,10'\n"
-      "set output {}\n"
-      "set title {}\n"
-      "set size ratio -1\n"
-      "set xrange [{}:{}]\nset yrange [{}:{}]\n"
-      "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset key outside right top\n",
-      stem, pixels_x + 200, pixels_y, coordination::gnuplot_string(png.filename().string()),
-      coordination::gnuplot_string(title), d.bounds.min_x, d.bounds.max_x, d.bounds.min_y,
-      d.bounds.max_y);
-  script += mission_objects(d);
-  script += fmt::format(
-      "plot {0} index {1} with points pt 7 ps 1.6 lc rgb '#2ca02c' title 'POI', \\\n"
-      "     '' index {2} using 1:2:3 with lines dt 2 lw 1.2 lc variable title 'planned paths', \\\n"
-      "     '' index {3} using 1:2:3 with lines lw 2 lc variable title 'driven tracks', \\\n"
-      "     '' index {4} using 1:2:3 with points pt 5 ps 1.2 lc variable title 'starts'\n",
-      coordination::gnuplot_string(stem + ".dat"), static_cast<int>(kPois),
-      static_cast<int>(kPaths), static_cast<int>(kTracks), static_cast<int>(kStarts));
-  return script;
+  coordination::GnuplotScript gp;
+  gp.comment(
+        fmt::format("Top-down picture of a mission; run `gnuplot {}.gp` here to redraw it.", stem))
+      .png_terminal(pixels_x + 200, pixels_y, "sans,10")
+      .output(png.filename().string())
+      .set_text("title", title)
+      .set("size ratio -1")
+      .set(fmt::format("xrange [{}:{}]", d.bounds.min_x, d.bounds.max_x))
+      .set(fmt::format("yrange [{}:{}]", d.bounds.min_y, d.bounds.max_y))
+      .set_text("xlabel", "x [m]")
+      .set_text("ylabel", "y [m]")
+      .set("key outside right top");
+  add_mission_objects(gp, d);
+  gp.plot(
+      {PlotSeries::file(stem + ".dat", block_drawn(kPois,
+                                                   "with points pt 7 ps 1.6 lc rgb "
+                                                   "'#2ca02c'"))
+           .titled("POI"),
+       PlotSeries::same_file(block_drawn(kPaths, "using 1:2:3 with lines dt 2 lw 1.2 lc variable"))
+           .titled("planned paths"),
+       PlotSeries::same_file(block_drawn(kTracks, "using 1:2:3 with lines lw 2 lc variable"))
+           .titled("driven tracks"),
+       PlotSeries::same_file(
+           block_drawn(kStarts, "using 1:2:3 with points pt 5 ps 1.2 lc variable"))
+           .titled("starts")});
+  return gp.text();
 }
 
 }  // namespace
