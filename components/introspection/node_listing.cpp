@@ -1,7 +1,9 @@
 #include "components/introspection/node_listing.hpp"
 #include "components/runtime/dds_qos.hpp"
+#include "components/runtime/message_enums.hpp"
 
 #include <algorithm>
+#include <array>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -19,30 +21,16 @@ namespace {
 
 using Handle = eprosima::fastrtps::rtps::InstanceHandle_t;
 
+// The state as the runtime names it ("active"; "unknown" past the IDL's values, from a writer
+// built on a newer IDL).
 std::string state_name(msg::LifecycleState state) {
-  switch (state) {
-    case msg::LifecycleState::UNCONFIGURED:
-      return "unconfigured";
-    case msg::LifecycleState::INACTIVE:
-      return "inactive";
-    case msg::LifecycleState::ACTIVE:
-      return "active";
-    case msg::LifecycleState::FINALIZED:
-      return "finalized";
-  }
-  return "unknown";
+  return std::string(runtime::to_string(static_cast<runtime::LifecycleState>(state)));
 }
 
 const char* level_name(msg::StatusLevel level) {
-  switch (level) {
-    case msg::StatusLevel::STATUS_OK:
-      return "ok";
-    case msg::StatusLevel::STATUS_WARNING:
-      return "warning";
-    case msg::StatusLevel::STATUS_ERROR:
-      return "error";
-  }
-  return "?";
+  static constexpr std::array<const char*, 3> kNames{"ok", "warning", "error"};  // IDL order
+  const auto index = static_cast<std::size_t>(level);
+  return index < kNames.size() ? kNames[index] : "?";
 }
 
 // The writers of component_status this reader has matched, and when that set last changed.

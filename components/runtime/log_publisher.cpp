@@ -1,5 +1,6 @@
 #include "components/runtime/log_publisher.hpp"
 
+#include "components/runtime/message_enums.hpp"
 #include "components/runtime/message_time.hpp"
 #include "components/runtime/participant.hpp"
 #include "sim/config/enum_names.hpp"
@@ -12,20 +13,6 @@ constexpr config::EnumNames<LogLevel, 4> kLevelNames{"log level",
                                                       {LogLevel::info, "info"},
                                                       {LogLevel::warning, "warning"},
                                                       {LogLevel::error, "error"}}};
-
-msg::LogLevel to_message(LogLevel level) {
-  switch (level) {
-    case LogLevel::debug:
-      return msg::LogLevel::LOG_DEBUG;
-    case LogLevel::info:
-      return msg::LogLevel::LOG_INFO;
-    case LogLevel::warning:
-      return msg::LogLevel::LOG_WARNING;
-    case LogLevel::error:
-      return msg::LogLevel::LOG_ERROR;
-  }
-  return msg::LogLevel::LOG_INFO;
-}
 
 }  // namespace
 

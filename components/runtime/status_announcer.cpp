@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "components/runtime/message_enums.hpp"
 #include "components/runtime/message_time.hpp"
 #include "components/runtime/participant.hpp"
 
@@ -16,32 +17,6 @@ std::string current_process_name() {
   std::string name;
   std::getline(comm, name);
   return name.empty() ? "unknown" : name;
-}
-
-msg::LifecycleState to_message(LifecycleState state) {
-  switch (state) {
-    case LifecycleState::unconfigured:
-      return msg::LifecycleState::UNCONFIGURED;
-    case LifecycleState::inactive:
-      return msg::LifecycleState::INACTIVE;
-    case LifecycleState::active:
-      return msg::LifecycleState::ACTIVE;
-    case LifecycleState::finalized:
-      return msg::LifecycleState::FINALIZED;
-  }
-  return msg::LifecycleState::UNCONFIGURED;
-}
-
-msg::StatusLevel to_message(StatusLevel level) {
-  switch (level) {
-    case StatusLevel::ok:
-      return msg::StatusLevel::STATUS_OK;
-    case StatusLevel::warning:
-      return msg::StatusLevel::STATUS_WARNING;
-    case StatusLevel::error:
-      return msg::StatusLevel::STATUS_ERROR;
-  }
-  return msg::StatusLevel::STATUS_OK;
 }
 
 }  // namespace
