@@ -12,4 +12,18 @@ std::string kind_of_file(const std::filesystem::path& file, const std::string& k
   return kind.as<std::string>();
 }
 
+PolicyYaml read_policy_yaml(const std::filesystem::path& file, const std::string& kind,
+                            std::initializer_list<std::string_view> keys) {
+  const config::YamlField root = config::YamlField::load_file(file);
+  root.expect_map();
+  root.expect_keys(keys);
+  const config::YamlField kind_field = root.child("kind");
+  if (!kind_field.defined() || kind_field.as<std::string>() != kind) {
+    kind_field.fail("kind must be " + kind);
+  }
+  const config::YamlField model = root.child("model");
+  if (!model.defined()) model.fail("model is required");
+  return {root, model.as<std::string>()};
+}
+
 }  // namespace icosa::locomotion

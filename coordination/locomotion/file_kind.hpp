@@ -1,7 +1,11 @@
 #pragma once
 
 #include <filesystem>
+#include <initializer_list>
 #include <string>
+#include <string_view>
+
+#include "sim/config/yaml_field.hpp"
 
 namespace icosa::locomotion {
 
@@ -9,5 +13,15 @@ namespace icosa::locomotion {
 // file without one is a config::ConfigError naming it and `known_kinds` ("openloop or
 // flop_roll").
 std::string kind_of_file(const std::filesystem::path& file, const std::string& known_kinds);
+
+// How a locomotion policy file (openloop, flop_roll) starts: a YAML mapping with no key outside
+// `keys`, `kind: <kind>`, and the model it was learned on (required); ConfigErrors name file,
+// line and field.
+struct PolicyYaml {
+  config::YamlField root;
+  std::string model;
+};
+PolicyYaml read_policy_yaml(const std::filesystem::path& file, const std::string& kind,
+                            std::initializer_list<std::string_view> keys);
 
 }  // namespace icosa::locomotion

@@ -18,16 +18,12 @@ std::string policy_kind(const std::filesystem::path& file) {
 }
 
 FlopRollPolicy load_flop_roll_policy(const std::filesystem::path& file) {
-  const config::YamlField root = config::YamlField::load_file(file);
-  root.expect_map();
-  root.expect_keys({"kind", "model", "control_period_s", "episode_score_m", "equilateral",
-                    "isosceles", "actuated_muscles"});
-  const config::YamlField kind = root.child("kind");
-  if (!kind.defined() || kind.as<std::string>() != "flop_roll") kind.fail("kind must be flop_roll");
+  const PolicyYaml yaml = read_policy_yaml(file, "flop_roll",
+                                           {"kind", "model", "control_period_s", "episode_score_m",
+                                            "equilateral", "isosceles", "actuated_muscles"});
+  const config::YamlField& root = yaml.root;
   FlopRollPolicy policy;
-  const config::YamlField model = root.child("model");
-  if (!model.defined()) model.fail("model is required");
-  policy.model = model.as<std::string>();
+  policy.model = yaml.model;
   if (const auto control = root.child("control_period_s"); control.defined()) {
     policy.control_period_s = read_policy_period(control);
   }

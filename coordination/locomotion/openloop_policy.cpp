@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "coordination/locomotion/file_kind.hpp"
 #include "coordination/locomotion/flow_list.hpp"
 #include "coordination/locomotion/policy_period.hpp"
 #include "sim/config/yaml_field.hpp"
@@ -11,15 +12,12 @@
 namespace icosa::locomotion {
 
 OpenLoopPolicy load_openloop_policy(const std::filesystem::path& file) {
-  const config::YamlField root = config::YamlField::load_file(file);
-  root.expect_map();
-  root.expect_keys({"kind", "model", "period_s", "control_period_s", "episode_score_m", "signals"});
-  const config::YamlField kind = root.child("kind");
-  if (!kind.defined() || kind.as<std::string>() != "openloop") kind.fail("kind must be openloop");
+  const PolicyYaml yaml = read_policy_yaml(
+      file, "openloop",
+      {"kind", "model", "period_s", "control_period_s", "episode_score_m", "signals"});
+  const config::YamlField& root = yaml.root;
   OpenLoopPolicy policy;
-  const config::YamlField model = root.child("model");
-  if (!model.defined()) model.fail("model is required");
-  policy.model = model.as<std::string>();
+  policy.model = yaml.model;
   const config::YamlField period = root.child("period_s");
   if (!period.defined()) period.fail("period_s is required");
   policy.period_s = read_policy_period(period);
