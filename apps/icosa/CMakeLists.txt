@@ -1,6 +1,7 @@
 add_executable(icosa
   bag_info_command.cpp
   cli_common.cpp
+  component_parameters_output.cpp
   learn_command.cpp
   log_command.cpp
   main.cpp

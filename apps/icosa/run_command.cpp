@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "apps/icosa/cli_common.hpp"
+#include "apps/icosa/component_parameters_output.hpp"
 #include "components/builtin_components.hpp"
 #include "components/runtime/container.hpp"
 #include "components/runtime/plugin_loader.hpp"
@@ -84,16 +85,31 @@ void add_run_command(CLI::App& app) {
 }
 
 void add_components_command(CLI::App& app) {
-  auto plugins = std::make_shared<std::vector<std::string>>();
+  struct ComponentsOptions {
+    std::vector<std::string> plugins;
+    std::string params_of;
+    bool json = false;
+  };
+  auto options = std::make_shared<ComponentsOptions>();
   CLI::App* command =
       app.add_subcommand("components", "List the component types a container file can name");
-  command->add_option("--plugin", *plugins,
+  command->add_option("--plugin", options->plugins,
                       "also load this component plugin (a shared library; repeatable) and list "
                       "its types");
-  command->callback([plugins] {
+  command->add_option("--params", options->params_of,
+                      "list the parameters of this component type instead (key, type, default, "
+                      "range, required, description)");
+  command->add_flag("--json", options->json, "with --params: as a JSON array");
+  command->callback([options] {
     run_subcommand([&] {
       runtime::ComponentRegistry registry = builtin_registry();
-      for (const auto& library : *plugins) runtime::load_component_plugin(library, registry);
+      for (const auto& library : options->plugins) {
+        runtime::load_component_plugin(library, registry);
+      }
+      if (!options->params_of.empty()) {
+        print_component_parameters(registry, options->params_of, options->json);
+        return kExitOk;
+      }
       for (const auto& [type, entry] : registry.entries()) {
         const std::string origin = entry.origin == "built-in" ? "" : "  [" + entry.origin + "]";
         fmt::print("{:<18} {}{}\n", type, entry.description, origin);

@@ -30,11 +30,6 @@ double heading_of(const msg::Quaternion& q) {
 HelmCoordinator::~HelmCoordinator() = default;
 
 void HelmCoordinator::on_configure(runtime::Parameters& params) {
-  const auto file = params.require_input_file(
-      "policy_file",
-      "a HELM policy is written by `icosa learn coordinate <experiment.yaml>` with save_policy "
-      "set");
-  policy_ = std::make_unique<coordination::HelmPolicy>(coordination::HelmPolicy::load(file));
   period_s_ = params.get_in_range("decision_period_s", 5.0, 1e-3, 1e6);
   tolerance_m_ = params.get_in_range("goal_tolerance_m", 1.0, 0.0, 1e6);
   listed_ids_ = runtime::read_robot_ids(params);
@@ -46,6 +41,12 @@ void HelmCoordinator::on_configure(runtime::Parameters& params) {
   heading_from_motion_ = heading_from == "motion";
   min_motion_m_ = params.get_in_range("min_motion_m", 0.5, 0.0, 1e6);
   tie_rng_.seed(static_cast<std::uint64_t>(params.get<std::int64_t>("seed", 1)));
+  // Last of the parameters: `icosa components --params` lists those before it.
+  const auto file = params.require_input_file(
+      "policy_file",
+      "a HELM policy is written by `icosa learn coordinate <experiment.yaml>` with save_policy "
+      "set");
+  policy_ = std::make_unique<coordination::HelmPolicy>(coordination::HelmPolicy::load(file));
   assignments_out_ = create_publisher(runtime::topics::task_assignment);
   goals_out_ = create_publisher(runtime::topics::goal);
   create_subscription(runtime::topics::poi_set, [this](const msg::PoiSet& set) { on_pois(set); });

@@ -22,6 +22,20 @@ sim::Vec3 vec_of(const msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
 }  // namespace
 
 void FlopRollLocomotion::on_configure(runtime::Parameters& params) {
+  robot_id_ = params.get<std::uint32_t>("robot_id", 0);
+  tolerance_m_ = params.get_in_range("tolerance_m", 1.0, 0.0, 1e6);
+  summary_file_ = params.get<std::string>("summary_file", "");
+  const auto follow = params.get<std::string>("follow", "any");
+  if (follow != "any" && follow != "goal" && follow != "path") {
+    params.fields().child("follow").fail("follow is any, goal or path (not '" + follow + "')");
+  }
+  follow_goal_ = follow != "path";
+  follow_path_ = follow != "goal";
+  const auto goal = params.get<std::vector<double>>("goal_m", {});
+  if (!goal.empty() && goal.size() != 2) {
+    params.field("goal_m").fail("goal_m is [x, y] in metres");
+  }
+  // Last of the parameters: `icosa components --params` lists those before it.
   policy_file_ = params.require_input_file("policy_file").string();
   const locomotion::FlopRollPolicy policy = locomotion::load_flop_roll_policy(policy_file_);
   const sim::TensegrityModel model = sim::load_model_by_name(policy.model);
@@ -39,20 +53,7 @@ void FlopRollLocomotion::on_configure(runtime::Parameters& params) {
   driver_.emplace(policy_);
   // The policy file holds control_period_s to at least 1e-4 s; never a period of 0 ns here.
   period_ns_ = std::max<std::int64_t>(1, runtime::from_seconds(policy.control_period_s).count());
-  robot_id_ = params.get<std::uint32_t>("robot_id", 0);
-  tolerance_m_ = params.get_in_range("tolerance_m", 1.0, 0.0, 1e6);
-  summary_file_ = params.get<std::string>("summary_file", "");
-  const auto follow = params.get<std::string>("follow", "any");
-  if (follow != "any" && follow != "goal" && follow != "path") {
-    params.fields().child("follow").fail("follow is any, goal or path (not '" + follow + "')");
-  }
-  follow_goal_ = follow != "path";
-  follow_path_ = follow != "goal";
-  const auto goal = params.get<std::vector<double>>("goal_m", {});
-  if (!goal.empty()) {
-    if (goal.size() != 2) params.fields().child("goal_m").fail("goal_m is [x, y] in metres");
-    route_to({{{sim::Vec3{goal[0], goal[1], 0.0}, std::nullopt}}, tolerance_m_});
-  }
+  if (!goal.empty()) route_to({{{sim::Vec3{goal[0], goal[1], 0.0}, std::nullopt}}, tolerance_m_});
   out_ = create_publisher(runtime::topics::muscle_command);
   runtime::SubscriptionOptions mine;
   mine.robot_id = robot_id_;

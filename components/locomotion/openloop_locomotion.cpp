@@ -11,6 +11,9 @@
 namespace icosa::components {
 
 void OpenLoopLocomotion::on_configure(runtime::Parameters& params) {
+  robot_id_ = params.get<std::uint32_t>("robot_id", 0);
+  summary_file_ = params.get<std::string>("summary_file", "");
+  // Last of the parameters: `icosa components --params` lists those before it.
   policy_file_ = params.require_input_file("policy_file").string();
   const locomotion::OpenLoopPolicy policy = locomotion::load_openloop_policy(policy_file_);
   constexpr std::size_t kCommandMuscles = 24;  // MuscleCommand's array
@@ -20,8 +23,6 @@ void OpenLoopLocomotion::on_configure(runtime::Parameters& params) {
   }
   player_.emplace(policy.signals, policy.control_period_s);
   mask_ = static_cast<std::uint32_t>((1ull << policy.signals.size()) - 1);
-  robot_id_ = params.get<std::uint32_t>("robot_id", 0);
-  summary_file_ = params.get<std::string>("summary_file", "");
   out_ = create_publisher(runtime::topics::muscle_command);
   create_subscription(runtime::topics::clock, [this](const msg::Clock& c) { on_clock(c); });
   runtime::SubscriptionOptions mine;

@@ -28,7 +28,7 @@ void RollingWorldComponent::on_configure(runtime::Parameters& params) {
   previous_heading_.resize(world_->size());
   const auto idle = params.get<std::string>("idle", "stop");
   if (idle != "stop" && idle != "roll") {
-    params.fields().child("idle").fail("must be 'stop' or 'roll', not '" + idle + "'");
+    params.field("idle").fail("must be 'stop' or 'roll', not '" + idle + "'");
   }
   roll_when_idle_ = idle == "roll";
   for (std::size_t i = 0; i < world_->size(); ++i) world_->stop(i, !roll_when_idle_);

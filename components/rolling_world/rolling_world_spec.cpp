@@ -21,7 +21,7 @@ void read_field(runtime::Parameters& params, RollingWorldSpec& spec) {
   spec.speed_by_heading_m_s = params.get<std::vector<double>>("speed_by_heading_m_s", {});
   for (const double v : spec.speed_by_heading_m_s) {
     if (!(v >= 0.0 && v <= 1e3)) {
-      params.fields().child("speed_by_heading_m_s").fail("speeds must lie in [0, 1000] m/s");
+      params.field("speed_by_heading_m_s").fail("speeds must lie in [0, 1000] m/s");
     }
   }
   spec.max_turn_rad = params.get_in_range("max_turn_rad", 0.1, 0.0, std::numbers::pi);
@@ -38,7 +38,7 @@ void place_on_circle(runtime::Parameters& params, int count, double spread,
     RollingRobot robot{cx + spread * std::cos(a), cy + spread * std::sin(a),
                        sim::rolling::wrap_angle(a)};
     if (robot.x_m < 0 || robot.x_m > spec.width_m || robot.y_m < 0 || robot.y_m > spec.height_m) {
-      params.fields().child("spread_m").fail("puts robots outside the field");
+      params.field("spread_m").fail("puts robots outside the field");
     }
     spec.robots.push_back(robot);
   }
@@ -59,13 +59,13 @@ void place_at_random(int count, std::int64_t seed, RollingWorldSpec& spec) {
 // placement: explicit: start_positions_m and start_headings_rad (default 0).
 void place_explicitly(runtime::Parameters& params, int count, const std::vector<double>& positions,
                       const std::vector<double>& headings, RollingWorldSpec& spec) {
-  const auto field = params.fields().child("start_positions_m");
+  const auto field = params.field("start_positions_m");
   if (positions.size() != 2 * static_cast<std::size_t>(count)) {
     field.fail("gives " + std::to_string(positions.size()) + " numbers; " + std::to_string(count) +
                " robots need " + std::to_string(2 * count) + " (x0, y0, x1, y1, ...)");
   }
   if (!headings.empty() && headings.size() != static_cast<std::size_t>(count)) {
-    params.fields().child("start_headings_rad").fail("needs one heading per robot");
+    params.field("start_headings_rad").fail("needs one heading per robot");
   }
   for (int i = 0; i < count; ++i) {
     const double px = positions[2 * i];
@@ -86,7 +86,7 @@ RollingWorldSpec read_rolling_world_spec(runtime::Parameters& params) {
   const auto ids = runtime::read_robot_ids(params);
   const int count = params.get<int>("robot_count", ids.empty() ? 4 : static_cast<int>(ids.size()));
   if (count < 0 || count > 10000) {
-    params.fields().child("robot_count").fail("must lie in [0, 10000]");
+    params.field("robot_count").fail("must lie in [0, 10000]");
   }
   const auto placement = params.get<std::string>("placement", "centre");
   const double spread = params.get_in_range("spread_m", 2.0, 0.0, 1e6);
@@ -100,13 +100,11 @@ RollingWorldSpec read_rolling_world_spec(runtime::Parameters& params) {
   } else if (placement == "explicit") {
     place_explicitly(params, count, positions, headings, spec);
   } else {
-    params.fields()
-        .child("placement")
+    params.field("placement")
         .fail("unknown placement '" + placement + "' (known: centre, random, explicit)");
   }
   if (placement != "explicit" && (!positions.empty() || !headings.empty())) {
-    params.fields()
-        .child(positions.empty() ? "start_headings_rad" : "start_positions_m")
+    params.field(positions.empty() ? "start_headings_rad" : "start_positions_m")
         .fail("is only read with placement: explicit");
   }
   return spec;

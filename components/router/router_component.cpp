@@ -20,7 +20,8 @@ using coordination::Vec2;
 RouterComponent::~RouterComponent() = default;
 
 void RouterComponent::on_configure(runtime::Parameters& params) {
-  const auto bounds = params.require<std::vector<double>>("bounds_m");
+  const auto bounds = params.require<std::vector<double>>(
+      "bounds_m", "[min_x, min_y, max_x, max_y] of the field, m", {0.0, 0.0, 1.0, 1.0});
   const config::YamlField bounds_field = params.fields().child("bounds_m");
   if (bounds.size() != 4 || !(bounds[2] > bounds[0]) || !(bounds[3] > bounds[1])) {
     bounds_field.fail("needs [min_x, min_y, max_x, max_y] with max above min");

@@ -13,6 +13,7 @@ icosa_add_library(icosa_runtime SOURCES
   lifecycle.cpp
   log_publisher.cpp
   message_time.cpp
+  parameter_listing.cpp
   parameters.cpp
   participant.cpp
   plugin_loader.cpp

@@ -18,7 +18,7 @@ namespace icosa::runtime {
 Component::Component(ComponentContext context)
     : context_(std::move(context)),
       executor_(std::make_unique<Executor>(context_.clock, context_.name)) {
-  if (!context_.participant || !context_.clock) {
+  if ((!context_.participant && !context_.describing) || !context_.clock) {
     throw std::invalid_argument("component '" + context_.name +
                                 "' needs a participant and a clock");
   }
@@ -41,6 +41,7 @@ void Component::require_state(LifecycleState expected, const char* transition) c
 void Component::set_state(LifecycleState state) {
   std::lock_guard lock(status_mutex_);
   state_.store(state, std::memory_order_release);
+  if (context_.describing) return;  // nobody to announce to
   participant().status_announcer().announce(name(), type(), state, status_level_, status_message_);
 }
 
@@ -135,6 +136,7 @@ void Component::release_entities() {
 
 WriterHandle* Component::make_writer(std::string_view topic_name, const MessageType& type,
                                      QosPreset qos) {
+  if (context_.describing) throw config::ParametersDeclared{};
   auto* topic = participant().topic(topic_name, type);
   auto* writer = participant().publisher()->create_datawriter(topic, writer_qos(qos));
   if (writer == nullptr) {
@@ -156,6 +158,7 @@ WriterHandle* Component::make_writer(std::string_view topic_name, const MessageT
 
 void Component::add_subscription(std::string_view topic, const MessageType& type, QosPreset qos,
                                  const SubscriptionOptions& options, ErasedDelivery delivery) {
+  if (context_.describing) throw config::ParametersDeclared{};
   if (options.robot_id && !type.has_robot_id) {
     throw std::logic_error("topic '" + std::string(topic) + "' has no robot_id to filter on");
   }
@@ -165,6 +168,7 @@ void Component::add_subscription(std::string_view topic, const MessageType& type
 }
 
 void Component::create_timer(Timestamp period, std::function<void()> callback) {
+  if (context_.describing) throw config::ParametersDeclared{};
   executor_->add_timer(period, std::move(callback));
 }
 

@@ -32,6 +32,9 @@ struct ComponentContext {
   std::string type;  // registered type name, e.g. "demo_robot"
   std::shared_ptr<Participant> participant;
   std::shared_ptr<Clock> clock;
+  // Only its parameters are wanted (icosa components --params): no participant is needed, and
+  // configure() ends at the first publisher, subscription or timer (config::ParametersDeclared).
+  bool describing = false;
 };
 
 // The contract every component implements. A component creates its

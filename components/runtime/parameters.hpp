@@ -1,66 +1,43 @@
 #pragma once
 
 #include <filesystem>
-#include <set>
 #include <string>
 
-#include "sim/config/yaml_field.hpp"
+#include "sim/config/parameter_reader.hpp"
 
 namespace icosa::runtime {
 
-// A component's typed parameters, read from the `params:` mapping of its
-// entry in a container file. Every read is checked: a value of the wrong type
-// or out of range names the file, line and field; keys the component never
-// read are reported by reject_unread() (they are almost always typos).
-class Parameters {
+// A component's typed parameters, read from the `params:` mapping of its entry in a container
+// file: the one parameter reader (config::ParameterReader: typed, range-checked, recorded,
+// unread keys refused by reject_unread()) plus what only a component has: the files it reads,
+// resolved by the container files' path rule, and its name in the errors.
+class Parameters : public config::ParameterReader {
  public:
   // An empty parameter set (every get() returns its default).
-  Parameters();
-  explicit Parameters(config::YamlField params);
-
-  template <class T>
-  T get(const std::string& key, T default_value) {
-    const config::YamlField field = lookup(key);
-    return field.defined() ? field.as<T>() : default_value;
-  }
-
-  // Like get(), for numbers that must lie in [min, max].
-  double get_in_range(const std::string& key, double default_value, double min, double max);
-
-  template <class T>
-  T require(const std::string& key) {
-    const config::YamlField field = lookup(key);
-    if (!field.defined()) fields_.fail("missing required parameter '" + key + "'");
-    return field.as<T>();
-  }
+  Parameters() = default;
+  explicit Parameters(config::YamlField params) : ParameterReader(std::move(params)) {}
+  // A reader that records the declarations of a component (icosa components --params).
+  static Parameters describing() { return Parameters(ParameterReader::describing()); }
 
   // A file the component reads (world_file, policy_file), resolved where the container file
   // names it by the one rule for paths in container files (container_path.hpp: relative to
   // that file; $(icosa_config)/ is the shipped config). A file that is not there is a
   // config::ConfigError naming the container file, line, component and field, and `hint`
-  // (how to make one). An empty path when the parameter is absent.
+  // (how to make one). An empty path when the parameter is absent (and when describing).
   std::filesystem::path get_input_file(const std::string& key, const std::string& hint = "");
-  // Like get_input_file(), for a file the component cannot do without.
+  // Like get_input_file(), for a file the component cannot do without. A describing reader
+  // stops here (config::ParametersDeclared): nothing after it can be read without the file.
   std::filesystem::path require_input_file(const std::string& key, const std::string& hint = "");
-
-  bool has(const std::string& key) const;
 
   // The component that reads these parameters, named in the errors of get_input_file().
   void set_component(std::string name) { component_ = std::move(name); }
 
-  // Throws config::ConfigError naming the first key that no get()/require() asked for.
-  void reject_unread() const;
-
-  const config::YamlField& fields() const { return fields_; }
-
  private:
-  config::YamlField lookup(const std::string& key);
+  explicit Parameters(ParameterReader reader) : ParameterReader(std::move(reader)) {}
   // "component 'world': " (or "" when unnamed), the start of a problem's text.
   std::string component_prefix() const;
 
-  config::YamlField fields_;
   std::string component_;
-  std::set<std::string> read_;
 };
 
 }  // namespace icosa::runtime

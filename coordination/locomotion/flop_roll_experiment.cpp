@@ -5,17 +5,15 @@
 namespace icosa::locomotion {
 
 FlopRollExperiment load_flop_roll_experiment(const std::filesystem::path& file) {
-  const config::YamlField root = config::YamlField::load_file(file);
+  config::ParameterReader root(config::YamlField::load_file(file));
   FlopRollExperiment e;
-  static_cast<LearningExperiment&>(e) =
-      read_learning_experiment(file, root, "flop_roll", {"goal_distance_m", "actuated_muscles"}, 2);
-  if (const auto goal = root.child("goal_distance_m"); goal.defined()) {
-    e.goal_distance_m = goal.as<double>();
-    if (!(e.goal_distance_m > 0.0)) goal.fail("goal_distance_m must be positive");
-  }
-  if (const auto actuated = root.child("actuated_muscles"); actuated.defined()) {
+  static_cast<LearningExperiment&>(e) = read_learning_experiment(file, root, "flop_roll", 2);
+  e.goal_distance_m = root.get_positive("goal_distance_m", e.goal_distance_m);
+  if (const auto actuated = root.get_field("actuated_muscles", "a list of muscle indices");
+      actuated.defined()) {
     e.actuated_muscles = read_actuated_muscles(actuated, e.robot.muscles.size());
   }
+  root.reject_unread("this experiment");
   return e;
 }
 

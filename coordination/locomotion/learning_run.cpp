@@ -20,16 +20,16 @@
 namespace icosa::locomotion {
 namespace {
 
+using config::ParameterReader;
+
+// A count or seed must not be negative; everything else is read as it is.
 template <class T>
-void read(const config::YamlField& root, const char* key, T& value) {
-  const config::YamlField field = root.child(key);
-  if (!field.defined()) return;
+void read(ParameterReader& params, const char* key, T& value) {
   if constexpr (std::is_same_v<T, std::size_t> || std::is_same_v<T, std::uint64_t>) {
-    const auto count = field.as<std::int64_t>();
-    if (count < 0) field.fail(std::string(key) + " must not be negative");
-    value = static_cast<T>(count);
+    value =
+        static_cast<T>(params.get_at_least<std::int64_t>(key, static_cast<std::int64_t>(value), 0));
   } else {
-    value = field.as<T>();
+    value = params.get(key, value);
   }
 }
 
@@ -55,37 +55,22 @@ void write_plot(const std::filesystem::path& dir, const std::string& y_label) {
   coordination::draw_plot({dir / "curve.csv", dir / "curve.gp", dir / "curve.png"}, gp.text());
 }
 
-// The keys every learning experiment has.
-constexpr std::string_view kSharedKeys[] = {"kind",
-                                            "model",
-                                            "episode_s",
-                                            "control_period_s",
-                                            "step_s",
-                                            "actuation_noise_percent",
-                                            "teams_per_generation",
-                                            "population_size",
-                                            "replaced",
-                                            "mutation",
-                                            "fitness",
-                                            "episodes",
-                                            "seed",
-                                            "threads",
-                                            "model_overrides",
-                                            "terrain"};
-
-void read_coevolution(const config::YamlField& root, LearningExperiment& e) {
+void read_coevolution(ParameterReader& root, LearningExperiment& e) {
   read(root, "teams_per_generation", e.coevolution.teams_per_generation);
   read(root, "population_size", e.coevolution.population_size);
   read(root, "replaced", e.coevolution.replaced);
   read(root, "episodes", e.episodes);
   read(root, "seed", e.coevolution.seed);
   read(root, "threads", e.threads);
-  if (const auto mutation = root.child("mutation"); mutation.defined()) {
-    mutation.expect_keys({"gene_rate", "step"});
+  if (const auto field = root.get_field("mutation", "a mapping of gene_rate, step");
+      field.defined()) {
+    ParameterReader mutation(field);
     read(mutation, "gene_rate", e.coevolution.mutation.gene_rate);
     read(mutation, "step", e.coevolution.mutation.step);
+    mutation.reject_unread("mutation");
   }
-  if (const auto fitness = root.child("fitness"); fitness.defined()) {
+  if (const auto fitness = root.get_field("fitness", "a fitness assignment name");
+      fitness.defined()) {
     try {
       e.coevolution.assignment = coevolution::fitness_assignment_from(fitness.as<std::string>());
     } catch (const std::invalid_argument& error) {
@@ -95,9 +80,9 @@ void read_coevolution(const config::YamlField& root, LearningExperiment& e) {
 }
 
 // The episode's times and noise, checked.
-void check_episode(const config::YamlField& root, const LearningExperiment& e) {
+void check_episode(const ParameterReader& root, const LearningExperiment& e) {
   auto positive = [&](const char* key, double value) {
-    if (!(value > 0.0)) root.child(key).fail(std::string(key) + " must be positive");
+    if (!(value > 0.0)) root.field(key).fail(std::string(key) + " must be positive");
   };
   positive("episode_s", e.episode_s);
   positive("control_period_s", e.control_period_s);
@@ -105,24 +90,26 @@ void check_episode(const config::YamlField& root, const LearningExperiment& e) {
   if (e.step_s > 0.0 && e.control_period_s > 0.0) {
     const double steps = e.control_period_s / e.step_s;
     if (std::abs(steps - std::round(steps)) > 1e-9 * steps) {
-      root.child("control_period_s")
+      root.field("control_period_s")
           .fail("control_period_s must be a whole number of steps (step_s)");
     }
   }
-  if (e.episodes == 0) root.child("episodes").fail("episodes must be at least 1");
+  if (e.episodes == 0) root.field("episodes").fail("episodes must be at least 1");
   if (e.actuation_noise_percent < 0.0 || e.actuation_noise_percent > 300.0) {
-    root.child("actuation_noise_percent").fail("actuation_noise_percent must lie in 0-300");
+    root.field("actuation_noise_percent").fail("actuation_noise_percent must lie in 0-300");
   }
 }
 
 // The terrain and the robot (its overrides applied), and the coevolution they imply: one
 // agent per muscle, genes within the motor's range.
-void read_robot(const config::YamlField& root, std::size_t genes, LearningExperiment& e) {
-  if (const auto terrain = root.child("terrain"); terrain.defined()) {
+void read_robot(ParameterReader& root, std::size_t genes, LearningExperiment& e) {
+  if (const auto terrain = root.get_field("terrain", "a terrain mapping (as in a world file)");
+      terrain.defined()) {
     e.terrain = sim::parse_terrain(terrain);
   }
   e.robot = sim::load_model_by_name(e.model);
-  if (const auto overrides = root.child("model_overrides"); overrides.defined()) {
+  if (const auto overrides = root.get_field("model_overrides", "a mapping of model overrides");
+      overrides.defined()) {
     sim::apply_overrides(e.robot, overrides);
   }
   e.coevolution.agents = e.robot.muscles.size();
@@ -132,7 +119,7 @@ void read_robot(const config::YamlField& root, std::size_t genes, LearningExperi
   try {
     coevolution::validate(e.coevolution);
   } catch (const std::invalid_argument& error) {
-    root.fail(error.what());
+    root.fields().fail(error.what());
   }
 }
 
@@ -149,14 +136,10 @@ sim::RobotPlacement learning_placement(const sim::TensegrityModel& model,
 }
 
 LearningExperiment read_learning_experiment(const std::filesystem::path& file,
-                                            const config::YamlField& root, const std::string& kind,
-                                            std::initializer_list<std::string_view> own_keys,
+                                            config::ParameterReader& root, const std::string& kind,
                                             std::size_t genes) {
-  root.expect_map();
-  std::vector<std::string_view> keys(std::begin(kSharedKeys), std::end(kSharedKeys));
-  keys.insert(keys.end(), own_keys.begin(), own_keys.end());
-  root.expect_keys(keys);
-  const config::YamlField kind_field = root.child("kind");
+  root.fields().expect_map();
+  const config::YamlField kind_field = root.get_field("kind", "a string", kind);
   if (!kind_field.defined() || kind_field.as<std::string>() != kind) {
     kind_field.fail("kind must be " + kind);
   }

@@ -3,16 +3,14 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
-#include <initializer_list>
 #include <memory>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "coordination/coevolution/coevolution.hpp"
 #include "coordination/locomotion/batch_worlds.hpp"
 #include "coordination/locomotion/team_runner.hpp"
-#include "sim/config/yaml_field.hpp"
+#include "sim/config/parameter_reader.hpp"
 #include "sim/model/tensegrity_model.hpp"
 #include "sim/world/terrain.hpp"
 #include "sim/world/world_spec.hpp"
@@ -59,12 +57,12 @@ struct LearningExperiment {
 // The kind of an experiment file (openloop_roll, flop_roll).
 std::string experiment_kind_of(const std::filesystem::path& file);
 
-// Reads the shared keys of `root` (`file` as loaded, of kind `kind`, whose own keys are
-// `own_keys`), the model, and sets the coevolution's agents (one per muscle), gene bounds
-// (the motor's range) and `genes`, then validates; every problem names file, line and field.
+// Reads the shared keys of `root` (`file` as loaded, of kind `kind`), the model, and sets the
+// coevolution's agents (one per muscle), gene bounds (the motor's range) and `genes`, then
+// validates; every problem names file, line and field. The caller reads the keys of its kind
+// through `root` too, then refuses the rest (root.reject_unread()).
 LearningExperiment read_learning_experiment(const std::filesystem::path& file,
-                                            const config::YamlField& root, const std::string& kind,
-                                            std::initializer_list<std::string_view> own_keys,
+                                            config::ParameterReader& root, const std::string& kind,
                                             std::size_t genes);
 
 // The episodes the experiment asks for, from learning_placement (every backend scores teams

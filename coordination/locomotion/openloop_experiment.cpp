@@ -6,22 +6,16 @@
 
 namespace icosa::locomotion {
 OpenLoopExperiment load_openloop_experiment(const std::filesystem::path& file) {
-  const config::YamlField root = config::YamlField::load_file(file);
-  root.expect_map();
-  std::size_t complexity = 5;
-  if (const auto field = root.child("complexity"); field.defined()) {
-    const auto n = field.as<std::int64_t>();
-    if (n < 1) field.fail("complexity must be at least 1");
-    complexity = static_cast<std::size_t>(n);
-  }
+  config::ParameterReader root(config::YamlField::load_file(file));
+  root.fields().expect_map();
+  const auto complexity =
+      static_cast<std::size_t>(root.get_at_least<std::int64_t>("complexity", 5, 1));
   OpenLoopExperiment e;
   static_cast<LearningExperiment&>(e) =
-      read_learning_experiment(file, root, "openloop_roll", {"complexity", "period_s"}, complexity);
+      read_learning_experiment(file, root, "openloop_roll", complexity);
   e.complexity = complexity;
-  if (const auto period = root.child("period_s"); period.defined()) {
-    e.period_s = period.as<double>();
-    if (!(e.period_s > 0.0)) period.fail("period_s must be positive");
-  }
+  e.period_s = root.get_positive("period_s", e.period_s);
+  root.reject_unread("this experiment");
   return e;
 }
 

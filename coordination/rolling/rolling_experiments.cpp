@@ -1,5 +1,7 @@
 #include "coordination/rolling/rolling_experiments.hpp"
 
+#include "sim/config/parameter_reader.hpp"
+
 #include <memory>
 #include <stdexcept>
 
@@ -10,37 +12,23 @@ namespace icosa::coordination {
 
 namespace {
 
-template <class T>
-T read_or(const config::YamlField& params, const char* key, T fallback) {
-  const config::YamlField field = params.child(key);
-  return field.defined() ? field.as<T>() : fallback;
-}
+using config::ParameterReader;
 
-double positive(const config::YamlField& params, const char* key, double fallback) {
-  const double value = read_or(params, key, fallback);
-  if (!(value > 0.0)) params.child(key).fail("must be positive");
-  return value;
-}
-
-int at_least_one(const config::YamlField& params, const char* key, int fallback) {
-  const int value = read_or(params, key, fallback);
-  if (value < 1) params.child(key).fail("must be at least 1");
-  return value;
-}
-
-double in_unit(const config::YamlField& params, const char* key, double fallback, bool open_low) {
-  const double value = read_or(params, key, fallback);
+// A number in (0, 1] (open_low) or [0, 1].
+double in_unit(ParameterReader& params, const char* key, double fallback, bool open_low) {
+  const double value = params.get(key, fallback);
   if (!(value <= 1.0) || (open_low ? !(value > 0.0) : !(value >= 0.0))) {
-    params.child(key).fail(open_low ? "must be in (0, 1]" : "must be in [0, 1]");
+    params.field(key).fail(open_low ? "must be in (0, 1]" : "must be in [0, 1]");
   }
   return value;
 }
 
 // poi_positions: [x0, y0, x1, y1, ...] inside the field, instead of layout and pois.
-void read_poi_positions(const config::YamlField& params, RollingPoiSpec& s) {
-  const config::YamlField positions = params.child("poi_positions");
+void read_poi_positions(ParameterReader& params, RollingPoiSpec& s) {
+  const config::YamlField positions =
+      params.get_field("poi_positions", config::expected_kind<std::vector<double>>());
   if (!positions.defined()) return;
-  if (params.child("layout").defined() || params.child("pois").defined()) {
+  if (params.has("layout") || params.has("pois")) {
     positions.fail("poi_positions replaces layout and pois: give one or the other");
   }
   const auto xy = positions.as<std::vector<double>>();
@@ -54,10 +42,10 @@ void read_poi_positions(const config::YamlField& params, RollingPoiSpec& s) {
   s.pois = s.positions.size();
 }
 
-void read_speed_by_heading(const config::YamlField& params, RollingPoiSpec& s) {
-  const config::YamlField by_heading = params.child("speed_by_heading");
-  if (!by_heading.defined()) return;
-  s.speed_by_heading = by_heading.as<std::vector<double>>();
+void read_speed_by_heading(ParameterReader& params, RollingPoiSpec& s) {
+  s.speed_by_heading = params.get<std::vector<double>>("speed_by_heading", {});
+  if (s.speed_by_heading.empty() && !params.has("speed_by_heading")) return;
+  const config::YamlField by_heading = params.field("speed_by_heading");
   if (s.speed_by_heading.size() < 2) by_heading.fail("needs a speed for at least 2 headings");
   for (const double v : s.speed_by_heading) {
     if (!(v >= 0.0)) by_heading.fail("speeds must not be negative");
@@ -65,47 +53,50 @@ void read_speed_by_heading(const config::YamlField& params, RollingPoiSpec& s) {
 }
 
 // The field, its POIs and how the robots move.
-RollingPoiSpec read_domain(const config::YamlField& params) {
+RollingPoiSpec read_domain(ParameterReader& params) {
   RollingPoiSpec s;
-  s.width = positive(params, "width", s.width);
-  s.height = positive(params, "height", s.height);
-  s.robots = static_cast<std::size_t>(at_least_one(params, "robots", 4));
-  s.pois = static_cast<std::size_t>(at_least_one(params, "pois", 4));
-  if (params.child("layout").defined()) s.layout = parse_poi_layout(params.child("layout"));
+  s.width = params.get_positive("width", s.width);
+  s.height = params.get_positive("height", s.height);
+  s.robots = static_cast<std::size_t>(params.get_at_least("robots", 4, 1));
+  s.pois = static_cast<std::size_t>(params.get_at_least("pois", 4, 1));
+  const auto layout = params.get_field("layout", "a POI layout name", to_string(s.layout));
+  if (layout.defined()) s.layout = parse_poi_layout(layout);
   read_poi_positions(params, s);
-  s.beta = positive(params, "beta", s.beta);
-  s.speed = positive(params, "speed", s.speed);
+  s.beta = params.get_positive("beta", s.beta);
+  s.speed = params.get_positive("speed", s.speed);
   read_speed_by_heading(params, s);
-  s.turn_rad = positive(params, "turn_rad", s.turn_rad);
-  if (s.turn_rad > 3.14159) params.child("turn_rad").fail("must be below pi");
-  s.steps = at_least_one(params, "steps", s.steps);
-  s.start_radius = read_or(params, "start_radius", s.start_radius);
-  if (!(s.start_radius >= 0.0)) params.child("start_radius").fail("must not be negative");
-  s.density_radius = positive(params, "density_radius", s.beta);
+  s.turn_rad = params.get_positive("turn_rad", s.turn_rad);
+  if (s.turn_rad > 3.14159) params.field("turn_rad").fail("must be below pi");
+  s.steps = params.get_at_least("steps", s.steps, 1);
+  s.start_radius = params.get("start_radius", s.start_radius);
+  if (!(s.start_radius >= 0.0)) params.field("start_radius").fail("must not be negative");
+  s.density_radius = params.get_positive("density_radius", s.beta);
   return s;
 }
 
-RollingLearningParams read_learning(const config::YamlField& params) {
+RollingLearningParams read_learning(ParameterReader& params) {
   RollingLearningParams l;
-  l.episodes = at_least_one(params, "episodes", l.episodes);
-  l.eval_every = at_least_one(params, "eval_every", l.eval_every);
-  l.final_evals = at_least_one(params, "final_evals", l.final_evals);
+  l.episodes = params.get_at_least("episodes", l.episodes, 1);
+  l.eval_every = params.get_at_least("eval_every", l.eval_every, 1);
+  l.final_evals = params.get_at_least("final_evals", l.final_evals, 1);
   l.sarsa.alpha = in_unit(params, "alpha", l.sarsa.alpha, true);
-  if (params.child("helm_alpha").defined()) {
-    l.helm_alpha = in_unit(params, "helm_alpha", l.sarsa.alpha, true);
-  }
-  if (params.child("flat_alpha").defined()) {
-    l.flat_alpha = in_unit(params, "flat_alpha", l.sarsa.alpha, true);
-  }
+  // helm_alpha and flat_alpha default to alpha
+  const bool helm_alpha = params.has("helm_alpha");
+  const double helm = in_unit(params, "helm_alpha", l.sarsa.alpha, true);
+  if (helm_alpha) l.helm_alpha = helm;
+  const bool flat_alpha = params.has("flat_alpha");
+  const double flat = in_unit(params, "flat_alpha", l.sarsa.alpha, true);
+  if (flat_alpha) l.flat_alpha = flat;
   l.sarsa.gamma = in_unit(params, "gamma", l.sarsa.gamma, false);
   l.sarsa.epsilon = in_unit(params, "epsilon", l.sarsa.epsilon, false);
   l.epsilon_final = in_unit(params, "epsilon_final", l.epsilon_final, false);
-  l.sarsa.initial_q = read_or(params, "initial_q", l.sarsa.initial_q);
+  l.sarsa.initial_q = params.get("initial_q", l.sarsa.initial_q);
   return l;
 }
 
-std::vector<std::string> read_variants(const config::YamlField& params) {
-  const config::YamlField variants = params.child("variants");
+std::vector<std::string> read_variants(ParameterReader& params) {
+  const config::YamlField variants = params.get_field(
+      "variants", "a list of variants", "[helm-D, helm-G, helm-L, flat-D, flat-G, flat-L]");
   if (!variants.defined()) return {"helm-D", "helm-G", "helm-L", "flat-D", "flat-G", "flat-L"};
   variants.expect_sequence();
   if (variants.size() == 0) variants.fail("needs at least one variant");
@@ -124,30 +115,20 @@ std::vector<std::string> read_variants(const config::YamlField& params) {
 
 }  // namespace
 
-RollingExperimentParams parse_rolling_params(const config::YamlField& params) {
-  if (!params.defined())
-    return parse_rolling_params(
-        config::YamlField(YAML::Node(YAML::NodeType::Map), params.file(), params.path()));
-  params.expect_keys({"width",         "height",          "robots",
-                      "pois",          "layout",          "beta",
-                      "speed",         "turn_rad",        "steps",
-                      "start_radius",  "density_radius",  "episodes",
-                      "eval_every",    "final_evals",     "alpha",
-                      "helm_alpha",    "flat_alpha",      "gamma",
-                      "epsilon",       "epsilon_final",   "initial_q",
-                      "variants",      "figure",          "save_policy",
-                      "poi_positions", "speed_by_heading"});
+RollingExperimentParams parse_rolling_params(const config::YamlField& fields) {
+  ParameterReader params(fields);
   RollingExperimentParams out;
   out.spec = read_domain(params);
   out.learning = read_learning(params);
   out.variants = read_variants(params);
-  out.figure = read_or<std::string>(params, "figure", out.figure);
-  out.save_policy = read_or<std::string>(params, "save_policy", "");
+  out.figure = params.get<std::string>("figure", out.figure);
+  out.save_policy = params.get<std::string>("save_policy", "");
+  params.reject_unread("this experiment");
   // Fail now, not after the runs, on a spec the domain rejects.
   try {
     RollingPoiDomain check(out.spec, make_rolling_pois(out.spec, 1));
   } catch (const std::invalid_argument& e) {
-    params.fail(e.what());
+    fields.fail(e.what());
   }
   return out;
 }

@@ -14,18 +14,13 @@ namespace {
 
 class AbstractExperiment : public RisExperiment {
  public:
-  explicit AbstractExperiment(const config::YamlField& params)
+  explicit AbstractExperiment(config::ParameterReader& params)
       : RisExperiment(params, "fig6_5", "Abstract multi-robot problem"),
         setup_(read_poi_setup(params)),
         agents_(read_count(params, "agents", 12, 1)),
         learner_(read_action_value_params(params)),
-        epsilon_decay_(read_fraction(params, "epsilon_decay", 1.0)),
-        ris_(make_poi_ris(setup_.field, setup_.grid)) {
-    params.expect_keys({"variants", "information_levels", "episodes", "eval_every", "final_window",
-                        "width", "height", "beta", "pois", "layout", "layout_seed", "poi_value_min",
-                        "poi_value_max", "cell_size", "agents", "alpha", "epsilon", "epsilon_decay",
-                        "initial_q"});
-  }
+        epsilon_decay_(params.get_in_range("epsilon_decay", 1.0, 0.0, 1.0)),
+        ris_(make_poi_ris(setup_.field, setup_.grid)) {}
 
  protected:
   LearnOutcome learn(RewardKind reward, InformationMode information, double level,
@@ -103,7 +98,7 @@ class AbstractExperiment : public RisExperiment {
 }  // namespace
 
 std::unique_ptr<ExperimentKind> make_abstract_experiment(const config::YamlField& params) {
-  return std::make_unique<AbstractExperiment>(params);
+  return read_experiment<AbstractExperiment>(params);
 }
 
 }  // namespace icosa::coordination

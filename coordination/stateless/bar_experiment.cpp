@@ -14,16 +14,13 @@ namespace {
 
 class BarExperiment : public RisExperiment {
  public:
-  explicit BarExperiment(const config::YamlField& params)
+  explicit BarExperiment(config::ParameterReader& params)
       : RisExperiment(params, "fig6_3", "Bar problem"),
         agents_(read_count(params, "agents", 100, 1)),
-        bar_(read_positive(params, "capacity", 4.0), read_count(params, "days", 7, 1)),
+        bar_(params.get_positive("capacity", 4.0), read_count(params, "days", 7, 1)),
         learner_(read_action_value_params(params)),
-        epsilon_decay_(read_fraction(params, "epsilon_decay", 1.0)),
+        epsilon_decay_(params.get_in_range("epsilon_decay", 1.0, 0.0, 1.0)),
         ris_(make_bar_ris(bar_, RewardKind::difference)) {
-    params.expect_keys({"variants", "information_levels", "episodes", "eval_every", "final_window",
-                        "agents", "days", "capacity", "alpha", "epsilon", "epsilon_decay",
-                        "initial_q"});
     ris_.discover_all();
   }
 
@@ -107,7 +104,7 @@ class BarExperiment : public RisExperiment {
 }  // namespace
 
 std::unique_ptr<ExperimentKind> make_bar_experiment(const config::YamlField& params) {
-  return std::make_unique<BarExperiment>(params);
+  return read_experiment<BarExperiment>(params);
 }
 
 }  // namespace icosa::coordination

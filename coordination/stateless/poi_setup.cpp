@@ -9,23 +9,23 @@
 
 namespace icosa::coordination {
 
-PoiSetup read_poi_setup(const config::YamlField& params) {
-  const double width = read_positive(params, "width", 60.0);
-  const double height = read_positive(params, "height", 60.0);
-  const double beta = read_positive(params, "beta", 8.0);
+PoiSetup read_poi_setup(config::ParameterReader& params) {
+  const double width = params.get_positive("width", 60.0);
+  const double height = params.get_positive("height", 60.0);
+  const double beta = params.get_positive("beta", 8.0);
   const std::size_t count = read_count(params, "pois", 12, 1);
-  const auto layout_field = params.child("layout");
+  const auto layout_field = params.get_field("layout", "a POI layout name", "uniform");
   const PoiLayout layout =
       layout_field.defined() ? parse_poi_layout(layout_field) : PoiLayout::uniform;
   const auto seed = static_cast<std::uint64_t>(read_count(params, "layout_seed", 1, 0));
-  const double value_min = read_positive(params, "poi_value_min", 1.0);
-  const double value_max = read_positive(params, "poi_value_max", 1.0);
-  if (value_max < value_min) params.child("poi_value_max").fail("must be >= poi_value_min");
+  const double value_min = params.get_positive("poi_value_min", 1.0);
+  const double value_max = params.get_positive("poi_value_max", 1.0);
+  if (value_max < value_min) params.field("poi_value_max").fail("must be >= poi_value_min");
   std::vector<Poi> pois = make_poi_layout(layout, count, width, height, seed);
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
   std::uniform_real_distribution<double> value(value_min, value_max);
   for (Poi& poi : pois) poi.value = value_min == value_max ? value_min : value(rng);
-  const double cell = read_positive(params, "cell_size", 3.0);
+  const double cell = params.get_positive("cell_size", 3.0);
   return PoiSetup{PoiField(std::move(pois), beta), CellGrid(width, height, cell)};
 }
 

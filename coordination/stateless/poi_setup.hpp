@@ -13,7 +13,7 @@
 #include "coordination/domains/cell_grid.hpp"
 #include "coordination/domains/poi_field.hpp"
 #include "coordination/ris/ris_table.hpp"
-#include "sim/config/yaml_field.hpp"
+#include "sim/config/parameter_reader.hpp"
 
 namespace icosa::coordination {
 
@@ -22,7 +22,7 @@ struct PoiSetup {
   CellGrid grid;
 };
 
-PoiSetup read_poi_setup(const config::YamlField& params);
+PoiSetup read_poi_setup(config::ParameterReader& params);
 
 // Where the D+RIS point sits on the information axis: the RIS fraction of an agent at a
 // POI (where converged agents stand), averaged over the POIs.

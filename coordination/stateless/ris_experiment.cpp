@@ -35,9 +35,10 @@ double tail_mean(const std::vector<double>& values, double window) {
          static_cast<double>(count);
 }
 
-RisExperiment::RisExperiment(const config::YamlField& params, std::string figure, std::string title)
+RisExperiment::RisExperiment(config::ParameterReader& params, std::string figure, std::string title)
     : figure_(std::move(figure)), title_(std::move(title)) {
-  const auto variants = params.child("variants");
+  const auto variants =
+      params.get_field("variants", "a list of variants", "[D, D+RIS, G, D-random]");
   if (variants.defined()) {
     variants.expect_sequence();
     for (std::size_t k = 0; k < variants.size(); ++k) {
@@ -54,22 +55,18 @@ RisExperiment::RisExperiment(const config::YamlField& params, std::string figure
     }
   }
   if (variants_.empty()) variants.fail("needs at least one variant");
-  const auto levels = params.child("information_levels");
+  const auto levels = params.get_field(
+      "information_levels", config::expected_kind<std::vector<double>>(), "[0.1, 0.2, ..., 0.9]");
   levels_ = levels.defined() ? levels.as<std::vector<double>>()
                              : std::vector<double>{0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
   for (const double level : levels_) {
     if (!(level > 0.0 && level <= 1.0)) levels.fail("levels must be in (0, 1]");
   }
-  const auto episodes = params.child("episodes");
-  if (episodes.defined()) schedule_.episodes = episodes.as<int>();
-  if (schedule_.episodes < 1) episodes.fail("must be at least 1");
-  const auto eval_every = params.child("eval_every");
-  if (eval_every.defined()) schedule_.eval_every = eval_every.as<int>();
-  if (schedule_.eval_every < 1) eval_every.fail("must be at least 1");
-  const auto window = params.child("final_window");
-  if (window.defined()) schedule_.final_window = window.as<double>();
+  schedule_.episodes = params.get_at_least("episodes", schedule_.episodes, 1);
+  schedule_.eval_every = params.get_at_least("eval_every", schedule_.eval_every, 1);
+  schedule_.final_window = params.get("final_window", schedule_.final_window);
   if (!(schedule_.final_window > 0.0 && schedule_.final_window <= 1.0)) {
-    window.fail("must be in (0, 1]");
+    params.field("final_window").fail("must be in (0, 1]");
   }
 }
 

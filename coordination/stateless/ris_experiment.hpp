@@ -26,7 +26,7 @@
 
 #include "coordination/experiments/experiment_kind.hpp"
 #include "coordination/rewards/reward_kind.hpp"
-#include "sim/config/yaml_field.hpp"
+#include "sim/config/parameter_reader.hpp"
 
 namespace icosa::coordination {
 
@@ -72,7 +72,7 @@ class RisExperiment : public ExperimentKind {
  protected:
   // Reads variants, information_levels, episodes, eval_every, final_window from params.
   // `figure` names the plots (e.g. "fig6_3").
-  RisExperiment(const config::YamlField& params, std::string figure, std::string title);
+  RisExperiment(config::ParameterReader& params, std::string figure, std::string title);
 
   const LearningSchedule& schedule() const { return schedule_; }
 

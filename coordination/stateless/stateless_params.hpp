@@ -1,25 +1,31 @@
 #pragma once
 
-// Reading the numeric params of the stateless experiments with file:line:field errors.
+// Reading the params of the stateless experiments through the one parameter reader.
 
 #include <cstddef>
+#include <memory>
 #include <string>
 
+#include "coordination/experiments/experiment_kind.hpp"
 #include "coordination/stateless/action_value_learner.hpp"
-#include "sim/config/yaml_field.hpp"
+#include "sim/config/parameter_reader.hpp"
 
 namespace icosa::coordination {
 
-// params.key as an integer >= minimum (default when absent).
-std::size_t read_count(const config::YamlField& params, const std::string& key,
+// params.key as a count of at least `minimum` (default when absent).
+std::size_t read_count(config::ParameterReader& params, const std::string& key,
                        std::size_t fallback, std::size_t minimum);
-// params.key as a number > 0.
-double read_positive(const config::YamlField& params, const std::string& key, double fallback);
-// params.key as a number in [0, 1].
-double read_fraction(const config::YamlField& params, const std::string& key, double fallback);
-// params.key as any number.
-double read_number(const config::YamlField& params, const std::string& key, double fallback);
-// alpha, epsilon, initial_q.
-ActionValueParams read_action_value_params(const config::YamlField& params);
+// alpha, epsilon (in [0, 1]), initial_q.
+ActionValueParams read_action_value_params(config::ParameterReader& params);
+
+// A `Kind` built from `params` by its constructor, which reads every key it knows; a key it did
+// not read is refused (a typo), with the closest known key.
+template <class Kind>
+std::unique_ptr<ExperimentKind> read_experiment(const config::YamlField& params) {
+  config::ParameterReader reader(params);
+  auto kind = std::make_unique<Kind>(reader);
+  reader.reject_unread("this experiment");
+  return kind;
+}
 
 }  // namespace icosa::coordination

@@ -16,43 +16,29 @@ namespace {
 
 class StochasticExperiment : public RisExperiment {
  public:
-  explicit StochasticExperiment(const config::YamlField& params)
+  explicit StochasticExperiment(config::ParameterReader& params)
       : RisExperiment(params, "fig6_6", "Stochastic multi-robot problem"),
         setup_(read_poi_setup(params)),
         agents_(read_count(params, "agents", 12, 1)),
         targets_per_axis_(read_count(params, "targets_per_axis", 6, 1)),
-        speed_(read_positive(params, "speed", 2.0)),
+        speed_(params.get_positive("speed", 2.0)),
         decision_interval_(static_cast<int>(read_count(params, "decision_interval", 5, 1))),
         decisions_(static_cast<int>(read_count(params, "decisions", 6, 1))),
-        motion_noise_(read_fraction(params, "motion_noise", 0.2)),
+        motion_noise_(params.get_in_range("motion_noise", 0.2, 0.0, 1.0)),
         tiles_(static_cast<int>(read_count(params, "tiles", 11, 1))),
         tilings_(static_cast<int>(read_count(params, "tilings", 4, 1))),
-        epsilon_decay_(read_fraction(params, "epsilon_decay", 1.0)),
+        epsilon_decay_(params.get_in_range("epsilon_decay", 1.0, 0.0, 1.0)),
         eval_episodes_(static_cast<int>(read_count(params, "eval_episodes", 4, 1))),
         ris_(make_poi_ris(
             setup_.field, setup_.grid,
             {RewardKind::difference, static_cast<int>(read_count(params, "ris_samples", 3, 1))})) {
-    params.expect_keys({"variants",      "information_levels",
-                        "episodes",      "eval_every",
-                        "final_window",  "width",
-                        "height",        "beta",
-                        "pois",          "layout",
-                        "layout_seed",   "poi_value_min",
-                        "poi_value_max", "cell_size",
-                        "agents",        "targets_per_axis",
-                        "speed",         "decision_interval",
-                        "decisions",     "motion_noise",
-                        "tiles",         "tilings",
-                        "alpha",         "gamma",
-                        "epsilon",       "epsilon_decay",
-                        "ris_samples",   "eval_episodes"});
-    sarsa_.alpha = read_fraction(params, "alpha", 0.1);
-    sarsa_.gamma = read_fraction(params, "gamma", 0.9);
-    sarsa_.epsilon = read_fraction(params, "epsilon", 0.1);
+    sarsa_.alpha = params.get_in_range("alpha", 0.1, 0.0, 1.0);
+    sarsa_.gamma = params.get_in_range("gamma", 0.9, 0.0, 1.0);
+    sarsa_.epsilon = params.get_in_range("epsilon", 0.1, 0.0, 1.0);
     if (targets_per_axis_ * targets_per_axis_ > LinearSarsa::kMaxActions) {
-      params.child("targets_per_axis").fail("at most 8 (64 candidate locations)");
+      params.field("targets_per_axis").fail("at most 8 (64 candidate locations)");
     }
-    if (!(sarsa_.alpha > 0.0)) params.child("alpha").fail("must be positive");
+    if (!(sarsa_.alpha > 0.0)) params.field("alpha").fail("must be positive");
     const CellGrid coarse(setup_.grid.width(), setup_.grid.height(),
                           std::max(setup_.grid.width(), setup_.grid.height()) /
                               static_cast<double>(targets_per_axis_));
@@ -228,7 +214,7 @@ class StochasticExperiment : public RisExperiment {
 }  // namespace
 
 std::unique_ptr<ExperimentKind> make_stochastic_experiment(const config::YamlField& params) {
-  return std::make_unique<StochasticExperiment>(params);
+  return read_experiment<StochasticExperiment>(params);
 }
 
 }  // namespace icosa::coordination

@@ -2,7 +2,7 @@
 # layer: sim/, the runtime and the apps all use it.
 icosa_add_library(icosa_config
   SOURCES atomic_file.cpp config_directory.cpp config_error.cpp text_file.cpp yaml_bounds.cpp
-          yaml_field.cpp
+          yaml_field.cpp parameter_reader.cpp
   PUBLIC yaml-cpp
   PRIVATE ${CMAKE_DL_LIBS})
 # The shipped config relative to the library's own directory (see config_directory.hpp).

@@ -2,6 +2,9 @@
 // stderr and exit code 2, never a crash or a hang. Also: --help everywhere.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <string>
@@ -204,6 +207,80 @@ TEST(CliComponents, ListsTheBuiltinTypes) {
   for (const char* type : {"clock_source", "demo_robot", "demo_commander", "flow_monitor"}) {
     EXPECT_TRUE(contains(result.out, type)) << type;
   }
+}
+
+// icosa components --params: what each built-in type reads, as docs/runtime.md names it.
+struct ParamsCase {
+  const char* type;
+  std::vector<const char*> keys;
+};
+
+class CliComponentParams : public ::testing::TestWithParam<ParamsCase> {};
+
+TEST_P(CliComponentParams, ListsTheDocumentedParameters) {
+  const CommandResult result = run_icosa({"components", "--params", GetParam().type});
+  SCOPED_TRACE(describe(result));
+  ASSERT_EQ(result.exit_code, 0);
+  for (const char* key : GetParam().keys) {
+    EXPECT_TRUE(contains(result.out, std::string(key) + " ")) << key;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryBuiltinType, CliComponentParams,
+    ::testing::Values(
+        ParamsCase{"clock_source", {"rate_hz", "real_time_factor"}},
+        ParamsCase{"demo_robot", {"robot_ids", "rate_hz", "circle_radius_m", "stiffness_n_m"}},
+        ParamsCase{"demo_commander", {"robot_ids", "rate_hz", "period_s", "min_rest_length_m"}},
+        ParamsCase{"flow_monitor", {"report_period_s", "summary_file"}},
+        ParamsCase{"world",
+                   {"world_file", "simulate", "robot_ids", "state_rate_hz", "real_time_factor",
+                    "duration_s", "lockstep_robot_ids", "external_robot_ids", "follow_clock"}},
+        ParamsCase{"openloop_locomotion", {"policy_file", "robot_id", "summary_file"}},
+        ParamsCase{"flop_roll_locomotion",
+                   {"policy_file", "robot_id", "tolerance_m", "follow", "goal_m"}},
+        ParamsCase{"rolling_world",
+                   {"width_m", "height_m", "speed_m_s", "robot_count", "placement", "idle"}},
+        ParamsCase{"poi_source", {"layout", "count", "observation_radius_m"}},
+        ParamsCase{"helm_coordinator",
+                   {"policy_file", "decision_period_s", "goal_tolerance_m", "heading_from"}},
+        ParamsCase{"router", {"bounds_m", "world_file", "planner", "time_budget_s", "seed"}},
+        ParamsCase{"mission_scorer", {"score_period_s", "summary_file", "world_file", "bounds_m"}}),
+    [](const auto& info) { return std::string(info.param.type); });
+
+TEST(CliComponentParams, TextNamesTypeDefaultAndRange) {
+  const CommandResult result = run_icosa({"components", "--params", "clock_source"});
+  SCOPED_TRACE(describe(result));
+  EXPECT_TRUE(contains(result.out, "rate_hz           a number  default 100  range [0.1, 10000]"));
+  const CommandResult router = run_icosa({"components", "--params", "router"});
+  EXPECT_TRUE(contains(router.out, "required")) << router.out;
+}
+
+TEST(CliComponentParams, JsonIsOneArrayOfParameters) {
+  const CommandResult result = run_icosa({"components", "--params", "demo_commander", "--json"});
+  SCOPED_TRACE(describe(result));
+  ASSERT_EQ(result.exit_code, 0);
+  const auto listing = nlohmann::json::parse(result.out);
+  ASSERT_TRUE(listing.is_array());
+  bool found = false;
+  for (const auto& entry : listing) {
+    if (entry.at("key") != "period_s") continue;
+    found = true;
+    EXPECT_EQ(entry.at("type"), "a number");
+    EXPECT_EQ(entry.at("default"), "8");
+    EXPECT_EQ(entry.at("range"), "[0.01, 1e+06]");
+    EXPECT_EQ(entry.at("required"), false);
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(CliComponentParams, UnknownTypeIsOneLineListingTheKnownOnes) {
+  const CommandResult result = run_icosa({"components", "--params", "wrld"});
+  SCOPED_TRACE(describe(result));
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_TRUE(contains(result.err, "unknown component type 'wrld'"));
+  EXPECT_TRUE(contains(result.err, "clock_source"));
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
 }
 
 }  // namespace

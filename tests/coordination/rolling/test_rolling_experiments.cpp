@@ -117,5 +117,17 @@ TEST(RollingExperiments, PolicyPathTakesTheVariant) {
   EXPECT_EQ(policy_path_for("out/p.json", "flat-L"), "out/p_flat-L.json");
 }
 
+TEST(RollingExperiments, MisspeltKeyIsRefusedNamingIt) {
+  try {
+    parse_rolling_params(params_of("params:\n  robots: 4\n  gama: 0.9\n"));
+    FAIL() << "gama accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("test.yaml:3:3: field 'params.gama': unknown parameter "
+                                         "(did you mean 'gamma'?"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace icosa::coordination

@@ -54,6 +54,21 @@ TEST_F(StatelessExperiments, BadParamsNameTheField) {
                config::ConfigError);
 }
 
+TEST_F(StatelessExperiments, MisspeltKeyIsRefusedNamingItAndTheKeyMeant) {
+  for (const char* kind : {"bar_ris", "abstract_ris", "stochastic_ris"}) {
+    try {
+      make_experiment_kind(kind, params_of("params:\n  episodes: 10\n  epsilonn: 0.1\n"));
+      FAIL() << kind;
+    } catch (const config::ConfigError& error) {
+      const std::string message = error.what();
+      EXPECT_NE(message.find("test.yaml:3:3: field 'params.epsilonn': unknown parameter (did you "
+                             "mean 'epsilon'?"),
+                std::string::npos)
+          << message;
+    }
+  }
+}
+
 TEST_F(StatelessExperiments, BarDPlusRisLearnsExactlyWhatDLearnsAndBeatsG) {
   const auto kind = make_experiment_kind(
       "bar_ris", params_of("params: {agents: 60, capacity: 4, episodes: 400, eval_every: 20,\n"
