@@ -1,16 +1,14 @@
 # The Simbody world: robots, muscles with motors, rod-end contact, terrain.
 find_package(Simbody REQUIRED)
-add_library(icosa_sim_world
-  body_orientation.cpp capsule_contact.hpp controller.cpp episode.cpp muscle_motors.cpp
-  node_attachment.cpp placement.cpp reading_json.cpp robot_collisions.cpp robot_forces.cpp
-  shaft_contact.cpp shard.cpp step_pool.cpp stick_slip_friction.cpp terrain.cpp world.cpp
-  world_file.cpp world_reading.cpp world_state.cpp)
-add_library(icosa::sim_world ALIAS icosa_sim_world)
-target_include_directories(icosa_sim_world PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+icosa_add_library(icosa_sim_world
+  SOURCES body_orientation.cpp capsule_contact.hpp controller.cpp episode.cpp muscle_motors.cpp
+          node_attachment.cpp placement.cpp reading_json.cpp robot_collisions.cpp robot_forces.cpp
+          shaft_contact.cpp shard.cpp step_pool.cpp stick_slip_friction.cpp terrain.cpp world.cpp
+          world_file.cpp world_reading.cpp world_state.cpp
+  PUBLIC icosa::sim_model nlohmann_json::nlohmann_json
+  PRIVATE SimTKsimbody SimTKmath SimTKcommon)
 # Simbody's headers are not warning-clean under C++20: include them as SYSTEM.
 target_include_directories(icosa_sim_world SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
-target_link_libraries(icosa_sim_world PUBLIC icosa::sim_model nlohmann_json::nlohmann_json PRIVATE SimTKsimbody SimTKmath SimTKcommon)
-icosa_strict(icosa_sim_world)
 # The two files that include Simbody (through simtk_convert.hpp) are C++17
 # (Simbody 3.7's headers hit C++20's rewritten comparisons: ambiguous
 # operator== in simmath) and keep NDEBUG undefined: Debian built Simbody
