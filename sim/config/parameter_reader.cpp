@@ -75,7 +75,8 @@ void ParameterReader::reject_unread(std::string_view reader) const {
     const auto key = entry.first.as<std::string>();
     if (read_.count(key) != 0) continue;
     const std::string near = closest_name(key, read_);
-    YamlField(entry.first, fields_.file(), fields_.path() + "." + key)
+    const std::string path = fields_.path().empty() ? key : fields_.path() + "." + key;
+    YamlField(entry.first, fields_.file(), path)
         .fail("unknown parameter (" + (near.empty() ? "" : "did you mean '" + near + "'? ") +
               std::string(reader) + " reads: " + known + ")");
   }
