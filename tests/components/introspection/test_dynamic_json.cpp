@@ -59,12 +59,15 @@ TEST(DynamicJson, RobotStateKeepsEveryFieldInOrder) {
   EXPECT_EQ(json["rod_end_in_contact"][3], false);
   EXPECT_DOUBLE_EQ(json["rod_end_contact_force_n"][11].get<double>(), 9.5);
   EXPECT_EQ(json["base_face"], -1);
+  EXPECT_EQ(json["rod_end_on_obstacle"].size(), 12u);
+  EXPECT_EQ(json["robot_contacts"], 0);
   // Declaration order, as in idl/robot_state.idl.
   std::vector<std::string> keys;
   for (auto it = json.begin(); it != json.end(); ++it) keys.push_back(it.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"robot_id", "stamp", "body_pose", "body_velocity",
                                             "rod_end_positions_m", "rod_end_in_contact",
-                                            "rod_end_contact_force_n", "base_face"}));
+                                            "rod_end_contact_force_n", "base_face",
+                                            "rod_end_on_obstacle", "robot_contacts"}));
 }
 
 TEST(DynamicJson, SequencesStringsAndEnums) {
