@@ -119,9 +119,7 @@ void FlopRollLocomotion::on_state(const msg::RobotState& state) {
   const auto& q = state.body_pose().orientation();
   sensing.orientation = {q.w(), q.x(), q.y(), q.z()};
   sensing.position_m = vec_of(state.body_pose().position_m());
-  sensing.leaning = state.robot_contacts() > 0 ||
-                    std::any_of(state.rod_end_on_obstacle().begin(),
-                                state.rod_end_on_obstacle().end(), [](bool b) { return b; });
+  sensing.leaning = locomotion::is_leaning(state.rod_end_on_obstacle(), state.robot_contacts());
   track_.see(now_s, sensing.position_m);
   last_state_time_s_.store(now_s);
   if (driver_->has_route() && !start_distance_m_) {

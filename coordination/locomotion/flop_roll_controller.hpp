@@ -26,6 +26,18 @@ struct FlopRollSensing {
   bool leaning = false;
 };
 
+// Whether a robot leans (FlopRollSensing::leaning), from its rod ends' obstacle flags (any
+// range of bools: a reading's vector or robot_state's array) and its rod pairs touching
+// another robot: the one rule for headless play and for robot_state over DDS.
+template <class Flags>
+bool is_leaning(const Flags& rod_end_on_obstacle, int robot_contacts) {
+  if (robot_contacts > 0) return true;
+  for (const bool on_obstacle : rod_end_on_obstacle) {
+    if (on_obstacle) return true;
+  }
+  return false;
+}
+
 class FlopRollController {
  public:
   explicit FlopRollController(std::shared_ptr<const PooledFlopPolicy> policy);

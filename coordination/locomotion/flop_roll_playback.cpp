@@ -22,11 +22,8 @@ FlopRollResult result_of(const TeamOutcome& outcome, const FlopRollDriver& drive
 }  // namespace
 
 FlopRollSensing sensing_of(const sim::RobotReading& reading) {
-  const bool leaning = reading.robot_contacts > 0 ||
-                       std::any_of(reading.node_on_obstacle.begin(), reading.node_on_obstacle.end(),
-                                   [](bool b) { return b; });
   return FlopRollSensing{reading.node_in_contact, reading.orientation, reading.centre_of_mass_m,
-                         leaning};
+                         is_leaning(reading.node_on_obstacle, reading.robot_contacts)};
 }
 
 FlopRollPlayer::FlopRollPlayer(const FlopRollRobot& robot)
