@@ -27,6 +27,7 @@ struct AnalyzeOptions {
   double time_s = 60.0;
   double sample_period_s = 0.05;
   std::size_t runs = 10;
+  bool episode_only = false;  // the sampled episode alone: no disabled muscles, no robustness
 };
 
 sim::WorldSpec world_for(const AnalyzeOptions& options, const locomotion::OpenLoopPolicy& policy) {
@@ -56,8 +57,13 @@ std::string muscles_csv(const locomotion::PolicyAnalysis& a,
     const auto& p = a.muscles[m];
     csv << m << ',' << p.signal_min_m << ',' << p.signal_max_m << ',' << p.signal_mean_m << ','
         << p.mean_rest_length_m << ',' << p.mean_length_m << ',' << p.mean_tension_n << ','
-        << p.max_tension_n << ',' << p.mean_motor_power_w << ',' << disabled[m].distance_m << ','
-        << (disabled[m].infeasible ? 1 : 0) << ',' << cut[m].distance_m << '\n';
+        << p.max_tension_n << ',' << p.mean_motor_power_w << ',';
+    if (disabled.empty()) {  // --episode-only: not played
+      csv << ",,\n";
+      continue;
+    }
+    csv << disabled[m].distance_m << ',' << (disabled[m].infeasible ? 1 : 0) << ','
+        << cut[m].distance_m << '\n';
   }
   return csv.str();
 }
@@ -131,7 +137,8 @@ unset multiplot
 )";
 
 // Everything the analysis plays: one sampled episode, every muscle disabled in turn (motor
-// stopped; cable cut) and the robustness conditions.
+// stopped; cable cut) and the robustness conditions (with --episode-only the episode alone:
+// `disabled`, `cut` and `robust` stay empty).
 struct AnalysisResults {
   locomotion::PolicyAnalysis analysis;
   std::vector<locomotion::TeamOutcome> disabled, cut;
@@ -146,6 +153,7 @@ AnalysisResults run_analyses(const AnalyzeOptions& options, const sim::WorldSpec
                     options.sample_period_s));
   results.analysis =
       locomotion::analyse_policy(world, policy, options.time_s, options.sample_period_s);
+  if (options.episode_only) return results;
   stage(fmt::format("2 x {} episodes, one muscle disabled in each (motor stopped; cable cut)",
                     policy.signals.size()));
   results.disabled = locomotion::disabled_muscle_outcomes(world, policy, options.time_s);
@@ -273,6 +281,11 @@ void add_policy_command(CLI::App& app) {
       ->check(positive());
   analyze_command->add_option("--runs", options->runs, "noise draws per noise level (default 10)")
       ->check(CLI::PositiveNumber);
+  analyze_command->add_flag(
+      "--episode-only", options->episode_only,
+      "play the sampled episode alone (its timeline, muscle profiles, distance and physical "
+      "checks), not the episodes with one muscle disabled nor the robustness runs: "
+      "muscles.csv leaves their columns empty, robustness.csv is its header");
   add_policy_trials_command(*policy);
 }
 

@@ -1,5 +1,5 @@
 // `icosa policy analyze`: the files of a policy's analysis, its episode equal to `icosa sim
-// --policy`'s, and one-line errors.
+// --policy`'s (and to that of --episode-only, which plays nothing else), and one-line errors.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/apps/cli_test_support.hpp"
+#include "tests/apps/csv_table.hpp"
 
 namespace icosa::cli_testing {
 namespace {
@@ -23,6 +24,40 @@ std::string learned_policy(const std::filesystem::path& dir) {
                  "--out", run.string()});
   EXPECT_EQ(learned.exit_code, 0) << describe(learned);
   return (run / "best_policy.yaml").string();
+}
+
+// `icosa policy analyze --episode-only` of `policy` (5 s) beside its full analysis in `full`:
+// the same episode (timeline, muscle profiles, summary), nothing else played.
+void expect_episode_only_plays_the_same_episode(const std::string& policy,
+                                                const std::filesystem::path& full,
+                                                const std::filesystem::path& out) {
+  const CommandResult analyzed = run_icosa(
+      {"policy", "analyze", policy, "--time", "5", "--episode-only", "--out", out.string()});
+  ASSERT_EQ(analyzed.exit_code, 0) << describe(analyzed);
+  EXPECT_FALSE(contains(analyzed.err, "one muscle disabled")) << analyzed.err;
+  EXPECT_FALSE(contains(analyzed.err, "robustness")) << analyzed.err;
+  EXPECT_EQ(read_text(out / "timeline.csv"), read_text(full / "timeline.csv"));
+  const CsvTable muscles(read_text(out / "muscles.csv"));
+  const CsvTable full_muscles(read_text(full / "muscles.csv"));
+  ASSERT_EQ(muscles.rows().size(), full_muscles.rows().size());
+  for (std::size_t m = 0; m < muscles.rows().size(); ++m) {
+    for (const char* column :
+         {"signal_min_m", "mean_length_m", "max_tension_n", "mean_motor_power_w"}) {
+      EXPECT_EQ(muscles.rows()[m].text(column), full_muscles.rows()[m].text(column)) << column;
+    }
+    for (const char* column :
+         {"motor_stopped_distance_m", "motor_stopped_infeasible", "cable_cut_distance_m"}) {
+      EXPECT_EQ(muscles.rows()[m].text(column), "") << column << " not played";
+    }
+  }
+  EXPECT_EQ(lines_of(read_text(out / "robustness.csv")),
+            std::vector<std::string>{lines_of(read_text(full / "robustness.csv"))[0]})
+      << "the header alone";
+  auto full_summary = nlohmann::json::parse(read_text(full / "summary.json"));
+  ASSERT_TRUE(full_summary.contains("robustness"));
+  full_summary.erase("robustness");
+  EXPECT_EQ(nlohmann::json::parse(read_text(out / "summary.json")), full_summary)
+      << "the same summary, but for the robustness figures";
 }
 
 TEST(CliPolicy, AnalyzeWritesItsFilesAndPlaysTheEpisodeOfIcosaSim) {
@@ -55,6 +90,7 @@ TEST(CliPolicy, AnalyzeWritesItsFilesAndPlaysTheEpisodeOfIcosaSim) {
   EXPECT_EQ(summary.at("distance_m").get<double>(),
             final_state.at("robots").at(0).at("distance_m").get<double>());
   EXPECT_GT(summary.at("max_tension_n").get<double>(), summary.at("mean_tension_n").get<double>());
+  expect_episode_only_plays_the_same_episode(policy, out, dir.path() / "episode_only");
 }
 
 TEST(CliPolicy, ErrorsAreOneLine) {
@@ -71,7 +107,8 @@ TEST(CliPolicy, ErrorsAreOneLine) {
 TEST(CliPolicy, Help) {
   const CommandResult help = run_icosa({"policy", "analyze", "--help"});
   EXPECT_EQ(help.exit_code, 0) << describe(help);
-  for (const char* part : {"--world", "--time", "--runs", "Figure 4.9", "incline"}) {
+  for (const char* part :
+       {"--world", "--time", "--runs", "--episode-only", "Figure 4.9", "incline"}) {
     EXPECT_TRUE(contains(help.out, part)) << part;
   }
 }

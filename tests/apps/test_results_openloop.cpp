@@ -1,6 +1,7 @@
 // docs/results.md's figures for the shipped open-loop policy (config/policies/openloop_roll.yaml),
 // measured as the doc says: `icosa sim --policy` (the replay, other worlds) and `icosa policy
-// analyze --time 60` (what the gait does, its physical checks, its robustness).
+// analyze --time 60` (what the gait does, its physical checks, its robustness; the friction
+// table).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -43,18 +44,6 @@ TEST(ResultsOpenLoop, TheReplayAndOtherWorlds) {
   const ResultsDoc doc;
   const double flat = replayed_distance(dir.path() / "flat");
   doc.expect_states("`distance_m` " + fmt::format("{}", flat));
-  doc.expect_states("| 1.0 / 0.8 (the preset) | " + fixed(flat, 2) + " m |");
-  for (const auto& [friction, figure] : std::vector<std::pair<std::string, std::string>>{
-           {"0.8 / 0.6", "0.8, dynamic_friction: 0.6"},
-           {"1.5 / 1.2", "1.5, dynamic_friction: 1.2"},
-           {"2.0 / 1.6", "2.0, dynamic_friction: 1.6"}}) {
-    const std::string name = "friction_" + friction.substr(0, 3);
-    const std::string world =
-        world_with(dir.path(), name + ".yaml",
-                   "    model_overrides: {contact: {static_friction: " + figure + "}}\n");
-    doc.expect_states("| " + friction + " | " +
-                      fixed(replayed_distance(dir.path() / name, world), 2) + " m |");
-  }
   std::vector<std::string> noisy;
   for (const char* seed : {"2", "3"}) {
     const std::string world =
@@ -70,14 +59,46 @@ struct Analysis {
   nlohmann::json summary;
 };
 
-Analysis analyze(const std::filesystem::path& out) {
-  const CommandResult run =
-      run_icosa({"policy", "analyze", kPolicy, "--time", "60", "--out", out.string()}, {},
-                std::chrono::minutes(20));
+// `icosa policy analyze --time 60` of the shipped policy, with `extra` arguments, into `out`:
+// its summary.json.
+nlohmann::json analyzed_summary(const std::filesystem::path& out,
+                                const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args{"policy", "analyze", kPolicy,     "--time",
+                                "60",     "--out",   out.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const CommandResult run = run_icosa(args, {}, std::chrono::minutes(20));
   EXPECT_EQ(run.exit_code, 0) << describe(run);
+  return nlohmann::json::parse(read_text(out / "summary.json"));
+}
+
+Analysis analyze(const std::filesystem::path& out) {
+  nlohmann::json summary = analyzed_summary(out);
   return {CsvTable(read_text(out / "muscles.csv")), CsvTable(read_text(out / "timeline.csv")),
-          CsvTable(read_text(out / "robustness.csv")),
-          nlohmann::json::parse(read_text(out / "summary.json"))};
+          CsvTable(read_text(out / "robustness.csv")), std::move(summary)};
+}
+
+// The friction table: the sampled episode alone (`--episode-only`, whose distance is `icosa sim
+// --policy`'s) in config/worlds/roll_openloop.yaml, its ground's friction changed but for the
+// preset's row: the distance and the share of the load on sliding rod ends.
+TEST(ResultsOpenLoop, TheFrictionTable) {
+  TemporaryDirectory dir;
+  const ResultsDoc doc;
+  for (const auto& [friction, figure] : std::vector<std::pair<std::string, std::string>>{
+           {"0.8 / 0.6", "0.8, dynamic_friction: 0.6"},
+           {"1.0 / 0.8 (the preset)", ""},
+           {"1.5 / 1.2", "1.5, dynamic_friction: 1.2"},
+           {"2.0 / 1.6", "2.0, dynamic_friction: 1.6"}}) {
+    const std::string name = "friction_" + friction.substr(0, 3);
+    const std::string world = world_with(
+        dir.path(), name + ".yaml",
+        figure.empty() ? ""
+                       : "    model_overrides: {contact: {static_friction: " + figure + "}}\n");
+    const nlohmann::json summary =
+        analyzed_summary(dir.path() / name, {"--world", world, "--episode-only"});
+    doc.expect_states(
+        "| " + friction + " | " + fixed(summary["distance_m"].get<double>(), 2) + " m | " +
+        fixed(100.0 * summary["physical"]["slipping_fraction_of_load"].get<double>(), 0) + " % |");
+  }
 }
 
 std::vector<double> column(const CsvTable& table, const std::string& name) {
