@@ -1,2 +1,2 @@
-add_subdirectory(icosa)
+add_subdirectory(cli)
 add_subdirectory(cyclone_robot)

@@ -5,13 +5,13 @@
 add_library(icosa_bench_support STATIC bench_support.cpp)
 target_include_directories(icosa_bench_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(icosa_bench_support PUBLIC nlohmann_json::nlohmann_json
-                                          PRIVATE icosa::config fmt::fmt Threads::Threads)
+                                          PRIVATE icosa::sim_config fmt::fmt Threads::Threads)
 icosa_strict(icosa_bench_support)
 
 # Ping-pong round trip of MuscleState: the component runtime against raw Fast DDS,
 # in one process and between two (the binary re-executes itself for the pong side).
 add_executable(bench_runtime_latency runtime_latency.cpp)
-target_link_libraries(bench_runtime_latency PRIVATE icosa::runtime icosa::security icosa_bench_support CLI11::CLI11
+target_link_libraries(bench_runtime_latency PRIVATE icosa::components_runtime icosa::components_security icosa_bench_support CLI11::CLI11
                                                     nlohmann_json::nlohmann_json)
 icosa_strict(bench_runtime_latency)
 
@@ -34,7 +34,7 @@ endif()
 
 # Agent-steps per second of rolling-robot POI learning: HELM + D against the flat learner.
 add_executable(bench_coordination_speed coordination_speed.cpp)
-target_link_libraries(bench_coordination_speed PRIVATE icosa::coordination_rolling
+target_link_libraries(bench_coordination_speed PRIVATE icosa::coordination_helm
                                                        icosa_bench_support CLI11::CLI11
                                                        nlohmann_json::nlohmann_json fmt::fmt)
 icosa_strict(bench_coordination_speed)
@@ -47,7 +47,7 @@ icosa_strict(bench_damping_study)
 
 # Episodes per wall-second of the open-loop learner's batched evaluator (issue 10).
 add_executable(bench_learning_speed learning_speed.cpp)
-target_link_libraries(bench_learning_speed PRIVATE icosa::locomotion icosa_bench_support
+target_link_libraries(bench_learning_speed PRIVATE icosa::coordination_locomotion icosa_bench_support
                                                    CLI11::CLI11 fmt::fmt)
 target_compile_definitions(bench_learning_speed PRIVATE ICOSA_CLI="$<TARGET_FILE:icosa>"
                                                      ICOSA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
@@ -56,19 +56,19 @@ icosa_strict(bench_learning_speed)
 
 # Planning time per query on the mission map: RRTConnect (baseline) against RRT* (issue 12).
 add_executable(bench_routing_speed routing_speed.cpp)
-target_link_libraries(bench_routing_speed PRIVATE icosa::routing icosa_bench_support
+target_link_libraries(bench_routing_speed PRIVATE icosa::coordination_routing icosa_bench_support
                                                   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 icosa_strict(bench_routing_speed)
 
 # Recorder throughput against a counting reader, and the player's timing error (issue 14).
 add_executable(bench_recording recording.cpp)
-target_link_libraries(bench_recording PRIVATE icosa::recorder icosa_bench_support CLI11::CLI11
+target_link_libraries(bench_recording PRIVATE icosa::components_recorder icosa_bench_support CLI11::CLI11
                                               nlohmann_json::nlohmann_json fmt::fmt)
 icosa_strict(bench_recording)
 
 # Frames per second of the viewer page in headless Chromium: 24 robots against one (issue 14).
 add_executable(bench_viewer_fps viewer_fps.cpp)
-target_link_libraries(bench_viewer_fps PRIVATE icosa::recorder icosa_bench_support
+target_link_libraries(bench_viewer_fps PRIVATE icosa::components_recorder icosa_bench_support
                                                icosa_headless_chromium CLI11::CLI11 fmt::fmt)
 target_compile_definitions(bench_viewer_fps PRIVATE ICOSA_CLI="$<TARGET_FILE:icosa>")
 add_dependencies(bench_viewer_fps icosa)

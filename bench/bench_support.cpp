@@ -39,7 +39,8 @@ void check_out_folder(const std::string& out) {
   if (out.empty()) return;
   const auto folder = std::filesystem::path(out).parent_path();
   if (!folder.empty() && !std::filesystem::is_directory(folder)) {
-    throw config::ConfigError("--out " + out + ": folder " + folder.string() + " does not exist");
+    throw sim::config::ConfigError("--out " + out + ": folder " + folder.string() +
+                                   " does not exist");
   }
 }
 
@@ -51,14 +52,14 @@ void write_report(const std::string& path, const std::string& benchmark, nlohman
                          {"hardware_threads", std::thread::hardware_concurrency()},
                          {"config", std::move(config)}};
   json.update(fields);
-  config::write_file_atomically(path, json.dump(2) + "\n");
+  sim::config::write_file_atomically(path, json.dump(2) + "\n");
   fmt::print(stderr, "[bench] wrote {}\n", path);
 }
 
 int run_guarded(const std::function<int()>& body) {
   try {
     return body();
-  } catch (const config::ConfigError& error) {
+  } catch (const sim::config::ConfigError& error) {
     fmt::print(stderr, "error: {}\n", error.what());
     return 2;
   } catch (const std::exception& error) {

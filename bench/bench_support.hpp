@@ -20,7 +20,7 @@ namespace icosa::bench {
 std::string utc_now();  // "2026-12-13T21:20:00Z"
 std::string host_name();
 
-// Fails (config::ConfigError naming the flag and the folder) when `out` is not empty and names
+// Fails (sim::config::ConfigError naming the flag and the folder) when `out` is not empty and names
 // a file in a folder that does not exist: called before measuring, so that results are never
 // measured and then lost. An empty `out` (no report asked for) passes.
 void check_out_folder(const std::string& out);
@@ -32,7 +32,7 @@ void write_report(const std::string& path, const std::string& benchmark, nlohman
                   const nlohmann::json& fields);
 
 // Runs a benchmark's body for main(): its exit code, or, when it throws, the error on stderr
-// ("error: ...") and exit code 2 for a config::ConfigError (a bad flag, model or path the user
+// ("error: ...") and exit code 2 for a sim::config::ConfigError (a bad flag, model or path the user
 // can fix) or 1 for anything else.
 int run_guarded(const std::function<int()>& body);
 

@@ -17,13 +17,13 @@
 #include <vector>
 
 #include "bench/bench_support.hpp"
-#include "coordination/rolling/rolling_learning.hpp"
+#include "coordination/helm/team_learning.hpp"
 
 namespace icosa::bench {
 namespace {
 
 using SteadyClock = std::chrono::steady_clock;
-using coordination::RollingPoiSpec;
+using coordination::helm::AbstractPoiSpec;
 
 struct Options {
   int episodes = 20;  // learning episodes per round and learner
@@ -32,12 +32,12 @@ struct Options {
   std::string out;
 };
 
-RollingPoiSpec bench_spec() {
-  RollingPoiSpec spec;  // as config/experiments/table6_2/concentrated_24x24.yaml
+AbstractPoiSpec bench_spec() {
+  AbstractPoiSpec spec;  // as config/experiments/table6_2/concentrated_24x24.yaml
   spec.width = spec.height = 200.0;
   spec.robots = 24;
   spec.pois = 24;
-  spec.layout = coordination::PoiLayout::concentrated;
+  spec.layout = coordination::domains::PoiLayout::concentrated;
   spec.beta = 10.0;
   spec.density_radius = 10.0;
   return spec;
@@ -45,29 +45,30 @@ RollingPoiSpec bench_spec() {
 
 struct Learner {
   std::string name;
-  coordination::RollingTeam team;
+  coordination::helm::LearningTeam team;
   std::mt19937_64 rng;
   std::vector<double> rates;  // agent-steps per second, one per round
 };
 
 int run(const Options& options) {
   check_out_folder(options.out);
-  const RollingPoiSpec spec = bench_spec();
-  coordination::RollingPoiDomain domain(spec, coordination::make_rolling_pois(spec, 1));
-  const coordination::SarsaParams sarsa{0.02, 0.95, 0.1, 0.0};
+  const AbstractPoiSpec spec = bench_spec();
+  coordination::helm::AbstractPoiDomain domain(spec,
+                                               coordination::helm::make_abstract_pois(spec, 1));
+  const coordination::learners::SarsaParams sarsa{0.02, 0.95, 0.1, 0.0};
   std::vector<Learner> learners;
-  learners.push_back(
-      {"helm-D",
-       coordination::RollingTeam(spec, coordination::rolling_variant_from_string("helm-D"), sarsa),
-       std::mt19937_64(1),
-       {}});
-  coordination::SarsaParams flat = sarsa;
+  learners.push_back({"helm-D",
+                      coordination::helm::LearningTeam(
+                          spec, coordination::helm::team_variant_from_string("helm-D"), sarsa),
+                      std::mt19937_64(1),
+                      {}});
+  coordination::learners::SarsaParams flat = sarsa;
   flat.alpha = 0.1;
-  learners.push_back(
-      {"flat-D",
-       coordination::RollingTeam(spec, coordination::rolling_variant_from_string("flat-D"), flat),
-       std::mt19937_64(2),
-       {}});
+  learners.push_back({"flat-D",
+                      coordination::helm::LearningTeam(
+                          spec, coordination::helm::team_variant_from_string("flat-D"), flat),
+                      std::mt19937_64(2),
+                      {}});
   const double steps_per_episode = static_cast<double>(spec.steps * spec.robots);
   fmt::print(stderr, "[bench] {} robots, {} POIs, {} x {} m, {} steps per episode\n", spec.robots,
              spec.pois, spec.width, spec.height, spec.steps);

@@ -17,7 +17,9 @@
 
 namespace {
 
-using namespace icosa::sim;
+using namespace icosa::sim::world;
+using namespace icosa::sim::model;
+using namespace icosa::sim::geometry;
 
 // Muscle i's phase in signal `signal`: a fixed spread over the period (a multiplicative
 // hash; no std:: distribution, so every standard library gives the same signals).
@@ -57,22 +59,22 @@ int main(int argc, char** argv) {
   const double preset_damping = base.muscles.front().damping_n_s_m;
   nlohmann::json rows = nlohmann::json::array();
   for (const double factor : {0.0, 1.0, 2.0}) {
-    TensegrityModel model = base;
+    icosa::sim::model::TensegrityModel model = base;
     for (auto& muscle : model.muscles) muscle.damping_n_s_m = factor * preset_damping;
-    WorldSpec spec;
-    const std::size_t face = first_equilateral_face(model);
-    spec.robots.push_back(
-        RobotPlacement{model, Vec3{0.0, 0.0, 0.7}, face_down_orientation(model, face)});
-    World world(spec);
+    icosa::sim::world::WorldSpec spec;
+    const std::size_t face = icosa::sim::world::first_equilateral_face(model);
+    spec.robots.push_back(icosa::sim::world::RobotPlacement{model, Vec3{0.0, 0.0, 0.7},
+                                                            face_down_orientation(model, face)});
+    icosa::sim::world::World world(spec);
     const EpisodeSpec episode = episode_of(world, seconds, 0.1);
     double sum = 0.0;
     nlohmann::json distances = nlohmann::json::array();
     fmt::print("damping {:5.1f} N s/m ({:.0f} x preset):", factor * preset_damping, factor);
     for (unsigned signal = 1; signal <= signals; ++signal) {
       world.reset();
-      FunctionController controller(square_waves(model.motor, period_s, signal),
-                                    model.muscles.size());
-      Controller* const controllers[] = {&controller};
+      icosa::sim::world::FunctionController controller(square_waves(model.motor, period_s, signal),
+                                                       model.muscles.size());
+      icosa::sim::world::Controller* const controllers[] = {&controller};
       const EpisodeOutcome r = run_episode(world, controllers, episode).at(0);
       fmt::print(" {:.3f}{}", r.distance_m, r.infeasible ? "*" : "");
       sum += r.distance_m;

@@ -1,5 +1,5 @@
 // Open-loop learning speed: episodes per wall-second of the batched evaluator of
-// `icosa learn roll` (coordination/locomotion/openloop_evaluator.hpp), one generation of
+// `icosa learn roll` (coordination/locomotion/openloop/openloop_evaluator.hpp), one generation of
 // random teams at a time, on 1 thread and on 2 threads; then whole `icosa learn roll` runs of
 // the same episodes on local threads and under `mpirun -np 2|3` (rank 0 coordinates), each
 // against the 2-thread run of its round. Rounds alternate the variants so that machine noise
@@ -15,7 +15,7 @@
 #include <stdexcept>
 
 #include "bench/bench_support.hpp"
-#include "coordination/locomotion/openloop_evaluator.hpp"
+#include "coordination/locomotion/openloop/openloop_evaluator.hpp"
 #include "sim/model/tensegrity_model.hpp"
 #include "sim/world/placement.hpp"
 
@@ -90,14 +90,14 @@ std::vector<EndToEnd> end_to_end(const Options& o) {
 }
 
 // `teams` random teams of the model's muscles, five preferred lengths each, in its range.
-std::vector<std::vector<coevolution::Genome>> random_teams(const sim::TensegrityModel& model,
-                                                           std::size_t teams, std::uint64_t seed) {
+std::vector<std::vector<coordination::coevolution::Genome>> random_teams(
+    const sim::model::TensegrityModel& model, std::size_t teams, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   const double lo = model.motor.min_rest_length_m, hi = model.motor.max_rest_length_m;
-  std::vector<std::vector<coevolution::Genome>> out(teams);
+  std::vector<std::vector<coordination::coevolution::Genome>> out(teams);
   for (auto& team : out) {
     for (std::size_t m = 0; m < model.muscles.size(); ++m) {
-      coevolution::Genome g(5);
+      coordination::coevolution::Genome g(5);
       for (double& y : g) y = lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
       team.push_back(g);
     }
@@ -107,10 +107,10 @@ std::vector<std::vector<coevolution::Genome>> random_teams(const sim::Tensegrity
 
 int run(const Options& options) {
   check_out_folder(options.out);
-  sim::TensegrityModel model = sim::load_model_preset("superball-openloop");
-  const std::size_t face = sim::first_equilateral_face(model);
+  sim::model::TensegrityModel model = sim::model::load_model_preset("superball-openloop");
+  const std::size_t face = sim::world::first_equilateral_face(model);
   const auto teams = random_teams(model, options.teams, 1);
-  std::vector<std::vector<const coevolution::Genome*>> genomes;
+  std::vector<std::vector<const coordination::coevolution::Genome*>> genomes;
   for (const auto& team : teams) {
     genomes.emplace_back();
     for (const auto& g : team) genomes.back().push_back(&g);
@@ -118,13 +118,13 @@ int run(const Options& options) {
   std::vector<double> rate[2];
   for (int round = 0; round < options.rounds; ++round) {
     for (unsigned threads : {1u, 2u}) {
-      locomotion::OpenLoopSetup setup;
-      setup.robot =
-          sim::RobotPlacement{model, sim::Vec3{0, 0, 0.7}, sim::face_down_orientation(model, face)};
+      coordination::locomotion::openloop::OpenLoopSetup setup;
+      setup.robot = sim::world::RobotPlacement{model, sim::geometry::Vec3{0, 0, 0.7},
+                                               sim::world::face_down_orientation(model, face)};
       setup.episode_s = options.episode_s;
       setup.batch = options.teams;
       setup.threads = threads;
-      locomotion::OpenLoopEvaluator evaluator(setup);
+      coordination::locomotion::openloop::OpenLoopEvaluator evaluator(setup);
       const auto start = std::chrono::steady_clock::now();
       evaluator.run(genomes);
       const double wall =

@@ -41,8 +41,8 @@ struct Options {
   double publish_rate_hz = 0.0;
 };
 
-runtime::ParticipantConfig participant_config(const Options& options) {
-  runtime::ParticipantConfig config;
+components::runtime::ParticipantConfig participant_config(const Options& options) {
+  components::runtime::ParticipantConfig config;
   config.domain_id = options.domain;
   config.name = "bench_recording";
   return config;
@@ -56,13 +56,13 @@ int matched(dds::DataWriter* writer) {
 
 // The child: robot_state and muscle_state of every robot at the rate, for the duration.
 int publish(const Options& options) {
-  auto participant = runtime::Participant::get_or_create(participant_config(options));
+  auto participant = components::runtime::Participant::get_or_create(participant_config(options));
   auto* states = participant->publisher()->create_datawriter(
-      participant->topic(runtime::topics::robot_state),
-      runtime::writer_qos(runtime::QosPreset::sensor_data));
+      participant->topic(components::runtime::topics::robot_state),
+      components::runtime::writer_qos(components::runtime::QosPreset::sensor_data));
   auto* muscles = participant->publisher()->create_datawriter(
-      participant->topic(runtime::topics::muscle_state),
-      runtime::writer_qos(runtime::QosPreset::sensor_data));
+      participant->topic(components::runtime::topics::muscle_state),
+      components::runtime::writer_qos(components::runtime::QosPreset::sensor_data));
   for (int i = 0; i < 500 && (matched(states) == 0 || matched(muscles) == 0); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
@@ -118,13 +118,14 @@ Run run_against_publisher(const Options& options, double rate_hz,
   return Run{read_count(count_file), received()};
 }
 
-const std::vector<const runtime::TopicInfo*>& recorded_topics() {
-  static const std::vector<const runtime::TopicInfo*> topics{runtime::find_topic("robot_state"),
-                                                             runtime::find_topic("muscle_state")};
+const std::vector<const components::runtime::TopicInfo*>& recorded_topics() {
+  static const std::vector<const components::runtime::TopicInfo*> topics{
+      components::runtime::find_topic("robot_state"),
+      components::runtime::find_topic("muscle_state")};
   return topics;
 }
 
-std::uint64_t total(const recorder::TopicRecorder& r) {
+std::uint64_t total(const components::recorder::TopicRecorder& r) {
   std::uint64_t sum = 0;
   for (const auto& count : r.counts()) sum += count.samples;
   return sum;
@@ -132,7 +133,7 @@ std::uint64_t total(const recorder::TopicRecorder& r) {
 
 // Per topic, each sample's time from the bag's first sample [ms].
 std::map<std::string, std::vector<double>> relative_times(const std::filesystem::path& bag) {
-  recorder::BagReader reader(bag);
+  components::recorder::BagReader reader(bag);
   std::map<std::int64_t, std::string> names;
   for (const auto& topic : reader.topics()) names[topic.id] = topic.name;
   std::map<std::string, std::vector<double>> times;
@@ -148,7 +149,7 @@ std::map<std::string, std::vector<double>> relative_times(const std::filesystem:
 int measure(const Options& options) {
   bench::check_out_folder(options.out);
   std::filesystem::create_directories(options.work_dir);
-  auto participant = runtime::Participant::get_or_create(participant_config(options));
+  auto participant = components::runtime::Participant::get_or_create(participant_config(options));
   nlohmann::json throughput = nlohmann::json::array();
   std::filesystem::path first_bag;
   for (const double rate : options.rates_hz) {
@@ -156,9 +157,9 @@ int measure(const Options& options) {
     std::atomic<std::uint64_t> counted{0};
     Run baseline;
     {
-      std::vector<std::unique_ptr<recorder::RawTopicReader>> readers;
+      std::vector<std::unique_ptr<components::recorder::RawTopicReader>> readers;
       for (const auto* topic : recorded_topics()) {
-        readers.push_back(std::make_unique<recorder::RawTopicReader>(
+        readers.push_back(std::make_unique<components::recorder::RawTopicReader>(
             *participant, *topic, [&](std::int64_t, std::span<const std::uint8_t>) { ++counted; }));
       }
       baseline = run_against_publisher(options, rate, [&] { return counted.load(); });
@@ -168,7 +169,7 @@ int measure(const Options& options) {
     Run recorded;
     std::uint64_t written = 0;
     {
-      recorder::TopicRecorder recorder(*participant, recorded_topics(), bag, true);
+      components::recorder::TopicRecorder recorder(*participant, recorded_topics(), bag, true);
       recorded = run_against_publisher(options, rate, [&] { return total(recorder); });
       recorder.stop();
       written = recorder.samples_written();
@@ -194,12 +195,12 @@ int measure(const Options& options) {
 
   // Timing: play the first bag here while a second recorder records it.
   const auto replay_bag = std::filesystem::path(options.work_dir) / "replay.db3";
-  recorder::PlayStats stats;
+  components::recorder::PlayStats stats;
   {
-    recorder::TopicRecorder recorder(*participant, recorded_topics(), replay_bag, true);
-    recorder::PlayOptions play;
+    components::recorder::TopicRecorder recorder(*participant, recorded_topics(), replay_bag, true);
+    components::recorder::PlayOptions play;
     play.delay_s = 1.0;
-    recorder::BagPlayer player(*participant, first_bag, play);
+    components::recorder::BagPlayer player(*participant, first_bag, play);
     stats = player.play([] { return false; }, nullptr);
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
   }

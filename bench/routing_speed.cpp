@@ -15,7 +15,7 @@
 namespace {
 
 using namespace icosa;
-using coordination::Vec2;
+using coordination::domains::Vec2;
 
 struct Query {
   Vec2 start, goal;
@@ -38,9 +38,10 @@ int run(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   bench::check_out_folder(out);
 
-  const sim::WorldSpec spec = sim::load_world(world);
-  const double inflation = coordination::robot_footprint_radius(spec) + margin;
-  const coordination::ObstacleMap map({0, 0, 30, 30}, sim::world_obstacles(spec), inflation);
+  const sim::world::WorldSpec spec = sim::world::load_world(world);
+  const double inflation = coordination::routing::robot_footprint_radius(spec) + margin;
+  const coordination::routing::ObstacleMap map({0, 0, 30, 30}, sim::world::world_obstacles(spec),
+                                               inflation);
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> coordinate(0.0, 30.0);
   std::vector<Query> pairs;
@@ -48,31 +49,33 @@ int run(int argc, char** argv) {
     const Vec2 a{coordinate(rng), coordinate(rng)}, b{coordinate(rng), coordinate(rng)};
     if (map.point_free(a) && map.point_free(b) && !map.segment_free(a, b)) pairs.push_back({a, b});
   }
-  coordination::seed_ompl(1);
+  coordination::routing::seed_ompl(1);
 
   nlohmann::json results = nlohmann::json::object();
   double baseline_median = 0.0;
-  for (const auto kind :
-       {coordination::PlannerKind::rrt_connect, coordination::PlannerKind::rrt_star}) {
-    coordination::PlannerSettings settings;
+  for (const auto kind : {coordination::routing::PlannerKind::rrt_connect,
+                          coordination::routing::PlannerKind::rrt_star}) {
+    coordination::routing::PlannerSettings settings;
     settings.kind = kind;
-    settings.time_budget_s = kind == coordination::PlannerKind::rrt_star ? star_budget : 1.0;
+    settings.time_budget_s =
+        kind == coordination::routing::PlannerKind::rrt_star ? star_budget : 1.0;
     std::vector<double> times_ms, lengths;
     int failed = 0;
     for (std::size_t i = 0; i < pairs.size(); ++i) {
       const auto result =
-          coordination::plan_path(map, pairs[i].start, pairs[i].goal, settings, i + 1);
-      if (result.status != coordination::PlanStatus::found) {
+          coordination::routing::plan_path(map, pairs[i].start, pairs[i].goal, settings, i + 1);
+      if (result.status != coordination::routing::PlanStatus::found) {
         ++failed;
         continue;
       }
       times_ms.push_back(1e3 * result.planning_time_s);
-      lengths.push_back(result.length_m / coordination::distance(pairs[i].start, pairs[i].goal));
+      lengths.push_back(result.length_m /
+                        coordination::domains::distance(pairs[i].start, pairs[i].goal));
     }
     const bench::Summary time = bench::summarize(times_ms);
     const bench::Summary detour = bench::summarize(lengths);
-    if (kind == coordination::PlannerKind::rrt_connect) baseline_median = time.median;
-    const std::string name = coordination::planner_kind_name(kind);
+    if (kind == coordination::routing::PlannerKind::rrt_connect) baseline_median = time.median;
+    const std::string name = coordination::routing::planner_kind_name(kind);
     fmt::print(
         "{:<12} median {:8.3f} ms  p90 {:8.3f} ms  max {:8.3f} ms  length/straight median {:.3f}  "
         "failed {}  time ratio to rrt_connect {:.1f}\n",

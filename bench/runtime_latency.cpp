@@ -1,7 +1,7 @@
 // Ping-pong round-trip latency of icosa::msg::MuscleState through the component runtime
-// (runtime::Component with create_publisher/create_subscription) versus the raw Fast DDS API
-// (DataWriter/DataReader with a DataReaderListener) on the same DomainParticipant and QoS, in
-// one process and between two. The binary re-executes itself with --pong for the remote side.
+// (components::runtime::Component with create_publisher/create_subscription) versus the raw Fast
+// DDS API (DataWriter/DataReader with a DataReaderListener) on the same DomainParticipant and QoS,
+// in one process and between two. The binary re-executes itself with --pong for the remote side.
 // Blocks of raw and runtime round trips alternate so that machine noise hits both alike.
 // Results and method: docs/benchmarks.md.
 
@@ -55,8 +55,8 @@ namespace icosa::bench {
 namespace {
 
 namespace dds = eprosima::fastdds::dds;
+using components::runtime::QosPreset;
 using msg::MuscleState;
-using runtime::QosPreset;
 using SteadyClock = std::chrono::steady_clock;
 
 enum class Mode { in_process, two_process };
@@ -147,10 +147,11 @@ class Pinger {
 
 // Pinger first among the bases: the Component part (and with it the subscription that
 // delivers into replies_) is destroyed before the box.
-class RuntimePinger final : public Pinger, public runtime::Component {
+class RuntimePinger final : public Pinger, public components::runtime::Component {
  public:
-  RuntimePinger(runtime::ComponentContext context, runtime::TopicSpec<MuscleState> ping,
-                runtime::TopicSpec<MuscleState> pong)
+  RuntimePinger(components::runtime::ComponentContext context,
+                components::runtime::TopicSpec<MuscleState> ping,
+                components::runtime::TopicSpec<MuscleState> pong)
       : Component(std::move(context)), ping_spec_(ping), pong_spec_(pong) {}
 
   // From the measuring thread, not a callback: safe here because the benchmark stops sending
@@ -159,34 +160,35 @@ class RuntimePinger final : public Pinger, public runtime::Component {
   int matched_readers() const override { return ping_.matched_subscriptions(); }
 
  protected:
-  void on_configure(runtime::Parameters& /*params*/) override {
+  void on_configure(components::runtime::Parameters& /*params*/) override {
     ping_ = create_publisher(ping_spec_);
     create_subscription(pong_spec_,
                         [this](const MuscleState& pong) { replies_.deliver(sequence_of(pong)); });
   }
 
  private:
-  runtime::TopicSpec<MuscleState> ping_spec_;
-  runtime::TopicSpec<MuscleState> pong_spec_;
-  runtime::Publisher<MuscleState> ping_;
+  components::runtime::TopicSpec<MuscleState> ping_spec_;
+  components::runtime::TopicSpec<MuscleState> pong_spec_;
+  components::runtime::Publisher<MuscleState> ping_;
 };
 
-class RuntimePonger final : public runtime::Component {
+class RuntimePonger final : public components::runtime::Component {
  public:
-  RuntimePonger(runtime::ComponentContext context, runtime::TopicSpec<MuscleState> ping,
-                runtime::TopicSpec<MuscleState> pong)
+  RuntimePonger(components::runtime::ComponentContext context,
+                components::runtime::TopicSpec<MuscleState> ping,
+                components::runtime::TopicSpec<MuscleState> pong)
       : Component(std::move(context)), ping_spec_(ping), pong_spec_(pong) {}
 
  protected:
-  void on_configure(runtime::Parameters& /*params*/) override {
+  void on_configure(components::runtime::Parameters& /*params*/) override {
     pong_ = create_publisher(pong_spec_);
     create_subscription(ping_spec_, [this](const MuscleState& ping) { pong_.publish(ping); });
   }
 
  private:
-  runtime::TopicSpec<MuscleState> ping_spec_;
-  runtime::TopicSpec<MuscleState> pong_spec_;
-  runtime::Publisher<MuscleState> pong_;
+  components::runtime::TopicSpec<MuscleState> ping_spec_;
+  components::runtime::TopicSpec<MuscleState> pong_spec_;
+  components::runtime::Publisher<MuscleState> pong_;
 };
 
 // ---- (b) the raw Fast DDS API, on the same native DomainParticipant ----
@@ -195,7 +197,8 @@ class RuntimePonger final : public runtime::Component {
 // participant.native(); with the participant's partitions so both paths see the same peers.
 class RawEndpoints {
  public:
-  explicit RawEndpoints(runtime::Participant& participant) : native_(participant.native()) {
+  explicit RawEndpoints(components::runtime::Participant& participant)
+      : native_(participant.native()) {
     // Registering through the runtime keeps one registration of the type per participant,
     // whichever path comes first.
     participant.register_type(dds::TypeSupport(new msg::MuscleStatePubSubType()));
@@ -222,7 +225,8 @@ class RawEndpoints {
   RawEndpoints& operator=(const RawEndpoints&) = delete;
 
   dds::DataWriter* make_writer(std::string_view topic_name, QosPreset qos) {
-    auto* writer = publisher_->create_datawriter(make_topic(topic_name), runtime::writer_qos(qos));
+    auto* writer =
+        publisher_->create_datawriter(make_topic(topic_name), components::runtime::writer_qos(qos));
     if (writer == nullptr) throw std::runtime_error("raw: cannot create a writer");
     return writer;
   }
@@ -230,8 +234,9 @@ class RawEndpoints {
   dds::DataReader* make_reader(std::string_view topic_name, QosPreset qos,
                                dds::DataReaderListener* listener) {
     // The same status mask as the runtime's subscriptions: only data_available.
-    auto* reader = subscriber_->create_datareader(make_topic(topic_name), runtime::reader_qos(qos),
-                                                  listener, dds::StatusMask::data_available());
+    auto* reader =
+        subscriber_->create_datareader(make_topic(topic_name), components::runtime::reader_qos(qos),
+                                       listener, dds::StatusMask::data_available());
     if (reader == nullptr) throw std::runtime_error("raw: cannot create a reader");
     return reader;
   }
@@ -326,10 +331,10 @@ class RawPonger final : public dds::DataReaderListener {
 
 class Side {
  public:
-  Side(const runtime::ParticipantConfig& config, QosPreset qos)
+  Side(const components::runtime::ParticipantConfig& config, QosPreset qos)
       : qos_(qos),
-        participant_(runtime::Participant::get_or_create(config)),
-        clock_(std::make_shared<runtime::WallClock>()),
+        participant_(components::runtime::Participant::get_or_create(config)),
+        clock_(std::make_shared<components::runtime::WallClock>()),
         raw_(*participant_) {}
 
   Side(const Side&) = delete;
@@ -341,7 +346,7 @@ class Side {
       raw_pingers_.push_back(std::make_unique<RawPinger>(raw_, topics, qos_));
       return *raw_pingers_.back();
     }
-    auto component = runtime::make_component<RuntimePinger>(
+    auto component = components::runtime::make_component<RuntimePinger>(
         context(std::string("pinger_") + to_string(mode)), spec(topics.ping), spec(topics.pong));
     auto& pinger = static_cast<RuntimePinger&>(*component);
     start(std::move(component));
@@ -354,32 +359,32 @@ class Side {
       raw_pongers_.push_back(std::make_unique<RawPonger>(raw_, topics, qos_));
       return;
     }
-    start(runtime::make_component<RuntimePonger>(context(std::string("ponger_") + to_string(mode)),
-                                                 spec(topics.ping), spec(topics.pong)));
+    start(components::runtime::make_component<RuntimePonger>(
+        context(std::string("ponger_") + to_string(mode)), spec(topics.ping), spec(topics.pong)));
   }
 
  private:
-  runtime::TopicSpec<MuscleState> spec(std::string_view name) const {
-    return runtime::TopicSpec<MuscleState>{name, qos_};
+  components::runtime::TopicSpec<MuscleState> spec(std::string_view name) const {
+    return components::runtime::TopicSpec<MuscleState>{name, qos_};
   }
-  runtime::ComponentContext context(std::string name) const {
-    return runtime::ComponentContext{std::move(name), "bench", participant_, clock_};
+  components::runtime::ComponentContext context(std::string name) const {
+    return components::runtime::ComponentContext{std::move(name), "bench", participant_, clock_};
   }
-  void start(runtime::ComponentPtr component) {
+  void start(components::runtime::ComponentPtr component) {
     component->configure();
     component->activate();
     components_.push_back(std::move(component));
   }
 
   QosPreset qos_;
-  std::shared_ptr<runtime::Participant> participant_;
-  std::shared_ptr<runtime::Clock> clock_;
+  std::shared_ptr<components::runtime::Participant> participant_;
+  std::shared_ptr<components::runtime::Clock> clock_;
   RawEndpoints raw_;
   // Destroyed bottom up: components, raw readers/writers, the raw publisher/subscriber and
   // topics, then the participant.
   std::vector<std::unique_ptr<RawPinger>> raw_pingers_;
   std::vector<std::unique_ptr<RawPonger>> raw_pongers_;
-  std::vector<runtime::ComponentPtr> components_;
+  std::vector<components::runtime::ComponentPtr> components_;
 };
 
 // ---- measuring ----
@@ -462,32 +467,34 @@ QosPreset parse_qos(const std::string& name) {
   return name == "command" ? QosPreset::command : QosPreset::sensor_data;
 }
 
-runtime::ParticipantConfig participant_config(const Options& options, std::string name) {
-  runtime::ParticipantConfig config;
+components::runtime::ParticipantConfig participant_config(const Options& options,
+                                                          std::string name) {
+  components::runtime::ParticipantConfig config;
   if (!options.security_dir.empty()) {
-    config.security = runtime::SecurityConfig{options.security_dir, name, "--security-dir"};
+    config.security =
+        components::runtime::SecurityConfig{options.security_dir, name, "--security-dir"};
   }
   config.domain_id = 199;  // Out of the way of the tests' domains.
-  config = runtime::apply_environment(config);
+  config = components::runtime::apply_environment(config);
   if (options.domain >= 0) {
     config.domain_id = options.domain;
     config.domain_id_source = "--domain";
   }
   config.name = std::move(name);
-  runtime::validate(config);
+  components::runtime::validate(config);
   return config;
 }
 
 // The child: both two-process pongers, until SIGTERM (or the parent's death).
 int run_pong(const Options& options) {
-  runtime::block_termination_signals();  // Before Fast DDS starts threads.
+  components::runtime::block_termination_signals();  // Before Fast DDS starts threads.
   prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (options.parent != 0 && getppid() != options.parent) return 0;  // Parent already gone.
   Side side(participant_config(options, "bench_latency_pong"), parse_qos(options.qos));
   side.add_ponger(Mode::two_process, Path::raw);
   side.add_ponger(Mode::two_process, Path::runtime);
   fmt::print(stderr, "[pong] ready (pid {})\n", getpid());
-  runtime::wait_for_termination(std::nullopt);
+  components::runtime::wait_for_termination(std::nullopt);
   return 0;
 }
 
@@ -500,7 +507,8 @@ int run_ping(const Options& options) {
       modes.push_back(mode);
     }
   }
-  const runtime::ParticipantConfig config = participant_config(options, "bench_latency_ping");
+  const components::runtime::ParticipantConfig config =
+      participant_config(options, "bench_latency_ping");
   // Fail before measuring, not after, when the results could not be written.
   check_out_folder(options.out);
   const bool two_process = std::find(modes.begin(), modes.end(), Mode::two_process) != modes.end();
@@ -656,13 +664,13 @@ int run_security_comparison(const Options& options) {
   char pattern[] = "/tmp/icosa_bench_security_XXXXXX";
   if (mkdtemp(pattern) == nullptr) throw std::runtime_error("mkdtemp failed");
   const std::filesystem::path dir(pattern);
-  security::SecurityInitOptions keys;
+  components::security::SecurityInitOptions keys;
   keys.dir = dir / "keys";
   keys.participants = {"bench_latency_ping", "bench_latency_pong"};
   keys.commanders = keys.participants;
   keys.valid_from = std::chrono::system_clock::now() - std::chrono::minutes(5);
   keys.valid_until = keys.valid_from + std::chrono::hours(24);
-  security::init_security(keys);
+  components::security::init_security(keys);
 
   char self[4096] = {};
   if (readlink("/proc/self/exe", self, sizeof(self) - 1) <= 0) {
@@ -757,7 +765,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, std::numeric_limits<int>::max()))
       ->capture_default_str();
   app.add_option("--domain", options.domain, "DDS domain id (default: ICOSA_DOMAIN_ID, else 199)")
-      ->check(CLI::Range(0, icosa::runtime::kMaxDomainId));
+      ->check(CLI::Range(0, icosa::components::runtime::kMaxDomainId));
   app.add_option("--qos", options.qos,
                  "QoS preset of both paths: sensor_data (best effort) or command (reliable)")
       ->check(CLI::IsMember({"sensor_data", "command"}))

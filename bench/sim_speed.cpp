@@ -1,4 +1,4 @@
-// Simulation speed in robot-seconds per wall-second: our Simbody world (sim::World) against
+// Simulation speed in robot-seconds per wall-second: our Simbody world (sim::world::World) against
 // MuJoCo 2.2 simulating the same robots, built from the same TensegrityModel, at the same 1 ms
 // fixed step, on one thread and on all cores. Engines alternate within every round so that
 // machine noise hits both alike. MuJoCo is a benchmark peer only; nothing outside bench/ links
@@ -13,10 +13,10 @@
 // body, every rod's parent, is exempt from the latter). Friction: one coefficient, our static
 // one (1.0), pyramidal cone, condim 3. Mass and inertia are explicit (`inertial`): a tube of
 // tube_mass_fraction of the rod's mass plus a solid sphere of the rod's radius at each end
-// holding half the rest, as sim::World models a rod (rod_inertia).
+// holding half the rest, as sim::world::World models a rod (rod_inertia).
 //
-// Which variants share a world, and so have robot-robot contact: icosa_world (one sim::World of
-// every robot, WorldSpec::threads = T) and mujoco_world (one mjData of every robot; MuJoCo 2.2
+// Which variants share a world, and so have robot-robot contact: icosa_world (one sim::world::World
+// of every robot, WorldSpec::threads = T) and mujoco_world (one mjData of every robot; MuJoCo 2.2
 // steps an mjData on one thread) do, for all robots: they are the like-for-like comparison.
 // icosa_per_thread and mujoco_per_thread (one world per thread) have contact only among the
 // robots of each thread's world; mujoco_per_robot (a 1-robot mjData per robot) has none.
@@ -60,7 +60,7 @@ namespace {
 
 using SteadyClock = std::chrono::steady_clock;
 using Quaternion = std::array<double, 4>;
-using sim::Vec3;
+using sim::geometry::Vec3;
 
 constexpr double kStepS = 0.001;
 // Centre height, as `icosa sim`: the base face's end caps start 14 mm into the floor, so the
@@ -82,10 +82,10 @@ struct Options {
   std::string mjcf_out;
 };
 
-// icosa_world: one sim::World holding every robot with WorldSpec::threads = T (its own shards
-// and step pool, what a world file's `threads: T` gives). mujoco_world: one mjData holding every
-// robot, on one thread. icosa_per_thread / mujoco_per_thread: independent worlds, one per thread
-// (Config::per_world). mujoco_per_robot: a 1-robot mjData per robot (see MujocoRunner).
+// icosa_world: one sim::world::World holding every robot with WorldSpec::threads = T (its own
+// shards and step pool, what a world file's `threads: T` gives). mujoco_world: one mjData holding
+// every robot, on one thread. icosa_per_thread / mujoco_per_thread: independent worlds, one per
+// thread (Config::per_world). mujoco_per_robot: a 1-robot mjData per robot (see MujocoRunner).
 enum class Engine {
   icosa_world,
   mujoco_world,
@@ -166,13 +166,14 @@ Vec3 rotate(const Quaternion& q, const Vec3& v) {
 // N robots resting face down on a square grid, `spacing_m` apart. At the default 5 m no two can
 // touch; at 1.2 m (superball, face 0) they start apart and some touch once settled; at 1.1 m and
 // below neighbours start interpenetrating, and at 1 m many stay in contact.
-std::vector<sim::RobotPlacement> grid_placements(const sim::TensegrityModel& model, int robots,
-                                                 std::size_t face, double spacing_m) {
+std::vector<sim::world::RobotPlacement> grid_placements(const sim::model::TensegrityModel& model,
+                                                        int robots, std::size_t face,
+                                                        double spacing_m) {
   const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(robots))));
-  const Quaternion orientation = sim::face_down_orientation(model, face);
-  std::vector<sim::RobotPlacement> placements;
+  const Quaternion orientation = sim::world::face_down_orientation(model, face);
+  std::vector<sim::world::RobotPlacement> placements;
   for (int i = 0; i < robots; ++i) {
-    placements.push_back(sim::RobotPlacement{
+    placements.push_back(sim::world::RobotPlacement{
         model, Vec3{spacing_m * (i % columns), spacing_m * (i / columns), kStartHeightM},
         orientation});
   }
@@ -181,14 +182,14 @@ std::vector<sim::RobotPlacement> grid_placements(const sim::TensegrityModel& mod
 
 // ---- our engine ----
 
-std::unique_ptr<sim::World> make_icosa_world(const std::vector<sim::RobotPlacement>& robots,
-                                             unsigned threads) {
-  sim::WorldSpec spec;
+std::unique_ptr<sim::world::World> make_icosa_world(
+    const std::vector<sim::world::RobotPlacement>& robots, unsigned threads) {
+  sim::world::WorldSpec spec;
   spec.robots = robots;
   spec.step_s = kStepS;
   spec.gravity_m_s2 = kGravity;
   spec.threads = threads;
-  return std::make_unique<sim::World>(std::move(spec));
+  return std::make_unique<sim::world::World>(std::move(spec));
 }
 
 // ---- MuJoCo: the same robots as MJCF ----
@@ -205,10 +206,10 @@ constexpr std::size_t kContactsPerRobot = 24;  // MuJoCo's nconmax per robot
 // Every geom has contype = conaffinity = 1, so MuJoCo collides each capsule with the floor,
 // with the robot's other rods and with every other robot's rods (geom body = rod: MuJoCo skips
 // only geoms of the same body and of parent and child bodies, never the world's).
-std::string mjcf_from(const std::vector<sim::RobotPlacement>& robots) {
+std::string mjcf_from(const std::vector<sim::world::RobotPlacement>& robots) {
   std::string bodies, tendons, actuators;
   for (std::size_t r = 0; r < robots.size(); ++r) {
-    const sim::TensegrityModel& model = robots[r].model;
+    const sim::model::TensegrityModel& model = robots[r].model;
     std::vector<Vec3> world_nodes;
     for (const Vec3& node : model.nodes) {
       const Vec3 turned = rotate(robots[r].orientation, node);
@@ -216,7 +217,7 @@ std::string mjcf_from(const std::vector<sim::RobotPlacement>& robots) {
                              turned.z + robots[r].position_m.z});
     }
     for (std::size_t k = 0; k < model.rods.size(); ++k) {
-      const sim::RodSpec& rod = model.rods[k];
+      const sim::model::RodSpec& rod = model.rods[k];
       const Vec3& a = world_nodes[static_cast<std::size_t>(rod.node_a)];
       const Vec3& b = world_nodes[static_cast<std::size_t>(rod.node_b)];
       const Vec3 centre{(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2};
@@ -224,8 +225,9 @@ std::string mjcf_from(const std::vector<sim::RobotPlacement>& robots) {
       const Vec3 eb{b.x - centre.x, b.y - centre.y, b.z - centre.z};
       const double length = 2 * std::sqrt(ea.x * ea.x + ea.y * ea.y + ea.z * ea.z);
       const std::array<double, 3> d{(b.x - a.x) / length, (b.y - a.y) / length,
-                                    (b.z - a.z) / length};          // the rod's axis
-      const sim::RodInertia rod_i = sim::rod_inertia(rod, length);  // as sim::World models it
+                                    (b.z - a.z) / length};  // the rod's axis
+      const sim::model::RodInertia rod_i =
+          sim::model::rod_inertia(rod, length);  // as sim::world::World models it
       // I = It (1 - d d^T) + Ia d d^T in the world-aligned body frame
       auto inertia = [&](int i, int j) {
         return (i == j ? rod_i.transverse_kg_m2 : 0.0) +
@@ -245,7 +247,7 @@ std::string mjcf_from(const std::vector<sim::RobotPlacement>& robots) {
           num(eb.y), num(eb.z), rod.node_a, rod.node_b);
     }
     for (std::size_t i = 0; i < model.muscles.size(); ++i) {
-      const sim::MuscleSpec& muscle = model.muscles[i];
+      const sim::model::MuscleSpec& muscle = model.muscles[i];
       if (!muscle.enabled) continue;
       tendons += fmt::format(
           "    <spatial name=\"r{0}_m{1}\"><site site=\"r{0}_n{2}\"/><site site=\"r{0}_n{3}\"/>"
@@ -258,7 +260,7 @@ std::string mjcf_from(const std::vector<sim::RobotPlacement>& robots) {
           r, i, num(muscle.stiffness_n_m), num(-muscle.stiffness_n_m), num(-muscle.damping_n_s_m));
     }
   }
-  const sim::ContactSpec& contact = robots.front().model.contact;
+  const sim::model::ContactSpec& contact = robots.front().model.contact;
   // Buffers: per robot 24 contacts (a settled robot has 3-4 with the floor; a capsule makes at
   // most 2 with the plane and with another capsule; robots in a crowd add a few), 4 rows each
   // (pyramidal cone, condim 3). MuJoCo 2.2 preallocates for njmax (some of it njmax x njmax):
@@ -311,7 +313,7 @@ struct DataDeleter {
 
 // Back to the MJCF's initial poses at rest; the controls are the rest lengths, in MJCF order.
 void reset_mujoco(const mjModel* model, mjData* data,
-                  const std::vector<sim::RobotPlacement>& robots) {
+                  const std::vector<sim::world::RobotPlacement>& robots) {
   mj_resetData(model, data);
   int a = 0;
   for (const auto& robot : robots) {
@@ -440,9 +442,9 @@ class Runner {
 
 class IcosaRunner final : public Runner {
  public:
-  // A sim::World per entry of `per_world` (its robot count), each stepping on `world_threads`
-  // threads of its own, the worlds on threads of their own.
-  IcosaRunner(const sim::TensegrityModel& model, const std::vector<int>& per_world,
+  // A sim::world::World per entry of `per_world` (its robot count), each stepping on
+  // `world_threads` threads of its own, the worlds on threads of their own.
+  IcosaRunner(const sim::model::TensegrityModel& model, const std::vector<int>& per_world,
               unsigned world_threads, std::size_t face, double spacing_m)
       : threads_(per_world.size() * world_threads) {
     for (int n : per_world) {
@@ -451,7 +453,7 @@ class IcosaRunner final : public Runner {
     }
   }
   Snapshot snapshot() override {
-    const sim::RobotReading reading = worlds_.front()->read(0);
+    const sim::world::RobotReading reading = worlds_.front()->read(0);
     Snapshot s;
     s.com_height_m = reading.centre_of_mass_m.z;
     s.contacts = static_cast<int>(
@@ -475,7 +477,7 @@ class IcosaRunner final : public Runner {
 
  private:
   std::size_t threads_;
-  std::vector<std::unique_ptr<sim::World>> worlds_;
+  std::vector<std::unique_ptr<sim::world::World>> worlds_;
 };
 
 class MujocoRunner final : public Runner {
@@ -486,7 +488,7 @@ class MujocoRunner final : public Runner {
   // after another: MuJoCo 2.2's costs grow faster than linearly with the model (its actuator
   // moment matrix is dense, actuators x dofs), so that is its best arrangement for many robots,
   // but robots in different mjData never touch.
-  MujocoRunner(const sim::TensegrityModel& model, const std::vector<int>& per_thread,
+  MujocoRunner(const sim::model::TensegrityModel& model, const std::vector<int>& per_thread,
                std::size_t face, double spacing_m, bool one_robot_per_model)
       : rods_per_robot_(static_cast<int>(model.rods.size())) {
     for (int n : per_thread) {
@@ -503,7 +505,7 @@ class MujocoRunner final : public Runner {
   }
   Snapshot snapshot() override {
     const Instance& w = threads_.front().front();
-    const sim::TensegrityModel& model = w.robots.front().model;
+    const sim::model::TensegrityModel& model = w.robots.front().model;
     Snapshot s;
     double mass = 0.0;
     std::array<double, 3> momentum{};
@@ -572,7 +574,7 @@ class MujocoRunner final : public Runner {
   struct Instance {
     const mjModel* model;
     std::unique_ptr<mjData, DataDeleter> data;
-    std::vector<sim::RobotPlacement> robots;
+    std::vector<sim::world::RobotPlacement> robots;
   };
   int rods_per_robot_;
   std::map<int, std::unique_ptr<mjModel, ModelDeleter>> models_;
@@ -602,14 +604,15 @@ int run(const Options& options) {
   const int all_cores = options.threads > 0
                             ? options.threads
                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const sim::TensegrityModel model = sim::load_model_preset(options.model);
+  const sim::model::TensegrityModel model = sim::model::load_model_preset(options.model);
   if (options.face >= model.hull_faces.size()) {
-    throw config::ConfigError("--face " + std::to_string(options.face) + ": model '" + model.name +
-                              "' has faces 0-" + std::to_string(model.hull_faces.size() - 1));
+    throw sim::config::ConfigError("--face " + std::to_string(options.face) + ": model '" +
+                                   model.name + "' has faces 0-" +
+                                   std::to_string(model.hull_faces.size() - 1));
   }
 
   if (!options.mjcf_out.empty()) {
-    config::write_file_atomically(
+    sim::config::write_file_atomically(
         options.mjcf_out,
         mjcf_from(grid_placements(model,
                                   *std::max_element(options.robots.begin(), options.robots.end()),

@@ -69,13 +69,13 @@ Shape six_bar() {
   return shape;
 }
 
-recorder::RawSampleCodec codec_for(const char* topic) {
-  return recorder::RawSampleCodec(*runtime::find_topic(topic));
+components::recorder::RawSampleCodec codec_for(const char* topic) {
+  return components::recorder::RawSampleCodec(*components::runtime::find_topic(topic));
 }
 
 // 60 s of `robots` robots on a grid, each rolling along x and turning about y.
 void write_bag(const std::filesystem::path& file, int robots) {
-  recorder::BagWriter bag(file, true);
+  components::recorder::BagWriter bag(file, true);
   const auto map_id = bag.add_topic({0, "world_map", "icosa::msg::WorldMap", "cdr", ""});
   const auto state_id = bag.add_topic({0, "robot_state", "icosa::msg::RobotState", "cdr", ""});
   const auto muscle_id = bag.add_topic({0, "muscle_state", "icosa::msg::MuscleState", "cdr", ""});

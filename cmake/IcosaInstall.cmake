@@ -1,17 +1,17 @@
 # `cmake --install build --prefix P` installs the SDK: libraries, headers under
 # include/icosa (generated type headers as include/icosa/msg), the IDL files and the shipped
 # config under share/icosa, the icosa CLI, and a CMake package: find_package(icosa) gives
-# icosa::runtime, icosa::sim, ... with their dependencies found.
+# icosa::components_runtime, icosa::sim, ... with their dependencies found.
 include(CMakePackageConfigHelpers)
 
-# Everything a user may link: the exported name drops the icosa_ prefix (icosa::runtime).
+# Everything a user may link: the exported name drops the icosa_ prefix (icosa::components_runtime).
 set(ICOSA_EXPORTED_LIBRARIES
-  icosa_config icosa_sim_geometry icosa_sim_model icosa_sim_world icosa_sim_rolling icosa_sim
-  icosa_idl icosa_security icosa_runtime icosa_introspection icosa_recorder icosa_viewer icosa_components
+  icosa_sim_config icosa_sim_geometry icosa_sim_model icosa_sim_world icosa_sim_abstract icosa_sim
+  icosa_idl icosa_components_security icosa_components_runtime icosa_components_introspection icosa_components_recorder icosa_components_viewer icosa_components
   icosa_coordination_domains icosa_coordination_rewards icosa_coordination_ris
-  icosa_coordination_learners icosa_coordination_stateless icosa_coordination_rolling
-  icosa_coordination_experiments icosa_coordination_builtin icosa_coevolution icosa_locomotion
-  icosa_locomotion_mpi icosa_routing)
+  icosa_coordination_learners icosa_coordination_stateless icosa_coordination_helm
+  icosa_coordination_experiments icosa_coordination_builtin icosa_coordination_coevolution icosa_coordination_locomotion
+  icosa_coordination_locomotion_mpi icosa_coordination_routing)
 foreach(target IN LISTS ICOSA_EXPORTED_LIBRARIES)
   string(REGEX REPLACE "^icosa_" "" export_name ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})

@@ -16,8 +16,8 @@ icosa_add_library(icosa_components SOURCES
   locomotion/robot_track.cpp
   mission/mission_picture.cpp
   mission/mission_scorer.cpp
-  rolling_world/rolling_world_component.cpp
-  rolling_world/rolling_world_spec.cpp
+  abstract_world/abstract_world_component.cpp
+  abstract_world/abstract_world_spec.cpp
   router/router_component.cpp
   world/robot_ids.cpp
   world/sim_pacer.cpp
@@ -25,8 +25,8 @@ icosa_add_library(icosa_components SOURCES
   world/world_component.cpp
   world/world_map_sample.cpp
   world/world_stepper.cpp
-  PUBLIC icosa::runtime icosa::sim_geometry icosa::sim_world icosa::sim_rolling
-         icosa::coordination_domains icosa::coordination_rolling icosa::locomotion icosa::routing
+  PUBLIC icosa::components_runtime icosa::sim_geometry icosa::sim_world icosa::sim_abstract
+         icosa::coordination_domains icosa::coordination_helm icosa::coordination_locomotion icosa::coordination_routing
          icosa::coordination_experiments
   PRIVATE nlohmann_json::nlohmann_json)
 

@@ -5,7 +5,7 @@ add_subdirectory(rewards)
 add_subdirectory(ris)
 add_subdirectory(learners)
 add_subdirectory(stateless)
-add_subdirectory(rolling)
+add_subdirectory(helm)
 add_subdirectory(experiments)
 add_subdirectory(coevolution)
 add_subdirectory(locomotion)
@@ -14,4 +14,4 @@ add_subdirectory(routing)
 # Every experiment kind that ships with icosa, registered by name for `icosa learn`.
 icosa_add_library(icosa_coordination_builtin
   SOURCES builtin_experiments.cpp
-  PUBLIC icosa::coordination_experiments icosa::coordination_stateless icosa::coordination_rolling)
+  PUBLIC icosa::coordination_experiments icosa::coordination_stateless icosa::coordination_helm)

@@ -9,5 +9,5 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/setup.sh"
 cd "$root"
-"${ICOSA_BUILD_DIR:-$root/build}/apps/icosa/icosa" run config/missions/poi_mission.yaml --duration 600 "$@"
+"${ICOSA_BUILD_DIR:-$root/build}/apps/cli/icosa" run config/missions/poi_mission.yaml --duration 600 "$@"
 echo "demo: POIs observed and paths in runs/poi_mission/summary.json, the picture in runs/poi_mission/summary.png"

@@ -15,7 +15,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # ICOSA: the executable to use (a copy keeps long runs going while the build tree relinks)
-icosa="${ICOSA:-${ICOSA_BUILD_DIR:-$root/build}/apps/icosa/icosa}"
+icosa="${ICOSA:-${ICOSA_BUILD_DIR:-$root/build}/apps/cli/icosa}"
 out="$root/runs/chapter4"
 base="$root/config/experiments/chapter4/reduced_roll.yaml"
 cd "$root"

@@ -16,7 +16,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # ICOSA: the executable to use (a copy keeps long runs going while the build tree relinks)
-icosa="${ICOSA:-${ICOSA_BUILD_DIR:-$root/build}/apps/icosa/icosa}"
+icosa="${ICOSA:-${ICOSA_BUILD_DIR:-$root/build}/apps/cli/icosa}"
 out="$root/runs/chapter5"
 cd "$root"
 . "$root/scripts/experiment-variant.sh"

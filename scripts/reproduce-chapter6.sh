@@ -6,7 +6,7 @@
 # Usage: scripts/reproduce-chapter6.sh [--fresh]   (after scripts/setup.sh)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-icosa="${ICOSA_BUILD_DIR:-$root/build}/apps/icosa/icosa"
+icosa="${ICOSA_BUILD_DIR:-$root/build}/apps/cli/icosa"
 out="$root/runs/chapter6"
 cd "$root"
 "$icosa" ris bar --out "$out/table6_1"

@@ -8,7 +8,7 @@
 # Usage: scripts/reproduce-missions.sh   (after scripts/setup.sh; about 2 min on 2 cores)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-icosa="${ICOSA:-${ICOSA_BUILD_DIR:-$root/build}/apps/icosa/icosa}"
+icosa="${ICOSA:-${ICOSA_BUILD_DIR:-$root/build}/apps/cli/icosa}"
 out="$root/runs/missions"
 cd "$root"
 mkdir -p "$out"

@@ -7,7 +7,7 @@
 # Usage: scripts/tune-flat-baseline.sh   (after scripts/setup.sh)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-icosa="${ICOSA:-${ICOSA_BUILD_DIR:-$root/build}/apps/icosa/icosa}"
+icosa="${ICOSA:-${ICOSA_BUILD_DIR:-$root/build}/apps/cli/icosa}"
 cd "$root"
 for f in uniform_12x12 concentrated_24x24; do
   for a in 0.02 0.05 0.2; do

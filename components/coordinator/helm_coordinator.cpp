@@ -6,9 +6,9 @@
 
 #include "components/runtime/message_time.hpp"
 #include "components/runtime/robot_ids_parameter.hpp"
-#include "coordination/rolling/helm_policy.hpp"
+#include "coordination/helm/helm_policy.hpp"
 
-namespace icosa::components {
+namespace icosa::components::coordinator {
 namespace {
 
 using runtime::seconds_of;
@@ -46,7 +46,8 @@ void HelmCoordinator::on_configure(runtime::Parameters& params) {
       "policy_file",
       "a HELM policy is written by `icosa learn coordinate <experiment.yaml>` with save_policy "
       "set");
-  policy_ = std::make_unique<coordination::HelmPolicy>(coordination::HelmPolicy::load(file));
+  policy_ =
+      std::make_unique<coordination::helm::HelmPolicy>(coordination::helm::HelmPolicy::load(file));
   assignments_out_ = create_publisher(runtime::topics::task_assignment);
   goals_out_ = create_publisher(runtime::topics::goal);
   create_subscription(runtime::topics::poi_set, [this](const msg::PoiSet& set) { on_pois(set); });
@@ -63,8 +64,8 @@ void HelmCoordinator::on_pois(const msg::PoiSet& set) {
       ++skipped;
       continue;
     }
-    pois_.push_back(coordination::Poi{
-        coordination::Vec2{poi.position_m().x(), poi.position_m().y()}, poi.value()});
+    pois_.push_back(coordination::domains::Poi{
+        coordination::domains::Vec2{poi.position_m().x(), poi.position_m().y()}, poi.value()});
     poi_ids_.push_back(static_cast<std::int32_t>(poi.poi_id()));
   }
   if (skipped > 0) {
@@ -137,8 +138,8 @@ void HelmCoordinator::on_state(const msg::RobotState& state) {
   Robot& robot = robots_[state.robot_id()];
   robot.yaw_rad = heading_of(state.body_pose().orientation());
   // The heading the policy sees is set at each decision (decide()).
-  robot.pose = sim::rolling::RollingRobot{state.body_pose().position_m().x(),
-                                          state.body_pose().position_m().y(), robot.yaw_rad};
+  robot.pose = sim::abstract::AbstractRobot{state.body_pose().position_m().x(),
+                                            state.body_pose().position_m().y(), robot.yaw_rad};
   robot.stamp_s = t;
   if (!listed_ids_.empty() && have_pois_ && due(next_decision_s())) decide(next_decision_s());
 }
@@ -155,10 +156,10 @@ void HelmCoordinator::decide(double time_s) {
   if (pois_.empty() || robots_.empty()) return;
   for (auto& [id, robot] : robots_) {
     // The direction the robot went since it was last min_motion_m away from here.
-    const coordination::Vec2 at{robot.pose.x_m, robot.pose.y_m};
+    const coordination::domains::Vec2 at{robot.pose.x_m, robot.pose.y_m};
     if (!robot.at_last_decision) {
       robot.at_last_decision = at;
-    } else if (coordination::distance(at, *robot.at_last_decision) >= min_motion_m_) {
+    } else if (coordination::domains::distance(at, *robot.at_last_decision) >= min_motion_m_) {
       robot.motion_heading_rad =
           std::atan2(at.y - robot.at_last_decision->y, at.x - robot.at_last_decision->x);
       robot.at_last_decision = at;
@@ -199,4 +200,4 @@ void HelmCoordinator::decide(double time_s) {
   next_round_ = std::max(next_round_ + 1, past_newest);
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::coordinator

@@ -12,14 +12,14 @@
 #include "components/finite_sample.hpp"
 #include "components/runtime/component.hpp"
 #include "coordination/domains/poi_field.hpp"
-#include "coordination/rolling/helm_policy.hpp"
-#include "sim/rolling/rolling_world.hpp"
+#include "coordination/helm/helm_policy.hpp"
+#include "sim/abstract/abstract_world.hpp"
 
-namespace icosa::components {
+namespace icosa::components::coordinator {
 
 // The HELM coordinator on DDS (dissertation section 6.2): at every decision
 // period of sim time it picks each robot's POI with a learned
-// coordination::HelmPolicy (the task whose low-level state has the highest
+// coordination::helm::HelmPolicy (the task whose low-level state has the highest
 // max_a Q) and publishes one task_assignment and one goal (the POI's
 // position) per robot. Robots are given to the policy ordered by robot_id,
 // each as its body position and heading (yaw of the body orientation).
@@ -68,10 +68,10 @@ class HelmCoordinator final : public runtime::Component {
 
  private:
   struct Robot {
-    sim::rolling::RollingRobot pose;  // heading: see heading_from
-    double yaw_rad = 0.0;             // of the body orientation
+    sim::abstract::AbstractRobot pose;  // heading: see heading_from
+    double yaw_rad = 0.0;               // of the body orientation
     double stamp_s = -1.0;
-    std::optional<coordination::Vec2> at_last_decision;
+    std::optional<coordination::domains::Vec2> at_last_decision;
     std::optional<double> motion_heading_rad;
   };
 
@@ -87,7 +87,7 @@ class HelmCoordinator final : public runtime::Component {
   // Counts a dropped state; reports the first of its robot.
   void drop_state(std::uint32_t robot_id, const std::string& why);
 
-  std::unique_ptr<coordination::HelmPolicy> policy_;
+  std::unique_ptr<coordination::helm::HelmPolicy> policy_;
   double period_s_ = 5.0;
   double tolerance_m_ = 1.0;
   bool publish_goals_ = true;
@@ -96,7 +96,7 @@ class HelmCoordinator final : public runtime::Component {
   std::mt19937_64 tie_rng_;
   std::vector<std::uint32_t> listed_ids_;
   std::map<std::uint32_t, Robot> robots_;
-  std::vector<coordination::Poi> pois_;
+  std::vector<coordination::domains::Poi> pois_;
   std::vector<std::int32_t> poi_ids_;
   bool have_pois_ = false;
   std::int64_t next_round_ = 0;  // the next decision is for next_round_ * period_s_
@@ -104,7 +104,7 @@ class HelmCoordinator final : public runtime::Component {
   int outliers_in_a_row_ = 0;
   std::atomic<long> decisions_{0};
   DroppedSamples dropped_states_;
-  std::vector<sim::rolling::RollingRobot> scratch_robots_;
+  std::vector<sim::abstract::AbstractRobot> scratch_robots_;
   runtime::Publisher<msg::TaskAssignment> assignments_out_;
   runtime::Publisher<msg::Goal> goals_out_;
 };
@@ -112,4 +112,4 @@ class HelmCoordinator final : public runtime::Component {
 // The heading (yaw about z) of a body orientation.
 double heading_of(const msg::Quaternion& q);
 
-}  // namespace icosa::components
+}  // namespace icosa::components::coordinator

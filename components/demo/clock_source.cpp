@@ -2,12 +2,12 @@
 
 #include "components/runtime/message_time.hpp"
 
-namespace icosa::components {
+namespace icosa::components::demo {
 
 void ClockSource::on_configure(runtime::Parameters& params) {
   if (clock().is_sim()) {
-    throw config::ConfigError("component '" + name() +
-                               "' drives the sim clock; host it in a container with clock: wall");
+    throw sim::config::ConfigError(
+        "component '" + name() + "' drives the sim clock; host it in a container with clock: wall");
   }
   const double rate_hz = params.get_in_range("rate_hz", 100.0, 0.1, 10000.0);
   real_time_factor_ = params.get_in_range("real_time_factor", 1.0, 1e-6, 1e6);
@@ -27,4 +27,4 @@ void ClockSource::tick() {
   out_.publish(sample);
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::demo

@@ -4,7 +4,7 @@
 
 #include "components/runtime/component.hpp"
 
-namespace icosa::components {
+namespace icosa::components::demo {
 
 // Publishes a simulated clock that runs at real_time_factor times wall time,
 // for running sim-clock components without a world (the world publishes the
@@ -27,4 +27,4 @@ class ClockSource final : public runtime::Component {
   runtime::Publisher<msg::Clock> out_;
 };
 
-}  // namespace icosa::components
+}  // namespace icosa::components::demo

@@ -5,7 +5,7 @@
 #include "components/runtime/message_time.hpp"
 #include "components/runtime/robot_ids_parameter.hpp"
 
-namespace icosa::components {
+namespace icosa::components::demo {
 
 void DemoCommander::on_configure(runtime::Parameters& params) {
   robot_ids_ = runtime::read_robot_ids(params, "robot_ids", {0});
@@ -38,4 +38,4 @@ void DemoCommander::send() {
   }
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::demo

@@ -5,7 +5,7 @@
 
 #include "components/runtime/component.hpp"
 
-namespace icosa::components {
+namespace icosa::components::demo {
 
 // Sends every robot a slow periodic pattern of target rest lengths (each
 // muscle phase-shifted), a stand-in for a locomotion controller in demos.
@@ -27,4 +27,4 @@ class DemoCommander final : public runtime::Component {
   runtime::Publisher<msg::MuscleCommand> out_;
 };
 
-}  // namespace icosa::components
+}  // namespace icosa::components::demo

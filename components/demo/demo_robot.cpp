@@ -6,7 +6,7 @@
 #include "components/runtime/message_time.hpp"
 #include "components/runtime/robot_ids_parameter.hpp"
 
-namespace icosa::components {
+namespace icosa::components::demo {
 void DemoRobot::on_configure(runtime::Parameters& params) {
   const auto ids = runtime::read_robot_ids(params, "robot_ids", {0});
   rate_hz_ = params.get_in_range("rate_hz", 20.0, 0.1, 1000.0);
@@ -72,7 +72,7 @@ void DemoRobot::publish_robot(const Robot& robot, double t) {
   double lowest_z = 0.0;
   for (const auto& node : shape_.nodes) lowest_z = std::min(lowest_z, node.z);
   const double lift = -lowest_z;
-  const sim::Vec3 centre{radius_m_ * std::cos(angle), radius_m_ * std::sin(angle), lift};
+  const sim::geometry::Vec3 centre{radius_m_ * std::cos(angle), radius_m_ * std::sin(angle), lift};
 
   msg::RobotState state;
   state.robot_id(robot.id);
@@ -84,7 +84,7 @@ void DemoRobot::publish_robot(const Robot& robot, double t) {
   state.body_velocity().linear_m_s().x(-speed_m_s_ * std::sin(angle));
   state.body_velocity().linear_m_s().y(speed_m_s_ * std::cos(angle));
   for (std::size_t i = 0; i < shape_.nodes.size(); ++i) {
-    const sim::Vec3& node = shape_.nodes[i];
+    const sim::geometry::Vec3& node = shape_.nodes[i];
     auto& out = state.rod_end_positions_m()[i];
     out.x(centre.x + node.x);
     out.y(centre.y + node.y);
@@ -99,7 +99,7 @@ void DemoRobot::publish_robot(const Robot& robot, double t) {
   muscles.stamp(state.stamp());
   for (std::size_t i = 0; i < shape_.cables.size(); ++i) {
     const auto [from, to] = shape_.cables[i];
-    const double length = sim::distance(shape_.nodes[from], shape_.nodes[to]);
+    const double length = sim::geometry::distance(shape_.nodes[from], shape_.nodes[to]);
     muscles.rest_lengths_m()[i] = robot.rest_lengths_m[i];
     muscles.lengths_m()[i] = length;
     muscles.tensions_n()[i] = stiffness_n_m_ * std::max(0.0, length - robot.rest_lengths_m[i]);
@@ -107,4 +107,4 @@ void DemoRobot::publish_robot(const Robot& robot, double t) {
   muscles_out_.publish(muscles);
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::demo

@@ -8,7 +8,7 @@
 #include "components/runtime/component.hpp"
 #include "sim/geometry/icosahedron.hpp"
 
-namespace icosa::components {
+namespace icosa::components::demo {
 
 // A kinematic stand-in for robots, for demos and tools while no physics world
 // runs: each robot's rigid icosahedron glides on a circle and its motors slew
@@ -35,7 +35,7 @@ class DemoRobot final : public runtime::Component {
   void step();
   void publish_robot(const Robot& robot, double t);
 
-  sim::IcosahedronGeometry shape_ = sim::make_icosahedron();
+  sim::geometry::IcosahedronGeometry shape_ = sim::geometry::make_icosahedron();
   std::vector<Robot> robots_;
   std::map<std::uint32_t, std::size_t> index_of_;
   double rate_hz_ = 20.0;
@@ -50,4 +50,4 @@ class DemoRobot final : public runtime::Component {
   DroppedSamples dropped_commands_;  // non-finite muscle_commands, warned once per robot
 };
 
-}  // namespace icosa::components
+}  // namespace icosa::components::demo

@@ -7,7 +7,7 @@
 
 #include "sim/config/atomic_file.hpp"
 
-namespace icosa::components {
+namespace icosa::components::demo {
 
 void FlowMonitor::on_configure(runtime::Parameters& params) {
   const double report_period_s = params.get_in_range("report_period_s", 2.0, 0.0, 1e6);
@@ -80,8 +80,8 @@ void FlowMonitor::write_summary_file() const {
     summary["topics"][topic] = {{"samples", flow.total}, {"per_robot", per_robot}};
   }
   const std::filesystem::path target(summary_file_);
-  config::write_file_atomically(target, summary.dump(2) + "\n");
+  sim::config::write_file_atomically(target, summary.dump(2) + "\n");
   fmt::print("  summary written to {}\n", target.string());
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::demo

@@ -7,7 +7,7 @@
 
 #include "components/runtime/component.hpp"
 
-namespace icosa::components {
+namespace icosa::components::demo {
 
 // Counts what flows on the robot topics (per topic and robot), reports it
 // every report_period_s, and on shutdown prints a summary and, when
@@ -40,4 +40,4 @@ class FlowMonitor final : public runtime::Component {
   std::string summary_file_;
 };
 
-}  // namespace icosa::components
+}  // namespace icosa::components::demo

@@ -5,7 +5,7 @@
 #include <fastrtps/types/MemberDescriptor.h>
 #include <fastrtps/types/TypeDescriptor.h>
 
-namespace icosa::introspection {
+namespace icosa::components::introspection {
 namespace types = eprosima::fastrtps::types;
 using Json = nlohmann::ordered_json;
 
@@ -136,4 +136,4 @@ std::string to_readable_text(const Json& sample) {
   return out;
 }
 
-}  // namespace icosa::introspection
+}  // namespace icosa::components::introspection

@@ -7,7 +7,7 @@ namespace eprosima::fastrtps::types {
 class DynamicData;
 }
 
-namespace icosa::introspection {
+namespace icosa::components::introspection {
 
 // Converts a sample of any type (as Fast DDS dynamic data) to JSON, fields in
 // declaration order: structs become objects, arrays and sequences lists,
@@ -18,4 +18,4 @@ nlohmann::ordered_json to_json(eprosima::fastrtps::types::DynamicData& data);
 // on one line, the rest indented.
 std::string to_readable_text(const nlohmann::ordered_json& sample);
 
-}  // namespace icosa::introspection
+}  // namespace icosa::components::introspection

@@ -11,7 +11,7 @@
 
 #include "components/introspection/dynamic_json.hpp"
 
-namespace icosa::introspection {
+namespace icosa::components::introspection {
 namespace dds = eprosima::fastdds::dds;
 namespace types = eprosima::fastrtps::types;
 
@@ -80,4 +80,4 @@ void DynamicTopicReader::on_data_available(dds::DataReader* reader) {
   factory->delete_data(data);
 }
 
-}  // namespace icosa::introspection
+}  // namespace icosa::components::introspection

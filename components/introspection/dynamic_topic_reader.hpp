@@ -12,7 +12,7 @@
 #include "components/runtime/participant.hpp"
 #include "components/runtime/topics.hpp"
 
-namespace icosa::introspection {
+namespace icosa::components::introspection {
 
 // Reads any catalog topic by name without compiling against its type: the
 // type is rebuilt from its XTypes type object as dynamic data and every
@@ -35,4 +35,4 @@ class DynamicTopicReader : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };
 
-}  // namespace icosa::introspection
+}  // namespace icosa::components::introspection

@@ -14,7 +14,7 @@
 #include <thread>
 #include <tuple>
 
-namespace icosa::introspection {
+namespace icosa::components::introspection {
 namespace dds = eprosima::fastdds::dds;
 
 namespace {
@@ -121,4 +121,4 @@ std::vector<ComponentRecord> list_components(runtime::Participant& participant,
   return records;
 }
 
-}  // namespace icosa::introspection
+}  // namespace icosa::components::introspection

@@ -6,7 +6,7 @@
 
 #include "components/runtime/participant.hpp"
 
-namespace icosa::introspection {
+namespace icosa::components::introspection {
 
 // One component of one process, as announced on component_status.
 struct ComponentRecord {
@@ -26,4 +26,4 @@ struct ComponentRecord {
 std::vector<ComponentRecord> list_components(runtime::Participant& participant,
                                              std::chrono::milliseconds wait);
 
-}  // namespace icosa::introspection
+}  // namespace icosa::components::introspection

@@ -4,7 +4,7 @@
 #include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
 #include <sstream>
 
-namespace icosa::introspection {
+namespace icosa::components::introspection {
 namespace rtps = eprosima::fastrtps::rtps;
 
 namespace {
@@ -59,4 +59,4 @@ std::vector<DiscoveredTopic> TopicDiscovery::topics() const {
   return out;
 }
 
-}  // namespace icosa::introspection
+}  // namespace icosa::components::introspection

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace icosa::introspection {
+namespace icosa::components::introspection {
 
 // What discovery says about one topic on the domain.
 struct DiscoveredTopic {
@@ -42,4 +42,4 @@ class TopicDiscovery : public eprosima::fastdds::dds::DomainParticipantListener 
   std::map<std::string, Endpoints> topics_;
 };
 
-}  // namespace icosa::introspection
+}  // namespace icosa::components::introspection

@@ -7,17 +7,19 @@
 
 #include "components/locomotion/muscle_command_sample.hpp"
 #include "components/runtime/message_time.hpp"
-#include "coordination/locomotion/flop_roll_policy.hpp"
+#include "coordination/locomotion/flop_roll/flop_roll_policy.hpp"
 #include "sim/config/atomic_file.hpp"
 #include "sim/world/world_file.hpp"
 
-namespace icosa::components {
+namespace icosa::components::locomotion {
+
+namespace flop_roll = coordination::locomotion::flop_roll;
 namespace {
 
 constexpr std::size_t kCommandMuscles = 24;  // MuscleCommand's array
 constexpr std::size_t kRodEnds = 12;         // RobotState's arrays
 
-sim::Vec3 vec_of(const msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
+sim::geometry::Vec3 vec_of(const msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
 
@@ -37,23 +39,25 @@ void FlopRollLocomotion::on_configure(runtime::Parameters& params) {
   }
   // Last of the parameters: `icosa components --params` lists those before it.
   policy_file_ = params.require_input_file("policy_file").string();
-  const locomotion::FlopRollPolicy policy = locomotion::load_flop_roll_policy(policy_file_);
-  const sim::TensegrityModel model = sim::load_model_by_name(policy.model);
+  const flop_roll::FlopRollPolicy policy = flop_roll::load_flop_roll_policy(policy_file_);
+  const sim::model::TensegrityModel model = sim::world::load_model_by_name(policy.model);
   try {
-    locomotion::check_policy_fits(policy, model);
+    flop_roll::check_policy_fits(policy, model);
   } catch (const std::invalid_argument& error) {
-    throw config::ConfigError(policy_file_ + ": " + error.what());
+    throw sim::config::ConfigError(policy_file_ + ": " + error.what());
   }
   if (model.muscles.size() > kCommandMuscles || model.nodes.size() != kRodEnds) {
-    throw config::ConfigError(policy_file_ + ": model " + policy.model +
-                              " does not fit robot_state (12 rod ends) and muscle_command (24)");
+    throw sim::config::ConfigError(
+        policy_file_ + ": model " + policy.model +
+        " does not fit robot_state (12 rod ends) and muscle_command (24)");
   }
-  policy_ = std::make_shared<locomotion::PooledFlopPolicy>(model, policy.lengths);
-  actuated_ = locomotion::actuated_mask(policy.actuated_muscles, model.muscles.size());
+  policy_ = std::make_shared<flop_roll::PooledFlopPolicy>(model, policy.lengths);
+  actuated_ = flop_roll::actuated_mask(policy.actuated_muscles, model.muscles.size());
   driver_.emplace(policy_);
   // The policy file holds control_period_s to at least 1e-4 s; never a period of 0 ns here.
   period_ns_ = std::max<std::int64_t>(1, runtime::from_seconds(policy.control_period_s).count());
-  if (!goal.empty()) route_to({{{sim::Vec3{goal[0], goal[1], 0.0}, std::nullopt}}, tolerance_m_});
+  if (!goal.empty())
+    route_to({{{sim::geometry::Vec3{goal[0], goal[1], 0.0}, std::nullopt}}, tolerance_m_});
   out_ = create_publisher(runtime::topics::muscle_command);
   runtime::SubscriptionOptions mine;
   mine.robot_id = robot_id_;
@@ -69,7 +73,7 @@ void FlopRollLocomotion::on_configure(runtime::Parameters& params) {
   }
 }
 
-void FlopRollLocomotion::route_to(locomotion::FlopRollRoute route) {
+void FlopRollLocomotion::route_to(flop_roll::FlopRollRoute route) {
   driver_->set_route(std::move(route));
   start_distance_m_.reset();  // measured from the next state
   reached_.store(false);
@@ -91,7 +95,7 @@ bool FlopRollLocomotion::trusted(const Message& sample, DroppedSamples& dropped,
 void FlopRollLocomotion::on_goal(const msg::Goal& goal) {
   if (!trusted(goal, dropped_goals_, "goal")) return;
   const double tolerance = goal.tolerance_m() > 0.0 ? goal.tolerance_m() : tolerance_m_;
-  const sim::Vec3 target = vec_of(goal.target_m());
+  const sim::geometry::Vec3 target = vec_of(goal.target_m());
   if (driver_->has_route() && driver_->route().waypoints.size() == 1 &&
       driver_->route().waypoints[0].goal_m.x == target.x &&
       driver_->route().waypoints[0].goal_m.y == target.y &&
@@ -103,7 +107,7 @@ void FlopRollLocomotion::on_goal(const msg::Goal& goal) {
 
 void FlopRollLocomotion::on_path(const msg::Path& path) {
   if (path.waypoints_m().empty() || !trusted(path, dropped_paths_, "path")) return;
-  locomotion::FlopRollRoute route;
+  flop_roll::FlopRollRoute route;
   route.tolerance_m = tolerance_m_;
   for (const auto& w : path.waypoints_m()) route.waypoints.push_back({vec_of(w), std::nullopt});
   route_to(std::move(route));
@@ -113,18 +117,18 @@ void FlopRollLocomotion::on_state(const msg::RobotState& state) {
   if (!trusted(state, dropped_states_, "robot_state")) return;
   const std::int64_t now_ns = runtime::from_message_time(state.stamp()).count();
   const double now_s = runtime::seconds_of(state.stamp());
-  locomotion::FlopRollSensing sensing;
+  flop_roll::FlopRollSensing sensing;
   sensing.node_in_contact.assign(state.rod_end_in_contact().begin(),
                                  state.rod_end_in_contact().end());
   const auto& q = state.body_pose().orientation();
   sensing.orientation = {q.w(), q.x(), q.y(), q.z()};
   sensing.position_m = vec_of(state.body_pose().position_m());
-  sensing.leaning = locomotion::is_leaning(state.rod_end_on_obstacle(), state.robot_contacts());
+  sensing.leaning = flop_roll::is_leaning(state.rod_end_on_obstacle(), state.robot_contacts());
   track_.see(now_s, sensing.position_m);
   last_state_time_s_.store(now_s);
   if (driver_->has_route() && !start_distance_m_) {
-    start_distance_m_ = locomotion::horizontal_distance(sensing.position_m,
-                                                        driver_->route().waypoints.back().goal_m);
+    start_distance_m_ = sim::geometry::horizontal_distance(
+        sensing.position_m, driver_->route().waypoints.back().goal_m);
   }
   const long instant = static_cast<long>(now_ns / period_ns_);
   if (instant > last_instant_) {
@@ -157,20 +161,20 @@ void FlopRollLocomotion::write_summary() const {
   summary["faces_entered"] = driver_->controller().faces_entered();
   track_.add_to(summary);
   if (driver_->has_route()) {
-    const sim::Vec3& goal = driver_->route().waypoints.back().goal_m;
+    const sim::geometry::Vec3& goal = driver_->route().waypoints.back().goal_m;
     summary["goal_m"] = {goal.x, goal.y};
     summary["tolerance_m"] = driver_->route().tolerance_m;
     if (start_distance_m_ && track_.last()) {
       summary["distance_to_goal_m"] = {
           {"start", *start_distance_m_},
-          {"end", locomotion::horizontal_distance(track_.last()->com_m, goal)}};
+          {"end", sim::geometry::horizontal_distance(track_.last()->com_m, goal)}};
     }
     summary["reached"] = driver_->reached();
     if (driver_->reached()) summary["reached_time_s"] = driver_->reached_time_s();
     summary["waypoints_passed"] = driver_->waypoints_passed();
   }
-  config::write_file_atomically(summary_file_, summary.dump(2) + "\n");
+  sim::config::write_file_atomically(summary_file_, summary.dump(2) + "\n");
   log("summary written to " + summary_file_);
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::locomotion

@@ -9,9 +9,9 @@
 #include "components/finite_sample.hpp"
 #include "components/locomotion/robot_track.hpp"
 #include "components/runtime/component.hpp"
-#include "coordination/locomotion/flop_roll_driver.hpp"
+#include "coordination/locomotion/flop_roll/flop_roll_driver.hpp"
 
-namespace icosa::components {
+namespace icosa::components::locomotion {
 
 // Rolls one robot toward its goal by flop and roll (a flop_roll policy of `icosa learn roll`)
 // over DDS, from what any robot publishes, simulated or real: the contact flags, orientation
@@ -54,15 +54,15 @@ class FlopRollLocomotion final : public runtime::Component {
   void on_state(const msg::RobotState& state);
   void on_goal(const msg::Goal& goal);
   void on_path(const msg::Path& path);
-  void route_to(locomotion::FlopRollRoute route);
+  void route_to(coordination::locomotion::flop_roll::FlopRollRoute route);
   void publish(std::int64_t stamp_ns);
   // Whether `sample` is finite throughout; counts and (the first time) reports it when not.
   template <class Message>
   bool trusted(const Message& sample, DroppedSamples& dropped, const char* topic);
   void write_summary() const;
 
-  std::shared_ptr<const locomotion::PooledFlopPolicy> policy_;
-  std::optional<locomotion::FlopRollDriver> driver_;
+  std::shared_ptr<const coordination::locomotion::flop_roll::PooledFlopPolicy> policy_;
+  std::optional<coordination::locomotion::flop_roll::FlopRollDriver> driver_;
   std::string policy_file_, summary_file_;
   std::uint32_t robot_id_ = 0;
   double tolerance_m_ = 1.0;
@@ -82,4 +82,4 @@ class FlopRollLocomotion final : public runtime::Component {
   runtime::Publisher<msg::MuscleCommand> out_;
 };
 
-}  // namespace icosa::components
+}  // namespace icosa::components::locomotion

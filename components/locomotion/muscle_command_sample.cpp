@@ -4,7 +4,7 @@
 
 #include "components/runtime/message_time.hpp"
 
-namespace icosa::components {
+namespace icosa::components::locomotion {
 
 msg::MuscleCommand muscle_command_sample(std::uint32_t robot_id, runtime::Timestamp stamp,
                                          const std::vector<double>& targets, std::uint32_t mask) {
@@ -17,4 +17,4 @@ msg::MuscleCommand muscle_command_sample(std::uint32_t robot_id, runtime::Timest
   return out;
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::locomotion

@@ -6,7 +6,7 @@
 #include "components/runtime/clock.hpp"
 #include "icosa/msg/muscle_command.h"
 
-namespace icosa::components {
+namespace icosa::components::locomotion {
 
 // One robot's muscle_command as the locomotion components send it: `targets` (at most the
 // message's 24; the rest stay 0) for the muscles of `mask`, stamped with `stamp` (the
@@ -14,4 +14,4 @@ namespace icosa::components {
 msg::MuscleCommand muscle_command_sample(std::uint32_t robot_id, runtime::Timestamp stamp,
                                          const std::vector<double>& targets, std::uint32_t mask);
 
-}  // namespace icosa::components
+}  // namespace icosa::components::locomotion

@@ -5,21 +5,22 @@
 
 #include "components/locomotion/muscle_command_sample.hpp"
 #include "components/runtime/message_time.hpp"
-#include "coordination/locomotion/openloop_policy.hpp"
+#include "coordination/locomotion/openloop/openloop_policy.hpp"
 #include "sim/config/atomic_file.hpp"
 
-namespace icosa::components {
+namespace icosa::components::locomotion {
 
 void OpenLoopLocomotion::on_configure(runtime::Parameters& params) {
   robot_id_ = params.get<std::uint32_t>("robot_id", 0);
   summary_file_ = params.get<std::string>("summary_file", "");
   // Last of the parameters: `icosa components --params` lists those before it.
   policy_file_ = params.require_input_file("policy_file").string();
-  const locomotion::OpenLoopPolicy policy = locomotion::load_openloop_policy(policy_file_);
+  const coordination::locomotion::openloop::OpenLoopPolicy policy =
+      coordination::locomotion::openloop::load_openloop_policy(policy_file_);
   constexpr std::size_t kCommandMuscles = 24;  // MuscleCommand's array
   if (policy.signals.size() > kCommandMuscles) {
-    throw config::ConfigError(policy_file_ + ": " + std::to_string(policy.signals.size()) +
-                              " signals; muscle_command carries at most 24");
+    throw sim::config::ConfigError(policy_file_ + ": " + std::to_string(policy.signals.size()) +
+                                   " signals; muscle_command carries at most 24");
   }
   player_.emplace(policy.signals, policy.control_period_s);
   mask_ = static_cast<std::uint32_t>((1ull << policy.signals.size()) - 1);
@@ -71,8 +72,8 @@ void OpenLoopLocomotion::on_finish() {
 void OpenLoopLocomotion::write_summary() const {
   nlohmann::ordered_json summary = locomotion_summary(robot_id_, policy_file_, commands_.load());
   track_.add_to(summary);
-  config::write_file_atomically(summary_file_, summary.dump(2) + "\n");
+  sim::config::write_file_atomically(summary_file_, summary.dump(2) + "\n");
   log("summary written to " + summary_file_);
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::locomotion

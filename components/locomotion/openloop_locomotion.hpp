@@ -7,9 +7,9 @@
 
 #include "components/locomotion/robot_track.hpp"
 #include "components/runtime/component.hpp"
-#include "coordination/locomotion/openloop_player.hpp"
+#include "coordination/locomotion/openloop/openloop_player.hpp"
 
-namespace icosa::components {
+namespace icosa::components::locomotion {
 
 // Plays an open-loop policy (best_policy.yaml of `icosa learn roll`) on one robot over DDS:
 // on each clock sample it commands the targets of the latest control instant it has not
@@ -39,7 +39,7 @@ class OpenLoopLocomotion final : public runtime::Component {
   void command(long instant);
   void write_summary() const;
 
-  std::optional<locomotion::OpenLoopPlayer> player_;
+  std::optional<coordination::locomotion::openloop::OpenLoopPlayer> player_;
   std::string policy_file_;
   std::string summary_file_;
   std::uint32_t robot_id_ = 0;
@@ -51,4 +51,4 @@ class OpenLoopLocomotion final : public runtime::Component {
   runtime::Publisher<msg::MuscleCommand> out_;
 };
 
-}  // namespace icosa::components
+}  // namespace icosa::components::locomotion

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-namespace icosa::components {
+namespace icosa::components::locomotion {
 
-void RobotTrack::see(double time_s, const sim::Vec3& com_m) {
+void RobotTrack::see(double time_s, const sim::geometry::Vec3& com_m) {
   if (!first_) first_ = Seen{time_s, com_m};
   last_ = Seen{time_s, com_m};
 }
@@ -17,8 +17,8 @@ double RobotTrack::distance_m() const {
 
 void RobotTrack::add_to(nlohmann::ordered_json& summary) const {
   if (!first_ || !last_) return;
-  const sim::Vec3& a = first_->com_m;
-  const sim::Vec3& b = last_->com_m;
+  const sim::geometry::Vec3& a = first_->com_m;
+  const sim::geometry::Vec3& b = last_->com_m;
   summary["start_time_s"] = first_->time_s;
   summary["end_time_s"] = last_->time_s;
   summary["start_com_m"] = {a.x, a.y, a.z};
@@ -35,4 +35,4 @@ nlohmann::ordered_json locomotion_summary(std::uint32_t robot_id, const std::str
   return summary;
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::locomotion

@@ -7,7 +7,7 @@
 
 #include "sim/geometry/icosahedron.hpp"
 
-namespace icosa::components {
+namespace icosa::components::locomotion {
 
 // What a locomotion component saw of its robot on robot_state, for its summary: the first
 // and the last state's sim time and centre of mass.
@@ -15,11 +15,11 @@ class RobotTrack {
  public:
   struct Seen {
     double time_s = 0.0;
-    sim::Vec3 com_m;
+    sim::geometry::Vec3 com_m;
   };
 
   // The first call sets the start; every call sets the end.
-  void see(double time_s, const sim::Vec3& com_m);
+  void see(double time_s, const sim::geometry::Vec3& com_m);
   const std::optional<Seen>& first() const { return first_; }
   const std::optional<Seen>& last() const { return last_; }
   // Horizontal distance from the first to the last centre of mass (0 before any state).
@@ -35,4 +35,4 @@ class RobotTrack {
 nlohmann::ordered_json locomotion_summary(std::uint32_t robot_id, const std::string& policy_file,
                                           long commands);
 
-}  // namespace icosa::components
+}  // namespace icosa::components::locomotion

@@ -7,17 +7,17 @@
 #include "coordination/experiments/gnuplot_plot.hpp"
 #include "sim/config/atomic_file.hpp"
 
-namespace icosa::components {
+namespace icosa::components::mission {
 namespace {
 
-using coordination::Vec2;
+using coordination::domains::Vec2;
 
 // gnuplot's index of each data block, in the order they are written.
 enum Block { kPois = 0, kPaths = 1, kTracks = 2, kStarts = 3 };
 
-std::vector<Vec2> outline(const sim::Obstacle& o) {
+std::vector<Vec2> outline(const sim::world::Obstacle& o) {
   std::vector<Vec2> corners;
-  if (o.shape == sim::Obstacle::Shape::cylinder) {
+  if (o.shape == sim::world::Obstacle::Shape::cylinder) {
     for (int k = 0; k <= 48; ++k) {
       const double a = 2.0 * std::numbers::pi * k / 48;
       corners.push_back({o.x_m + o.radius_m * std::cos(a), o.y_m + o.radius_m * std::sin(a)});
@@ -56,9 +56,9 @@ std::string mission_data(const MissionDrawing& d) {
 }
 
 // Obstacles as filled polygons and POIs' observation circles, numbered from 1.
-void add_mission_objects(coordination::GnuplotScript& gp, const MissionDrawing& d) {
+void add_mission_objects(coordination::experiments::GnuplotScript& gp, const MissionDrawing& d) {
   int object = 1;
-  for (const sim::Obstacle& o : d.obstacles) {
+  for (const sim::world::Obstacle& o : d.obstacles) {
     const auto corners = outline(o);
     std::string polygon =
         fmt::format("object {} polygon from {},{}", object++, corners[0].x, corners[0].y);
@@ -81,11 +81,11 @@ std::string block_drawn(Block block, const char* how) {
 
 std::string mission_script(const std::filesystem::path& png, const MissionDrawing& d,
                            const std::string& title) {
-  using coordination::PlotSeries;
+  using coordination::experiments::PlotSeries;
   const std::string stem = png.stem().string();
   const double width = d.bounds.max_x - d.bounds.min_x, height = d.bounds.max_y - d.bounds.min_y;
   const int pixels_x = 900, pixels_y = std::max(300, static_cast<int>(900 * height / width));
-  coordination::GnuplotScript gp;
+  coordination::experiments::GnuplotScript gp;
   gp.comment(
         fmt::format("Top-down picture of a mission; run `gnuplot {}.gp` here to redraw it.", stem))
       .png_terminal(pixels_x + 200, pixels_y, "sans,10")
@@ -119,12 +119,13 @@ std::string draw_mission(const std::filesystem::path& png, const MissionDrawing&
                          const std::string& title) {
   const std::filesystem::path dir = png.parent_path();
   const std::string stem = png.stem().string();
-  const coordination::PlotFiles files{dir / (stem + ".dat"), dir / (stem + ".gp"), png};
-  config::write_file_atomically(files.data, mission_data(d));
-  config::write_file_atomically(files.script, mission_script(png, d, title));
-  const auto gnuplot = coordination::find_gnuplot();
+  const coordination::experiments::PlotFiles files{dir / (stem + ".dat"), dir / (stem + ".gp"),
+                                                   png};
+  sim::config::write_file_atomically(files.data, mission_data(d));
+  sim::config::write_file_atomically(files.script, mission_script(png, d, title));
+  const auto gnuplot = coordination::experiments::find_gnuplot();
   if (!gnuplot) return "gnuplot is not installed";
-  return coordination::run_gnuplot(*gnuplot, files);
+  return coordination::experiments::run_gnuplot(*gnuplot, files);
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::mission

@@ -13,15 +13,16 @@
 #include "coordination/domains/poi_field.hpp"
 #include "coordination/routing/obstacle_map.hpp"
 
-namespace icosa::components {
+namespace icosa::components::mission {
 
 struct MissionDrawing {
-  coordination::FieldBounds bounds;
-  std::vector<sim::Obstacle> obstacles;
-  std::vector<coordination::Poi> pois;
+  coordination::routing::FieldBounds bounds;
+  std::vector<sim::world::Obstacle> obstacles;
+  std::vector<coordination::domains::Poi> pois;
   double observation_radius_m = 0.0;
-  std::map<std::uint32_t, std::vector<std::vector<coordination::Vec2>>> paths;  // every plan
-  std::map<std::uint32_t, std::vector<coordination::Vec2>> tracks;
+  std::map<std::uint32_t, std::vector<std::vector<coordination::domains::Vec2>>>
+      paths;  // every plan
+  std::map<std::uint32_t, std::vector<coordination::domains::Vec2>> tracks;
 };
 
 // Writes <stem>.dat and <stem>.gp beside `png` and runs gnuplot. Empty on success, else why
@@ -29,4 +30,4 @@ struct MissionDrawing {
 std::string draw_mission(const std::filesystem::path& png, const MissionDrawing& drawing,
                          const std::string& title);
 
-}  // namespace icosa::components
+}  // namespace icosa::components::mission

@@ -10,15 +10,15 @@
 #include "sim/config/atomic_file.hpp"
 #include "sim/world/world_file.hpp"
 
-namespace icosa::components {
+namespace icosa::components::mission {
 namespace {
 
-using coordination::Vec2;
+using coordination::domains::Vec2;
 constexpr double kTimeEpsilonS = 1e-9;
 
 // Around everything drawn (when no bounds_m is given).
-coordination::FieldBounds bounds_around(const MissionDrawing& drawing) {
-  coordination::FieldBounds b{1e300, 1e300, -1e300, -1e300};
+coordination::routing::FieldBounds bounds_around(const MissionDrawing& drawing) {
+  coordination::routing::FieldBounds b{1e300, 1e300, -1e300, -1e300};
   const auto grow = [&b](Vec2 p) {
     b = {std::min(b.min_x, p.x - 2), std::min(b.min_y, p.y - 2), std::max(b.max_x, p.x + 2),
          std::max(b.max_y, p.y + 2)};
@@ -43,7 +43,7 @@ void MissionScorer::on_configure(runtime::Parameters& params) {
   }
   const auto world_file = params.get_input_file("world_file");
   if (!world_file.empty()) {
-    obstacles_ = sim::world_obstacles(sim::load_world(world_file));
+    obstacles_ = sim::world::world_obstacles(sim::world::load_world(world_file));
   }
   const auto bounds = params.get<std::vector<double>>("bounds_m", {});
   if (!bounds.empty()) {
@@ -52,7 +52,7 @@ void MissionScorer::on_configure(runtime::Parameters& params) {
           .child("bounds_m")
           .fail("needs [min_x, min_y, max_x, max_y] with max above min");
     }
-    bounds_ = coordination::FieldBounds{bounds[0], bounds[1], bounds[2], bounds[3]};
+    bounds_ = coordination::routing::FieldBounds{bounds[0], bounds[1], bounds[2], bounds[3]};
   }
   out_ = create_publisher(runtime::topics::mission_score);
   create_subscription(runtime::topics::poi_set, [this](const msg::PoiSet& s) { on_pois(s); });
@@ -68,7 +68,7 @@ void MissionScorer::on_pois(const msg::PoiSet& set) {
   // a changed set keeps the first-observed times of the POIs it still holds (by id).
   if (last_poi_set_ && *last_poi_set_ == set) return;
   last_poi_set_ = set;
-  std::vector<coordination::Poi> pois;
+  std::vector<coordination::domains::Poi> pois;
   std::vector<std::uint32_t> ids;
   std::vector<std::optional<double>> first;
   for (const msg::Poi& poi : set.pois()) {
@@ -97,7 +97,7 @@ void MissionScorer::on_state(const msg::RobotState& state) {
   const Vec2 at{state.body_pose().position_m().x(), state.body_pose().position_m().y()};
   auto [entry, fresh] = robots_.try_emplace(state.robot_id());
   Robot& robot = entry->second;
-  if (!fresh) robot.distance_m += coordination::distance(robot.position, at);
+  if (!fresh) robot.distance_m += coordination::domains::distance(robot.position, at);
   robot.position = at;
   if (t + kTimeEpsilonS >= robot.next_track_s) {
     robot.track.push_back(at);
@@ -141,7 +141,7 @@ void MissionScorer::score(double time_s) {
     const auto index = std::find(poi_ids_.begin(), poi_ids_.end(), static_cast<std::uint32_t>(poi));
     if (index == poi_ids_.end()) continue;
     const Vec2 at = field_->pois()[static_cast<std::size_t>(index - poi_ids_.begin())].position;
-    if (coordination::distance(robot.position, at) < field_->beta())
+    if (coordination::domains::distance(robot.position, at) < field_->beta())
       robot.reached.push_back({poi, time_s});
   }
   timeline_.push_back({time_s, g, observed, ever});
@@ -161,7 +161,7 @@ void MissionScorer::on_finish() {
 }
 
 void MissionScorer::write_summary() const {
-  config::write_file_atomically(summary_file_, summary_json().dump(2) + "\n");
+  sim::config::write_file_atomically(summary_file_, summary_json().dump(2) + "\n");
   write_timeline_csv();
   log("summary written to " + summary_file_);
   if (picture_file_.empty()) return;
@@ -230,7 +230,7 @@ void MissionScorer::write_timeline_csv() const {
     csv += fmt::format("{},{},{},{}\n", sample.time_s, sample.observed, sample.ever,
                        sample.global_reward);
   }
-  config::write_file_atomically(
+  sim::config::write_file_atomically(
       std::filesystem::path(summary_file_).replace_extension("").string() + "_timeline.csv", csv);
 }
 
@@ -247,4 +247,4 @@ MissionDrawing MissionScorer::drawing() const {
   return drawing;
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::mission

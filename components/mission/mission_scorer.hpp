@@ -12,7 +12,7 @@
 #include "components/mission/mission_picture.hpp"
 #include "components/runtime/component.hpp"
 
-namespace icosa::components {
+namespace icosa::components::mission {
 
 // Scores a mission as it runs: at every score period of sim time (robot_state stamps) it
 // publishes mission_score: G of eq. 6.1 over the robots' current positions (sum over POIs of
@@ -43,13 +43,13 @@ class MissionScorer final : public runtime::Component {
 
  private:
   struct Robot {
-    coordination::Vec2 position;
-    std::vector<coordination::Vec2> track;
+    coordination::domains::Vec2 position;
+    std::vector<coordination::domains::Vec2> track;
     double distance_m = 0.0;
     double next_track_s = 0.0;
     std::vector<std::int32_t> assignments;  // each change
     long paths = 0, replans = 0;
-    std::optional<coordination::Vec2> path_end;
+    std::optional<coordination::domains::Vec2> path_end;
     // Each time it came within beta of the POI it was assigned then: (poi id, sim time).
     std::vector<std::pair<std::int32_t, double>> reached;
   };
@@ -73,12 +73,12 @@ class MissionScorer final : public runtime::Component {
 
   double score_period_s_ = 1.0, track_period_s_ = 0.5;
   std::string summary_file_, picture_file_;
-  std::optional<coordination::FieldBounds> bounds_;
-  std::vector<sim::Obstacle> obstacles_;
-  std::optional<coordination::PoiField> field_;
+  std::optional<coordination::routing::FieldBounds> bounds_;
+  std::vector<sim::world::Obstacle> obstacles_;
+  std::optional<coordination::domains::PoiField> field_;
   std::vector<std::uint32_t> poi_ids_;
   std::map<std::uint32_t, Robot> robots_;
-  std::map<std::uint32_t, std::vector<std::vector<coordination::Vec2>>> paths_;
+  std::map<std::uint32_t, std::vector<std::vector<coordination::domains::Vec2>>> paths_;
   std::vector<Sample> timeline_;
   std::vector<std::optional<double>> first_observed_s_;
   std::optional<msg::PoiSet> last_poi_set_;  // the latched set last applied
@@ -88,4 +88,4 @@ class MissionScorer final : public runtime::Component {
   runtime::Publisher<msg::MissionScore> out_;
 };
 
-}  // namespace icosa::components
+}  // namespace icosa::components::mission

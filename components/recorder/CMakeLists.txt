@@ -1,7 +1,7 @@
 # Recording and replay: bags (one SQLite file in rosbag2's sqlite3 layout) of any catalog
 # topic's CDR bytes, the recorder and the player on DDS.
 find_package(SQLite3 REQUIRED)
-icosa_add_library(icosa_recorder SOURCES
+icosa_add_library(icosa_components_recorder SOURCES
   bag_player.cpp
   bag_reader.cpp
   bag_timeline.cpp
@@ -11,5 +11,5 @@ icosa_add_library(icosa_recorder SOURCES
   raw_topic_writer.cpp
   sqlite_database.cpp
   topic_recorder.cpp
-  PUBLIC icosa::runtime
+  PUBLIC icosa::components_runtime
   PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json)

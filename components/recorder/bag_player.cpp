@@ -12,7 +12,7 @@
 #include "components/recorder/bag_reader.hpp"
 #include "components/recorder/raw_topic_writer.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 namespace {
 
 using SteadyClock = std::chrono::steady_clock;
@@ -337,4 +337,4 @@ PlayStats BagPlayer::with_lateness(PlayStats stats, std::vector<double>& latenes
   return stats;
 }
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

@@ -14,11 +14,11 @@
 #include "components/recorder/bag_types.hpp"
 #include "components/runtime/participant.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 struct TopicInfo;
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 
 class BagReader;
 class RawTopicWriter;
@@ -145,4 +145,4 @@ class BagPlayer {
   std::vector<SkippedTopic> skipped_;
 };
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

@@ -9,7 +9,7 @@
 #include "components/recorder/bag_error.hpp"
 #include "components/recorder/sqlite_database.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 namespace {
 
 // Read-write when possible: opening a killed recorder's bag folds its WAL in.
@@ -239,4 +239,4 @@ std::optional<BagMessage> BagReader::Cursor::next() {
   return message;
 }
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

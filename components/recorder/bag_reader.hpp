@@ -9,7 +9,7 @@
 
 #include "components/recorder/bag_types.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 
 class SqliteDatabase;
 class SqliteStatement;
@@ -89,4 +89,4 @@ class BagReader {
   std::vector<BagTopic> topics_;
 };
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

@@ -9,7 +9,7 @@
 #include "components/recorder/bag_error.hpp"
 #include "components/recorder/bag_reader.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 namespace {
 
 constexpr std::int64_t kInt64Max = std::numeric_limits<std::int64_t>::max();
@@ -148,4 +148,4 @@ std::string gap_text(std::uint64_t ns) {
   return text;
 }
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

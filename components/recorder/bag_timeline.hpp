@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 
 class BagReader;
 
@@ -97,4 +97,4 @@ std::string bag_time_text(std::int64_t ns);
 // "0.5 s", "12.0 s", "7.22e+09 s (229 years)".
 std::string gap_text(std::uint64_t ns);
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 
 // A bag is one SQLite file in the layout of rosbag2's sqlite3 storage (schema 3): tables
 // `topics`, `messages` (indexed by timestamp) and `metadata`. Each message is the sample's
@@ -26,4 +26,4 @@ struct BagMessage {
   std::vector<std::uint8_t> data;
 };
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

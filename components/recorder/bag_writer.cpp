@@ -5,7 +5,7 @@
 #include "components/recorder/bag_error.hpp"
 #include "components/recorder/sqlite_database.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 
 BagWriter::BagWriter(const std::filesystem::path& file, bool overwrite) {
   if (std::filesystem::exists(file)) {
@@ -81,4 +81,4 @@ void BagWriter::close(const std::string& metadata) {
 
 const std::filesystem::path& BagWriter::file() const { return db_->file(); }
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

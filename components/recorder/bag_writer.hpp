@@ -6,7 +6,7 @@
 
 #include "components/recorder/bag_types.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 
 class SqliteDatabase;
 class SqliteStatement;
@@ -40,4 +40,4 @@ class BagWriter {
   bool closed_ = false;
 };
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 
 eprosima::fastdds::dds::TypeSupport new_support(const runtime::TopicInfo& topic) {
   return eprosima::fastdds::dds::TypeSupport(
@@ -52,4 +52,4 @@ bool RawSampleCodec::deserialize(std::span<const std::uint8_t> cdr, void* sample
   }
 }
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

@@ -8,7 +8,7 @@
 
 #include "components/runtime/topics.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 
 // A new (unregistered) support of a catalog topic's type.
 eprosima::fastdds::dds::TypeSupport new_support(const runtime::TopicInfo& topic);
@@ -38,4 +38,4 @@ class RawSampleCodec {
   eprosima::fastrtps::rtps::SerializedPayload_t payload_;
 };
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

@@ -7,7 +7,7 @@
 
 #include "components/runtime/dds_qos.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 namespace dds = eprosima::fastdds::dds;
 
 dds::TypeSupport registered_support(runtime::Participant& participant,
@@ -48,4 +48,4 @@ void RawTopicReader::on_data_available(dds::DataReader* reader) {
   }
 }
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

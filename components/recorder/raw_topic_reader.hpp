@@ -10,7 +10,7 @@
 #include "components/recorder/raw_sample_codec.hpp"
 #include "components/runtime/participant.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 
 // The support of a catalog topic's type, registered once per participant.
 eprosima::fastdds::dds::TypeSupport registered_support(runtime::Participant& participant,
@@ -40,4 +40,4 @@ class RawTopicReader : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

@@ -6,7 +6,7 @@
 #include "components/recorder/raw_topic_reader.hpp"
 #include "components/runtime/dds_qos.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 namespace dds = eprosima::fastdds::dds;
 
 RawTopicWriter::RawTopicWriter(runtime::Participant& participant, const runtime::TopicInfo& topic)
@@ -33,4 +33,4 @@ int RawTopicWriter::matched_readers() const {
   return status.current_count;
 }
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

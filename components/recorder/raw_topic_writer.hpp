@@ -6,7 +6,7 @@
 #include "components/recorder/raw_sample_codec.hpp"
 #include "components/runtime/participant.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 
 // Publishes CDR bytes on a catalog topic with its preset's QoS: the bytes become a sample of
 // the topic's type and are written as any component writes it, so readers cannot tell.
@@ -34,4 +34,4 @@ class RawTopicWriter {
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

@@ -6,7 +6,7 @@
 
 #include "components/recorder/bag_error.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 
 SqliteDatabase::SqliteDatabase(const std::filesystem::path& file, Mode mode, bool input)
     : file_(file), input_(input) {
@@ -126,4 +126,4 @@ bool SqliteStatement::is_null(int column) const {
   return sqlite3_column_type(statement_, column) == SQLITE_NULL;
 }
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

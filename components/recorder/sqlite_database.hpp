@@ -8,7 +8,7 @@
 struct sqlite3;
 struct sqlite3_stmt;
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 
 // A thin owner of one SQLite connection: errors become std::runtime_error naming the file and
 // SQLite's message, so the bag classes read as SQL.
@@ -66,4 +66,4 @@ class SqliteStatement {
   sqlite3_stmt* statement_ = nullptr;
 };
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

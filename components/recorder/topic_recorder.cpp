@@ -8,7 +8,7 @@
 #include "components/recorder/bag_writer.hpp"
 #include "components/recorder/raw_topic_reader.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 
 std::string qos_yaml(runtime::QosPreset preset) {
   const runtime::QosDescription words = runtime::describe(preset);
@@ -108,4 +108,4 @@ std::string TopicRecorder::metadata_json() const {
       .dump(2);
 }
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

@@ -12,7 +12,7 @@
 
 #include "components/runtime/participant.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 
 class BagWriter;
 class RawTopicReader;
@@ -75,4 +75,4 @@ class TopicRecorder {
   std::vector<std::unique_ptr<RawTopicReader>> readers_;
 };
 
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

@@ -10,10 +10,10 @@
 #include "sim/config/atomic_file.hpp"
 #include "sim/world/world_file.hpp"
 
-namespace icosa::components {
+namespace icosa::components::router {
 namespace {
 
-using coordination::Vec2;
+using coordination::domains::Vec2;
 
 }  // namespace
 
@@ -22,27 +22,27 @@ RouterComponent::~RouterComponent() = default;
 void RouterComponent::on_configure(runtime::Parameters& params) {
   const auto bounds = params.require<std::vector<double>>(
       "bounds_m", "[min_x, min_y, max_x, max_y] of the field, m", {0.0, 0.0, 1.0, 1.0});
-  const config::YamlField bounds_field = params.fields().child("bounds_m");
+  const sim::config::YamlField bounds_field = params.fields().child("bounds_m");
   if (bounds.size() != 4 || !(bounds[2] > bounds[0]) || !(bounds[3] > bounds[1])) {
     bounds_field.fail("needs [min_x, min_y, max_x, max_y] with max above min");
   }
   const auto world_file = params.get_input_file("world_file");
-  std::vector<sim::Obstacle> obstacles;
+  std::vector<sim::world::Obstacle> obstacles;
   double radius = 1.0;
   if (!world_file.empty()) {
-    const sim::WorldSpec spec = sim::load_world(world_file);
-    obstacles = sim::world_obstacles(spec);
-    if (!spec.robots.empty()) radius = coordination::robot_footprint_radius(spec);
+    const sim::world::WorldSpec spec = sim::world::load_world(world_file);
+    obstacles = sim::world::world_obstacles(spec);
+    if (!spec.robots.empty()) radius = coordination::routing::robot_footprint_radius(spec);
   }
   radius = params.get_in_range("robot_radius_m", radius, 0.0, 100.0);
   const double margin = params.get_in_range("margin_m", 0.3, 0.0, 100.0);
-  map_ = std::make_unique<coordination::ObstacleMap>(
-      coordination::FieldBounds{bounds[0], bounds[1], bounds[2], bounds[3]}, std::move(obstacles),
-      radius + margin);
+  map_ = std::make_unique<coordination::routing::ObstacleMap>(
+      coordination::routing::FieldBounds{bounds[0], bounds[1], bounds[2], bounds[3]},
+      std::move(obstacles), radius + margin);
 
   const auto planner = params.get<std::string>("planner", "rrt_connect");
   try {
-    planner_.kind = coordination::parse_planner_kind(planner);
+    planner_.kind = coordination::routing::parse_planner_kind(planner);
   } catch (const std::invalid_argument& error) {
     params.fields().child("planner").fail(error.what());
   }
@@ -52,7 +52,7 @@ void RouterComponent::on_configure(runtime::Parameters& params) {
   const auto seed = params.get<std::int64_t>("seed", 1);
   if (seed < 0) params.fields().child("seed").fail("must not be negative");
   seed_ = static_cast<std::uint64_t>(seed);
-  if (!coordination::seed_ompl(seed_)) {
+  if (!coordination::routing::seed_ompl(seed_)) {
     log("OMPL was seeded earlier in this process with another seed; RRT*/PRM* draw from "
         "that one");
   }
@@ -77,7 +77,7 @@ void RouterComponent::on_configure(runtime::Parameters& params) {
 RouterComponent::Robot& RouterComponent::robot_entry(std::uint32_t id) {
   std::lock_guard lock(counts_mutex_);
   const auto [entry, fresh] = robots_.try_emplace(id);
-  if (fresh) entry->second.tracker = coordination::RouteTracker(tracking_);
+  if (fresh) entry->second.tracker = coordination::routing::RouteTracker(tracking_);
   return entry->second;
 }
 
@@ -162,26 +162,26 @@ void RouterComponent::on_state(const msg::RobotState& state) {
     return;
   }
   switch (robot.tracker.update(*robot.position, robot.time_s)) {
-    case coordination::RouteEvent::advanced:
+    case coordination::routing::RouteEvent::advanced:
       ++robot.counts.waypoints_reached;
       publish_current_goal(id, robot);
       break;
-    case coordination::RouteEvent::finished:
+    case coordination::routing::RouteEvent::finished:
       ++robot.counts.waypoints_reached;
       break;
-    case coordination::RouteEvent::strayed:
+    case coordination::routing::RouteEvent::strayed:
       plan(id, robot, PlanReason::strayed);
       break;
-    case coordination::RouteEvent::stalled:
+    case coordination::routing::RouteEvent::stalled:
       plan(id, robot, PlanReason::stalled);
       break;
-    case coordination::RouteEvent::none:
+    case coordination::routing::RouteEvent::none:
       break;
   }
 }
 
 void RouterComponent::plan(std::uint32_t id, Robot& robot, PlanReason reason) {
-  coordination::PlanResult result;
+  coordination::routing::PlanResult result;
   const std::string problem = find_path(id, robot, result);
   std::lock_guard lock(counts_mutex_);
   if (problem.empty()) {
@@ -192,7 +192,7 @@ void RouterComponent::plan(std::uint32_t id, Robot& robot, PlanReason reason) {
 }
 
 std::string RouterComponent::find_path(std::uint32_t id, const Robot& robot,
-                                       coordination::PlanResult& result) {
+                                       coordination::routing::PlanResult& result) {
   const auto poi = pois_.find(robot.poi);
   if (poi == pois_.end()) return "is not in the poi_set";
   const auto start = map_->nearest_free(*robot.position, escape_m_);
@@ -211,10 +211,10 @@ std::string RouterComponent::find_path(std::uint32_t id, const Robot& robot,
   }
   // A seed of its own per query: the same query sequence plans the same paths.
   const std::uint64_t query_seed = seed_ * 1'000'003ULL + id * 7'919ULL + queries_++;
-  result = coordination::plan_path(*map_, *start, *goal, planner_, query_seed);
-  if (result.status != coordination::PlanStatus::found) {
+  result = coordination::routing::plan_path(*map_, *start, *goal, planner_, query_seed);
+  if (result.status != coordination::routing::PlanStatus::found) {
     return fmt::format("is out of reach: {} found no path from ({:.2f}, {:.2f}) in {} s",
-                       coordination::planner_kind_name(planner_.kind), start->x, start->y,
+                       coordination::routing::planner_kind_name(planner_.kind), start->x, start->y,
                        planner_.time_budget_s);
   }
   if (!(*start == *robot.position)) {
@@ -236,7 +236,7 @@ void RouterComponent::hold(std::uint32_t id, Robot& robot, const std::string& pr
 }
 
 void RouterComponent::follow(std::uint32_t id, Robot& robot, PlanReason reason,
-                             const coordination::PlanResult& result) {
+                             const coordination::routing::PlanResult& result) {
   if (robot.reported)
     report(runtime::StatusLevel::ok, fmt::format("robot {} has a path again", id));
   robot.reported = false;
@@ -299,7 +299,7 @@ void RouterComponent::on_finish() {
 
 void RouterComponent::write_summary() const {
   nlohmann::ordered_json summary;
-  summary["planner"] = coordination::planner_kind_name(planner_.kind);
+  summary["planner"] = coordination::routing::planner_kind_name(planner_.kind);
   summary["inflation_m"] = map_->inflation_m();
   summary["obstacles"] = map_->obstacles().size();
   nlohmann::ordered_json robots = nlohmann::ordered_json::array();
@@ -324,7 +324,7 @@ void RouterComponent::write_summary() const {
            {"max", worst}}}});
   }
   summary["robots"] = robots;
-  config::write_file_atomically(summary_file_, summary.dump(2) + "\n");
+  sim::config::write_file_atomically(summary_file_, summary.dump(2) + "\n");
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::router

@@ -13,10 +13,10 @@
 #include "coordination/routing/path_planner.hpp"
 #include "coordination/routing/route_tracker.hpp"
 
-namespace icosa::components {
+namespace icosa::components::router {
 
 // Routes every robot to the POI the coordinator assigned it, around the mission's obstacles
-// (OMPL, coordination::plan_path). For each robot it publishes its path (waypoints, on
+// (OMPL, coordination::routing::plan_path). For each robot it publishes its path (waypoints, on
 // `path`) and the waypoint it heads for now (on `goal`), advances the goal as the robot
 // reaches each waypoint, and plans again from where the robot is when the assignment changes,
 // when the robot strays from its path or when it makes no progress for a while. With no path
@@ -46,14 +46,14 @@ class RouterComponent final : public runtime::Component {
   };
   // Read after shutdown (or from callbacks).
   std::map<std::uint32_t, Counts> counts() const;
-  const coordination::ObstacleMap& map() const { return *map_; }
+  const coordination::routing::ObstacleMap& map() const { return *map_; }
 
  private:
   struct Robot {
-    std::optional<coordination::Vec2> position;
+    std::optional<coordination::domains::Vec2> position;
     double time_s = 0.0;
     std::int32_t poi = -1;
-    coordination::RouteTracker tracker;
+    coordination::routing::RouteTracker tracker;
     bool holding = false;     // no path: held where it stands
     double retry_at_s = 0.0;  // when holding
     bool reported = false;    // its last plan failed and was reported
@@ -75,26 +75,27 @@ class RouterComponent final : public runtime::Component {
   void plan(std::uint32_t id, Robot& robot, PlanReason reason);
   // Plans from the robot's free start to its POI's free goal into `result`; what went wrong
   // (said of the POI), or "" when a path was found.
-  std::string find_path(std::uint32_t id, const Robot& robot, coordination::PlanResult& result);
+  std::string find_path(std::uint32_t id, const Robot& robot,
+                        coordination::routing::PlanResult& result);
   // No path: counts it, holds the robot where it stands and reports the problem.
   void hold(std::uint32_t id, Robot& robot, const std::string& problem);
   // A path: counts the plan (by reason), sets it on the tracker and publishes it.
   void follow(std::uint32_t id, Robot& robot, PlanReason reason,
-              const coordination::PlanResult& result);
+              const coordination::routing::PlanResult& result);
   void publish_path(std::uint32_t id, const Robot& robot,
-                    const std::vector<coordination::Vec2>& waypoints);
-  void publish_goal(std::uint32_t id, const Robot& robot, coordination::Vec2 target,
+                    const std::vector<coordination::domains::Vec2>& waypoints);
+  void publish_goal(std::uint32_t id, const Robot& robot, coordination::domains::Vec2 target,
                     double tolerance_m);
   void publish_current_goal(std::uint32_t id, const Robot& robot);
   void write_summary() const;
 
-  std::unique_ptr<coordination::ObstacleMap> map_;
-  coordination::PlannerSettings planner_;
-  coordination::RouteTrackerSettings tracking_;
+  std::unique_ptr<coordination::routing::ObstacleMap> map_;
+  coordination::routing::PlannerSettings planner_;
+  coordination::routing::RouteTrackerSettings tracking_;
   std::uint64_t seed_ = 1;
   double escape_m_ = 3.0;
   std::vector<std::uint32_t> listed_ids_;
-  std::map<std::int32_t, coordination::Vec2> pois_;
+  std::map<std::int32_t, coordination::domains::Vec2> pois_;
   double observation_radius_m_ = 0.0;
   std::map<std::uint32_t, Robot> robots_;
   long queries_ = 0;
@@ -105,4 +106,4 @@ class RouterComponent final : public runtime::Component {
   DroppedSamples dropped_states_;  // non-finite robot_states, warned once per robot
 };
 
-}  // namespace icosa::components
+}  // namespace icosa::components::router

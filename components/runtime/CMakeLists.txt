@@ -1,7 +1,7 @@
 # The component framework over Fast DDS: participant, QoS presets, typed
 # publishers/subscriptions, executor and clocks, lifecycle, parameters, the
 # registry and the container.
-icosa_add_library(icosa_runtime SOURCES
+icosa_add_library(icosa_components_runtime SOURCES
   clock.cpp
   component.cpp
   component_registry.cpp
@@ -27,5 +27,5 @@ icosa_add_library(icosa_runtime SOURCES
   termination_signal.cpp
   writer_handle.cpp
   topics.cpp
-  PUBLIC icosa::idl icosa::config fmt::fmt Threads::Threads
-  PRIVATE icosa::security ${CMAKE_DL_LIBS})
+  PUBLIC icosa::idl icosa::sim_config fmt::fmt Threads::Threads
+  PRIVATE icosa::components_security ${CMAKE_DL_LIBS})

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 Clock::ListenerId Clock::add_advance_listener(std::function<void()> /*listener*/) { return -1; }
 void Clock::remove_advance_listener(ListenerId /*id*/) {}
@@ -34,4 +34,4 @@ Timestamp from_seconds(double seconds) {
   return Timestamp(static_cast<std::int64_t>(std::llround(seconds * 1e9)));
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -6,7 +6,7 @@
 #include <map>
 #include <mutex>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // Time since a clock's epoch: the Unix epoch for wall time, the world's start
 // for sim time.
@@ -58,4 +58,4 @@ class SimClock final : public Clock {
 double to_seconds(Timestamp time);
 Timestamp from_seconds(double seconds);
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -13,7 +13,7 @@
 #include "components/runtime/subscription.hpp"
 #include "components/runtime/writer_handle.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 Component::Component(ComponentContext context)
     : context_(std::move(context)),
@@ -136,7 +136,7 @@ void Component::release_entities() {
 
 WriterHandle* Component::make_writer(std::string_view topic_name, const MessageType& type,
                                      QosPreset qos) {
-  if (context_.describing) throw config::ParametersDeclared{};
+  if (context_.describing) throw sim::config::ParametersDeclared{};
   auto* topic = participant().topic(topic_name, type);
   auto* writer = participant().publisher()->create_datawriter(topic, writer_qos(qos));
   if (writer == nullptr) {
@@ -158,7 +158,7 @@ WriterHandle* Component::make_writer(std::string_view topic_name, const MessageT
 
 void Component::add_subscription(std::string_view topic, const MessageType& type, QosPreset qos,
                                  const SubscriptionOptions& options, ErasedDelivery delivery) {
-  if (context_.describing) throw config::ParametersDeclared{};
+  if (context_.describing) throw sim::config::ParametersDeclared{};
   if (options.robot_id && !type.has_robot_id) {
     throw std::logic_error("topic '" + std::string(topic) + "' has no robot_id to filter on");
   }
@@ -168,7 +168,7 @@ void Component::add_subscription(std::string_view topic, const MessageType& type
 }
 
 void Component::create_timer(Timestamp period, std::function<void()> callback) {
-  if (context_.describing) throw config::ParametersDeclared{};
+  if (context_.describing) throw sim::config::ParametersDeclared{};
   executor_->add_timer(period, std::move(callback));
 }
 
@@ -197,4 +197,4 @@ void ShutdownThenDelete::operator()(Component* component) const noexcept {
   delete component;
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

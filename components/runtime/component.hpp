@@ -19,7 +19,7 @@
 #include "components/runtime/subscription_options.hpp"
 #include "components/runtime/topics.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // The process's DDS participant (participant.hpp: for tools that need Fast DDS itself) and
 // the runtime's reader: components reach DDS only through this interface.
@@ -33,7 +33,8 @@ struct ComponentContext {
   std::shared_ptr<Participant> participant;
   std::shared_ptr<Clock> clock;
   // Only its parameters are wanted (icosa components --params): no participant is needed, and
-  // configure() ends at the first publisher, subscription or timer (config::ParametersDeclared).
+  // configure() ends at the first publisher, subscription or timer
+  // (sim::config::ParametersDeclared).
   bool describing = false;
 };
 
@@ -81,7 +82,7 @@ class Component {
   virtual void on_shutdown() {}
   // Writes what the run produced (summaries, results): called once at shutdown, and only when
   // the component ran, so a start that failed leaves earlier results untouched. Write files
-  // with config::write_file_atomically, so a crash mid-write leaves the old file whole.
+  // with sim::config::write_file_atomically, so a crash mid-write leaves the old file whole.
   virtual void on_finish() {}
 
   template <class Message>
@@ -145,4 +146,4 @@ ComponentPtr make_component(ComponentContext context, Args&&... args) {
   return ComponentPtr(new ComponentType(std::move(context), std::forward<Args>(args)...));
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -1,6 +1,6 @@
 #include "components/runtime/component_registry.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 void ComponentRegistry::add(const std::string& type, const std::string& description,
                             Factory factory) {
@@ -27,4 +27,4 @@ ComponentPtr ComponentRegistry::create(ComponentContext context) const {
   return found->second.factory(std::move(context));
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

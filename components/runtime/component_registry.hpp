@@ -9,10 +9,10 @@
 #include "components/runtime/component.hpp"
 #include "sim/config/user_error.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // Thrown for a component type nobody registered; the message lists the known ones.
-using UnknownComponentError = config::UserErrorKind<struct UnknownComponentErrorTag>;
+using UnknownComponentError = sim::config::UserErrorKind<struct UnknownComponentErrorTag>;
 
 // A type name registered twice (by two plugins, or a plugin and icosa itself).
 class DuplicateComponentError : public std::logic_error {
@@ -55,4 +55,4 @@ class ComponentRegistry {
   std::string origin_ = "built-in";
 };
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 Container::Container(const ContainerConfig& config, const ComponentRegistry& registry)
     : config_(config) {
@@ -113,4 +113,4 @@ void Container::shutdown() {
   if (first_failure) throw std::runtime_error(*first_failure);
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

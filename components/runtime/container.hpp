@@ -10,7 +10,7 @@
 #include "components/runtime/container_config.hpp"
 #include "components/runtime/sim_clock_feed.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // Hosts the components a container file names, on the process's participant.
 // Construction checks every type name first (an unknown one fails before any
@@ -31,7 +31,7 @@ class Container {
   ~Container();
 
   // Configures every component in file order (each reads and checks its parameters and
-  // creates its entities; none runs yet); a config::ConfigError names the entry, and every
+  // creates its entities; none runs yet); a sim::config::ConfigError names the entry, and every
   // component is then shut down: nothing is left half-started.
   void configure(const StopCheck& stop = {});
   // Activates them in file order; if one fails, those before it are deactivated again (and
@@ -53,4 +53,4 @@ class Container {
   std::vector<ComponentPtr> components_;
 };
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

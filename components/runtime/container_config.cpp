@@ -4,10 +4,10 @@
 
 #include "components/runtime/container_path.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 namespace {
 
-void read_domain_id(const config::YamlField& field, ParticipantConfig& participant) {
+void read_domain_id(const sim::config::YamlField& field, ParticipantConfig& participant) {
   participant.domain_id = field.as<int>();
   participant.domain_id_source = field.file();
   if (participant.domain_id < 0 || participant.domain_id > kMaxDomainId) {
@@ -16,7 +16,7 @@ void read_domain_id(const config::YamlField& field, ParticipantConfig& participa
   }
 }
 
-SecurityConfig read_security(const config::YamlField& field) {
+SecurityConfig read_security(const sim::config::YamlField& field) {
   field.expect_keys({"dir", "identity"});
   const auto dir = field.child("dir");
   const auto identity = field.child("identity");
@@ -27,19 +27,19 @@ SecurityConfig read_security(const config::YamlField& field) {
                         field.file()};
 }
 
-ClockSource read_clock(const config::YamlField& field) {
+ClockSource read_clock(const sim::config::YamlField& field) {
   const auto value = field.as<std::string>();
   if (value == "wall") return ClockSource::wall;
   if (value == "sim") return ClockSource::sim;
   field.fail("unknown clock '" + value + "' (expected wall or sim)");
 }
 
-std::vector<PluginEntry> read_plugins(const config::YamlField& list) {
+std::vector<PluginEntry> read_plugins(const sim::config::YamlField& list) {
   list.expect_sequence();
   std::vector<PluginEntry> plugins;
   std::set<std::filesystem::path> seen;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const config::YamlField item = list.item(i);
+    const sim::config::YamlField item = list.item(i);
     std::filesystem::path library = item.as<std::string>();
     if (library.empty()) item.fail("empty plugin path");
     // A bare name ("libx.so") is searched like dlopen does; a path follows the file rule.
@@ -52,17 +52,17 @@ std::vector<PluginEntry> read_plugins(const config::YamlField& list) {
   return plugins;
 }
 
-std::vector<ComponentEntry> read_components(const config::YamlField& list) {
+std::vector<ComponentEntry> read_components(const sim::config::YamlField& list) {
   list.expect_sequence();
   std::vector<ComponentEntry> components;
   std::set<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const config::YamlField entry = list.item(i);
+    const sim::config::YamlField entry = list.item(i);
     entry.expect_keys({"type", "name", "params"});
-    const config::YamlField type = entry.child("type");
+    const sim::config::YamlField type = entry.child("type");
     if (!type.defined()) entry.fail("missing 'type:' (the component type to host)");
     ComponentEntry component{type.as<std::string>(), "", type, entry.child("params")};
-    const config::YamlField name = entry.child("name");
+    const sim::config::YamlField name = entry.child("name");
     component.name = name.defined() ? name.as<std::string>() : component.type;
     if (!names.insert(component.name).second) {
       (name.defined() ? name : type)
@@ -77,10 +77,10 @@ std::vector<ComponentEntry> read_components(const config::YamlField& list) {
 }  // namespace
 
 ContainerConfig load_container_config(const std::filesystem::path& file) {
-  return parse_container_config(config::YamlField::load_file(file));
+  return parse_container_config(sim::config::YamlField::load_file(file));
 }
 
-ContainerConfig parse_container_config(const config::YamlField& root) {
+ContainerConfig parse_container_config(const sim::config::YamlField& root) {
   if (!root.defined()) root.fail("the file is empty; it needs a 'components:' list");
   root.expect_keys({"domain_id", "partitions", "clock", "security", "plugins", "components"});
 
@@ -99,10 +99,10 @@ ContainerConfig parse_container_config(const config::YamlField& root) {
   if (const auto list = root.child("plugins"); list.defined()) {
     config.plugins = read_plugins(list);
   }
-  const config::YamlField list = root.child("components");
+  const sim::config::YamlField list = root.child("components");
   if (!list.defined()) root.fail("missing 'components:' list");
   config.components = read_components(list);
   return config;
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -8,20 +8,20 @@
 #include "components/runtime/participant.hpp"
 #include "sim/config/yaml_field.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 enum class ClockSource { wall, sim };
 
 struct ComponentEntry {
   std::string type;
   std::string name;
-  config::YamlField type_field;  // where the type was written, for errors
-  config::YamlField params;      // the entry's `params:` mapping (may be undefined)
+  sim::config::YamlField type_field;  // where the type was written, for errors
+  sim::config::YamlField params;      // the entry's `params:` mapping (may be undefined)
 };
 
 struct PluginEntry {
   std::filesystem::path library;  // relative paths resolved against the file's folder
-  config::YamlField field;        // where it was written, for errors
+  sim::config::YamlField field;   // where it was written, for errors
 };
 
 // A container file:
@@ -44,8 +44,8 @@ struct ContainerConfig {
 
 // Parses and checks a container file (structure, unique names, domain id);
 // the parameters themselves are checked by each component's configure().
-// Every problem is a config::ConfigError naming file, line and field.
+// Every problem is a sim::config::ConfigError naming file, line and field.
 ContainerConfig load_container_config(const std::filesystem::path& file);
-ContainerConfig parse_container_config(const config::YamlField& root);
+ContainerConfig parse_container_config(const sim::config::YamlField& root);
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -4,9 +4,9 @@
 
 #include "sim/config/config_directory.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
-std::filesystem::path resolve_container_path(const config::YamlField& field) {
+std::filesystem::path resolve_container_path(const sim::config::YamlField& field) {
   const auto written = field.as<std::string>();
   if (written.empty()) field.fail("empty path");
   const std::string substitution = kConfigSubstitution;
@@ -15,7 +15,7 @@ std::filesystem::path resolve_container_path(const config::YamlField& field) {
     if (!rest.empty() && rest.front() != '/') {
       field.fail("'" + written + "': write " + substitution + "/<path under config/>");
     }
-    return config::config_directory() / std::filesystem::path(rest).relative_path();
+    return sim::config::config_directory() / std::filesystem::path(rest).relative_path();
   }
   if (written.rfind("$(", 0) == 0) {
     field.fail("unknown substitution in '" + written + "' (the only one is " + substitution +
@@ -27,4 +27,4 @@ std::filesystem::path resolve_container_path(const config::YamlField& field) {
   return std::filesystem::path(field.file()).parent_path() / path;
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

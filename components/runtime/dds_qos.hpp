@@ -7,9 +7,9 @@
 
 #include "components/runtime/qos_preset.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 eprosima::fastdds::dds::DataWriterQos writer_qos(QosPreset preset);
 eprosima::fastdds::dds::DataReaderQos reader_qos(QosPreset preset);
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 Executor::Executor(std::shared_ptr<Clock> clock, std::string name)
     : clock_(std::move(clock)), name_(std::move(name)) {
@@ -170,4 +170,4 @@ void Executor::thread_main() {
   }
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

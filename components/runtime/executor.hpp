@@ -12,7 +12,7 @@
 
 #include "components/runtime/clock.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // Runs one component's callbacks (subscriptions and timers), never two at a
 // time, so a component needs no locks of its own.
@@ -129,4 +129,4 @@ class Executor {
   std::thread thread_;
 };
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -7,7 +7,7 @@
 #include <mutex>
 #include <regex>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 namespace dds = eprosima::fastdds::dds;
 namespace {
 
@@ -85,4 +85,4 @@ std::string FastddsLogCapture::last_error(const std::string& preferred_category)
   return entries.empty() ? std::string() : entries.back().message;
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // Collects the Error entries Fast DDS logs while an instance lives, so that a refusal (a
 // participant Fast DDS will not create, say) can be told in one line. Fast DDS's own
@@ -28,4 +28,4 @@ class FastddsLogCapture {
   std::string last_error(const std::string& preferred_category = "SECURITY") const;
 };
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

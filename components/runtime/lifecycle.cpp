@@ -2,11 +2,11 @@
 
 #include "sim/config/enum_names.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 namespace {
 
-constexpr config::EnumNames<LifecycleState, 4> kStateNames{
+constexpr sim::config::EnumNames<LifecycleState, 4> kStateNames{
     "lifecycle state",
     {{LifecycleState::unconfigured, "unconfigured"},
      {LifecycleState::inactive, "inactive"},
@@ -17,4 +17,4 @@ constexpr config::EnumNames<LifecycleState, 4> kStateNames{
 
 std::string_view to_string(LifecycleState state) { return kStateNames.name_of(state, "unknown"); }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // The lifecycle of a component:
 //   unconfigured --configure--> inactive --activate--> active
@@ -20,4 +20,4 @@ class LifecycleError : public std::logic_error {
   using std::logic_error::logic_error;
 };
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // How much a log line matters (the `log` topic's level).
 enum class LogLevel { debug, info, warning, error };
@@ -14,4 +14,4 @@ std::string_view to_string(LogLevel level);
 std::optional<LogLevel> log_level_from(std::string_view name);
 std::vector<std::string> log_level_names();
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -5,14 +5,14 @@
 #include "components/runtime/participant.hpp"
 #include "sim/config/enum_names.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 namespace {
 
-constexpr config::EnumNames<LogLevel, 4> kLevelNames{"log level",
-                                                     {{LogLevel::debug, "debug"},
-                                                      {LogLevel::info, "info"},
-                                                      {LogLevel::warning, "warning"},
-                                                      {LogLevel::error, "error"}}};
+constexpr sim::config::EnumNames<LogLevel, 4> kLevelNames{"log level",
+                                                          {{LogLevel::debug, "debug"},
+                                                           {LogLevel::info, "info"},
+                                                           {LogLevel::warning, "warning"},
+                                                           {LogLevel::error, "error"}}};
 
 }  // namespace
 
@@ -44,4 +44,4 @@ void LogPublisher::publish(LogLevel level, const std::string& component_name,
   writer_->write(&entry);
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -7,7 +7,7 @@
 #include "components/runtime/clock.hpp"
 #include "components/runtime/log_level.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 class Participant;
 
@@ -31,4 +31,4 @@ class LogPublisher {
   std::mutex mutex_;
 };
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -10,7 +10,7 @@
 #include "icosa/msg/component_status.h"
 #include "icosa/msg/log.h"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 constexpr msg::LifecycleState to_message(LifecycleState state) {
   return static_cast<msg::LifecycleState>(state);
@@ -32,4 +32,4 @@ static_assert(to_message(LogLevel::debug) == msg::LOG_DEBUG &&
               to_message(LogLevel::warning) == msg::LOG_WARNING &&
               to_message(LogLevel::error) == msg::LOG_ERROR);
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

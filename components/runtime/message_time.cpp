@@ -1,6 +1,6 @@
 #include "components/runtime/message_time.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 msg::Time to_message_time(Timestamp time) {
   constexpr std::int64_t per_second = 1'000'000'000;
@@ -23,4 +23,4 @@ Timestamp from_message_time(const msg::Time& time) {
 
 double seconds_of(const msg::Time& time) { return to_seconds(from_message_time(time)); }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

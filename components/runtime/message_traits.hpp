@@ -10,7 +10,7 @@
 #include "icosa/msg/all_support.h"
 #include "icosa/msg/all_types.h"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 template <class Message>
 struct MessageTraits;  // Specialised below for every topic type.
@@ -26,4 +26,4 @@ struct MessageTraits;  // Specialised below for every topic type.
 ICOSA_TOPIC_TABLE(ICOSA_MESSAGE_TRAITS)
 #undef ICOSA_MESSAGE_TRAITS
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -4,19 +4,19 @@
 
 #include "components/runtime/clock.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
-std::vector<config::ParameterInfo> describe_component_parameters(const ComponentRegistry& registry,
-                                                                 const std::string& type) {
+std::vector<sim::config::ParameterInfo> describe_component_parameters(
+    const ComponentRegistry& registry, const std::string& type) {
   ComponentPtr component =
       registry.create(ComponentContext{type, type, nullptr, std::make_shared<WallClock>(), true});
   Parameters params = Parameters::describing();
   try {
     component->configure(params);
-  } catch (const config::ParametersDeclared&) {
+  } catch (const sim::config::ParametersDeclared&) {
     // the declarations are over: what was recorded is the listing
   }
   return params.declared();
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -17,7 +17,7 @@
 #include "components/security/security_files.hpp"
 #include "sim/config/config_error.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 namespace dds = eprosima::fastdds::dds;
 namespace {
 
@@ -52,8 +52,8 @@ ParticipantConfig apply_environment(ParticipantConfig config) {
     int id = 0;
     const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), id);
     if (error != std::errc() || end != value.data() + value.size()) {
-      throw config::ConfigError("ICOSA_DOMAIN_ID='" + value + "' is not a domain id (use 0-" +
-                                std::to_string(kMaxDomainId) + ")");
+      throw sim::config::ConfigError("ICOSA_DOMAIN_ID='" + value + "' is not a domain id (use 0-" +
+                                     std::to_string(kMaxDomainId) + ")");
     }
     config.domain_id = id;
     config.domain_id_source = "ICOSA_DOMAIN_ID";
@@ -66,7 +66,7 @@ ParticipantConfig apply_environment(ParticipantConfig config) {
   const bool has_dir = dir != nullptr && *dir != '\0';
   const bool has_identity = identity != nullptr && *identity != '\0';
   if (has_dir != has_identity) {
-    throw config::ConfigError(
+    throw sim::config::ConfigError(
         "set both ICOSA_SECURITY_DIR and ICOSA_SECURITY_IDENTITY, or neither");
   }
   if (has_dir) config.security = SecurityConfig{dir, identity, "ICOSA_SECURITY_DIR"};
@@ -75,9 +75,9 @@ ParticipantConfig apply_environment(ParticipantConfig config) {
 
 void validate(const ParticipantConfig& config) {
   if (config.domain_id < 0 || config.domain_id > kMaxDomainId) {
-    throw config::ConfigError("domain id " + std::to_string(config.domain_id) + " (from " +
-                              config.domain_id_source + ") is out of range: use 0-" +
-                              std::to_string(kMaxDomainId));
+    throw sim::config::ConfigError("domain id " + std::to_string(config.domain_id) + " (from " +
+                                   config.domain_id_source + ") is out of range: use 0-" +
+                                   std::to_string(kMaxDomainId));
   }
 }
 
@@ -268,4 +268,4 @@ StatusAnnouncer& Participant::status_announcer() {
   return *announcer_;
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

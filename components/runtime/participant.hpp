@@ -16,7 +16,7 @@
 
 #include "components/runtime/topics.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 class LogPublisher;
 class StatusAnnouncer;
@@ -46,9 +46,9 @@ struct ParticipantConfig {
 
 // Applies ICOSA_DOMAIN_ID, ICOSA_PARTITIONS (comma separated) and ICOSA_SECURITY_DIR with
 // ICOSA_SECURITY_IDENTITY (both or neither) over `config`.
-// Throws config::ConfigError for a value that is not a domain id.
+// Throws sim::config::ConfigError for a value that is not a domain id.
 ParticipantConfig apply_environment(ParticipantConfig config);
-// Throws config::ConfigError when the domain id is outside 0..kMaxDomainId.
+// Throws sim::config::ConfigError when the domain id is outside 0..kMaxDomainId.
 void validate(const ParticipantConfig& config);
 
 // The process's one DomainParticipant, shared by every component it hosts,
@@ -131,4 +131,4 @@ class Participant {
   std::unique_ptr<LogPublisher> log_publisher_;
 };
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -12,17 +12,19 @@
 
 #include "components/runtime/component_registry.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
-// Bumped whenever Component, ComponentContext or ComponentRegistry change layout.
-inline constexpr int kPluginAbiVersion = 1;
+// Bumped whenever Component, ComponentContext or ComponentRegistry change layout or names
+// (2: issue 23 moved them from icosa::runtime to icosa::components::runtime).
+inline constexpr int kPluginAbiVersion = 2;
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime
 
 #define ICOSA_PLUGIN_EXPORT extern "C" __attribute__((visibility("default")))
 
-#define ICOSA_COMPONENT_PLUGIN(registry)               \
-  ICOSA_PLUGIN_EXPORT int icosa_plugin_abi_version() { \
-    return ::icosa::runtime::kPluginAbiVersion;        \
-  }                                                    \
-  ICOSA_PLUGIN_EXPORT void icosa_register_components(::icosa::runtime::ComponentRegistry& registry)
+#define ICOSA_COMPONENT_PLUGIN(registry)                    \
+  ICOSA_PLUGIN_EXPORT int icosa_plugin_abi_version() {      \
+    return ::icosa::components::runtime::kPluginAbiVersion; \
+  }                                                         \
+  ICOSA_PLUGIN_EXPORT void icosa_register_components(       \
+      ::icosa::components::runtime::ComponentRegistry& registry)

@@ -6,7 +6,7 @@
 
 #include "components/runtime/plugin.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 namespace {
 
 std::string last_dl_error() {
@@ -77,4 +77,4 @@ void load_plugins(const ContainerConfig& config, ComponentRegistry& registry) {
   }
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

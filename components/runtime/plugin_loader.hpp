@@ -9,11 +9,11 @@
 #include "components/runtime/container_config.hpp"
 #include "sim/config/user_error.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // A plugin that cannot be used: missing library, missing registration function, another ABI,
 // or a component type name that is already taken. The message is one line naming the library.
-using PluginError = config::UserErrorKind<struct PluginErrorTag>;
+using PluginError = sim::config::UserErrorKind<struct PluginErrorTag>;
 
 // Loads `library` (see plugin.hpp) and lets it add its component types to `registry`; returns
 // the names it added. A path without '/' is searched as dlopen does (LD_LIBRARY_PATH, ...).
@@ -21,8 +21,8 @@ using PluginError = config::UserErrorKind<struct PluginErrorTag>;
 std::vector<std::string> load_component_plugin(const std::filesystem::path& library,
                                                ComponentRegistry& registry);
 
-// Loads every plugin a container file lists; a failure is a config::ConfigError naming the
+// Loads every plugin a container file lists; a failure is a sim::config::ConfigError naming the
 // file, line and `plugins[i]` entry.
 void load_plugins(const ContainerConfig& config, ComponentRegistry& registry);
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

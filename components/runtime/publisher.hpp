@@ -5,7 +5,7 @@
 
 #include "components/runtime/sample_source.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // A DDS writer as the runtime holds it (writer_handle.hpp); components never see DDS types.
 class WriterHandle;
@@ -49,4 +49,4 @@ class Publisher {
   std::shared_ptr<const std::atomic<bool>> active_;
 };
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -3,15 +3,16 @@
 #include "components/runtime/dds_qos.hpp"
 #include "sim/config/enum_names.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 namespace dds = eprosima::fastdds::dds;
 namespace {
 
-constexpr config::EnumNames<QosPreset, 4> kPresetNames{"QoS preset",
-                                                       {{QosPreset::sensor_data, "sensor_data"},
-                                                        {QosPreset::command, "command"},
-                                                        {QosPreset::latched, "latched"},
-                                                        {QosPreset::log, "log"}}};
+constexpr sim::config::EnumNames<QosPreset, 4> kPresetNames{
+    "QoS preset",
+    {{QosPreset::sensor_data, "sensor_data"},
+     {QosPreset::command, "command"},
+     {QosPreset::latched, "latched"},
+     {QosPreset::log, "log"}}};
 
 // Fast DDS reads a resource limit of 0 or less as "no limit".
 constexpr int32_t kUnlimitedResources = 0;
@@ -71,4 +72,4 @@ dds::DataReaderQos reader_qos(QosPreset preset) {
   return apply(dds::DataReaderQos(dds::DATAREADER_QOS_DEFAULT), preset);
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -3,7 +3,7 @@
 #include <string>
 #include <string_view>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // Named QoS presets. Every topic has one; its writers and readers both use it,
 // so they always match.
@@ -30,4 +30,4 @@ struct QosDescription {
 };
 QosDescription describe(QosPreset preset);
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

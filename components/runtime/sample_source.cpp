@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 std::string SampleSource::to_string() const {
   std::string out;
@@ -12,4 +12,4 @@ std::string SampleSource::to_string() const {
   return out;
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

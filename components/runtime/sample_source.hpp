@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // Which writer (of any process, any DDS vendor) wrote a sample: its 16-byte GUID. A
 // component that must know whether a sample is its own, or that two writers publish one
@@ -18,4 +18,4 @@ struct SampleSource {
   std::string to_string() const;
 };
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

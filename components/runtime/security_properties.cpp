@@ -1,6 +1,6 @@
 #include "components/runtime/security_properties.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 std::vector<std::pair<std::string, std::string>> security_properties(
     const security::SecurityFiles& files) {
@@ -18,4 +18,4 @@ std::vector<std::pair<std::string, std::string>> security_properties(
           {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"}};
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -6,11 +6,11 @@
 
 #include "components/security/security_files.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // The Fast DDS 2.9 participant properties that turn on DDS Security with these files:
 // PKI-DH authentication, Access-Permissions access control, AES-GCM-GMAC encryption.
 std::vector<std::pair<std::string, std::string>> security_properties(
     const security::SecurityFiles& files);
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

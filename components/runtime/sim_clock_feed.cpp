@@ -2,7 +2,7 @@
 
 #include "components/runtime/message_time.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 SimClockFeed::SimClockFeed(std::shared_ptr<Participant> participant,
                            std::shared_ptr<SimClock> clock)
@@ -22,4 +22,4 @@ SimClockFeed::~SimClockFeed() {
   subscription_.reset();
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -7,7 +7,7 @@
 #include "components/runtime/participant.hpp"
 #include "components/runtime/subscription.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // Sets a SimClock from the world's clock topic, so that every component of
 // the process that uses the clock follows simulated time.
@@ -25,4 +25,4 @@ class SimClockFeed {
   std::unique_ptr<Subscription> subscription_;
 };
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

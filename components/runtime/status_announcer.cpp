@@ -9,7 +9,7 @@
 #include "components/runtime/message_time.hpp"
 #include "components/runtime/participant.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 namespace {
 
 std::string current_process_name() {
@@ -49,4 +49,4 @@ void StatusAnnouncer::announce(const std::string& component_name, const std::str
     writer_->dispose(&status, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

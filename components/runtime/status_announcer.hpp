@@ -7,7 +7,7 @@
 #include "components/runtime/lifecycle.hpp"
 #include "components/runtime/status_level.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 class Participant;
 
@@ -31,4 +31,4 @@ class StatusAnnouncer {
   std::mutex mutex_;
 };
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

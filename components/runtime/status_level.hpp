@@ -1,8 +1,8 @@
 #pragma once
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // A component's own report: fine, or a problem worth a person's attention.
 enum class StatusLevel { ok, warning, error };
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

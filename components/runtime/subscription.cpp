@@ -6,7 +6,7 @@
 
 #include "components/runtime/participant.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 namespace dds = eprosima::fastdds::dds;
 
 SubscriptionBase::SubscriptionBase(Participant& participant, Executor& executor)
@@ -75,4 +75,4 @@ int SubscriptionBase::matched_publications() const {
   return status.current_count;
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

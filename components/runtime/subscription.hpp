@@ -13,7 +13,7 @@
 #include "components/runtime/sample_source.hpp"
 #include "components/runtime/subscription_options.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 class Participant;
 
@@ -67,4 +67,4 @@ class Subscription final : public SubscriptionBase {
   ErasedDelivery delivery_;
 };
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -9,7 +9,7 @@
 
 #include "components/runtime/sample_source.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 struct SubscriptionOptions {
   // Deliver only this robot's samples (a DDS content filter on robot_id, so
@@ -52,4 +52,4 @@ ErasedDelivery erase_delivery(Callback&& callback) {
                         }};
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

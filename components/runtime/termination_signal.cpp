@@ -10,7 +10,7 @@
 #include <cmath>
 #include <ctime>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 namespace {
 
 sigset_t termination_set() {
@@ -59,4 +59,4 @@ int wait_for_termination(std::optional<double> timeout_s) {
 
 int poll_termination() { return wait_for_termination(0.0); }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -2,7 +2,7 @@
 
 #include <optional>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // Blocks SIGINT and SIGTERM in the calling thread and every thread it starts
 // later. Call first thing in main(), before Fast DDS starts its threads, so
@@ -25,4 +25,4 @@ int poll_termination();
 void request_termination();
 extern const int kEndRequested;
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 namespace {
 
 template <class Message>
@@ -69,4 +69,4 @@ std::string known_topic_names() {
   return names;
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -7,7 +7,7 @@
 #include "components/runtime/topic_table.hpp"
 #include "icosa/msg/all_types.h"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 // A topic type as DDS knows it. Its Fast DDS support classes live in the runtime (topics.cpp),
 // so this header and the component interface carry no Fast DDS type.
@@ -63,4 +63,4 @@ const TopicInfo* find_topic(std::string_view name);
 // "clock, robot_state, ..." for error messages.
 std::string known_topic_names();
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -2,7 +2,7 @@
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 SampleSource source_of(const eprosima::fastdds::dds::DataWriter& writer) {
   const auto& g = writer.guid();
@@ -28,4 +28,4 @@ int matched_readers(WriterHandle& writer) {
 SampleSource writer_source(WriterHandle& writer) { return source_of(*writer.native()); }
 
 }  // namespace detail
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

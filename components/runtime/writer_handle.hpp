@@ -6,7 +6,7 @@
 
 #include "components/runtime/publisher.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
 class WriterHandle {
  public:
@@ -20,4 +20,4 @@ class WriterHandle {
 // The GUID of a writer, as subscribers see it in SampleSource.
 SampleSource source_of(const eprosima::fastdds::dds::DataWriter& writer);
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -15,7 +15,7 @@
 #include "components/security/security_error.hpp"
 #include "sim/config/atomic_file.hpp"
 
-namespace icosa::security {
+namespace icosa::components::security {
 namespace {
 
 struct BioDeleter {
@@ -107,13 +107,13 @@ void write_key(const std::filesystem::path& file, EVP_PKEY* key) {
   if (PEM_write_bio_PrivateKey(pem.get(), key, nullptr, nullptr, 0, nullptr, nullptr) == 0) {
     fail("cannot write " + file.string());
   }
-  config::write_file_atomically(file, read_bio(pem.get()), 0600);
+  sim::config::write_file_atomically(file, read_bio(pem.get()), 0600);
 }
 
 void write_certificate(const std::filesystem::path& file, X509* certificate) {
   Bio pem(BIO_new(BIO_s_mem()));
   if (PEM_write_bio_X509(pem.get(), certificate) == 0) fail("cannot write " + file.string());
-  config::write_file_atomically(file, read_bio(pem.get()));
+  sim::config::write_file_atomically(file, read_bio(pem.get()));
 }
 
 Key read_key(const std::filesystem::path& file) {
@@ -198,4 +198,4 @@ std::string subject_name(X509* certificate) {
   return read_bio(out.get());
 }
 
-}  // namespace icosa::security
+}  // namespace icosa::components::security

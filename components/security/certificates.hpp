@@ -12,7 +12,7 @@
 typedef struct evp_pkey_st EVP_PKEY;
 typedef struct x509_st X509;
 
-namespace icosa::security {
+namespace icosa::components::security {
 
 using TimePoint = std::chrono::system_clock::time_point;
 
@@ -56,4 +56,4 @@ std::string not_after_text(X509* certificate);
 // The certificate's subject as Fast DDS reads it, in RFC 2253 text ("CN=robot1").
 std::string subject_name(X509* certificate);
 
-}  // namespace icosa::security
+}  // namespace icosa::components::security

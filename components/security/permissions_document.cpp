@@ -7,7 +7,7 @@
 #include <regex>
 #include <utility>
 
-namespace icosa::security {
+namespace icosa::components::security {
 namespace {
 
 struct Element {
@@ -176,4 +176,4 @@ bool same_distinguished_name(const std::string& a, const std::string& b) {
   return rdn_parts(a) == rdn_parts(b);
 }
 
-}  // namespace icosa::security
+}  // namespace icosa::components::security

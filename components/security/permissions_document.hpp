@@ -10,7 +10,7 @@
 // Not a general XML parser: elements are found by name, their text trimmed and the five
 // predefined entities decoded; comments and CDATA are not expected.
 
-namespace icosa::security {
+namespace icosa::components::security {
 
 struct PermissionsGrant {
   std::string name;          // the grant's name attribute ("" when absent)
@@ -36,4 +36,4 @@ std::string format_utc(std::chrono::system_clock::time_point t, const char* form
 // around '=' and ',' ignored.
 bool same_distinguished_name(const std::string& a, const std::string& b);
 
-}  // namespace icosa::security
+}  // namespace icosa::components::security

@@ -2,10 +2,10 @@
 
 #include "sim/config/user_error.hpp"
 
-namespace icosa::security {
+namespace icosa::components::security {
 
 // Security files that are missing, unreadable, expired or not signed by their CA. The
 // message is one line naming the file.
-using SecurityError = config::UserErrorKind<struct SecurityErrorTag>;
+using SecurityError = sim::config::UserErrorKind<struct SecurityErrorTag>;
 
-}  // namespace icosa::security
+}  // namespace icosa::components::security

@@ -8,7 +8,7 @@
 #include "components/security/permissions_document.hpp"
 #include "components/security/security_error.hpp"
 
-namespace icosa::security {
+namespace icosa::components::security {
 namespace {
 
 // The content of `document`, which must be signed by the permissions CA.
@@ -116,4 +116,4 @@ void check_security_files(const std::filesystem::path& dir, const std::string& i
   check_grant(files, permissions, subject_name(certificate.get()), now);
 }
 
-}  // namespace icosa::security
+}  // namespace icosa::components::security

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-namespace icosa::security {
+namespace icosa::components::security {
 
 // The files of one participant identity in a directory `icosa security init` wrote:
 //   identity_ca.pem, permissions_ca.pem, governance.p7s      shared by every participant
@@ -28,4 +28,4 @@ SecurityFiles security_files(const std::filesystem::path& dir, const std::string
 // the participant).
 void check_security_files(const std::filesystem::path& dir, const std::string& identity);
 
-}  // namespace icosa::security
+}  // namespace icosa::components::security

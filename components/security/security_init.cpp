@@ -11,7 +11,7 @@
 #include "components/security/security_files.hpp"
 #include "sim/config/atomic_file.hpp"
 
-namespace icosa::security {
+namespace icosa::components::security {
 namespace {
 
 // Every domain id icosa uses (see kMaxDomainId in components/runtime/participant.hpp).
@@ -35,7 +35,7 @@ void check_name(const std::string& name) {
 
 void write_text(const std::filesystem::path& file, const std::string& text) {
   try {
-    config::write_file_atomically(file, text);
+    sim::config::write_file_atomically(file, text);
   } catch (const std::runtime_error& error) {
     throw SecurityError("security: " + std::string(error.what()));
   }
@@ -236,4 +236,4 @@ void init_security(const SecurityInitOptions& options) {
   write_text(dir / "security.json", summary.dump(2) + "\n");
 }
 
-}  // namespace icosa::security
+}  // namespace icosa::components::security

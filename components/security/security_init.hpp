@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace icosa::security {
+namespace icosa::components::security {
 
 // What `icosa security init DIR` creates: an identity CA and a permissions CA, one identity
 // per participant, a governance document (authentication required; discovery, liveliness and
@@ -42,4 +42,4 @@ std::string permissions_xml(const std::string& participant, bool commander,
                             std::chrono::system_clock::time_point valid_from,
                             std::chrono::system_clock::time_point valid_until);
 
-}  // namespace icosa::security
+}  // namespace icosa::components::security

@@ -10,7 +10,7 @@
 #include "components/viewer/sample_feed.hpp"
 #include "components/viewer/scene_model.hpp"
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 namespace {
 using SteadyClock = std::chrono::steady_clock;
 constexpr auto kPollPeriod = std::chrono::milliseconds(20);
@@ -150,4 +150,4 @@ void BagSceneSource::play_from_position() {
   }
 }
 
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

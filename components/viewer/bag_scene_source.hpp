@@ -13,11 +13,11 @@
 
 #include "components/recorder/bag_timeline.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 class BagReader;
 }
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 
 class SampleFeed;
 class SceneModel;
@@ -68,4 +68,4 @@ class BagSceneSource {
   std::thread thread_;
 };
 
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 namespace {
 
 constexpr std::size_t kMaxEntries = 4096;  // more subscriptions than channels is a bad client
@@ -80,4 +80,4 @@ std::string status_message(StatusLevel level, const std::string& message) {
       .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

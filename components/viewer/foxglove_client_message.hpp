@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 
 // A text message from a WebSocket client, checked against the Foxglove WebSocket protocol
 // (v1): `subscribe` with subscriptions [{id, channelId}] of unsigned 32-bit integers,
@@ -38,4 +38,4 @@ ClientMessage parse_client_message(std::string_view text);
 enum class StatusLevel { info = 0, warning = 1, error = 2 };
 std::string status_message(StatusLevel level, const std::string& message);
 
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

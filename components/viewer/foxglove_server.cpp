@@ -20,7 +20,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 namespace {
 
 namespace asio = boost::asio;
@@ -348,4 +348,4 @@ void FoxgloveServer::broadcast(std::uint32_t channel_id, std::uint64_t timestamp
 
 std::size_t FoxgloveServer::clients() const { return impl_->session_count.load(); }
 
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

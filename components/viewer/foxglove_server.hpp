@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 
 // One stream of messages the server offers (a Foxglove "channel").
 struct Channel {
@@ -57,4 +57,4 @@ class FoxgloveServer {
   std::shared_ptr<Impl> impl_;
 };
 
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

@@ -4,7 +4,7 @@
 #include "components/runtime/topics.hpp"
 #include "components/viewer/scene_model.hpp"
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 namespace {
 
 template <class Message, void (SceneModel::*on_sample)(const Message&)>
@@ -64,4 +64,4 @@ bool SampleFeed::feed(std::string_view topic, std::span<const std::uint8_t> cdr)
   return true;
 }
 
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

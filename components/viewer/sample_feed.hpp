@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 
 class SceneModel;
 
@@ -29,4 +29,4 @@ class SampleFeed {
   std::map<std::string, std::unique_ptr<Decoder>, std::less<>> decoders_;
 };
 
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "components/viewer/foxglove_scene.hpp"
+#include "components/viewer/foxglove/foxglove_scene.hpp"
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 namespace {
 
 namespace fg = foxglove;
@@ -322,4 +322,4 @@ nlohmann::json SceneModel::metrics() const {
   return {{"sim_time_s", sim_time_s_}, {"robots", std::move(robots)}, {"score", std::move(score)}};
 }
 
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

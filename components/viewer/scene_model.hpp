@@ -10,7 +10,7 @@
 
 #include "icosa/msg/all_types.h"
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 
 // What the viewer shows, built from the domain's samples (live or from a bag) with no DDS and
 // no server: robots (rods, cables coloured by tension, contacts), terrain and obstacles, POIs
@@ -62,4 +62,4 @@ class SceneModel {
   std::set<std::string> dirty_;
 };
 
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

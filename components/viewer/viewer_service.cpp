@@ -10,7 +10,7 @@
 #include "components/viewer/scene_model.hpp"
 #include "sim/config/config_directory.hpp"
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 namespace {
 
 constexpr auto kStatusPeriod = std::chrono::milliseconds(250);
@@ -31,7 +31,7 @@ std::uint64_t now_ns() { return static_cast<std::uint64_t>(recorder::receive_tim
 
 std::filesystem::path default_web_root() {
   if (const char* dir = std::getenv("ICOSA_VIEWER_DIR"); dir != nullptr && *dir != '\0') return dir;
-  return config::shared_data_directory() / "viewer";
+  return sim::config::shared_data_directory() / "viewer";
 }
 
 ViewerService::ViewerService(ViewerOptions options,
@@ -119,4 +119,4 @@ void ViewerService::tick_loop() {
   }
 }
 
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

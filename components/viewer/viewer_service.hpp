@@ -10,14 +10,14 @@
 
 #include "components/viewer/foxglove_server.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 class Participant;
 }
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 class RawTopicReader;
 }
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 
 class BagSceneSource;
 class SampleFeed;
@@ -66,4 +66,4 @@ class ViewerService {
 // The viewer page's files: $ICOSA_VIEWER_DIR, else share/icosa/viewer of the prefix.
 std::filesystem::path default_web_root();
 
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

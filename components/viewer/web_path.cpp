@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 namespace {
 
 int hex_value(char c) {
@@ -85,4 +85,4 @@ std::optional<std::filesystem::path> resolve_web_path(const std::filesystem::pat
   return canonical_file;
 }
 
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

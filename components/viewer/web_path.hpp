@@ -4,7 +4,7 @@
 #include <optional>
 #include <string_view>
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 
 // The file an HTTP request target names under the viewer's web root, or nullopt when it names
 // nothing there. `/vendor/...` maps to web_root/node_modules/... (the page's npm packages).
@@ -18,4 +18,4 @@ std::optional<std::filesystem::path> resolve_web_path(const std::filesystem::pat
 // Decodes %XX escapes; nullopt for a malformed escape or an encoded NUL.
 std::optional<std::string> percent_decode(std::string_view text);
 
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

@@ -4,7 +4,7 @@
 
 #include "components/runtime/robot_ids_parameter.hpp"
 
-namespace icosa::components {
+namespace icosa::components::world {
 
 std::vector<std::uint32_t> world_robot_ids(runtime::Parameters& params, std::size_t robot_count,
                                            std::vector<std::uint32_t> absent) {
@@ -27,4 +27,4 @@ std::map<std::uint32_t, std::size_t> index_robot_ids(const std::vector<std::uint
   return index;
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::world

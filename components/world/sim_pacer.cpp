@@ -5,7 +5,7 @@
 
 #include "components/runtime/message_time.hpp"
 
-namespace icosa::components {
+namespace icosa::components::world {
 
 long steps_for_rate(double rate_hz, double step_s) {
   return std::max(1L, static_cast<long>(std::llround(1.0 / (rate_hz * step_s))));
@@ -40,4 +40,4 @@ long SimPacer::due_steps() {
   return steps;
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::world

@@ -4,7 +4,7 @@
 
 #include "icosa/msg/clock.h"
 
-namespace icosa::components {
+namespace icosa::components::world {
 
 // Steps between two samples of a stream at `rate_hz` in sim time (at least 1).
 long steps_for_rate(double rate_hz, double step_s);
@@ -38,4 +38,4 @@ class SimPacer {
   std::chrono::steady_clock::time_point last_;
 };
 
-}  // namespace icosa::components
+}  // namespace icosa::components::world

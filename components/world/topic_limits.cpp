@@ -6,10 +6,10 @@
 #include "icosa/msg/robot_state.h"
 #include "sim/world/world_spec.hpp"
 
-namespace icosa::components {
+namespace icosa::components::world {
 namespace {
 
-std::string model_name(const sim::TensegrityModel& model) {
+std::string model_name(const sim::model::TensegrityModel& model) {
   std::string name = "model '" + model.name + "'";
   if (!model.source_file.empty()) name += " (" + model.source_file + ")";
   return name;
@@ -17,11 +17,11 @@ std::string model_name(const sim::TensegrityModel& model) {
 
 }  // namespace
 
-void check_models_fit_topics(const sim::WorldSpec& spec,
+void check_models_fit_topics(const sim::world::WorldSpec& spec,
                              const std::vector<std::uint32_t>& robot_ids,
-                             const config::YamlField& where) {
+                             const sim::config::YamlField& where) {
   for (std::size_t r = 0; r < spec.robots.size(); ++r) {
-    const sim::TensegrityModel& model = spec.robots[r].model;
+    const sim::model::TensegrityModel& model = spec.robots[r].model;
     const std::string robot =
         "robot " + std::to_string(r) +
         (r < robot_ids.size() ? " (robot_id " + std::to_string(robot_ids[r]) + ")" : "");
@@ -39,4 +39,4 @@ void check_models_fit_topics(const sim::WorldSpec& spec,
   }
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::world

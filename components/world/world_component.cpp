@@ -13,7 +13,7 @@
 #include "sim/world/placement.hpp"
 #include "sim/world/world_file.hpp"
 
-namespace icosa::components {
+namespace icosa::components::world {
 namespace {
 
 constexpr double kTickPeriodS = 0.005;  // wall time between stepping batches
@@ -22,23 +22,24 @@ constexpr auto kRepublishPeriod = std::chrono::milliseconds(50);  // lockstep: r
 
 }  // namespace
 
-sim::WorldSpec default_world_spec() {
-  sim::WorldSpec spec;
-  sim::TensegrityModel model = sim::load_model_preset("superball");
-  const auto orientation = sim::face_down_orientation(model, 0);
-  spec.robots.push_back(sim::RobotPlacement{std::move(model), sim::Vec3{0, 0, 0.7}, orientation});
+sim::world::WorldSpec default_world_spec() {
+  sim::world::WorldSpec spec;
+  sim::model::TensegrityModel model = sim::model::load_model_preset("superball");
+  const auto orientation = sim::world::face_down_orientation(model, 0);
+  spec.robots.push_back(
+      sim::world::RobotPlacement{std::move(model), sim::geometry::Vec3{0, 0, 0.7}, orientation});
   return spec;
 }
 
 WorldComponent::~WorldComponent() = default;
 
 std::vector<std::uint32_t> WorldComponent::keep_simulated_robots(runtime::Parameters& params,
-                                                                 sim::WorldSpec& spec) {
+                                                                 sim::world::WorldSpec& spec) {
   // simulate: which of the file's robots this world steps (a mission split over several
   // world processes gives each its share of one world file); their ids default to the indices.
   const auto simulate = params.get<std::vector<std::uint32_t>>("simulate", {});
   if (simulate.empty()) return {};
-  std::vector<sim::RobotPlacement> kept;
+  std::vector<sim::world::RobotPlacement> kept;
   for (const std::uint32_t index : simulate) {
     if (index >= spec.robots.size()) {
       params.fields()
@@ -93,12 +94,12 @@ void WorldComponent::read_external_robots(runtime::Parameters& params) {
 void WorldComponent::on_configure(runtime::Parameters& params) {
   require_wall_clock(clock(), name());
   const auto file = params.get_input_file("world_file");
-  sim::WorldSpec spec = file.empty() ? default_world_spec() : sim::load_world(file);
+  sim::world::WorldSpec spec = file.empty() ? default_world_spec() : sim::world::load_world(file);
   const std::vector<std::uint32_t> simulated = keep_simulated_robots(params, spec);
   const std::vector<std::uint32_t> ids = world_robot_ids(params, spec.robots.size(), simulated);
   check_models_fit_topics(
       spec, ids, params.has("world_file") ? params.fields().child("world_file") : params.fields());
-  world_ = std::make_unique<sim::World>(std::move(spec));
+  world_ = std::make_unique<sim::world::World>(std::move(spec));
   robot_ids_ = ids;
   index_of_ = index_robot_ids(robot_ids_);
   const double step_s = world_->spec().step_s;
@@ -246,7 +247,7 @@ void WorldComponent::publish_states() {
   states_published_at_ = std::chrono::steady_clock::now();
   const msg::Time stamp = runtime::to_message_time(runtime::from_seconds(world_->time_s()));
   for (std::size_t r = 0; r < world_->robot_count(); ++r) {
-    const sim::RobotReading reading = world_->read(r);
+    const sim::world::RobotReading reading = world_->read(r);
     msg::RobotState state;
     state.robot_id(robot_ids_[r]);
     state.stamp(stamp);
@@ -287,4 +288,4 @@ void WorldComponent::publish_states() {
   }
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::world

@@ -12,11 +12,11 @@
 #include "components/world/world_stepper.hpp"
 #include "sim/world/world.hpp"
 
-namespace icosa::components {
+namespace icosa::components::world {
 
 // The world a `world` component hosts without a world_file: one superball
 // on its hull face 0, centre at 0.7 m.
-sim::WorldSpec default_world_spec();
+sim::world::WorldSpec default_world_spec();
 
 // Puts a Simbody world on DDS: steps it, publishes clock, robot_state and
 // muscle_state at their rates (in sim time), and applies muscle_command
@@ -75,11 +75,11 @@ class WorldComponent final : public runtime::Component {
   // on_configure's steps: the file's robots this world steps (`simulate`: their indices,
   // the default robot_ids; empty: all of them), lockstep and external robots.
   static std::vector<std::uint32_t> keep_simulated_robots(runtime::Parameters& params,
-                                                          sim::WorldSpec& spec);
+                                                          sim::world::WorldSpec& spec);
   void read_lockstep(runtime::Parameters& params, double step_s);
   void read_external_robots(runtime::Parameters& params);
 
-  std::unique_ptr<sim::World> world_;
+  std::unique_ptr<sim::world::World> world_;
   std::vector<std::uint32_t> robot_ids_;
   std::map<std::uint32_t, std::size_t> index_of_;
   WorldStepper stepper_;
@@ -99,4 +99,4 @@ class WorldComponent final : public runtime::Component {
   runtime::Publisher<msg::WorldMap> map_out_;
 };
 
-}  // namespace icosa::components
+}  // namespace icosa::components::world

@@ -8,7 +8,7 @@
 #include "sim/world/world_file.hpp"
 #include "sim/world/world_spec.hpp"
 
-namespace icosa::components {
+namespace icosa::components::world {
 namespace {
 
 constexpr double kMarginM = 10.0;        // terrain shown around robots and obstacles
@@ -26,13 +26,13 @@ struct Extent {
   }
 };
 
-const sim::Terrain& base_terrain(const sim::WorldSpec& spec) {
-  const auto* composite = dynamic_cast<const sim::CompositeTerrain*>(spec.terrain.get());
+const sim::world::Terrain& base_terrain(const sim::world::WorldSpec& spec) {
+  const auto* composite = dynamic_cast<const sim::world::CompositeTerrain*>(spec.terrain.get());
   return composite == nullptr ? *spec.terrain : composite->base();
 }
 
-void add_terrain_grid(msg::WorldMap& map, const sim::WorldSpec& spec,
-                      const std::vector<sim::Obstacle>& obstacles) {
+void add_terrain_grid(msg::WorldMap& map, const sim::world::WorldSpec& spec,
+                      const std::vector<sim::world::Obstacle>& obstacles) {
   Extent extent;
   for (const auto& robot : spec.robots) extent.add(robot.position_m.x, robot.position_m.y, 0.0);
   for (const auto& obstacle : obstacles) {
@@ -53,7 +53,7 @@ void add_terrain_grid(msg::WorldMap& map, const sim::WorldSpec& spec,
   map.spacing_m(spacing);
   map.columns(columns);
   map.rows(rows);
-  const sim::Terrain& terrain = base_terrain(spec);
+  const sim::world::Terrain& terrain = base_terrain(spec);
   map.heights_m().reserve(static_cast<std::size_t>(columns) * rows);
   for (int j = 0; j < rows; ++j) {
     for (int i = 0; i < columns; ++i) {
@@ -63,10 +63,10 @@ void add_terrain_grid(msg::WorldMap& map, const sim::WorldSpec& spec,
   }
 }
 
-msg::MapObstacle map_obstacle(const sim::Obstacle& obstacle, const sim::Terrain& base,
+msg::MapObstacle map_obstacle(const sim::world::Obstacle& obstacle, const sim::world::Terrain& base,
                               double top_z) {
   msg::MapObstacle out;
-  out.shape(obstacle.shape == sim::Obstacle::Shape::box ? 0 : 1);
+  out.shape(obstacle.shape == sim::world::Obstacle::Shape::box ? 0 : 1);
   out.x_m(obstacle.x_m);
   out.y_m(obstacle.y_m);
   out.size_x_m(obstacle.size_x_m);
@@ -78,7 +78,8 @@ msg::MapObstacle map_obstacle(const sim::Obstacle& obstacle, const sim::Terrain&
   return out;
 }
 
-msg::RobotStructure robot_structure(const sim::TensegrityModel& model, std::uint32_t robot_id) {
+msg::RobotStructure robot_structure(const sim::model::TensegrityModel& model,
+                                    std::uint32_t robot_id) {
   msg::RobotStructure out;
   out.robot_id(robot_id);
   for (std::size_t r = 0; r < model.rods.size() && r < 6; ++r) {
@@ -96,13 +97,13 @@ msg::RobotStructure robot_structure(const sim::TensegrityModel& model, std::uint
 
 }  // namespace
 
-msg::WorldMap world_map_sample(const std::string& world, const sim::WorldSpec& spec,
+msg::WorldMap world_map_sample(const std::string& world, const sim::world::WorldSpec& spec,
                                const std::vector<std::uint32_t>& robot_ids) {
   msg::WorldMap map;
   map.world(world);
-  const std::vector<sim::Obstacle> obstacles = sim::world_obstacles(spec);
+  const std::vector<sim::world::Obstacle> obstacles = sim::world::world_obstacles(spec);
   add_terrain_grid(map, spec, obstacles);
-  const auto* composite = dynamic_cast<const sim::CompositeTerrain*>(spec.terrain.get());
+  const auto* composite = dynamic_cast<const sim::world::CompositeTerrain*>(spec.terrain.get());
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     map.obstacles().push_back(map_obstacle(obstacles[i], base_terrain(spec), composite->top(i)));
   }
@@ -112,4 +113,4 @@ msg::WorldMap world_map_sample(const std::string& world, const sim::WorldSpec& s
   return map;
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::world

@@ -6,12 +6,13 @@
 #include "components/runtime/termination_signal.hpp"
 #include "sim/config/config_error.hpp"
 
-namespace icosa::components {
+namespace icosa::components::world {
 
 void require_wall_clock(const runtime::Clock& clock, const std::string& component) {
   if (clock.is_sim()) {
-    throw config::ConfigError("component '" + component +
-                              "' drives the simulation; host it in a container with clock: wall");
+    throw sim::config::ConfigError(
+        "component '" + component +
+        "' drives the simulation; host it in a container with clock: wall");
   }
 }
 
@@ -56,4 +57,4 @@ void WorldStepper::take(long due, const std::function<bool()>& ready,
   }
 }
 
-}  // namespace icosa::components
+}  // namespace icosa::components::world

@@ -7,10 +7,10 @@
 #include "components/runtime/parameters.hpp"
 #include "components/world/sim_pacer.hpp"
 
-namespace icosa::components {
+namespace icosa::components::world {
 
 // A world component drives sim time, so it must run on the wall clock: throws a
-// config::ConfigError naming the component when its container's clock is the sim clock.
+// sim::config::ConfigError naming the component when its container's clock is the sim clock.
 void require_wall_clock(const runtime::Clock& clock, const std::string& component);
 
 // The rates and batch a world component streams and steps at, its own defaults.
@@ -59,4 +59,4 @@ class WorldStepper {
   long steps_ = 0;
 };
 
-}  // namespace icosa::components
+}  // namespace icosa::components::world

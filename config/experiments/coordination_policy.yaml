@@ -5,10 +5,10 @@
 # HELM density radius: this one run keeps beta = 10 m, with which it puts one robot at each
 # corner; with 5 m, the Table 6.2 value, the same run leaves two corners unobserved, within
 # the spread of single runs, which observe 3.2 of 4 on average), one run.
-#   build/apps/icosa/icosa learn coordinate config/experiments/coordination_policy.yaml \
+#   build/apps/cli/icosa learn coordinate config/experiments/coordination_policy.yaml \
 #       --out runs/coordination
 # writes runs/coordination/helm_policy_helm-D.json (a few seconds).
-kind: rolling_poi
+kind: abstract_poi
 description: "HELM+D policy for the coordination mission (4 robots, 4 POIs at the corners)"
 runs: 1
 seed: 7

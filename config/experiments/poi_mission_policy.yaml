@@ -10,9 +10,9 @@
 # 29.5, 32.7 m): three fast directions 120 degrees apart. It can turn by choosing another
 # flop side, one flop (about 0.56 s) at a time, so a turn of 1 rad per 1 s step is within
 # its reach.
-#   build/apps/icosa/icosa learn coordinate config/experiments/poi_mission_policy.yaml \
+#   build/apps/cli/icosa learn coordinate config/experiments/poi_mission_policy.yaml \
 #       --out runs/poi_mission_policy
-kind: rolling_poi
+kind: abstract_poi
 description: "HELM+D policy for the POI mission (6 robots, 8 POIs, 30 x 30 m)"
 runs: 1
 seed: 3

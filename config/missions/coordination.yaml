@@ -2,24 +2,24 @@
 # low-fidelity world spread over four POIs in the corners of a 50 m x 50 m field.
 #
 # 1. Learn the HELM policy (a few seconds; the rolling-robot POI domain of 6.2.2):
-#      build/apps/icosa/icosa learn coordinate config/experiments/coordination_policy.yaml \
+#      build/apps/cli/icosa learn coordinate config/experiments/coordination_policy.yaml \
 #          --out runs/coordination
 #    writes runs/coordination/helm_policy_helm-D.json (run 0 of the helm-D variant).
 # 2. Run the mission:
-#      build/apps/icosa/icosa run config/missions/coordination.yaml --duration 60
+#      build/apps/cli/icosa run config/missions/coordination.yaml --duration 60
 # 3. Watch, in another shell:
-#      build/apps/icosa/icosa topic echo task_assignment    # robot -> POI, every 5 s
-#      build/apps/icosa/icosa topic echo goal
-#      build/apps/icosa/icosa topic echo robot_state --robot 0
+#      build/apps/cli/icosa topic echo task_assignment    # robot -> POI, every 5 s
+#      build/apps/cli/icosa topic echo goal
+#      build/apps/cli/icosa topic echo robot_state --robot 0
 #
 # The coordinator picks each robot's POI (the HELM high level); the world steers every
 # robot straight to its goal and stops it inside the goal tolerance, standing in for the
 # learned low level (and for the router that will sit between them). The field, team size,
-# layout and beta match the rolling_poi defaults the policy learns on (50 x 50, 4 robots,
+# layout and beta match the abstract_poi defaults the policy learns on (50 x 50, 4 robots,
 # 4 POIs at the corners, beta 10, robots starting near the centre).
 clock: wall
 components:
-  - type: rolling_world
+  - type: abstract_world
     name: world
     params:
       robot_count: 4

@@ -1,6 +1,6 @@
 # The default demo: three kinematic stand-in robots, a commander sending them
 # periodic muscle targets, a sim clock, and a monitor reporting what flowed.
-# Run with:  build/apps/icosa/icosa run config/missions/demo.yaml --duration 10
+# Run with:  build/apps/cli/icosa run config/missions/demo.yaml --duration 10
 # While it runs, in another shell:  icosa topic list / topic echo robot_state
 # --robot 1 / topic hz muscle_state / node list.
 domain_id: 0        # ICOSA_DOMAIN_ID or --domain override this

@@ -3,7 +3,7 @@
 # the robot rolls exactly as `icosa sim --policy config/policies/flop_roll.yaml --world
 # config/worlds/roll_openloop.yaml --goal 12,6 --time 60` has it roll headless. A goal or
 # path published on the `goal` / `path` topics for robot 0 replaces the one here.
-#   build/apps/icosa/icosa run config/missions/flop_roll.yaml --duration 60
+#   build/apps/cli/icosa run config/missions/flop_roll.yaml --duration 60
 clock: wall
 components:
   - type: world

@@ -5,7 +5,7 @@
 #   --muscle_command--> Simbody world --robot_state--> everyone; the mission scorer
 #   publishes mission_score (G of eq. 6.1, POIs observed) and writes
 #   runs/poi_mission/summary.json and summary.png (obstacles, POIs, paths, tracks).
-#   build/apps/icosa/icosa run config/missions/poi_mission.yaml --duration 600
+#   build/apps/cli/icosa run config/missions/poi_mission.yaml --duration 600
 # (`scripts/demo.sh` runs it). The world steps in lockstep with the six locomotion
 # components, as fast as they answer (sim time runs faster than real time); it stops at
 # duration_s of sim time and the mission ends when the world does.

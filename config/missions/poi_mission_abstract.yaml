@@ -4,10 +4,10 @@
 # measured speed in each direction, config/experiments/poi_mission_policy.yaml, turning at
 # most 1 rad/s; no obstacles, no collisions). The coordinator
 # publishes the POI as each robot's goal (no router).
-#   build/apps/icosa/icosa run config/missions/poi_mission_abstract.yaml --duration 600
+#   build/apps/cli/icosa run config/missions/poi_mission_abstract.yaml --duration 600
 clock: wall
 components:
-  - type: rolling_world
+  - type: abstract_world
     name: world
     params:
       robot_count: 6

@@ -4,7 +4,7 @@
 # its goal. The coordinator assigns it a POI, the router plans for it, the scorer counts it.
 # External robots move on the wall clock, so the world runs at a real-time factor of 1 (it
 # refuses anything else with external_robot_ids set). Start both, in either order:
-#   build/apps/icosa/icosa run config/missions/poi_mission_cyclone.yaml --duration 120
+#   build/apps/cli/icosa run config/missions/poi_mission_cyclone.yaml --duration 120
 #   build/apps/cyclone_robot/icosa_cyclone_robot --robot-id 10 --start 15,15.5 --speed 0.5
 # (the coordinator decides only once every listed robot, robot 10 too, has a state).
 clock: wall

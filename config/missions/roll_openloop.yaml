@@ -2,7 +2,7 @@
 # the world steps in lockstep with the locomotion component's commands, so the robot rolls
 # exactly as `icosa sim --policy config/policies/openloop_roll.yaml
 # --world config/worlds/roll_openloop.yaml --time 60` has it roll headless.
-#   build/apps/icosa/icosa run config/missions/roll_openloop.yaml --duration 60
+#   build/apps/cli/icosa run config/missions/roll_openloop.yaml --duration 60
 clock: wall
 components:
   - type: world

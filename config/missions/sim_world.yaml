@@ -1,6 +1,6 @@
 # One simulated SUPERball (Simbody) on DDS, driven by the demo commander's
 # periodic muscle targets, with the flow monitor reporting what flowed.
-#   build/apps/icosa/icosa run config/missions/sim_world.yaml --duration 10
+#   build/apps/cli/icosa run config/missions/sim_world.yaml --duration 10
 clock: wall
 components:
   - type: world

@@ -9,12 +9,12 @@
 
 #include "sim/config/enum_names.hpp"
 
-namespace icosa::coevolution {
+namespace icosa::coordination::coevolution {
 namespace {
 
 constexpr double kUnscored = -std::numeric_limits<double>::infinity();  // Algorithm 3's MIN
 
-constexpr config::EnumNames<FitnessAssignment, 4> kAssignmentNames{
+constexpr sim::config::EnumNames<FitnessAssignment, 4> kAssignmentNames{
     "fitness assignment",
     {{FitnessAssignment::historical_average, "historical_average"},
      {FitnessAssignment::standard, "standard"},
@@ -239,4 +239,4 @@ void Coevolution::select_and_mutate() {
   }
 }
 
-}  // namespace icosa::coevolution
+}  // namespace icosa::coordination::coevolution

@@ -13,7 +13,7 @@
 // member's fitness; then every population keeps its best, drops its worst k and refills them
 // with mutated copies of its best k. Plain C++: no robot, no simulator, no DDS. The learners of
 // coordination/locomotion evaluate teams on the Simbody world; tests use synthetic problems.
-namespace icosa::coevolution {
+namespace icosa::coordination::coevolution {
 
 using Genome = std::vector<double>;
 
@@ -111,4 +111,4 @@ class Coevolution {
   std::vector<Genome> best_genomes_;
 };
 
-}  // namespace icosa::coevolution
+}  // namespace icosa::coordination::coevolution

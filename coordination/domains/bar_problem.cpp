@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace icosa::coordination {
+namespace icosa::coordination::domains {
 
 BarProblem::BarProblem(double capacity, std::size_t days) : capacity_(capacity), days_(days) {
   if (!(capacity > 0.0)) throw std::invalid_argument("BarProblem: capacity must be positive");
@@ -37,4 +37,4 @@ double BarProblem::global_reward_of_choices(std::span<const int> choices) const 
   return global_reward(counts);
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::domains

@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-namespace icosa::coordination {
+namespace icosa::coordination::domains {
 
 class BarProblem {
  public:
@@ -29,4 +29,4 @@ class BarProblem {
   std::size_t days_;
 };
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::domains

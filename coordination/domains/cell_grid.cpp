@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace icosa::coordination {
+namespace icosa::coordination::domains {
 namespace {
 
 std::size_t count_cells(double extent, double size) {
@@ -47,4 +47,4 @@ Vec2 CellGrid::centre(std::size_t cell) const {
   return (min_corner(cell) + max_corner(cell)) * 0.5;
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::domains

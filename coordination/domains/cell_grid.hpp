@@ -9,7 +9,7 @@
 
 #include "coordination/domains/vec2.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::domains {
 
 class CellGrid {
  public:
@@ -35,4 +35,4 @@ class CellGrid {
   std::size_t columns_, rows_;
 };
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::domains

@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace icosa::coordination {
+namespace icosa::coordination::domains {
 
 PoiField::PoiField(std::vector<Poi> pois, double beta) : pois_(std::move(pois)), beta_(beta) {
   if (!(beta > 0.0)) throw std::invalid_argument("PoiField: beta must be positive");
@@ -99,4 +99,4 @@ void PoiField::pois_near(Vec2 point, std::vector<std::size_t>& out) const {
   std::sort(out.begin(), out.end());
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::domains

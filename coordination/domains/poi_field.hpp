@@ -14,7 +14,7 @@
 
 #include "coordination/domains/vec2.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::domains {
 
 struct Poi {
   Vec2 position;
@@ -74,4 +74,4 @@ void PoiField::for_each_near(Vec2 point, Fn&& fn) const {
   }
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::domains

@@ -7,21 +7,22 @@
 
 #include "sim/config/enum_names.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::domains {
 namespace {
 
-constexpr config::EnumNames<PoiLayout, 4> kLayoutNames{"POI layout",
-                                                       {{PoiLayout::corners, "corners"},
-                                                        {PoiLayout::one_corner, "one_corner"},
-                                                        {PoiLayout::uniform, "uniform"},
-                                                        {PoiLayout::concentrated, "concentrated"}},
-                                                       {": use ", ", ", " or ", ""}};
+constexpr sim::config::EnumNames<PoiLayout, 4> kLayoutNames{
+    "POI layout",
+    {{PoiLayout::corners, "corners"},
+     {PoiLayout::one_corner, "one_corner"},
+     {PoiLayout::uniform, "uniform"},
+     {PoiLayout::concentrated, "concentrated"}},
+    {": use ", ", ", " or ", ""}};
 
 }  // namespace
 
 PoiLayout poi_layout_from_string(const std::string& name) { return kLayoutNames.parse(name); }
 
-PoiLayout parse_poi_layout(const config::YamlField& field) {
+PoiLayout parse_poi_layout(const sim::config::YamlField& field) {
   const auto name = field.as<std::string>();
   try {
     return poi_layout_from_string(name);
@@ -71,4 +72,4 @@ std::vector<Poi> make_poi_layout(PoiLayout layout, std::size_t count, double wid
   return pois;
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::domains

@@ -19,12 +19,12 @@
 #include "coordination/domains/poi_field.hpp"
 #include "sim/config/yaml_field.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::domains {
 
 enum class PoiLayout { corners, one_corner, uniform, concentrated };
 
 // "corners", "one_corner", "uniform", "concentrated"; anything else fails naming the field.
-PoiLayout parse_poi_layout(const config::YamlField& field);
+PoiLayout parse_poi_layout(const sim::config::YamlField& field);
 // The same from a plain string; an unknown name throws std::invalid_argument.
 PoiLayout poi_layout_from_string(const std::string& name);
 std::string to_string(PoiLayout layout);
@@ -32,4 +32,4 @@ std::string to_string(PoiLayout layout);
 std::vector<Poi> make_poi_layout(PoiLayout layout, std::size_t count, double width, double height,
                                  std::uint64_t seed);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::domains

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace icosa::coordination {
+namespace icosa::coordination::domains {
 
 double norm(Vec2 a) { return std::hypot(a.x, a.y); }
 double distance(Vec2 a, Vec2 b) { return norm(a - b); }
@@ -11,4 +11,4 @@ double distance_squared(Vec2 a, Vec2 b) {
   return d.x * d.x + d.y * d.y;
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::domains

@@ -2,7 +2,7 @@
 
 // A point or displacement in the plane of the coordination domains.
 
-namespace icosa::coordination {
+namespace icosa::coordination::domains {
 
 struct Vec2 {
   double x = 0.0, y = 0.0;
@@ -18,4 +18,4 @@ double norm(Vec2 a);
 double distance(Vec2 a, Vec2 b);
 double distance_squared(Vec2 a, Vec2 b);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::domains

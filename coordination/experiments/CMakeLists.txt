@@ -14,5 +14,5 @@ icosa_add_library(icosa_coordination_experiments SOURCES
   run_record.cpp
   run_seed.cpp
   statistics.cpp
-  PUBLIC icosa::config nlohmann_json::nlohmann_json
+  PUBLIC icosa::sim_config nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt Threads::Threads)

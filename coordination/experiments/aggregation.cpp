@@ -6,7 +6,7 @@
 #include <cmath>
 #include <map>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 namespace {
 
 // Shortest text that reads back as the same double ("0.1", "12", "nan").
@@ -183,4 +183,4 @@ std::string summary_table(const Aggregate& aggregate) {
   return out;
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

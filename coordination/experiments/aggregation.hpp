@@ -8,7 +8,7 @@
 #include "coordination/experiments/experiment_kind.hpp"
 #include "coordination/experiments/statistics.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 // Mean and standard error over runs of one curve of one variant at each x. Points are
 // matched across runs by their x value (so runs with different lengths still aggregate;
@@ -55,4 +55,4 @@ std::string summary_table(const Aggregate& aggregate);
 // Quotes a CSV field when it holds a comma, a quote or a line break.
 std::string csv_field(const std::string& text);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

@@ -12,7 +12,7 @@
 #include "sim/config/text_file.hpp"
 #include "sim/config/yaml_bounds.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 namespace {
 
 // Bump when the run files' meaning changes, so old output folders are refused.
@@ -51,14 +51,14 @@ std::string fingerprint_of(const ExperimentFile& file) {
   return fmt::format("{:016x}", fnv1a64(text));
 }
 
-ExperimentFile parse(const config::YamlField& root, std::string text,
+ExperimentFile parse(const sim::config::YamlField& root, std::string text,
                      const std::filesystem::path& path) {
   root.expect_keys({"kind", "description", "runs", "seed", "threads", "params"});
   ExperimentFile file;
   file.path = path;
   file.text = std::move(text);
 
-  const config::YamlField kind = root.child("kind");
+  const sim::config::YamlField kind = root.child("kind");
   if (!kind.defined()) {
     root.fail("missing field 'kind' (one of: " + [] {
       std::string known;
@@ -96,7 +96,7 @@ ExperimentFile parse(const config::YamlField& root, std::string text,
     field.expect_map();
     file.params = field;
   } else {
-    file.params = config::YamlField(YAML::Node(YAML::NodeType::Map), root.file(), "params");
+    file.params = sim::config::YamlField(YAML::Node(YAML::NodeType::Map), root.file(), "params");
   }
   file.fingerprint = fingerprint_of(file);
   return file;
@@ -106,16 +106,16 @@ ExperimentFile parse(const config::YamlField& root, std::string text,
 
 ExperimentFile load_experiment_file(const std::filesystem::path& path) {
   ExperimentFile file = parse_experiment_file(
-      config::read_text_file(path, "experiment file", config::YamlLimits{}.max_bytes + 1),
+      sim::config::read_text_file(path, "experiment file", sim::config::YamlLimits{}.max_bytes + 1),
       path.string());
   file.path = path;
   return file;
 }
 
 ExperimentFile parse_experiment_file(const std::string& text, const std::string& file_label) {
-  const config::YamlField root = config::YamlField::load_string(text, file_label);
+  const sim::config::YamlField root = sim::config::YamlField::load_string(text, file_label);
   if (!root.defined()) root.fail("the experiment file is empty (it needs at least 'kind:')");
   return parse(root, text, file_label);
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

@@ -4,7 +4,7 @@
 
 #include "sim/config/config_error.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 namespace {
 
 struct Registry {
@@ -27,7 +27,7 @@ void register_experiment_kind(const std::string& kind, ExperimentFactory factory
 }
 
 std::unique_ptr<ExperimentKind> make_experiment_kind(const std::string& kind,
-                                                     const config::YamlField& params) {
+                                                     const sim::config::YamlField& params) {
   ExperimentFactory factory;
   {
     Registry& r = registry();
@@ -38,8 +38,8 @@ std::unique_ptr<ExperimentKind> make_experiment_kind(const std::string& kind,
   if (!factory) {
     std::string known;
     for (const auto& name : experiment_kind_names()) known += (known.empty() ? "" : ", ") + name;
-    throw config::ConfigError("unknown experiment kind '" + kind + "' (known kinds: " +
-                              (known.empty() ? "none registered" : known) + ")");
+    throw sim::config::ConfigError("unknown experiment kind '" + kind + "' (known kinds: " +
+                                   (known.empty() ? "none registered" : known) + ")");
   }
   auto made = factory(params);
   if (!made) throw std::logic_error("experiment kind '" + kind + "': factory returned nothing");
@@ -54,4 +54,4 @@ std::vector<std::string> experiment_kind_names() {
   return names;  // sorted: std::map order
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

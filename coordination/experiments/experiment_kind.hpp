@@ -15,7 +15,7 @@
 
 #include "sim/config/yaml_field.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 // One learning curve of one run: y at each x (x is usually the episode or the
 // information fraction). Runs of a variant must return curves with the same x.
@@ -43,7 +43,7 @@ struct RunContext {
   // from it (POI layouts) is shared by all variants, so they are compared paired.
   std::uint64_t layout_seed = 0;
   // The experiment's output folder (--out): where a kind may write files of its own, e.g.
-  // learned policies (write them with config::write_file_atomically; runs run in parallel).
+  // learned policies (write them with sim::config::write_file_atomically; runs run in parallel).
   std::filesystem::path out_dir;
   std::function<void(double fraction_done)> progress = [](double) {};
 };
@@ -71,12 +71,12 @@ class ExperimentKind {
 
 // Builds a kind from the experiment file's `params:` map (errors via field.fail()).
 using ExperimentFactory =
-    std::function<std::unique_ptr<ExperimentKind>(const config::YamlField& params)>;
+    std::function<std::unique_ptr<ExperimentKind>(const sim::config::YamlField& params)>;
 
 // Kinds register once at start-up (see register_coordination_experiments()).
 void register_experiment_kind(const std::string& kind, ExperimentFactory factory);
 std::unique_ptr<ExperimentKind> make_experiment_kind(const std::string& kind,
-                                                     const config::YamlField& params);
+                                                     const sim::config::YamlField& params);
 std::vector<std::string> experiment_kind_names();
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

@@ -22,7 +22,7 @@
 #include "sim/config/atomic_file.hpp"
 #include "sim/config/config_error.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -32,7 +32,7 @@ struct Job {
   int run_index = 0;
 };
 
-void warn(const RunnerOptions& options, RunnerReport& report, const std::string& text) {
+void warn(const ExperimentOptions& options, ExperimentReport& report, const std::string& text) {
   report.warnings.push_back(text);
   if (options.log != nullptr) {
     fmt::print(options.log, "icosa: warning: {}\n", text);
@@ -73,13 +73,13 @@ std::optional<std::filesystem::path> foreign_file_in(const std::filesystem::path
 }
 
 // Refuses an output folder made from a different experiment file; --fresh clears it.
-void prepare_out_dir(const ExperimentFile& file, const RunnerOptions& options) {
+void prepare_out_dir(const ExperimentFile& file, const ExperimentOptions& options) {
   const std::filesystem::path manifest = options.out_dir / "experiment.json";
   std::error_code error;
   if (options.fresh) {
     // Only run records this runner wrote are cleared: `--out ~ --fresh` must not delete ~/runs.
     if (const auto stranger = foreign_file_in(options.out_dir / "runs")) {
-      throw config::ConfigError(fmt::format(
+      throw sim::config::ConfigError(fmt::format(
           "{}: --fresh clears only the run records of an experiment, and this folder holds {}; "
           "refusing to delete it (choose another --out)",
           (options.out_dir / "runs").string(), stranger->string()));
@@ -96,7 +96,7 @@ void prepare_out_dir(const ExperimentFile& file, const RunnerOptions& options) {
       previous = "(unreadable)";
     }
     if (previous != file.fingerprint) {
-      throw config::ConfigError(fmt::format(
+      throw sim::config::ConfigError(fmt::format(
           "{}: holds runs of a different version of {} (its kind, seed or params changed); "
           "rerun with --fresh to discard them, or choose another --out",
           options.out_dir.string(), file.path.string()));
@@ -104,7 +104,7 @@ void prepare_out_dir(const ExperimentFile& file, const RunnerOptions& options) {
   }
 }
 
-void write_manifest(const ExperimentFile& file, const RunnerOptions& options,
+void write_manifest(const ExperimentFile& file, const ExperimentOptions& options,
                     const std::vector<std::string>& variants) {
   nlohmann::ordered_json json;
   json["fingerprint"] = file.fingerprint;
@@ -112,8 +112,8 @@ void write_manifest(const ExperimentFile& file, const RunnerOptions& options,
   json["kind"] = file.kind;
   json["seed"] = file.seed;
   json["variants"] = variants;
-  config::write_file_atomically(options.out_dir / "experiment.json", json.dump(2) + "\n");
-  config::write_file_atomically(options.out_dir / "experiment.yaml", file.text);
+  sim::config::write_file_atomically(options.out_dir / "experiment.json", json.dump(2) + "\n");
+  sim::config::write_file_atomically(options.out_dir / "experiment.yaml", file.text);
 }
 
 void check_result(const RunResult& result) {
@@ -138,8 +138,8 @@ struct Session {
 };
 
 // The finished run `k` of variant `v` in the output folder, if it is there and sound.
-std::optional<RunRecord> finished_run(const ExperimentFile& file, const RunnerOptions& options,
-                                      RunnerReport& report, const std::string& variant, int k) {
+std::optional<RunRecord> finished_run(const ExperimentFile& file, const ExperimentOptions& options,
+                                      ExperimentReport& report, const std::string& variant, int k) {
   const auto path = run_record_path(options.out_dir, variant, k);
   std::optional<RunRecord> record;
   try {
@@ -148,7 +148,7 @@ std::optional<RunRecord> finished_run(const ExperimentFile& file, const RunnerOp
     warn(options, report, std::string(error.what()) + "; running it again");
   }
   if (record && record->fingerprint != file.fingerprint) {
-    throw config::ConfigError(
+    throw sim::config::ConfigError(
         fmt::format("{}: made from a different version of {} (its kind, seed or params changed); "
                     "rerun with --fresh to discard the old runs, or choose another --out",
                     path.string(), file.path.string()));
@@ -161,8 +161,8 @@ std::optional<RunRecord> finished_run(const ExperimentFile& file, const RunnerOp
 }
 
 // Finished runs are read back; the rest become jobs.
-void load_finished_runs(const ExperimentFile& file, const RunnerOptions& options,
-                        RunnerReport& report, Session& session) {
+void load_finished_runs(const ExperimentFile& file, const ExperimentOptions& options,
+                        ExperimentReport& report, Session& session) {
   const std::size_t variants = session.variants.size();
   session.results.assign(
       variants, std::vector<std::optional<RunResult>>(static_cast<std::size_t>(session.runs)));
@@ -183,8 +183,8 @@ void load_finished_runs(const ExperimentFile& file, const RunnerOptions& options
 }
 
 // Runs one job and saves its record at once (so a restart resumes after it).
-void run_job(const ExperimentFile& file, const ExperimentKind& kind, const RunnerOptions& options,
-             Session& session, std::size_t i) {
+void run_job(const ExperimentFile& file, const ExperimentKind& kind,
+             const ExperimentOptions& options, Session& session, std::size_t i) {
   const Job& job = session.jobs[i];
   RunContext context;
   context.variant = session.variants[job.variant];
@@ -211,7 +211,7 @@ void run_job(const ExperimentFile& file, const ExperimentKind& kind, const Runne
   session.finished.fetch_add(1);
 }
 
-ProgressSnapshot snapshot_of(const Session& session, const RunnerReport& report) {
+ProgressSnapshot snapshot_of(const Session& session, const ExperimentReport& report) {
   ProgressSnapshot s;
   s.jobs_total = report.runs_total;
   s.jobs_done = report.runs_loaded + session.finished.load();
@@ -233,8 +233,8 @@ ProgressSnapshot snapshot_of(const Session& session, const RunnerReport& report)
   return s;
 }
 
-void print_start(const ExperimentFile& file, const RunnerOptions& options,
-                 const RunnerReport& report, const Session& session) {
+void print_start(const ExperimentFile& file, const ExperimentOptions& options,
+                 const ExperimentReport& report, const Session& session) {
   if (options.log == nullptr) return;
   fmt::print(options.log,
              "icosa learn coordinate: {} ({}): {} variants x {} runs; {} finished before, {} "
@@ -249,7 +249,7 @@ void print_start(const ExperimentFile& file, const RunnerOptions& options,
   const Job& job = session.jobs[failure.index];
   try {
     std::rethrow_exception(failure.error);
-  } catch (const config::ConfigError&) {
+  } catch (const sim::config::ConfigError&) {
     throw;
   } catch (const std::exception& error) {
     throw std::runtime_error(fmt::format("variant '{}' run {}: {}", session.variants[job.variant],
@@ -259,8 +259,8 @@ void print_start(const ExperimentFile& file, const RunnerOptions& options,
 
 // The pool: each worker takes the next job until none is left, a stop is asked or a run
 // failed. The progress line is refreshed in place on a terminal, a line every 5 s otherwise.
-void run_jobs(const ExperimentFile& file, const ExperimentKind& kind, const RunnerOptions& options,
-              RunnerReport& report, Session& session) {
+void run_jobs(const ExperimentFile& file, const ExperimentKind& kind,
+              const ExperimentOptions& options, ExperimentReport& report, Session& session) {
   const bool terminal = options.log_is_terminal.value_or(is_terminal(options.log));
   const double period = options.progress_period_s.value_or(terminal ? 0.25 : 5.0);
   ProgressPrinter printer(options.log, terminal);
@@ -289,7 +289,8 @@ void run_jobs(const ExperimentFile& file, const ExperimentKind& kind, const Runn
 
 // Writes curves.csv, summary.csv and summary.json of the finished runs, in run-index order;
 // false when no run has finished.
-bool write_aggregates(const RunnerOptions& options, const Session& session, RunnerReport& report) {
+bool write_aggregates(const ExperimentOptions& options, const Session& session,
+                      ExperimentReport& report) {
   std::vector<std::vector<const RunResult*>> finished_runs(session.variants.size());
   std::size_t any = 0;
   for (std::size_t v = 0; v < session.variants.size(); ++v) {
@@ -301,7 +302,7 @@ bool write_aggregates(const RunnerOptions& options, const Session& session, Runn
   if (any == 0) return false;
   report.aggregate = aggregate_runs(session.variants, finished_runs);
   const auto write = [&](const std::string& name, const std::string& content) {
-    config::write_file_atomically(options.out_dir / name, content);
+    sim::config::write_file_atomically(options.out_dir / name, content);
     report.written.push_back(options.out_dir / name);
   };
   write("curves.csv", curves_csv(report.aggregate));
@@ -311,7 +312,8 @@ bool write_aggregates(const RunnerOptions& options, const Session& session, Runn
 }
 
 // One figure per PlotSpec; without gnuplot only the data and scripts (and one warning).
-void draw_plots(const ExperimentKind& kind, const RunnerOptions& options, RunnerReport& report) {
+void draw_plots(const ExperimentKind& kind, const ExperimentOptions& options,
+                ExperimentReport& report) {
   const auto gnuplot = options.gnuplot ? options.gnuplot : find_gnuplot();
   const bool have_gnuplot = gnuplot && access(gnuplot->c_str(), X_OK) == 0;
   bool warned = false;
@@ -344,7 +346,7 @@ void draw_plots(const ExperimentKind& kind, const RunnerOptions& options, Runner
 }
 
 // The summary table and the files written, on options.report.
-void print_summary(const RunnerOptions& options, const RunnerReport& report) {
+void print_summary(const ExperimentOptions& options, const ExperimentReport& report) {
   if (options.report == nullptr) return;
   if (report.interrupted) {
     fmt::print(options.report, "interrupted: {} of {} runs finished (rerun to resume)\n",
@@ -360,13 +362,13 @@ void print_summary(const RunnerOptions& options, const RunnerReport& report) {
 
 }  // namespace
 
-RunnerReport run_experiment(const ExperimentFile& file, const ExperimentKind& kind,
-                            const RunnerOptions& options) {
-  RunnerReport report;
+ExperimentReport run_experiment(const ExperimentFile& file, const ExperimentKind& kind,
+                                const ExperimentOptions& options) {
+  ExperimentReport report;
   Session session;
   session.variants = checked_variants(kind);
   session.runs = options.runs.value_or(file.runs);
-  if (session.runs < 1) throw config::ConfigError("--runs must be at least 1");
+  if (session.runs < 1) throw sim::config::ConfigError("--runs must be at least 1");
   prepare_out_dir(file, options);
   load_finished_runs(file, options, report, session);
   write_manifest(file, options, session.variants);
@@ -388,4 +390,4 @@ RunnerReport run_experiment(const ExperimentFile& file, const ExperimentKind& ki
   return report;
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

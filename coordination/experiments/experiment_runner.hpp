@@ -21,9 +21,9 @@
 #include "coordination/experiments/experiment_file.hpp"
 #include "coordination/experiments/experiment_kind.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
-struct RunnerOptions {
+struct ExperimentOptions {
   std::filesystem::path out_dir;
   std::optional<int> runs;     // overrides the file's `runs`
   std::optional<int> threads;  // overrides the file's `threads` (0 = all cores)
@@ -43,7 +43,7 @@ struct RunnerOptions {
   std::optional<std::filesystem::path> gnuplot;
 };
 
-struct RunnerReport {
+struct ExperimentReport {
   std::size_t runs_total = 0;   // variants x runs
   std::size_t runs_loaded = 0;  // finished before, read back from out_dir
   std::size_t runs_done = 0;    // run in this session
@@ -55,10 +55,10 @@ struct RunnerReport {
   std::vector<std::string> warnings;
 };
 
-// Throws config::ConfigError when out_dir holds runs of a different experiment file (a
+// Throws sim::config::ConfigError when out_dir holds runs of a different experiment file (a
 // changed kind, seed or params) and `fresh` is false; a run that throws stops the
 // experiment (the finished runs stay saved) and is rethrown naming the variant and run.
-RunnerReport run_experiment(const ExperimentFile& file, const ExperimentKind& kind,
-                            const RunnerOptions& options);
+ExperimentReport run_experiment(const ExperimentFile& file, const ExperimentKind& kind,
+                                const ExperimentOptions& options);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

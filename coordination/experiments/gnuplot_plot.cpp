@@ -6,7 +6,7 @@
 
 #include "sim/config/atomic_file.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 namespace {
 
 constexpr std::size_t kMaxPointsForErrorBars = 40;
@@ -97,9 +97,9 @@ std::optional<PlotFiles> write_plot_script(const std::filesystem::path& dir, con
   PlotFiles files{dir / (spec.file_stem + ".dat"), dir / (spec.file_stem + ".gp"),
                   dir / (spec.file_stem + ".png")};
   const bool bars = most_points <= kMaxPointsForErrorBars;
-  config::write_file_atomically(files.data, plot_data(spec, curves));
-  config::write_file_atomically(files.script, plot_script(spec, files, curves, bars));
+  sim::config::write_file_atomically(files.data, plot_data(spec, curves));
+  sim::config::write_file_atomically(files.script, plot_script(spec, files, curves, bars));
   return files;
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

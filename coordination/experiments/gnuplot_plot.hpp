@@ -9,7 +9,7 @@
 #include "coordination/experiments/gnuplot_run.hpp"
 #include "coordination/experiments/gnuplot_script.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 // Writes the data (<dir>/<stem>.dat: one block per variant, x mean stderr) and the script
 // (<dir>/<stem>.gp: pngcairo, relative paths, editable; it draws <dir>/<stem>.png) of one
@@ -18,4 +18,4 @@ namespace icosa::coordination {
 std::optional<PlotFiles> write_plot_script(const std::filesystem::path& dir, const PlotSpec& spec,
                                            const Aggregate& aggregate);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

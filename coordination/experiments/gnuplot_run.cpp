@@ -13,7 +13,7 @@
 #include "sim/config/atomic_file.hpp"
 #include "sim/config/text_file.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 std::optional<std::filesystem::path> find_gnuplot() {
   const char* path = std::getenv("PATH");
   if (path == nullptr) return std::nullopt;
@@ -58,7 +58,7 @@ std::string run_gnuplot(const std::filesystem::path& gnuplot, const PlotFiles& f
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) return "lost the gnuplot process";
   }
-  const std::string output = config::read_text_file(log, "gnuplot log");
+  const std::string output = sim::config::read_text_file(log, "gnuplot log");
   std::error_code ignored;
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && std::filesystem::exists(files.png)) {
     std::filesystem::remove(log, ignored);
@@ -77,10 +77,10 @@ std::string run_gnuplot(const std::filesystem::path& gnuplot, const PlotFiles& f
 }
 
 std::optional<std::string> draw_plot(const PlotFiles& files, const std::string& script) {
-  config::write_file_atomically(files.script, script);
+  sim::config::write_file_atomically(files.script, script);
   const auto gnuplot = find_gnuplot();
   if (!gnuplot) return std::nullopt;
   return run_gnuplot(*gnuplot, files);
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 // The gnuplot executable on PATH, if any.
 std::optional<std::filesystem::path> find_gnuplot();
@@ -26,4 +26,4 @@ std::string run_gnuplot(const std::filesystem::path& gnuplot, const PlotFiles& f
 // none (only the script is written), "" when drawn, else what went wrong.
 std::optional<std::string> draw_plot(const PlotFiles& files, const std::string& script);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

@@ -4,7 +4,7 @@
 
 #include <utility>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 std::string gnuplot_string(const std::string& text) {
   std::string quoted = "'";
@@ -119,4 +119,4 @@ GnuplotScript& GnuplotScript::plot(const std::vector<PlotSeries>& series) {
   return *this;
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

@@ -25,7 +25,7 @@
 #include <string_view>
 #include <vector>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 // "text" as a gnuplot string: single-quoted (gnuplot runs `commands` inside double quotes),
 // a quote inside doubled, line breaks turned into spaces.
@@ -80,4 +80,4 @@ class GnuplotScript {
   std::string text_;
 };
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

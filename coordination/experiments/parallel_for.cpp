@@ -7,7 +7,7 @@
 #include <thread>
 #include <vector>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 int worker_count(int requested, std::size_t jobs) {
   const int wanted = requested > 0
@@ -50,4 +50,4 @@ std::size_t parallel_for(std::size_t jobs, int workers, const std::function<void
   return finished.load();
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

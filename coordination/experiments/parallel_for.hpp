@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 // Threads for `jobs` jobs when `requested` are asked for (0 or less: one per core): at least
 // 1, at most one per job.
@@ -29,4 +29,4 @@ struct JobFailure {
 std::size_t parallel_for(std::size_t jobs, int workers, const std::function<void(std::size_t)>& job,
                          const std::function<bool()>& stop = {}, JobFailure* failure = nullptr);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

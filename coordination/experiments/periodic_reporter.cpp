@@ -3,7 +3,7 @@
 #include <chrono>
 #include <utility>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 PeriodicReporter::PeriodicReporter(double period_s, std::function<void()> report)
     : period_s_(period_s), report_(std::move(report)), thread_([this] { loop(); }) {}
@@ -32,4 +32,4 @@ void PeriodicReporter::loop() {
   }
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

@@ -8,7 +8,7 @@
 #include <mutex>
 #include <thread>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 class PeriodicReporter {
  public:
@@ -32,4 +32,4 @@ class PeriodicReporter {
   std::thread thread_;
 };
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

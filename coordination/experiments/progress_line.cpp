@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0.0) return "?";
@@ -71,4 +71,4 @@ std::size_t terminal_width(std::FILE* stream) {
   return 80;
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

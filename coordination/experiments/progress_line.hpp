@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 // Where an experiment stands, as the progress line shows it.
 struct ProgressSnapshot {
@@ -44,4 +44,4 @@ class ProgressPrinter {
 bool is_terminal(std::FILE* stream);
 std::size_t terminal_width(std::FILE* stream);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

@@ -7,7 +7,7 @@
 
 #include "sim/config/atomic_file.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 namespace {
 
 // JSON has no NaN or infinity: they are written as null and read back as NaN.
@@ -99,7 +99,7 @@ std::filesystem::path run_record_path(const std::filesystem::path& out_dir,
 }
 
 void save_run_record(const std::filesystem::path& file, const RunRecord& record) {
-  config::write_file_atomically(file, to_json(record).dump() + "\n");
+  sim::config::write_file_atomically(file, to_json(record).dump() + "\n");
 }
 
 std::optional<RunRecord> load_run_record(const std::filesystem::path& file) {
@@ -114,4 +114,4 @@ std::optional<RunRecord> load_run_record(const std::filesystem::path& file) {
   }
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

@@ -9,7 +9,7 @@
 
 #include "coordination/experiments/experiment_kind.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 // One finished run as stored in <out>/runs/<variant>/run_<k>.json: its result and the
 // fingerprint of the experiment file it was made from (see ExperimentFile::fingerprint).
@@ -37,4 +37,4 @@ void save_run_record(const std::filesystem::path& file, const RunRecord& record)
 // nullopt when the file does not exist; throws std::runtime_error when it is unreadable.
 std::optional<RunRecord> load_run_record(const std::filesystem::path& file);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

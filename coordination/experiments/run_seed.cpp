@@ -1,6 +1,6 @@
 #include "coordination/experiments/run_seed.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 std::uint64_t splitmix64(std::uint64_t z) {
   z += 0x9E3779B97F4A7C15ull;
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -24,4 +24,4 @@ std::uint64_t derive_run_seed(std::uint64_t experiment_seed, std::string_view va
   return splitmix64(h ^ static_cast<std::uint64_t>(static_cast<std::int64_t>(run_index)));
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

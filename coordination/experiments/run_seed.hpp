@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string_view>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 // The seed of run `run_index` of `variant`: a fixed mix (splitmix64 over FNV-1a of the
 // variant name) of the experiment seed, the variant and the index. The same on every
@@ -17,4 +17,4 @@ std::uint64_t splitmix64(std::uint64_t x);
 // FNV-1a, 64 bit: a stable hash of text (fingerprints, seeds).
 std::uint64_t fnv1a64(std::string_view text);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

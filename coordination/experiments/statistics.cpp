@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 Estimate estimate_mean(std::span<const double> values) {
   Estimate estimate;
@@ -30,4 +30,4 @@ Estimate estimate_mean(std::span<const double> values) {
   return estimate;
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <span>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 
 // The mean of a sample and its standard error s / sqrt(n), with s the sample standard
 // deviation (n - 1 in the denominator). Non-finite values are left out (n counts the
@@ -16,4 +16,4 @@ struct Estimate {
 
 Estimate estimate_mean(std::span<const double> values);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

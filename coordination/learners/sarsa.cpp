@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace icosa::coordination {
+namespace icosa::coordination::learners {
 
 LinearSarsa::LinearSarsa(std::size_t feature_count, int actions, SarsaParams params)
     : feature_count_(feature_count), actions_(actions), params_(params) {
@@ -146,4 +146,4 @@ LinearSarsa LinearSarsa::from_json(const nlohmann::json& json) {
   }
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::learners

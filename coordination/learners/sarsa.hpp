@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-namespace icosa::coordination {
+namespace icosa::coordination::learners {
 
 // alpha: step size per state (split evenly over the active features, the usual choice for
 // tile coding: Sutton & Barto eq. 9.7 with alpha / active features); gamma: discount;
@@ -71,4 +71,4 @@ class LinearSarsa {
   std::vector<double> weights_;
 };
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::learners

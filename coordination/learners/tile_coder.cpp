@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace icosa::coordination {
+namespace icosa::coordination::learners {
 
 namespace {
 constexpr std::size_t kMaxJointFeatures = std::size_t{1} << 28;
@@ -107,4 +107,4 @@ TileCoder TileCoder::from_json(const nlohmann::json& json) {
   }
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::learners

@@ -8,7 +8,7 @@
 #include <type_traits>
 #include <vector>
 
-namespace icosa::coordination {
+namespace icosa::coordination::learners {
 
 // The range one state variable is tiled over; values outside are clamped into it.
 struct TileVariable {
@@ -125,4 +125,4 @@ void TileCoder::active_features_fixed(const std::array<double, N>& state,
   features_at(u, std::integral_constant<std::size_t, N>{}, out);
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::learners

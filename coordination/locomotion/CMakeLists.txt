@@ -1,14 +1,14 @@
 # Locomotion learning (dissertation chapters 4-5): open-loop signals and flop and roll, and
 # their evaluation on the Simbody world for the coevolution of coordination/coevolution.
-icosa_add_library(icosa_locomotion SOURCES batch_worlds.cpp flop_roll_controller.cpp flop_roll_driver.cpp flop_roll_evaluator.cpp
-  flop_roll_experiment.cpp flop_roll_playback.cpp flop_roll_policy.cpp flop_state.cpp
-  learning_run.cpp model_symmetry.cpp openloop_evaluator.cpp openloop_experiment.cpp
-  openloop_playback.cpp openloop_player.cpp openloop_policy.cpp periodic_signal.cpp physical_checks.cpp
-  file_kind.cpp flop_roll_trials.cpp flop_roll_trials_report.cpp policy_analysis.cpp pooled_flop_policy.cpp team_runner.cpp
-  PUBLIC icosa::coevolution icosa::sim_world icosa::coordination_experiments)
+icosa_add_library(icosa_coordination_locomotion SOURCES batch_worlds.cpp flop_roll/flop_roll_controller.cpp flop_roll/flop_roll_driver.cpp flop_roll/flop_roll_evaluator.cpp
+  flop_roll/flop_roll_experiment.cpp flop_roll/flop_roll_playback.cpp flop_roll/flop_roll_policy.cpp flop_roll/flop_state.cpp
+  learning_run.cpp flop_roll/model_symmetry.cpp openloop/openloop_evaluator.cpp openloop/openloop_experiment.cpp
+  openloop/openloop_playback.cpp openloop/openloop_player.cpp openloop/openloop_policy.cpp openloop/periodic_signal.cpp physical_checks.cpp
+  file_kind.cpp flop_roll/flop_roll_trials.cpp flop_roll/flop_roll_trials_report.cpp openloop/policy_analysis.cpp flop_roll/pooled_flop_policy.cpp team_runner.cpp
+  PUBLIC icosa::coordination_coevolution icosa::sim_world icosa::coordination_experiments)
 
 # The MPI evaluation backend, apart so that only what runs under mpirun links Open MPI.
-icosa_add_library(icosa_locomotion_mpi
+icosa_add_library(icosa_coordination_locomotion_mpi
   SOURCES mpi_team_runner.cpp
-  PUBLIC icosa::locomotion
+  PUBLIC icosa::coordination_locomotion
   PRIVATE MPI::MPI_CXX)

@@ -7,7 +7,7 @@
 #include "coordination/locomotion/batch_worlds.hpp"
 #include "coordination/locomotion/team_runner.hpp"
 
-namespace icosa::locomotion {
+namespace icosa::coordination::locomotion {
 
 // What the local batch evaluators (open loop, flop and roll) share: their setup, its batch
 // size, and the reset world of a batch share. A subclass turns genomes into robots and plays
@@ -36,7 +36,8 @@ class BatchWorldScorer : public BatchScorer {
 
  protected:
   // Team t's robot is robot t of `world`.
-  virtual std::vector<TeamOutcome> play_teams(sim::World& world, const TeamGenomes& genomes) = 0;
+  virtual std::vector<TeamOutcome> play_teams(sim::world::World& world,
+                                              const TeamGenomes& genomes) = 0;
 
   Setup setup_;
 
@@ -45,4 +46,4 @@ class BatchWorldScorer : public BatchScorer {
   std::string name_;
 };
 
-}  // namespace icosa::locomotion
+}  // namespace icosa::coordination::locomotion

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace icosa::locomotion {
+namespace icosa::coordination::locomotion {
 
 BatchWorlds::BatchWorlds(const BatchEpisodeSetup& setup) {
   if (setup.batch == 0) throw std::invalid_argument("batch evaluator: batch must be >= 1");
@@ -15,19 +15,19 @@ BatchWorlds::BatchWorlds(const BatchEpisodeSetup& setup) {
   base_.robots.push_back(setup.robot);
 }
 
-sim::World& BatchWorlds::reset_world(std::size_t robots, std::size_t first_stream) {
+sim::world::World& BatchWorlds::reset_world(std::size_t robots, std::size_t first_stream) {
   for (auto& world : worlds_) {
     if (world->robot_count() == robots && world->spec().noise_stream_offset == first_stream) {
       world->reset();
       return *world;
     }
   }
-  sim::WorldSpec spec = base_;
+  sim::world::WorldSpec spec = base_;
   spec.noise_stream_offset = first_stream;
   spec.robots.assign(robots, base_.robots.front());
-  worlds_.push_back(std::make_unique<sim::World>(std::move(spec)));
+  worlds_.push_back(std::make_unique<sim::world::World>(std::move(spec)));
   worlds_.back()->reset();
   return *worlds_.back();
 }
 
-}  // namespace icosa::locomotion
+}  // namespace icosa::coordination::locomotion

@@ -13,12 +13,12 @@
 // coordinates give each robot the very arithmetic it would get alone (a shifted start rounds
 // differently, and a rolling robot's path amplifies the last bit), so a team scores the same
 // in any batch, share or rank.
-namespace icosa::locomotion {
+namespace icosa::coordination::locomotion {
 
 // What every batch evaluator's episodes share.
 struct BatchEpisodeSetup {
-  sim::RobotPlacement robot;  // the model and where each robot starts
-  std::shared_ptr<const sim::Terrain> terrain = std::make_shared<sim::FlatTerrain>();
+  sim::world::RobotPlacement robot;  // the model and where each robot starts
+  std::shared_ptr<const sim::world::Terrain> terrain = std::make_shared<sim::world::FlatTerrain>();
   double episode_s = 60.0;
   double control_period_s = 0.1;
   double step_s = 0.001;
@@ -33,11 +33,11 @@ class BatchWorlds {
   explicit BatchWorlds(const BatchEpisodeSetup& setup);
 
   // A world of `robots` copies of the robot, their noise streams from `first_stream`, reset.
-  sim::World& reset_world(std::size_t robots, std::size_t first_stream);
+  sim::world::World& reset_world(std::size_t robots, std::size_t first_stream);
 
  private:
-  sim::WorldSpec base_;
-  std::vector<std::unique_ptr<sim::World>> worlds_;
+  sim::world::WorldSpec base_;
+  std::vector<std::unique_ptr<sim::world::World>> worlds_;
 };
 
-}  // namespace icosa::locomotion
+}  // namespace icosa::coordination::locomotion

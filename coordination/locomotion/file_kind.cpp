@@ -2,28 +2,28 @@
 
 #include "sim/config/yaml_field.hpp"
 
-namespace icosa::locomotion {
+namespace icosa::coordination::locomotion {
 
 std::string kind_of_file(const std::filesystem::path& file, const std::string& known_kinds) {
-  const config::YamlField root = config::YamlField::load_file(file);
+  const sim::config::YamlField root = sim::config::YamlField::load_file(file);
   root.expect_map();
-  const config::YamlField kind = root.child("kind");
+  const sim::config::YamlField kind = root.child("kind");
   if (!kind.defined()) kind.fail("kind is required (" + known_kinds + ")");
   return kind.as<std::string>();
 }
 
 PolicyYaml read_policy_yaml(const std::filesystem::path& file, const std::string& kind,
                             std::initializer_list<std::string_view> keys) {
-  const config::YamlField root = config::YamlField::load_file(file);
+  const sim::config::YamlField root = sim::config::YamlField::load_file(file);
   root.expect_map();
   root.expect_keys(keys);
-  const config::YamlField kind_field = root.child("kind");
+  const sim::config::YamlField kind_field = root.child("kind");
   if (!kind_field.defined() || kind_field.as<std::string>() != kind) {
     kind_field.fail("kind must be " + kind);
   }
-  const config::YamlField model = root.child("model");
+  const sim::config::YamlField model = root.child("model");
   if (!model.defined()) model.fail("model is required");
   return {root, model.as<std::string>()};
 }
 
-}  // namespace icosa::locomotion
+}  // namespace icosa::coordination::locomotion

@@ -8,7 +8,7 @@
 #include <ostream>
 #include <vector>
 
-namespace icosa::locomotion {
+namespace icosa::coordination::locomotion {
 
 template <class T>
 void write_flow_list(std::ostream& out, const std::vector<T>& values) {
@@ -17,4 +17,4 @@ void write_flow_list(std::ostream& out, const std::vector<T>& values) {
   out << ']';
 }
 
-}  // namespace icosa::locomotion
+}  // namespace icosa::coordination::locomotion

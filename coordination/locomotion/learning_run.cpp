@@ -17,10 +17,10 @@
 #include "sim/world/placement.hpp"
 #include "sim/world/world_file.hpp"
 
-namespace icosa::locomotion {
+namespace icosa::coordination::locomotion {
 namespace {
 
-using config::ParameterReader;
+using sim::config::ParameterReader;
 
 // A count or seed must not be negative; everything else is read as it is.
 template <class T>
@@ -36,7 +36,7 @@ void read(ParameterReader& params, const char* key, T& value) {
 const char* kCurveHeader = "generation,episodes,best_m,mean_m,infeasible_fraction,best_so_far_m\n";
 
 void write_plot(const std::filesystem::path& dir, const std::string& y_label) {
-  coordination::GnuplotScript gp;
+  experiments::GnuplotScript gp;
   gp.png_terminal(900, 600)
       .output("curve.png")
       .set("datafile separator ','")
@@ -46,13 +46,13 @@ void write_plot(const std::filesystem::path& dir, const std::string& y_label) {
       .set_text("y2label", "infeasible fraction")
       .set("y2tics")
       .set("y2range [0:1]")
-      .plot({coordination::PlotSeries::file("curve.csv", "using 2:3 skip 1 with lines")
+      .plot({experiments::PlotSeries::file("curve.csv", "using 2:3 skip 1 with lines")
                  .titled("best team of the generation"),
-             coordination::PlotSeries::file("curve.csv", "using 2:4 skip 1 with lines")
+             experiments::PlotSeries::file("curve.csv", "using 2:4 skip 1 with lines")
                  .titled("mean team"),
-             coordination::PlotSeries::file("curve.csv", "using 2:5 skip 1 axes x1y2 with lines")
+             experiments::PlotSeries::file("curve.csv", "using 2:5 skip 1 axes x1y2 with lines")
                  .titled("infeasible")});
-  coordination::draw_plot({dir / "curve.csv", dir / "curve.gp", dir / "curve.png"}, gp.text());
+  experiments::draw_plot({dir / "curve.csv", dir / "curve.gp", dir / "curve.png"}, gp.text());
 }
 
 void read_coevolution(ParameterReader& root, LearningExperiment& e) {
@@ -105,12 +105,12 @@ void check_episode(const ParameterReader& root, const LearningExperiment& e) {
 void read_robot(ParameterReader& root, std::size_t genes, LearningExperiment& e) {
   if (const auto terrain = root.get_field("terrain", "a terrain mapping (as in a world file)");
       terrain.defined()) {
-    e.terrain = sim::parse_terrain(terrain);
+    e.terrain = sim::world::parse_terrain(terrain);
   }
-  e.robot = sim::load_model_by_name(e.model);
+  e.robot = sim::world::load_model_by_name(e.model);
   if (const auto overrides = root.get_field("model_overrides", "a mapping of model overrides");
       overrides.defined()) {
-    sim::apply_overrides(e.robot, overrides);
+    sim::model::apply_overrides(e.robot, overrides);
   }
   e.coevolution.agents = e.robot.muscles.size();
   e.coevolution.genes = genes;
@@ -129,23 +129,24 @@ std::string experiment_kind_of(const std::filesystem::path& file) {
   return kind_of_file(file, "openloop_roll or flop_roll");
 }
 
-sim::RobotPlacement learning_placement(const sim::TensegrityModel& model,
-                                       const sim::Terrain& terrain) {
-  return sim::RobotPlacement{model, sim::Vec3{0.0, 0.0, 0.7 + terrain.height(0.0, 0.0)},
-                             sim::face_down_orientation(model, sim::first_equilateral_face(model))};
+sim::world::RobotPlacement learning_placement(const sim::model::TensegrityModel& model,
+                                              const sim::world::Terrain& terrain) {
+  return sim::world::RobotPlacement{
+      model, sim::geometry::Vec3{0.0, 0.0, 0.7 + terrain.height(0.0, 0.0)},
+      sim::world::face_down_orientation(model, sim::world::first_equilateral_face(model))};
 }
 
 LearningExperiment read_learning_experiment(const std::filesystem::path& file,
-                                            config::ParameterReader& root, const std::string& kind,
-                                            std::size_t genes) {
+                                            sim::config::ParameterReader& root,
+                                            const std::string& kind, std::size_t genes) {
   root.fields().expect_map();
-  const config::YamlField kind_field = root.get_field("kind", "a string", kind);
+  const sim::config::YamlField kind_field = root.get_field("kind", "a string", kind);
   if (!kind_field.defined() || kind_field.as<std::string>() != kind) {
     kind_field.fail("kind must be " + kind);
   }
   LearningExperiment e;
   e.kind = kind;
-  e.source_text = config::read_text_file(file, "experiment file");
+  e.source_text = sim::config::read_text_file(file, "experiment file");
   read(root, "model", e.model);
   read(root, "episode_s", e.episode_s);
   read(root, "control_period_s", e.control_period_s);
@@ -174,26 +175,26 @@ BatchEpisodeSetup batch_setup_of(const LearningExperiment& e) {
 namespace {
 
 // The learner of a new run (its file saved) or of the checkpoint it resumes, and its curve.
-std::string start_or_resume(const LearningExperiment& e, const RunOptions& options,
+std::string start_or_resume(const LearningExperiment& e, const LearningOptions& options,
                             std::optional<coevolution::Coevolution>& learner) {
   namespace fs = std::filesystem;
   const fs::path checkpoint = options.out_dir / "checkpoint.json";
   if (!options.resume && fs::exists(checkpoint)) {
-    throw config::ConfigError(checkpoint.string() +
-                              ": a run is already here; use --resume to continue it, or "
-                              "another --out");
+    throw sim::config::ConfigError(checkpoint.string() +
+                                   ": a run is already here; use --resume to continue it, or "
+                                   "another --out");
   }
   if (options.resume && fs::exists(checkpoint)) {
-    const auto state = nlohmann::json::parse(config::read_text_file(checkpoint, "checkpoint"));
+    const auto state = nlohmann::json::parse(sim::config::read_text_file(checkpoint, "checkpoint"));
     if (state.at("experiment").get<std::string>() != e.source_text) {
-      throw config::ConfigError(checkpoint.string() +
-                                ": the run here was started from a different experiment file");
+      throw sim::config::ConfigError(checkpoint.string() +
+                                     ": the run here was started from a different experiment file");
     }
     learner.emplace(coevolution::Coevolution::restore(e.coevolution, state.at("coevolution")));
     return state.at("curve").get<std::string>();
   }
   learner.emplace(e.coevolution);
-  config::write_file_atomically(options.out_dir / "config.yaml", e.source_text);
+  sim::config::write_file_atomically(options.out_dir / "config.yaml", e.source_text);
   return kCurveHeader;
 }
 
@@ -227,23 +228,23 @@ std::string curve_row(const GenerationLine& line) {
 void save_generation(const LearningExperiment& e, const coevolution::Coevolution& learner,
                      const std::string& curve, const PolicyWriter& write_policy,
                      const std::filesystem::path& out_dir) {
-  config::write_file_atomically(out_dir / "curve.csv", curve);
-  config::write_file_atomically(out_dir / "best_policy.yaml",
-                                write_policy(learner.best_genomes(), learner.best_score()));
+  sim::config::write_file_atomically(out_dir / "curve.csv", curve);
+  sim::config::write_file_atomically(out_dir / "best_policy.yaml",
+                                     write_policy(learner.best_genomes(), learner.best_score()));
   const nlohmann::json state{
       {"experiment", e.source_text}, {"curve", curve}, {"coevolution", learner.save()}};
-  config::write_file_atomically(out_dir / "checkpoint.json", state.dump());
+  sim::config::write_file_atomically(out_dir / "checkpoint.json", state.dump());
 }
 
 }  // namespace
 
-RunReport run_learning(const LearningExperiment& e, TeamRunner& runner,
-                       const PolicyWriter& write_policy, const std::string& y_label,
-                       const RunOptions& options) {
+LearningReport run_learning(const LearningExperiment& e, TeamRunner& runner,
+                            const PolicyWriter& write_policy, const std::string& y_label,
+                            const LearningOptions& options) {
   std::optional<coevolution::Coevolution> learner;
   std::string curve = start_or_resume(e, options, learner);
   const auto started = std::chrono::steady_clock::now();
-  RunReport report;
+  LearningReport report;
   while (learner->evaluations() < e.episodes) {
     if (options.stop && options.stop->load()) {
       report.interrupted = true;
@@ -262,12 +263,12 @@ RunReport run_learning(const LearningExperiment& e, TeamRunner& runner,
   return report;
 }
 
-RunReport run_learning_on(const LearningExperiment& e, const LocalRunnerFactory& make_local,
-                          const PolicyWriter& write_policy, const std::string& y_label,
-                          const RunOptions& options) {
+LearningReport run_learning_on(const LearningExperiment& e, const LocalRunnerFactory& make_local,
+                               const PolicyWriter& write_policy, const std::string& y_label,
+                               const LearningOptions& options) {
   if (options.runner) return run_learning(e, *options.runner, write_policy, y_label, options);
   const std::unique_ptr<TeamRunner> local = make_local();
   return run_learning(e, *local, write_policy, y_label, options);
 }
 
-}  // namespace icosa::locomotion
+}  // namespace icosa::coordination::locomotion

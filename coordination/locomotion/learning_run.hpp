@@ -19,7 +19,7 @@
 // chapter 5): the keys of its file, and the generation loop that writes the run folder and
 // checkpoints it. The keys every kind has (all optional but kind; unknown keys are errors):
 //   model: superball-openloop        preset name or model file
-//   model_overrides: {...}           as in world files (sim::apply_overrides); a policy
+//   model_overrides: {...}           as in world files (sim::model::apply_overrides); a policy
 //                                    learned with them plays only on a robot that has them
 //   terrain: {type: hills, ...}     as in world files (default flat); the robot starts on it
 //   episode_s: 60
@@ -37,13 +37,13 @@
 // Run folder: config.yaml (the file as used), curve.csv
 // (generation,episodes,best_m,mean_m,infeasible_fraction,best_so_far_m), best_policy.yaml,
 // checkpoint.json, curve.gp/.png (gnuplot, when installed).
-namespace icosa::locomotion {
+namespace icosa::coordination::locomotion {
 
 struct LearningExperiment {
   std::string kind;
   std::string model = "superball-openloop";
-  sim::TensegrityModel robot;  // the model, overrides applied
-  std::shared_ptr<const sim::Terrain> terrain = std::make_shared<sim::FlatTerrain>();
+  sim::model::TensegrityModel robot;  // the model, overrides applied
+  std::shared_ptr<const sim::world::Terrain> terrain = std::make_shared<sim::world::FlatTerrain>();
   double episode_s = 60.0;
   double control_period_s = 0.1;
   double step_s = 0.001;
@@ -62,8 +62,8 @@ std::string experiment_kind_of(const std::filesystem::path& file);
 // validates; every problem names file, line and field. The caller reads the keys of its kind
 // through `root` too, then refuses the rest (root.reject_unread()).
 LearningExperiment read_learning_experiment(const std::filesystem::path& file,
-                                            config::ParameterReader& root, const std::string& kind,
-                                            std::size_t genes);
+                                            sim::config::ParameterReader& root,
+                                            const std::string& kind, std::size_t genes);
 
 // The episodes the experiment asks for, from learning_placement (every backend scores teams
 // with them).
@@ -71,8 +71,9 @@ BatchEpisodeSetup batch_setup_of(const LearningExperiment& experiment);
 
 // Where every episode starts: centre 0.7 m above the ground at the origin, on the model's
 // first equilateral face (config/worlds/roll_openloop.yaml is the same as a world file).
-sim::RobotPlacement learning_placement(const sim::TensegrityModel& model,
-                                       const sim::Terrain& terrain = sim::FlatTerrain());
+sim::world::RobotPlacement learning_placement(
+    const sim::model::TensegrityModel& model,
+    const sim::world::Terrain& terrain = sim::world::FlatTerrain());
 
 struct GenerationLine {
   std::size_t generation = 0;
@@ -82,7 +83,7 @@ struct GenerationLine {
   double elapsed_s = 0.0;
 };
 
-struct RunOptions {
+struct LearningOptions {
   std::filesystem::path out_dir;
   bool resume = false;  // continue the checkpoint in out_dir (else it must hold none)
   const std::atomic<bool>* stop = nullptr;  // checked between generations
@@ -90,7 +91,7 @@ struct RunOptions {
   TeamRunner* runner = nullptr;  // where teams are scored (null: this process's threads)
 };
 
-struct RunReport {
+struct LearningReport {
   std::size_t generations = 0;
   std::size_t episodes = 0;
   double best_m = 0.0;
@@ -104,14 +105,15 @@ using PolicyWriter =
 // Learns until the budget, one generation at a time, scoring on `runner`; writes and
 // checkpoints the run folder after every generation (a resumed run continues to the identical
 // curve). `y_label` names the score on the curve's plot.
-RunReport run_learning(const LearningExperiment& experiment, TeamRunner& runner,
-                       const PolicyWriter& write_policy, const std::string& y_label,
-                       const RunOptions& options);
+LearningReport run_learning(const LearningExperiment& experiment, TeamRunner& runner,
+                            const PolicyWriter& write_policy, const std::string& y_label,
+                            const LearningOptions& options);
 
 // The same on options.runner or, when there is none, on the local scorer make_local() makes.
 using LocalRunnerFactory = std::function<std::unique_ptr<TeamRunner>()>;
-RunReport run_learning_on(const LearningExperiment& experiment,
-                          const LocalRunnerFactory& make_local, const PolicyWriter& write_policy,
-                          const std::string& y_label, const RunOptions& options);
+LearningReport run_learning_on(const LearningExperiment& experiment,
+                               const LocalRunnerFactory& make_local,
+                               const PolicyWriter& write_policy, const std::string& y_label,
+                               const LearningOptions& options);
 
-}  // namespace icosa::locomotion
+}  // namespace icosa::coordination::locomotion

@@ -9,7 +9,7 @@
 #include <string>
 #include <thread>
 
-namespace icosa::locomotion {
+namespace icosa::coordination::locomotion {
 namespace {
 
 constexpr int kCoordinator = 0;
@@ -177,4 +177,4 @@ void serve_teams(BatchScorer& scorer) {
   }
 }
 
-}  // namespace icosa::locomotion
+}  // namespace icosa::coordination::locomotion

@@ -7,10 +7,10 @@
 // The MPI backend (Open MPI): `mpirun -np N icosa learn roll FILE` runs the learner on rank
 // 0, which only coordinates, and scores every batch of teams on ranks 1..N-1, each batch
 // split into contiguous shares, one per worker. A worker scores its share as the same robots
-// of the same batch (sim::WorldSpec::noise_stream_offset), and every robot of a batch moves
+// of the same batch (sim::world::WorldSpec::noise_stream_offset), and every robot of a batch moves
 // exactly as it would alone, so any rank count gives the curve that local threads give.
 // Scheduling is mpirun's (or the cluster scheduler's); nothing here places processes.
-namespace icosa::locomotion {
+namespace icosa::coordination::locomotion {
 
 // Whether this process was started by an MPI launcher (mpirun, srun with PMIx): only then
 // is MPI initialised, so a plain `icosa learn roll` never touches MPI.
@@ -57,4 +57,4 @@ class MpiTeamRunner final : public TeamRunner {
 // A worker rank's loop: scores the shares rank 0 sends until it says stop.
 void serve_teams(BatchScorer& scorer);
 
-}  // namespace icosa::locomotion
+}  // namespace icosa::coordination::locomotion

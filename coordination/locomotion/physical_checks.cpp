@@ -4,7 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-namespace icosa::locomotion {
+namespace icosa::coordination::locomotion {
 
 nlohmann::ordered_json to_json(const PhysicalChecks& c) {
   return {{"loaded_contact_steps", c.loaded_contact_steps},
@@ -18,14 +18,14 @@ nlohmann::ordered_json to_json(const PhysicalChecks& c) {
           {"time_over_tension_limit_s", c.time_over_limit_s}};
 }
 
-PhysicalCheckRecorder::PhysicalCheckRecorder(const sim::TensegrityModel& model,
-                                             const sim::Terrain& terrain, double step_s,
-                                             const sim::RobotReading& start)
+PhysicalCheckRecorder::PhysicalCheckRecorder(const sim::model::TensegrityModel& model,
+                                             const sim::world::Terrain& terrain, double step_s,
+                                             const sim::world::RobotReading& start)
     : model_(model), terrain_(terrain), step_s_(step_s), previous_nodes_(start.nodes_m) {
   checks_.tension_limit_n = model.motor.tension_limit_n;
 }
 
-void PhysicalCheckRecorder::observe(const sim::RobotReading& s) {
+void PhysicalCheckRecorder::observe(const sim::world::RobotReading& s) {
   for (std::size_t n = 0; n < s.nodes_m.size(); ++n) {
     const double radius = model_.rods[n / 2].radius_m;
     const double ground = terrain_.height(s.nodes_m[n].x, s.nodes_m[n].y);
@@ -60,4 +60,4 @@ PhysicalChecks PhysicalCheckRecorder::result() const {
   return out;
 }
 
-}  // namespace icosa::locomotion
+}  // namespace icosa::coordination::locomotion

@@ -10,7 +10,7 @@
 // Whether a gait is physical, over every step of an episode (what a learner could exploit if
 // the world let it): loaded rod ends sliding, end caps in the ground, rods touching, muscles
 // over their motors' limit. Shared by the open-loop and the flop-and-roll analyses.
-namespace icosa::locomotion {
+namespace icosa::coordination::locomotion {
 
 struct PhysicalChecks {
   long loaded_contact_steps = 0;    // rod ends pressed on the ground with >= 1 N, summed
@@ -35,18 +35,19 @@ nlohmann::ordered_json to_json(const PhysicalChecks& checks);
 // Accumulates PhysicalChecks from one reading per step.
 class PhysicalCheckRecorder {
  public:
-  PhysicalCheckRecorder(const sim::TensegrityModel& model, const sim::Terrain& terrain,
-                        double step_s, const sim::RobotReading& start);
-  void observe(const sim::RobotReading& reading);  // after each step
-  PhysicalChecks result() const;                   // the fractions filled in
+  PhysicalCheckRecorder(const sim::model::TensegrityModel& model,
+                        const sim::world::Terrain& terrain, double step_s,
+                        const sim::world::RobotReading& start);
+  void observe(const sim::world::RobotReading& reading);  // after each step
+  PhysicalChecks result() const;                          // the fractions filled in
 
  private:
-  const sim::TensegrityModel& model_;
-  const sim::Terrain& terrain_;
+  const sim::model::TensegrityModel& model_;
+  const sim::world::Terrain& terrain_;
   double step_s_;
   PhysicalChecks checks_;
   double load_ = 0.0, slipping_load_ = 0.0;
-  std::vector<sim::Vec3> previous_nodes_;
+  std::vector<sim::geometry::Vec3> previous_nodes_;
 };
 
-}  // namespace icosa::locomotion
+}  // namespace icosa::coordination::locomotion

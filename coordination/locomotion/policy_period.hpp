@@ -8,14 +8,14 @@
 
 #include "sim/config/yaml_field.hpp"
 
-namespace icosa::locomotion {
+namespace icosa::coordination::locomotion {
 
 inline constexpr double kMinPolicyPeriodS = 1e-4;  // a tenth of a millisecond
 inline constexpr double kMaxPolicyPeriodS = 1e4;   // close to three hours
 
 // The period in `field`, in seconds; a ConfigError naming file, line and field unless it lies
 // in [kMinPolicyPeriodS, kMaxPolicyPeriodS].
-inline double read_policy_period(const config::YamlField& field) {
+inline double read_policy_period(const sim::config::YamlField& field) {
   const double period_s = field.as<double>();
   if (!(period_s >= kMinPolicyPeriodS && period_s <= kMaxPolicyPeriodS)) {
     field.fail("must lie in [0.0001, 10000] s, got " + std::to_string(period_s) + " s");
@@ -23,4 +23,4 @@ inline double read_policy_period(const config::YamlField& field) {
   return period_s;
 }
 
-}  // namespace icosa::locomotion
+}  // namespace icosa::coordination::locomotion

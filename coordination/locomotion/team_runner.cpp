@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace icosa::locomotion {
+namespace icosa::coordination::locomotion {
 
 std::vector<TeamOutcome> score_in_batches(
     const TeamGenomes& genomes, std::size_t batch,
@@ -54,4 +54,4 @@ std::pair<std::size_t, std::size_t> TeamRunner::take_counts() {
   return since;
 }
 
-}  // namespace icosa::locomotion
+}  // namespace icosa::coordination::locomotion

@@ -11,14 +11,14 @@
 // Where a learner's teams are scored: the threads of this process (OpenLoopEvaluator) or
 // MPI ranks (MpiTeamRunner). Every backend gives each team the identical outcome, so the
 // same seed gives the same learning curve on any of them.
-namespace icosa::locomotion {
+namespace icosa::coordination::locomotion {
 
 // genomes[t][m]: agent (muscle) m's genome in team t.
 using TeamGenomes = std::vector<std::vector<const coevolution::Genome*>>;
 
 // What a team's episode gave: its robot's outcome in the episode loop (score_m is what the
 // learner gets; 0 when infeasible).
-using TeamOutcome = sim::EpisodeOutcome;
+using TeamOutcome = sim::world::EpisodeOutcome;
 
 // Scores teams in consecutive batches of at most `batch` (a world's robots; each batch's
 // robots draw noise streams 0, 1, ...), `score_batch` scoring one batch; outcomes in order.
@@ -54,7 +54,7 @@ class BatchScorer : public TeamRunner {
   // Teams per world.
   virtual std::size_t batch() const = 0;
   // Scores teams as robots first_stream, first_stream + 1, ... of a batch (their noise
-  // streams, see sim::WorldSpec::noise_stream_offset), uncounted: what an MPI worker runs
+  // streams, see sim::world::WorldSpec::noise_stream_offset), uncounted: what an MPI worker runs
   // for its share of a batch. At most batch() teams.
   virtual std::vector<TeamOutcome> score_robots(const TeamGenomes& genomes,
                                                 std::size_t first_stream) = 0;
@@ -64,4 +64,4 @@ class BatchScorer : public TeamRunner {
   std::vector<TeamOutcome> score(const TeamGenomes& genomes) override;
 };
 
-}  // namespace icosa::locomotion
+}  // namespace icosa::coordination::locomotion

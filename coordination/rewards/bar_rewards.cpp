@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace icosa::coordination {
+namespace icosa::coordination::rewards {
 namespace {
 
 int attendance_of(std::span<const int> attendance, int day) {
@@ -15,23 +15,24 @@ int attendance_of(std::span<const int> attendance, int day) {
 
 }  // namespace
 
-double bar_local_reward(const BarProblem& bar, std::span<const int> attendance, int day) {
+double bar_local_reward(const domains::BarProblem& bar, std::span<const int> attendance, int day) {
   return bar.day_reward(attendance_of(attendance, day));
 }
 
-double bar_difference_reward(const BarProblem& bar, std::span<const int> attendance, int day) {
+double bar_difference_reward(const domains::BarProblem& bar, std::span<const int> attendance,
+                             int day) {
   const int x = attendance_of(attendance, day);
   return bar.day_reward(x) - bar.day_reward(x - 1);
 }
 
-double bar_difference_by_definition(const BarProblem& bar, std::span<const int> choices,
+double bar_difference_by_definition(const domains::BarProblem& bar, std::span<const int> choices,
                                     std::size_t agent) {
   std::vector<int> without(choices.begin(), choices.end());
   without.erase(without.begin() + static_cast<std::ptrdiff_t>(agent));
   return bar.global_reward_of_choices(choices) - bar.global_reward_of_choices(without);
 }
 
-double bar_reward(const BarProblem& bar, RewardKind kind, std::span<const int> choices,
+double bar_reward(const domains::BarProblem& bar, RewardKind kind, std::span<const int> choices,
                   std::size_t agent) {
   switch (kind) {
     case RewardKind::global:
@@ -46,7 +47,7 @@ double bar_reward(const BarProblem& bar, RewardKind kind, std::span<const int> c
   return 0.0;
 }
 
-double bar_difference_partial(const BarProblem& bar, std::span<const int> choices,
+double bar_difference_partial(const domains::BarProblem& bar, std::span<const int> choices,
                               std::size_t agent, const InformationMask& visible) {
   const int day = choices[agent];
   int seen = 1;  // the agent itself
@@ -57,4 +58,4 @@ double bar_difference_partial(const BarProblem& bar, std::span<const int> choice
   return bar.day_reward(seen) - bar.day_reward(seen - 1);
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::rewards

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numeric>
 
-namespace icosa::coordination {
+namespace icosa::coordination::rewards {
 
 InformationMask::InformationMask(std::size_t locations, bool visible)
     : size_(locations), words_((locations + 63) / 64, visible ? ~std::uint64_t{0} : 0) {
@@ -55,4 +55,4 @@ std::vector<std::size_t> InformationMask::visible_locations() const {
   return out;
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::rewards

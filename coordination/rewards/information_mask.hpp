@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-namespace icosa::coordination {
+namespace icosa::coordination::rewards {
 
 class InformationMask {
  public:
@@ -36,4 +36,4 @@ class InformationMask {
   std::vector<std::uint64_t> words_;
 };
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::rewards

@@ -4,13 +4,13 @@
 #include <cmath>
 #include <vector>
 
-namespace icosa::coordination {
+namespace icosa::coordination::rewards {
 namespace {
 
 // Distance from POI p to the closest agent other than `agent`, capped at beta.
-double closest_other(const PoiField& field, std::span<const Vec2> agents, std::size_t agent,
-                     std::size_t poi) {
-  const Vec2 where = field.pois()[poi].position;
+double closest_other(const domains::PoiField& field, std::span<const domains::Vec2> agents,
+                     std::size_t agent, std::size_t poi) {
+  const domains::Vec2 where = field.pois()[poi].position;
   double best2 = field.beta() * field.beta();
   for (std::size_t j = 0; j < agents.size(); ++j) {
     if (j != agent) best2 = std::min(best2, distance_squared(agents[j], where));
@@ -20,7 +20,8 @@ double closest_other(const PoiField& field, std::span<const Vec2> agents, std::s
 
 }  // namespace
 
-double local_reward(const PoiField& field, std::span<const Vec2> agents, std::size_t agent) {
+double local_reward(const domains::PoiField& field, std::span<const domains::Vec2> agents,
+                    std::size_t agent) {
   double total = 0.0;
   field.for_each_near(agents[agent], [&](std::size_t p, double d) {
     total += field.pois()[p].value * (field.beta() - d);
@@ -28,7 +29,8 @@ double local_reward(const PoiField& field, std::span<const Vec2> agents, std::si
   return total;
 }
 
-double difference_reward(const PoiField& field, std::span<const Vec2> agents, std::size_t agent) {
+double difference_reward(const domains::PoiField& field, std::span<const domains::Vec2> agents,
+                         std::size_t agent) {
   double total = 0.0;
   field.for_each_near(agents[agent], [&](std::size_t p, double d) {
     total += field.pois()[p].value * std::max(0.0, closest_other(field, agents, agent, p) - d);
@@ -36,20 +38,20 @@ double difference_reward(const PoiField& field, std::span<const Vec2> agents, st
   return total;
 }
 
-double poi_difference_reward(const PoiField& field, std::span<const Vec2> agents, std::size_t agent,
-                             std::size_t poi) {
+double poi_difference_reward(const domains::PoiField& field, std::span<const domains::Vec2> agents,
+                             std::size_t agent, std::size_t poi) {
   const double own = std::min(field.beta(), distance(agents[agent], field.pois()[poi].position));
   return field.pois()[poi].value * std::max(0.0, closest_other(field, agents, agent, poi) - own);
 }
 
-double poi_local_reward(const PoiField& field, std::span<const Vec2> agents, std::size_t agent,
-                        std::size_t poi) {
+double poi_local_reward(const domains::PoiField& field, std::span<const domains::Vec2> agents,
+                        std::size_t agent, std::size_t poi) {
   const double d = distance(agents[agent], field.pois()[poi].position);
   return field.pois()[poi].value * std::max(0.0, field.beta() - d);
 }
 
-double poi_reward(const PoiField& field, RewardKind kind, std::span<const Vec2> agents,
-                  std::size_t agent) {
+double poi_reward(const domains::PoiField& field, RewardKind kind,
+                  std::span<const domains::Vec2> agents, std::size_t agent) {
   switch (kind) {
     case RewardKind::global:
       return field.global_reward(agents);
@@ -61,9 +63,9 @@ double poi_reward(const PoiField& field, RewardKind kind, std::span<const Vec2> 
   return 0.0;
 }
 
-double difference_reward_seen(const PoiField& field, std::span<const Vec2> agents,
+double difference_reward_seen(const domains::PoiField& field, std::span<const domains::Vec2> agents,
                               std::size_t agent, const std::function<bool(std::size_t)>& seen) {
-  std::vector<Vec2> known;
+  std::vector<domains::Vec2> known;
   known.reserve(agents.size());
   known.push_back(agents[agent]);
   for (std::size_t j = 0; j < agents.size(); ++j) {
@@ -72,12 +74,13 @@ double difference_reward_seen(const PoiField& field, std::span<const Vec2> agent
   return difference_reward(field, known, 0);
 }
 
-double difference_reward_partial(const PoiField& field, std::span<const Vec2> agents,
-                                 std::size_t agent, const CellGrid& locations,
+double difference_reward_partial(const domains::PoiField& field,
+                                 std::span<const domains::Vec2> agents, std::size_t agent,
+                                 const domains::CellGrid& locations,
                                  const InformationMask& visible) {
   // Section 6.1.2: "the information attached to a location is existence of another agent".
   // A hidden location hides the agents there; the POIs are the mission's, known to all.
-  std::vector<Vec2> known;
+  std::vector<domains::Vec2> known;
   known.reserve(agents.size());
   known.push_back(agents[agent]);
   for (std::size_t j = 0; j < agents.size(); ++j) {
@@ -90,4 +93,4 @@ double difference_reward_partial(const PoiField& field, std::span<const Vec2> ag
   return d;
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::rewards

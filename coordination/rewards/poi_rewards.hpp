@@ -16,28 +16,31 @@
 #include "coordination/rewards/information_mask.hpp"
 #include "coordination/rewards/reward_kind.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::rewards {
 
-double local_reward(const PoiField& field, std::span<const Vec2> agents, std::size_t agent);
-double difference_reward(const PoiField& field, std::span<const Vec2> agents, std::size_t agent);
-double poi_difference_reward(const PoiField& field, std::span<const Vec2> agents, std::size_t agent,
-                             std::size_t poi);
-double poi_local_reward(const PoiField& field, std::span<const Vec2> agents, std::size_t agent,
-                        std::size_t poi);
+double local_reward(const domains::PoiField& field, std::span<const domains::Vec2> agents,
+                    std::size_t agent);
+double difference_reward(const domains::PoiField& field, std::span<const domains::Vec2> agents,
+                         std::size_t agent);
+double poi_difference_reward(const domains::PoiField& field, std::span<const domains::Vec2> agents,
+                             std::size_t agent, std::size_t poi);
+double poi_local_reward(const domains::PoiField& field, std::span<const domains::Vec2> agents,
+                        std::size_t agent, std::size_t poi);
 // Agent `agent`'s reward of the given kind (G is the same for everyone).
-double poi_reward(const PoiField& field, RewardKind kind, std::span<const Vec2> agents,
-                  std::size_t agent);
+double poi_reward(const domains::PoiField& field, RewardKind kind,
+                  std::span<const domains::Vec2> agents, std::size_t agent);
 
 // D_i from partial information: agent i knows itself and the other agents j with
 // seen(j) true; D_i is computed on that partial state.
-double difference_reward_seen(const PoiField& field, std::span<const Vec2> agents,
+double difference_reward_seen(const domains::PoiField& field, std::span<const domains::Vec2> agents,
                               std::size_t agent, const std::function<bool(std::size_t)>& seen);
 // The same where the information is a mask over the cells of `locations` (section 6.1.2:
 // the information of a location is the presence of other agents there): agents in a hidden
 // cell are not seen; the POIs are known wherever they are. The RIS of D holds every cell
 // whose agents can change D_i, so a mask equal to it gives exactly the full-information D.
-double difference_reward_partial(const PoiField& field, std::span<const Vec2> agents,
-                                 std::size_t agent, const CellGrid& locations,
+double difference_reward_partial(const domains::PoiField& field,
+                                 std::span<const domains::Vec2> agents, std::size_t agent,
+                                 const domains::CellGrid& locations,
                                  const InformationMask& visible);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::rewards

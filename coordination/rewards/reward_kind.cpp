@@ -4,10 +4,10 @@
 
 #include "sim/config/enum_names.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::rewards {
 namespace {
 
-constexpr config::EnumNames<RewardKind, 3> kRewardNames{
+constexpr sim::config::EnumNames<RewardKind, 3> kRewardNames{
     "reward",
     {{RewardKind::global, "G"}, {RewardKind::local, "L"}, {RewardKind::difference, "D"}},
     {": use ", ", ", " or ", ""}};
@@ -16,7 +16,7 @@ constexpr config::EnumNames<RewardKind, 3> kRewardNames{
 
 RewardKind reward_kind_from_string(const std::string& name) { return kRewardNames.parse(name); }
 
-RewardKind parse_reward_kind(const config::YamlField& field) {
+RewardKind parse_reward_kind(const sim::config::YamlField& field) {
   try {
     return reward_kind_from_string(field.as<std::string>());
   } catch (const std::invalid_argument& error) {
@@ -26,4 +26,4 @@ RewardKind parse_reward_kind(const config::YamlField& field) {
 
 std::string to_string(RewardKind kind) { return std::string(kRewardNames.name_of(kind)); }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::rewards

@@ -7,13 +7,13 @@
 
 #include "sim/config/yaml_field.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::rewards {
 
 enum class RewardKind { global, local, difference };
 
 // "G", "L" or "D"; anything else throws std::invalid_argument.
 RewardKind reward_kind_from_string(const std::string& name);
-RewardKind parse_reward_kind(const config::YamlField& field);
+RewardKind parse_reward_kind(const sim::config::YamlField& field);
 std::string to_string(RewardKind kind);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::rewards

@@ -4,9 +4,9 @@
 
 #include "coordination/rewards/bar_rewards.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::ris {
 
-EffectFunction bar_effect(const BarProblem& bar, RewardKind reward) {
+EffectFunction bar_effect(const domains::BarProblem& bar, rewards::RewardKind reward) {
   return [bar, reward](std::size_t loc1, std::size_t loc2) {
     const std::array<int, 2> both{static_cast<int>(loc1), static_cast<int>(loc2)};
     const std::array<int, 1> alone{static_cast<int>(loc1)};
@@ -14,8 +14,8 @@ EffectFunction bar_effect(const BarProblem& bar, RewardKind reward) {
   };
 }
 
-RisTable make_bar_ris(const BarProblem& bar, RewardKind reward) {
+RisTable make_bar_ris(const domains::BarProblem& bar, rewards::RewardKind reward) {
   return RisTable(bar.days(), bar_effect(bar, reward));
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::ris

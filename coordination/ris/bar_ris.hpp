@@ -7,9 +7,9 @@
 #include "coordination/rewards/reward_kind.hpp"
 #include "coordination/ris/ris_table.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::ris {
 
-EffectFunction bar_effect(const BarProblem& bar, RewardKind reward);
-RisTable make_bar_ris(const BarProblem& bar, RewardKind reward);
+EffectFunction bar_effect(const domains::BarProblem& bar, rewards::RewardKind reward);
+RisTable make_bar_ris(const domains::BarProblem& bar, rewards::RewardKind reward);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::ris

@@ -19,22 +19,26 @@
 #include "coordination/rewards/reward_kind.hpp"
 #include "coordination/ris/ris_table.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::ris {
 
 struct PoiRisOptions {
-  RewardKind reward = RewardKind::difference;
+  rewards::RewardKind reward = rewards::RewardKind::difference;
   int samples_per_axis = 1;
 };
 
 // The k x k sample points of a cell (k = 1: the centre).
-std::vector<Vec2> cell_samples(const CellGrid& grid, std::size_t cell, int samples_per_axis);
+std::vector<domains::Vec2> cell_samples(const domains::CellGrid& grid, std::size_t cell,
+                                        int samples_per_axis);
 
 // `field` and `grid` must outlive the function.
-EffectFunction poi_effect(const PoiField& field, const CellGrid& grid, PoiRisOptions options = {});
-RisTable make_poi_ris(const PoiField& field, const CellGrid& grid, PoiRisOptions options = {});
+EffectFunction poi_effect(const domains::PoiField& field, const domains::CellGrid& grid,
+                          PoiRisOptions options = {});
+RisTable make_poi_ris(const domains::PoiField& field, const domains::CellGrid& grid,
+                      PoiRisOptions options = {});
 
 // The closed form for D with agents at cell centres (see above).
-InformationMask poi_difference_ris_reference(const PoiField& field, const CellGrid& grid,
-                                             std::size_t loc1);
+rewards::InformationMask poi_difference_ris_reference(const domains::PoiField& field,
+                                                      const domains::CellGrid& grid,
+                                                      std::size_t loc1);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::ris

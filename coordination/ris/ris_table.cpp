@@ -3,11 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace icosa::coordination {
+namespace icosa::coordination::ris {
 
-InformationMask discover_ris(std::size_t locations, const EffectFunction& effect, std::size_t loc1,
-                             double tolerance) {
-  InformationMask ris(locations);
+rewards::InformationMask discover_ris(std::size_t locations, const EffectFunction& effect,
+                                      std::size_t loc1, double tolerance) {
+  rewards::InformationMask ris(locations);
   for (std::size_t loc2 = 0; loc2 < locations; ++loc2) {
     if (std::abs(effect(loc1, loc2)) > tolerance) ris.set(loc2);
   }
@@ -19,7 +19,7 @@ RisTable::RisTable(std::size_t locations, EffectFunction effect, double toleranc
   if (!effect_) throw std::invalid_argument("RisTable: needs an effect function");
 }
 
-const InformationMask& RisTable::of(std::size_t loc1) const {
+const rewards::InformationMask& RisTable::of(std::size_t loc1) const {
   if (loc1 >= locations_) throw std::out_of_range("RisTable: location out of range");
   std::lock_guard lock(*mutex_);
   auto& entry = table_[loc1];
@@ -40,4 +40,4 @@ std::size_t RisTable::discovered() const {
 
 std::size_t RisTable::evaluations() const { return discovered() * locations_; }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::ris

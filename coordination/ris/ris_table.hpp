@@ -16,14 +16,14 @@
 
 #include "coordination/rewards/information_mask.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::ris {
 
 // E(loc1, loc2): the effect of an agent at loc2 on the reward of an agent at loc1.
 using EffectFunction = std::function<double(std::size_t loc1, std::size_t loc2)>;
 
 // Algorithm 4's inner loop for one loc1.
-InformationMask discover_ris(std::size_t locations, const EffectFunction& effect, std::size_t loc1,
-                             double tolerance = 1e-12);
+rewards::InformationMask discover_ris(std::size_t locations, const EffectFunction& effect,
+                                      std::size_t loc1, double tolerance = 1e-12);
 
 class RisTable {
  public:
@@ -31,7 +31,7 @@ class RisTable {
 
   std::size_t size() const { return locations_; }
   // RIS(loc1), discovered on first use. Safe to call from several threads.
-  const InformationMask& of(std::size_t loc1) const;
+  const rewards::InformationMask& of(std::size_t loc1) const;
   bool contains(std::size_t loc1, std::size_t loc2) const { return of(loc1).visible(loc2); }
   // Discovers every location now (Algorithm 4 in full).
   void discover_all() const;
@@ -44,7 +44,7 @@ class RisTable {
   EffectFunction effect_;
   double tolerance_;
   mutable std::unique_ptr<std::mutex> mutex_ = std::make_unique<std::mutex>();
-  mutable std::vector<std::optional<InformationMask>> table_;
+  mutable std::vector<std::optional<rewards::InformationMask>> table_;
 };
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::ris

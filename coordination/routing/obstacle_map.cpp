@@ -5,18 +5,19 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace icosa::coordination {
+namespace icosa::coordination::routing {
 namespace {
 
-double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+double cross(domains::Vec2 a, domains::Vec2 b) { return a.x * b.y - a.y * b.x; }
 
 // Whether segments ab and cd share a point.
-bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+bool segments_intersect(domains::Vec2 a, domains::Vec2 b, domains::Vec2 c, domains::Vec2 d) {
   const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
   const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
   if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
     return true;
-  const auto on = [](Vec2 p, Vec2 q, Vec2 r) {  // r on segment pq, given collinear
+  const auto on = [](domains::Vec2 p, domains::Vec2 q,
+                     domains::Vec2 r) {  // r on segment pq, given collinear
     return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
            r.y <= std::max(p.y, q.y);
   };
@@ -25,7 +26,7 @@ bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 }
 
 // Distance from a point (in a box's frame) to the axis-aligned box of half sizes hx, hy.
-double box_distance(Vec2 p, double hx, double hy) {
+double box_distance(domains::Vec2 p, double hx, double hy) {
   const double qx = std::abs(p.x) - hx, qy = std::abs(p.y) - hy;
   const double outside = std::hypot(std::max(qx, 0.0), std::max(qy, 0.0));
   return outside + std::min(std::max(qx, qy), 0.0);
@@ -33,37 +34,37 @@ double box_distance(Vec2 p, double hx, double hy) {
 
 }  // namespace
 
-double robot_footprint_radius(const sim::WorldSpec& spec) {
+double robot_footprint_radius(const sim::world::WorldSpec& spec) {
   double radius = 0.0;
-  for (const sim::RobotPlacement& robot : spec.robots) {
+  for (const sim::world::RobotPlacement& robot : spec.robots) {
     double rod = 0.0;
     for (const auto& r : robot.model.rods) rod = std::max(rod, r.radius_m);
-    for (const sim::Vec3& node : robot.model.nodes) {
+    for (const sim::geometry::Vec3& node : robot.model.nodes) {
       radius = std::max(radius, std::hypot(std::hypot(node.x, node.y), node.z) + rod);
     }
   }
   return radius;
 }
 
-double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
+double point_segment_distance(domains::Vec2 p, domains::Vec2 a, domains::Vec2 b) {
+  const domains::Vec2 ab = b - a;
   const double length_sq = ab.x * ab.x + ab.y * ab.y;
   if (length_sq == 0.0) return distance(p, a);
   const double t = std::clamp(((p.x - a.x) * ab.x + (p.y - a.y) * ab.y) / length_sq, 0.0, 1.0);
   return distance(p, a + ab * t);
 }
 
-ObstacleMap::ObstacleMap(FieldBounds bounds, std::vector<sim::Obstacle> obstacles,
+ObstacleMap::ObstacleMap(FieldBounds bounds, std::vector<sim::world::Obstacle> obstacles,
                          double inflation_m)
     : bounds_(bounds), obstacles_(std::move(obstacles)), inflation_m_(inflation_m) {
   if (!(bounds_.max_x > bounds_.min_x) || !(bounds_.max_y > bounds_.min_y)) {
     throw std::invalid_argument("the field is empty (max must exceed min)");
   }
   if (!(inflation_m_ >= 0.0)) throw std::invalid_argument("the inflation must be >= 0");
-  for (const sim::Obstacle& o : obstacles_) {
+  for (const sim::world::Obstacle& o : obstacles_) {
     Placed p;
     p.centre = {o.x_m, o.y_m};
-    p.box = o.shape == sim::Obstacle::Shape::box;
+    p.box = o.shape == sim::world::Obstacle::Shape::box;
     p.cos_yaw = std::cos(o.yaw_rad);
     p.sin_yaw = std::sin(o.yaw_rad);
     p.half_x = 0.5 * o.size_x_m;
@@ -73,23 +74,23 @@ ObstacleMap::ObstacleMap(FieldBounds bounds, std::vector<sim::Obstacle> obstacle
   }
 }
 
-Vec2 ObstacleMap::to_local(const Placed& o, Vec2 p) const {
-  const Vec2 d = p - o.centre;
+domains::Vec2 ObstacleMap::to_local(const Placed& o, domains::Vec2 p) const {
+  const domains::Vec2 d = p - o.centre;
   return {o.cos_yaw * d.x + o.sin_yaw * d.y, -o.sin_yaw * d.x + o.cos_yaw * d.y};
 }
 
-double ObstacleMap::footprint_distance(std::size_t i, Vec2 p) const {
+double ObstacleMap::footprint_distance(std::size_t i, domains::Vec2 p) const {
   const Placed& o = placed_.at(i);
   if (!o.box) return distance(p, o.centre) - o.radius;
   return box_distance(to_local(o, p), o.half_x, o.half_y);
 }
 
-double ObstacleMap::segment_distance(const Placed& o, Vec2 a, Vec2 b) const {
+double ObstacleMap::segment_distance(const Placed& o, domains::Vec2 a, domains::Vec2 b) const {
   if (!o.box) return point_segment_distance(o.centre, a, b) - o.radius;
   // Between a segment and a convex polygon that it does not cross, the least distance is
   // from an end of the segment to the polygon or from a corner of the polygon to the segment.
-  const Vec2 la = to_local(o, a), lb = to_local(o, b);
-  const Vec2 corners[4] = {
+  const domains::Vec2 la = to_local(o, a), lb = to_local(o, b);
+  const domains::Vec2 corners[4] = {
       {-o.half_x, -o.half_y}, {o.half_x, -o.half_y}, {o.half_x, o.half_y}, {-o.half_x, o.half_y}};
   if (box_distance(la, o.half_x, o.half_y) <= 0.0) return box_distance(la, o.half_x, o.half_y);
   for (int k = 0; k < 4; ++k) {
@@ -97,25 +98,25 @@ double ObstacleMap::segment_distance(const Placed& o, Vec2 a, Vec2 b) const {
   }
   double least =
       std::min(box_distance(la, o.half_x, o.half_y), box_distance(lb, o.half_x, o.half_y));
-  for (const Vec2& c : corners) least = std::min(least, point_segment_distance(c, la, lb));
+  for (const domains::Vec2& c : corners) least = std::min(least, point_segment_distance(c, la, lb));
   return least;
 }
 
-bool ObstacleMap::in_field(Vec2 p) const {
+bool ObstacleMap::in_field(domains::Vec2 p) const {
   return p.x >= bounds_.min_x && p.x <= bounds_.max_x && p.y >= bounds_.min_y &&
          p.y <= bounds_.max_y;
 }
 
-double ObstacleMap::clearance(Vec2 p) const {
+double ObstacleMap::clearance(domains::Vec2 p) const {
   double least = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < placed_.size(); ++i)
     least = std::min(least, footprint_distance(i, p));
   return least - inflation_m_;
 }
 
-bool ObstacleMap::point_free(Vec2 p) const { return in_field(p) && clearance(p) > 0.0; }
+bool ObstacleMap::point_free(domains::Vec2 p) const { return in_field(p) && clearance(p) > 0.0; }
 
-bool ObstacleMap::segment_free(Vec2 a, Vec2 b) const {
+bool ObstacleMap::segment_free(domains::Vec2 a, domains::Vec2 b) const {
   // The field is convex: both ends inside means the whole segment is.
   if (!in_field(a) || !in_field(b)) return false;
   for (const Placed& o : placed_) {
@@ -124,7 +125,7 @@ bool ObstacleMap::segment_free(Vec2 a, Vec2 b) const {
   return true;
 }
 
-bool ObstacleMap::path_free(std::span<const Vec2> waypoints) const {
+bool ObstacleMap::path_free(std::span<const domains::Vec2> waypoints) const {
   if (waypoints.size() == 1) return point_free(waypoints[0]);
   for (std::size_t i = 1; i < waypoints.size(); ++i) {
     if (!segment_free(waypoints[i - 1], waypoints[i])) return false;
@@ -132,7 +133,8 @@ bool ObstacleMap::path_free(std::span<const Vec2> waypoints) const {
   return true;
 }
 
-std::optional<Vec2> ObstacleMap::nearest_free(Vec2 p, double max_m, double step_m) const {
+std::optional<domains::Vec2> ObstacleMap::nearest_free(domains::Vec2 p, double max_m,
+                                                       double step_m) const {
   if (!(step_m > 0.0) || !std::isfinite(step_m)) {
     throw std::invalid_argument("nearest_free: the ring step must be a positive length");
   }
@@ -159,12 +161,12 @@ std::optional<Vec2> ObstacleMap::nearest_free(Vec2 p, double max_m, double step_
   for (long ring = 1; ring <= rings; ++ring) {
     const double r = static_cast<double>(ring) * step_m;
     const long around = std::max(8L, static_cast<long>(std::ceil(2.0 * std::numbers::pi * ring)));
-    std::optional<Vec2> best;
+    std::optional<domains::Vec2> best;
     double best_clearance = 0.0;
     for (long k = 0; k < around; ++k) {
       const double angle =
           2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(around);
-      const Vec2 q{p.x + r * std::cos(angle), p.y + r * std::sin(angle)};
+      const domains::Vec2 q{p.x + r * std::cos(angle), p.y + r * std::sin(angle)};
       if (!in_field(q)) continue;
       const double c = clearance(q);
       if (c > 0.0 && (!best || c > best_clearance)) {
@@ -177,4 +179,4 @@ std::optional<Vec2> ObstacleMap::nearest_free(Vec2 p, double max_m, double step_
   return std::nullopt;
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::routing

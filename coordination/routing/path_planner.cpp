@@ -19,13 +19,13 @@
 #include <mutex>
 #include <stdexcept>
 
-namespace icosa::coordination {
+namespace icosa::coordination::routing {
 namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-Vec2 point_of(const ob::State* state) {
+domains::Vec2 point_of(const ob::State* state) {
   const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
   return {s->values[0], s->values[1]};
 }
@@ -46,7 +46,7 @@ class SegmentValidator final : public ob::MotionValidator {
                    std::pair<ob::State*, double>& last_valid) const override {
     if (checkMotion(s1, s2)) return true;
     // The last free fraction along the motion, by bisection on the free prefix.
-    const Vec2 a = point_of(s1), b = point_of(s2);
+    const domains::Vec2 a = point_of(s1), b = point_of(s2);
     double free_t = 0.0, blocked_t = 1.0;
     for (int i = 0; i < 30; ++i) {
       const double mid = 0.5 * (free_t + blocked_t);
@@ -92,14 +92,14 @@ void quiet_ompl() {
 
 namespace {
 
-constexpr config::EnumNames<PlannerKind, 3> kPlannerNames{
+constexpr sim::config::EnumNames<PlannerKind, 3> kPlannerNames{
     "planner",
     {{PlannerKind::rrt_connect, "rrt_connect"},
      {PlannerKind::rrt_star, "rrt_star"},
      {PlannerKind::prm_star, "prm_star"}},
     {" (", " | ", " | ", ")"}};
 
-constexpr config::EnumNames<PlanStatus, 4> kStatusNames{
+constexpr sim::config::EnumNames<PlanStatus, 4> kStatusNames{
     "plan status",
     {{PlanStatus::found, "found"},
      {PlanStatus::start_blocked, "start_blocked"},
@@ -130,18 +130,18 @@ bool seed_ompl(std::uint64_t seed) {
   return *used == (seed == 0 ? 1 : seed);
 }
 
-double path_length(const std::vector<Vec2>& waypoints) {
+double path_length(const std::vector<domains::Vec2>& waypoints) {
   double length = 0.0;
   for (std::size_t i = 1; i < waypoints.size(); ++i)
     length += distance(waypoints[i - 1], waypoints[i]);
   return length;
 }
 
-std::vector<Vec2> shortcut_path(const ObstacleMap& map, const std::vector<Vec2>& path,
-                                double spacing_m) {
+std::vector<domains::Vec2> shortcut_path(const ObstacleMap& map,
+                                         const std::vector<domains::Vec2>& path, double spacing_m) {
   if (path.size() <= 2) return path;
   // Points every spacing_m along the path, so a shortcut may leave it between two vertices.
-  std::vector<Vec2> waypoints{path.front()};
+  std::vector<domains::Vec2> waypoints{path.front()};
   for (std::size_t i = 1; i < path.size(); ++i) {
     const int pieces =
         std::max(1, static_cast<int>(std::ceil(distance(path[i - 1], path[i]) / spacing_m)));
@@ -151,7 +151,7 @@ std::vector<Vec2> shortcut_path(const ObstacleMap& map, const std::vector<Vec2>&
                                                           (static_cast<double>(k) / pieces));
     }
   }
-  std::vector<Vec2> kept{waypoints.front()};
+  std::vector<domains::Vec2> kept{waypoints.front()};
   std::size_t at = 0;
   while (at + 1 < waypoints.size()) {
     std::size_t next = at + 1;
@@ -167,20 +167,20 @@ std::vector<Vec2> shortcut_path(const ObstacleMap& map, const std::vector<Vec2>&
   return kept;
 }
 
-std::vector<Vec2> tighten_path(const ObstacleMap& map, std::vector<Vec2> path) {
+std::vector<domains::Vec2> tighten_path(const ObstacleMap& map, std::vector<domains::Vec2> path) {
   // A pattern search per interior waypoint: step it in eight directions while that shortens
   // its two segments and keeps them free, halving the step down to 1 cm. It slides a bend
   // along an obstacle's inflated edge to where the path is taut.
   static constexpr double kDirections[8][2] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},
                                                {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
   for (std::size_t i = 1; i + 1 < path.size(); ++i) {
-    const Vec2 a = path[i - 1], b = path[i + 1];
-    Vec2 w = path[i];
+    const domains::Vec2 a = path[i - 1], b = path[i + 1];
+    domains::Vec2 w = path[i];
     double length = distance(a, w) + distance(w, b);
     for (double step = 1.0; step >= 0.01;) {
       bool moved = false;
       for (const auto& d : kDirections) {
-        const Vec2 p{w.x + step * d[0], w.y + step * d[1]};
+        const domains::Vec2 p{w.x + step * d[0], w.y + step * d[1]};
         const double l = distance(a, p) + distance(p, b);
         if (l < length - 1e-9 && map.segment_free(a, p) && map.segment_free(p, b)) {
           w = p;
@@ -219,8 +219,8 @@ ob::SpaceInformationPtr space_of(const ObstacleMap& map, std::uint64_t query_see
 }
 
 // From start to goal, as short as may be (stopping early at the cost threshold, if any).
-ob::ProblemDefinitionPtr problem_of(const ob::SpaceInformationPtr& si, Vec2 start, Vec2 goal,
-                                    const PlannerSettings& settings) {
+ob::ProblemDefinitionPtr problem_of(const ob::SpaceInformationPtr& si, domains::Vec2 start,
+                                    domains::Vec2 goal, const PlannerSettings& settings) {
   ob::ScopedState<ob::RealVectorStateSpace> from(si->getStateSpace()), to(si->getStateSpace());
   from[0] = start.x;
   from[1] = start.y;
@@ -237,10 +237,11 @@ ob::ProblemDefinitionPtr problem_of(const ob::SpaceInformationPtr& si, Vec2 star
 }
 
 // The solution's waypoints, its ends exactly the query's, shortcut and tightened when asked.
-std::vector<Vec2> waypoints_of(const ob::ProblemDefinition& problem, const ObstacleMap& map,
-                               Vec2 start, Vec2 goal, bool shortcut) {
+std::vector<domains::Vec2> waypoints_of(const ob::ProblemDefinition& problem,
+                                        const ObstacleMap& map, domains::Vec2 start,
+                                        domains::Vec2 goal, bool shortcut) {
   const auto path = std::static_pointer_cast<og::PathGeometric>(problem.getSolutionPath());
-  std::vector<Vec2> waypoints;
+  std::vector<domains::Vec2> waypoints;
   for (std::size_t i = 0; i < path->getStateCount(); ++i) {
     waypoints.push_back(point_of(path->getState(i)));
   }
@@ -257,8 +258,8 @@ std::vector<Vec2> waypoints_of(const ob::ProblemDefinition& problem, const Obsta
 
 }  // namespace
 
-PlanResult plan_path(const ObstacleMap& map, Vec2 start, Vec2 goal, const PlannerSettings& settings,
-                     std::uint64_t query_seed) {
+PlanResult plan_path(const ObstacleMap& map, domains::Vec2 start, domains::Vec2 goal,
+                     const PlannerSettings& settings, std::uint64_t query_seed) {
   quiet_ompl();
   const auto began = std::chrono::steady_clock::now();
   PlanResult result;
@@ -288,4 +289,4 @@ PlanResult plan_path(const ObstacleMap& map, Vec2 start, Vec2 goal, const Planne
   return finish(PlanStatus::found);
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::routing

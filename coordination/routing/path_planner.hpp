@@ -16,7 +16,7 @@
 #include "coordination/domains/vec2.hpp"
 #include "coordination/routing/obstacle_map.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::routing {
 
 enum class PlannerKind { rrt_connect, rrt_star, prm_star };
 
@@ -38,7 +38,7 @@ std::string plan_status_name(PlanStatus status);
 
 struct PlanResult {
   PlanStatus status = PlanStatus::no_path;
-  std::vector<Vec2> waypoints;  // start first, goal last (found only)
+  std::vector<domains::Vec2> waypoints;  // start first, goal last (found only)
   double length_m = 0.0;
   double planning_time_s = 0.0;
 };
@@ -46,8 +46,8 @@ struct PlanResult {
 // A path from start to goal through the map's free space; a goal in plain sight is the
 // straight segment (no planner runs). Blocked ends are reported as such (the router moves
 // them to free space first).
-PlanResult plan_path(const ObstacleMap& map, Vec2 start, Vec2 goal, const PlannerSettings& settings,
-                     std::uint64_t query_seed);
+PlanResult plan_path(const ObstacleMap& map, domains::Vec2 start, domains::Vec2 goal,
+                     const PlannerSettings& settings, std::uint64_t query_seed);
 
 // Seeds OMPL's process-wide generator (ompl::RNG::setSeed). Only the first call in a process
 // takes effect, and only before any planner exists: returns whether `seed` is the seed in use.
@@ -56,13 +56,14 @@ bool seed_ompl(std::uint64_t seed);
 // Shortens a free path: from each kept point, jump to the farthest point in sight among
 // points every spacing_m along the path (deterministic; every kept waypoint is needed:
 // the segment that would skip it is blocked).
-std::vector<Vec2> shortcut_path(const ObstacleMap& map, const std::vector<Vec2>& path,
-                                double spacing_m = 0.25);
+std::vector<domains::Vec2> shortcut_path(const ObstacleMap& map,
+                                         const std::vector<domains::Vec2>& path,
+                                         double spacing_m = 0.25);
 
 // Moves every interior waypoint to shorten its two segments while both stay free (pulls a
 // path taut around the corners it bends at). Deterministic.
-std::vector<Vec2> tighten_path(const ObstacleMap& map, std::vector<Vec2> path);
+std::vector<domains::Vec2> tighten_path(const ObstacleMap& map, std::vector<domains::Vec2> path);
 
-double path_length(const std::vector<Vec2>& waypoints);
+double path_length(const std::vector<domains::Vec2>& waypoints);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::routing

@@ -2,9 +2,9 @@
 
 #include "coordination/routing/obstacle_map.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::routing {
 
-void RouteTracker::set_path(std::vector<Vec2> waypoints, double time_s) {
+void RouteTracker::set_path(std::vector<domains::Vec2> waypoints, double time_s) {
   waypoints_ = std::move(waypoints);
   finished_ = false;
   if (waypoints_.empty()) return;
@@ -17,13 +17,13 @@ void RouteTracker::clear() {
   finished_ = false;
 }
 
-void RouteTracker::head_for(std::size_t index, Vec2 position, double time_s) {
+void RouteTracker::head_for(std::size_t index, domains::Vec2 position, double time_s) {
   current_ = index;
   best_distance_m_ = distance(position, waypoints_[current_]);
   progress_since_s_ = time_s;
 }
 
-RouteEvent RouteTracker::update(Vec2 position, double time_s) {
+RouteEvent RouteTracker::update(domains::Vec2 position, double time_s) {
   if (waypoints_.empty() || finished_) return RouteEvent::none;
   const double to_goal = distance(position, waypoints_[current_]);
   if (at_last() ? to_goal <= settings_.goal_tolerance_m
@@ -35,7 +35,7 @@ RouteEvent RouteTracker::update(Vec2 position, double time_s) {
     head_for(current_ + 1, position, time_s);
     return RouteEvent::advanced;
   }
-  const Vec2 from = waypoints_[current_ == 0 ? 0 : current_ - 1];
+  const domains::Vec2 from = waypoints_[current_ == 0 ? 0 : current_ - 1];
   if (point_segment_distance(position, from, waypoints_[current_]) > settings_.stray_m) {
     return RouteEvent::strayed;
   }
@@ -49,4 +49,4 @@ RouteEvent RouteTracker::update(Vec2 position, double time_s) {
   return RouteEvent::none;
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::routing

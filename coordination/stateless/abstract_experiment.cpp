@@ -9,28 +9,28 @@
 #include "coordination/stateless/ris_experiment.hpp"
 #include "coordination/stateless/stateless_params.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::stateless {
 namespace {
 
 class AbstractExperiment : public RisExperiment {
  public:
-  explicit AbstractExperiment(config::ParameterReader& params)
+  explicit AbstractExperiment(sim::config::ParameterReader& params)
       : RisExperiment(params, "fig6_5", "Abstract multi-robot problem"),
         setup_(read_poi_setup(params)),
         agents_(read_count(params, "agents", 12, 1)),
         learner_(read_action_value_params(params)),
         epsilon_decay_(params.get_in_range("epsilon_decay", 1.0, 0.0, 1.0)),
-        ris_(make_poi_ris(setup_.field, setup_.grid)) {}
+        ris_(ris::make_poi_ris(setup_.field, setup_.grid)) {}
 
  protected:
-  LearnOutcome learn(RewardKind reward, InformationMode information, double level,
+  LearnOutcome learn(rewards::RewardKind reward, InformationMode information, double level,
                      std::mt19937_64& rng,
                      const std::function<void(double)>& progress) const override {
-    const PoiField& field = setup_.field;
-    const CellGrid& grid = setup_.grid;
+    const domains::PoiField& field = setup_.field;
+    const domains::CellGrid& grid = setup_.grid;
     std::vector<ActionValueLearner> agents(agents_, ActionValueLearner(grid.size(), learner_));
     std::vector<std::size_t> actions(agents_);
-    std::vector<Vec2> positions(agents_);
+    std::vector<domains::Vec2> positions(agents_);
     LearnOutcome outcome;
     std::vector<double> observed;
     double fraction_sum = 0.0;
@@ -41,22 +41,23 @@ class AbstractExperiment : public RisExperiment {
         actions[i] = agents[i].choose(rng);
         positions[i] = grid.centre(actions[i]);
       }
-      const double g = reward == RewardKind::global ? field.global_reward(positions) : 0.0;
+      const double g = reward == rewards::RewardKind::global ? field.global_reward(positions) : 0.0;
       for (std::size_t i = 0; i < agents_; ++i) {
         double r = 0.0;
         switch (information) {
           case InformationMode::full:
-            r = reward == RewardKind::global ? g : poi_reward(field, reward, positions, i);
+            r = reward == rewards::RewardKind::global ? g : poi_reward(field, reward, positions, i);
             fraction_sum += 1.0;
             break;
           case InformationMode::ris: {
-            const InformationMask& mask = ris_.of(actions[i]);
+            const rewards::InformationMask& mask = ris_.of(actions[i]);
             r = difference_reward_partial(field, positions, i, grid, mask);
             fraction_sum += mask.fraction();
             break;
           }
           case InformationMode::random: {
-            const InformationMask mask = InformationMask::random(grid.size(), level, rng);
+            const rewards::InformationMask mask =
+                rewards::InformationMask::random(grid.size(), level, rng);
             r = difference_reward_partial(field, positions, i, grid, mask);
             fraction_sum += mask.fraction();
             break;
@@ -68,7 +69,7 @@ class AbstractExperiment : public RisExperiment {
       epsilon *= epsilon_decay_;
       for (auto& agent : agents) agent.set_epsilon(epsilon);
       if (schedule().evaluate_now(episode)) {
-        std::vector<Vec2> greedy(agents_);
+        std::vector<domains::Vec2> greedy(agents_);
         for (std::size_t i = 0; i < agents_; ++i) greedy[i] = grid.centre(agents[i].greedy(rng));
         outcome.episodes.push_back(episode);
         outcome.g.push_back(field.global_reward(greedy));
@@ -92,13 +93,14 @@ class AbstractExperiment : public RisExperiment {
   std::size_t agents_;
   ActionValueParams learner_;
   double epsilon_decay_;
-  RisTable ris_;
+  ris::RisTable ris_;
 };
 
 }  // namespace
 
-std::unique_ptr<ExperimentKind> make_abstract_experiment(const config::YamlField& params) {
+std::unique_ptr<experiments::ExperimentKind> make_abstract_experiment(
+    const sim::config::YamlField& params) {
   return read_experiment<AbstractExperiment>(params);
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::stateless

@@ -12,8 +12,9 @@
 
 #include "coordination/experiments/experiment_kind.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::stateless {
 
-std::unique_ptr<ExperimentKind> make_abstract_experiment(const config::YamlField& params);
+std::unique_ptr<experiments::ExperimentKind> make_abstract_experiment(
+    const sim::config::YamlField& params);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::stateless

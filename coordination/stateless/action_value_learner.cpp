@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace icosa::coordination {
+namespace icosa::coordination::stateless {
 
 ActionValueLearner::ActionValueLearner(std::size_t actions, ActionValueParams params)
     : params_(params), q_(actions, params.initial_q) {
@@ -47,4 +47,4 @@ void ActionValueLearner::update(std::size_t action, double reward) {
   q_[action] += params_.alpha * (reward - q_[action]);
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::stateless

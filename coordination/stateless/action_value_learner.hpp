@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-namespace icosa::coordination {
+namespace icosa::coordination::stateless {
 
 struct ActionValueParams {
   double alpha = 0.1;      // step size
@@ -36,4 +36,4 @@ class ActionValueLearner {
   std::vector<double> q_;
 };
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::stateless

@@ -9,23 +9,23 @@
 #include "coordination/stateless/ris_experiment.hpp"
 #include "coordination/stateless/stateless_params.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::stateless {
 namespace {
 
 class BarExperiment : public RisExperiment {
  public:
-  explicit BarExperiment(config::ParameterReader& params)
+  explicit BarExperiment(sim::config::ParameterReader& params)
       : RisExperiment(params, "fig6_3", "Bar problem"),
         agents_(read_count(params, "agents", 100, 1)),
         bar_(params.get_positive("capacity", 4.0), read_count(params, "days", 7, 1)),
         learner_(read_action_value_params(params)),
         epsilon_decay_(params.get_in_range("epsilon_decay", 1.0, 0.0, 1.0)),
-        ris_(make_bar_ris(bar_, RewardKind::difference)) {
+        ris_(ris::make_bar_ris(bar_, rewards::RewardKind::difference)) {
     ris_.discover_all();
   }
 
  protected:
-  LearnOutcome learn(RewardKind reward, InformationMode information, double level,
+  LearnOutcome learn(rewards::RewardKind reward, InformationMode information, double level,
                      std::mt19937_64& rng,
                      const std::function<void(double)>& progress) const override {
     std::vector<ActionValueLearner> agents(agents_, ActionValueLearner(bar_.days(), learner_));
@@ -34,7 +34,7 @@ class BarExperiment : public RisExperiment {
     double fraction_sum = 0.0;
     long fraction_count = 0;
     double epsilon = learner_.epsilon;
-    const InformationMask all(bar_.days(), true);
+    const rewards::InformationMask all(bar_.days(), true);
     for (int episode = 0; episode < schedule().episodes; ++episode) {
       for (std::size_t i = 0; i < agents_; ++i)
         choices[i] = static_cast<int>(agents[i].choose(rng));
@@ -45,19 +45,21 @@ class BarExperiment : public RisExperiment {
         const int day = choices[i];
         switch (information) {
           case InformationMode::full:
-            r = reward == RewardKind::global  ? g
-                : reward == RewardKind::local ? bar_local_reward(bar_, counts, day)
-                                              : bar_difference_reward(bar_, counts, day);
+            r = reward == rewards::RewardKind::global ? g
+                : reward == rewards::RewardKind::local
+                    ? rewards::bar_local_reward(bar_, counts, day)
+                    : rewards::bar_difference_reward(bar_, counts, day);
             fraction_sum += 1.0;
             break;
           case InformationMode::ris: {
-            const InformationMask& mask = ris_.of(static_cast<std::size_t>(day));
+            const rewards::InformationMask& mask = ris_.of(static_cast<std::size_t>(day));
             r = bar_difference_partial(bar_, choices, i, mask);
             fraction_sum += mask.fraction();
             break;
           }
           case InformationMode::random: {
-            const InformationMask mask = InformationMask::random(bar_.days(), level, rng);
+            const rewards::InformationMask mask =
+                rewards::InformationMask::random(bar_.days(), level, rng);
             r = bar_difference_partial(bar_, choices, i, mask);
             fraction_sum += mask.fraction();
             break;
@@ -95,16 +97,17 @@ class BarExperiment : public RisExperiment {
 
  private:
   std::size_t agents_;
-  BarProblem bar_;
+  domains::BarProblem bar_;
   ActionValueParams learner_;
   double epsilon_decay_;
-  RisTable ris_;
+  ris::RisTable ris_;
 };
 
 }  // namespace
 
-std::unique_ptr<ExperimentKind> make_bar_experiment(const config::YamlField& params) {
+std::unique_ptr<experiments::ExperimentKind> make_bar_experiment(
+    const sim::config::YamlField& params) {
   return read_experiment<BarExperiment>(params);
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::stateless

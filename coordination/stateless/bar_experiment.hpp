@@ -10,8 +10,9 @@
 
 #include "coordination/experiments/experiment_kind.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::stateless {
 
-std::unique_ptr<ExperimentKind> make_bar_experiment(const config::YamlField& params);
+std::unique_ptr<experiments::ExperimentKind> make_bar_experiment(
+    const sim::config::YamlField& params);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::stateless

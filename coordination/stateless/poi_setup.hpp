@@ -15,19 +15,19 @@
 #include "coordination/ris/ris_table.hpp"
 #include "sim/config/parameter_reader.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::stateless {
 
 struct PoiSetup {
-  PoiField field;
-  CellGrid grid;
+  domains::PoiField field;
+  domains::CellGrid grid;
 };
 
-PoiSetup read_poi_setup(config::ParameterReader& params);
+PoiSetup read_poi_setup(sim::config::ParameterReader& params);
 
 // Where the D+RIS point sits on the information axis: the RIS fraction of an agent at a
 // POI (where converged agents stand), averaged over the POIs.
-double mean_ris_fraction_at_pois(const PoiSetup& setup, const RisTable& ris);
+double mean_ris_fraction_at_pois(const PoiSetup& setup, const ris::RisTable& ris);
 // The fraction of cells a random mask of `level` really shows (whole cells).
 double random_cell_fraction(const PoiSetup& setup, double level);
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::stateless

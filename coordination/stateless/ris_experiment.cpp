@@ -7,7 +7,7 @@
 #include <numeric>
 #include <stdexcept>
 
-namespace icosa::coordination {
+namespace icosa::coordination::stateless {
 namespace {
 
 std::string percent_label(double level) {
@@ -16,13 +16,13 @@ std::string percent_label(double level) {
 
 }  // namespace
 
-RisVariant parse_ris_variant(const config::YamlField& field) {
+RisVariant parse_ris_variant(const sim::config::YamlField& field) {
   const auto name = field.as<std::string>();
-  if (name == "G") return {name, RewardKind::global, InformationMode::full};
-  if (name == "L") return {name, RewardKind::local, InformationMode::full};
-  if (name == "D") return {name, RewardKind::difference, InformationMode::full};
-  if (name == "D+RIS") return {name, RewardKind::difference, InformationMode::ris};
-  if (name == "D-random") return {name, RewardKind::difference, InformationMode::random};
+  if (name == "G") return {name, rewards::RewardKind::global, InformationMode::full};
+  if (name == "L") return {name, rewards::RewardKind::local, InformationMode::full};
+  if (name == "D") return {name, rewards::RewardKind::difference, InformationMode::full};
+  if (name == "D+RIS") return {name, rewards::RewardKind::difference, InformationMode::ris};
+  if (name == "D-random") return {name, rewards::RewardKind::difference, InformationMode::random};
   field.fail("unknown variant '" + name + "': use G, L, D, D+RIS or D-random");
 }
 
@@ -35,7 +35,8 @@ double tail_mean(const std::vector<double>& values, double window) {
          static_cast<double>(count);
 }
 
-RisExperiment::RisExperiment(config::ParameterReader& params, std::string figure, std::string title)
+RisExperiment::RisExperiment(sim::config::ParameterReader& params, std::string figure,
+                             std::string title)
     : figure_(std::move(figure)), title_(std::move(title)) {
   const auto variants =
       params.get_field("variants", "a list of variants", "[D, D+RIS, G, D-random]");
@@ -51,12 +52,13 @@ RisExperiment::RisExperiment(config::ParameterReader& params, std::string figure
     }
   } else {
     for (const char* name : {"D", "D+RIS", "G", "D-random"}) {
-      variants_.push_back(parse_ris_variant(config::YamlField::load_string(name, "default")));
+      variants_.push_back(parse_ris_variant(sim::config::YamlField::load_string(name, "default")));
     }
   }
   if (variants_.empty()) variants.fail("needs at least one variant");
-  const auto levels = params.get_field(
-      "information_levels", config::expected_kind<std::vector<double>>(), "[0.1, 0.2, ..., 0.9]");
+  const auto levels =
+      params.get_field("information_levels", sim::config::expected_kind<std::vector<double>>(),
+                       "[0.1, 0.2, ..., 0.9]");
   levels_ = levels.defined() ? levels.as<std::vector<double>>()
                              : std::vector<double>{0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
   for (const double level : levels_) {
@@ -76,14 +78,15 @@ std::vector<std::string> RisExperiment::variants() const {
   return names;
 }
 
-std::vector<PlotSpec> RisExperiment::plots() const {
-  return {PlotSpec{figure_ + "_information", title_ + ": converged G against information",
-                   "information fraction |visible| / |L|", "converged G", "information"},
-          PlotSpec{figure_ + "_learning", title_ + ": learning", "episode",
-                   "G of the greedy policy", "learning"}};
+std::vector<experiments::PlotSpec> RisExperiment::plots() const {
+  return {
+      experiments::PlotSpec{figure_ + "_information", title_ + ": converged G against information",
+                            "information fraction |visible| / |L|", "converged G", "information"},
+      experiments::PlotSpec{figure_ + "_learning", title_ + ": learning", "episode",
+                            "G of the greedy policy", "learning"}};
 }
 
-RunResult RisExperiment::run(const RunContext& context) const {
+experiments::RunResult RisExperiment::run(const experiments::RunContext& context) const {
   const auto found = std::find_if(variants_.begin(), variants_.end(),
                                   [&](const RisVariant& v) { return v.name == context.variant; });
   if (found == variants_.end()) {
@@ -91,7 +94,7 @@ RunResult RisExperiment::run(const RunContext& context) const {
   }
   const RisVariant& variant = *found;
   std::mt19937_64 rng(context.seed);
-  RunResult result;
+  experiments::RunResult result;
   if (variant.information != InformationMode::random) {
     const LearnOutcome outcome = learn(variant.reward, variant.information, 1.0, rng,
                                        [&](double f) { context.progress(f); });
@@ -104,7 +107,7 @@ RunResult RisExperiment::run(const RunContext& context) const {
     context.progress(1.0);
     return result;
   }
-  Curve information{"information", {}, {}};
+  experiments::Curve information{"information", {}, {}};
   for (std::size_t k = 0; k < levels_.size(); ++k) {
     const double level = levels_[k];
     const auto per_level = [&](double f) {
@@ -126,4 +129,4 @@ RunResult RisExperiment::run(const RunContext& context) const {
   return result;
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::stateless

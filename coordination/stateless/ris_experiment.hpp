@@ -28,18 +28,18 @@
 #include "coordination/rewards/reward_kind.hpp"
 #include "sim/config/parameter_reader.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::stateless {
 
 enum class InformationMode { full, ris, random };
 
 struct RisVariant {
   std::string name;
-  RewardKind reward = RewardKind::difference;
+  rewards::RewardKind reward = rewards::RewardKind::difference;
   InformationMode information = InformationMode::full;
 };
 
 // "G", "L", "D", "D+RIS" or "D-random" (ConfigError naming the field otherwise).
-RisVariant parse_ris_variant(const config::YamlField& field);
+RisVariant parse_ris_variant(const sim::config::YamlField& field);
 
 // What one learning run reports.
 struct LearnOutcome {
@@ -63,21 +63,21 @@ struct LearningSchedule {
 // Mean of the last `window` fraction of the values (at least one).
 double tail_mean(const std::vector<double>& values, double window);
 
-class RisExperiment : public ExperimentKind {
+class RisExperiment : public experiments::ExperimentKind {
  public:
   std::vector<std::string> variants() const override;
-  RunResult run(const RunContext& context) const override;
-  std::vector<PlotSpec> plots() const override;
+  experiments::RunResult run(const experiments::RunContext& context) const override;
+  std::vector<experiments::PlotSpec> plots() const override;
 
  protected:
   // Reads variants, information_levels, episodes, eval_every, final_window from params.
   // `figure` names the plots (e.g. "fig6_3").
-  RisExperiment(config::ParameterReader& params, std::string figure, std::string title);
+  RisExperiment(sim::config::ParameterReader& params, std::string figure, std::string title);
 
   const LearningSchedule& schedule() const { return schedule_; }
 
   // One learning run; `level` is the visible fraction for InformationMode::random.
-  virtual LearnOutcome learn(RewardKind reward, InformationMode information, double level,
+  virtual LearnOutcome learn(rewards::RewardKind reward, InformationMode information, double level,
                              std::mt19937_64& rng,
                              const std::function<void(double)>& progress) const = 0;
   // The x of D+RIS on the "information" curve: deterministic in params.
@@ -92,4 +92,4 @@ class RisExperiment : public ExperimentKind {
   std::string figure_, title_;
 };
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::stateless

@@ -5,7 +5,7 @@
 #include "coordination/stateless/bar_experiment.hpp"
 #include "coordination/stateless/stochastic_experiment.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::stateless {
 
 void register_stateless_experiments() {
   register_experiment_kind("bar_ris", make_bar_experiment);
@@ -13,4 +13,4 @@ void register_stateless_experiments() {
   register_experiment_kind("stochastic_ris", make_stochastic_experiment);
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::stateless

@@ -5,8 +5,8 @@
 //   abstract_ris    Figure 6.5 (abstract_experiment.hpp)
 //   stochastic_ris  Figure 6.6 (stochastic_experiment.hpp)
 
-namespace icosa::coordination {
+namespace icosa::coordination::stateless {
 
 void register_stateless_experiments();
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::stateless

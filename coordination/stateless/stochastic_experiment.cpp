@@ -11,12 +11,12 @@
 #include "coordination/stateless/ris_experiment.hpp"
 #include "coordination/stateless/stateless_params.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::stateless {
 namespace {
 
 class StochasticExperiment : public RisExperiment {
  public:
-  explicit StochasticExperiment(config::ParameterReader& params)
+  explicit StochasticExperiment(sim::config::ParameterReader& params)
       : RisExperiment(params, "fig6_6", "Stochastic multi-robot problem"),
         setup_(read_poi_setup(params)),
         agents_(read_count(params, "agents", 12, 1)),
@@ -29,32 +29,33 @@ class StochasticExperiment : public RisExperiment {
         tilings_(static_cast<int>(read_count(params, "tilings", 4, 1))),
         epsilon_decay_(params.get_in_range("epsilon_decay", 1.0, 0.0, 1.0)),
         eval_episodes_(static_cast<int>(read_count(params, "eval_episodes", 4, 1))),
-        ris_(make_poi_ris(
-            setup_.field, setup_.grid,
-            {RewardKind::difference, static_cast<int>(read_count(params, "ris_samples", 3, 1))})) {
+        ris_(ris::make_poi_ris(setup_.field, setup_.grid,
+                               {rewards::RewardKind::difference,
+                                static_cast<int>(read_count(params, "ris_samples", 3, 1))})) {
     sarsa_.alpha = params.get_in_range("alpha", 0.1, 0.0, 1.0);
     sarsa_.gamma = params.get_in_range("gamma", 0.9, 0.0, 1.0);
     sarsa_.epsilon = params.get_in_range("epsilon", 0.1, 0.0, 1.0);
-    if (targets_per_axis_ * targets_per_axis_ > LinearSarsa::kMaxActions) {
+    if (targets_per_axis_ * targets_per_axis_ > learners::LinearSarsa::kMaxActions) {
       params.field("targets_per_axis").fail("at most 8 (64 candidate locations)");
     }
     if (!(sarsa_.alpha > 0.0)) params.field("alpha").fail("must be positive");
-    const CellGrid coarse(setup_.grid.width(), setup_.grid.height(),
-                          std::max(setup_.grid.width(), setup_.grid.height()) /
-                              static_cast<double>(targets_per_axis_));
+    const domains::CellGrid coarse(setup_.grid.width(), setup_.grid.height(),
+                                   std::max(setup_.grid.width(), setup_.grid.height()) /
+                                       static_cast<double>(targets_per_axis_));
     for (std::size_t c = 0; c < coarse.size(); ++c) targets_.push_back(coarse.centre(c));
   }
 
  protected:
-  LearnOutcome learn(RewardKind reward, InformationMode information, double level,
+  LearnOutcome learn(rewards::RewardKind reward, InformationMode information, double level,
                      std::mt19937_64& rng,
                      const std::function<void(double)>& progress) const override {
-    const TileCoder coder({{0.0, setup_.grid.width()}, {0.0, setup_.grid.height()}}, tiles_,
-                          tilings_);
-    std::vector<LinearSarsa> agents(
-        agents_, LinearSarsa(coder.feature_count(), static_cast<int>(targets_.size()), sarsa_));
+    const learners::TileCoder coder({{0.0, setup_.grid.width()}, {0.0, setup_.grid.height()}},
+                                    tiles_, tilings_);
+    std::vector<learners::LinearSarsa> agents(
+        agents_,
+        learners::LinearSarsa(coder.feature_count(), static_cast<int>(targets_.size()), sarsa_));
     // Fixed evaluation start states, the same for every evaluation of this run.
-    std::vector<std::vector<Vec2>> eval_starts(static_cast<std::size_t>(eval_episodes_));
+    std::vector<std::vector<domains::Vec2>> eval_starts(static_cast<std::size_t>(eval_episodes_));
     for (auto& start : eval_starts) start = random_positions(rng);
     LearnOutcome outcome;
     std::vector<double> observed;
@@ -98,46 +99,47 @@ class StochasticExperiment : public RisExperiment {
     long count = 0;
   };
 
-  std::vector<Vec2> random_positions(std::mt19937_64& rng) const {
+  std::vector<domains::Vec2> random_positions(std::mt19937_64& rng) const {
     std::uniform_real_distribution<double> ux(0.0, setup_.grid.width());
     std::uniform_real_distribution<double> uy(0.0, setup_.grid.height());
-    std::vector<Vec2> positions(agents_);
-    for (Vec2& p : positions) p = {ux(rng), uy(rng)};
+    std::vector<domains::Vec2> positions(agents_);
+    for (domains::Vec2& p : positions) p = {ux(rng), uy(rng)};
     return positions;
   }
 
-  void roll(std::vector<Vec2>& positions, const std::vector<int>& actions,
+  void roll(std::vector<domains::Vec2>& positions, const std::vector<int>& actions,
             std::mt19937_64& rng) const {
     std::normal_distribution<double> heading_noise(0.0, motion_noise_);
     std::uniform_real_distribution<double> length(1.0 - motion_noise_, 1.0 + motion_noise_);
     for (std::size_t i = 0; i < positions.size(); ++i) {
-      const Vec2 to = targets_[static_cast<std::size_t>(actions[i])] - positions[i];
+      const domains::Vec2 to = targets_[static_cast<std::size_t>(actions[i])] - positions[i];
       const double gap = norm(to);
       if (gap < 1e-9) continue;
       const double step = std::min(gap, speed_ * length(rng));
       const double heading = std::atan2(to.y, to.x) + heading_noise(rng);
-      positions[i] = positions[i] + Vec2{std::cos(heading), std::sin(heading)} * step;
+      positions[i] = positions[i] + domains::Vec2{std::cos(heading), std::sin(heading)} * step;
       positions[i] = {std::clamp(positions[i].x, 0.0, setup_.grid.width()),
                       std::clamp(positions[i].y, 0.0, setup_.grid.height())};
     }
   }
 
-  double reward_of(const std::vector<Vec2>& positions, std::size_t i, RewardKind reward,
-                   InformationMode information, double level, double g, std::mt19937_64& rng,
-                   Tally& tally) const {
-    const PoiField& field = setup_.field;
+  double reward_of(const std::vector<domains::Vec2>& positions, std::size_t i,
+                   rewards::RewardKind reward, InformationMode information, double level, double g,
+                   std::mt19937_64& rng, Tally& tally) const {
+    const domains::PoiField& field = setup_.field;
     ++tally.count;
     switch (information) {
       case InformationMode::full:
         tally.fraction_sum += 1.0;
-        return reward == RewardKind::global ? g : poi_reward(field, reward, positions, i);
+        return reward == rewards::RewardKind::global ? g : poi_reward(field, reward, positions, i);
       case InformationMode::ris: {
-        const InformationMask& mask = ris_.of(setup_.grid.cell_of(positions[i]));
+        const rewards::InformationMask& mask = ris_.of(setup_.grid.cell_of(positions[i]));
         tally.fraction_sum += mask.fraction();
         return difference_reward_partial(field, positions, i, setup_.grid, mask);
       }
       case InformationMode::random: {
-        const InformationMask mask = InformationMask::random(setup_.grid.size(), level, rng);
+        const rewards::InformationMask mask =
+            rewards::InformationMask::random(setup_.grid.size(), level, rng);
         tally.fraction_sum += mask.fraction();
         return difference_reward_partial(field, positions, i, setup_.grid, mask);
       }
@@ -147,8 +149,9 @@ class StochasticExperiment : public RisExperiment {
 
   // One episode; learns when `learning`, else acts greedily. Returns the mean G over the
   // decision times and the POIs observed at the end.
-  std::pair<double, double> play(std::vector<LinearSarsa>& agents, const TileCoder& coder,
-                                 std::vector<Vec2> positions, RewardKind reward,
+  std::pair<double, double> play(std::vector<learners::LinearSarsa>& agents,
+                                 const learners::TileCoder& coder,
+                                 std::vector<domains::Vec2> positions, rewards::RewardKind reward,
                                  InformationMode information, double level, bool learning,
                                  std::mt19937_64& rng, Tally& tally) const {
     const std::size_t n = agents.size();
@@ -206,15 +209,16 @@ class StochasticExperiment : public RisExperiment {
   int tilings_;
   double epsilon_decay_;
   int eval_episodes_;
-  SarsaParams sarsa_;
-  std::vector<Vec2> targets_;
-  RisTable ris_;
+  learners::SarsaParams sarsa_;
+  std::vector<domains::Vec2> targets_;
+  ris::RisTable ris_;
 };
 
 }  // namespace
 
-std::unique_ptr<ExperimentKind> make_stochastic_experiment(const config::YamlField& params) {
+std::unique_ptr<experiments::ExperimentKind> make_stochastic_experiment(
+    const sim::config::YamlField& params) {
   return read_experiment<StochasticExperiment>(params);
 }
 
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::stateless

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace icosa::config {
+namespace icosa::sim::config {
 namespace {
 
 [[noreturn]] void fail(const std::string& what, const std::filesystem::path& file) {
@@ -64,4 +64,4 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   }
 }
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-namespace icosa::config {
+namespace icosa::sim::config {
 
 // Writes `content` to a temporary file beside `path` and renames it over
 // `path`, creating parent folders: a reader never sees half a file and a
@@ -13,4 +13,4 @@ namespace icosa::config {
 void write_file_atomically(const std::filesystem::path& path, const std::string& content,
                            unsigned mode = 0644);
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

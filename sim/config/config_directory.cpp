@@ -4,7 +4,7 @@
 
 #include <cstdlib>
 
-namespace icosa::config {
+namespace icosa::sim::config {
 
 std::filesystem::path config_directory() {
   if (const char* dir = std::getenv("ICOSA_CONFIG_DIR"); dir != nullptr && *dir != '\0') {
@@ -25,4 +25,4 @@ std::filesystem::path shared_data_directory() {
   return (library.parent_path() / ICOSA_LIBDIR_TO_CONFIG).lexically_normal().parent_path();
 }
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-namespace icosa::config {
+namespace icosa::sim::config {
 
 // Where icosa's shipped configuration (robot presets, example worlds and missions) lives:
 // $ICOSA_CONFIG_DIR when set, else `share/icosa/config` of the prefix this library was
@@ -14,4 +14,4 @@ std::filesystem::path config_directory();
 // it): the shipped config, IDL and viewer page lie under it.
 std::filesystem::path shared_data_directory();
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

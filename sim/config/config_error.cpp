@@ -1,6 +1,6 @@
 #include "sim/config/config_error.hpp"
 
-namespace icosa::config {
+namespace icosa::sim::config {
 namespace {
 
 std::string format_message(const ConfigLocation& where, const std::string& problem) {
@@ -24,4 +24,4 @@ ConfigError::ConfigError(ConfigLocation location, const std::string& problem)
 
 ConfigError::ConfigError(const std::string& problem) : UserError(problem) {}
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

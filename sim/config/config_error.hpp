@@ -4,7 +4,7 @@
 
 #include "sim/config/user_error.hpp"
 
-namespace icosa::config {
+namespace icosa::sim::config {
 
 // Where in a user's file a problem is: file, 1-based line and column (0 when
 // unknown) and the dotted field path, e.g. "components[1].params.rate_hz".
@@ -28,4 +28,4 @@ class ConfigError : public UserError {
   ConfigLocation location_;
 };
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

@@ -12,7 +12,7 @@
 // The names of an enum's values, written once as a table: name_of() for printing, parse() for
 // reading a user's text. Replaces the switch-to-string and if-chain-parse pairs that had to be
 // kept in step by hand.
-namespace icosa::config {
+namespace icosa::sim::config {
 
 template <class Enum>
 struct EnumName {
@@ -77,4 +77,4 @@ class EnumNames {
   std::array<EnumName<Enum>, N> names_{};
 };
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

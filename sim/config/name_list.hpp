@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-namespace icosa::config {
+namespace icosa::sim::config {
 
 // Names joined for a message: "a, b, c" or, with last_separator " or ", "a, b or c".
 template <class Names>
@@ -22,4 +22,4 @@ std::string join_names(const Names& names, std::string_view separator = ", ",
   return text;
 }
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

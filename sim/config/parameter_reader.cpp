@@ -5,7 +5,7 @@
 
 #include "sim/config/name_list.hpp"
 
-namespace icosa::config {
+namespace icosa::sim::config {
 namespace {
 
 template <class T>
@@ -105,4 +105,4 @@ std::string closest_name(const std::string& name, const std::set<std::string>& k
   return best;
 }
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

@@ -10,7 +10,7 @@
 
 #include "sim/config/yaml_field.hpp"
 
-namespace icosa::config {
+namespace icosa::sim::config {
 
 // One declared parameter, as `icosa components --params` lists it.
 struct ParameterInfo {
@@ -158,4 +158,4 @@ class ParameterReader {
 // (at most a third of its letters, and at least one, differ); "" otherwise.
 std::string closest_name(const std::string& name, const std::set<std::string>& known);
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

@@ -4,7 +4,7 @@
 
 #include "sim/config/config_error.hpp"
 
-namespace icosa::config {
+namespace icosa::sim::config {
 
 std::string read_text_file(const std::filesystem::path& file, const std::string& what,
                            std::size_t max_bytes) {
@@ -28,4 +28,4 @@ std::string read_text_file(const std::filesystem::path& file, const std::string&
   return text;
 }
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

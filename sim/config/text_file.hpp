@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-namespace icosa::config {
+namespace icosa::sim::config {
 
 // The most any user file (YAML, JSON policy, experiment, CSV) may hold: far above what icosa
 // writes (the largest shipped file is 0.6 MB), far below what would exhaust memory.
@@ -16,4 +16,4 @@ inline constexpr std::size_t kMaxInputFileBytes = 32u << 20;
 std::string read_text_file(const std::filesystem::path& file, const std::string& what = "file",
                            std::size_t max_bytes = kMaxInputFileBytes);
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace icosa::config {
+namespace icosa::sim::config {
 
 // What a user can get wrong: a file, a flag, a name, a bag, security files. what() is one
 // line a person can act on; the CLI prints it and exits with its usage-error status. Every
@@ -13,11 +13,11 @@ class UserError : public std::runtime_error {
 };
 
 // A UserError of its own type, for callers that catch just that kind; one line declares it:
-//   using BagError = config::UserErrorKind<struct BagErrorTag>;
+//   using BagError = UserErrorKind<struct BagErrorTag>;
 template <class Tag>
 class UserErrorKind : public UserError {
  public:
   using UserError::UserError;
 };
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

@@ -6,7 +6,7 @@
 #include "sim/config/config_error.hpp"
 #include "sim/config/yaml_field.hpp"
 
-namespace icosa::config {
+namespace icosa::sim::config {
 namespace {
 
 ConfigLocation location_of(const YAML::Node& node, const std::string& file) {
@@ -56,4 +56,4 @@ void check_yaml_tree(const YAML::Node& root, const std::string& file, const Yaml
   }
 }
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

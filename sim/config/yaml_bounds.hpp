@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <string>
 
-namespace icosa::config {
+namespace icosa::sim::config {
 
 // What a user's YAML file may hold before anything reads it. Aliases share nodes in
 // yaml-cpp, so a 350-byte file of nested anchors is a small graph that any walk (a
@@ -27,4 +27,4 @@ void check_yaml_size(const std::string& text, const std::string& file,
 void check_yaml_tree(const YAML::Node& root, const std::string& file,
                      const YamlLimits& limits = {});
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

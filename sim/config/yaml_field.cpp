@@ -9,7 +9,7 @@
 #include <sstream>
 #include <vector>
 
-namespace icosa::config {
+namespace icosa::sim::config {
 namespace {
 
 std::string scalar_preview(const YAML::Node& node) {
@@ -208,4 +208,4 @@ ConfigLocation YamlField::location() const {
 
 void YamlField::fail(const std::string& problem) const { throw ConfigError(location(), problem); }
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

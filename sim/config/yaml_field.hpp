@@ -10,7 +10,7 @@
 
 #include "sim/config/config_error.hpp"
 
-namespace icosa::config {
+namespace icosa::sim::config {
 
 // A YAML node together with the file it came from and its dotted path, so that
 // every read can report file, line and field when the value is wrong.
@@ -58,4 +58,4 @@ class YamlField {
 template <class T>
 std::string expected_kind();
 
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace icosa::sim {
+namespace icosa::sim::geometry {
 
 IcosahedronGeometry make_icosahedron(double strut_length_m) {
   const double a = strut_length_m / 2.0;
@@ -41,4 +41,4 @@ double distance(const Vec3& a, const Vec3& b) {
                    (a.z - b.z) * (a.z - b.z));
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::geometry

@@ -3,7 +3,7 @@
 #include <array>
 #include <utility>
 
-namespace icosa::sim {
+namespace icosa::sim::geometry {
 
 struct Vec3 {
   double x = 0.0;
@@ -33,4 +33,4 @@ IcosahedronGeometry make_icosahedron(double strut_length_m = 1.5);
 
 double distance(const Vec3& a, const Vec3& b);
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::geometry

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace icosa::sim {
+namespace icosa::sim::geometry {
 
 SegmentClosest closest_points(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
   const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
@@ -43,4 +43,4 @@ SegmentClosest closest_points(const Vec3& p0, const Vec3& p1, const Vec3& q0, co
   return out;
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::geometry

@@ -2,7 +2,7 @@
 
 #include "sim/geometry/vec3_math.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::geometry {
 
 // The closest points of segments p0-p1 and q0-q1: p0 + s (p1 - p0) and
 // q0 + t (q1 - q0) with s, t in [0, 1]. Parallel segments get the pair at the
@@ -17,4 +17,4 @@ struct SegmentClosest {
 
 SegmentClosest closest_points(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1);
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::geometry

@@ -8,7 +8,7 @@
 // The few vector operations the contact geometry needs, on the plain Vec3 of
 // sim/ (Simbody stays in sim/world's shard.cpp and robot_forces.cpp). Kept
 // C++17-clean: those two files include it.
-namespace icosa::sim {
+namespace icosa::sim::geometry {
 
 inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
@@ -41,4 +41,4 @@ inline Vec3 unrotate(const std::array<double, 4>& q, const Vec3& v) {
   return rotate({q[0], -q[1], -q[2], -q[3]}, v);
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::geometry

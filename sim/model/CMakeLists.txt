@@ -2,4 +2,4 @@
 icosa_add_library(icosa_sim_model
   SOURCES tensegrity_model.cpp model_origins.cpp model_validation.cpp model_overrides.cpp
           hull_faces.cpp rod_inertia.cpp
-  PUBLIC icosa::config icosa::sim_geometry)
+  PUBLIC icosa::sim_config icosa::sim_geometry)

@@ -7,7 +7,7 @@
 #include "sim/model/node_pair.hpp"
 #include "sim/model/tensegrity_model.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::model {
 namespace {
 
 // The same cyclic order, starting at the smallest index (so faces compare equal).
@@ -38,7 +38,7 @@ std::vector<HullFace> compute_hull_faces(const TensegrityModel& model) {
   for (int i = 0; i < count; ++i) {
     for (int j = i + 1; j < count; ++j) {
       for (int k = j + 1; k < count; ++k) {
-        const Vec3 normal = cross(nodes[j] - nodes[i], nodes[k] - nodes[i]);
+        const geometry::Vec3 normal = cross(nodes[j] - nodes[i], nodes[k] - nodes[i]);
         const double length = std::sqrt(dot(normal, normal));
         if (length <= 1e-12 * scale * scale) continue;  // collinear
         int above = 0;
@@ -73,4 +73,4 @@ std::vector<HullFace> compute_hull_faces(const TensegrityModel& model) {
   return faces;
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::model

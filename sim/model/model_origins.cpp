@@ -1,6 +1,6 @@
 #include "sim/model/model_origins.hpp"
 
-namespace icosa::sim::detail {
+namespace icosa::sim::model::detail {
 
 void record_origin(TensegrityModel& model, const std::string& key, const config::YamlField& field) {
   model.origins[key] = field.location();
@@ -65,4 +65,4 @@ void read_contact(TensegrityModel& model, const config::YamlField& contact) {
               spec.friction_damping_n_s_m);
 }
 
-}  // namespace icosa::sim::detail
+}  // namespace icosa::sim::model::detail

@@ -7,7 +7,7 @@
 
 // Internal to sim/model: how the loader, the overrides and validate() remember
 // and report where a model's values came from.
-namespace icosa::sim::detail {
+namespace icosa::sim::model::detail {
 
 // Remembers that the model value at `key` (e.g. "muscles[5].rest_length_m")
 // was read from `field`.
@@ -35,4 +35,4 @@ void read_contact(TensegrityModel& model, const config::YamlField& contact);
 bool read_number(TensegrityModel& model, const std::string& model_key,
                  const config::YamlField& field, const std::string& key, double& value);
 
-}  // namespace icosa::sim::detail
+}  // namespace icosa::sim::model::detail

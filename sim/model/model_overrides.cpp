@@ -3,7 +3,7 @@
 #include "sim/model/model_origins.hpp"
 #include "sim/model/tensegrity_model.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::model {
 namespace {
 
 using config::YamlField;
@@ -19,12 +19,12 @@ void override_muscles(TensegrityModel& model, const YamlField& muscles) {
   muscles.expect_keys({"stiffness_n_m", "damping_n_s_m", "rest_length_m"});
   for (std::size_t i = 0; i < model.muscles.size(); ++i) {
     MuscleSpec& muscle = model.muscles[i];
-    read_number(model, muscle_key(i, "stiffness_n_m"), muscles, "stiffness_n_m",
-                muscle.stiffness_n_m);
-    read_number(model, muscle_key(i, "damping_n_s_m"), muscles, "damping_n_s_m",
-                muscle.damping_n_s_m);
-    read_number(model, muscle_key(i, "rest_length_m"), muscles, "rest_length_m",
-                muscle.rest_length_m);
+    detail::read_number(model, muscle_key(i, "stiffness_n_m"), muscles, "stiffness_n_m",
+                        muscle.stiffness_n_m);
+    detail::read_number(model, muscle_key(i, "damping_n_s_m"), muscles, "damping_n_s_m",
+                        muscle.damping_n_s_m);
+    detail::read_number(model, muscle_key(i, "rest_length_m"), muscles, "rest_length_m",
+                        muscle.rest_length_m);
   }
 }
 
@@ -33,10 +33,10 @@ void override_rods(TensegrityModel& model, const YamlField& rods) {
   rods.expect_keys({"mass_kg", "radius_m", "tube_mass_fraction"});
   for (std::size_t i = 0; i < model.rods.size(); ++i) {
     const std::string key = "rods[" + std::to_string(i) + "].";
-    read_number(model, key + "mass_kg", rods, "mass_kg", model.rods[i].mass_kg);
-    read_number(model, key + "radius_m", rods, "radius_m", model.rods[i].radius_m);
-    read_number(model, key + "tube_mass_fraction", rods, "tube_mass_fraction",
-                model.rods[i].tube_mass_fraction);
+    detail::read_number(model, key + "mass_kg", rods, "mass_kg", model.rods[i].mass_kg);
+    detail::read_number(model, key + "radius_m", rods, "radius_m", model.rods[i].radius_m);
+    detail::read_number(model, key + "tube_mass_fraction", rods, "tube_mass_fraction",
+                        model.rods[i].tube_mass_fraction);
   }
 }
 
@@ -49,7 +49,7 @@ void override_rest_lengths(TensegrityModel& model, const YamlField& lengths) {
   }
   for (std::size_t i = 0; i < values.size(); ++i) {
     model.muscles[i].rest_length_m = values[i];
-    record_origin(model, muscle_key(i, "rest_length_m"), lengths.item(i));
+    detail::record_origin(model, muscle_key(i, "rest_length_m"), lengths.item(i));
   }
 }
 
@@ -99,4 +99,4 @@ void apply_overrides(TensegrityModel& model, const YamlField& overrides) {
   model = std::move(changed);
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::model

@@ -1,6 +1,6 @@
 #include "sim/model/rod_inertia.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::model {
 
 RodInertia rod_inertia(const RodSpec& rod, double length_m) {
   const double r2 = rod.radius_m * rod.radius_m;
@@ -16,4 +16,4 @@ RodInertia rod_inertia(const RodSpec& rod, double length_m) {
   return inertia;
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::model

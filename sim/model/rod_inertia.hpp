@@ -2,7 +2,7 @@
 
 #include "sim/model/tensegrity_model.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::model {
 
 // The mass properties of one rod about its centre, in its own frame (the axis
 // joins its two nodes; the rod is symmetric about it, so two moments say all).
@@ -26,4 +26,4 @@ struct RodInertia {
 // arithmetic: the inputs are assumed valid (validate() checks them).
 RodInertia rod_inertia(const RodSpec& rod, double length_m);
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::model

@@ -8,7 +8,7 @@
 #include "sim/config/config_directory.hpp"
 #include "sim/model/model_origins.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::model {
 namespace {
 
 using config::YamlField;
@@ -33,7 +33,7 @@ std::pair<int, int> read_node_pair(TensegrityModel& model, const std::string& mo
   if (pair.size() != 2) {
     field.fail("expected two node indices [a, b], got " + std::to_string(pair.size()));
   }
-  record_origin(model, model_key + ".nodes", field);
+  detail::record_origin(model, model_key + ".nodes", field);
   return {pair[0], pair[1]};
 }
 
@@ -45,23 +45,23 @@ std::string read_name(const YamlField& entry, const std::string& fallback) {
 // A per-entry value, else the defaults' value, else the struct default.
 void read_with_default(TensegrityModel& model, const std::string& model_key, const YamlField& entry,
                        const YamlField& defaults, const std::string& key, double& value) {
-  if (!read_number(model, model_key, entry, key, value)) {
-    read_number(model, model_key, defaults, key, value);
+  if (!detail::read_number(model, model_key, entry, key, value)) {
+    detail::read_number(model, model_key, defaults, key, value);
   }
 }
 
 void read_nodes(TensegrityModel& model, const YamlField& root) {
   const YamlField nodes = require(root, "nodes", "a list of [x, y, z] positions in metres");
   nodes.expect_sequence();
-  record_origin(model, "nodes", nodes);
+  detail::record_origin(model, "nodes", nodes);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const YamlField item = nodes.item(i);
     const auto xyz = item.as<std::vector<double>>();
     if (xyz.size() != 3) {
       item.fail("expected a position [x, y, z], got " + std::to_string(xyz.size()) + " numbers");
     }
-    record_origin(model, item.path(), item);
-    model.nodes.push_back(Vec3{xyz[0], xyz[1], xyz[2]});
+    detail::record_origin(model, item.path(), item);
+    model.nodes.push_back(geometry::Vec3{xyz[0], xyz[1], xyz[2]});
   }
 }
 
@@ -80,12 +80,12 @@ void read_members(TensegrityModel& model, const YamlField& root, const std::stri
   if (defaults.defined()) defaults.expect_keys(default_keys);
   const YamlField list = require(root, list_key, "a list of {name, nodes: [a, b]}");
   list.expect_sequence();
-  record_origin(model, list_key, list);
+  detail::record_origin(model, list_key, list);
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YamlField entry = list.item(i);
     entry.expect_keys(entry_keys);
     const std::string key = entry.path();
-    record_origin(model, key, entry);
+    detail::record_origin(model, key, entry);
     read(model, entry, key, i, defaults);
   }
 }
@@ -138,10 +138,10 @@ TensegrityModel parse_model(const YamlField& root) {
   model.source_file = root.file();
   const YamlField name = require(root, "name", "the robot's name, e.g. superball");
   model.name = name.as<std::string>();
-  record_origin(model, "name", name);
+  detail::record_origin(model, "name", name);
   if (const YamlField topology = root.child("topology"); topology.defined()) {
     model.topology = topology.as<std::string>();
-    record_origin(model, "topology", topology);
+    detail::record_origin(model, "topology", topology);
   } else {
     model.topology = "generic";
   }
@@ -192,4 +192,4 @@ TensegrityModel load_model_preset(const std::string& name) {
   return load_model(file);
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::model

@@ -9,7 +9,7 @@
 #include "sim/config/yaml_field.hpp"
 #include "sim/geometry/icosahedron.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::model {
 
 // A rigid strut between two nodes: a tube with an end cap at each node.
 struct RodSpec {
@@ -69,8 +69,8 @@ struct HullFace {
 struct TensegrityModel {
   std::string name;
   std::string source_file;
-  std::string topology;     // "icosahedron" enables the icosahedron checks
-  std::vector<Vec3> nodes;  // model-frame positions [m], origin at the centre
+  std::string topology;               // "icosahedron" enables the icosahedron checks
+  std::vector<geometry::Vec3> nodes;  // model-frame positions [m], origin at the centre
   std::vector<RodSpec> rods;
   std::vector<MuscleSpec> muscles;
   MotorSpec motor;
@@ -129,4 +129,4 @@ void validate(const TensegrityModel& model);
 // every muscle, enabled or not. Assumes no four hull nodes are coplanar.
 std::vector<HullFace> compute_hull_faces(const TensegrityModel& model);
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::model

@@ -4,14 +4,14 @@
 #include <stdexcept>
 #include <utility>
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 using Mat4 = std::array<std::array<double, 4>, 4>;
 
-Vec3 centroid(const std::vector<Vec3>& points) {
-  Vec3 c;
-  for (const Vec3& p : points) {
+geometry::Vec3 centroid(const std::vector<geometry::Vec3>& points) {
+  geometry::Vec3 c;
+  for (const geometry::Vec3& p : points) {
     c.x += p.x;
     c.y += p.y;
     c.z += p.z;
@@ -65,14 +65,14 @@ std::array<double, 4> dominant_eigenvector(Mat4 a) {
 
 }  // namespace
 
-std::array<double, 4> best_fit_orientation(const std::vector<Vec3>& model_nodes,
-                                           const std::vector<Vec3>& world_nodes) {
+std::array<double, 4> best_fit_orientation(const std::vector<geometry::Vec3>& model_nodes,
+                                           const std::vector<geometry::Vec3>& world_nodes) {
   if (model_nodes.size() != world_nodes.size()) {
     throw std::invalid_argument("best_fit_orientation: node counts differ");
   }
   if (model_nodes.size() < 3) return {1.0, 0.0, 0.0, 0.0};
-  const Vec3 pc = centroid(model_nodes);
-  const Vec3 xc = centroid(world_nodes);
+  const geometry::Vec3 pc = centroid(model_nodes);
+  const geometry::Vec3 xc = centroid(world_nodes);
   // S[a][b] = sum of (p - pc)_a (x - xc)_b
   double s[3][3] = {};
   for (std::size_t i = 0; i < model_nodes.size(); ++i) {
@@ -97,4 +97,4 @@ std::array<double, 4> best_fit_orientation(const std::vector<Vec3>& model_nodes,
   return q;
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -5,7 +5,7 @@
 
 #include "sim/geometry/icosahedron.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 // The rotation that best maps a robot's nodes in its model frame onto where they
 // are now (least squares over all nodes, after removing both centroids; Horn's
@@ -13,7 +13,7 @@ namespace icosa::sim {
 // is the orientation of the robot as a whole, exact for an undeformed robot and
 // the best rigid fit of a deformed one. Returns a unit quaternion (w, x, y, z)
 // with w >= 0; identity when fewer than three nodes are given.
-std::array<double, 4> best_fit_orientation(const std::vector<Vec3>& model_nodes,
-                                           const std::vector<Vec3>& world_nodes);
+std::array<double, 4> best_fit_orientation(const std::vector<geometry::Vec3>& model_nodes,
+                                           const std::vector<geometry::Vec3>& world_nodes);
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

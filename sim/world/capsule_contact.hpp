@@ -5,7 +5,7 @@
 #include "sim/geometry/segment_closest.hpp"
 
 // Kept C++17-clean: robot_forces.cpp (a Simbody file) includes it.
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 // The normal force law of every contact in the world: Hunt-Crossley with a
 // linear spring, Fn = k d (1 + 1.5 c v_in) for penetration d and approach
@@ -21,15 +21,16 @@ inline double hunt_crossley_force(double stiffness_n_m, double dissipation_s_m, 
 struct CapsuleOverlap {
   bool touching = false;
   double depth_m = 0.0;
-  Vec3 normal{0.0, 0.0, 1.0};
-  Vec3 on_p;  // the closest point on p's axis
-  Vec3 on_q;  // the closest point on q's axis
+  geometry::Vec3 normal{0.0, 0.0, 1.0};
+  geometry::Vec3 on_p;  // the closest point on p's axis
+  geometry::Vec3 on_q;  // the closest point on q's axis
 };
 
-inline CapsuleOverlap capsule_overlap(const Vec3& p0, const Vec3& p1, double rp, const Vec3& q0,
-                                      const Vec3& q1, double rq) {
+inline CapsuleOverlap capsule_overlap(const geometry::Vec3& p0, const geometry::Vec3& p1, double rp,
+                                      const geometry::Vec3& q0, const geometry::Vec3& q1,
+                                      double rq) {
   CapsuleOverlap out;
-  const SegmentClosest c = closest_points(p0, p1, q0, q1);
+  const geometry::SegmentClosest c = closest_points(p0, p1, q0, q1);
   out.depth_m = rp + rq - c.distance;
   if (out.depth_m <= 0.0) return out;
   out.touching = true;
@@ -39,11 +40,11 @@ inline CapsuleOverlap capsule_overlap(const Vec3& p0, const Vec3& p1, double rp,
     out.normal = (1.0 / c.distance) * (c.on_p - c.on_q);
   } else {
     // Axes that cross: push apart along the normal of both axes.
-    const Vec3 n = cross(p1 - p0, q1 - q0);
+    const geometry::Vec3 n = cross(p1 - p0, q1 - q0);
     const double size = norm(n);
     if (size > 1e-12) out.normal = (1.0 / size) * n;
   }
   return out;
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

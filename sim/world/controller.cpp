@@ -2,7 +2,7 @@
 
 #include "sim/world/world.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 ControlInstant::ControlInstant(const World& world, std::size_t robot, long index)
     : world_(world), robot_(robot), index_(index) {}
@@ -13,7 +13,7 @@ const RobotReading& ControlInstant::reading() const {
 }
 
 FunctionController::FunctionController(ControlFunction function, std::size_t muscles,
-                                       std::optional<Vec3> goal_m)
+                                       std::optional<geometry::Vec3> goal_m)
     : function_(std::move(function)), targets_m_(muscles, 0.0), goal_m_(goal_m) {}
 
 std::optional<MotorCommand> FunctionController::control(const ControlInstant& now) {
@@ -22,4 +22,4 @@ std::optional<MotorCommand> FunctionController::control(const ControlInstant& no
   return MotorCommand{targets_m_, mask};
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -7,7 +7,7 @@
 
 #include "sim/world/robot_reading.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 class World;
 
@@ -43,7 +43,7 @@ class Controller {
   virtual ~Controller() = default;
   virtual std::optional<MotorCommand> control(const ControlInstant& now) = 0;
   // Where the robot is headed, for its outcome's distance toward it (none by default).
-  virtual std::optional<Vec3> goal_m() const { return std::nullopt; }
+  virtual std::optional<geometry::Vec3> goal_m() const { return std::nullopt; }
 };
 
 // Fills `targets_m` (one per muscle; it keeps what the last call left in it) and `mask` from
@@ -55,14 +55,14 @@ using ControlFunction = std::function<void(const RobotReading& now, std::vector<
 class FunctionController : public Controller {
  public:
   FunctionController(ControlFunction function, std::size_t muscles,
-                     std::optional<Vec3> goal_m = std::nullopt);
+                     std::optional<geometry::Vec3> goal_m = std::nullopt);
   std::optional<MotorCommand> control(const ControlInstant& now) override;
-  std::optional<Vec3> goal_m() const override { return goal_m_; }
+  std::optional<geometry::Vec3> goal_m() const override { return goal_m_; }
 
  private:
   ControlFunction function_;
   std::vector<double> targets_m_;
-  std::optional<Vec3> goal_m_;
+  std::optional<geometry::Vec3> goal_m_;
 };
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -7,13 +7,13 @@
 #include "sim/geometry/vec3_math.hpp"
 #include "sim/world/world.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 // Each robot at the start: its centre of mass and its controller's goal.
 struct RobotStart {
-  Vec3 centre_of_mass_m;
-  std::optional<Vec3> goal_m;
+  geometry::Vec3 centre_of_mass_m;
+  std::optional<geometry::Vec3> goal_m;
 };
 
 void control_all(World& world, std::span<Controller* const> controllers, long instant) {
@@ -93,4 +93,4 @@ std::vector<EpisodeOutcome> run_episode(World& world, std::span<Controller* cons
   return out;
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

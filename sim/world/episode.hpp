@@ -8,7 +8,7 @@
 
 // The one episode loop: every learner, `icosa sim`, the policy analyses and trials step a
 // world through it, with their robots' controllers (sim/world/controller.hpp) plugged in.
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 class World;
 
@@ -62,4 +62,4 @@ using EpisodeHook = std::function<void(long steps_done)>;
 std::vector<EpisodeOutcome> run_episode(World& world, std::span<Controller* const> controllers,
                                         const EpisodeSpec& spec, const EpisodeHook& hook = {});
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -2,9 +2,10 @@
 
 #include <algorithm>
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 
-void update_motors(RobotRuntime& runtime, const MotorSpec& motor, double speed_factor, double dt) {
+void update_motors(RobotRuntime& runtime, const model::MotorSpec& motor, double speed_factor,
+                   double dt) {
   RobotState& robot = runtime.state;
   const double nominal = motor.speed_m_s * speed_factor * dt;
   for (std::size_t i = 0; i < robot.rest_lengths_m.size(); ++i) {
@@ -28,4 +29,4 @@ void draw_motor_noise(RobotState& robot, std::size_t muscle, double noise_percen
       noise_percent > 0.0 ? unit(robot.noise_generator) * noise_percent / 100.0 : 0.0;
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

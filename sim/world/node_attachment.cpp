@@ -3,15 +3,15 @@
 #include <stdexcept>
 #include <string>
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 
-std::vector<NodeAttachment> attach_nodes(const TensegrityModel& model) {
+std::vector<NodeAttachment> attach_nodes(const model::TensegrityModel& model) {
   std::vector<NodeAttachment> nodes(model.nodes.size());
   for (std::size_t k = 0; k < model.rods.size(); ++k) {
-    const RodSpec& rod = model.rods[k];
+    const model::RodSpec& rod = model.rods[k];
     const double half = 0.5 * distance(model.nodes[rod.node_a], model.nodes[rod.node_b]);
-    nodes[rod.node_a] = {static_cast<int>(k), Vec3{-half, 0, 0}};
-    nodes[rod.node_b] = {static_cast<int>(k), Vec3{half, 0, 0}};
+    nodes[rod.node_a] = {static_cast<int>(k), geometry::Vec3{-half, 0, 0}};
+    nodes[rod.node_b] = {static_cast<int>(k), geometry::Vec3{half, 0, 0}};
   }
   for (std::size_t n = 0; n < nodes.size(); ++n) {
     if (nodes[n].rod < 0) {
@@ -25,4 +25,4 @@ std::vector<NodeAttachment> attach_nodes(const TensegrityModel& model) {
   return nodes;
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -1,9 +1,9 @@
 #include "sim/world/reading_json.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
-nlohmann::ordered_json xyz(const Vec3& v) { return {v.x, v.y, v.z}; }
+nlohmann::ordered_json xyz(const geometry::Vec3& v) { return {v.x, v.y, v.z}; }
 
 }  // namespace
 
@@ -42,4 +42,4 @@ nlohmann::ordered_json to_json(const RobotReading& r) {
   return out;
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -5,17 +5,17 @@
 #include "sim/geometry/vec3_math.hpp"
 #include "sim/world/capsule_contact.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
-Vec3 point_velocity(const RodKinematics& rod, const Vec3& point) {
+geometry::Vec3 point_velocity(const RodKinematics& rod, const geometry::Vec3& point) {
   return rod.velocity + cross(rod.angular_velocity, point - rod.centre);
 }
 
 void collide_pair(const WorldSpec& spec, const std::vector<std::vector<RodKinematics>>& kinematics,
                   std::vector<RobotRuntime>& runtimes, std::size_t i, std::size_t j) {
-  const ContactSpec& ci = spec.robots[i].model.contact;
-  const ContactSpec& cj = spec.robots[j].model.contact;
+  const model::ContactSpec& ci = spec.robots[i].model.contact;
+  const model::ContactSpec& cj = spec.robots[j].model.contact;
   const double stiffness = 0.5 * (ci.stiffness_n_m + cj.stiffness_n_m);
   const double dissipation = 0.5 * (ci.dissipation_s_m + cj.dissipation_s_m);
   RobotState& robot_i = runtimes[i].state;
@@ -30,7 +30,7 @@ void collide_pair(const WorldSpec& spec, const std::vector<std::vector<RodKinema
       if (!o.touching) continue;
       const double approach = -dot(point_velocity(p, o.on_p) - point_velocity(q, o.on_q), o.normal);
       const double size = hunt_crossley_force(stiffness, dissipation, o.depth_m, approach);
-      const Vec3 force = size * o.normal;
+      const geometry::Vec3 force = size * o.normal;
       robot_i.robot_pushes[k].torque_n_m += cross(o.on_p - p.centre, force);
       robot_i.robot_pushes[k].force_n += force;
       robot_j.robot_pushes[l].torque_n_m -= cross(o.on_q - q.centre, force);
@@ -47,7 +47,7 @@ void collide_robots(const WorldSpec& spec,
                     const std::vector<std::vector<RodKinematics>>& kinematics,
                     std::vector<RobotRuntime>& runtimes) {
   const std::size_t robots = runtimes.size();
-  std::vector<Vec3> centre(robots);
+  std::vector<geometry::Vec3> centre(robots);
   std::vector<double> reach(robots, 0.0);
   for (std::size_t r = 0; r < robots; ++r) {
     RobotState& robot = runtimes[r].state;
@@ -67,4 +67,4 @@ void collide_robots(const WorldSpec& spec,
   }
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -7,15 +7,15 @@
 #include "sim/world/world_spec.hpp"
 
 // Internal to sim/world. Kept C++17-clean: the Simbody files include it.
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 // Where a rod is and how it moves, in plain vectors: what robot-robot
 // contact needs of every rod at the start of a step.
 struct RodKinematics {
-  Vec3 a, b;  // the rod's ends (its axis)
-  Vec3 centre;
-  Vec3 velocity;          // of the centre
-  Vec3 angular_velocity;  // Ground frame
+  geometry::Vec3 a, b;  // the rod's ends (its axis)
+  geometry::Vec3 centre;
+  geometry::Vec3 velocity;          // of the centre
+  geometry::Vec3 angular_velocity;  // Ground frame
   double half_length = 0.0;
   double radius = 0.0;
 };
@@ -29,4 +29,4 @@ void collide_robots(const WorldSpec& spec,
                     const std::vector<std::vector<RodKinematics>>& kinematics,
                     std::vector<RobotRuntime>& runtimes);
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -9,10 +9,10 @@
 #include "sim/world/capsule_contact.hpp"
 #include "sim/world/stick_slip_friction.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
-FrictionParameters friction_of(const ContactSpec& c) {
+FrictionParameters friction_of(const model::ContactSpec& c) {
   return FrictionParameters{c.static_friction, c.dynamic_friction, c.friction_stiffness_n_m,
                             c.friction_damping_n_s_m};
 }
@@ -37,7 +37,7 @@ struct Evaluation {
 
 class RobotForces final : public SimTK::Force::Custom::Implementation {
  public:
-  RobotForces(const SimTK::SimbodyMatterSubsystem& matter, const TensegrityModel& model,
+  RobotForces(const SimTK::SimbodyMatterSubsystem& matter, const model::TensegrityModel& model,
               std::vector<SimTK::MobilizedBodyIndex> bodies, std::vector<NodeAttachment> nodes,
               const Terrain& terrain, RobotRuntime& runtime)
       : matter_(matter),
@@ -72,7 +72,7 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
   void add_muscles(Evaluation& e) const {
     const RobotState& robot = runtime_.state;
     for (std::size_t i = 0; i < model_.muscles.size(); ++i) {
-      const MuscleSpec& muscle = model_.muscles[i];
+      const model::MuscleSpec& muscle = model_.muscles[i];
       const int rod_a = nodes_[muscle.node_a].rod, rod_b = nodes_[muscle.node_b].rod;
       const SimTK::Vec3 span = e.p[muscle.node_b] - e.p[muscle.node_a];
       const double length = span.norm();
@@ -101,7 +101,7 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
                       terrain_.contact(from_simtk(e.p[n]), model_.rods[rod].radius_m));
     }
     for (std::size_t k = 0; k < bodies_.size(); ++k) {
-      const RodSpec& spec = model_.rods[k];
+      const model::RodSpec& spec = model_.rods[k];
       const std::size_t slot = nodes_.size() + k;
       const SimTK::Vec3& a = e.p[spec.node_a];
       const SimTK::Vec3& b = e.p[spec.node_b];
@@ -118,11 +118,11 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
   // each other (normal force only; docs/sim.md, "Collisions").
   void add_own_rod_contacts(Evaluation& e) const {
     runtime_.rod_contacts = 0;
-    const ContactSpec& contact = model_.contact;
+    const model::ContactSpec& contact = model_.contact;
     for (std::size_t k = 0; k < bodies_.size(); ++k) {
       for (std::size_t l = k + 1; l < bodies_.size(); ++l) {
-        const RodSpec& rk = model_.rods[k];
-        const RodSpec& rl = model_.rods[l];
+        const model::RodSpec& rk = model_.rods[k];
+        const model::RodSpec& rl = model_.rods[l];
         const CapsuleOverlap o =
             capsule_overlap(from_simtk(e.p[rk.node_a]), from_simtk(e.p[rk.node_b]), rk.radius_m,
                             from_simtk(e.p[rl.node_a]), from_simtk(e.p[rl.node_b]), rl.radius_m);
@@ -166,7 +166,7 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
     runtime_.slipping[slot] = false;
     runtime_.on_obstacle[slot] = false;
     runtime_.next_anchors[slot] = FrictionAnchor{};
-    runtime_.next_anchor_stations_m[slot] = Vec3{};
+    runtime_.next_anchor_stations_m[slot] = geometry::Vec3{};
   }
 
   // One terrain contact: the normal force and stick-slip friction from the
@@ -181,7 +181,7 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
       clear_slot(slot);
       return;
     }
-    const ContactSpec& contact = model_.contact;
+    const model::ContactSpec& contact = model_.contact;
     const SimTK::Vec3 normal = to_simtk(surface.normal);
     const double approach = -(~e.velocity_at(rod, centre) * normal);
     const double normal_force = hunt_crossley_force(contact.stiffness_n_m, contact.dissipation_s_m,
@@ -226,7 +226,7 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
   }
 
   const SimTK::SimbodyMatterSubsystem& matter_;
-  const TensegrityModel& model_;
+  const model::TensegrityModel& model_;
   FrictionParameters friction_;
   std::vector<SimTK::MobilizedBodyIndex> bodies_;
   std::vector<NodeAttachment> nodes_;
@@ -237,7 +237,8 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
 }  // namespace
 
 void add_robot_forces(SimTK::GeneralForceSubsystem& forces,
-                      const SimTK::SimbodyMatterSubsystem& matter, const TensegrityModel& model,
+                      const SimTK::SimbodyMatterSubsystem& matter,
+                      const model::TensegrityModel& model,
                       std::vector<SimTK::MobilizedBodyIndex> bodies,
                       std::vector<NodeAttachment> nodes, const Terrain& terrain,
                       RobotRuntime& runtime) {
@@ -245,4 +246,4 @@ void add_robot_forces(SimTK::GeneralForceSubsystem& forces,
                                                terrain, runtime));
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -9,7 +9,7 @@
 #include "sim/world/simtk_convert.hpp"
 #include "sim/world/terrain.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 // Adds to `forces` one custom force holding all the forces internal to one
 // robot (its muscles, its rods touching each other) and between it and the
@@ -18,9 +18,10 @@ namespace icosa::sim {
 // the robot's rods, in model order. Each evaluation reads the runtime's
 // state and writes its evaluation outputs (tensions, contacts, next anchors).
 void add_robot_forces(SimTK::GeneralForceSubsystem& forces,
-                      const SimTK::SimbodyMatterSubsystem& matter, const TensegrityModel& model,
+                      const SimTK::SimbodyMatterSubsystem& matter,
+                      const model::TensegrityModel& model,
                       std::vector<SimTK::MobilizedBodyIndex> bodies,
                       std::vector<NodeAttachment> nodes, const Terrain& terrain,
                       RobotRuntime& runtime);
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -5,7 +5,7 @@
 
 #include "sim/geometry/icosahedron.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 struct MuscleReading {
   double rest_length_m = 0.0;
@@ -17,15 +17,15 @@ struct MuscleReading {
 // What a robot's sensors and the simulator's bookkeeping say at one instant.
 struct RobotReading {
   double time_s = 0.0;
-  Vec3 centre_of_mass_m;
-  Vec3 velocity_m_s;  // of the centre of mass
+  geometry::Vec3 centre_of_mass_m;
+  geometry::Vec3 velocity_m_s;  // of the centre of mass
   // The robot as a whole: the best rigid fit of its nodes to the model frame
   // (unit quaternion w, x, y, z; see body_orientation.hpp), and the angular
   // velocity that carries its angular momentum about the centre of mass with
   // its current composite inertia (L = I w).
   std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0};
-  Vec3 angular_velocity_rad_s;
-  std::vector<Vec3> nodes_m;
+  geometry::Vec3 angular_velocity_rad_s;
+  std::vector<geometry::Vec3> nodes_m;
   std::vector<bool> node_in_contact;
   std::vector<double> node_contact_force_n;
   std::vector<bool> node_slipping;  // in contact and sliding (friction at its dynamic limit)
@@ -43,4 +43,4 @@ struct RobotReading {
   bool infeasible = false;        // a muscle over its limit while fully let out
 };
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -5,7 +5,7 @@
 #include "sim/world/world_state.hpp"
 
 // Internal to sim/world. Kept C++17-clean: the Simbody files include it.
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 // What the world keeps per robot beside its rods' Simbody state: the robot's
 // part of the WorldState (its `rods` left empty: the shard's Simbody state
@@ -13,7 +13,7 @@ namespace icosa::sim {
 // evaluation writes (derived from the state, for readings and the next step).
 struct RobotRuntime {
   RobotState state;
-  Vec3 external_force_n;  // this step's scheduled impulses, spread over the step
+  geometry::Vec3 external_force_n;  // this step's scheduled impulses, spread over the step
   // Written by every force evaluation:
   mutable std::vector<double> tensions_n;
   mutable std::vector<double> lengths_m;
@@ -22,7 +22,7 @@ struct RobotRuntime {
   mutable std::vector<bool> slipping;           // per slot
   mutable std::vector<bool> on_obstacle;        // per slot: the contact is an obstacle's
   mutable std::vector<FrictionAnchor> next_anchors;
-  mutable std::vector<Vec3> next_anchor_stations_m;
+  mutable std::vector<geometry::Vec3> next_anchor_stations_m;
   mutable int rod_contacts = 0;           // pairs of this robot's rods touching
   mutable double contact_energy_j = 0.0;  // normal and friction springs, rod-rod springs
 
@@ -35,7 +35,7 @@ struct RobotRuntime {
     slipping.assign(slots, false);
     on_obstacle.assign(slots, false);
     next_anchors.assign(slots, FrictionAnchor{});
-    next_anchor_stations_m.assign(slots, Vec3{});
+    next_anchor_stations_m.assign(slots, geometry::Vec3{});
   }
 
   // The anchors found by the step's force evaluation hold from now on.
@@ -45,4 +45,4 @@ struct RobotRuntime {
   }
 };
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

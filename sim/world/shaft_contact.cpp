@@ -6,7 +6,7 @@
 #include "sim/geometry/vec3_math.hpp"
 #include "sim/world/terrain.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 constexpr double kSampleSpacingM = 0.1;
@@ -56,9 +56,9 @@ std::optional<ShaftContact> if_interior(const Contact& contact_at, double s, dou
 
 }  // namespace
 
-std::optional<ShaftContact> Terrain::shaft_contact(const Vec3& a, const Vec3& b,
+std::optional<ShaftContact> Terrain::shaft_contact(const geometry::Vec3& a, const geometry::Vec3& b,
                                                    double radius) const {
-  const Vec3 axis = b - a;
+  const geometry::Vec3 axis = b - a;
   auto contact_at = [&](double s) { return contact(a + s * axis, radius); };
   auto depth_at = [&](double s) { return contact_at(s).depth; };
   const int samples = std::max(2, static_cast<int>(std::ceil(norm(axis) / kSampleSpacingM)));
@@ -78,10 +78,11 @@ std::optional<ShaftContact> Terrain::shaft_contact(const Vec3& a, const Vec3& b,
   return if_interior(contact_at, s, norm(axis), radius);
 }
 
-std::optional<ShaftContact> CompositeTerrain::shaft_contact(const Vec3& a, const Vec3& b,
+std::optional<ShaftContact> CompositeTerrain::shaft_contact(const geometry::Vec3& a,
+                                                            const geometry::Vec3& b,
                                                             double radius) const {
   std::optional<ShaftContact> best = base_->shaft_contact(a, b, radius);
-  const Vec3 axis = b - a;
+  const geometry::Vec3 axis = b - a;
   const double low = std::min(a.z, b.z) - radius;
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
     const Placed& placed = placed_[i];
@@ -102,4 +103,4 @@ std::optional<ShaftContact> CompositeTerrain::shaft_contact(const Vec3& a, const
   return best;
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -13,7 +13,7 @@
 #include "sim/world/robot_forces.hpp"
 #include "sim/world/simtk_convert.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 // What the accelerations of one free rod need: its mobility index and inertia.
@@ -45,16 +45,16 @@ SimTK::Vec3 solve3(const Matrix3& a, const SimTK::Vec3& b) {
 }
 
 // A rod's pose in its robot's model frame: its centre, x along it from node_a.
-SimTK::Transform rod_in_model(const TensegrityModel& model, const RodSpec& rod) {
+SimTK::Transform rod_in_model(const model::TensegrityModel& model, const model::RodSpec& rod) {
   const SimTK::Vec3 a = to_simtk(model.nodes[rod.node_a]);
   const SimTK::Vec3 b = to_simtk(model.nodes[rod.node_b]);
   return SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(b - a), SimTK::XAxis), 0.5 * (a + b));
 }
 
-SimTK::Body::Rigid rod_body(const TensegrityModel& model, const RodSpec& rod) {
+SimTK::Body::Rigid rod_body(const model::TensegrityModel& model, const model::RodSpec& rod) {
   const double length =
       (to_simtk(model.nodes[rod.node_b]) - to_simtk(model.nodes[rod.node_a])).norm();
-  const RodInertia inertia = rod_inertia(rod, length);
+  const model::RodInertia inertia = rod_inertia(rod, length);
   return SimTK::Body::Rigid(SimTK::MassProperties(
       inertia.mass_kg, SimTK::Vec3(0),
       SimTK::Inertia(inertia.axial_kg_m2, inertia.transverse_kg_m2, inertia.transverse_kg_m2)));
@@ -103,7 +103,7 @@ struct Shard::Impl {
   // initial poses (its placement times each rod's pose in the model).
   std::vector<SimTK::Transform> add_robot(std::size_t r) {
     const RobotPlacement& placement = spec.robots[r];
-    const TensegrityModel& model = placement.model;
+    const model::TensegrityModel& model = placement.model;
     attachments.push_back(attach_nodes(model));
     const SimTK::Transform X_place(
         SimTK::Rotation(SimTK::Quaternion(placement.orientation[0], placement.orientation[1],
@@ -111,7 +111,7 @@ struct Shard::Impl {
         to_simtk(placement.position_m));
     std::vector<SimTK::MobilizedBodyIndex> robot_bodies;
     std::vector<SimTK::Transform> poses;
-    for (const RodSpec& rod : model.rods) {
+    for (const model::RodSpec& rod : model.rods) {
       SimTK::MobilizedBody::Free mobod(matter.updGround(), SimTK::Transform(), rod_body(model, rod),
                                        SimTK::Transform());
       robot_bodies.push_back(mobod.getMobilizedBodyIndex());
@@ -227,7 +227,7 @@ struct Shard::Impl {
   void gather_kinematics(std::vector<std::vector<RodKinematics>>& kinematics) const {
     system.realize(state, SimTK::Stage::Velocity);
     for (std::size_t i = 0; i < robots.size(); ++i) {
-      const TensegrityModel& model = spec.robots[robots[i]].model;
+      const model::TensegrityModel& model = spec.robots[robots[i]].model;
       std::vector<RodKinematics>& out = kinematics[robots[i]];
       if (out.size() != model.rods.size()) {  // after a restore: the fixed dimensions, once
         out.resize(model.rods.size());
@@ -294,7 +294,7 @@ struct Shard::Impl {
   // The robot's centre of mass, total mass, momentum and angular momentum
   // (about the centre of mass) and composite inertia, and its energies.
   void read_momentum(std::size_t slot, RobotReading& out) const {
-    const TensegrityModel& model = spec.robots[robots[slot]].model;
+    const model::TensegrityModel& model = spec.robots[robots[slot]].model;
     const auto& robot_bodies = bodies[slot];
     double mass = 0.0;
     SimTK::Vec3 com(0), momentum(0);
@@ -364,4 +364,4 @@ void Shard::read_motion(std::size_t slot, RobotReading& out) const {
   impl_->read_motion(slot, out);
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -10,7 +10,7 @@
 #include "sim/world/world_state.hpp"
 
 // Internal to sim/world. Simbody stays in shard.cpp: this header is plain.
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 // The Simbody system of a block of the world's robots (their rods, gravity,
 // one RobotForces per robot). Shards step independently between the
@@ -51,4 +51,4 @@ class Shard {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

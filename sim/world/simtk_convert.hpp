@@ -6,9 +6,9 @@
 
 #include "sim/geometry/icosahedron.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 
-inline SimTK::Vec3 to_simtk(const Vec3& v) { return {v.x, v.y, v.z}; }
-inline Vec3 from_simtk(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+inline SimTK::Vec3 to_simtk(const geometry::Vec3& v) { return {v.x, v.y, v.z}; }
+inline geometry::Vec3 from_simtk(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

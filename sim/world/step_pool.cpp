@@ -1,6 +1,6 @@
 #include "sim/world/step_pool.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 StepPool::StepPool(std::size_t tasks) {
   for (std::size_t i = 1; i < tasks; ++i) threads_.emplace_back([this, i] { worker(i); });
@@ -62,4 +62,4 @@ void StepPool::worker(std::size_t index) {
   }
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

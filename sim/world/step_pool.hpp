@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 // A fixed set of threads that run `task(0) .. task(n-1)` together and return
 // when all are done: the world steps its independent shards this way every
@@ -38,4 +38,4 @@ class StepPool {
   std::vector<std::thread> threads_;
 };
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

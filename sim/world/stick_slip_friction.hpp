@@ -3,7 +3,7 @@
 #include "sim/geometry/icosahedron.hpp"
 
 // Kept C++17-clean: the Simbody files include it (through world_state.hpp).
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 // Coulomb friction with a true static regime: a contact that touches down is
 // anchored where it landed, and a tangential spring-damper ties it to that
@@ -27,11 +27,11 @@ struct FrictionParameters {
 struct FrictionAnchor {
   bool active = false;
   bool slipping = false;
-  Vec3 world;
+  geometry::Vec3 world;
 };
 
 struct FrictionResult {
-  Vec3 force;             // on the body, tangential
+  geometry::Vec3 force;   // on the body, tangential
   FrictionAnchor anchor;  // the anchor for the next step (and whether it slips)
 };
 
@@ -39,7 +39,7 @@ struct FrictionResult {
 // velocity; `normal`: the unit contact normal out of the other surface;
 // `normal_force` >= 0. An inactive anchor is placed at `held_point` first.
 FrictionResult stick_slip_friction(const FrictionParameters& p, const FrictionAnchor& anchor,
-                                   const Vec3& held_point, const Vec3& velocity, const Vec3& normal,
-                                   double normal_force);
+                                   const geometry::Vec3& held_point, const geometry::Vec3& velocity,
+                                   const geometry::Vec3& normal, double normal_force);
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -7,11 +7,11 @@
 #include <stdexcept>
 #include <string>
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 // The unit normal of the surface z = h(x, y) with slope (hx, hy).
-Vec3 normal_from_slope(double hx, double hy) {
+geometry::Vec3 normal_from_slope(double hx, double hy) {
   const double inv = 1.0 / std::sqrt(1.0 + hx * hx + hy * hy);
   return {-hx * inv, -hy * inv, inv};
 }
@@ -26,8 +26,9 @@ double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11)
 // footprint's nearest point (zero inside); inside the footprint `wall_gap` is
 // p's distance to the nearest side and `wall_dir` the unit horizontal
 // direction out of it.
-SurfaceContact solid_contact(const Vec3& p, double radius, double top, double out_x, double out_y,
-                             bool inside, double wall_gap, double wall_x, double wall_y) {
+SurfaceContact solid_contact(const geometry::Vec3& p, double radius, double top, double out_x,
+                             double out_y, bool inside, double wall_gap, double wall_x,
+                             double wall_y) {
   SurfaceContact c;
   c.obstacle = true;
   if (!inside || p.z >= top) {
@@ -52,7 +53,7 @@ SurfaceContact solid_contact(const Vec3& p, double radius, double top, double ou
 
 }  // namespace
 
-SurfaceContact Terrain::contact(const Vec3& p, double radius) const {
+SurfaceContact Terrain::contact(const geometry::Vec3& p, double radius) const {
   SurfaceContact c;
   c.normal = normal(p.x, p.y);
   c.depth = radius - (p.z - height(p.x, p.y)) * c.normal.z;
@@ -64,7 +65,7 @@ InclineTerrain::InclineTerrain(double angle_rad)
 
 double InclineTerrain::height(double x, double) const { return slope_ * x; }
 
-Vec3 InclineTerrain::normal(double, double) const { return normal_; }
+geometry::Vec3 InclineTerrain::normal(double, double) const { return normal_; }
 
 // ---------------------------------------------------------------- hills
 
@@ -232,7 +233,7 @@ double HillsTerrain::height(double x, double y) const {
   return h;
 }
 
-Vec3 HillsTerrain::normal(double x, double y) const {
+geometry::Vec3 HillsTerrain::normal(double x, double y) const {
   double h, hx, hy;
   evaluate(x, y, h, hx, hy);
   return normal_from_slope(hx, hy);
@@ -308,12 +309,12 @@ double CompositeTerrain::height(double x, double y) const {
   return std::max(base_->height(x, y), highest_top(x, y));
 }
 
-Vec3 CompositeTerrain::normal(double x, double y) const {
+geometry::Vec3 CompositeTerrain::normal(double x, double y) const {
   if (highest_top(x, y) >= base_->height(x, y)) return {0.0, 0.0, 1.0};
   return base_->normal(x, y);
 }
 
-SurfaceContact CompositeTerrain::obstacle_contact(std::size_t i, const Vec3& p,
+SurfaceContact CompositeTerrain::obstacle_contact(std::size_t i, const geometry::Vec3& p,
                                                   double radius) const {
   const Obstacle& o = obstacles_[i];
   const Placed& s = placed_[i];
@@ -341,7 +342,7 @@ SurfaceContact CompositeTerrain::obstacle_contact(std::size_t i, const Vec3& p,
   return solid_contact(p, radius, s.top, out * ux, out * uy, inside, o.radius_m - d, ux, uy);
 }
 
-SurfaceContact CompositeTerrain::contact(const Vec3& p, double radius) const {
+SurfaceContact CompositeTerrain::contact(const geometry::Vec3& p, double radius) const {
   SurfaceContact best = base_->contact(p, radius);
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
     const double dx = p.x - obstacles_[i].x_m, dy = p.y - obstacles_[i].y_m;
@@ -353,4 +354,4 @@ SurfaceContact CompositeTerrain::contact(const Vec3& p, double radius) const {
   return best;
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

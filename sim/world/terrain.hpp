@@ -8,12 +8,12 @@
 #include "sim/geometry/icosahedron.hpp"
 
 // Kept C++17-clean: the Simbody files (shard.cpp, robot_forces.cpp) are C++17.
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 // Where a sphere touches the ground: the unit normal out of the ground and
 // the penetration depth (radius minus clearance; <= 0 when apart).
 struct SurfaceContact {
-  Vec3 normal{0.0, 0.0, 1.0};
+  geometry::Vec3 normal{0.0, 0.0, 1.0};
   double depth = 0.0;
   // The sphere meets an obstacle's solid, not the ground (a controller tells a
   // robot leaning on a box from one standing on flat ground by it).
@@ -35,28 +35,29 @@ class Terrain {
   virtual ~Terrain() = default;
   virtual double height(double x, double y) const = 0;
   // Unit normal pointing out of the ground.
-  virtual Vec3 normal(double x, double y) const = 0;
+  virtual geometry::Vec3 normal(double x, double y) const = 0;
   // The contact of a sphere of `radius` centred at `p`. The default is the
   // height-field rule the world applies: clearance (p.z - height) * normal.z.
   // Terrains with real side walls (obstacles) override it, so a world that
   // calls it gets sideways contact forces; one that uses height() and
   // normal() sees obstacles only as steps in height.
-  virtual SurfaceContact contact(const Vec3& p, double radius) const;
+  virtual SurfaceContact contact(const geometry::Vec3& p, double radius) const;
   // The deepest shaft contact of the capsule a-b (see ShaftContact), or none.
   // The default searches contact() along the axis: samples every 10 cm, then
   // a golden-section refinement around the deepest (enough for smooth
   // ground, whose sag between samples is well under a millimetre). Planes
   // override it: their depth is linear along a rod, deepest at an end.
-  virtual std::optional<ShaftContact> shaft_contact(const Vec3& a, const Vec3& b,
-                                                    double radius) const;
+  virtual std::optional<ShaftContact> shaft_contact(const geometry::Vec3& a,
+                                                    const geometry::Vec3& b, double radius) const;
 };
 
 // z = 0.
 class FlatTerrain final : public Terrain {
  public:
   double height(double, double) const override { return 0.0; }
-  Vec3 normal(double, double) const override { return {0.0, 0.0, 1.0}; }
-  std::optional<ShaftContact> shaft_contact(const Vec3&, const Vec3&, double) const override {
+  geometry::Vec3 normal(double, double) const override { return {0.0, 0.0, 1.0}; }
+  std::optional<ShaftContact> shaft_contact(const geometry::Vec3&, const geometry::Vec3&,
+                                            double) const override {
     return std::nullopt;
   }
 };
@@ -66,14 +67,15 @@ class InclineTerrain final : public Terrain {
  public:
   explicit InclineTerrain(double angle_rad);
   double height(double x, double y) const override;
-  Vec3 normal(double x, double y) const override;
-  std::optional<ShaftContact> shaft_contact(const Vec3&, const Vec3&, double) const override {
+  geometry::Vec3 normal(double x, double y) const override;
+  std::optional<ShaftContact> shaft_contact(const geometry::Vec3&, const geometry::Vec3&,
+                                            double) const override {
     return std::nullopt;
   }
 
  private:
   double slope_;
-  Vec3 normal_;
+  geometry::Vec3 normal_;
 };
 
 struct HillsSpec {
@@ -99,7 +101,7 @@ class HillsTerrain final : public Terrain {
  public:
   explicit HillsTerrain(const HillsSpec& spec);
   double height(double x, double y) const override;
-  Vec3 normal(double x, double y) const override;
+  geometry::Vec3 normal(double x, double y) const override;
 
   const HillsSpec& spec() const { return spec_; }
   std::size_t hill_count() const { return bumps_.size(); }
@@ -161,13 +163,13 @@ class CompositeTerrain final : public Terrain {
  public:
   CompositeTerrain(std::shared_ptr<const Terrain> base, std::vector<Obstacle> obstacles);
   double height(double x, double y) const override;
-  Vec3 normal(double x, double y) const override;
-  SurfaceContact contact(const Vec3& p, double radius) const override;
+  geometry::Vec3 normal(double x, double y) const override;
+  SurfaceContact contact(const geometry::Vec3& p, double radius) const override;
   // The deepest of the base's shaft contact and each obstacle's. The signed
   // distance to an obstacle (a convex prism) is convex along a straight axis,
   // so a golden-section search over the whole rod finds its deepest point
   // exactly: a rod across a box edge rests on the edge.
-  std::optional<ShaftContact> shaft_contact(const Vec3& a, const Vec3& b,
+  std::optional<ShaftContact> shaft_contact(const geometry::Vec3& a, const geometry::Vec3& b,
                                             double radius) const override;
 
   const Terrain& base() const { return *base_; }
@@ -182,11 +184,11 @@ class CompositeTerrain final : public Terrain {
   // The highest obstacle top over (x, y); -infinity when none.
   double highest_top(double x, double y) const;
   // The sphere at p against obstacle i's solid, however far apart.
-  SurfaceContact obstacle_contact(std::size_t i, const Vec3& p, double radius) const;
+  SurfaceContact obstacle_contact(std::size_t i, const geometry::Vec3& p, double radius) const;
 
   std::shared_ptr<const Terrain> base_;
   std::vector<Obstacle> obstacles_;
   std::vector<Placed> placed_;
 };
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -17,17 +17,17 @@
 #include "sim/world/step_pool.hpp"
 #include "sim/world/world_reading.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 // A robot's state at time 0: the models' rest lengths and targets, fresh
 // motor noise from its freshly seeded generator, no anchors or pushes
 // (its rods come from the shard).
 RobotState initial_robot_state(const WorldSpec& spec, std::size_t r) {
-  const TensegrityModel& model = spec.robots[r].model;
+  const model::TensegrityModel& model = spec.robots[r].model;
   RobotState robot;
   robot.noise_generator.seed(spec.seed * 1000003u + spec.noise_stream_offset + r);
-  for (const MuscleSpec& muscle : model.muscles) {
+  for (const model::MuscleSpec& muscle : model.muscles) {
     robot.rest_lengths_m.push_back(muscle.rest_length_m);
     robot.muscle_enabled.push_back(muscle.enabled);
   }
@@ -39,7 +39,7 @@ RobotState initial_robot_state(const WorldSpec& spec, std::size_t r) {
   }
   const std::size_t slots = model.nodes.size() + model.rods.size();
   robot.friction_anchors.assign(slots, FrictionAnchor{});
-  robot.anchor_stations_m.assign(slots, Vec3{});
+  robot.anchor_stations_m.assign(slots, geometry::Vec3{});
   robot.robot_pushes.assign(model.rods.size(), RodPush{});
   return robot;
 }
@@ -105,7 +105,7 @@ struct World::Impl {
     for (std::size_t r = 0; r < runtimes.size(); ++r) {
       runtimes[r].state = state.robots[r];
       runtimes[r].state.rods.clear();  // the shard's Simbody state holds them
-      runtimes[r].external_force_n = Vec3{};
+      runtimes[r].external_force_n = geometry::Vec3{};
     }
     for (const auto& shard : shards) shard->restore_rods(state.robots, time());
     kinematics.assign(runtimes.size(), {});
@@ -120,12 +120,12 @@ struct World::Impl {
     // times (9 * 0.001 + 0.001 > 10 * 0.001), which applied an impulse twice.
     const double now = time();
     const double end = static_cast<double>(step_count + 1) * spec.step_s;
-    for (auto& runtime : runtimes) runtime.external_force_n = Vec3{};
+    for (auto& runtime : runtimes) runtime.external_force_n = geometry::Vec3{};
     for (const auto& impulse : impulses) {
       if (impulse.time_s >= now && impulse.time_s < end) {
-        const Vec3& j = impulse.impulse_n_s;
+        const geometry::Vec3& j = impulse.impulse_n_s;
         runtimes[impulse.robot].external_force_n +=
-            Vec3{j.x / spec.step_s, j.y / spec.step_s, j.z / spec.step_s};
+            geometry::Vec3{j.x / spec.step_s, j.y / spec.step_s, j.z / spec.step_s};
       }
     }
   }
@@ -177,7 +177,7 @@ const std::vector<double>& World::targets_m(std::size_t robot) const {
 void World::set_targets(std::size_t robot, const std::vector<double>& targets_m,
                         std::uint32_t mask) {
   RobotState& state = impl_->runtimes.at(robot).state;
-  const MotorSpec& motor = impl_->spec.robots[robot].model.motor;
+  const model::MotorSpec& motor = impl_->spec.robots[robot].model.motor;
   const std::size_t count = std::min({state.targets_m.size(), targets_m.size(), std::size_t{32}});
   // std::clamp passes a NaN through, and one NaN target makes the next step unstable for
   // every robot of the world: refused whole, before any target changes.
@@ -225,4 +225,4 @@ RobotReading World::read(std::size_t robot) const {
   return out;
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

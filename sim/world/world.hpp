@@ -8,7 +8,7 @@
 #include "sim/world/world_spec.hpp"
 #include "sim/world/world_state.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 // N tensegrity robots in Simbody systems (shards), stepped at a fixed step with
 // semi-explicit Euler. The systems are built once; reset() starts over from
@@ -73,4 +73,4 @@ class World {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 
-TensegrityModel load_model_by_name(const std::string& name_or_path) {
+model::TensegrityModel load_model_by_name(const std::string& name_or_path) {
   const bool is_path = name_or_path.find('/') != std::string::npos ||
                        std::filesystem::path(name_or_path).extension() == ".yaml";
-  return is_path ? load_model(name_or_path) : load_model_preset(name_or_path);
+  return is_path ? model::load_model(name_or_path) : model::load_model_preset(name_or_path);
 }
 
 WorldSpec load_world(const std::filesystem::path& file) {
@@ -157,7 +157,7 @@ std::shared_ptr<const Terrain> with_obstacles(std::shared_ptr<const Terrain> ter
 // equilateral face, where learners start), then yaw_deg about the vertical;
 // without a face the model frame as given, turned by yaw_deg.
 std::array<double, 4> parse_orientation(const config::YamlField& entry,
-                                        const TensegrityModel& model) {
+                                        const model::TensegrityModel& model) {
   const auto yaw = entry.child("yaw_deg");
   const auto face = entry.child("face");
   if (!face.defined()) {
@@ -228,4 +228,4 @@ std::vector<Obstacle> world_obstacles(const WorldSpec& spec) {
   return composite == nullptr ? std::vector<Obstacle>{} : composite->obstacles();
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -5,7 +5,7 @@
 #include "sim/config/yaml_field.hpp"
 #include "sim/world/world_spec.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 // Reads a world from YAML:
 //   step_s: 0.001
@@ -39,10 +39,10 @@ WorldSpec parse_world(const config::YamlField& root);
 std::vector<Obstacle> world_obstacles(const WorldSpec& spec);
 
 // A preset name ("superball") or a path to a model file.
-TensegrityModel load_model_by_name(const std::string& name_or_path);
+model::TensegrityModel load_model_by_name(const std::string& name_or_path);
 
 // A world file's terrain map ({type: flat} | {type: incline, angle_deg} |
 // {type: hills, max_grade_deg, seed, extent_m, hill_radius_m}); mistakes name their field.
 std::shared_ptr<const Terrain> parse_terrain(const config::YamlField& terrain);
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

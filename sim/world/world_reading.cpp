@@ -4,12 +4,12 @@
 
 #include "sim/world/body_orientation.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 // Per rod end and per shaft: in contact, how hard, slipping, on an obstacle.
 // Returns the rod ends in contact.
-std::vector<int> read_contacts(const TensegrityModel& model, const RobotRuntime& runtime,
+std::vector<int> read_contacts(const model::TensegrityModel& model, const RobotRuntime& runtime,
                                RobotReading& out) {
   std::vector<int> touching;
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
@@ -31,7 +31,8 @@ std::vector<int> read_contacts(const TensegrityModel& model, const RobotRuntime&
   return touching;
 }
 
-void read_muscles(const TensegrityModel& model, const RobotRuntime& runtime, RobotReading& out) {
+void read_muscles(const model::TensegrityModel& model, const RobotRuntime& runtime,
+                  RobotReading& out) {
   const RobotState& robot = runtime.state;
   for (std::size_t i = 0; i < model.muscles.size(); ++i) {
     const double stretch = runtime.lengths_m[i] - robot.rest_lengths_m[i];
@@ -44,7 +45,7 @@ void read_muscles(const TensegrityModel& model, const RobotRuntime& runtime, Rob
 }
 
 // The hull face whose three nodes are exactly the ones touching; -1 if none.
-int base_face(const TensegrityModel& model, const std::vector<int>& touching) {
+int base_face(const model::TensegrityModel& model, const std::vector<int>& touching) {
   if (touching.size() != 3) return -1;
   int found = -1;
   const std::set<int> contact_set(touching.begin(), touching.end());
@@ -57,7 +58,7 @@ int base_face(const TensegrityModel& model, const std::vector<int>& touching) {
 
 }  // namespace
 
-void read_contacts_and_muscles(const TensegrityModel& model, const RobotRuntime& runtime,
+void read_contacts_and_muscles(const model::TensegrityModel& model, const RobotRuntime& runtime,
                                RobotReading& out) {
   const std::vector<int> touching = read_contacts(model, runtime, out);
   out.elastic_energy_j += runtime.contact_energy_j;
@@ -67,4 +68,4 @@ void read_contacts_and_muscles(const TensegrityModel& model, const RobotRuntime&
   out.infeasible = runtime.state.infeasible;
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -8,13 +8,13 @@
 #include "sim/model/tensegrity_model.hpp"
 #include "sim/world/terrain.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 // Where a robot starts: its model frame moved to `position_m` and turned by
 // the unit quaternion `orientation` (w, x, y, z).
 struct RobotPlacement {
-  TensegrityModel model;
-  Vec3 position_m{0.0, 0.0, 1.0};
+  model::TensegrityModel model;
+  geometry::Vec3 position_m{0.0, 0.0, 1.0};
   std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0};
 };
 
@@ -51,7 +51,7 @@ struct WorldSpec {
 struct ScheduledImpulse {
   std::size_t robot = 0;
   double time_s = 0.0;
-  Vec3 impulse_n_s;
+  geometry::Vec3 impulse_n_s;
 };
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -4,12 +4,14 @@
 #include <stdexcept>
 #include <string>
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 // Vec3, FrictionAnchor and ScheduledImpulse are plain structs without
 // comparisons of their own (elsewhere nothing compares them).
-bool same(const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+bool same(const geometry::Vec3& a, const geometry::Vec3& b) {
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
 
 bool same(const FrictionAnchor& a, const FrictionAnchor& b) {
   return a.active == b.active && a.slipping == b.slipping && same(a.world, b.world);
@@ -34,7 +36,7 @@ std::string count_mismatch(const std::string& what, std::size_t in_state, std::s
          " in the world";
 }
 
-void check_robot_fits(std::size_t r, const RobotState& robot, const TensegrityModel& model) {
+void check_robot_fits(std::size_t r, const RobotState& robot, const model::TensegrityModel& model) {
   const std::string name = "robot " + std::to_string(r) + " ";
   require(robot.rods.size() == model.rods.size(),
           count_mismatch(name + "rods", robot.rods.size(), model.rods.size()));
@@ -101,4 +103,4 @@ void check_state_fits(const WorldState& state, const WorldSpec& spec) {
   }
 }
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

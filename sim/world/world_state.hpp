@@ -11,21 +11,21 @@
 
 // Kept C++17-clean (the Simbody files include it); the comparisons are
 // defined in world_state.cpp.
-namespace icosa::sim {
+namespace icosa::sim::world {
 
 // One rod (a free rigid body) at one instant.
 struct RodState {
   std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0};  // rod frame in Ground (w, x, y, z)
-  Vec3 position_m;                                        // of the rod's centre
-  Vec3 angular_velocity_rad_s;                            // in Ground
-  Vec3 velocity_m_s;                                      // of the centre
+  geometry::Vec3 position_m;                              // of the rod's centre
+  geometry::Vec3 angular_velocity_rad_s;                  // in Ground
+  geometry::Vec3 velocity_m_s;                            // of the centre
   bool operator==(const RodState& other) const;
 };
 
 // A push on one rod: a torque about its centre and a force, in Ground.
 struct RodPush {
-  Vec3 torque_n_m;
-  Vec3 force_n;
+  geometry::Vec3 torque_n_m;
+  geometry::Vec3 force_n;
   bool operator==(const RodPush& other) const;
 };
 
@@ -43,7 +43,7 @@ struct RobotState {
   // Friction anchors in force, per contact slot, and the material point of
   // its rod (in the rod's frame) each holds.
   std::vector<FrictionAnchor> friction_anchors;
-  std::vector<Vec3> anchor_stations_m;
+  std::vector<geometry::Vec3> anchor_stations_m;
   // Pushes from other robots' rods, per rod, found at the start of the last
   // step, and how many rod pairs made them.
   std::vector<RodPush> robot_pushes;
@@ -70,4 +70,4 @@ struct WorldState {
 // contact-slot counts, the step count's time, impulses for existing robots).
 void check_state_fits(const WorldState& state, const WorldSpec& spec);
 
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -239,7 +239,7 @@ INSTANTIATE_TEST_SUITE_P(
         ParamsCase{"openloop_locomotion", {"policy_file", "robot_id", "summary_file"}},
         ParamsCase{"flop_roll_locomotion",
                    {"policy_file", "robot_id", "tolerance_m", "follow", "goal_m"}},
-        ParamsCase{"rolling_world",
+        ParamsCase{"abstract_world",
                    {"width_m", "height_m", "speed_m_s", "robot_count", "placement", "idle"}},
         ParamsCase{"poi_source", {"layout", "count", "observation_radius_m"}},
         ParamsCase{"helm_coordinator",

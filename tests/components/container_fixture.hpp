@@ -10,16 +10,16 @@
 namespace icosa::testing {
 
 // A container file given as text, on the domain CTest gave this binary.
-inline runtime::ContainerConfig container_config(const std::string& yaml,
-                                                 const std::string& label = "mission.yaml") {
-  runtime::ContainerConfig config =
-      runtime::parse_container_config(config::YamlField::load_string(yaml, label));
-  config.participant = runtime::apply_environment(config.participant);
+inline components::runtime::ContainerConfig container_config(
+    const std::string& yaml, const std::string& label = "mission.yaml") {
+  components::runtime::ContainerConfig config =
+      components::runtime::parse_container_config(sim::config::YamlField::load_string(yaml, label));
+  config.participant = components::runtime::apply_environment(config.participant);
   return config;
 }
 
-inline runtime::ComponentRegistry builtin_registry() {
-  runtime::ComponentRegistry registry;
+inline components::runtime::ComponentRegistry builtin_registry() {
+  components::runtime::ComponentRegistry registry;
   components::register_builtin_components(registry);
   return registry;
 }
@@ -27,11 +27,11 @@ inline runtime::ComponentRegistry builtin_registry() {
 // Configuring the container file `yaml` must fail with a ConfigError that names `field`.
 inline void expect_configure_error(const std::string& yaml, const std::string& field,
                                    const std::string& why) {
-  runtime::Container container(container_config(yaml), builtin_registry());
+  components::runtime::Container container(container_config(yaml), builtin_registry());
   try {
     container.configure();
     ADD_FAILURE() << why;
-  } catch (const config::ConfigError& error) {
+  } catch (const sim::config::ConfigError& error) {
     EXPECT_NE(std::string(error.what()).find(field), std::string::npos) << error.what();
   }
 }

@@ -46,7 +46,7 @@ TEST(Sdk, InstallsTheLayoutTheDocsDescribe) {
     EXPECT_TRUE(fs::exists(kPrefix / part)) << part;
   }
   EXPECT_TRUE(fs::exists(fs::path(ICOSA_SDK_LIBDIR) / "cmake/icosa/icosaConfig.cmake"));
-  EXPECT_TRUE(fs::exists(fs::path(ICOSA_SDK_LIBDIR) / "libicosa_runtime.so"));
+  EXPECT_TRUE(fs::exists(fs::path(ICOSA_SDK_LIBDIR) / "libicosa_components_runtime.so"));
   EXPECT_TRUE(fs::exists(kPlugin)) << "the fixture did not build the plugin project";
 }
 
@@ -111,7 +111,7 @@ TEST(Sdk, BrokenPluginsAreOneLineErrors) {
   expect_user_error(run_icosa({"components", "--plugin", "/nonexistent/libnothing.so"}),
                     {"/nonexistent/libnothing.so", "no such file"});
   // A shared library that is not a plugin.
-  const std::string not_plugin = (fs::path(ICOSA_SDK_LIBDIR) / "libicosa_config.so").string();
+  const std::string not_plugin = (fs::path(ICOSA_SDK_LIBDIR) / "libicosa_sim_config.so").string();
   expect_user_error(run_icosa({"components", "--plugin", not_plugin}),
                     {not_plugin, "icosa_register_components"});
   expect_user_error(run_icosa({"components", "--plugin", kDuplicatePlugin.string()}),

@@ -1,24 +1,22 @@
-icosa_add_gtest(test_icosahedron SOURCES geometry/test_icosahedron.cpp LIBS icosa::sim_geometry)
-icosa_add_gtest(test_world SOURCES world/test_world.cpp LIBS icosa::sim_world)
-icosa_add_gtest(test_body_orientation SOURCES world/test_body_orientation.cpp LIBS icosa::sim_world)
-icosa_add_gtest(test_tensegrity_model SOURCES model/test_tensegrity_model.cpp LIBS icosa::sim_model)
-icosa_add_gtest(test_rod_inertia SOURCES model/test_rod_inertia.cpp LIBS icosa::sim_model)
-icosa_add_gtest(test_episode SOURCES world/test_episode.cpp LIBS icosa::sim_world)
-target_compile_definitions(test_episode PRIVATE ICOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# One test binary per library, its files compiled together (unity batches): sim/ is DDS-free,
+# so its cases need no domain of their own and run in parallel (NO_DDS).
+icosa_add_gtest(test_sim_config NO_DDS LIBS icosa::sim_config SOURCES
+  config/test_atomic_file.cpp config/test_enum_names.cpp config/test_parameter_reader.cpp
+  config/test_yaml_limits.cpp)
+icosa_add_gtest(test_sim_geometry NO_DDS LIBS icosa::sim_geometry SOURCES
+  geometry/test_icosahedron.cpp geometry/test_segment_closest.cpp)
+icosa_add_gtest(test_sim_model NO_DDS LIBS icosa::sim_model SOURCES
+  model/test_rod_inertia.cpp model/test_tensegrity_model.cpp)
+icosa_add_gtest(test_sim_world NO_DDS LIBS icosa::sim_world SOURCES
+  world/test_body_orientation.cpp world/test_collisions.cpp world/test_episode.cpp
+  world/test_faults.cpp world/test_friction.cpp world/test_stick_slip_friction.cpp
+  world/test_terrain.cpp world/test_world.cpp world/test_world_file.cpp
+  world/test_world_state.cpp)
+target_compile_definitions(test_sim_world PRIVATE ICOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+icosa_add_gtest(test_sim_abstract NO_DDS LIBS icosa::sim_abstract SOURCES
+  abstract/test_abstract_world.cpp)
+
 # The tools that made the fixtures under world/fixtures (see each file's header).
 add_executable(make_flop_table world/tools/make_flop_table.cpp)
 target_link_libraries(make_flop_table PRIVATE icosa::sim_world)
 icosa_strict(make_flop_table)
-icosa_add_gtest(test_terrain SOURCES world/test_terrain.cpp LIBS icosa::sim_world)
-icosa_add_gtest(test_world_file SOURCES world/test_world_file.cpp LIBS icosa::sim_world)
-add_subdirectory(rolling)
-icosa_add_gtest(test_segment_closest SOURCES geometry/test_segment_closest.cpp LIBS icosa::sim_geometry)
-icosa_add_gtest(test_stick_slip_friction SOURCES world/test_stick_slip_friction.cpp LIBS icosa::sim_world)
-icosa_add_gtest(test_friction SOURCES world/test_friction.cpp LIBS icosa::sim_world)
-icosa_add_gtest(test_collisions SOURCES world/test_collisions.cpp LIBS icosa::sim_world)
-icosa_add_gtest(test_faults SOURCES world/test_faults.cpp LIBS icosa::sim_world)
-icosa_add_gtest(test_yaml_limits SOURCES config/test_yaml_limits.cpp LIBS icosa::config)
-icosa_add_gtest(test_atomic_file SOURCES config/test_atomic_file.cpp LIBS icosa::config)
-icosa_add_gtest(test_enum_names SOURCES config/test_enum_names.cpp LIBS icosa::config)
-icosa_add_gtest(test_parameter_reader SOURCES config/test_parameter_reader.cpp LIBS icosa::config)
-icosa_add_gtest(test_world_state SOURCES world/test_world_state.cpp LIBS icosa::sim_world)

@@ -12,10 +12,10 @@
 
 namespace icosa::testing {
 
-std::shared_ptr<runtime::Participant> test_participant() {
-  runtime::ParticipantConfig config = runtime::apply_environment({});
+std::shared_ptr<components::runtime::Participant> test_participant() {
+  components::runtime::ParticipantConfig config = components::runtime::apply_environment({});
   config.name = "icosa_test";
-  return runtime::Participant::get_or_create(config);
+  return components::runtime::Participant::get_or_create(config);
 }
 
 bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds timeout) {

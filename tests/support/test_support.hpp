@@ -12,7 +12,7 @@
 namespace icosa::testing {
 
 // The test process's participant, on the domain CTest gave this binary.
-std::shared_ptr<runtime::Participant> test_participant();
+std::shared_ptr<components::runtime::Participant> test_participant();
 
 // Polls `condition` until true or `timeout`; returns its last value.
 bool wait_until(const std::function<bool()>& condition,

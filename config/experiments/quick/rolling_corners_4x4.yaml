@@ -1,6 +1,6 @@
 # A quick version of table6_2/corners_4x4.yaml for tests and smoke runs (seconds): 3 runs of
 # 100 episodes, HELM+D against flat+D. Constants as in table6_2/corners_4x4.yaml.
-kind: rolling_poi
+kind: abstract_poi
 description: "quick: HELM+D vs flat+D, 4 robots, 4 POIs in the corners"
 runs: 3
 seed: 1

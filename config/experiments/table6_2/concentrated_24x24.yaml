@@ -2,7 +2,7 @@
 # (a Gaussian cluster at (0.7 W, 0.7 H), sd 0.1 W) of a larger 200 x 200 field (at 100 x 100 the
 # cluster is so tight that every learner observes all 24).
 # Domain (section 6.2.2): robots roll at a fixed speed of 1 m per step and choose every step
-# between turning left, going straight and turning right by 0.5 rad (the RollingWorld default;
+# between turning left, going straight and turning right by 0.5 rad (the AbstractWorld default;
 # a 2 m turning circle, so a robot can circle a POI well inside beta); episodes of 300 steps;
 # robots start within 5 m of the centre with random headings.
 # beta = 10 m: the dissertation leaves it open; its RIS of D in the same domain (6.1.4.2) lies
@@ -19,7 +19,7 @@
 # Curves: one greedy evaluation episode every eval_every learning episodes; final metrics:
 # the mean of final_evals greedy episodes after learning.
 # alpha: HELM 0.02, flat 0.1 (as the 12-robot file).
-kind: rolling_poi
+kind: abstract_poi
 description: "HELM vs flat learning, rewards D/G/L: 24 robots, 24 POIs concentrated, 200 x 200 (Table 6.2, Fig. 6.14)"
 runs: 20
 seed: 614

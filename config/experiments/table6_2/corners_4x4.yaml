@@ -1,6 +1,6 @@
 # Table 6.2 / Figure 6.11: 4 robots, 4 POIs spread to the corners of a 50 x 50 field.
 # Domain (section 6.2.2): robots roll at a fixed speed of 1 m per step and choose every step
-# between turning left, going straight and turning right by 0.5 rad (the RollingWorld default;
+# between turning left, going straight and turning right by 0.5 rad (the AbstractWorld default;
 # a 2 m turning circle, so a robot can circle a POI well inside beta); episodes of 300 steps;
 # robots start within 5 m of the centre with random headings.
 # beta = 10 m: the dissertation leaves it open; its RIS of D in the same domain (6.1.4.2) lies
@@ -19,7 +19,7 @@
 # alpha 0.1 for both learners (measured best of 0.02 / 0.05 / 0.1 for this small team).
 # Episodes: 600 (HELM converges within ~150, flat within ~300 here; 1500 lets the G learners go on improving but HELM drifts, see docs/results.md; budget: all four
 # table6_2 files, 20 runs, 6 variants, in < 30 min on 2 cores).
-kind: rolling_poi
+kind: abstract_poi
 description: "HELM vs flat learning, rewards D/G/L: 4 robots, 4 POIs in the corners (Fig. 6.11)"
 runs: 20
 seed: 611

@@ -1,6 +1,6 @@
 # Figure 6.12: 4 robots, 4 POIs concentrated in one corner of a larger (100 x 100) field.
 # Domain (section 6.2.2): robots roll at a fixed speed of 1 m per step and choose every step
-# between turning left, going straight and turning right by 0.5 rad (the RollingWorld default;
+# between turning left, going straight and turning right by 0.5 rad (the AbstractWorld default;
 # a 2 m turning circle, so a robot can circle a POI well inside beta); episodes of 300 steps;
 # robots start within 5 m of the centre with random headings.
 # beta = 10 m: the dissertation leaves it open; its RIS of D in the same domain (6.1.4.2) lies
@@ -17,7 +17,7 @@
 # Curves: one greedy evaluation episode every eval_every learning episodes; final metrics:
 # the mean of final_evals greedy episodes after learning.
 # alpha 0.1 for both learners (as the other 4-robot file).
-kind: rolling_poi
+kind: abstract_poi
 description: "HELM vs flat learning, rewards D/G/L: 4 robots, 4 POIs in one corner, 100 x 100 (Fig. 6.12)"
 runs: 20
 seed: 612

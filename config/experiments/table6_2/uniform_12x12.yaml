@@ -1,6 +1,6 @@
 # Table 6.2 (12 POIs, 12 agents) / Figure 6.13: 12 robots, 12 POIs uniform over 100 x 100.
 # Domain (section 6.2.2): robots roll at a fixed speed of 1 m per step and choose every step
-# between turning left, going straight and turning right by 0.5 rad (the RollingWorld default;
+# between turning left, going straight and turning right by 0.5 rad (the AbstractWorld default;
 # a 2 m turning circle, so a robot can circle a POI well inside beta); episodes of 300 steps;
 # robots start within 5 m of the centre with random headings.
 # beta = 10 m: the dissertation leaves it open; its RIS of D in the same domain (6.1.4.2) lies
@@ -18,7 +18,7 @@
 # the mean of final_evals greedy episodes after learning.
 # alpha: HELM 0.02 (with 24 robots 0.1 learns fast, then drifts down), flat 0.1
 # (0.02 learns too slowly): a similar step per feature, 0.005 and 0.003.
-kind: rolling_poi
+kind: abstract_poi
 description: "HELM vs flat learning, rewards D/G/L: 12 robots, 12 POIs uniform, 100 x 100 (Table 6.2, Fig. 6.13)"
 runs: 20
 seed: 613

@@ -3,8 +3,8 @@
 # the mission's one clock source; the other follows its clock. Robots of both worlds see each
 # other through robot_state (coordinator, router and scorer run here; they see all six).
 # Run each in its own shell (or on its own machine on the same DDS domain):
-#   build/apps/icosa/icosa run config/missions/poi_mission_split/world_a.yaml --duration 600
-#   build/apps/icosa/icosa run config/missions/poi_mission_split/world_b.yaml --duration 600
+#   build/apps/cli/icosa run config/missions/poi_mission_split/world_a.yaml --duration 600
+#   build/apps/cli/icosa run config/missions/poi_mission_split/world_b.yaml --duration 600
 # Robots of different worlds do not collide (each world only knows its own robots).
 clock: wall
 components:

@@ -17,7 +17,7 @@
 
 #include "components/runtime/container.hpp"
 #include "components/runtime/message_time.hpp"
-#include "coordination/rolling/helm_policy.hpp"
+#include "coordination/helm/helm_policy.hpp"
 #include "tests/components/container_fixture.hpp"
 #include "tests/components/runtime/probe_component.hpp"
 
@@ -28,8 +28,8 @@ namespace fs = std::filesystem;
 
 // A policy with random weights, so different robots pick different POIs.
 fs::path random_policy_file(std::size_t agents, std::uint64_t seed) {
-  coordination::HelmPolicy policy(coordination::TaskStateSpec{}, agents,
-                                  coordination::SarsaParams{});
+  coordination::helm::HelmPolicy policy(coordination::helm::TaskStateSpec{}, agents,
+                                        coordination::learners::SarsaParams{});
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> weight(-1.0, 1.0);
   for (std::size_t a = 0; a < agents; ++a) {
@@ -44,7 +44,7 @@ fs::path random_policy_file(std::size_t agents, std::uint64_t seed) {
 msg::RobotState state_at(std::uint32_t id, double x, double y, double heading, double t) {
   msg::RobotState state;
   state.robot_id(id);
-  state.stamp(runtime::to_message_time(runtime::from_seconds(t)));
+  state.stamp(components::runtime::to_message_time(components::runtime::from_seconds(t)));
   state.body_pose().position_m().x(x);
   state.body_pose().position_m().y(y);
   state.body_pose().position_m().z(0.75);
@@ -68,16 +68,21 @@ struct CoordinatorProbes {
     return static_cast<Probe<msg::TaskAssignment>&>(*assignments);
   }
 
-  runtime::ComponentPtr poi_out = runtime::make_component<Probe<msg::PoiSet>>(
-      test_context("pois"), runtime::topics::poi_set, runtime::SubscriptionOptions{}, false);
-  runtime::ComponentPtr state_out = runtime::make_component<Probe<msg::RobotState>>(
-      test_context("states"), runtime::topics::robot_state, runtime::SubscriptionOptions{}, false);
-  runtime::ComponentPtr assignments = runtime::make_component<Probe<msg::TaskAssignment>>(
-      test_context("assignments"), runtime::topics::task_assignment);
+  components::runtime::ComponentPtr poi_out =
+      components::runtime::make_component<Probe<msg::PoiSet>>(
+          test_context("pois"), components::runtime::topics::poi_set,
+          components::runtime::SubscriptionOptions{}, false);
+  components::runtime::ComponentPtr state_out =
+      components::runtime::make_component<Probe<msg::RobotState>>(
+          test_context("states"), components::runtime::topics::robot_state,
+          components::runtime::SubscriptionOptions{}, false);
+  components::runtime::ComponentPtr assignments =
+      components::runtime::make_component<Probe<msg::TaskAssignment>>(
+          test_context("assignments"), components::runtime::topics::task_assignment);
 };
 
 // A poi_set of these POIs, ids 0, 1, ...
-msg::PoiSet poi_set_of(const std::vector<coordination::Poi>& pois) {
+msg::PoiSet poi_set_of(const std::vector<coordination::domains::Poi>& pois) {
   msg::PoiSet set;
   for (std::size_t i = 0; i < pois.size(); ++i) {
     msg::Poi poi;
@@ -91,9 +96,9 @@ msg::PoiSet poi_set_of(const std::vector<coordination::Poi>& pois) {
 }
 
 // A started container hosting one helm_coordinator with this policy and more params.
-std::unique_ptr<runtime::Container> started_coordinator(const fs::path& policy_file,
-                                                        const std::string& params) {
-  auto container = std::make_unique<runtime::Container>(
+std::unique_ptr<components::runtime::Container> started_coordinator(const fs::path& policy_file,
+                                                                    const std::string& params) {
+  auto container = std::make_unique<components::runtime::Container>(
       container_config("components:\n"
                        "  - type: helm_coordinator\n"
                        "    params: {policy_file: '" +
@@ -109,22 +114,22 @@ TEST(HeadingOf, IsTheYawOfARotationAboutZ) {
     msg::Quaternion q;
     q.w(std::cos(h / 2));
     q.z(std::sin(h / 2));
-    EXPECT_NEAR(components::heading_of(q), h, 1e-12);
+    EXPECT_NEAR(components::coordinator::heading_of(q), h, 1e-12);
   }
 }
 
 TEST(HelmCoordinator, PublishesOneAssignmentAndGoalPerRobotPerDecision) {
   const fs::path policy_file = random_policy_file(3, 11);
   CoordinatorProbes probes;
-  auto goals =
-      runtime::make_component<Probe<msg::Goal>>(test_context("goals"), runtime::topics::goal);
+  auto goals = components::runtime::make_component<Probe<msg::Goal>>(
+      test_context("goals"), components::runtime::topics::goal);
   goals->configure();
   goals->activate();
   // Four POIs with ids that are not their indices.
   const double poi_xy[4][2] = {{5, 5}, {45, 5}, {45, 45}, {5, 45}};
   msg::PoiSet set;
   set.observation_radius_m(5.0);
-  std::vector<coordination::Poi> pois;
+  std::vector<coordination::domains::Poi> pois;
   for (int i = 0; i < 4; ++i) {
     msg::Poi poi;
     poi.poi_id(static_cast<std::uint32_t>(10 + i));
@@ -132,25 +137,26 @@ TEST(HelmCoordinator, PublishesOneAssignmentAndGoalPerRobotPerDecision) {
     poi.position_m().y(poi_xy[i][1]);
     poi.value(1.0);
     set.pois().push_back(poi);
-    pois.push_back(coordination::Poi{{poi_xy[i][0], poi_xy[i][1]}, 1.0});
+    pois.push_back(coordination::domains::Poi{{poi_xy[i][0], poi_xy[i][1]}, 1.0});
   }
   // Latched: published before the coordinator exists, it still gets it.
   ASSERT_TRUE(probes.pois().publish(set));
 
-  runtime::Container container(container_config("components:\n"
-                                                "  - type: helm_coordinator\n"
-                                                "    params: {policy_file: '" +
-                                                policy_file.string() +
-                                                "', robot_ids: [3, 7, 8], decision_period_s: 5, "
-                                                "goal_tolerance_m: 1.5}\n"),
-                               builtin_registry());
+  components::runtime::Container container(
+      container_config("components:\n"
+                       "  - type: helm_coordinator\n"
+                       "    params: {policy_file: '" +
+                       policy_file.string() +
+                       "', robot_ids: [3, 7, 8], decision_period_s: 5, "
+                       "goal_tolerance_m: 1.5}\n"),
+      builtin_registry());
   container.configure();
   container.activate();
   auto& states = probes.states();
   ASSERT_TRUE(wait_until([&] { return states.matched_readers() >= 1; }));
 
   const std::uint32_t ids[3] = {3, 7, 8};
-  const sim::rolling::RollingRobot robots[3] = {{20, 30, 0.5}, {26, 24, -2.0}, {30, 31, 2.5}};
+  const sim::abstract::AbstractRobot robots[3] = {{20, 30, 0.5}, {26, 24, -2.0}, {30, 31, 2.5}};
   auto publish_round = [&](double t, int skip = -1) {
     for (int r = 0; r < 3; ++r) {
       if (r == skip) continue;
@@ -171,7 +177,7 @@ TEST(HelmCoordinator, PublishesOneAssignmentAndGoalPerRobotPerDecision) {
   EXPECT_EQ(assigned.received_count(), 3u);
   EXPECT_EQ(aimed.received_count(), 3u);
 
-  const auto policy = coordination::HelmPolicy::load(policy_file);
+  const auto policy = coordination::helm::HelmPolicy::load(policy_file);
   std::map<std::uint32_t, std::int32_t> expected_poi;
   std::set<std::int32_t> distinct;
   for (std::size_t r = 0; r < 3; ++r) {
@@ -242,7 +248,7 @@ TEST(HelmCoordinator, WithoutARobotListDecidesOnCompleteRounds) {
 // A tumbling robot's body yaw says nothing about where it rolls: the coordinator takes the
 // direction it moved since the last decision as its heading.
 TEST(HelmCoordinator, TheHeadingIsTheDirectionOfMotionNotTheBodyYaw) {
-  const std::vector<coordination::Poi> pois = {
+  const std::vector<coordination::domains::Poi> pois = {
       {{5, 5}, 1.0}, {{45, 5}, 1.0}, {{45, 45}, 1.0}, {{5, 45}, 1.0}};
   // A policy for which a robot at (20, 35) heading +y (its motion) picks another POI than
   // heading +x (its yaw, 0): otherwise the test could not tell them apart.
@@ -251,10 +257,10 @@ TEST(HelmCoordinator, TheHeadingIsTheDirectionOfMotionNotTheBodyYaw) {
   for (;; ++seed) {
     ASSERT_LT(seed, 200u) << "no policy tells the headings apart";
     const fs::path file = random_policy_file(1, seed);
-    const auto policy = coordination::HelmPolicy::load(file);
+    const auto policy = coordination::helm::HelmPolicy::load(file);
     fs::remove(file);
-    const std::vector<sim::rolling::RollingRobot> moving{{20, 35, std::numbers::pi / 2}};
-    const std::vector<sim::rolling::RollingRobot> yawed{{20, 35, 0.0}};
+    const std::vector<sim::abstract::AbstractRobot> moving{{20, 35, std::numbers::pi / 2}};
+    const std::vector<sim::abstract::AbstractRobot> yawed{{20, 35, 0.0}};
     by_motion = policy.choose_task(moving, pois, 0);
     if (by_motion != policy.choose_task(yawed, pois, 0)) break;
   }
@@ -278,7 +284,8 @@ TEST(HelmCoordinator, TheHeadingIsTheDirectionOfMotionNotTheBodyYaw) {
 // The stamps of the assignments received so far, in order of arrival.
 std::vector<double> assignment_stamps(Probe<msg::TaskAssignment>& assigned) {
   std::vector<double> out;
-  for (const auto& a : assigned.received()) out.push_back(runtime::seconds_of(a.stamp()));
+  for (const auto& a : assigned.received())
+    out.push_back(components::runtime::seconds_of(a.stamp()));
   return out;
 }
 
@@ -300,14 +307,14 @@ std::vector<std::string> warnings_of(Probe<msg::LogEntry>& log, const std::strin
 TEST(HelmCoordinator, AForeignFarFutureStampIsDroppedAndDecisionsKeepTheirRate) {
   const fs::path policy_file = random_policy_file(2, 3);
   CoordinatorProbes probes;
-  auto log =
-      runtime::make_component<Probe<msg::LogEntry>>(test_context("log"), runtime::topics::log);
+  auto log = components::runtime::make_component<Probe<msg::LogEntry>>(
+      test_context("log"), components::runtime::topics::log);
   log->configure();
   log->activate();
   ASSERT_TRUE(probes.pois().publish(poi_set_of({{{10.0, 25.0}, 1.0}, {{40.0, 25.0}, 1.0}})));
   auto container = started_coordinator(policy_file, "robot_ids: [3, 7], decision_period_s: 0.001");
   const auto& coordinator =
-      dynamic_cast<const components::HelmCoordinator&>(*container->components()[0]);
+      dynamic_cast<const components::coordinator::HelmCoordinator&>(*container->components()[0]);
   auto& states = probes.states();
   auto& assigned = probes.assigned();
   ASSERT_TRUE(wait_until([&] { return states.matched_readers() >= 1; }));
@@ -352,7 +359,8 @@ TEST(HelmCoordinator, AForeignFarFutureStampIsDroppedAndDecisionsKeepTheirRate) 
 // extra decision for time 0). It is dropped now; only kOutlierRun such states in a row (the
 // world really went back) start the rounds over.
 TEST(HelmCoordinator, AForeignOldStampDoesNotResetTheRoundsButAWorldResetDoes) {
-  static_assert(components::HelmCoordinator::kOutlierRun == 5, "the rounds below count on 5");
+  static_assert(components::coordinator::HelmCoordinator::kOutlierRun == 5,
+                "the rounds below count on 5");
   const fs::path policy_file = random_policy_file(2, 9);
   CoordinatorProbes probes;
   ASSERT_TRUE(probes.pois().publish(poi_set_of({{{10.0, 25.0}, 1.0}, {{40.0, 25.0}, 1.0}})));
@@ -419,13 +427,13 @@ TEST(HelmCoordinator, AForgedFirstStampIsLeftBehindByTheRealStates) {
 TEST(HelmCoordinator, MissingPolicyFileIsAClearError) {
   for (const std::string& params : {std::string("{decision_period_s: 5}"),
                                     std::string("{policy_file: /nonexistent/helm.json}")}) {
-    runtime::Container container(
+    components::runtime::Container container(
         container_config("components:\n  - type: helm_coordinator\n    params: " + params + "\n"),
         builtin_registry());
     try {
       container.configure();
       ADD_FAILURE() << params << " was accepted";
-    } catch (const config::ConfigError& error) {
+    } catch (const sim::config::ConfigError& error) {
       const std::string what = error.what();
       EXPECT_NE(what.find("policy_file"), std::string::npos) << what;
       EXPECT_NE(what.find("icosa learn coordinate"), std::string::npos) << what;
@@ -443,11 +451,12 @@ TEST(HelmCoordinator, MalformedPolicyFileIsAConfigError) {
     std::ofstream out(file);
     out << "{\"kind\": \"something_else\"}";
   }
-  runtime::Container container(container_config("components:\n  - type: helm_coordinator\n"
-                                                "    params: {policy_file: '" +
-                                                file.string() + "'}\n"),
-                               builtin_registry());
-  EXPECT_THROW(container.configure(), config::ConfigError);
+  components::runtime::Container container(
+      container_config("components:\n  - type: helm_coordinator\n"
+                       "    params: {policy_file: '" +
+                       file.string() + "'}\n"),
+      builtin_registry());
+  EXPECT_THROW(container.configure(), sim::config::ConfigError);
   fs::remove(file);
 }
 

@@ -18,19 +18,20 @@ namespace icosa::testing {
 namespace {
 
 TEST(DemoRobot, MotorsSlewToCommandedTargetsAtMotorSpeed) {
-  runtime::Container container(container_config(R"(
+  components::runtime::Container container(container_config(R"(
 components:
   - type: demo_robot
     params: {robot_ids: [4], rate_hz: 50, motor_speed_m_s: 0.5, initial_rest_length_m: 0.8}
 )"),
-                               builtin_registry());
+                                           builtin_registry());
   container.configure();
   container.activate();
-  auto commander = runtime::make_component<Probe<msg::MuscleCommand>>(
-      test_context("commander"), runtime::topics::muscle_command, runtime::SubscriptionOptions{},
-      false);
-  auto watcher = runtime::make_component<Probe<msg::MuscleState>>(
-      test_context("watcher"), runtime::topics::muscle_state, runtime::SubscriptionOptions{4});
+  auto commander = components::runtime::make_component<Probe<msg::MuscleCommand>>(
+      test_context("commander"), components::runtime::topics::muscle_command,
+      components::runtime::SubscriptionOptions{}, false);
+  auto watcher = components::runtime::make_component<Probe<msg::MuscleState>>(
+      test_context("watcher"), components::runtime::topics::muscle_state,
+      components::runtime::SubscriptionOptions{4});
   for (auto* c : {commander.get(), watcher.get()}) {
     c->configure();
     c->activate();
@@ -54,7 +55,8 @@ components:
   double reached_s = -1.0;
   for (const auto& state : states) {
     const double rest = state.rest_lengths_m()[5];
-    const double t = runtime::to_seconds(runtime::from_message_time(state.stamp()));
+    const double t =
+        components::runtime::to_seconds(components::runtime::from_message_time(state.stamp()));
     EXPECT_LE(rest - previous, 0.5 / 50 + 1e-12) << "faster than the motor";
     EXPECT_GE(rest, previous - 1e-12) << "moved away from the target";
     if (rest > 0.8 && first_moving_s < 0) first_moving_s = t;
@@ -72,22 +74,22 @@ components:
 // Issue 22: a NaN target (from any program) became the robot's rest length and went out on
 // muscle_state. It is dropped; the robot keeps its targets and obeys the next good command.
 TEST(DemoRobot, NonFiniteCommandsAreDropped) {
-  runtime::Container container(container_config(R"(
+  components::runtime::Container container(container_config(R"(
 components:
   - type: demo_robot
     name: robots
     params: {robot_ids: [4, 6], rate_hz: 50, motor_speed_m_s: 0.5, initial_rest_length_m: 0.8}
 )"),
-                               builtin_registry());
+                                           builtin_registry());
   container.configure();
   container.activate();
-  auto commander = runtime::make_component<Probe<msg::MuscleCommand>>(
-      test_context("commander"), runtime::topics::muscle_command, runtime::SubscriptionOptions{},
-      false);
-  auto watcher = runtime::make_component<Probe<msg::MuscleState>>(test_context("watcher"),
-                                                                  runtime::topics::muscle_state);
-  auto status = runtime::make_component<Probe<msg::ComponentStatus>>(
-      test_context("status"), runtime::topics::component_status);
+  auto commander = components::runtime::make_component<Probe<msg::MuscleCommand>>(
+      test_context("commander"), components::runtime::topics::muscle_command,
+      components::runtime::SubscriptionOptions{}, false);
+  auto watcher = components::runtime::make_component<Probe<msg::MuscleState>>(
+      test_context("watcher"), components::runtime::topics::muscle_state);
+  auto status = components::runtime::make_component<Probe<msg::ComponentStatus>>(
+      test_context("status"), components::runtime::topics::component_status);
   for (auto* c : {commander.get(), watcher.get(), status.get()}) {
     c->configure();
     c->activate();
@@ -136,14 +138,14 @@ TEST(FlowMonitor, CountsPerRobotAndWritesItsSummary) {
   const auto summary = std::filesystem::temp_directory_path() /
                        ("icosa_flow_" + std::to_string(::getpid()) + ".json");
   {
-    runtime::Container container(container_config(R"(
+    components::runtime::Container container(container_config(R"(
 components:
   - type: demo_robot
     params: {robot_ids: [1, 2], rate_hz: 100}
   - type: flow_monitor
     params: {report_period_s: 0, robot_id: 2, summary_file: )" +
-                                                  summary.string() + "}\n"),
-                                 builtin_registry());
+                                                              summary.string() + "}\n"),
+                                             builtin_registry());
     container.configure();
     container.activate();
     std::this_thread::sleep_for(std::chrono::milliseconds(500));

@@ -11,7 +11,7 @@
 #include "components/runtime/message_traits.hpp"
 #include "components/runtime/topics.hpp"
 
-namespace icosa::introspection {
+namespace icosa::components::introspection {
 namespace {
 
 namespace types = eprosima::fastrtps::types;
@@ -111,4 +111,4 @@ TEST(DynamicJson, ReadableTextPutsFlatValuesOnOneLine) {
 }
 
 }  // namespace
-}  // namespace icosa::introspection
+}  // namespace icosa::components::introspection

@@ -7,7 +7,7 @@
 #include "components/runtime/component.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace icosa::introspection {
+namespace icosa::components::introspection {
 namespace {
 
 class Quiet final : public runtime::Component {
@@ -56,4 +56,4 @@ TEST(NodeListing, ShowsEveryComponentWithItsLifecycleState) {
 }
 
 }  // namespace
-}  // namespace icosa::introspection
+}  // namespace icosa::components::introspection

@@ -12,8 +12,8 @@
 #include <string>
 
 #include "components/runtime/container.hpp"
-#include "coordination/locomotion/flop_roll_playback.hpp"
-#include "coordination/locomotion/flop_roll_policy.hpp"
+#include "coordination/locomotion/flop_roll/flop_roll_playback.hpp"
+#include "coordination/locomotion/flop_roll/flop_roll_policy.hpp"
 #include "sim/world/world.hpp"
 #include "sim/world/world_file.hpp"
 #include "tests/components/container_fixture.hpp"
@@ -52,14 +52,14 @@ std::string mission(const Files& f, double duration_s, const std::string& roller
 }
 
 nlohmann::json run(const Files& f, double duration_s, const std::string& roller_params,
-                   const std::function<void(runtime::Container&)>& while_running = {}) {
-  runtime::Container container(container_config(mission(f, duration_s, roller_params)),
-                               builtin_registry());
+                   const std::function<void(components::runtime::Container&)>& while_running = {}) {
+  components::runtime::Container container(container_config(mission(f, duration_s, roller_params)),
+                                           builtin_registry());
   container.configure();
   container.activate();
   if (while_running) while_running(container);
   const auto& roller =
-      static_cast<const components::FlopRollLocomotion&>(*container.components()[1]);
+      static_cast<const components::locomotion::FlopRollLocomotion&>(*container.components()[1]);
   EXPECT_TRUE(wait_until([&] { return roller.last_state_time_s() >= duration_s - 1e-9; },
                          std::chrono::seconds(240)))
       << "the robot's state reached " << roller.last_state_time_s() << " s";
@@ -76,13 +76,13 @@ TEST(FlopRollLocomotion, InLockstepTheRunOverDdsIsTheHeadlessRun) {
   EXPECT_DOUBLE_EQ(summary.at("end_time_s").get<double>(), kDuration);
   EXPECT_GE(summary.at("commands").get<long>(), 60) << "one per 0.1 s (and any resent)";
 
-  sim::World headless(sim::load_world(f.world));
-  const auto policy = locomotion::load_flop_roll_policy(kPolicy);
-  const auto pool = std::make_shared<locomotion::PooledFlopPolicy>(headless.spec().robots[0].model,
-                                                                   policy.lengths);
-  const auto played = locomotion::play_flop_roll(
+  sim::world::World headless(sim::world::load_world(f.world));
+  const auto policy = coordination::locomotion::flop_roll::load_flop_roll_policy(kPolicy);
+  const auto pool = std::make_shared<coordination::locomotion::flop_roll::PooledFlopPolicy>(
+      headless.spec().robots[0].model, policy.lengths);
+  const auto played = coordination::locomotion::flop_roll::play_flop_roll(
       headless, {{pool, {{{{-20, 8, 0}, std::nullopt}}, 0.0}}},
-      locomotion::steps_of(headless, kDuration), policy.control_period_s);
+      sim::world::steps_of(headless, kDuration), policy.control_period_s);
   const auto& distance = summary.at("distance_to_goal_m");
   EXPECT_EQ(distance.at("start").get<double>(), played[0].start_distance_to_goal_m);
   EXPECT_EQ(distance.at("end").get<double>(), played[0].end_distance_to_goal_m)
@@ -94,12 +94,13 @@ TEST(FlopRollLocomotion, InLockstepTheRunOverDdsIsTheHeadlessRun) {
 
 TEST(FlopRollLocomotion, AGoalOverDdsIsReachedAndTheRobotStops) {
   const Files f = write_files("goal");
-  auto goals = runtime::make_component<Probe<msg::Goal>>(
-      test_context("goals"), runtime::topics::goal, runtime::SubscriptionOptions{}, false);
+  auto goals = components::runtime::make_component<Probe<msg::Goal>>(
+      test_context("goals"), components::runtime::topics::goal,
+      components::runtime::SubscriptionOptions{}, false);
   goals->configure();
   goals->activate();
   auto& out = static_cast<Probe<msg::Goal>&>(*goals);
-  const auto summary = run(f, 40.0, "", [&](runtime::Container&) {
+  const auto summary = run(f, 40.0, "", [&](components::runtime::Container&) {
     ASSERT_TRUE(wait_until([&] { return out.matched_readers() >= 1; }));
     msg::Goal goal;
     goal.robot_id(3);
@@ -121,10 +122,12 @@ TEST(FlopRollLocomotion, AGoalOverDdsIsReachedAndTheRobotStops) {
 // dropped now, counted and reported; the robot keeps its route and its commands go on.
 TEST(FlopRollLocomotion, NonFiniteGoalsAndPathsAreDroppedAndTheRouteStays) {
   const Files f = write_files("untrusted");
-  auto goals = runtime::make_component<Probe<msg::Goal>>(
-      test_context("goals"), runtime::topics::goal, runtime::SubscriptionOptions{}, false);
-  auto paths = runtime::make_component<Probe<msg::Path>>(
-      test_context("paths"), runtime::topics::path, runtime::SubscriptionOptions{}, false);
+  auto goals = components::runtime::make_component<Probe<msg::Goal>>(
+      test_context("goals"), components::runtime::topics::goal,
+      components::runtime::SubscriptionOptions{}, false);
+  auto paths = components::runtime::make_component<Probe<msg::Path>>(
+      test_context("paths"), components::runtime::topics::path,
+      components::runtime::SubscriptionOptions{}, false);
   for (auto* c : {goals.get(), paths.get()}) {
     c->configure();
     c->activate();
@@ -132,29 +135,31 @@ TEST(FlopRollLocomotion, NonFiniteGoalsAndPathsAreDroppedAndTheRouteStays) {
   auto& goal_out = static_cast<Probe<msg::Goal>&>(*goals);
   auto& path_out = static_cast<Probe<msg::Path>&>(*paths);
   const auto summary =
-      run(f, 3.0, ", goal_m: [2, -3], tolerance_m: 0.6", [&](runtime::Container& container) {
-        ASSERT_TRUE(wait_until(
-            [&] { return goal_out.matched_readers() >= 1 && path_out.matched_readers() >= 1; }));
-        msg::Goal goal;
-        goal.robot_id(3);
-        goal.target_m().x(std::nan(""));
-        goal.target_m().y(1.0);
-        goal.tolerance_m(0.6);
-        ASSERT_TRUE(goal_out.publish(goal));
-        msg::Path path;
-        path.robot_id(3);
-        for (const double x : {1.0, HUGE_VAL}) {
-          msg::Vector3 w;
-          w.x(x);
-          w.y(1.0);
-          path.waypoints_m().push_back(w);
-        }
-        ASSERT_TRUE(path_out.publish(path));
-        const auto& roller =
-            static_cast<const components::FlopRollLocomotion&>(*container.components()[1]);
-        ASSERT_TRUE(wait_until([&] { return roller.dropped_samples() == 2; }))
-            << roller.dropped_samples();
-      });
+      run(f, 3.0, ", goal_m: [2, -3], tolerance_m: 0.6",
+          [&](components::runtime::Container& container) {
+            ASSERT_TRUE(wait_until([&] {
+              return goal_out.matched_readers() >= 1 && path_out.matched_readers() >= 1;
+            }));
+            msg::Goal goal;
+            goal.robot_id(3);
+            goal.target_m().x(std::nan(""));
+            goal.target_m().y(1.0);
+            goal.tolerance_m(0.6);
+            ASSERT_TRUE(goal_out.publish(goal));
+            msg::Path path;
+            path.robot_id(3);
+            for (const double x : {1.0, HUGE_VAL}) {
+              msg::Vector3 w;
+              w.x(x);
+              w.y(1.0);
+              path.waypoints_m().push_back(w);
+            }
+            ASSERT_TRUE(path_out.publish(path));
+            const auto& roller = static_cast<const components::locomotion::FlopRollLocomotion&>(
+                *container.components()[1]);
+            ASSERT_TRUE(wait_until([&] { return roller.dropped_samples() == 2; }))
+                << roller.dropped_samples();
+          });
   EXPECT_EQ(summary.at("goal_m"), nlohmann::json::parse("[2.0, -3.0]")) << summary.dump();
   EXPECT_EQ(summary.at("tolerance_m").get<double>(), 0.6);
   EXPECT_TRUE(std::isfinite(summary.at("distance_to_goal_m").at("end").get<double>()));
@@ -173,7 +178,7 @@ TEST(FlopRollLocomotion, ATinyControlPeriodIsAConfigErrorNamingTheField) {
   text.replace(text.find(key), key.size(), "control_period_s: 1e-10");
   const fs::path policy = f.dir / "tiny.yaml";
   std::ofstream(policy) << text;
-  runtime::Container container(
+  components::runtime::Container container(
       container_config("clock: wall\ncomponents:\n  - type: flop_roll_locomotion\n"
                        "    params: {policy_file: " +
                        policy.string() + "}\n"),
@@ -181,7 +186,7 @@ TEST(FlopRollLocomotion, ATinyControlPeriodIsAConfigErrorNamingTheField) {
   try {
     container.configure();
     ADD_FAILURE() << "a control period of 1e-10 s was accepted";
-  } catch (const config::ConfigError& error) {
+  } catch (const sim::config::ConfigError& error) {
     const std::string what = error.what();
     EXPECT_NE(what.find(policy.string()), std::string::npos) << what;
     EXPECT_NE(what.find("control_period_s"), std::string::npos) << what;

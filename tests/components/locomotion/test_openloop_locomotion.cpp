@@ -12,8 +12,8 @@
 
 #include "components/runtime/container.hpp"
 #include "components/world/world_component.hpp"
-#include "coordination/locomotion/openloop_playback.hpp"
-#include "coordination/locomotion/openloop_policy.hpp"
+#include "coordination/locomotion/openloop/openloop_playback.hpp"
+#include "coordination/locomotion/openloop/openloop_policy.hpp"
 #include "sim/world/world.hpp"
 #include "sim/world/world_file.hpp"
 #include "tests/components/container_fixture.hpp"
@@ -33,16 +33,17 @@ Files write_files(const std::string& name) {
   f.dir = fs::temp_directory_path() / ("icosa_openloop_locomotion_" + name);
   fs::remove_all(f.dir);
   fs::create_directories(f.dir);
-  locomotion::OpenLoopPolicy policy;
+  coordination::locomotion::openloop::OpenLoopPolicy policy;
   policy.model = "superball-openloop";
   policy.period_s = 2.0;
   for (std::size_t m = 0; m < 24; ++m) {
     const double a = 0.72 + 0.017 * static_cast<double>(m % 9);
     const double b = 1.08 - 0.013 * static_cast<double>(m % 4);
-    policy.signals.push_back(locomotion::PeriodicSignal{2.0, {a, b, 0.95, a, b}, 0.0});
+    policy.signals.push_back(
+        coordination::locomotion::openloop::PeriodicSignal{2.0, {a, b, 0.95, a, b}, 0.0});
   }
   f.policy = f.dir / "policy.yaml";
-  std::ofstream(f.policy) << locomotion::policy_text(policy);
+  std::ofstream(f.policy) << coordination::locomotion::openloop::policy_text(policy);
   f.world = f.dir / "world.yaml";
   std::ofstream(f.world) << "robots:\n  - {model: superball-openloop, position_m: [0, 0, 0.7], "
                             "face: equilateral}\n";
@@ -65,11 +66,12 @@ std::string mission(const Files& f, double duration_s, bool with_roller) {
 TEST(OpenLoopLocomotion, InLockstepTheRunOverDdsIsTheHeadlessRun) {
   const Files f = write_files("lockstep");
   constexpr double kDuration = 4.0;
-  runtime::Container container(container_config(mission(f, kDuration, true)), builtin_registry());
+  components::runtime::Container container(container_config(mission(f, kDuration, true)),
+                                           builtin_registry());
   container.configure();
   container.activate();
   const auto& roller =
-      static_cast<const components::OpenLoopLocomotion&>(*container.components()[1]);
+      static_cast<const components::locomotion::OpenLoopLocomotion&>(*container.components()[1]);
   ASSERT_TRUE(wait_until([&] { return roller.last_state_time_s() >= kDuration - 1e-9; },
                          std::chrono::seconds(120)))
       << "the robot's state reached " << roller.last_state_time_s() << " s";
@@ -82,11 +84,12 @@ TEST(OpenLoopLocomotion, InLockstepTheRunOverDdsIsTheHeadlessRun) {
   EXPECT_DOUBLE_EQ(summary.at("end_time_s").get<double>(), kDuration);
   EXPECT_GE(summary.at("commands").get<long>(), 40) << "one per 0.1 s (and any resent)";
 
-  sim::World headless(sim::load_world(f.world));
-  const auto policy = locomotion::load_openloop_policy(f.policy);
-  const auto played = locomotion::play_open_loop(
-      headless, {locomotion::OpenLoopPlayer(policy.signals, policy.control_period_s)},
-      locomotion::steps_of(headless, kDuration));
+  sim::world::World headless(sim::world::load_world(f.world));
+  const auto policy = coordination::locomotion::openloop::load_openloop_policy(f.policy);
+  const auto played = coordination::locomotion::openloop::play_open_loop(
+      headless,
+      {coordination::locomotion::openloop::OpenLoopPlayer(policy.signals, policy.control_period_s)},
+      sim::world::steps_of(headless, kDuration));
   const double over_dds = summary.at("distance_m").get<double>();
   EXPECT_EQ(over_dds, played[0].distance_m) << "to the last digit";
   EXPECT_GT(played[0].distance_m, 0.01) << "the robot must move for this test to mean much";
@@ -95,11 +98,13 @@ TEST(OpenLoopLocomotion, InLockstepTheRunOverDdsIsTheHeadlessRun) {
 
 TEST(OpenLoopLocomotion, ALockstepWorldWaitsForItsController) {
   const Files f = write_files("waits");
-  runtime::Container container(container_config(mission(f, 2.0, false)), builtin_registry());
+  components::runtime::Container container(container_config(mission(f, 2.0, false)),
+                                           builtin_registry());
   container.configure();
   container.activate();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  const auto& world = static_cast<const components::WorldComponent&>(*container.components()[0]);
+  const auto& world =
+      static_cast<const components::world::WorldComponent&>(*container.components()[0]);
   EXPECT_EQ(world.sim_time_s(), 0.0) << "no command for t = 0 yet";
   container.shutdown();
   fs::remove_all(f.dir);
@@ -130,7 +135,7 @@ TEST(OpenLoopLocomotion, TinyPeriodsAreConfigErrorsNamingTheField) {
     bad.replace(at + 1, end - at - 1, key + "1e-10");
     const fs::path policy = f.dir / "tiny.yaml";
     std::ofstream(policy) << bad;
-    runtime::Container container(
+    components::runtime::Container container(
         container_config("clock: wall\ncomponents:\n  - type: openloop_locomotion\n"
                          "    params: {policy_file: " +
                          policy.string() + "}\n"),
@@ -138,7 +143,7 @@ TEST(OpenLoopLocomotion, TinyPeriodsAreConfigErrorsNamingTheField) {
     try {
       container.configure();
       ADD_FAILURE() << key << "1e-10 was accepted";
-    } catch (const config::ConfigError& error) {
+    } catch (const sim::config::ConfigError& error) {
       const std::string what = error.what();
       EXPECT_NE(what.find(policy.string()), std::string::npos) << what;
       EXPECT_NE(what.find("'" + key.substr(0, key.size() - 2) + "'"), std::string::npos) << what;

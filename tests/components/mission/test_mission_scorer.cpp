@@ -37,7 +37,7 @@ msg::PoiSet poi_set(const std::vector<std::pair<double, double>>& xy) {
 msg::RobotState state_at(double x, double t) {
   msg::RobotState state;
   state.robot_id(1);
-  state.stamp(runtime::to_message_time(runtime::from_seconds(t)));
+  state.stamp(components::runtime::to_message_time(components::runtime::from_seconds(t)));
   state.body_pose().position_m().x(x);
   state.body_pose().orientation().w(1.0);
   return state;
@@ -70,19 +70,23 @@ class ScorerTest : public ::testing::Test {
     for (double t = from; t < to; t += 0.5) ASSERT_TRUE(states().publish(state_at(x, t)));
   }
 
-  runtime::ComponentPtr pois_ = runtime::make_component<Probe<msg::PoiSet>>(
-      test_context("pois"), runtime::topics::poi_set, runtime::SubscriptionOptions{}, false);
-  runtime::ComponentPtr states_ = runtime::make_component<Probe<msg::RobotState>>(
-      test_context("states"), runtime::topics::robot_state, runtime::SubscriptionOptions{}, false);
-  runtime::ComponentPtr scores_ = runtime::make_component<Probe<msg::MissionScore>>(
-      test_context("scores"), runtime::topics::mission_score);
+  components::runtime::ComponentPtr pois_ = components::runtime::make_component<Probe<msg::PoiSet>>(
+      test_context("pois"), components::runtime::topics::poi_set,
+      components::runtime::SubscriptionOptions{}, false);
+  components::runtime::ComponentPtr states_ =
+      components::runtime::make_component<Probe<msg::RobotState>>(
+          test_context("states"), components::runtime::topics::robot_state,
+          components::runtime::SubscriptionOptions{}, false);
+  components::runtime::ComponentPtr scores_ =
+      components::runtime::make_component<Probe<msg::MissionScore>>(
+          test_context("scores"), components::runtime::topics::mission_score);
   const fs::path dir_ =
       fs::temp_directory_path() / ("icosa_scorer_test_" + std::to_string(::getpid()));
 };
 
 TEST_F(ScorerTest, AResentPoiSetKeepsWhatWasObserved) {
   const auto summary = dir_ / "summary.json";
-  runtime::Container container(
+  components::runtime::Container container(
       container_config("components:\n  - type: mission_scorer\n    name: scorer\n    params: "
                        "{summary_file: '" +
                        summary.string() + "', picture_file: '" + (dir_ / "p.png").string() +
@@ -90,7 +94,8 @@ TEST_F(ScorerTest, AResentPoiSetKeepsWhatWasObserved) {
       builtin_registry());
   container.configure();
   container.activate();
-  auto* scorer = dynamic_cast<components::MissionScorer*>(container.components().front().get());
+  auto* scorer =
+      dynamic_cast<components::mission::MissionScorer*>(container.components().front().get());
   ASSERT_NE(scorer, nullptr);
   ASSERT_TRUE(wait_until([&] { return states().matched_readers() >= 1; }));
   ASSERT_TRUE(wait_until([&] { return pois().matched_readers() >= 1; }));
@@ -127,13 +132,13 @@ TEST_F(ScorerTest, AFailedStartLeavesTheLastSummaryAlone) {
   const auto summary = dir_ / "summary.json";
   const std::string last_run = R"({"pois_total": 8, "pois_ever_observed": 3})";
   std::ofstream(summary) << last_run;
-  runtime::Container container(
+  components::runtime::Container container(
       container_config("components:\n  - type: mission_scorer\n    name: scorer\n    params: "
                        "{summary_file: '" +
                        summary.string() +
                        "'}\n  - type: clock_source\n    name: clock\n    params: {rate_hzz: 5}\n"),
       builtin_registry());
-  EXPECT_THROW(container.configure(), config::ConfigError);
+  EXPECT_THROW(container.configure(), sim::config::ConfigError);
   container.shutdown();
   EXPECT_EQ(read_text(summary), last_run);
   EXPECT_FALSE(fs::exists(dir_ / "summary.png"));

@@ -15,7 +15,7 @@
 #include "components/recorder/bag_reader.hpp"
 #include "components/recorder/bag_writer.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 namespace {
 
 class BagStorage : public ::testing::Test {
@@ -311,4 +311,4 @@ TEST_F(BagStorage, AKilledWriterLeavesEveryCommittedBatch) {
 }
 
 }  // namespace
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

@@ -9,7 +9,7 @@
 #include "components/recorder/bag_error.hpp"
 #include "components/recorder/bag_timeline.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 namespace {
 
 constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
@@ -111,4 +111,4 @@ TEST(BagTimeline, TimesAreWrittenRightForAnyInt64) {
 }
 
 }  // namespace
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

@@ -42,7 +42,8 @@ void run_sql(const std::filesystem::path& bag, const std::string& statements) {
 }
 
 std::vector<std::uint8_t> state_cdr(int face) {
-  static recorder::RawSampleCodec codec(*runtime::find_topic("robot_state"));
+  static components::recorder::RawSampleCodec codec(
+      *components::runtime::find_topic("robot_state"));
   msg::RobotState state;
   state.robot_id(1);
   state.base_face(static_cast<std::int16_t>(face));
@@ -51,7 +52,7 @@ std::vector<std::uint8_t> state_cdr(int face) {
 }
 
 std::vector<std::uint8_t> goal_cdr() {
-  static recorder::RawSampleCodec codec(*runtime::find_topic("goal"));
+  static components::recorder::RawSampleCodec codec(*components::runtime::find_topic("goal"));
   msg::Goal goal;
   goal.robot_id(2);
   const auto bytes = codec.serialize(&goal);
@@ -60,7 +61,7 @@ std::vector<std::uint8_t> goal_cdr() {
 
 // robot_state samples at these receive times, as rows in this order.
 void write_state_bag(const std::filesystem::path& bag, const std::vector<std::int64_t>& times) {
-  recorder::BagWriter writer(bag);
+  components::recorder::BagWriter writer(bag);
   const auto id = writer.add_topic({0, "robot_state", "icosa::msg::RobotState", "cdr", ""});
   for (std::size_t i = 0; i < times.size(); ++i) {
     writer.write(id, times[i], state_cdr(static_cast<int>(i)));
@@ -167,7 +168,7 @@ TEST(PlayBadBags, UndecodableSamplesAreCountedPerTopicAndWarnedOnce) {
   const auto bag = dir.path() / "corrupt.db3";
   const std::int64_t now = unix_ns();
   {
-    recorder::BagWriter writer(bag);
+    components::recorder::BagWriter writer(bag);
     const auto states = writer.add_topic({0, "robot_state", "icosa::msg::RobotState", "cdr", ""});
     const auto goals = writer.add_topic({0, "goal", "icosa::msg::Goal", "cdr", ""});
     const auto lidar = writer.add_topic({0, "lidar", "sensor_msgs::msg::PointCloud2", "cdr", ""});

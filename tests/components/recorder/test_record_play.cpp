@@ -18,7 +18,7 @@
 #include "components/runtime/dds_qos.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace icosa::recorder {
+namespace icosa::components::recorder {
 namespace {
 namespace dds = eprosima::fastdds::dds;
 
@@ -321,4 +321,4 @@ TEST(RecordPlay, PlayerRefusesTopicsTheBagLacks) {
 }
 
 }  // namespace
-}  // namespace icosa::recorder
+}  // namespace icosa::components::recorder

@@ -24,14 +24,14 @@ namespace icosa::testing {
 namespace {
 
 namespace fs = std::filesystem;
-using coordination::Vec2;
+using coordination::domains::Vec2;
 
 const std::string kWorld = std::string(ICOSA_SOURCE_DIR) + "/config/worlds/poi_field.yaml";
 
 msg::RobotState state_at(std::uint32_t id, double x, double y, double t) {
   msg::RobotState state;
   state.robot_id(id);
-  state.stamp(runtime::to_message_time(runtime::from_seconds(t)));
+  state.stamp(components::runtime::to_message_time(components::runtime::from_seconds(t)));
   state.body_pose().position_m().x(x);
   state.body_pose().position_m().y(y);
   state.body_pose().orientation().w(1.0);
@@ -71,13 +71,14 @@ class RouterTest : public ::testing::Test {
       set.pois().push_back(poi);
     }
     ASSERT_TRUE(pois().publish(set));
-    container_ = std::make_unique<runtime::Container>(
+    container_ = std::make_unique<components::runtime::Container>(
         container_config("components:\n  - type: router\n    name: router\n    params: {" + params +
                          "}\n"),
         builtin_registry());
     container_->configure();
     container_->activate();
-    router_ = dynamic_cast<components::RouterComponent*>(container_->components().front().get());
+    router_ =
+        dynamic_cast<components::router::RouterComponent*>(container_->components().front().get());
     ASSERT_NE(router_, nullptr);
     ASSERT_TRUE(wait_until(
         [&] { return states().matched_readers() >= 1 && assignments().matched_readers() >= 1; }));
@@ -98,21 +99,27 @@ class RouterTest : public ::testing::Test {
     if (container_) container_->shutdown();
   }
 
-  runtime::ComponentPtr pois_out_ = runtime::make_component<Probe<msg::PoiSet>>(
-      test_context("pois"), runtime::topics::poi_set, runtime::SubscriptionOptions{}, false);
-  runtime::ComponentPtr states_out_ = runtime::make_component<Probe<msg::RobotState>>(
-      test_context("states"), runtime::topics::robot_state, runtime::SubscriptionOptions{}, false);
-  runtime::ComponentPtr assignments_out_ = runtime::make_component<Probe<msg::TaskAssignment>>(
-      test_context("assignments"), runtime::topics::task_assignment, runtime::SubscriptionOptions{},
-      false);
-  runtime::ComponentPtr paths_ =
-      runtime::make_component<Probe<msg::Path>>(test_context("paths"), runtime::topics::path);
-  runtime::ComponentPtr goals_ =
-      runtime::make_component<Probe<msg::Goal>>(test_context("goals"), runtime::topics::goal);
-  runtime::ComponentPtr status_ = runtime::make_component<Probe<msg::ComponentStatus>>(
-      test_context("status"), runtime::topics::component_status);
-  std::unique_ptr<runtime::Container> container_;
-  components::RouterComponent* router_ = nullptr;
+  components::runtime::ComponentPtr pois_out_ =
+      components::runtime::make_component<Probe<msg::PoiSet>>(
+          test_context("pois"), components::runtime::topics::poi_set,
+          components::runtime::SubscriptionOptions{}, false);
+  components::runtime::ComponentPtr states_out_ =
+      components::runtime::make_component<Probe<msg::RobotState>>(
+          test_context("states"), components::runtime::topics::robot_state,
+          components::runtime::SubscriptionOptions{}, false);
+  components::runtime::ComponentPtr assignments_out_ =
+      components::runtime::make_component<Probe<msg::TaskAssignment>>(
+          test_context("assignments"), components::runtime::topics::task_assignment,
+          components::runtime::SubscriptionOptions{}, false);
+  components::runtime::ComponentPtr paths_ = components::runtime::make_component<Probe<msg::Path>>(
+      test_context("paths"), components::runtime::topics::path);
+  components::runtime::ComponentPtr goals_ = components::runtime::make_component<Probe<msg::Goal>>(
+      test_context("goals"), components::runtime::topics::goal);
+  components::runtime::ComponentPtr status_ =
+      components::runtime::make_component<Probe<msg::ComponentStatus>>(
+          test_context("status"), components::runtime::topics::component_status);
+  std::unique_ptr<components::runtime::Container> container_;
+  components::router::RouterComponent* router_ = nullptr;
 };
 
 TEST_F(RouterTest, PlansAroundTheWallAdvancesTheGoalAndReplansWhenTheRobotStrays) {
@@ -129,9 +136,10 @@ TEST_F(RouterTest, PlansAroundTheWallAdvancesTheGoalAndReplansWhenTheRobotStrays
   EXPECT_EQ(path.front(), (Vec2{15, 15}));
   EXPECT_EQ(path.back(), (Vec2{15, 3}));
   // An independent map of the same obstacles and inflation: every segment is clear.
-  const coordination::ObstacleMap& map = router_->map();
+  const coordination::routing::ObstacleMap& map = router_->map();
   EXPECT_NEAR(map.inflation_m(),
-              coordination::robot_footprint_radius(sim::load_world(kWorld)) + 0.3, 1e-12);
+              coordination::routing::robot_footprint_radius(sim::world::load_world(kWorld)) + 0.3,
+              1e-12);
   EXPECT_GT(map.inflation_m(), 1.0);
   EXPECT_EQ(map.obstacles().size(), 6u);
   EXPECT_TRUE(map.path_free(path));
@@ -240,8 +248,8 @@ TEST_F(RouterTest, NoPathIsAStatusErrorNamingRobotAndPoiAndTheRobotHolds) {
 // field, or a NaN one). The search is bounded now and non-finite POIs are left out with a
 // warning: robots sent to such POIs hold, every other robot still gets its path.
 TEST_F(RouterTest, AHugeObservationRadiusOrANonFinitePoiHangsNothing) {
-  auto log =
-      runtime::make_component<Probe<msg::LogEntry>>(test_context("log"), runtime::topics::log);
+  auto log = components::runtime::make_component<Probe<msg::LogEntry>>(
+      test_context("log"), components::runtime::topics::log);
   log->configure();
   log->activate();
   start("world_file: '" + kWorld + "', bounds_m: [0, 0, 30, 30], margin_m: 0.3", {{26, 26}});
@@ -291,7 +299,7 @@ TEST_F(RouterTest, AHugeObservationRadiusOrANonFinitePoiHangsNothing) {
   // The POI inside the wall: a free point near it, found within the field.
   const Vec2 near_wall = points_of(*path_of(8)).back();
   EXPECT_TRUE(router_->map().point_free(near_wall));
-  EXPECT_LT(coordination::distance(near_wall, Vec2{15, 8}), 3.0);
+  EXPECT_LT(coordination::domains::distance(near_wall, Vec2{15, 8}), 3.0);
   EXPECT_FALSE(path_of(2)) << "no path to a POI 50 km outside the field";
   EXPECT_FALSE(path_of(4)) << "no path to a NaN POI";
 }

@@ -5,16 +5,16 @@
 
 #include "sim/config/config_error.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 
-// The config::ConfigError text `action` throws, or "no error".
+// The sim::config::ConfigError text `action` throws, or "no error".
 inline std::string config_error_of(const std::function<void()>& action) {
   try {
     action();
-  } catch (const config::ConfigError& error) {
+  } catch (const sim::config::ConfigError& error) {
     return error.what();
   }
   return "no error";
 }
 
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

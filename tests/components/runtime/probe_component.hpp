@@ -11,10 +11,10 @@ namespace icosa::testing {
 // A test component that publishes on a topic and records what it receives
 // on the same topic (optionally through a robot filter).
 template <class Message>
-class Probe final : public runtime::Component {
+class Probe final : public components::runtime::Component {
  public:
-  Probe(runtime::ComponentContext context, runtime::TopicSpec<Message> spec,
-        runtime::SubscriptionOptions options = {}, bool subscribe = true)
+  Probe(components::runtime::ComponentContext context, components::runtime::TopicSpec<Message> spec,
+        components::runtime::SubscriptionOptions options = {}, bool subscribe = true)
       : Component(std::move(context)), spec_(spec), options_(options), subscribe_(subscribe) {}
 
   bool publish(const Message& message) { return out_.publish(message); }
@@ -30,7 +30,7 @@ class Probe final : public runtime::Component {
   }
 
  private:
-  void on_configure(runtime::Parameters&) override {
+  void on_configure(components::runtime::Parameters&) override {
     out_ = create_publisher(spec_);
     if (!subscribe_) return;
     create_subscription(
@@ -42,17 +42,17 @@ class Probe final : public runtime::Component {
         options_);
   }
 
-  runtime::TopicSpec<Message> spec_;
-  runtime::SubscriptionOptions options_;
+  components::runtime::TopicSpec<Message> spec_;
+  components::runtime::SubscriptionOptions options_;
   bool subscribe_;
-  runtime::Publisher<Message> out_;
+  components::runtime::Publisher<Message> out_;
   mutable std::mutex mutex_;
   std::vector<Message> received_;
 };
 
-inline runtime::ComponentContext test_context(const std::string& name) {
-  return runtime::ComponentContext{name, "probe", test_participant(),
-                                   std::make_shared<runtime::WallClock>()};
+inline components::runtime::ComponentContext test_context(const std::string& name) {
+  return components::runtime::ComponentContext{name, "probe", test_participant(),
+                                               std::make_shared<components::runtime::WallClock>()};
 }
 
 // A MuscleState whose every field depends on `index`, so any mix-up shows.

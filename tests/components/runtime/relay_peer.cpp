@@ -11,33 +11,35 @@ namespace {
 
 using namespace icosa;
 
-class Relay final : public runtime::Component {
+class Relay final : public components::runtime::Component {
  public:
   using Component::Component;
 
  private:
-  void on_configure(runtime::Parameters&) override {
-    out_ = create_publisher(
-        runtime::TopicSpec<msg::MuscleState>{"test/relay_out", runtime::QosPreset::command});
+  void on_configure(components::runtime::Parameters&) override {
+    out_ = create_publisher(components::runtime::TopicSpec<msg::MuscleState>{
+        "test/relay_out", components::runtime::QosPreset::command});
     create_subscription(
-        runtime::TopicSpec<msg::MuscleState>{"test/relay_in", runtime::QosPreset::command},
+        components::runtime::TopicSpec<msg::MuscleState>{"test/relay_in",
+                                                         components::runtime::QosPreset::command},
         [this](const msg::MuscleState& sample) { out_.publish(sample); });
   }
-  runtime::Publisher<msg::MuscleState> out_;
+  components::runtime::Publisher<msg::MuscleState> out_;
 };
 
 }  // namespace
 
 int main() {
-  runtime::block_termination_signals();
-  auto participant = runtime::Participant::get_or_create(runtime::apply_environment({}));
-  auto relay = runtime::make_component<Relay>(runtime::ComponentContext{
-      "relay", "relay", participant, std::make_shared<runtime::WallClock>()});
+  components::runtime::block_termination_signals();
+  auto participant =
+      components::runtime::Participant::get_or_create(components::runtime::apply_environment({}));
+  auto relay = components::runtime::make_component<Relay>(components::runtime::ComponentContext{
+      "relay", "relay", participant, std::make_shared<components::runtime::WallClock>()});
   relay->configure();
   relay->activate();
   fmt::print("relay ready\n");
   std::fflush(stdout);
-  runtime::wait_for_termination(std::nullopt);
+  components::runtime::wait_for_termination(std::nullopt);
   relay->shutdown();
   return 0;
 }

@@ -4,17 +4,17 @@
 
 #include <string>
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 namespace {
 
 ContainerConfig parse(const std::string& yaml) {
-  return parse_container_config(config::YamlField::load_string(yaml, "mission.yaml"));
+  return parse_container_config(sim::config::YamlField::load_string(yaml, "mission.yaml"));
 }
 
 std::string error_of(const std::string& yaml) {
   try {
     parse(yaml);
-  } catch (const config::ConfigError& error) {
+  } catch (const sim::config::ConfigError& error) {
     return error.what();
   }
   return "no error";
@@ -68,4 +68,4 @@ TEST(ContainerConfig, BadClockAndWrongShapesAreRejected) {
 }
 
 }  // namespace
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

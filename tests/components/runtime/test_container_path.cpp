@@ -11,7 +11,7 @@
 #include "sim/config/config_directory.hpp"
 #include "tests/components/runtime/config_error_text.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 namespace {
 
 namespace fs = std::filesystem;
@@ -29,8 +29,8 @@ class TempFolder {
   fs::path path_;
 };
 
-config::YamlField field_in(const fs::path& file, const std::string& value) {
-  return config::YamlField::load_string("path: " + value + "\n", file.string()).child("path");
+sim::config::YamlField field_in(const fs::path& file, const std::string& value) {
+  return sim::config::YamlField::load_string("path: " + value + "\n", file.string()).child("path");
 }
 
 TEST(ContainerPath, ARelativePathIsRelativeToTheFileThatNamesIt) {
@@ -45,7 +45,7 @@ TEST(ContainerPath, ARelativePathIsRelativeToTheFileThatNamesIt) {
 TEST(ContainerPath, TheConfigSubstitutionNamesTheShippedConfig) {
   const fs::path world = resolve_container_path(
       field_in("/anywhere/run.yaml", "$(icosa_config)/worlds/poi_field.yaml"));
-  EXPECT_EQ(world, config::config_directory() / "worlds/poi_field.yaml");
+  EXPECT_EQ(world, sim::config::config_directory() / "worlds/poi_field.yaml");
   EXPECT_TRUE(fs::is_regular_file(world)) << world;
 }
 
@@ -64,7 +64,7 @@ TEST(ContainerPath, AnInputFileParameterIsResolvedWhereItIsWritten) {
   std::ofstream(folder.path() / "world.yaml") << "robots: []\n";
   const fs::path mission = folder.path() / "mission.yaml";
   std::ofstream(mission) << "params:\n  world_file: world.yaml\n  policy_file: gone.yaml\n";
-  Parameters params(config::YamlField::load_file(mission).child("params"));
+  Parameters params(sim::config::YamlField::load_file(mission).child("params"));
   params.set_component("roller3");
   EXPECT_EQ(params.get_input_file("world_file"), folder.path() / "world.yaml");
   EXPECT_EQ(params.get_input_file("absent"), fs::path());
@@ -85,4 +85,4 @@ TEST(ContainerPath, AnInputFileParameterIsResolvedWhereItIsWritten) {
 }
 
 }  // namespace
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

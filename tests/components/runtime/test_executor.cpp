@@ -8,7 +8,7 @@
 
 #include "tests/support/test_support.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 namespace {
 
 using namespace std::chrono_literals;
@@ -142,4 +142,4 @@ TEST(Executor, ThrowingCallbackDoesNotStopTheExecutor) {
 }
 
 }  // namespace
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

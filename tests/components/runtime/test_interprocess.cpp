@@ -7,8 +7,8 @@
 namespace icosa::testing {
 namespace {
 
-using runtime::QosPreset;
-using runtime::TopicSpec;
+using components::runtime::QosPreset;
+using components::runtime::TopicSpec;
 
 constexpr TopicSpec<msg::MuscleState> kRelayIn{"test/relay_in", QosPreset::command};
 constexpr TopicSpec<msg::MuscleState> kRelayOut{"test/relay_out", QosPreset::command};
@@ -54,10 +54,10 @@ class InterProcess : public ::testing::Test {
 };
 
 TEST_F(InterProcess, SamplesArriveIntactThroughAnotherProcess) {
-  auto sender = runtime::make_component<Probe<msg::MuscleState>>(
-      test_context("sender"), kRelayIn, runtime::SubscriptionOptions{}, false);
-  auto receiver =
-      runtime::make_component<Probe<msg::MuscleState>>(test_context("receiver"), kRelayOut);
+  auto sender = components::runtime::make_component<Probe<msg::MuscleState>>(
+      test_context("sender"), kRelayIn, components::runtime::SubscriptionOptions{}, false);
+  auto receiver = components::runtime::make_component<Probe<msg::MuscleState>>(
+      test_context("receiver"), kRelayOut);
   for (auto* c : {sender.get(), receiver.get()}) {
     c->configure();
     c->activate();
@@ -72,12 +72,12 @@ TEST_F(InterProcess, SamplesArriveIntactThroughAnotherProcess) {
 }
 
 TEST_F(InterProcess, RobotFilterHoldsAcrossProcesses) {
-  auto sender = runtime::make_component<Probe<msg::MuscleState>>(
-      test_context("sender"), kRelayIn, runtime::SubscriptionOptions{}, false);
-  auto only_two = runtime::make_component<Probe<msg::MuscleState>>(
-      test_context("only_two"), kRelayOut, runtime::SubscriptionOptions{2});
-  auto everyone =
-      runtime::make_component<Probe<msg::MuscleState>>(test_context("everyone"), kRelayOut);
+  auto sender = components::runtime::make_component<Probe<msg::MuscleState>>(
+      test_context("sender"), kRelayIn, components::runtime::SubscriptionOptions{}, false);
+  auto only_two = components::runtime::make_component<Probe<msg::MuscleState>>(
+      test_context("only_two"), kRelayOut, components::runtime::SubscriptionOptions{2});
+  auto everyone = components::runtime::make_component<Probe<msg::MuscleState>>(
+      test_context("everyone"), kRelayOut);
   for (auto* c : {sender.get(), only_two.get(), everyone.get()}) {
     c->configure();
     c->activate();

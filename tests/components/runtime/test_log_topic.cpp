@@ -10,22 +10,22 @@ namespace {
 using namespace std::chrono_literals;
 
 // Logs on command, on whatever clock it was given.
-class Talker final : public runtime::Component {
+class Talker final : public components::runtime::Component {
  public:
   using Component::Component;
-  void say(runtime::LogLevel level, const std::string& text) { log(level, text); }
-  void warn(const std::string& text) { report(runtime::StatusLevel::warning, text); }
+  void say(components::runtime::LogLevel level, const std::string& text) { log(level, text); }
+  void warn(const std::string& text) { report(components::runtime::StatusLevel::warning, text); }
 };
 
 struct LogFixture : ::testing::Test {
   void SetUp() override {
-    listener = runtime::make_component<Probe<msg::LogEntry>>(test_context("log_listener"),
-                                                             runtime::topics::log);
+    listener = components::runtime::make_component<Probe<msg::LogEntry>>(
+        test_context("log_listener"), components::runtime::topics::log);
     listener->configure();
     listener->activate();
-    clock->set_time(runtime::from_seconds(42.5));
-    talker = runtime::make_component<Talker>(
-        runtime::ComponentContext{"talker", "talker", test_participant(), clock});
+    clock->set_time(components::runtime::from_seconds(42.5));
+    talker = components::runtime::make_component<Talker>(
+        components::runtime::ComponentContext{"talker", "talker", test_participant(), clock});
     talker->configure();
     talker->activate();
   }
@@ -39,16 +39,17 @@ struct LogFixture : ::testing::Test {
     return entries;
   }
 
-  std::shared_ptr<runtime::SimClock> clock = std::make_shared<runtime::SimClock>();
-  runtime::ComponentPtr listener;
-  runtime::ComponentPtr talker;
+  std::shared_ptr<components::runtime::SimClock> clock =
+      std::make_shared<components::runtime::SimClock>();
+  components::runtime::ComponentPtr listener;
+  components::runtime::ComponentPtr talker;
 };
 
 TEST_F(LogFixture, EveryLevelArrivesWithItsComponentNodeAndSimStamp) {
-  speaker().say(runtime::LogLevel::debug, "d");
-  speaker().say(runtime::LogLevel::info, "i");
-  speaker().say(runtime::LogLevel::warning, "w");
-  speaker().say(runtime::LogLevel::error, "e");
+  speaker().say(components::runtime::LogLevel::debug, "d");
+  speaker().say(components::runtime::LogLevel::info, "i");
+  speaker().say(components::runtime::LogLevel::warning, "w");
+  speaker().say(components::runtime::LogLevel::error, "e");
   ASSERT_TRUE(wait_until([&] { return from_talker().size() == 4; }, 5s))
       << from_talker().size() << " entries";
   const auto entries = from_talker();
@@ -72,7 +73,8 @@ TEST_F(LogFixture, AReportedWarningIsAlsoALogLine) {
 }
 
 TEST_F(LogFixture, ABurstOfLinesIsNotLost) {
-  for (int i = 0; i < 80; ++i) speaker().say(runtime::LogLevel::info, std::to_string(i));
+  for (int i = 0; i < 80; ++i)
+    speaker().say(components::runtime::LogLevel::info, std::to_string(i));
   ASSERT_TRUE(wait_until([&] { return from_talker().size() == 80; }, 10s))
       << from_talker().size() << " of 80";
   EXPECT_EQ(from_talker().back().text().to_string(), "79");

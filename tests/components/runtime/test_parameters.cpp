@@ -8,11 +8,11 @@
 
 #include "tests/components/runtime/config_error_text.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 namespace {
 
 Parameters runtime_params_from(const std::string& yaml) {
-  return Parameters(config::YamlField::load_string(yaml, "robots.yaml").child("params"));
+  return Parameters(sim::config::YamlField::load_string(yaml, "robots.yaml").child("params"));
 }
 
 TEST(Parameters, ReadsTypedValuesAndDefaults) {
@@ -67,18 +67,19 @@ TEST(Parameters, UnreadKeyIsReportedAsUnknown) {
 }
 
 TEST(Parameters, MalformedYamlNamesFileAndLine) {
-  const std::string message = config_error_of(
-      [] { config::YamlField::load_string("params:\n  rate: 1\n  ids: [1, 2\n", "bad.yaml"); });
+  const std::string message = config_error_of([] {
+    sim::config::YamlField::load_string("params:\n  rate: 1\n  ids: [1, 2\n", "bad.yaml");
+  });
   // yaml-cpp reports where it noticed: the end of the unclosed list.
   EXPECT_NE(message.find("bad.yaml:4:1: malformed YAML"), std::string::npos) << message;
 }
 
 TEST(Parameters, MissingFileIsOneClearMessage) {
   const std::string message =
-      config_error_of([] { config::YamlField::load_file("/nonexistent/mission.yaml"); });
+      config_error_of([] { sim::config::YamlField::load_file("/nonexistent/mission.yaml"); });
   EXPECT_NE(message.find("/nonexistent/mission.yaml: cannot open file"), std::string::npos)
       << message;
 }
 
 }  // namespace
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

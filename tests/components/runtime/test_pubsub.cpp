@@ -10,21 +10,23 @@ namespace icosa::testing {
 namespace {
 
 using namespace std::chrono_literals;
-using runtime::QosPreset;
-using runtime::TopicSpec;
+using components::runtime::QosPreset;
+using components::runtime::TopicSpec;
 
 template <class Message>
-runtime::ComponentPtr probe(const std::string& name, TopicSpec<Message> spec,
-                            runtime::SubscriptionOptions options = {}, bool subscribe = true) {
-  return runtime::make_component<Probe<Message>>(test_context(name), spec, options, subscribe);
+components::runtime::ComponentPtr probe(const std::string& name, TopicSpec<Message> spec,
+                                        components::runtime::SubscriptionOptions options = {},
+                                        bool subscribe = true) {
+  return components::runtime::make_component<Probe<Message>>(test_context(name), spec, options,
+                                                             subscribe);
 }
 
 template <class Message>
-Probe<Message>& as_probe(runtime::ComponentPtr& component) {
+Probe<Message>& as_probe(components::runtime::ComponentPtr& component) {
   return static_cast<Probe<Message>&>(*component);
 }
 
-void start(runtime::ComponentPtr& component) {
+void start(components::runtime::ComponentPtr& component) {
   component->configure();
   component->activate();
 }
@@ -47,9 +49,9 @@ TEST(PubSub, MuscleStatesArriveIntactAndInOrder) {
 // Fast DDS's default resource limits hold 10 instances: a keyed topic must carry more robots.
 TEST(PubSub, OneWriterCarriesTwentyFourRobots) {
   for (const QosPreset preset : {QosPreset::sensor_data, QosPreset::command}) {
-    const TopicSpec<msg::MuscleState> topic{preset == QosPreset::command ? "test/many_robots_command"
-                                                                          : "test/many_robots_sensor",
-                                            preset};
+    const TopicSpec<msg::MuscleState> topic{
+        preset == QosPreset::command ? "test/many_robots_command" : "test/many_robots_sensor",
+        preset};
     auto sender = probe("sender", topic, {}, false);
     auto receiver = probe("receiver", topic);
     start(sender);
@@ -93,7 +95,7 @@ TEST(PubSub, RobotStateWithNestedArraysArrivesIntact) {
 TEST(PubSub, RobotFilterDeliversOnlyThatRobot) {
   constexpr TopicSpec<msg::MuscleState> topic{"test/filtered", QosPreset::command};
   auto sender = probe("sender", topic, {}, false);
-  auto only_three = probe("only_three", topic, runtime::SubscriptionOptions{3});
+  auto only_three = probe("only_three", topic, components::runtime::SubscriptionOptions{3});
   auto everyone = probe("everyone", topic);
   start(sender);
   start(only_three);
@@ -112,7 +114,8 @@ TEST(PubSub, RobotFilterDeliversOnlyThatRobot) {
 }
 
 TEST(PubSub, RobotFilterOnTopicWithoutRobotIdIsRefused) {
-  auto component = probe("bad_filter", runtime::topics::poi_set, runtime::SubscriptionOptions{1});
+  auto component = probe("bad_filter", components::runtime::topics::poi_set,
+                         components::runtime::SubscriptionOptions{1});
   EXPECT_THROW(component->configure(), std::logic_error);
 }
 
@@ -208,18 +211,18 @@ TEST(PubSub, LatchedSampleWaitsForActivation) {
 TEST(Lifecycle, TransitionsOutOfOrderAreRefused) {
   constexpr TopicSpec<msg::Goal> topic{"test/lifecycle", QosPreset::command};
   auto component = probe("lifecycle", topic);
-  EXPECT_EQ(component->state(), runtime::LifecycleState::unconfigured);
-  EXPECT_THROW(component->activate(), runtime::LifecycleError);
-  EXPECT_THROW(component->deactivate(), runtime::LifecycleError);
+  EXPECT_EQ(component->state(), components::runtime::LifecycleState::unconfigured);
+  EXPECT_THROW(component->activate(), components::runtime::LifecycleError);
+  EXPECT_THROW(component->deactivate(), components::runtime::LifecycleError);
   component->configure();
-  EXPECT_EQ(component->state(), runtime::LifecycleState::inactive);
-  EXPECT_THROW(component->configure(), runtime::LifecycleError);
+  EXPECT_EQ(component->state(), components::runtime::LifecycleState::inactive);
+  EXPECT_THROW(component->configure(), components::runtime::LifecycleError);
   component->activate();
-  EXPECT_EQ(component->state(), runtime::LifecycleState::active);
+  EXPECT_EQ(component->state(), components::runtime::LifecycleState::active);
   component->shutdown();
-  EXPECT_EQ(component->state(), runtime::LifecycleState::finalized);
+  EXPECT_EQ(component->state(), components::runtime::LifecycleState::finalized);
   EXPECT_NO_THROW(component->shutdown());
-  EXPECT_THROW(component->activate(), runtime::LifecycleError);
+  EXPECT_THROW(component->activate(), components::runtime::LifecycleError);
 }
 
 }  // namespace

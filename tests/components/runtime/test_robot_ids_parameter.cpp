@@ -8,13 +8,13 @@
 
 #include "tests/components/runtime/config_error_text.hpp"
 
-namespace icosa::runtime {
+namespace icosa::components::runtime {
 namespace {
 
 using Ids = std::vector<std::uint32_t>;
 
 Parameters params_from(const std::string& yaml) {
-  return Parameters(config::YamlField::load_string(yaml, "team.yaml").child("params"));
+  return Parameters(sim::config::YamlField::load_string(yaml, "team.yaml").child("params"));
 }
 
 // The error read_robot_ids gives for `yaml`, or "no error".
@@ -59,4 +59,4 @@ TEST(RobotIdsParameter, ADuplicateIsNamedWhereItStands) {
 }
 
 }  // namespace
-}  // namespace icosa::runtime
+}  // namespace icosa::components::runtime

@@ -16,7 +16,7 @@
 #include "components/security/security_files.hpp"
 #include "components/security/security_init.hpp"
 
-namespace icosa::security {
+namespace icosa::components::security {
 namespace {
 
 namespace fs = std::filesystem;
@@ -186,4 +186,4 @@ TEST_F(SecurityFilesCheck, PermissionsOutsideTheirValidityAreRefused) {
 }
 
 }  // namespace
-}  // namespace icosa::security
+}  // namespace icosa::components::security

@@ -5,7 +5,7 @@
 
 #include "components/security/security_init.hpp"
 
-namespace icosa::security {
+namespace icosa::components::security {
 namespace {
 
 bool matches_any(const std::vector<std::string>& patterns, const std::string& partition) {
@@ -38,4 +38,4 @@ TEST(SecurityInit, OnlyNonCommandersGetTheRestrictedRuleFirst) {
 }
 
 }  // namespace
-}  // namespace icosa::security
+}  // namespace icosa::components::security

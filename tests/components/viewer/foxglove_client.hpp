@@ -14,7 +14,7 @@
 #include <string>
 #include <utility>
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 
 namespace asio = boost::asio;
 namespace beast = boost::beast;
@@ -91,4 +91,4 @@ inline http::response<http::string_body> http_get(unsigned short port, const std
   return response;
 }
 
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

@@ -13,7 +13,7 @@
 
 #include "tests/components/viewer/foxglove_client.hpp"
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 namespace {
 
 class TempWebRoot {
@@ -191,4 +191,4 @@ TEST(FoxgloveServerWebSocket, ClosesAConnectionThatBreaksTheProtocolAndServesOth
 }
 
 }  // namespace
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

@@ -3,10 +3,10 @@
 // changed.
 #include <gtest/gtest.h>
 
-#include "components/viewer/foxglove_scene.hpp"
+#include "components/viewer/foxglove/foxglove_scene.hpp"
 #include "components/viewer/scene_model.hpp"
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 namespace {
 
 msg::WorldMap map_with_one_robot() {
@@ -224,4 +224,4 @@ TEST(SceneModel, ClearingSendsADeleteAllAndTheWholeScene) {
 }
 
 }  // namespace
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

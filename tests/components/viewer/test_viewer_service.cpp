@@ -21,7 +21,7 @@
 #include "tests/components/viewer/foxglove_client.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 namespace {
 
 std::filesystem::path web_root() {
@@ -188,4 +188,4 @@ TEST(ViewerService, PlaysABagAndSeeksInIt) {
 }
 
 }  // namespace
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

@@ -7,7 +7,7 @@
 
 #include <fstream>
 
-namespace icosa::viewer {
+namespace icosa::components::viewer {
 namespace {
 
 TEST(PercentDecode, DecodesEscapesAndRefusesBrokenOnes) {
@@ -46,4 +46,4 @@ TEST(ResolveWebPath, MapsOnlyIntoTheCanonicalRoot) {
 }
 
 }  // namespace
-}  // namespace icosa::viewer
+}  // namespace icosa::components::viewer

@@ -40,19 +40,20 @@ class ElsewhereFolder {
   fs::path root_, previous_;
 };
 
-runtime::ContainerConfig mission_file(const fs::path& file, const std::string& yaml) {
+components::runtime::ContainerConfig mission_file(const fs::path& file, const std::string& yaml) {
   std::ofstream(file) << yaml;
-  runtime::ContainerConfig config = runtime::load_container_config(file);
-  config.participant = runtime::apply_environment(config.participant);
+  components::runtime::ContainerConfig config = components::runtime::load_container_config(file);
+  config.participant = components::runtime::apply_environment(config.participant);
   return config;
 }
 
 // Configures and starts the mission; true once its world has stepped some sim time.
-bool world_runs(const runtime::ContainerConfig& config) {
-  runtime::Container container(config, builtin_registry());
+bool world_runs(const components::runtime::ContainerConfig& config) {
+  components::runtime::Container container(config, builtin_registry());
   container.configure();
   container.activate();
-  const auto& world = static_cast<const components::WorldComponent&>(*container.components()[0]);
+  const auto& world =
+      static_cast<const components::world::WorldComponent&>(*container.components()[0]);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (world.sim_time_s() < 0.2 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -77,7 +78,7 @@ std::string with_world(const std::string& world) {
 TEST(MissionFilePaths, ACopiedMissionFindsTheWorldFileBesideIt) {
   const ElsewhereFolder folder("icosa_copied_mission");
   fs::create_directories(folder.root() / "mission");
-  fs::copy_file(config::config_directory() / "worlds/roll_openloop.yaml",
+  fs::copy_file(sim::config::config_directory() / "worlds/roll_openloop.yaml",
                 folder.root() / "mission/field.yaml");
   EXPECT_TRUE(
       world_runs(mission_file(folder.root() / "mission/run.yaml", with_world("field.yaml"))));
@@ -95,12 +96,12 @@ TEST(MissionFilePaths, TheShippedConfigIsFoundFromAnyFolder) {
 TEST(MissionFilePaths, AMissingWorldFileNamesMissionLineComponentAndField) {
   const ElsewhereFolder folder("icosa_missing_world");
   const fs::path mission = folder.root() / "run.yaml";
-  runtime::Container container(mission_file(mission, with_world("worlds/field.yaml")),
-                               builtin_registry());
+  components::runtime::Container container(mission_file(mission, with_world("worlds/field.yaml")),
+                                           builtin_registry());
   try {
     container.configure();
     ADD_FAILURE() << "a mission without its world file was accepted";
-  } catch (const config::ConfigError& error) {
+  } catch (const sim::config::ConfigError& error) {
     const std::string what = error.what();
     EXPECT_NE(what.find(mission.string() + ":5:"), std::string::npos) << what;
     EXPECT_NE(what.find("component 'arena'"), std::string::npos) << what;

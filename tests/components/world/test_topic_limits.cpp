@@ -8,23 +8,23 @@
 
 #include "sim/world/world_spec.hpp"
 
-namespace icosa::components {
+namespace icosa::components::world {
 namespace {
 
-sim::WorldSpec one_superball() {
-  sim::RobotPlacement robot;
-  robot.model = sim::load_model_preset("superball");
-  sim::WorldSpec spec;
+sim::world::WorldSpec one_superball() {
+  sim::world::RobotPlacement robot;
+  robot.model = sim::model::load_model_preset("superball");
+  sim::world::WorldSpec spec;
   spec.robots.push_back(robot);
   return spec;
 }
 
-std::string error_of(const sim::WorldSpec& spec) {
-  const auto where =
-      config::YamlField::load_string("world_file: big.yaml\n", "mission.yaml").child("world_file");
+std::string error_of(const sim::world::WorldSpec& spec) {
+  const auto where = sim::config::YamlField::load_string("world_file: big.yaml\n", "mission.yaml")
+                         .child("world_file");
   try {
     check_models_fit_topics(spec, {7}, where);
-  } catch (const config::ConfigError& error) {
+  } catch (const sim::config::ConfigError& error) {
     return error.what();
   }
   return "no error";
@@ -33,7 +33,7 @@ std::string error_of(const sim::WorldSpec& spec) {
 TEST(TopicLimits, ASuperballFits) { EXPECT_EQ(error_of(one_superball()), "no error"); }
 
 TEST(TopicLimits, MoreNodesThanRobotStateCarriesAreRefused) {
-  sim::WorldSpec spec = one_superball();
+  sim::world::WorldSpec spec = one_superball();
   spec.robots[0].model.nodes.push_back({0.0, 0.0, 0.0});
   const std::string message = error_of(spec);
   EXPECT_NE(message.find("mission.yaml:1:"), std::string::npos) << message;
@@ -44,7 +44,7 @@ TEST(TopicLimits, MoreNodesThanRobotStateCarriesAreRefused) {
 }
 
 TEST(TopicLimits, MoreMusclesThanTheMuscleTopicsCarryAreRefused) {
-  sim::WorldSpec spec = one_superball();
+  sim::world::WorldSpec spec = one_superball();
   spec.robots[0].model.muscles.push_back(spec.robots[0].model.muscles[0]);
   const std::string message = error_of(spec);
   EXPECT_NE(message.find("25 muscles"), std::string::npos) << message;
@@ -52,4 +52,4 @@ TEST(TopicLimits, MoreMusclesThanTheMuscleTopicsCarryAreRefused) {
 }
 
 }  // namespace
-}  // namespace icosa::components
+}  // namespace icosa::components::world

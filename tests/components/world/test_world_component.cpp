@@ -22,19 +22,20 @@
 namespace icosa::testing {
 namespace {
 
-using runtime::seconds_of;
+using components::runtime::seconds_of;
 
 TEST(WorldComponent, StateOverDdsMatchesTheHeadlessWorld) {
-  auto watcher = runtime::make_component<Probe<msg::RobotState>>(
-      test_context("watcher"), runtime::topics::robot_state, runtime::SubscriptionOptions{7});
+  auto watcher = components::runtime::make_component<Probe<msg::RobotState>>(
+      test_context("watcher"), components::runtime::topics::robot_state,
+      components::runtime::SubscriptionOptions{7});
   watcher->configure();
   watcher->activate();
-  runtime::Container container(container_config(R"(
+  components::runtime::Container container(container_config(R"(
 components:
   - type: world
     params: {robot_ids: [7], real_time_factor: 0, state_rate_hz: 50, duration_s: 1.0}
 )"),
-                               builtin_registry());
+                                           builtin_registry());
   container.configure();
   container.activate();
   auto& seen = static_cast<Probe<msg::RobotState>&>(*watcher);
@@ -51,11 +52,11 @@ components:
   std::sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) {
     return seconds_of(a.stamp()) < seconds_of(b.stamp());
   });
-  sim::World headless(components::default_world_spec());
+  sim::world::World headless(components::world::default_world_spec());
   for (const auto& sample : samples) {
     const double t = seconds_of(sample.stamp());
     while (headless.time_s() < t - 1e-9) headless.step();
-    const sim::RobotReading expected = headless.read(0);
+    const sim::world::RobotReading expected = headless.read(0);
     EXPECT_EQ(sample.robot_id(), 7u);
     for (int n = 0; n < 12; ++n) {
       EXPECT_DOUBLE_EQ(sample.rod_end_positions_m()[n].x(), expected.nodes_m[n].x) << t;
@@ -71,21 +72,22 @@ components:
 }
 
 TEST(WorldComponent, MuscleCommandsOverDdsDriveTheMotors) {
-  auto commander = runtime::make_component<Probe<msg::MuscleCommand>>(
-      test_context("commander"), runtime::topics::muscle_command, runtime::SubscriptionOptions{},
-      false);
-  auto watcher = runtime::make_component<Probe<msg::MuscleState>>(
-      test_context("watcher"), runtime::topics::muscle_state, runtime::SubscriptionOptions{3});
+  auto commander = components::runtime::make_component<Probe<msg::MuscleCommand>>(
+      test_context("commander"), components::runtime::topics::muscle_command,
+      components::runtime::SubscriptionOptions{}, false);
+  auto watcher = components::runtime::make_component<Probe<msg::MuscleState>>(
+      test_context("watcher"), components::runtime::topics::muscle_state,
+      components::runtime::SubscriptionOptions{3});
   for (auto* c : {commander.get(), watcher.get()}) {
     c->configure();
     c->activate();
   }
-  runtime::Container container(container_config(R"(
+  components::runtime::Container container(container_config(R"(
 components:
   - type: world
     params: {robot_ids: [3], real_time_factor: 4, state_rate_hz: 100}
 )"),
-                               builtin_registry());
+                                           builtin_registry());
   container.configure();
   auto& out = static_cast<Probe<msg::MuscleCommand>&>(*commander);
   ASSERT_TRUE(wait_until([&] { return out.matched_readers() >= 1; }));
@@ -123,18 +125,18 @@ TEST(WorldComponent, NonFiniteMuscleCommandsAreDroppedAndTheWorldStepsOn) {
       ("icosa_two_robots_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(world_file) << "robots:\n  - {model: superball, position_m: [0, 0, 0.7]}\n"
                                "  - {model: superball, position_m: [5, 0, 0.7]}\n";
-  auto commander = runtime::make_component<Probe<msg::MuscleCommand>>(
-      test_context("commander"), runtime::topics::muscle_command, runtime::SubscriptionOptions{},
-      false);
-  auto watcher = runtime::make_component<Probe<msg::MuscleState>>(test_context("watcher"),
-                                                                  runtime::topics::muscle_state);
-  auto status = runtime::make_component<Probe<msg::ComponentStatus>>(
-      test_context("status"), runtime::topics::component_status);
+  auto commander = components::runtime::make_component<Probe<msg::MuscleCommand>>(
+      test_context("commander"), components::runtime::topics::muscle_command,
+      components::runtime::SubscriptionOptions{}, false);
+  auto watcher = components::runtime::make_component<Probe<msg::MuscleState>>(
+      test_context("watcher"), components::runtime::topics::muscle_state);
+  auto status = components::runtime::make_component<Probe<msg::ComponentStatus>>(
+      test_context("status"), components::runtime::topics::component_status);
   for (auto* c : {commander.get(), watcher.get(), status.get()}) {
     c->configure();
     c->activate();
   }
-  runtime::Container container(
+  components::runtime::Container container(
       container_config("components:\n  - type: world\n    name: world\n    params: "
                        "{world_file: '" +
                        world_file.string() +
@@ -144,7 +146,8 @@ TEST(WorldComponent, NonFiniteMuscleCommandsAreDroppedAndTheWorldStepsOn) {
   auto& out = static_cast<Probe<msg::MuscleCommand>&>(*commander);
   ASSERT_TRUE(wait_until([&] { return out.matched_readers() >= 1; }));
   container.activate();
-  const auto& world = dynamic_cast<const components::WorldComponent&>(*container.components()[0]);
+  const auto& world =
+      dynamic_cast<const components::world::WorldComponent&>(*container.components()[0]);
   const auto command = [](std::uint32_t id, double target, double other) {
     msg::MuscleCommand c;
     c.robot_id(id);

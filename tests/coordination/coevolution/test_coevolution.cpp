@@ -7,7 +7,7 @@
 #include <cmath>
 #include <map>
 
-namespace icosa::coevolution {
+namespace icosa::coordination::coevolution {
 namespace {
 
 // A separable cooperative problem: team score -sum over agents and genes of (g - target)^2,
@@ -246,4 +246,4 @@ TEST(Coevolution, ImpossibleSpecsNameTheirField) {
 }
 
 }  // namespace
-}  // namespace icosa::coevolution
+}  // namespace icosa::coordination::coevolution

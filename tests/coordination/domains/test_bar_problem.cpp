@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-namespace icosa::coordination {
+namespace icosa::coordination::domains {
 namespace {
 
 TEST(BarProblem, GlobalRewardByHand) {
@@ -28,4 +28,4 @@ TEST(BarProblem, DayRewardPeaksAtCapacity) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::domains

@@ -8,7 +8,7 @@
 
 #include "coordination/domains/cell_grid.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::domains {
 namespace {
 
 double brute_global(const PoiField& field, const std::vector<Vec2>& agents) {
@@ -117,4 +117,4 @@ TEST(CellGrid, CellsCentresAndClamping) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::domains

@@ -5,7 +5,7 @@
 
 #include "sim/config/config_error.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::domains {
 namespace {
 
 const PoiLayout kAll[] = {PoiLayout::corners, PoiLayout::one_corner, PoiLayout::uniform,
@@ -56,17 +56,17 @@ TEST(PoiLayout, OneCornerAndConcentratedAreClustered) {
 }
 
 TEST(PoiLayout, ParsesNamesAndRejectsOthers) {
-  const auto ok = config::YamlField::load_string("layout: one_corner\n", "t.yaml");
+  const auto ok = sim::config::YamlField::load_string("layout: one_corner\n", "t.yaml");
   EXPECT_EQ(parse_poi_layout(ok.child("layout")), PoiLayout::one_corner);
-  const auto bad = config::YamlField::load_string("layout: ring\n", "t.yaml");
+  const auto bad = sim::config::YamlField::load_string("layout: ring\n", "t.yaml");
   try {
     parse_poi_layout(bad.child("layout"));
     FAIL() << "ring is not a layout";
-  } catch (const config::ConfigError& error) {
+  } catch (const sim::config::ConfigError& error) {
     EXPECT_NE(std::string(error.what()).find("layout"), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("ring"), std::string::npos) << error.what();
   }
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::domains

@@ -15,22 +15,23 @@
 
 #include "coordination/experiments/experiment_kind.hpp"
 
-namespace icosa::coordination::testing {
+namespace icosa::coordination::experiments::testing {
 
 inline std::atomic<int>& noisy_curve_calls() {
   static std::atomic<int> calls{0};
   return calls;
 }
 
-class NoisyCurveKind : public ExperimentKind {
+class NoisyCurveKind : public experiments::ExperimentKind {
  public:
   std::vector<std::string> variants_{"low", "high"};
   int points_ = 5;
   double noise_ = 1.0;
   std::string fail_variant_;
-  std::function<void(const RunContext&)> on_run_;  // test hook, called at the start of run()
+  std::function<void(const experiments::RunContext&)>
+      on_run_;  // test hook, called at the start of run()
 
-  static std::unique_ptr<ExperimentKind> make(const config::YamlField& params) {
+  static std::unique_ptr<experiments::ExperimentKind> make(const sim::config::YamlField& params) {
     params.expect_keys({"variants", "points", "noise", "fail_variant"});
     auto kind = std::make_unique<NoisyCurveKind>();
     if (const auto f = params.child("variants"); f.defined()) {
@@ -49,7 +50,7 @@ class NoisyCurveKind : public ExperimentKind {
 
   std::vector<std::string> variants() const override { return variants_; }
 
-  RunResult run(const RunContext& context) const override {
+  experiments::RunResult run(const experiments::RunContext& context) const override {
     noisy_curve_calls().fetch_add(1);
     if (on_run_) on_run_(context);
     if (context.variant == fail_variant_) throw std::runtime_error("deliberate failure");
@@ -57,13 +58,13 @@ class NoisyCurveKind : public ExperimentKind {
     while (variants_[v] != context.variant) ++v;
     std::mt19937_64 rng(context.seed);
     std::normal_distribution<double> normal(0.0, 1.0);
-    Curve curve{"score", {}, {}};
+    experiments::Curve curve{"score", {}, {}};
     for (int i = 0; i < points_; ++i) {
       curve.x.push_back(i);
       curve.y.push_back(10.0 * static_cast<double>(v) + i + noise_ * normal(rng));
       context.progress(static_cast<double>(i + 1) / points_);
     }
-    RunResult result;
+    experiments::RunResult result;
     result.metrics["final"] = curve.y.back();
     result.metrics["run_index"] = context.run_index;
     result.metrics["seed_bits"] = static_cast<double>(context.seed >> 11);
@@ -71,8 +72,9 @@ class NoisyCurveKind : public ExperimentKind {
     return result;
   }
 
-  std::vector<PlotSpec> plots() const override {
-    return {PlotSpec{"score_plot", "Score of the test kind", "episode", "score", "score"}};
+  std::vector<experiments::PlotSpec> plots() const override {
+    return {
+        experiments::PlotSpec{"score_plot", "Score of the test kind", "episode", "score", "score"}};
   }
 };
 
@@ -80,4 +82,4 @@ inline void register_noisy_curve_kind() {
   register_experiment_kind("noisy_curve", &NoisyCurveKind::make);
 }
 
-}  // namespace icosa::coordination::testing
+}  // namespace icosa::coordination::experiments::testing

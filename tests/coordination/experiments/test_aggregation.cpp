@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 namespace {
 
 RunResult run_with(std::vector<double> x, std::vector<double> y, double final_value) {
@@ -97,4 +97,4 @@ TEST(AggregateOutputs, SummaryTableHasOneRowPerVariant) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

@@ -7,7 +7,7 @@
 #include "sim/config/config_error.hpp"
 #include "tests/coordination/experiments/noisy_curve_kind.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 namespace {
 
 class ExperimentFileTest : public ::testing::Test {
@@ -18,7 +18,7 @@ class ExperimentFileTest : public ::testing::Test {
 std::string error_of(const std::string& text) {
   try {
     parse_experiment_file(text, "exp.yaml");
-  } catch (const config::ConfigError& error) {
+  } catch (const sim::config::ConfigError& error) {
     return error.what();
   }
   return "no error";
@@ -77,7 +77,7 @@ TEST_F(ExperimentFileTest, BadFieldsNameFileLineAndField) {
 }
 
 TEST_F(ExperimentFileTest, MissingFileIsAConfigError) {
-  EXPECT_THROW(load_experiment_file("/nonexistent/exp.yaml"), config::ConfigError);
+  EXPECT_THROW(load_experiment_file("/nonexistent/exp.yaml"), sim::config::ConfigError);
 }
 
 TEST_F(ExperimentFileTest, FingerprintFollowsKindSeedAndParamsOnly) {
@@ -94,4 +94,4 @@ TEST_F(ExperimentFileTest, FingerprintFollowsKindSeedAndParamsOnly) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

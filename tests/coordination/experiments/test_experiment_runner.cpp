@@ -1,5 +1,6 @@
 // The runner: parallel == serial, resuming, refusing a changed file, stopping, seeds,
 // failures, the outputs and the figures.
+#include "tests/support/test_support.hpp"
 #include "coordination/experiments/experiment_runner.hpp"
 
 #include <gtest/gtest.h>
@@ -15,18 +16,13 @@
 #include "sim/config/config_error.hpp"
 #include "tests/coordination/experiments/noisy_curve_kind.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 namespace {
 
 using testing::noisy_curve_calls;
 using testing::NoisyCurveKind;
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using icosa::testing::read_text;
 
 class RunnerTest : public ::testing::Test {
  protected:
@@ -51,8 +47,8 @@ class RunnerTest : public ::testing::Test {
     auto made = NoisyCurveKind::make(f.params);
     return std::unique_ptr<NoisyCurveKind>(static_cast<NoisyCurveKind*>(made.release()));
   }
-  RunnerOptions options(const std::string& out, int threads = 1) const {
-    RunnerOptions o;
+  ExperimentOptions options(const std::string& out, int threads = 1) const {
+    ExperimentOptions o;
     o.out_dir = root_ / out;
     o.threads = threads;
     o.log = nullptr;
@@ -60,7 +56,7 @@ class RunnerTest : public ::testing::Test {
     o.plots = false;
     return o;
   }
-  RunnerReport run(const ExperimentFile& f, const RunnerOptions& o) {
+  ExperimentReport run(const ExperimentFile& f, const ExperimentOptions& o) {
     return run_experiment(f, *kind_of(f), o);
   }
 
@@ -70,7 +66,7 @@ class RunnerTest : public ::testing::Test {
 TEST_F(RunnerTest, AggregatesMatchHandComputedValues) {
   // noise 0: every run of "high" has y_i = 10 + i; run_index over runs 0..3 is {0,1,2,3}.
   const ExperimentFile f = file("{noise: 0.0, points: 3}", 4);
-  const RunnerReport report = run(f, options("out"));
+  const ExperimentReport report = run(f, options("out"));
   EXPECT_EQ(report.runs_total, 8u);
   EXPECT_EQ(report.runs_done, 8u);
   EXPECT_FALSE(report.interrupted);
@@ -107,23 +103,23 @@ TEST_F(RunnerTest, ParallelRunsGiveTheSameResultsAsSerialOnes) {
 
 TEST_F(RunnerTest, ResumingLoadsFinishedRunsInsteadOfRerunningThem) {
   const ExperimentFile f = file("{points: 10}", 3);
-  const RunnerReport first = run(f, options("out", 2));
+  const ExperimentReport first = run(f, options("out", 2));
   EXPECT_EQ(noisy_curve_calls(), 6);
   const std::string curves = read_text(root_ / "out" / "curves.csv");
 
-  const RunnerReport again = run(f, options("out", 2));
+  const ExperimentReport again = run(f, options("out", 2));
   EXPECT_EQ(noisy_curve_calls(), 6) << "finished runs were run again";
   EXPECT_EQ(again.runs_loaded, 6u);
   EXPECT_EQ(again.runs_done, 0u);
   EXPECT_EQ(read_text(root_ / "out" / "curves.csv"), curves);
 
   // More runs: only the new ones run, and the result equals a fresh five-run experiment.
-  RunnerOptions more = options("out", 2);
+  ExperimentOptions more = options("out", 2);
   more.runs = 5;
-  const RunnerReport extended = run(f, more);
+  const ExperimentReport extended = run(f, more);
   EXPECT_EQ(noisy_curve_calls(), 6 + 4);
   EXPECT_EQ(extended.runs_loaded, 6u);
-  RunnerOptions fresh = options("fresh", 2);
+  ExperimentOptions fresh = options("fresh", 2);
   fresh.runs = 5;
   run(f, fresh);
   EXPECT_EQ(read_text(root_ / "out" / "curves.csv"), read_text(root_ / "fresh" / "curves.csv"));
@@ -137,15 +133,15 @@ TEST_F(RunnerTest, StopFinishesTheRunInProgressAndResumeCompletes) {
   kind->on_run_ = [&](const RunContext&) {
     if (noisy_curve_calls() == 3) stop = true;  // like Ctrl-C during the third run
   };
-  RunnerOptions o = options("out", 1);
+  ExperimentOptions o = options("out", 1);
   o.stop = &stop;
-  const RunnerReport stopped = run_experiment(f, *kind, o);
+  const ExperimentReport stopped = run_experiment(f, *kind, o);
   EXPECT_TRUE(stopped.interrupted);
   EXPECT_EQ(stopped.runs_done, 3u) << "the run in progress must finish, no new one start";
   EXPECT_EQ(stopped.aggregate.runs, (std::vector<std::size_t>{2, 1}));
   EXPECT_TRUE(std::filesystem::exists(root_ / "out" / "curves.csv"));
 
-  const RunnerReport resumed = run(f, options("out", 2));
+  const ExperimentReport resumed = run(f, options("out", 2));
   EXPECT_FALSE(resumed.interrupted);
   EXPECT_EQ(resumed.runs_loaded, 3u);
   EXPECT_EQ(resumed.runs_done, 5u);
@@ -160,7 +156,7 @@ TEST_F(RunnerTest, AChangedFileIsRefusedUnlessFresh) {
     try {
       run(changed, options("out"));
       ADD_FAILURE() << "a changed experiment file was accepted";
-    } catch (const config::ConfigError& error) {
+    } catch (const sim::config::ConfigError& error) {
       const std::string text = error.what();
       EXPECT_NE(text.find("different version of exp.yaml"), std::string::npos) << text;
       EXPECT_NE(text.find("--fresh"), std::string::npos) << text;
@@ -169,11 +165,11 @@ TEST_F(RunnerTest, AChangedFileIsRefusedUnlessFresh) {
   EXPECT_EQ(noisy_curve_calls(), calls) << "nothing may run before the refusal";
   // Also when only the run files are left (experiment.json deleted).
   std::filesystem::remove(root_ / "out" / "experiment.json");
-  EXPECT_THROW(run(file("{points: 4}", 2, 2), options("out")), config::ConfigError);
+  EXPECT_THROW(run(file("{points: 4}", 2, 2), options("out")), sim::config::ConfigError);
 
-  RunnerOptions fresh = options("out");
+  ExperimentOptions fresh = options("out");
   fresh.fresh = true;
-  const RunnerReport report = run(file("{points: 4}", 2, 2), fresh);
+  const ExperimentReport report = run(file("{points: 4}", 2, 2), fresh);
   EXPECT_EQ(report.runs_loaded, 0u);
   EXPECT_EQ(report.runs_done, 4u);
   EXPECT_NO_THROW(run(file("{points: 4}", 2, 2), options("out")));  // the new version stays
@@ -184,12 +180,12 @@ TEST_F(RunnerTest, FreshRefusesToDeleteAFolderItDidNotWrite) {
   const auto precious = root_ / "home" / "runs" / "thesis" / "chapter1.tex";
   std::filesystem::create_directories(precious.parent_path());
   std::ofstream(precious) << "years of work\n";
-  RunnerOptions fresh = options("home");
+  ExperimentOptions fresh = options("home");
   fresh.fresh = true;
   try {
     run(file("{points: 4}", 2, 1), fresh);
     ADD_FAILURE() << "--fresh deleted a folder it did not write";
-  } catch (const config::ConfigError& error) {
+  } catch (const sim::config::ConfigError& error) {
     EXPECT_NE(std::string(error.what()).find("refusing to delete"), std::string::npos)
         << error.what();
   }
@@ -237,7 +233,7 @@ TEST_F(RunnerTest, ProgressLineAndSummaryTable) {
   const ExperimentFile f = file("{points: 3}", 2);
   std::FILE* log = std::tmpfile();
   std::FILE* out = std::tmpfile();
-  RunnerOptions o = options("out", 2);
+  ExperimentOptions o = options("out", 2);
   o.log = log;
   o.log_is_terminal = false;
   o.report = out;
@@ -259,10 +255,10 @@ TEST_F(RunnerTest, ProgressLineAndSummaryTable) {
 }
 
 TEST_F(RunnerTest, WithoutGnuplotTheCsvsAndScriptsAreWrittenAndOneWarning) {
-  RunnerOptions o = options("out", 2);
+  ExperimentOptions o = options("out", 2);
   o.plots = true;
   o.gnuplot = "/nonexistent/gnuplot";
-  const RunnerReport report = run(file("{points: 3}", 2), o);
+  const ExperimentReport report = run(file("{points: 3}", 2), o);
   ASSERT_EQ(report.warnings.size(), 1u);
   EXPECT_NE(report.warnings[0].find("apt-get install gnuplot-nox"), std::string::npos);
   EXPECT_TRUE(report.plots.empty());
@@ -272,9 +268,9 @@ TEST_F(RunnerTest, WithoutGnuplotTheCsvsAndScriptsAreWrittenAndOneWarning) {
 }
 
 TEST_F(RunnerTest, PlotsAreDrawnWhenGnuplotExists) {
-  RunnerOptions o = options("out", 2);
+  ExperimentOptions o = options("out", 2);
   o.plots = true;
-  const RunnerReport report = run(file("{points: 6}", 3), o);
+  const ExperimentReport report = run(file("{points: 6}", 3), o);
   if (report.plots.empty() && !report.warnings.empty() &&
       report.warnings[0].find("gnuplot not found") != std::string::npos) {
     GTEST_SKIP() << "gnuplot is not installed (apt-get install gnuplot-nox)";
@@ -288,4 +284,4 @@ TEST_F(RunnerTest, PlotsAreDrawnWhenGnuplotExists) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

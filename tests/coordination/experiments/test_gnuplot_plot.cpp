@@ -1,4 +1,5 @@
 // Figures: the data blocks and the editable gnuplot script; the PNG when gnuplot exists.
+#include "tests/support/test_support.hpp"
 #include "coordination/experiments/gnuplot_plot.hpp"
 
 #include <gtest/gtest.h>
@@ -7,15 +8,10 @@
 #include <fstream>
 #include <sstream>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 namespace {
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using icosa::testing::read_text;
 
 class TempDir {
  public:
@@ -133,4 +129,4 @@ TEST(RunGnuplot, ABrokenScriptIsReported) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 namespace {
 
 TEST(GnuplotScript, WritesLinesInOrderAndQuotesText) {
@@ -44,4 +44,4 @@ TEST(GnuplotString, DoublesQuotesAndFlattensLineBreaks) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 namespace {
 
 TEST(WorkerCount, OnePerJobAtMostAndAtLeastOne) {
@@ -47,4 +47,4 @@ TEST(ParallelFor, RethrowsTheFailureAfterTheOthersFinish) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <string>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 namespace {
 
 std::string read_all(std::FILE* file) {
@@ -70,4 +70,4 @@ TEST(ProgressPrinter, LogFileGetsWholeLines) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

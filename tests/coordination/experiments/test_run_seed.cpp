@@ -6,7 +6,7 @@
 #include <set>
 #include <string>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 namespace {
 
 TEST(RunSeed, SameInputsSameSeed) {
@@ -43,4 +43,4 @@ TEST(RunSeed, NeighbouringRunsAreNotCorrelatedBitwise) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

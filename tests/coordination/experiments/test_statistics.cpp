@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-namespace icosa::coordination {
+namespace icosa::coordination::experiments {
 namespace {
 
 TEST(EstimateMean, HandComputedMeanAndStandardError) {
@@ -60,4 +60,4 @@ TEST(EstimateMean, NonFiniteValuesAreLeftOut) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::experiments

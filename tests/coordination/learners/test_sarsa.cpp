@@ -10,7 +10,7 @@
 
 #include "coordination/learners/tile_coder.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::learners {
 namespace {
 
 // A deterministic chain 0 .. kGoal: action 1 moves one state toward the goal, action 0 one
@@ -149,4 +149,4 @@ TEST(LinearSarsa, RejectsBadParameters) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::learners

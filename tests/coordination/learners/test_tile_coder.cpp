@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace icosa::coordination {
+namespace icosa::coordination::learners {
 namespace {
 
 // Variable 0 over [0, 11] has tiles of width 1; variable 1 over [0, 1] of width 1/11.
@@ -135,4 +135,4 @@ TEST(TileCoder, JsonRoundTripKeepsTheCoding) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::learners

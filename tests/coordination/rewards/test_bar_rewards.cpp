@@ -6,13 +6,13 @@
 #include <cmath>
 #include <random>
 
-namespace icosa::coordination {
+namespace icosa::coordination::rewards {
 namespace {
 
 double f(double x, double c) { return x * std::exp(-x / c); }
 
 TEST(BarRewards, ByHand) {
-  const BarProblem bar(4.0);
+  const domains::BarProblem bar(4.0);
   const std::vector<int> choices{1, 1, 1, 3};
   const auto counts = bar.attendance(choices);
   EXPECT_NEAR(bar_local_reward(bar, counts, 1), f(3, 4), 1e-12);
@@ -26,7 +26,7 @@ TEST(BarRewards, ByHand) {
 TEST(BarRewards, ReducedDifferenceEqualsDefinitionOnRandomWeeks) {
   std::mt19937_64 rng(11);
   for (int trial = 0; trial < 200; ++trial) {
-    const BarProblem bar(1.0 + trial % 9);
+    const domains::BarProblem bar(1.0 + trial % 9);
     std::uniform_int_distribution<int> day(0, 6);
     std::vector<int> choices(1 + trial % 40);
     for (int& c : choices) c = day(rng);
@@ -39,7 +39,7 @@ TEST(BarRewards, ReducedDifferenceEqualsDefinitionOnRandomWeeks) {
 }
 
 TEST(BarRewards, PartialDifferenceSeesOnlyVisibleDays) {
-  const BarProblem bar(4.0);
+  const domains::BarProblem bar(4.0);
   const std::vector<int> choices{2, 2, 2, 5};
   InformationMask only_tuesday(7);
   only_tuesday.set(2);
@@ -55,4 +55,4 @@ TEST(BarRewards, PartialDifferenceSeesOnlyVisibleDays) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::rewards

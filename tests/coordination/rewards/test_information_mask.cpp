@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-namespace icosa::coordination {
+namespace icosa::coordination::rewards {
 namespace {
 
 TEST(InformationMask, RandomHasTheExactFractionAndIsSeeded) {
@@ -35,4 +35,4 @@ TEST(InformationMask, SetAndAll) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::rewards

@@ -8,26 +8,27 @@
 
 #include "coordination/rewards/bar_rewards.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::ris {
 namespace {
 
 TEST(BarRis, DiagonalForDAndLEverythingForG) {
   for (const double capacity : {2.0, 4.0, 6.0}) {
-    const BarProblem bar(capacity);
-    for (const RewardKind kind : {RewardKind::difference, RewardKind::local}) {
+    const domains::BarProblem bar(capacity);
+    for (const rewards::RewardKind kind :
+         {rewards::RewardKind::difference, rewards::RewardKind::local}) {
       const RisTable table = make_bar_ris(bar, kind);
       for (std::size_t a = 0; a < 7; ++a) {
         for (std::size_t b = 0; b < 7; ++b) EXPECT_EQ(table.contains(a, b), a == b);
       }
     }
-    const RisTable global = make_bar_ris(bar, RewardKind::global);
+    const RisTable global = make_bar_ris(bar, rewards::RewardKind::global);
     for (std::size_t a = 0; a < 7; ++a) EXPECT_EQ(global.of(a).visible_count(), 7u);
   }
 }
 
 TEST(BarRis, DifferenceOnTheRisEqualsFullDifference) {
-  const BarProblem bar(6.0);
-  const RisTable table = make_bar_ris(bar, RewardKind::difference);
+  const domains::BarProblem bar(6.0);
+  const RisTable table = make_bar_ris(bar, rewards::RewardKind::difference);
   std::mt19937_64 rng(2);
   std::uniform_int_distribution<int> day(0, 6);
   for (int trial = 0; trial < 100; ++trial) {
@@ -37,11 +38,11 @@ TEST(BarRis, DifferenceOnTheRisEqualsFullDifference) {
     for (std::size_t i = 0; i < choices.size(); ++i) {
       const auto& ris = table.of(static_cast<std::size_t>(choices[i]));
       EXPECT_NEAR(bar_difference_partial(bar, choices, i, ris),
-                  bar_difference_reward(bar, counts, choices[i]), 1e-12);
+                  rewards::bar_difference_reward(bar, counts, choices[i]), 1e-12);
       EXPECT_DOUBLE_EQ(ris.fraction(), 1.0 / 7.0);
     }
   }
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::ris

@@ -9,13 +9,15 @@
 #include "coordination/domains/poi_layout.hpp"
 #include "coordination/rewards/poi_rewards.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::ris {
 namespace {
 
 TEST(PoiRis, DiscoveredSetIsTheUnionOfBetaDiscs) {
-  for (const PoiLayout layout : {PoiLayout::uniform, PoiLayout::concentrated, PoiLayout::corners}) {
-    const PoiField field(make_poi_layout(layout, 30, 60.0, 60.0, 9), 6.0);
-    const CellGrid grid(60.0, 60.0, 3.0);
+  for (const domains::PoiLayout layout :
+       {domains::PoiLayout::uniform, domains::PoiLayout::concentrated,
+        domains::PoiLayout::corners}) {
+    const domains::PoiField field(make_poi_layout(layout, 30, 60.0, 60.0, 9), 6.0);
+    const domains::CellGrid grid(60.0, 60.0, 3.0);
     const RisTable table = make_poi_ris(field, grid);
     std::size_t non_empty = 0;
     for (std::size_t loc1 = 0; loc1 < grid.size(); loc1 += 7) {
@@ -27,10 +29,11 @@ TEST(PoiRis, DiscoveredSetIsTheUnionOfBetaDiscs) {
 }
 
 TEST(PoiRis, LocalRewardHasAnEmptyRisGlobalAWideOne) {
-  const PoiField field(make_poi_layout(PoiLayout::uniform, 20, 40.0, 40.0, 1), 5.0);
-  const CellGrid grid(40.0, 40.0, 4.0);
-  const RisTable local = make_poi_ris(field, grid, {RewardKind::local, 1});
-  const RisTable global = make_poi_ris(field, grid, {RewardKind::global, 1});
+  const domains::PoiField field(make_poi_layout(domains::PoiLayout::uniform, 20, 40.0, 40.0, 1),
+                                5.0);
+  const domains::CellGrid grid(40.0, 40.0, 4.0);
+  const RisTable local = make_poi_ris(field, grid, {rewards::RewardKind::local, 1});
+  const RisTable global = make_poi_ris(field, grid, {rewards::RewardKind::global, 1});
   const RisTable difference = make_poi_ris(field, grid);
   std::size_t empty_neighbourhoods = 0;
   for (std::size_t loc1 = 0; loc1 < grid.size(); loc1 += 5) {
@@ -52,22 +55,23 @@ TEST(PoiRis, LocalRewardHasAnEmptyRisGlobalAWideOne) {
 
 TEST(PoiRis, DifferenceOnTheRisEqualsFullDifferenceOnRandomStates) {
   std::mt19937_64 rng(4);
-  const CellGrid grid(50.0, 50.0, 2.5);
-  for (const PoiLayout layout : {PoiLayout::uniform, PoiLayout::concentrated}) {
-    std::vector<Poi> pois = make_poi_layout(layout, 25, 50.0, 50.0, 17);
+  const domains::CellGrid grid(50.0, 50.0, 2.5);
+  for (const domains::PoiLayout layout :
+       {domains::PoiLayout::uniform, domains::PoiLayout::concentrated}) {
+    std::vector<domains::Poi> pois = make_poi_layout(layout, 25, 50.0, 50.0, 17);
     std::uniform_real_distribution<double> value(0.5, 3.0);
-    for (Poi& poi : pois) poi.value = value(rng);
-    const PoiField field(pois, 5.0);
+    for (domains::Poi& poi : pois) poi.value = value(rng);
+    const domains::PoiField field(pois, 5.0);
     const RisTable table = make_poi_ris(field, grid);
     std::uniform_int_distribution<std::size_t> cell(0, grid.size() - 1);
     double fraction = 0.0;
     int uses = 0, nonzero = 0;
     for (int trial = 0; trial < 60; ++trial) {
-      std::vector<Vec2> agents;  // abstract problem: agents stand at cell centres
+      std::vector<domains::Vec2> agents;  // abstract problem: agents stand at cell centres
       for (int k = 0; k < 40; ++k) agents.push_back(grid.centre(cell(rng)));
       for (std::size_t i = 0; i < agents.size(); ++i) {
         const auto& ris = table.of(grid.cell_of(agents[i]));
-        const double full = difference_reward(field, agents, i);
+        const double full = rewards::difference_reward(field, agents, i);
         EXPECT_NEAR(difference_reward_partial(field, agents, i, grid, ris), full, 1e-9);
         fraction += ris.fraction();
         ++uses;
@@ -81,17 +85,18 @@ TEST(PoiRis, DifferenceOnTheRisEqualsFullDifferenceOnRandomStates) {
 
 TEST(PoiRis, SampledCellsCoverRobotsAnywhereInTheirCells) {
   std::mt19937_64 rng(8);
-  const CellGrid grid(40.0, 40.0, 2.0);
-  const PoiField field(make_poi_layout(PoiLayout::uniform, 15, 40.0, 40.0, 3), 5.0);
-  const RisTable table = make_poi_ris(field, grid, {RewardKind::difference, 4});
+  const domains::CellGrid grid(40.0, 40.0, 2.0);
+  const domains::PoiField field(make_poi_layout(domains::PoiLayout::uniform, 15, 40.0, 40.0, 3),
+                                5.0);
+  const RisTable table = make_poi_ris(field, grid, {rewards::RewardKind::difference, 4});
   std::uniform_real_distribution<double> u(0.0, 40.0);
   int mismatches = 0, checks = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    std::vector<Vec2> agents;
+    std::vector<domains::Vec2> agents;
     for (int k = 0; k < 30; ++k) agents.push_back({u(rng), u(rng)});
     for (std::size_t i = 0; i < agents.size(); ++i) {
       const auto& ris = table.of(grid.cell_of(agents[i]));
-      const double full = difference_reward(field, agents, i);
+      const double full = rewards::difference_reward(field, agents, i);
       mismatches += std::abs(difference_reward_partial(field, agents, i, grid, ris) - full) > 1e-9;
       ++checks;
     }
@@ -101,4 +106,4 @@ TEST(PoiRis, SampledCellsCoverRobotsAnywhereInTheirCells) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::ris

@@ -5,7 +5,7 @@
 
 #include <atomic>
 
-namespace icosa::coordination {
+namespace icosa::coordination::ris {
 namespace {
 
 TEST(RisTable, IncludesExactlyTheNonZeroEffectsAndIsLazy) {
@@ -35,4 +35,4 @@ TEST(RisTable, ToleranceIgnoresRoundingNoise) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::ris

@@ -6,13 +6,14 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace icosa::coordination {
+namespace icosa::coordination::routing {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
 ObstacleMap one_box(double yaw_rad = 0.0, double inflation = 0.5) {
-  return ObstacleMap({0, 0, 20, 20}, {sim::Obstacle::box(10, 10, 4, 2, 1, yaw_rad)}, inflation);
+  return ObstacleMap({0, 0, 20, 20}, {sim::world::Obstacle::box(10, 10, 4, 2, 1, yaw_rad)},
+                     inflation);
 }
 
 TEST(ObstacleMap, BoxFootprintDistanceIsExactOnEachSideAndCorner) {
@@ -30,7 +31,7 @@ TEST(ObstacleMap, YawTurnsTheFootprint) {
 }
 
 TEST(ObstacleMap, CylinderAndInflation) {
-  const ObstacleMap map({0, 0, 20, 20}, {sim::Obstacle::cylinder(5, 5, 1, 1)}, 0.5);
+  const ObstacleMap map({0, 0, 20, 20}, {sim::world::Obstacle::cylinder(5, 5, 1, 1)}, 0.5);
   EXPECT_DOUBLE_EQ(map.footprint_distance(0, {8, 5}), 2.0);
   EXPECT_DOUBLE_EQ(map.clearance({8, 5}), 1.5);
   EXPECT_TRUE(map.point_free({6.6, 5}));
@@ -46,7 +47,7 @@ TEST(ObstacleMap, PointsOutsideTheFieldAreNotFree) {
 
 TEST(ObstacleMap, SegmentPassingBetweenSamplesIsStillBlocked) {
   // A thin wall crossed at a shallow angle: both ends free, the middle blocked.
-  const ObstacleMap map({0, 0, 20, 20}, {sim::Obstacle::box(10, 10, 0.05, 6, 1)}, 0.0);
+  const ObstacleMap map({0, 0, 20, 20}, {sim::world::Obstacle::box(10, 10, 0.05, 6, 1)}, 0.0);
   EXPECT_TRUE(map.point_free({5, 10}));
   EXPECT_TRUE(map.point_free({15, 10.2}));
   EXPECT_FALSE(map.segment_free({5, 10}, {15, 10.2}));
@@ -59,7 +60,7 @@ TEST(ObstacleMap, SegmentGrazingTheInflatedCornerIsDecidedByTheCornerDistance) {
   EXPECT_FALSE(map.segment_free({5, 11.9}, {15, 11.9}));
   EXPECT_TRUE(map.segment_free({5, 12.1}, {15, 12.1}));
   // A diagonal past the corner: its closest approach to (12, 11) decides.
-  const Vec2 a{11.0, 14.0}, b{15.0, 10.0};  // line x + y = 25: distance to corner 2/sqrt2
+  const domains::Vec2 a{11.0, 14.0}, b{15.0, 10.0};  // line x + y = 25: distance to corner 2/sqrt2
   EXPECT_NEAR(point_segment_distance({12, 11}, a, b), std::sqrt(2.0), 1e-12);
   EXPECT_TRUE(map.segment_free(a, b));
   const ObstacleMap fatter = one_box(0.0, 1.5);
@@ -67,7 +68,7 @@ TEST(ObstacleMap, SegmentGrazingTheInflatedCornerIsDecidedByTheCornerDistance) {
 }
 
 TEST(ObstacleMap, NearestFreeMovesAPointOutOfTheInflation) {
-  const ObstacleMap map({0, 0, 20, 20}, {sim::Obstacle::cylinder(5, 5, 1, 1)}, 0.5);
+  const ObstacleMap map({0, 0, 20, 20}, {sim::world::Obstacle::cylinder(5, 5, 1, 1)}, 0.5);
   const auto moved = map.nearest_free({6.25, 5}, 2.0);
   ASSERT_TRUE(moved);
   EXPECT_TRUE(map.point_free(*moved));
@@ -80,7 +81,7 @@ TEST(ObstacleMap, NearestFreeMovesAPointOutOfTheInflation) {
 // the search is cut to the field's reach and to a budget of points, whatever the numbers.
 TEST(ObstacleMap, NearestFreeIsBoundedWhateverTheRadius) {
   // One box covering all of the field but a rim of 0.5 m: the search must go wide.
-  const ObstacleMap map({0, 0, 30, 30}, {sim::Obstacle::box(15, 15, 29, 29, 1)}, 0.0);
+  const ObstacleMap map({0, 0, 30, 30}, {sim::world::Obstacle::box(15, 15, 29, 29, 1)}, 0.0);
   EXPECT_FALSE(map.nearest_free({15, 15}, 1.0)) << "nothing free within 1 m";
   const auto found = map.nearest_free({15, 15}, 1e9);  // cut to the field's farthest corner
   ASSERT_TRUE(found);
@@ -99,4 +100,4 @@ TEST(ObstacleMap, NearestFreeIsBoundedWhateverTheRadius) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::routing

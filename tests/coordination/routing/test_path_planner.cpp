@@ -8,24 +8,25 @@
 
 #include "sim/world/world_file.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::routing {
 namespace {
 
 // The mission map: config/worlds/poi_field.yaml's obstacles on its 30 x 30 m field.
-std::vector<sim::Obstacle> mission_obstacles() {
-  return sim::world_obstacles(sim::load_world(ICOSA_SOURCE_DIR "/config/worlds/poi_field.yaml"));
+std::vector<sim::world::Obstacle> mission_obstacles() {
+  return sim::world::world_obstacles(
+      sim::world::load_world(ICOSA_SOURCE_DIR "/config/worlds/poi_field.yaml"));
 }
 
 // An independent check (not the map's): the least distance from a segment to an obstacle's
 // footprint, by dense sampling along the segment with the footprint's own formula.
-double sampled_clearance(const sim::Obstacle& o, Vec2 a, Vec2 b) {
+double sampled_clearance(const sim::world::Obstacle& o, domains::Vec2 a, domains::Vec2 b) {
   const double length = distance(a, b);
   const int samples = std::max(2, static_cast<int>(length / 0.002));
   double least = 1e300;
   for (int k = 0; k <= samples; ++k) {
-    const Vec2 p = a + (b - a) * (static_cast<double>(k) / samples);
+    const domains::Vec2 p = a + (b - a) * (static_cast<double>(k) / samples);
     double d;
-    if (o.shape == sim::Obstacle::Shape::cylinder) {
+    if (o.shape == sim::world::Obstacle::Shape::cylinder) {
       d = std::hypot(p.x - o.x_m, p.y - o.y_m) - o.radius_m;
     } else {
       const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
@@ -45,7 +46,7 @@ TEST(PathPlanner, PathsOnTheMissionMapNeverCrossAnInflatedObstacleOverManySeeds)
   std::uniform_real_distribution<double> coordinate(0.0, 30.0);
   int planned = 0, detours = 0;
   for (std::uint64_t seed = 1; seed <= 60; ++seed) {
-    Vec2 start, goal;
+    domains::Vec2 start, goal;
     do start = {coordinate(rng), coordinate(rng)};
     while (!map.point_free(start));
     do goal = {coordinate(rng), coordinate(rng)};
@@ -63,12 +64,12 @@ TEST(PathPlanner, PathsOnTheMissionMapNeverCrossAnInflatedObstacleOverManySeeds)
       EXPECT_NEAR(result.length_m, path_length(result.waypoints), 1e-9);
       EXPECT_GE(result.length_m, distance(start, goal) - 1e-9);
       for (std::size_t i = 1; i < result.waypoints.size(); ++i) {
-        const Vec2 a = result.waypoints[i - 1], b = result.waypoints[i];
-        for (const sim::Obstacle& o : map.obstacles()) {
+        const domains::Vec2 a = result.waypoints[i - 1], b = result.waypoints[i];
+        for (const sim::world::Obstacle& o : map.obstacles()) {
           EXPECT_GT(sampled_clearance(o, a, b), 1.2 - 1e-3)
               << "seed " << seed << " segment " << i << " of " << planner_kind_name(kind);
         }
-        for (const Vec2 p : {a, b}) {
+        for (const domains::Vec2 p : {a, b}) {
           EXPECT_TRUE(p.x >= 0 && p.x <= 30 && p.y >= 0 && p.y <= 30);
         }
       }
@@ -80,7 +81,7 @@ TEST(PathPlanner, PathsOnTheMissionMapNeverCrossAnInflatedObstacleOverManySeeds)
 
 TEST(PathPlanner, ShortcutKeepsOnlyWaypointsTheObstacleNeeds) {
   // A wall from y = 0 to y = 8 at x = 10: from (5, 2) to (15, 2) the path goes over its end.
-  const ObstacleMap map({0, 0, 20, 20}, {sim::Obstacle::box(10, 4, 0.5, 8, 1)}, 0.5);
+  const ObstacleMap map({0, 0, 20, 20}, {sim::world::Obstacle::box(10, 4, 0.5, 8, 1)}, 0.5);
   const PlanResult result = plan_path(map, {5, 2}, {15, 2}, PlannerSettings{}, 3);
   ASSERT_EQ(result.status, PlanStatus::found);
   ASSERT_GE(result.waypoints.size(), 3u);
@@ -107,8 +108,8 @@ TEST(PathPlanner, AGoalWalledInHasNoPathAndBlockedEndsAreNamed) {
   // A closed ring of four walls around (10, 10).
   const ObstacleMap map(
       {0, 0, 20, 20},
-      {sim::Obstacle::box(10, 13, 7, 0.5, 1), sim::Obstacle::box(10, 7, 7, 0.5, 1),
-       sim::Obstacle::box(7, 10, 0.5, 7, 1), sim::Obstacle::box(13, 10, 0.5, 7, 1)},
+      {sim::world::Obstacle::box(10, 13, 7, 0.5, 1), sim::world::Obstacle::box(10, 7, 7, 0.5, 1),
+       sim::world::Obstacle::box(7, 10, 0.5, 7, 1), sim::world::Obstacle::box(13, 10, 0.5, 7, 1)},
       0.5);
   PlannerSettings settings;
   settings.time_budget_s = 0.2;
@@ -133,4 +134,4 @@ TEST(PathPlanner, RrtStarStopsAtTheCostThreshold) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::routing

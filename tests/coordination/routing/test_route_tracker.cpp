@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace icosa::coordination {
+namespace icosa::coordination::routing {
 namespace {
 
 RouteTracker l_shaped() {
@@ -16,7 +16,7 @@ TEST(RouteTracker, AdvancesWithinTheWaypointToleranceAndFinishesAtTheGoal) {
   EXPECT_EQ(tracker.current_index(), 1u);
   EXPECT_EQ(tracker.update({5, 0}, 5), RouteEvent::none);
   EXPECT_EQ(tracker.update({8.6, 0}, 8), RouteEvent::advanced);  // 1.4 m from (10, 0)
-  EXPECT_EQ(tracker.current_goal(), (Vec2{10, 10}));
+  EXPECT_EQ(tracker.current_goal(), (domains::Vec2{10, 10}));
   EXPECT_TRUE(tracker.at_last());
   EXPECT_EQ(tracker.update({10, 8.6}, 18), RouteEvent::none);  // the goal needs 1.0 m
   EXPECT_EQ(tracker.update({10, 9.1}, 19), RouteEvent::finished);
@@ -45,4 +45,4 @@ TEST(RouteTracker, NoProgressForTheStatedTimeIsAStall) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::routing

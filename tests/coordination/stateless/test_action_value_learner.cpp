@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-namespace icosa::coordination {
+namespace icosa::coordination::stateless {
 namespace {
 
 TEST(ActionValueLearner, UpdateMovesQTowardTheReward) {
@@ -50,4 +50,4 @@ TEST(ActionValueLearner, LearnsTheBestArmOfANoisyBandit) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::stateless

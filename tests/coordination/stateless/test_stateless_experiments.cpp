@@ -6,22 +6,23 @@
 #include "coordination/stateless/stateless_experiments.hpp"
 #include "sim/config/config_error.hpp"
 
-namespace icosa::coordination {
+namespace icosa::coordination::stateless {
 namespace {
 
-config::YamlField params_of(const std::string& text) {
-  return config::YamlField::load_string(text, "test.yaml").child("params");
+sim::config::YamlField params_of(const std::string& text) {
+  return sim::config::YamlField::load_string(text, "test.yaml").child("params");
 }
 
-RunResult run(const ExperimentKind& kind, const std::string& variant, std::uint64_t seed) {
-  RunContext context;
+experiments::RunResult run(const experiments::ExperimentKind& kind, const std::string& variant,
+                           std::uint64_t seed) {
+  experiments::RunContext context;
   context.variant = variant;
   context.seed = seed;
   return kind.run(context);
 }
 
-const Curve& curve(const RunResult& result, const std::string& name) {
-  for (const Curve& c : result.curves) {
+const experiments::Curve& curve(const experiments::RunResult& result, const std::string& name) {
+  for (const experiments::Curve& c : result.curves) {
     if (c.name == name) return c;
   }
   throw std::runtime_error("no curve " + name);
@@ -33,7 +34,7 @@ class StatelessExperiments : public ::testing::Test {
 };
 
 TEST_F(StatelessExperiments, KindsAreRegistered) {
-  const auto names = experiment_kind_names();
+  const auto names = experiments::experiment_kind_names();
   for (const char* kind : {"bar_ris", "abstract_ris", "stochastic_ris"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), kind), names.end()) << kind;
   }
@@ -44,22 +45,24 @@ TEST_F(StatelessExperiments, BadParamsNameTheField) {
        {std::string("params: {capacity: -1}\n"), std::string("params: {variants: [D, X]}\n"),
         std::string("params: {agentz: 3}\n"), std::string("params: {information_levels: [2]}\n")}) {
     try {
-      make_experiment_kind("bar_ris", params_of(text));
+      experiments::make_experiment_kind("bar_ris", params_of(text));
       FAIL() << text;
-    } catch (const config::ConfigError& error) {
+    } catch (const sim::config::ConfigError& error) {
       EXPECT_NE(std::string(error.what()).find("test.yaml"), std::string::npos) << error.what();
     }
   }
-  EXPECT_THROW(make_experiment_kind("abstract_ris", params_of("params: {layout: ring}\n")),
-               config::ConfigError);
+  EXPECT_THROW(
+      experiments::make_experiment_kind("abstract_ris", params_of("params: {layout: ring}\n")),
+      sim::config::ConfigError);
 }
 
 TEST_F(StatelessExperiments, MisspeltKeyIsRefusedNamingItAndTheKeyMeant) {
   for (const char* kind : {"bar_ris", "abstract_ris", "stochastic_ris"}) {
     try {
-      make_experiment_kind(kind, params_of("params:\n  episodes: 10\n  epsilonn: 0.1\n"));
+      experiments::make_experiment_kind(kind,
+                                        params_of("params:\n  episodes: 10\n  epsilonn: 0.1\n"));
       FAIL() << kind;
-    } catch (const config::ConfigError& error) {
+    } catch (const sim::config::ConfigError& error) {
       const std::string message = error.what();
       EXPECT_NE(message.find("test.yaml:3:3: field 'params.epsilonn': unknown parameter (did you "
                              "mean 'epsilon'?"),
@@ -70,13 +73,13 @@ TEST_F(StatelessExperiments, MisspeltKeyIsRefusedNamingItAndTheKeyMeant) {
 }
 
 TEST_F(StatelessExperiments, BarDPlusRisLearnsExactlyWhatDLearnsAndBeatsG) {
-  const auto kind = make_experiment_kind(
+  const auto kind = experiments::make_experiment_kind(
       "bar_ris", params_of("params: {agents: 60, capacity: 4, episodes: 400, eval_every: 20,\n"
                            "  epsilon_decay: 0.99, information_levels: [0.1, 1.0]}\n"));
   EXPECT_EQ(kind->variants(), (std::vector<std::string>{"D", "D+RIS", "G", "D-random"}));
-  const RunResult d = run(*kind, "D", 5);
-  const RunResult ris = run(*kind, "D+RIS", 5);
-  const RunResult g = run(*kind, "G", 5);
+  const experiments::RunResult d = run(*kind, "D", 5);
+  const experiments::RunResult ris = run(*kind, "D+RIS", 5);
+  const experiments::RunResult g = run(*kind, "G", 5);
   EXPECT_EQ(curve(d, "learning").y, curve(ris, "learning").y)
       << "on its RIS the partial D is the full D, so the same seed learns the same";
   EXPECT_NEAR(ris.metrics.at("information_fraction"), 1.0 / 7.0, 1e-12);
@@ -85,8 +88,8 @@ TEST_F(StatelessExperiments, BarDPlusRisLearnsExactlyWhatDLearnsAndBeatsG) {
   // The bar's best week keeps 6 days at capacity: G* = 6 * 4 / e.
   EXPECT_GT(d.metrics.at("final_G"), 0.95 * 6 * 4 / std::exp(1.0));
   // Random information: one curve point per level; a random 1 of 7 days is much worse.
-  const RunResult random = run(*kind, "D-random", 5);
-  const Curve& info = curve(random, "information");
+  const experiments::RunResult random = run(*kind, "D-random", 5);
+  const experiments::Curve& info = curve(random, "information");
   ASSERT_EQ(info.x.size(), 2u);
   EXPECT_NEAR(info.x[0], 1.0 / 7.0, 1e-12);
   EXPECT_NEAR(info.x[1], 1.0, 1e-12);
@@ -97,14 +100,14 @@ TEST_F(StatelessExperiments, BarDPlusRisLearnsExactlyWhatDLearnsAndBeatsG) {
 }
 
 TEST_F(StatelessExperiments, AbstractDPlusRisMatchesDWithLittleInformation) {
-  const auto kind = make_experiment_kind(
+  const auto kind = experiments::make_experiment_kind(
       "abstract_ris",
       params_of("params: {width: 30, height: 30, cell_size: 3, beta: 5, pois: 6, agents: 6,\n"
                 "  poi_value_max: 3, episodes: 400, eval_every: 20, epsilon_decay: 0.995,\n"
                 "  variants: [D, D+RIS, G]}\n"));
-  const RunResult d = run(*kind, "D", 3);
-  const RunResult ris = run(*kind, "D+RIS", 3);
-  const RunResult g = run(*kind, "G", 3);
+  const experiments::RunResult d = run(*kind, "D", 3);
+  const experiments::RunResult ris = run(*kind, "D+RIS", 3);
+  const experiments::RunResult g = run(*kind, "G", 3);
   EXPECT_EQ(curve(d, "learning").y, curve(ris, "learning").y)
       << "agents stand at cell centres, where D on the RIS is exactly D";
   EXPECT_LT(ris.metrics.at("information_fraction"), 0.5);
@@ -113,13 +116,13 @@ TEST_F(StatelessExperiments, AbstractDPlusRisMatchesDWithLittleInformation) {
 }
 
 TEST_F(StatelessExperiments, StochasticLearnsAndRisStaysCloseToD) {
-  const auto kind = make_experiment_kind(
+  const auto kind = experiments::make_experiment_kind(
       "stochastic_ris",
       params_of("params: {width: 30, height: 30, cell_size: 3, beta: 5, pois: 5, agents: 5,\n"
                 "  targets_per_axis: 4, decisions: 4, episodes: 300, eval_every: 25,\n"
                 "  eval_episodes: 2, ris_samples: 5, variants: [D, D+RIS, G]}\n"));
-  const RunResult d = run(*kind, "D", 2);
-  const RunResult ris = run(*kind, "D+RIS", 2);
+  const experiments::RunResult d = run(*kind, "D", 2);
+  const experiments::RunResult ris = run(*kind, "D+RIS", 2);
   const auto& learning = curve(d, "learning").y;
   ASSERT_GE(learning.size(), 4u);
   EXPECT_GT(d.metrics.at("final_G"), learning.front()) << "learning improves the greedy policy";
@@ -128,4 +131,4 @@ TEST_F(StatelessExperiments, StochasticLearnsAndRisStaysCloseToD) {
 }
 
 }  // namespace
-}  // namespace icosa::coordination
+}  // namespace icosa::coordination::stateless

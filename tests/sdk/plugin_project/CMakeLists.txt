@@ -9,9 +9,9 @@ find_package(icosa REQUIRED)
 
 # MODULE: a library loaded at run time (`plugins:` in a container file), never linked.
 add_library(speed_watcher MODULE speed_watcher.cpp)
-target_link_libraries(speed_watcher PRIVATE icosa::runtime)
+target_link_libraries(speed_watcher PRIVATE icosa::components_runtime)
 target_compile_options(speed_watcher PRIVATE -Wall -Wextra -Werror)
 
 # A plugin that tries to take a built-in type's name: the host must refuse it.
 add_library(duplicate_type MODULE duplicate_type.cpp)
-target_link_libraries(duplicate_type PRIVATE icosa::runtime)
+target_link_libraries(duplicate_type PRIVATE icosa::components_runtime)

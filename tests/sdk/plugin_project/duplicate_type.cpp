@@ -3,7 +3,7 @@
 #include "components/runtime/plugin.hpp"
 
 namespace {
-class Impostor final : public icosa::runtime::Component {
+class Impostor final : public icosa::components::runtime::Component {
  public:
   using Component::Component;
 };

@@ -10,7 +10,7 @@
 
 namespace watcher {
 
-class SpeedWatcher final : public icosa::runtime::Component {
+class SpeedWatcher final : public icosa::components::runtime::Component {
  public:
   using Component::Component;
 
@@ -20,10 +20,10 @@ class SpeedWatcher final : public icosa::runtime::Component {
     double last_warning_s = -1e9;
   };
 
-  void on_configure(icosa::runtime::Parameters& params) override {
+  void on_configure(icosa::components::runtime::Parameters& params) override {
     max_speed_m_s_ = params.get_in_range("max_speed_m_s", 1.0, 0.0, 100.0);
     repeat_s_ = params.get_in_range("repeat_s", 2.0, 0.1, 3600.0);
-    create_subscription(icosa::runtime::topics::robot_state,
+    create_subscription(icosa::components::runtime::topics::robot_state,
                         [this](const icosa::msg::RobotState& state) { check(state); });
   }
 
@@ -32,11 +32,11 @@ class SpeedWatcher final : public icosa::runtime::Component {
     const double speed = std::hypot(v.x(), v.y());
     Watch& watch = watches_[state.robot_id()];
     // now(): the container's clock (sim time when it follows the world), never the system's.
-    const double now_s = icosa::runtime::to_seconds(now());
+    const double now_s = icosa::components::runtime::to_seconds(now());
     if (speed > max_speed_m_s_) {
       // Warn when it starts, then again every repeat_s while it lasts (late listeners see it).
       if (!watch.too_fast || now_s - watch.last_warning_s >= repeat_s_) {
-        report(icosa::runtime::StatusLevel::warning,
+        report(icosa::components::runtime::StatusLevel::warning,
                "robot " + std::to_string(state.robot_id()) + " is too fast: " +
                    std::to_string(speed) + " m/s > " + std::to_string(max_speed_m_s_) + " m/s");
         watch.last_warning_s = now_s;
@@ -45,7 +45,7 @@ class SpeedWatcher final : public icosa::runtime::Component {
     } else if (watch.too_fast) {
       watch.too_fast = false;
       log("robot " + std::to_string(state.robot_id()) + " is back under the limit");
-      if (none_too_fast()) report(icosa::runtime::StatusLevel::ok, "");
+      if (none_too_fast()) report(icosa::components::runtime::StatusLevel::ok, "");
     }
   }
 

@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-namespace icosa::config {
+namespace icosa::sim::config {
 namespace {
 
 namespace fs = std::filesystem;
@@ -89,4 +89,4 @@ TEST_F(AtomicFile, WritersOfOnePathAtOnceEachWriteAWholeFile) {
 }
 
 }  // namespace
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

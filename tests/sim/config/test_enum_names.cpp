@@ -8,7 +8,7 @@
 
 #include "sim/config/name_list.hpp"
 
-namespace icosa::config {
+namespace icosa::sim::config {
 namespace {
 
 enum class Colour { red, green, blue };
@@ -72,4 +72,4 @@ TEST(JoinNames, JoinsTheLastTwoWithTheirOwnSeparator) {
 }
 
 }  // namespace
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace icosa::config {
+namespace icosa::sim::config {
 namespace {
 
 ParameterReader reader_of(const std::string& yaml) {
@@ -103,4 +103,4 @@ TEST(ParameterReader, DescribingRecordsEveryDeclarationInOrder) {
 }
 
 }  // namespace
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

@@ -11,7 +11,7 @@
 #include "sim/config/yaml_bounds.hpp"
 #include "sim/config/yaml_field.hpp"
 
-namespace icosa::config {
+namespace icosa::sim::config {
 namespace {
 
 std::string error_of(const std::string& yaml) {
@@ -109,4 +109,4 @@ TEST(YamlNumbers, NonFiniteNumbersAreRefusedWithFileLineAndField) {
 }
 
 }  // namespace
-}  // namespace icosa::config
+}  // namespace icosa::sim::config

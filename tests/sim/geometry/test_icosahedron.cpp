@@ -6,7 +6,7 @@
 #include <cmath>
 #include <set>
 
-namespace icosa::sim {
+namespace icosa::sim::geometry {
 namespace {
 
 TEST(Icosahedron, EveryCableHasTheSymmetricLength) {
@@ -44,4 +44,4 @@ TEST(Icosahedron, EquilateralFacesAreCableTriangles) {
 }
 
 }  // namespace
-}  // namespace icosa::sim
+}  // namespace icosa::sim::geometry

@@ -5,7 +5,7 @@
 
 #include <random>
 
-namespace icosa::sim {
+namespace icosa::sim::geometry {
 namespace {
 
 TEST(SegmentClosest, CrossingSegmentsMeetAtTheirCrossing) {
@@ -52,4 +52,4 @@ TEST(SegmentClosest, NoPairOfPointsIsCloserThanTheAnswer) {
 }
 
 }  // namespace
-}  // namespace icosa::sim
+}  // namespace icosa::sim::geometry

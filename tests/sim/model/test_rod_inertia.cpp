@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-namespace icosa::sim {
+namespace icosa::sim::model {
 namespace {
 
 // A superball rod: 3 kg, 1.5 m, 35 mm tube.
@@ -70,4 +70,4 @@ TEST(RodInertia, AllMassInTheCapsTendsToTwoPointMasses) {
 }
 
 }  // namespace
-}  // namespace icosa::sim
+}  // namespace icosa::sim::model

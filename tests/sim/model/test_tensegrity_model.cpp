@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-namespace icosa::sim {
+namespace icosa::sim::model {
 namespace {
 
 const double kCableLength = 1.5 * std::sqrt(6.0) / 4.0;  // 0.9186 m
@@ -19,7 +19,7 @@ const double kCableLength = 1.5 * std::sqrt(6.0) / 4.0;  // 0.9186 m
 // A valid icosahedron model, written out from the reference geometry one entry
 // per line so that a test can break exactly one entry.
 std::string base_yaml() {
-  const auto shape = make_icosahedron(1.5);
+  const auto shape = geometry::make_icosahedron(1.5);
   std::ostringstream text;
   text << "name: test\ntopology: icosahedron\nnodes:\n";
   for (const auto& n : shape.nodes) text << "  - [" << n.x << ", " << n.y << ", " << n.z << "]\n";
@@ -97,22 +97,24 @@ std::set<std::array<int, 3>> sorted_triples(const std::vector<HullFace>& faces, 
   return triples;
 }
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+geometry::Vec3 sub(const geometry::Vec3& a, const geometry::Vec3& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
 
 // Every face's right-hand normal points away from the model's centre.
 void expect_outward(const TensegrityModel& model) {
-  Vec3 centre;
+  geometry::Vec3 centre;
   for (const auto& p : model.nodes) {
     centre.x += p.x / static_cast<double>(model.nodes.size());
     centre.y += p.y / static_cast<double>(model.nodes.size());
     centre.z += p.z / static_cast<double>(model.nodes.size());
   }
   for (const auto& face : model.hull_faces) {
-    const Vec3 a = model.nodes[face.nodes[0]];
-    const Vec3 u = sub(model.nodes[face.nodes[1]], a);
-    const Vec3 v = sub(model.nodes[face.nodes[2]], a);
-    const Vec3 n{u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
-    const Vec3 out = sub(a, centre);
+    const geometry::Vec3 a = model.nodes[face.nodes[0]];
+    const geometry::Vec3 u = sub(model.nodes[face.nodes[1]], a);
+    const geometry::Vec3 v = sub(model.nodes[face.nodes[2]], a);
+    const geometry::Vec3 n{u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+    const geometry::Vec3 out = sub(a, centre);
     EXPECT_GT(n.x * out.x + n.y * out.y + n.z * out.z, 0.0)
         << face.nodes[0] << "-" << face.nodes[1] << "-" << face.nodes[2];
   }
@@ -121,7 +123,7 @@ void expect_outward(const TensegrityModel& model) {
 // --- presets -------------------------------------------------------------
 
 void expect_reference_icosahedron(const TensegrityModel& model) {
-  const auto shape = make_icosahedron(1.5);
+  const auto shape = geometry::make_icosahedron(1.5);
   EXPECT_EQ(model.topology, "icosahedron");
   ASSERT_EQ(model.nodes.size(), 12u);
   for (std::size_t i = 0; i < 12; ++i)
@@ -629,4 +631,4 @@ TEST(TensegrityModel, ValidateNamesEntriesOfModelsBuiltInCode) {
 }
 
 }  // namespace
-}  // namespace icosa::sim
+}  // namespace icosa::sim::model

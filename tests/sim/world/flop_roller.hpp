@@ -13,7 +13,7 @@
 #include "sim/geometry/vec3_math.hpp"
 #include "sim/world/episode.hpp"
 
-namespace icosa::sim::testing {
+namespace icosa::sim::world::testing {
 
 // One measured flop: resting on `face`, pulling `muscle` to the motor's minimum (the
 // others at 0.9 m) tips the robot onto `new_face`, moving its centre of mass by `move`
@@ -21,7 +21,7 @@ namespace icosa::sim::testing {
 struct Flop {
   int muscle = 0;
   int new_face = -1;
-  Vec3 move;
+  geometry::Vec3 move;
 };
 
 // face -> its flops: the actions that moved the robot onto another face, or at least
@@ -48,15 +48,15 @@ inline std::map<int, std::vector<Flop>> load_flop_table(const std::string& file)
 // holds that command until the robot rests on another face (or, when it stays on one
 // face for 4 s, lets go and chooses again). A hand-made flop and roll, the
 // rolling gait the step-size test needs before a learned one exists.
-inline ControlFunction flop_roller(const std::map<int, std::vector<Flop>>& table,
-                                   double min_rest_m) {
+inline world::ControlFunction flop_roller(const std::map<int, std::vector<Flop>>& table,
+                                          double min_rest_m) {
   struct State {
     int face = -2;
     int muscle = -1;
     double since_s = 0.0;
   };
   auto state = std::make_shared<State>();
-  return [&table, min_rest_m, state](const RobotReading& now, std::vector<double>& targets,
+  return [&table, min_rest_m, state](const world::RobotReading& now, std::vector<double>& targets,
                                      std::uint32_t& mask) {
     mask = 0xFFFFFFu;
     const bool stuck = state->muscle >= 0 && now.time_s - state->since_s > 4.0;
@@ -83,4 +83,4 @@ inline ControlFunction flop_roller(const std::map<int, std::vector<Flop>>& table
   };
 }
 
-}  // namespace icosa::sim::testing
+}  // namespace icosa::sim::world::testing

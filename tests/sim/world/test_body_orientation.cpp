@@ -7,20 +7,14 @@
 #include <vector>
 
 #include "sim/geometry/icosahedron.hpp"
+#include "sim/geometry/vec3_math.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 using Quaternion = std::array<double, 4>;
 
-Vec3 rotate(const Quaternion& q, const Vec3& v) {
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  // v + 2 r x (r x v + w v), r = (x, y, z)
-  const Vec3 t{y * v.z - z * v.y + w * v.x, z * v.x - x * v.z + w * v.y,
-               x * v.y - y * v.x + w * v.z};
-  return {v.x + 2 * (y * t.z - z * t.y), v.y + 2 * (z * t.x - x * t.z),
-          v.z + 2 * (x * t.y - y * t.x)};
-}
+using geometry::rotate;
 
 Quaternion random_unit_quaternion(std::mt19937_64& rng) {
   std::normal_distribution<double> normal;
@@ -31,22 +25,23 @@ Quaternion random_unit_quaternion(std::mt19937_64& rng) {
   return q;
 }
 
-std::vector<Vec3> placed(const std::vector<Vec3>& nodes, const Quaternion& q, const Vec3& shift) {
-  std::vector<Vec3> out;
-  for (const Vec3& p : nodes) {
-    const Vec3 r = rotate(q, p);
+std::vector<geometry::Vec3> placed(const std::vector<geometry::Vec3>& nodes, const Quaternion& q,
+                                   const geometry::Vec3& shift) {
+  std::vector<geometry::Vec3> out;
+  for (const geometry::Vec3& p : nodes) {
+    const geometry::Vec3 r = rotate(q, p);
     out.push_back({r.x + shift.x, r.y + shift.y, r.z + shift.z});
   }
   return out;
 }
 
-std::vector<Vec3> model_nodes() {
-  const auto geometry = make_icosahedron(1.5);
-  return {geometry.nodes.begin(), geometry.nodes.end()};
+std::vector<geometry::Vec3> model_nodes() {
+  const auto icosahedron = geometry::make_icosahedron(1.5);
+  return {icosahedron.nodes.begin(), icosahedron.nodes.end()};
 }
 
 TEST(BodyOrientation, RecoversAnyRotationOfTheUndeformedRobot) {
-  const std::vector<Vec3> model = model_nodes();
+  const std::vector<geometry::Vec3> model = model_nodes();
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 200; ++trial) {
     const Quaternion truth = random_unit_quaternion(rng);
@@ -57,7 +52,7 @@ TEST(BodyOrientation, RecoversAnyRotationOfTheUndeformedRobot) {
 }
 
 TEST(BodyOrientation, IdentityWhenNothingTurned) {
-  const std::vector<Vec3> model = model_nodes();
+  const std::vector<geometry::Vec3> model = model_nodes();
   const Quaternion q = best_fit_orientation(model, placed(model, {1, 0, 0, 0}, {0, 0, 5}));
   EXPECT_NEAR(q[0], 1.0, 1e-12);
   EXPECT_NEAR(std::abs(q[1]) + std::abs(q[2]) + std::abs(q[3]), 0.0, 1e-12);
@@ -65,13 +60,13 @@ TEST(BodyOrientation, IdentityWhenNothingTurned) {
 
 // A deformed robot: node noise of 1 cm moves the fit by well under a degree.
 TEST(BodyOrientation, ADeformedRobotGivesTheNearestRigidTurn) {
-  const std::vector<Vec3> model = model_nodes();
+  const std::vector<geometry::Vec3> model = model_nodes();
   std::mt19937_64 rng(11);
   std::normal_distribution<double> noise(0.0, 0.01);
   for (int trial = 0; trial < 50; ++trial) {
     const Quaternion truth = random_unit_quaternion(rng);
     auto world = placed(model, truth, {0, 0, 1});
-    for (Vec3& p : world) {
+    for (geometry::Vec3& p : world) {
       p.x += noise(rng);
       p.y += noise(rng);
       p.z += noise(rng);
@@ -84,10 +79,10 @@ TEST(BodyOrientation, ADeformedRobotGivesTheNearestRigidTurn) {
 }
 
 TEST(BodyOrientation, MismatchedNodeCountsAreAnError) {
-  const std::vector<Vec3> model = model_nodes();
-  const std::vector<Vec3> fewer(model.begin(), model.begin() + 5);
+  const std::vector<geometry::Vec3> model = model_nodes();
+  const std::vector<geometry::Vec3> fewer(model.begin(), model.begin() + 5);
   EXPECT_THROW(best_fit_orientation(model, fewer), std::invalid_argument);
 }
 
 }  // namespace
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

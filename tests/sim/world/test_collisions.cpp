@@ -10,7 +10,7 @@
 #include "sim/world/world.hpp"
 #include "tests/sim/world/world_fixtures.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 using testing::axis_angle;
@@ -20,21 +20,21 @@ const std::array<double, 4> kIdentity{1.0, 0.0, 0.0, 0.0};
 // Three parallel-ish rods stacked in z: A (along x) on top, B (along y)
 // crossing under it, C (along x) at the bottom; two cables tie A's ends to
 // C's. Shortening them pulls A down onto B, which lies in the way.
-TensegrityModel stacked_rods() {
-  const TensegrityModel preset = testing::superball_preset();
-  TensegrityModel model;
+model::TensegrityModel stacked_rods() {
+  const model::TensegrityModel preset = testing::superball_preset();
+  model::TensegrityModel model;
   model.name = "stacked-rods";
   model.nodes = {{-0.75, 0, 0.4}, {0.75, 0, 0.4},   {0, -0.75, 0},
                  {0, 0.75, 0},    {-0.75, 0, -0.4}, {0.75, 0, -0.4}};
   for (int r = 0; r < 3; ++r) {
-    RodSpec rod = preset.rods[0];
+    model::RodSpec rod = preset.rods[0];
     rod.name = "rod" + std::to_string(r);
     rod.node_a = 2 * r;
     rod.node_b = 2 * r + 1;
     model.rods.push_back(rod);
   }
   for (const auto& [a, b] : {std::pair{0, 4}, std::pair{1, 5}}) {
-    MuscleSpec m;
+    model::MuscleSpec m;
     m.node_a = a;
     m.node_b = b;
     m.rest_length_m = 0.8;
@@ -53,10 +53,10 @@ double axis_distance(const RobotReading& r, int a0, int a1, int b0, int b1) {
 }
 
 TEST(Collisions, ACommandPushingOneRodThroughAnotherCannotPassIt) {
-  const TensegrityModel model = stacked_rods();
+  const model::TensegrityModel model = stacked_rods();
   WorldSpec spec;
   spec.gravity = false;
-  spec.robots.push_back(RobotPlacement{model, Vec3{0, 0, 2}, kIdentity});
+  spec.robots.push_back(RobotPlacement{model, geometry::Vec3{0, 0, 2}, kIdentity});
   World world(spec);
   world.set_targets(0, {0.02, 0.02});  // A would end 2 cm from C, through B
   const double touching = 2.0 * model.rods[0].radius_m;
@@ -81,9 +81,9 @@ TEST(Collisions, ARodAcrossABoxEdgeRestsOnTheEdge) {
   spec.terrain = std::make_shared<CompositeTerrain>(
       std::make_shared<FlatTerrain>(),
       std::vector<Obstacle>{Obstacle::box(-0.25, 0.0, 1.5, 2.0, 0.3)});
-  const TensegrityModel rod = testing::single_rod();
+  const model::TensegrityModel rod = testing::single_rod();
   const double r = rod.rods[0].radius_m;
-  spec.robots.push_back(RobotPlacement{rod, Vec3{0.25, 0.0, 0.3 + r + 0.001}, kIdentity});
+  spec.robots.push_back(RobotPlacement{rod, geometry::Vec3{0.25, 0.0, 0.3 + r + 0.001}, kIdentity});
   World world(spec);
   world.advance(2.0);
   const RobotReading rest = world.read(0);
@@ -96,21 +96,21 @@ TEST(Collisions, ARodAcrossABoxEdgeRestsOnTheEdge) {
 TEST(Collisions, ARodAcrossAHillCrestRestsOnTheCrest) {
   auto hills = std::make_shared<HillsTerrain>(HillsSpec{});
   // The highest point of the hills, on a 5 cm grid.
-  Vec3 crest{0, 0, -1e9};
+  geometry::Vec3 crest{0, 0, -1e9};
   for (double x = -10.0; x <= 10.0; x += 0.05) {
     for (double y = -10.0; y <= 10.0; y += 0.05) {
       const double h = hills->height(x, y);
-      if (h > crest.z) crest = Vec3{x, y, h};
+      if (h > crest.z) crest = geometry::Vec3{x, y, h};
     }
   }
-  const TensegrityModel rod = testing::single_rod();
+  const model::TensegrityModel rod = testing::single_rod();
   const double r = rod.rods[0].radius_m;
   ASSERT_GT(crest.z - hills->height(crest.x + 0.75, crest.y), 0.01)
       << "the ground under the rod's ends must fall away for the test to mean anything";
   WorldSpec spec;
   spec.terrain = hills;
   spec.robots.push_back(
-      RobotPlacement{rod, Vec3{crest.x, crest.y, crest.z + r + 0.001}, kIdentity});
+      RobotPlacement{rod, geometry::Vec3{crest.x, crest.y, crest.z + r + 0.001}, kIdentity});
   World world(spec);
   world.advance(2.0);
   const RobotReading rest = world.read(0);
@@ -121,12 +121,12 @@ TEST(Collisions, ARodAcrossAHillCrestRestsOnTheCrest) {
 
 // Two robots 2 m apart; robot 0 is pushed into robot 1.
 WorldSpec two_robots_colliding(unsigned threads) {
-  const TensegrityModel model = testing::superball_preset();
+  const model::TensegrityModel model = testing::superball_preset();
   WorldSpec spec;
   spec.threads = threads;
   const auto face = face_down_orientation(model, testing::first_equilateral_face(model));
-  spec.robots.push_back(RobotPlacement{model, Vec3{0.0, 0.0, 0.7}, face});
-  spec.robots.push_back(RobotPlacement{model, Vec3{2.0, 0.0, 0.7}, face});
+  spec.robots.push_back(RobotPlacement{model, geometry::Vec3{0.0, 0.0, 0.7}, face});
+  spec.robots.push_back(RobotPlacement{model, geometry::Vec3{2.0, 0.0, 0.7}, face});
   return spec;
 }
 
@@ -144,7 +144,7 @@ double closest_rods_between(const RobotReading& a, const RobotReading& b) {
 
 TEST(Collisions, TwoRobotsRolledIntoEachOtherStayApart) {
   World world(two_robots_colliding(1));
-  world.schedule_impulse(ScheduledImpulse{0, 1.0, Vec3{70.0, 0.0, 0.0}});  // ~3.9 m/s
+  world.schedule_impulse(ScheduledImpulse{0, 1.0, geometry::Vec3{70.0, 0.0, 0.0}});  // ~3.9 m/s
   const double touching = 2.0 * world.spec().robots[0].model.rods[0].radius_m;
   double closest = 1e9;
   int most_contacts = 0;
@@ -163,7 +163,7 @@ TEST(Collisions, TwoRobotsRolledIntoEachOtherStayApart) {
 TEST(Collisions, RobotContactGivesTheSameResultOnAnyNumberOfThreads) {
   World one(two_robots_colliding(1)), two(two_robots_colliding(2));
   for (World* w : {&one, &two}) {
-    w->schedule_impulse(ScheduledImpulse{0, 0.5, Vec3{70.0, 0.0, 0.0}});
+    w->schedule_impulse(ScheduledImpulse{0, 0.5, geometry::Vec3{70.0, 0.0, 0.0}});
     w->advance(2.0);
   }
   ASSERT_GT(one.read(1).centre_of_mass_m.x, 2.01) << "robot 1 was never pushed: no contact";
@@ -179,7 +179,7 @@ TEST(Collisions, RobotContactGivesTheSameResultOnAnyNumberOfThreads) {
 // A superball dropped with one end of its base face over a low box: that end
 // lands on the box (an obstacle contact), the other ends on the ground (not).
 TEST(Collisions, ReadingsTellObstacleContactsFromGroundContacts) {
-  const TensegrityModel model = testing::superball_preset();
+  const model::TensegrityModel model = testing::superball_preset();
   const WorldSpec flat = testing::single_robot_world(model, 0.75);
   const RobotReading start = World(flat).read(0);
   std::size_t lowest = 0;
@@ -221,4 +221,4 @@ TEST(Collisions, ReadingsTellObstacleContactsFromGroundContacts) {
 }
 
 }  // namespace
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -12,7 +12,7 @@
 #include "tests/sim/world/flop_roller.hpp"
 #include "tests/sim/world/world_fixtures.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 // Muscle i follows a square wave of period `period_s`, phase-shifted by i.
@@ -26,7 +26,7 @@ ControlFunction square_wave(double period_s) {
   };
 }
 
-const Vec3 kGoal{5.0, 0.0, 0.0};
+const geometry::Vec3 kGoal{5.0, 0.0, 0.0};
 
 // 1.5 s with a controller every 50 ms.
 EpisodeSpec short_episode(const World& world) { return episode_of(world, 1.5, 0.05); }
@@ -83,8 +83,8 @@ TEST(Episode, ControllersRunAtEveryControlInstantBeforeItsStep) {
 // The step size is a numerical choice, not physics: a rolling episode (30 s of
 // flop and roll toward +x, tests/sim/world/flop_roller.hpp) ends within 5 % of the
 // same distance at 1 ms and at 0.5 ms (measured: 7.26 and 7.48 m; 7.35 at 0.25 ms).
-TEST(Episode, ARollingEpisodeEndsAtTheSameDistanceAtHalfTheStep) {
-  const TensegrityModel model = testing::superball_preset();
+TEST(Episode, AnAbstractEpisodeEndsAtTheSameDistanceAtHalfTheStep) {
+  const model::TensegrityModel model = testing::superball_preset();
   const auto table = testing::load_flop_table(std::string(ICOSA_SOURCE_DIR) +
                                               "/tests/sim/world/fixtures/flops_superball.txt");
   std::vector<EpisodeOutcome> results;
@@ -114,7 +114,7 @@ TEST(Episode, ARollingEpisodeEndsAtTheSameDistanceAtHalfTheStep) {
 // Every muscle hauled in: with a tension limit barely above the 56 N prestress the
 // tensions pass the limit and the motors pay out until one is fully let out and still
 // over it.
-ControlFunction haul_in(const MotorSpec& motor) {
+ControlFunction haul_in(const model::MotorSpec& motor) {
   return [&motor](const RobotReading&, std::vector<double>& targets, std::uint32_t& mask) {
     std::fill(targets.begin(), targets.end(), motor.min_rest_length_m);
     mask = 0xFFFFFFu;
@@ -122,7 +122,7 @@ ControlFunction haul_in(const MotorSpec& motor) {
 }
 
 TEST(Episode, AnInfeasibleRobotScoresZeroAndTheEpisodeGoesOnToItsEnd) {
-  TensegrityModel weak = testing::superball_preset();
+  model::TensegrityModel weak = testing::superball_preset();
   weak.motor.tension_limit_n = 60.0;
   WorldSpec world_spec = testing::single_robot_world(weak, 0.7);
   world_spec.robots.push_back(world_spec.robots[0]);
@@ -197,4 +197,4 @@ TEST(WorldFile, BadEntriesNameTheirField) {
 }
 
 }  // namespace
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -8,7 +8,7 @@
 #include "sim/world/world.hpp"
 #include "tests/sim/world/world_fixtures.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 using testing::single_robot_world;
@@ -29,7 +29,7 @@ TEST(Faults, AnImpulseDueRightAfterAReadIsAppliedOnce) {
   // last bit, so a window end of `now + step` overlapped the next window.
   for (const double due : {0.1, 0.1 - 0.0004, 0.1 + 0.0004, 0.01, 0.014, 0.003}) {
     World world(floating());
-    world.schedule_impulse(ScheduledImpulse{0, due, Vec3{3.6, 0.0, 0.0}});
+    world.schedule_impulse(ScheduledImpulse{0, due, geometry::Vec3{3.6, 0.0, 0.0}});
     const double expected = 3.6 / total_mass(world);
     for (int i = 0; i < 300; ++i) {
       const RobotReading before = world.read(0);  // a read on every step
@@ -47,7 +47,7 @@ TEST(Faults, AnImpulseDueRightAfterAReadIsAppliedOnce) {
 TEST(Faults, ReadingEveryStepDoesNotChangeTheRun) {
   World read_often(floating()), read_never(floating());
   for (World* w : {&read_often, &read_never}) {
-    w->schedule_impulse(ScheduledImpulse{0, 0.05, Vec3{0.0, 2.0, 1.0}});
+    w->schedule_impulse(ScheduledImpulse{0, 0.05, geometry::Vec3{0.0, 2.0, 1.0}});
     w->set_targets(0, std::vector<double>(24, 0.8));
   }
   for (int i = 0; i < 200; ++i) {
@@ -148,7 +148,7 @@ int runaway_steps(double percent) {
   spec.robots[0].model.motor.tension_limit_n = 1e9;
   spec.actuation_noise_percent = percent;
   World world(spec);
-  const MotorSpec& motor = world.spec().robots[0].model.motor;
+  const model::MotorSpec& motor = world.spec().robots[0].model.motor;
   const double nominal = motor.speed_m_s * spec.step_s;
   int away = 0;
   for (int period = 0; period < 40; ++period) {
@@ -177,4 +177,4 @@ TEST(Noise, ThreeHundredPercentIsDefinedAndStaysInTheMotorsRange) {
 }
 
 }  // namespace
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

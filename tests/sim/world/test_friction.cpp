@@ -9,7 +9,7 @@
 #include "sim/world/world.hpp"
 #include "tests/sim/world/world_fixtures.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 using testing::axis_angle;
@@ -21,8 +21,8 @@ std::array<double, 4> tilted_with(double angle, const std::array<double, 4>& q) 
   return compose(axis_angle(0.0, 1.0, 0.0, -angle), q);
 }
 
-Vec3 along_normal(double angle, double distance) {
-  return Vec3{-std::sin(angle) * distance, 0.0, std::cos(angle) * distance};
+geometry::Vec3 along_normal(double angle, double distance) {
+  return geometry::Vec3{-std::sin(angle) * distance, 0.0, std::cos(angle) * distance};
 }
 
 // The superball on a 20 % grade (mu_s 1.0), settled on its first equilateral
@@ -34,7 +34,7 @@ struct Creep {
 };
 Creep parked_on_twenty_percent(double muscle_damping) {
   const double angle = std::atan(0.2);
-  TensegrityModel model = testing::superball_preset();
+  model::TensegrityModel model = testing::superball_preset();
   for (auto& muscle : model.muscles) muscle.damping_n_s_m = muscle_damping;
   WorldSpec spec;
   spec.terrain = std::make_shared<InclineTerrain>(angle);
@@ -75,7 +75,7 @@ TEST(Friction, RobotParkedOnATwentyPercentGradeHoldsStill) {
 // would still slide, as friction acts on its axis and leaves its spin free.)
 void expect_textbook_slide(double step_s) {
   const double angle = 50.0 * M_PI / 180.0;  // tan 50 = 1.19 > mu_s = 1
-  const TensegrityModel rod = testing::single_rod();
+  const model::TensegrityModel rod = testing::single_rod();
   WorldSpec spec;
   spec.step_s = step_s;
   spec.terrain = std::make_shared<InclineTerrain>(angle);
@@ -83,9 +83,9 @@ void expect_textbook_slide(double step_s) {
   spec.robots.push_back(
       RobotPlacement{rod, along_normal(angle, rod.rods[0].radius_m), tilted_with(angle, along_x)});
   World world(spec);
-  const Vec3 down{-std::cos(angle), 0.0, -std::sin(angle)};
+  const geometry::Vec3 down{-std::cos(angle), 0.0, -std::sin(angle)};
   auto speed_down = [&] {
-    const Vec3 v = world.read(0).velocity_m_s;
+    const geometry::Vec3 v = world.read(0).velocity_m_s;
     return v.x * down.x + v.y * down.y + v.z * down.z;
   };
   world.advance(0.5);
@@ -110,7 +110,7 @@ TEST(Friction, StaticFrictionHoldsARodWhereSlidingFrictionCouldNot) {
   // at rest, but one that slid would keep sliding. Placed at the depth that
   // carries its weight (no touchdown bounce), it must hold.
   const double angle = 40.0 * M_PI / 180.0;
-  const TensegrityModel rod = testing::single_rod();
+  const model::TensegrityModel rod = testing::single_rod();
   ASSERT_LT(rod.contact.dynamic_friction, std::tan(angle));
   ASSERT_GT(rod.contact.static_friction, std::tan(angle));
   const double sink =
@@ -120,7 +120,7 @@ TEST(Friction, StaticFrictionHoldsARodWhereSlidingFrictionCouldNot) {
   spec.robots.push_back(RobotPlacement{rod, along_normal(angle, rod.rods[0].radius_m - sink),
                                        tilted_with(angle, axis_angle(0, 0, 1, M_PI / 2))});
   World world(spec);
-  const Vec3 start = world.read(0).centre_of_mass_m;
+  const geometry::Vec3 start = world.read(0).centre_of_mass_m;
   world.advance(5.0);
   const RobotReading end = world.read(0);
   EXPECT_LT(distance(end.centre_of_mass_m, start), 1e-4) << "it slid (m)";
@@ -128,4 +128,4 @@ TEST(Friction, StaticFrictionHoldsARodWhereSlidingFrictionCouldNot) {
 }
 
 }  // namespace
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
-const Vec3 kUp{0.0, 0.0, 1.0};
+const geometry::Vec3 kUp{0.0, 0.0, 1.0};
 
 FrictionParameters parameters() { return FrictionParameters{1.0, 0.8, 1e5, 300.0}; }  // c_t 300
 
@@ -81,4 +81,4 @@ TEST(StickSlipFriction, SlidingOpposesTheSlipVelocity) {
 }
 
 }  // namespace
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -13,7 +13,7 @@
 #include "sim/world/world_file.hpp"
 #include "tests/sim/world/world_fixtures.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
@@ -35,7 +35,7 @@ double fd_slope(const Terrain& t, double x, double y, double& hx, double& hy) {
   return std::hypot(hx, hy);
 }
 
-double norm(const Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+using geometry::norm;
 
 TEST(Terrain, HillsReachTheirMaximumGradeAndNeverExceedIt) {
   struct Case {
@@ -73,7 +73,7 @@ TEST(Terrain, HillNormalIsTheUnitNormalOfTheHeightField) {
       double hx, hy;
       fd_slope(terrain, x, y, hx, hy);
       const double len = std::sqrt(1.0 + hx * hx + hy * hy);
-      const Vec3 n = terrain.normal(x, y);
+      const geometry::Vec3 n = terrain.normal(x, y);
       EXPECT_NEAR(norm(n), 1.0, 1e-12);
       EXPECT_NEAR(n.x, -hx / len, 1e-7) << x << ", " << y;
       EXPECT_NEAR(n.y, -hy / len, 1e-7) << x << ", " << y;
@@ -141,7 +141,7 @@ TEST(Terrain, ObstaclesStandOnTheBaseGround) {
   const double top = incline->height(2.0, 0.0) + 0.4;
   EXPECT_DOUBLE_EQ(terrain.top(0), top);
   EXPECT_DOUBLE_EQ(terrain.height(2.4, 0.0), top) << "a flat top";
-  const Vec3 up = terrain.normal(2.4, 0.0);
+  const geometry::Vec3 up = terrain.normal(2.4, 0.0);
   EXPECT_EQ(up.x, 0.0);
   EXPECT_EQ(up.z, 1.0);
   // Beside the box the incline, with its own normal.
@@ -181,7 +181,7 @@ TEST(Terrain, ObstacleContactHasSideWalls) {
   EXPECT_EQ(c.normal.z, 1.0);
   // The default contact of a plain height field is the world's rule.
   const HillsTerrain hilly(hills(12.0, 2));
-  const Vec3 p{1.3, -2.1, hilly.height(1.3, -2.1) + 0.01};
+  const geometry::Vec3 p{1.3, -2.1, hilly.height(1.3, -2.1) + 0.01};
   c = hilly.contact(p, r);
   EXPECT_NEAR(c.depth, r - 0.01 * hilly.normal(p.x, p.y).z, 1e-12);
 }
@@ -304,13 +304,13 @@ TEST(Terrain, RobotComesToRestOnABoxTop) {
       std::make_shared<FlatTerrain>(),
       std::vector<Obstacle>{Obstacle::box(0.0, 0.0, 3.0, 3.0, kBoxHeight)});
   // Damped muscles (as in the World settling test): undamped, the shape rings.
-  TensegrityModel model = testing::superball(100.0);
+  model::TensegrityModel model = testing::superball(100.0);
   const double radius = model.rods[0].radius_m;
   WorldSpec spec;
   spec.terrain = terrain;
   const auto orientation = face_down_orientation(model, 0);
   spec.robots.push_back(RobotPlacement{
-      std::move(model), Vec3{0.0, 0.0, 0.7 + terrain->height(0.0, 0.0)}, orientation});
+      std::move(model), geometry::Vec3{0.0, 0.0, 0.7 + terrain->height(0.0, 0.0)}, orientation});
   World world(std::move(spec));
   world.advance(4.0);
   const RobotReading r = world.read(0);
@@ -329,19 +329,19 @@ TEST(Terrain, RobotComesToRestOnABoxTop) {
 
 TEST(Terrain, RobotOnHillsTouchesTheSurface) {
   const auto terrain = std::make_shared<HillsTerrain>(hills(8.0, 3));
-  TensegrityModel model = testing::superball(100.0);
+  model::TensegrityModel model = testing::superball(100.0);
   const double radius = model.rods[0].radius_m;
   WorldSpec spec;
   spec.terrain = terrain;
   const auto orientation = face_down_orientation(model, 0);
   spec.robots.push_back(RobotPlacement{
-      std::move(model), Vec3{1.0, -2.0, 0.7 + terrain->height(1.0, -2.0)}, orientation});
+      std::move(model), geometry::Vec3{1.0, -2.0, 0.7 + terrain->height(1.0, -2.0)}, orientation});
   World world(std::move(spec));
   world.advance(3.0);
   const RobotReading r = world.read(0);
   EXPECT_GE(testing::contact_count(r), 3);
   for (std::size_t n = 0; n < r.nodes_m.size(); ++n) {
-    const Vec3& p = r.nodes_m[n];
+    const geometry::Vec3& p = r.nodes_m[n];
     ASSERT_TRUE(std::isfinite(p.z));
     const double clearance = (p.z - terrain->height(p.x, p.y)) * terrain->normal(p.x, p.y).z;
     if (r.node_in_contact[n]) {
@@ -353,4 +353,4 @@ TEST(Terrain, RobotOnHillsTouchesTheSurface) {
 }
 
 }  // namespace
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

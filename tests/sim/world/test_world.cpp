@@ -12,7 +12,7 @@
 #include "sim/world/placement.hpp"
 #include "tests/sim/world/world_fixtures.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 using testing::contact_count;
@@ -47,7 +47,7 @@ TEST(World, DroppedRobotSettlesOnAHullFaceWithThreeContacts) {
 }
 
 TEST(World, EnergyNeverRisesWithoutDampingOrActuation) {
-  TensegrityModel model = superball(0.0);
+  model::TensegrityModel model = superball(0.0);
   model.motor.tension_limit_n = 1e9;  // no actuation: the motors never give cable
   World world(single_robot_world(model, 0.8));
   const double start = total_energy(world.read(0));
@@ -62,7 +62,7 @@ TEST(World, EnergyNeverRisesWithoutDampingOrActuation) {
 }
 
 TEST(World, FloatingRobotConservesEnergyInZeroGravity) {
-  TensegrityModel model = superball(0.0);
+  model::TensegrityModel model = superball(0.0);
   model.muscles[0].rest_length_m = 0.75;  // out of equilibrium: the shape oscillates
   model.motor.tension_limit_n = 1e9;      // no motor work: nothing may be released
   World world(single_robot_world(model, 5.0, false));
@@ -85,7 +85,7 @@ TEST(World, FloatingRobotConservesEnergyInZeroGravity) {
 }
 
 TEST(World, MotorMovesRestLengthAtItsSpeedAndStopsAtTarget) {
-  const TensegrityModel model = superball();
+  const model::TensegrityModel model = superball();
   World world(single_robot_world(model, 5.0, false));
   const double speed = model.motor.speed_m_s;
   const double start = model.muscles[3].rest_length_m;
@@ -106,7 +106,7 @@ TEST(World, MotorMovesRestLengthAtItsSpeedAndStopsAtTarget) {
 // Issue 22: std::clamp lets a NaN through, and one NaN target made every later step throw
 // "unstable". The setter refuses a target that is not finite, whole: no target changes.
 TEST(World, NonFiniteMotorTargetsAreRefusedAndChangeNothing) {
-  const TensegrityModel model = superball();
+  const model::TensegrityModel model = superball();
   World world(single_robot_world(model, 5.0, false));
   const double start = model.muscles[3].rest_length_m;
   for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
@@ -126,7 +126,7 @@ TEST(World, NonFiniteMotorTargetsAreRefusedAndChangeNothing) {
 }
 
 TEST(World, CableOverTheTensionLimitIsReleased) {
-  TensegrityModel model = superball();
+  model::TensegrityModel model = superball();
   model.motor.tension_limit_n = 60.0;
   World world(single_robot_world(model, 5.0, false));
   std::vector<double> targets(24, 0.0);
@@ -149,15 +149,15 @@ TEST(World, CableOverTheTensionLimitIsReleased) {
 }
 
 struct SettledRobot {
-  TensegrityModel model;
+  model::TensegrityModel model;
   std::unique_ptr<World> world;
   RobotReading reading;
 };
 
 // A robot settled for 3 s on its first equilateral face, motors holding.
 SettledRobot settled_robot() {
-  TensegrityModel model = superball(300.0);  // at rest within the 3 s
-  model.motor.tension_limit_n = 1e9;         // a shape study: the motors hold
+  model::TensegrityModel model = superball(300.0);  // at rest within the 3 s
+  model.motor.tension_limit_n = 1e9;                // a shape study: the motors hold
   auto world = std::make_unique<World>(single_robot_world(model, 0.7));
   world->advance(3.0);
   RobotReading reading = world->read(0);
@@ -165,7 +165,7 @@ SettledRobot settled_robot() {
 }
 
 // Index of the first muscle with both ends on (or, with on_face false, off) the face.
-int muscle_on_face(const TensegrityModel& model, int face_index, bool on_face) {
+int muscle_on_face(const model::TensegrityModel& model, int face_index, bool on_face) {
   const auto& face = model.hull_faces[face_index].nodes;
   auto on = [&](int node) { return std::find(face.begin(), face.end(), node) != face.end(); };
   for (int i = 0; i < 24; ++i) {
@@ -192,11 +192,11 @@ struct LengthChanges {
 // friction holds their ends (until the pull makes one slip), so they say more
 // about the contacts than about the structure.
 LengthChanges length_changes(const RobotReading& before, const RobotReading& after, int pulled,
-                             double threshold_m, const TensegrityModel& model) {
+                             double threshold_m, const model::TensegrityModel& model) {
   LengthChanges changes;
   for (int i = 0; i < 24; ++i) {
     if (i == pulled) continue;
-    const MuscleSpec& m = model.muscles[i];
+    const model::MuscleSpec& m = model.muscles[i];
     if (before.node_in_contact[m.node_a] && before.node_in_contact[m.node_b]) continue;
     const double change = after.muscles[i].length_m - before.muscles[i].length_m;
     changes.shorter += change < -threshold_m;
@@ -214,7 +214,7 @@ LengthChanges length_changes(const RobotReading& before, const RobotReading& aft
 // about 110 N so that it stands on a face.
 TEST(World, PullingMuscle13ShortensSomeMusclesAndLengthensOthers) {
   constexpr double kSoftRestLengthM = 0.7;
-  TensegrityModel model = superball(100.0);
+  model::TensegrityModel model = superball(100.0);
   for (auto& muscle : model.muscles) {
     muscle.stiffness_n_m = 500.0;
     muscle.rest_length_m = kSoftRestLengthM;
@@ -284,20 +284,20 @@ TEST(World, ShorteningABaseEdgeFlopsOntoTheNeighbouringFace) {
 // node P(i). Pulling muscle P(e) must then do what pulling e does, turned by
 // 120 degrees: the same flop in the symmetric orientation.
 TEST(World, TheSameFlopInASymmetricOrientation) {
-  TensegrityModel model = superball(100.0);
+  model::TensegrityModel model = superball(100.0);
   model.motor.tension_limit_n = 1e9;
   const WorldSpec spec = single_robot_world(model, 0.7);
   World probe(spec);
   const RobotReading start = probe.read(0);
   const double c = std::cos(2.0 * M_PI / 3.0), s = std::sin(2.0 * M_PI / 3.0);
-  const Vec3 centre = start.centre_of_mass_m;
-  auto turn = [&](const Vec3& p) {  // 120 degrees about the vertical through the centre
+  const geometry::Vec3 centre = start.centre_of_mass_m;
+  auto turn = [&](const geometry::Vec3& p) {  // 120 degrees about the vertical through the centre
     const double x = p.x - centre.x, y = p.y - centre.y;
-    return Vec3{centre.x + c * x - s * y, centre.y + s * x + c * y, p.z};
+    return geometry::Vec3{centre.x + c * x - s * y, centre.y + s * x + c * y, p.z};
   };
   std::vector<int> image(12, -1);
   for (int i = 0; i < 12; ++i) {
-    const Vec3 q = turn(start.nodes_m[i]);
+    const geometry::Vec3 q = turn(start.nodes_m[i]);
     for (int j = 0; j < 12; ++j) {
       if (distance(q, start.nodes_m[j]) < 1e-6) image[i] = j;
     }
@@ -329,7 +329,7 @@ TEST(World, TheSameFlopInASymmetricOrientation) {
   const RobotReading b = flop(mirrored);
   ASSERT_GE(a.base_face, 0);
   ASSERT_NE(a.base_face, first_equilateral_face(model)) << "it flopped";
-  const Vec3 a_turned = turn(a.centre_of_mass_m);
+  const geometry::Vec3 a_turned = turn(a.centre_of_mass_m);
   EXPECT_NEAR(b.centre_of_mass_m.x, a_turned.x, 1e-3);
   EXPECT_NEAR(b.centre_of_mass_m.y, a_turned.y, 1e-3);
   EXPECT_NEAR(b.centre_of_mass_m.z, a.centre_of_mass_m.z, 1e-3);
@@ -339,12 +339,12 @@ TEST(World, TheSameFlopInASymmetricOrientation) {
 }
 
 TEST(World, NRobotsMoveExactlyAsEachDoesAlone) {
-  const TensegrityModel model = superball(30.0);
+  const model::TensegrityModel model = superball(30.0);
   WorldSpec both;
   WorldSpec first_spec = single_robot_world(model, 0.7);
   both.robots.push_back(first_spec.robots[0]);
   both.robots.push_back(
-      RobotPlacement{model, Vec3{10, 3, 0.9}, testing::axis_angle(0.6, 0.0, 0.8, 0.7)});
+      RobotPlacement{model, geometry::Vec3{10, 3, 0.9}, testing::axis_angle(0.6, 0.0, 0.8, 0.7)});
   World together(both);
   World first(first_spec);
   WorldSpec second_spec;
@@ -369,11 +369,12 @@ TEST(World, NRobotsMoveExactlyAsEachDoesAlone) {
 }
 
 TEST(World, ThreadsDoNotChangeTheResult) {
-  const TensegrityModel model = superball(30.0);
+  const model::TensegrityModel model = superball(30.0);
   WorldSpec spec;
   for (int i = 0; i < 5; ++i) {
-    spec.robots.push_back(RobotPlacement{
-        model, Vec3{4.0 * i, 0, 0.7}, face_down_orientation(model, static_cast<std::size_t>(i))});
+    spec.robots.push_back(
+        RobotPlacement{model, geometry::Vec3{4.0 * i, 0, 0.7},
+                       face_down_orientation(model, static_cast<std::size_t>(i))});
   }
   spec.actuation_noise_percent = 30.0;
   WorldSpec threaded = spec;
@@ -398,7 +399,7 @@ TEST(World, ThreadsDoNotChangeTheResult) {
 
 TEST(World, ScheduledImpulseChangesMomentumByItsSize) {
   World world(single_robot_world(superball(0.0), 5.0, false));  // floating, no gravity
-  world.schedule_impulse(ScheduledImpulse{0, 0.1, Vec3{3.6, 0.0, -1.8}});
+  world.schedule_impulse(ScheduledImpulse{0, 0.1, geometry::Vec3{3.6, 0.0, -1.8}});
   world.advance(0.05);
   EXPECT_NEAR(world.read(0).velocity_m_s.x, 0.0, 1e-12) << "nothing before its time";
   world.advance(0.2);
@@ -430,11 +431,11 @@ TEST(World, ResetReplaysTheSameEpisode) {
 // The robot as a whole: floating in its symmetric prestressed shape, the fitted
 // orientation is the placement's (any turn), and it does not spin.
 TEST(World, ReadsBackThePlacementOrientationAtRest) {
-  TensegrityModel model = superball();
+  model::TensegrityModel model = superball();
   WorldSpec spec;
   spec.gravity = false;
   const auto orientation = with_yaw(face_down_orientation(model, 5), 0.7);
-  spec.robots.push_back(RobotPlacement{model, Vec3{1, 2, 3}, orientation});
+  spec.robots.push_back(RobotPlacement{model, geometry::Vec3{1, 2, 3}, orientation});
   World world(spec);
   world.advance(0.2);
   const RobotReading r = world.read(0);
@@ -468,7 +469,7 @@ TEST(World, AngularVelocityIsTheRateOfTurnOfTheOrientation) {
     const double wx = 2 * (-d[0] * p[1] + d[1] * p[0] - d[2] * p[3] + d[3] * p[2]);
     const double wy = 2 * (-d[0] * p[2] + d[1] * p[3] + d[2] * p[0] - d[3] * p[1]);
     const double wz = 2 * (-d[0] * p[3] - d[1] * p[2] + d[2] * p[1] + d[3] * p[0]);
-    const Vec3& w = a.angular_velocity_rad_s;
+    const geometry::Vec3& w = a.angular_velocity_rad_s;
     const double speed = std::hypot(w.x, w.y, w.z);
     fastest = std::max(fastest, speed);
     if (speed < 0.2) continue;  // slow turns are dominated by the robot's deformation
@@ -480,4 +481,4 @@ TEST(World, AngularVelocityIsTheRateOfTurnOfTheOrientation) {
 }
 
 }  // namespace
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

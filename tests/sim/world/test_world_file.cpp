@@ -7,7 +7,7 @@
 #include "sim/world/placement.hpp"
 #include "sim/world/world_file.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 WorldSpec parse(const std::string& text) {
@@ -42,7 +42,7 @@ TEST(WorldFile, FaceTurnsAHullFaceDownAndYawTurnsAfterIt) {
   const WorldSpec spec = parse(
       "robots:\n  - {model: superball-openloop, face: equilateral}\n"
       "  - {model: superball-openloop, face: 3, yaw_deg: 90}\n  - {model: superball}\n");
-  const TensegrityModel& model = spec.robots[0].model;
+  const model::TensegrityModel& model = spec.robots[0].model;
   EXPECT_EQ(spec.robots[0].orientation,
             face_down_orientation(model, first_equilateral_face(model)));
   EXPECT_EQ(spec.robots[1].orientation, with_yaw(face_down_orientation(model, 3), M_PI / 2));
@@ -60,4 +60,4 @@ TEST(WorldFile, FaceTurnsAHullFaceDownAndYawTurnsAfterIt) {
 }
 
 }  // namespace
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

@@ -12,13 +12,13 @@
 #include "sim/world/world_state.hpp"
 #include "tests/sim/world/world_fixtures.hpp"
 
-namespace icosa::sim {
+namespace icosa::sim::world {
 namespace {
 
 // Two robots 1.9 m apart (robot 0 is pushed into robot 1 at 2 s), a box
 // beside robot 1, actuation noise on: every part of the state is in play.
 WorldSpec busy_world(unsigned threads = 1) {
-  const TensegrityModel model = testing::superball_preset();
+  const model::TensegrityModel model = testing::superball_preset();
   const auto face = face_down_orientation(model, testing::first_equilateral_face(model));
   WorldSpec spec;
   spec.threads = threads;
@@ -27,8 +27,8 @@ WorldSpec busy_world(unsigned threads = 1) {
   spec.terrain = std::make_shared<CompositeTerrain>(
       std::make_shared<FlatTerrain>(),
       std::vector<Obstacle>{Obstacle::box(3.2, 0.0, 1.0, 3.0, 0.4)});
-  spec.robots.push_back(RobotPlacement{model, Vec3{0.0, 0.0, 0.7}, face});
-  spec.robots.push_back(RobotPlacement{model, Vec3{1.9, 0.0, 0.7}, face});
+  spec.robots.push_back(RobotPlacement{model, geometry::Vec3{0.0, 0.0, 0.7}, face});
+  spec.robots.push_back(RobotPlacement{model, geometry::Vec3{1.9, 0.0, 0.7}, face});
   return spec;
 }
 
@@ -75,7 +75,7 @@ void expect_same_runs(const std::vector<std::string>& a, const std::vector<std::
 
 TEST(WorldState, AnEpisodeBranchedAtTenSecondsContinuesIdenticallyInEveryCopy) {
   World original(busy_world());
-  original.schedule_impulse(ScheduledImpulse{0, 2.0, Vec3{60.0, 0.0, 0.0}});
+  original.schedule_impulse(ScheduledImpulse{0, 2.0, geometry::Vec3{60.0, 0.0, 0.0}});
   const std::vector<std::string> before = run(original, 10.0);
   const WorldState branch = original.save_state();
   ASSERT_EQ(branch.time_s, original.time_s());
@@ -89,7 +89,7 @@ TEST(WorldState, AnEpisodeBranchedAtTenSecondsContinuesIdenticallyInEveryCopy) {
   EXPECT_EQ(copy.save_state(), branch);
   EXPECT_EQ(threaded_copy.save_state(), branch);
   for (World* world : {&original, &copy, &threaded_copy}) {
-    world->schedule_impulse(ScheduledImpulse{1, 13.5, Vec3{0.0, -40.0, 10.0}});
+    world->schedule_impulse(ScheduledImpulse{1, 13.5, geometry::Vec3{0.0, -40.0, 10.0}});
   }
   const std::vector<std::string> continued = run(original, 10.0);
   expect_same_runs(continued, run(copy, 10.0), "the copy");
@@ -105,7 +105,7 @@ TEST(WorldState, AnEpisodeBranchedAtTenSecondsContinuesIdenticallyInEveryCopy) {
 
 TEST(WorldState, ASavedStateRestoredIntoTheSameWorldReplaysItsContinuation) {
   World world(busy_world());
-  world.schedule_impulse(ScheduledImpulse{0, 2.0, Vec3{60.0, 0.0, 0.0}});
+  world.schedule_impulse(ScheduledImpulse{0, 2.0, geometry::Vec3{60.0, 0.0, 0.0}});
   run(world, 5.0);
   const WorldState checkpoint = world.save_state();
   const std::vector<std::string> first = run(world, 3.0);
@@ -123,7 +123,7 @@ TEST(WorldState, ResetRestoresTheInitialState) {
   World world(busy_world());
   const std::vector<std::string> fresh = run(world, 1.0);
   world.disable_muscle(0, 3);
-  world.schedule_impulse(ScheduledImpulse{1, 1.5, Vec3{10.0, 0.0, 0.0}});
+  world.schedule_impulse(ScheduledImpulse{1, 1.5, geometry::Vec3{10.0, 0.0, 0.0}});
   run(world, 1.0);
   world.reset();
   EXPECT_EQ(world.save_state(), world.initial_state());
@@ -133,7 +133,7 @@ TEST(WorldState, ResetRestoresTheInitialState) {
 
 TEST(WorldState, AccessorsShowTheMotors) {
   World world(busy_world());
-  const TensegrityModel& model = world.spec().robots[0].model;
+  const model::TensegrityModel& model = world.spec().robots[0].model;
   ASSERT_EQ(world.rest_lengths_m(0).size(), model.muscles.size());
   EXPECT_EQ(world.rest_lengths_m(0)[0], model.muscles[0].rest_length_m);
   std::vector<double> targets(model.muscles.size(), 0.7);
@@ -180,9 +180,9 @@ TEST(WorldState, AStateThatDoesNotFitIsRefusedWithWhatDoesNotFit) {
   expect_refused(world, state, "is not step 200");
 
   state = world.save_state();
-  state.impulses.push_back(ScheduledImpulse{5, 1.0, Vec3{}});
+  state.impulses.push_back(ScheduledImpulse{5, 1.0, geometry::Vec3{}});
   expect_refused(world, state, "an impulse for robot 5 of 2");
 }
 
 }  // namespace
-}  // namespace icosa::sim
+}  // namespace icosa::sim::world

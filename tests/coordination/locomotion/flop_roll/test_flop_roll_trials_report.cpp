@@ -1,0 +1,47 @@
+#include "coordination/locomotion/flop_roll/flop_roll_trials_report.hpp"
+
+#include <gtest/gtest.h>
+
+namespace icosa::coordination::locomotion::flop_roll {
+namespace {
+
+FlopRollTrial trial(const std::string& group, double time_s) {
+  FlopRollTrial t;
+  t.group = group;
+  t.name = group + " trial";
+  t.time_s = time_s;
+  return t;
+}
+
+FlopRollTrialResult gained(double metres) {
+  FlopRollTrialResult r;
+  r.result.start_distance_to_goal_m = 100.0;
+  r.result.end_distance_to_goal_m = 100.0 - metres;
+  return r;
+}
+
+TEST(FlopRollTrialsReport, GainPerMinuteByGroup) {
+  const std::vector<FlopRollTrial> trials = {trial("noise", 60.0), trial("directions", 30.0),
+                                             trial("noise", 60.0)};
+  const std::vector<FlopRollTrialResult> results = {gained(10.0), gained(5.0), gained(20.0)};
+  const auto gains = gained_per_minute(trials, results);
+  ASSERT_EQ(gains.size(), 2u);
+  EXPECT_EQ(gains[0].group, "directions");  // by name
+  EXPECT_DOUBLE_EQ(gains[0].mean_m_per_min, 10.0);
+  EXPECT_EQ(gains[1].trials, 2u);
+  EXPECT_DOUBLE_EQ(gains[1].mean_m_per_min, 15.0);
+  EXPECT_DOUBLE_EQ(gains[1].min_m_per_min, 10.0);
+  EXPECT_DOUBLE_EQ(gains[1].max_m_per_min, 20.0);
+  const auto summary = trials_summary("p.yaml", trials, results);
+  EXPECT_EQ(summary["gained_m_per_min"]["noise"]["trials"], 2);
+  EXPECT_FALSE(summary.contains("physical"));  // no trial checked physics
+}
+
+TEST(FlopRollTrialsReport, DrawsOnlyTheGroupsThatRan) {
+  const std::string script = trials_plot_script({trial("targets", 60.0)});
+  EXPECT_NE(script.find("set output 'targets.png'"), std::string::npos);
+  EXPECT_EQ(script.find("directions.png"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace icosa::coordination::locomotion::flop_roll
