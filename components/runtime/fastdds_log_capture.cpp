@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/log/Log.hpp>
 
+#include <iostream>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -37,30 +38,41 @@ std::string one_line(const std::string& text) {
   return line;
 }
 
-class CapturingConsumer : public dds::LogConsumer {
+// Fast DDS's only consumer: an error while a capture lives is the capture's (its owner tells
+// it in its own words); every other warning and error is one line on stderr.
+class StderrOrCaptureConsumer : public dds::LogConsumer {
  public:
   void Consume(const dds::Log::Entry& entry) override {
-    if (entry.kind != dds::Log::Kind::Error) return;
+    if (entry.kind == dds::Log::Kind::Info) return;
+    const std::string category = entry.context.category != nullptr ? entry.context.category : "";
     CaptureState& captured = state();
     std::lock_guard lock(captured.mutex);
-    for (auto& [capture, entries] : captured.captures) {
-      entries.push_back({entry.context.category != nullptr ? entry.context.category : "",
-                         one_line(entry.message)});
+    if (entry.kind == dds::Log::Kind::Error && !captured.captures.empty()) {
+      for (auto& [capture, entries] : captured.captures) {
+        entries.push_back({category, one_line(entry.message)});
+      }
+      return;
     }
+    std::cerr << "fastdds: " << category
+              << (entry.kind == dds::Log::Kind::Error ? " error: " : " warning: ")
+              << one_line(entry.message) << std::endl;
   }
 };
 
-// Fast DDS cannot take a consumer back (short of dropping its default one too): ours is
-// registered once and idles while no capture lives.
-void register_consumer_once() {
-  static std::once_flag once;
-  std::call_once(once, [] { dds::Log::RegisterConsumer(std::make_unique<CapturingConsumer>()); });
-}
-
 }  // namespace
 
+// Fast DDS cannot take one consumer back, only all of them: its default (stdout) one is
+// replaced, once.
+void route_fastdds_log_to_stderr() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    dds::Log::ClearConsumers();
+    dds::Log::RegisterConsumer(std::make_unique<StderrOrCaptureConsumer>());
+  });
+}
+
 FastddsLogCapture::FastddsLogCapture() {
-  register_consumer_once();
+  route_fastdds_log_to_stderr();
   dds::Log::Flush();  // Entries queued before this capture are not its own.
   std::lock_guard lock(state().mutex);
   state().captures[this];

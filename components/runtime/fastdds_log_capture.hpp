@@ -5,9 +5,16 @@
 
 namespace icosa::components::runtime {
 
+// Fast DDS prints its log on stdout by default, in colour, where it mixes with what a command
+// prints there (`icosa node list --json` read garbage when a handshake failed). From this call
+// on, for the whole process, each warning and error is one line on stderr ("fastdds:
+// SECURITY error: ..."), and an error while a FastddsLogCapture lives goes to the capture
+// instead. Every participant calls it before it is made; calling it again changes nothing.
+void route_fastdds_log_to_stderr();
+
 // Collects the Error entries Fast DDS logs while an instance lives, so that a refusal (a
-// participant Fast DDS will not create, say) can be told in one line. Fast DDS's own
-// consumers (its default stdout one) keep printing everything as before.
+// participant Fast DDS will not create, say) can be told in one line: by its owner, in its
+// words, and not printed by Fast DDS too.
 class FastddsLogCapture {
  public:
   struct Entry {

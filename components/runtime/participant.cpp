@@ -83,6 +83,7 @@ void validate(const ParticipantConfig& config) {
 
 std::shared_ptr<Participant> Participant::make(const ParticipantConfig& config,
                                                dds::DomainParticipantListener* listener) {
+  route_fastdds_log_to_stderr();
   validate(config);
   // Not make_shared: the constructor is private.
   std::shared_ptr<Participant> created(new Participant(config, listener));

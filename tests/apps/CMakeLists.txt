@@ -9,44 +9,38 @@ function(icosa_add_cli_test name)
   add_dependencies(${name} icosa)
 endfunction()
 
-# User errors and --help: no DDS traffic needed.
-icosa_add_cli_test(test_cli_errors SOURCES test_cli_errors.cpp)
+# The short cases share binaries (each file compiled once with GoogleTest and JSON, in one
+# unity batch); a case of about 10 s or more, or one that must run alone, has a binary of its
+# own, so that it runs beside the others.
+# Commands on their own: user errors and --help (no DDS traffic), untrusted input (issue 22),
+# `icosa topic types` and docs/runtime.md's topic table, sim, learn, roll, ris, policy.
+icosa_add_cli_test(test_cli_commands SOURCES test_cli_bad_input.cpp test_cli_errors.cpp
+                   test_cli_learn.cpp test_cli_policy.cpp test_cli_ris.cpp test_cli_roll.cpp
+                   test_cli_sim.cpp test_cli_topic_table.cpp)
+# Commands against running containers: `icosa record`, `bag info` and `play` (a recorder killed
+# with SIGKILL), `icosa log`, the coordination mission, the main mission (issue 12) with three
+# robots, and `mpirun -np N icosa learn roll` (the same curve as local threads).
+icosa_add_cli_test(test_cli_containers SOURCES test_cli_bag.cpp test_cli_coordination_mission.cpp
+                   test_cli_log.cpp test_cli_poi_mission.cpp test_cli_roll_mpi.cpp COST 10)
+target_compile_definitions(test_cli_containers PRIVATE ICOSA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+
 # topic/node introspection against a running demo; run --duration.
 icosa_add_cli_test(test_cli_introspection SOURCES test_cli_introspection.cpp COST 12)
 # DDS Security: `icosa security init`, secured containers and tools, refused writers.
 icosa_add_cli_test(test_cli_security SOURCES test_cli_security.cpp)
-# `icosa topic types` and docs/runtime.md's topic table, both from topic_table.hpp.
-icosa_add_cli_test(test_cli_topic_table SOURCES test_cli_topic_table.cpp)
-# `icosa record`, `bag info` and `play` against a demo container; a recorder killed with SIGKILL.
-icosa_add_cli_test(test_cli_bag SOURCES test_cli_bag.cpp)
 # `icosa view` in headless Chromium while the POI mission runs: counters and a screenshot.
 find_package(PNG REQUIRED)
 icosa_add_cli_test(test_cli_view SOURCES test_cli_view.cpp COST 10)
 target_link_libraries(test_cli_view PRIVATE icosa_headless_chromium PNG::PNG)
 target_compile_definitions(test_cli_view PRIVATE ICOSA_SCREENSHOT="${CMAKE_BINARY_DIR}/viewer_screenshot.png")
-# `icosa log` against a container whose components log.
-icosa_add_cli_test(test_cli_log SOURCES test_cli_log.cpp)
 # Looks at /dev/shm, so nothing else may run beside it.
 icosa_add_cli_test(test_cli_shutdown SOURCES test_cli_shutdown.cpp SERIAL)
-icosa_add_cli_test(test_cli_sim SOURCES test_cli_sim.cpp)
-icosa_add_cli_test(test_cli_learn SOURCES test_cli_learn.cpp)
-icosa_add_cli_test(test_cli_roll SOURCES test_cli_roll.cpp)
-icosa_add_cli_test(test_cli_ris SOURCES test_cli_ris.cpp)
-icosa_add_cli_test(test_cli_coordination_mission SOURCES test_cli_coordination_mission.cpp)
-# `mpirun -np N icosa learn roll`: the same curve as local threads.
-icosa_add_cli_test(test_cli_roll_mpi SOURCES test_cli_roll_mpi.cpp)
-target_compile_definitions(test_cli_roll_mpi PRIVATE ICOSA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
-icosa_add_cli_test(test_cli_policy SOURCES test_cli_policy.cpp)
 icosa_add_cli_test(test_cli_roll_mission SOURCES test_cli_roll_mission.cpp COST 20)
-# The main mission (issue 12) with three robots: coordinator, router, locomotion, world, scorer.
-icosa_add_cli_test(test_cli_poi_mission SOURCES test_cli_poi_mission.cpp COST 10)
 # Robots from elsewhere (a Cyclone DDS robot in C), id conflicts, two world processes.
 icosa_add_cli_test(test_cli_mixed_missions SOURCES test_cli_mixed_missions.cpp COST 36)
 target_compile_definitions(test_cli_mixed_missions
                            PRIVATE ICOSA_CYCLONE_ROBOT="$<TARGET_FILE:icosa_cyclone_robot>")
 add_dependencies(test_cli_mixed_missions icosa_cyclone_robot)
-# Untrusted input (issue 22): alias bombs, non-finite numbers, failed starts beside results.
-icosa_add_cli_test(test_cli_bad_input SOURCES test_cli_bad_input.cpp)
 # docs/results.md's figures for the shipped policies, measured again (tests/apps/results_doc.hpp):
 # each case plays its policy for minutes of simulated time on all cores.
 icosa_add_cli_test(test_results_openloop SOURCES test_results_openloop.cpp TIMEOUT 900 COST 42)

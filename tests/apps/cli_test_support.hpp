@@ -58,7 +58,9 @@ inline std::string describe(const icosa::testing::CommandResult& result) {
          "--- stderr:\n" + result.err;
 }
 
-// A fresh directory under /tmp, removed with everything in it.
+// The exit code of a user error (apps/cli/cli_common.hpp).
+inline constexpr int kExitUsageError = 2;
+
 inline bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
@@ -69,7 +71,7 @@ inline void expect_user_error(const icosa::testing::CommandResult& result,
   SCOPED_TRACE(describe(result));
   ASSERT_NE(result.exit_code, -1) << "icosa hung (killed after the timeout)";
   EXPECT_LT(result.exit_code, 128) << "icosa crashed";
-  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.exit_code, kExitUsageError);
   EXPECT_EQ(lines_of(result.err).size(), 1u) << "expected one message on stderr";
   for (const auto& part : parts) {
     EXPECT_TRUE(contains(result.err, part)) << "stderr does not mention '" << part << "'";

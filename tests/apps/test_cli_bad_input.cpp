@@ -17,12 +17,7 @@ namespace {
 using namespace std::chrono_literals;
 using icosa::testing::CommandResult;
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using icosa::testing::read_text;
 
 // Nine levels of ten aliases each: 10^9 strings once expanded, 350 bytes as text.
 std::string alias_bomb(const std::string& indent) {

@@ -19,12 +19,7 @@
 namespace icosa::cli_testing {
 namespace {
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using icosa::testing::read_text;
 
 // The shipped mission with the test's policy, run as fast as possible.
 std::string mission_with(const std::filesystem::path& policy) {

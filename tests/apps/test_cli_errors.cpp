@@ -17,7 +17,6 @@ namespace {
 
 using icosa::testing::CommandResult;
 
-constexpr int kExitUsageError = 2;
 
 // --- container files ----------------------------------------------------------
 

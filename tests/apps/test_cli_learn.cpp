@@ -17,15 +17,9 @@ namespace {
 
 using icosa::testing::CommandResult;
 
-constexpr int kExitUsageError = 2;
 constexpr int kExitInterrupted = 130;
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using icosa::testing::read_text;
 
 // The kinds the binary has, from the footer of `icosa learn coordinate --help`.
 std::vector<std::string> registered_kinds() {

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <thread>
 
+#include "components/runtime/participant.hpp"
+
 namespace icosa::testing {
 
 std::shared_ptr<components::runtime::Participant> test_participant() {

@@ -7,7 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "components/runtime/participant.hpp"
+// Forward declared: most tests never touch DDS, and the participant's header brings Fast DDS's
+// into every file (a few seconds of compile each). Include components/runtime/participant.hpp
+// where test_participant() is used.
+namespace icosa::components::runtime {
+class Participant;
+}  // namespace icosa::components::runtime
 
 namespace icosa::testing {
 

@@ -16,6 +16,7 @@
 #include "components/recorder/raw_topic_reader.hpp"
 #include "components/recorder/topic_recorder.hpp"
 #include "components/runtime/dds_qos.hpp"
+#include "components/runtime/participant.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace icosa::components::recorder {

@@ -2,6 +2,7 @@
 // component's own clock (sim time under a sim clock) travel with the text.
 #include <gtest/gtest.h>
 
+#include "components/runtime/participant.hpp"
 #include "tests/components/runtime/probe_component.hpp"
 
 namespace icosa::testing {

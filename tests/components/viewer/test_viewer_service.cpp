@@ -17,6 +17,7 @@
 #include "components/recorder/bag_writer.hpp"
 #include "components/recorder/raw_sample_codec.hpp"
 #include "components/runtime/dds_qos.hpp"
+#include "components/runtime/participant.hpp"
 #include "components/viewer/viewer_service.hpp"
 #include "tests/components/viewer/foxglove_client.hpp"
 #include "tests/support/test_support.hpp"
