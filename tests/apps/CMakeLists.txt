@@ -16,7 +16,7 @@ endfunction()
 # `icosa topic types` and docs/runtime.md's topic table, sim, learn, roll, ris, policy.
 icosa_add_cli_test(test_cli_commands SOURCES test_cli_bad_input.cpp test_cli_errors.cpp
                    test_cli_learn.cpp test_cli_policy.cpp test_cli_ris.cpp test_cli_roll.cpp
-                   test_cli_sim.cpp test_cli_topic_table.cpp)
+                   test_cli_sim.cpp test_cli_topic_table.cpp COST 8)
 # Commands against running containers: `icosa record`, `bag info` and `play` (a recorder killed
 # with SIGKILL), `icosa log`, the coordination mission, the main mission (issue 12) with three
 # robots, and `mpirun -np N icosa learn roll` (the same curve as local threads).
@@ -27,7 +27,7 @@ target_compile_definitions(test_cli_containers PRIVATE ICOSA_MPIEXEC="${MPIEXEC_
 # topic/node introspection against a running demo; run --duration.
 icosa_add_cli_test(test_cli_introspection SOURCES test_cli_introspection.cpp COST 12)
 # DDS Security: `icosa security init`, secured containers and tools, refused writers.
-icosa_add_cli_test(test_cli_security SOURCES test_cli_security.cpp)
+icosa_add_cli_test(test_cli_security SOURCES test_cli_security.cpp COST 6)
 # `icosa view` in headless Chromium while the POI mission runs: counters and a screenshot.
 find_package(PNG REQUIRED)
 icosa_add_cli_test(test_cli_view SOURCES test_cli_view.cpp COST 10)
