@@ -13,10 +13,11 @@ find_package(GTest REQUIRED)
 # TIMEOUT: seconds a case may take (default 120).
 # COST: how long a case takes, roughly, in seconds: ctest starts costly cases first, so on a
 # fresh build (no timings recorded yet) a long case does not start last and run alone.
-# Test code compiles at -O1 in optimised builds: it is mostly GoogleTest's macros, which take a
-# quarter longer at -O2, and the work a test does runs in the -O2 libraries it calls.
+# Test code compiles without optimisation: it is mostly GoogleTest's macros and JSON, which
+# compile a quarter faster at -O0 than at -O1 (test_cli_commands 13.9 -> 10.1 s) and a third
+# faster than at -O2, and the work a test does runs in the -O2 libraries it calls.
 function(icosa_fast_to_compile target)
-  target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O0>)
 endfunction()
 
 function(icosa_add_gtest name)
