@@ -45,17 +45,16 @@ class StderrOrCaptureConsumer : public dds::LogConsumer {
   void Consume(const dds::Log::Entry& entry) override {
     if (entry.kind == dds::Log::Kind::Info) return;
     const std::string category = entry.context.category != nullptr ? entry.context.category : "";
+    const std::string message = one_line(entry.message);
     CaptureState& captured = state();
     std::lock_guard lock(captured.mutex);
     if (entry.kind == dds::Log::Kind::Error && !captured.captures.empty()) {
-      for (auto& [capture, entries] : captured.captures) {
-        entries.push_back({category, one_line(entry.message)});
-      }
+      for (auto& [capture, entries] : captured.captures) entries.push_back({category, message});
       return;
     }
     std::cerr << "fastdds: " << category
-              << (entry.kind == dds::Log::Kind::Error ? " error: " : " warning: ")
-              << one_line(entry.message) << std::endl;
+              << (entry.kind == dds::Log::Kind::Error ? " error: " : " warning: ") << message
+              << std::endl;
   }
 };
 

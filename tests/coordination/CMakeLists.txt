@@ -1,12 +1,10 @@
 # One test binary per library, its files compiled together (unity batches). coordination/ is
 # DDS-free, so the cases need no domain of their own and run in parallel (NO_DDS).
 function(icosa_add_coordination_test library)
-  cmake_parse_arguments(ARG "" "COST" "SOURCES" ${ARGN})
-  if(NOT ARG_COST)
-    set(ARG_COST 0)
-  endif()
+  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  # The rest (COST, TIMEOUT) as icosa_add_gtest takes it.
   icosa_add_gtest(test_coordination_${library} NO_DDS SOURCES ${ARG_SOURCES}
-                  LIBS icosa::coordination_${library} COST ${ARG_COST})
+                  LIBS icosa::coordination_${library} ${ARG_UNPARSED_ARGUMENTS})
   target_compile_definitions(test_coordination_${library} PRIVATE
                              ICOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
