@@ -2,6 +2,7 @@ add_subdirectory(config)
 add_subdirectory(geometry)
 add_subdirectory(model)
 add_subdirectory(world)
+add_subdirectory(sensors)
 add_subdirectory(abstract)
 
 # icosa::sim: the simulator as one target (the Simbody world and the rolling world).

@@ -11,6 +11,7 @@
 #include "sim/world/muscle_motors.hpp"
 #include "sim/world/node_attachment.hpp"
 #include "sim/world/robot_forces.hpp"
+#include "sim/world/rod_frame.hpp"
 #include "sim/world/simtk_convert.hpp"
 
 namespace icosa::sim::world {
@@ -61,6 +62,12 @@ SimTK::Body::Rigid rod_body(const model::TensegrityModel& model, const model::Ro
 }
 
 }  // namespace
+
+std::array<double, 4> rod_frame_in_model(const model::TensegrityModel& model, std::size_t rod) {
+  const SimTK::Quaternion q =
+      rod_in_model(model, model.rods.at(rod)).R().convertRotationToQuaternion();
+  return {q[0], q[1], q[2], q[3]};
+}
 
 struct Shard::Impl {
   const WorldSpec& spec;
@@ -252,20 +259,22 @@ struct Shard::Impl {
   }
 
   void save_rods(std::vector<RobotState>& out) const {
+    for (std::size_t i = 0; i < robots.size(); ++i) read_rods(i, out[robots[i]].rods);
+  }
+
+  // The rods of the robot in `slot`, straight from q and u (no realization).
+  void read_rods(std::size_t slot, std::vector<RodState>& saved) const {
     const double* q = state.getQ().getContiguousScalarData();
     const double* u = state.getU().getContiguousScalarData();
-    for (std::size_t i = 0; i < robots.size(); ++i) {
-      std::vector<RodState>& saved = out[robots[i]].rods;
-      saved.resize(bodies[i].size());
-      for (std::size_t k = 0; k < saved.size(); ++k) {
-        const FreeRod& rod = rods[first_rod[i] + k];
-        const double* rod_q = q + static_cast<int>(rod.first_q);
-        const double* rod_u = u + static_cast<int>(rod.first_u);
-        saved[k] = RodState{{rod_q[0], rod_q[1], rod_q[2], rod_q[3]},
-                            {rod_q[4], rod_q[5], rod_q[6]},
-                            {rod_u[0], rod_u[1], rod_u[2]},
-                            {rod_u[3], rod_u[4], rod_u[5]}};
-      }
+    saved.resize(bodies[slot].size());
+    for (std::size_t k = 0; k < saved.size(); ++k) {
+      const FreeRod& rod = rods[first_rod[slot] + k];
+      const double* rod_q = q + static_cast<int>(rod.first_q);
+      const double* rod_u = u + static_cast<int>(rod.first_u);
+      saved[k] = RodState{{rod_q[0], rod_q[1], rod_q[2], rod_q[3]},
+                          {rod_q[4], rod_q[5], rod_q[6]},
+                          {rod_u[0], rod_u[1], rod_u[2]},
+                          {rod_u[3], rod_u[4], rod_u[5]}};
     }
   }
 
@@ -357,6 +366,9 @@ void Shard::gather_kinematics(std::vector<std::vector<RodKinematics>>& kinematic
   impl_->gather_kinematics(kinematics);
 }
 void Shard::save_rods(std::vector<RobotState>& robots) const { impl_->save_rods(robots); }
+void Shard::read_rods(std::size_t slot, std::vector<RodState>& rods) const {
+  impl_->read_rods(slot, rods);
+}
 void Shard::restore_rods(const std::vector<RobotState>& robots, double time_s) {
   impl_->restore_rods(robots, time_s);
 }

@@ -40,6 +40,8 @@ class Shard {
   // indices); restore_rods starts from the initial Simbody state at `time_s`.
   void save_rods(std::vector<RobotState>& robots) const;
   void restore_rods(const std::vector<RobotState>& robots, double time_s);
+  // The rods of the robot in `slot` alone (what save_rods writes for it).
+  void read_rods(std::size_t slot, std::vector<RodState>& rods) const;
 
   // Evaluates the forces (refreshing the runtimes' evaluation outputs) and
   // fills the reading's motion of the robot in `slot`: centre of mass,

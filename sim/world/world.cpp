@@ -225,4 +225,11 @@ RobotReading World::read(std::size_t robot) const {
   return out;
 }
 
+std::vector<RodState> World::rods(std::size_t robot) const {
+  const auto [shard, slot] = impl_->where.at(robot);
+  std::vector<RodState> out;
+  impl_->shards[shard]->read_rods(slot, out);
+  return out;
+}
+
 }  // namespace icosa::sim::world

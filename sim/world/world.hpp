@@ -64,6 +64,9 @@ class World {
   void schedule_impulse(const ScheduledImpulse& impulse);
 
   RobotReading read(std::size_t robot) const;
+  // A robot's rods now (what save_state() holds for it, without copying the whole state):
+  // for sensor models that run every control period.
+  std::vector<RodState> rods(std::size_t robot) const;
   // A muscle of the robot went over its tension limit while fully let out (it stays so).
   bool infeasible(std::size_t robot) const;
   bool any_infeasible() const;

@@ -205,7 +205,8 @@ RobotPlacement parse_robot(const config::YamlField& entry) {
 
 WorldSpec parse_world(const config::YamlField& root) {
   root.expect_keys({"step_s", "gravity", "seed", "actuation_noise_percent", "motor_speed_factor",
-                    "threads", "terrain", "obstacles", "robots"});
+                    "threads", "terrain", "obstacles", "robots", "sensors"});
+  // `sensors:` is sim/sensors' to read (load_sensor_spec): the world does not depend on it.
   WorldSpec spec;
   parse_settings(root, spec);
   if (const auto terrain = root.child("terrain"); terrain.defined()) {

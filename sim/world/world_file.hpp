@@ -31,6 +31,8 @@ namespace icosa::sim::world {
 //       position_m: [0, 0, 1]
 //       yaw_deg: 0                   # turn about z
 //       model_overrides: {...}       # see apply_overrides()
+//   sensors: {...}                   # the sensor models: sim/sensors/sensor_file.hpp
+//   #   (read there, not here: sim/sensors builds on sim/world)
 // Every problem is a config::ConfigError naming file, line and field.
 WorldSpec load_world(const std::filesystem::path& file);
 WorldSpec parse_world(const config::YamlField& root);
