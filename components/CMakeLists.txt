@@ -1,5 +1,6 @@
 add_subdirectory(security)
 add_subdirectory(runtime)
+add_subdirectory(sensing/estimation)
 
 # Components that ship with icosa, and their registration by name.
 icosa_add_library(icosa_components SOURCES

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "sim/sensors/end_cap_sample.hpp"
+
+// The end caps' IMU readings turned into the body (model) frame through each IMU's mounting,
+// and their means: every IMU then measures the same body rate, gravity and field, apart from
+// noise and from how far its rod has turned relative to the body (the spread).
+namespace icosa::components::sensing::estimation {
+
+struct ImuInBody {
+  std::size_t end_cap = 0;
+  Eigen::Vector3d rate;   // rad/s
+  Eigen::Vector3d force;  // specific force, m/s^2
+  Eigen::Vector3d field;  // uT
+};
+
+// `mountings[n]`: end cap n's IMU frame in the model frame.
+ImuInBody imu_in_body(const sim::sensors::EndCapSample& sample,
+                      const std::vector<Eigen::Quaterniond>& mountings);
+
+// The mean of one quantity over a set of IMUs, and its spread: the mean squared distance of
+// the members from it (summed over the axes).
+struct VectorMean {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double spread_sq = 0.0;
+  int count = 0;
+};
+VectorMean mean_of(const std::vector<ImuInBody>& imus, Eigen::Vector3d ImuInBody::*quantity);
+// The mean of the others than `skip` (an index into imus).
+VectorMean mean_without(const std::vector<ImuInBody>& imus, Eigen::Vector3d ImuInBody::*quantity,
+                        std::size_t skip);
+
+}  // namespace icosa::components::sensing::estimation

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "sim/geometry/icosahedron.hpp"
+
+// What the state estimator may use and what it assumes about the sensors (docs/estimation.md).
+// The noise defaults are those of the world's sensor models (sim/sensors/sensor_spec.hpp).
+namespace icosa::components::sensing::estimation {
+
+// Standard deviations of one sample, per axis, in the sensor's units: the white noise and the
+// residual bias of sim/sensors/sensor_spec.hpp's parts together (a bias differs from IMU to
+// IMU, so over the twelve it behaves as noise): MPU-9150 gyro hypot(6.17e-4, 1.7e-3),
+// accelerometer hypot(0.0277, 0.02), AK8975 hypot(0.3, 1.0), DW1000 ranges 0.1 m.
+struct NoiseAssumptions {
+  double gyro_rad_s = 0.0018;
+  double accelerometer_m_s2 = 0.034;
+  double magnetometer_ut = 1.05;
+  double range_m = 0.1;
+  // Rods turn relative to the body as the robot deforms: how far (rad, one sigma) an IMU's
+  // frame may sit from where the rest shape mounts it.
+  double mounting_rad = 0.03;
+};
+
+// The rules that mark a sensor degraded (docs/estimation.md, "Health").
+struct HealthRules {
+  double silent_after_s = 0.5;       // no sample for this long: dead
+  int stuck_after_samples = 25;      // bit-identical readings in a row: stuck
+  double inconsistent_sigmas = 5.0;  // disagreeing with the other IMUs by more: inconsistent
+  int inconsistent_after_samples = 10;
+  double contact_height_m = 0.08;   // a switch pressed this high above the base, or released
+  double contact_disagree_s = 1.0;  // on a settled base, for this long: stuck
+};
+
+struct Beacon {
+  sim::geometry::Vec3 position_m;
+};
+
+struct EstimatorConfig {
+  double rate_hz = 100.0;  // the end caps' sample rate
+  // Samples may arrive this late; the estimate at t fuses what was measured up to t, and
+  // samples measured before t - latency_s are committed (later arrivals are dropped).
+  double latency_s = 0.02;           // the radios' 5 ms, with room
+  bool use_contact_switches = true;  // false: base face and contacts from gravity alone
+  bool use_magnetometers = true;
+  std::vector<Beacon> beacons;  // empty: odometry alone
+  double gravity_m_s2 = 9.81;
+  sim::geometry::Vec3 magnetic_field_ut{20.0, 0.0, -44.0};  // the world's field (north = +x)
+  double ground_height_m = 0.0;                             // flat ground
+  NoiseAssumptions noise;
+  HealthRules health;
+  // Base face from gravity: a face counts when its outward normal lies within this angle of
+  // straight down, for settle_s.
+  double face_tolerance_rad = 0.35;
+  double settle_s = 0.2;
+  double odometry_noise_per_m = 0.03;  // one sigma of position error per metre rolled
+};
+
+// Where the robot starts: its centre's horizontal position and, when known, its orientation
+// (w, x, y, z; otherwise the first samples determine it, and yaw comes from the magnetometers).
+struct InitialPose {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  bool orientation_known = false;
+  std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0};
+};
+
+}  // namespace icosa::components::sensing::estimation

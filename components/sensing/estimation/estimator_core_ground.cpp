@@ -1,0 +1,117 @@
+// EstimatorCore's ground side: contacts and base face, odometry, beacon ranges, the estimate.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "components/sensing/estimation/estimator_core.hpp"
+#include "components/sensing/estimation/rotation_math.hpp"
+
+namespace icosa::components::sensing::estimation {
+namespace {
+
+constexpr double kVelocityTau_s = 0.1;  // the velocity's low-pass: odometry moves are mm steps
+constexpr double kBeaconMemory_s = 1.0;
+constexpr double kRangeGateSigmas = 4.0;
+
+}  // namespace
+
+void EstimatorCore::update_contacts(double time_s, double dt) {
+  const bool wanted = config_.use_contact_switches;
+  bool usable = wanted;
+  for (std::size_t n = 0; n < hull_->node_count() && n < kEndCaps; ++n) {
+    usable = usable && health_.contact_usable(n);
+  }
+  base_ = faces_.update(time_s, orientation_->orientation(), pressed_, usable);
+  if (wanted && !usable) {
+    // Some switches degraded: the base face is gravity's, the healthy switches still say
+    // which end caps touch (an obstacle, a lean).
+    int count = 0;
+    for (std::size_t n = 0; n < hull_->node_count() && n < kEndCaps; ++n) {
+      if (health_.contact_usable(n)) base_.node_in_contact[n] = pressed_[n];
+      count += base_.node_in_contact[n] ? 1 : 0;
+    }
+    base_.leaning = count > 3;
+  }
+  if (wanted) check_switches(dt);
+}
+
+void EstimatorCore::check_switches(double dt) {
+  // On a face settled by gravity the pose says which end caps touch: those near the lowest.
+  if (base_.gravity_face < 0) return;
+  const Eigen::Quaterniond& q = orientation_->orientation();
+  double lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t n = 0; n < hull_->node_count(); ++n) {
+    lowest = std::min(lowest, (q * hull_->node_from_centre(n)).z());
+  }
+  for (std::size_t n = 0; n < hull_->node_count() && n < kEndCaps; ++n) {
+    if (health_.health(n).contact == SensorCondition::dead) continue;
+    const bool expected =
+        (q * hull_->node_from_centre(n)).z() - lowest < config_.health.contact_height_m;
+    health_.observe_contact_agreement(n, expected != pressed_[n], dt);
+  }
+}
+
+double EstimatorCore::edge_length(int a, int b) const {
+  // A cable's length from its transducer: l = rest length + tension / stiffness (taut).
+  const auto it = muscle_between_.find(std::minmax(a, b));
+  if (it == muscle_between_.end()) return 0.0;
+  const Cable& cable = cables_[it->second];
+  if (!cable.usable || cable.tension_n <= 0.0) return 0.0;
+  return cable.rest_length_m + cable.tension_n / stiffness_n_m_[it->second];
+}
+
+void EstimatorCore::update_position(double dt) {
+  const Eigen::Vector3d move = odometry_.update(base_.face, orientation_->orientation(),
+                                                [this](int a, int b) { return edge_length(a, b); });
+  // The odometry's error grows with the distance rolled; a floor keeps the filter open.
+  const double sigma = config_.odometry_noise_per_m * move.norm() + 1e-4 * std::sqrt(dt);
+  position_->predict(move, sigma);
+  if (dt > 0.0) velocity_ += (move / dt - velocity_) * std::min(1.0, dt / kVelocityTau_s);
+}
+
+void EstimatorCore::fuse_ranges(const Epoch& epoch) {
+  const Eigen::Quaterniond& q = orientation_->orientation();
+  const double tilt_sigma =
+      std::sqrt(std::max(0.0, orientation_->world_covariance().trace() / 3.0));
+  for (const auto& sample : epoch.ranges) {
+    if (sample.end_cap >= hull_->node_count()) continue;
+    const Eigen::Vector3d lever = q * hull_->node_from_centre(sample.end_cap);
+    // The orientation's error moves the end cap by |lever| sigma.
+    const double sigma = std::hypot(config_.noise.range_m, lever.norm() * tilt_sigma);
+    for (const auto& range : sample.ranges) {
+      if (range.beacon >= config_.beacons.size()) continue;
+      beacon_heard_s_[range.beacon] = std::max(beacon_heard_s_[range.beacon], sample.time_s);
+      position_->correct_range(lever, to_eigen(config_.beacons[range.beacon].position_m),
+                               range.range_m, sigma, kRangeGateSigmas);
+    }
+  }
+}
+
+RobotEstimate EstimatorCore::estimate_at(double time_s) const {
+  RobotEstimate out;
+  out.time_s = time_s;
+  for (std::size_t n = 0; n < hull_->node_count() && n < kEndCaps; ++n)
+    out.health[n] = health_.health(n);
+  if (!orientation_) return out;
+  // From the last epoch to time_s: turn on at the last rate, move at the last velocity.
+  const double ahead = std::max(0.0, time_s - imu_time_s_);
+  const Eigen::Quaterniond q = orientation_->orientation() * rotation_exp(body_rate_ * ahead);
+  out.orientation = to_array(q);
+  out.orientation_covariance = to_row_major(orientation_->world_covariance());
+  out.position_m = to_vec3(position_->position() + velocity_ * std::max(0.0, time_s - time_s_));
+  out.position_covariance = to_row_major(position_->covariance());
+  out.velocity_m_s = to_vec3(velocity_);
+  out.angular_velocity_rad_s = to_vec3(q * body_rate_);
+  out.base_face = base_.face;
+  out.base_face_source = base_.source;
+  out.node_in_contact = base_.node_in_contact;
+  out.leaning = base_.leaning;
+  for (std::size_t b = 0; b < beacon_heard_s_.size(); ++b) {
+    const bool heard = time_s - beacon_heard_s_[b] <= kBeaconMemory_s;
+    out.beacons_heard += heard ? 1 : 0;
+    if (!heard && b < 32) out.silent_beacons |= 1u << b;
+  }
+  return out;
+}
+
+}  // namespace icosa::components::sensing::estimation

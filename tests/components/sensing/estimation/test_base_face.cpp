@@ -1,0 +1,104 @@
+#include <gtest/gtest.h>
+
+#include "components/sensing/estimation/base_face_detector.hpp"
+#include "components/sensing/estimation/state_estimator.hpp"
+#include "estimation_run.hpp"
+#include "roll_script.hpp"
+
+namespace icosa::components::sensing::estimation {
+namespace {
+
+using testing::resting_pose;
+
+sim::model::TensegrityModel superball() { return sim::model::load_model_preset("superball"); }
+
+TEST(HullGeometry, FacesByNodesAndByGravity) {
+  const auto model = superball();
+  const HullGeometry hull(model);
+  ASSERT_EQ(hull.face_count(), 20u);
+  for (std::size_t f = 0; f < hull.face_count(); ++f) {
+    auto nodes = hull.face_nodes(f);
+    std::swap(nodes[0], nodes[2]);
+    EXPECT_EQ(hull.face_of(nodes), static_cast<int>(f));
+    const auto pose = resting_pose(hull, f, 0.7, 0.0, 0.0, 0.0175);
+    const auto [face, angle] = hull.lowest_face(pose.orientation);
+    EXPECT_EQ(face, static_cast<int>(f));
+    EXPECT_LT(angle, 1e-6);
+  }
+  EXPECT_EQ(hull.face_of({0, 1, 2}), -1);
+}
+
+TEST(BaseFaceDetector, GravityWaitsForTheFaceToSettle) {
+  const auto model = superball();
+  const HullGeometry hull(model);
+  BaseFaceDetector detector(hull, 0.35, 0.2);
+  const auto pose = resting_pose(hull, 4, 0.0, 0.0, 0.0, 0.0175);
+  const std::array<bool, kEndCaps> none{};
+  EXPECT_EQ(detector.update(0.0, pose.orientation, none, false).face, -1);
+  EXPECT_EQ(detector.update(0.1, pose.orientation, none, false).face, -1);
+  const BaseFaceReading settled = detector.update(0.2, pose.orientation, none, false);
+  EXPECT_EQ(settled.face, 4);
+  EXPECT_EQ(settled.source, BaseFaceSource::gravity);
+  for (int n : hull.face_nodes(4)) EXPECT_TRUE(settled.node_in_contact[n]);
+  // Tipped 30 degrees past the tolerance over an edge: no face.
+  const Eigen::Quaterniond tipped =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitX())) * pose.orientation;
+  EXPECT_EQ(detector.update(0.3, tipped, none, false).face, -1);
+}
+
+TEST(BaseFaceDetector, SwitchesNameTheFaceAndALean) {
+  const auto model = superball();
+  const HullGeometry hull(model);
+  BaseFaceDetector detector(hull, 0.35, 0.2);
+  const auto pose = resting_pose(hull, 7, 0.0, 0.0, 0.0, 0.0175);
+  std::array<bool, kEndCaps> pressed{};
+  for (int n : hull.face_nodes(7)) pressed[n] = true;
+  BaseFaceReading reading = detector.update(0.0, pose.orientation, pressed, true);
+  EXPECT_EQ(reading.face, 7);
+  EXPECT_EQ(reading.source, BaseFaceSource::contacts);
+  EXPECT_FALSE(reading.leaning);
+  // A fourth end cap pressed (against an obstacle): leaning, the face that faces down.
+  for (std::size_t n = 0; n < kEndCaps; ++n) {
+    if (!pressed[n]) {
+      pressed[n] = true;
+      break;
+    }
+  }
+  reading = detector.update(0.1, pose.orientation, pressed, true);
+  EXPECT_TRUE(reading.leaning);
+  EXPECT_EQ(reading.face, 7);
+  pressed = {};
+  pressed[hull.face_nodes(7)[0]] = pressed[hull.face_nodes(7)[1]] = true;
+  EXPECT_EQ(detector.update(0.2, pose.orientation, pressed, true).face, -1) << "two: mid-flop";
+}
+
+// A resting robot on each of the 20 faces, any heading: the face, from the switches and, with
+// them switched off, from gravity, and the orientation within the noise.
+TEST(StateEstimatorResting, EveryFaceFromSwitchesAndFromGravity) {
+  const auto model = superball();
+  const HullGeometry hull(model);
+  for (bool switches : {true, false}) {
+    for (std::size_t f = 0; f < hull.face_count(); ++f) {
+      const double yaw = 0.3 * static_cast<double>(f) - 2.0;
+      const testing::Pose pose = resting_pose(hull, f, yaw, 1.0, -2.0, model.rods[0].radius_m);
+      testing::SyntheticRobot robot(
+          model, [pose](double) { return pose; }, 7 + f);
+      EstimatorConfig config;
+      config.use_contact_switches = switches;
+      StateEstimator estimator(model, robot.mountings(), config, InitialPose{1.0, -2.0});
+      testing::RunOptions options;
+      options.duration_s = 1.0;
+      const testing::RunResult result = testing::run_estimation(estimator, robot, options);
+      EXPECT_EQ(result.last.base_face, static_cast<int>(f)) << "switches " << switches;
+      EXPECT_EQ(result.last.base_face_source,
+                switches ? BaseFaceSource::contacts : BaseFaceSource::gravity);
+      EXPECT_LT(result.orientation_max_deg, 1.0) << "face " << f;
+      EXPECT_LT(result.position_max_m, 0.03) << "face " << f;
+      for (int n : hull.face_nodes(f)) EXPECT_TRUE(result.last.node_in_contact[n]);
+      EXPECT_FALSE(result.last.leaning);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace icosa::components::sensing::estimation
