@@ -55,6 +55,10 @@ struct EstimatorConfig {
   double face_tolerance_rad = 0.35;
   double settle_s = 0.2;
   double odometry_noise_per_m = 0.03;  // one sigma of position error per metre rolled
+  // The current shape from the rods' directions and the cables' lengths (shape_reconstruction.hpp),
+  // held to the rest shape with this sigma (m); false: the rest shape, turned.
+  bool reconstruct_shape = true;
+  double shape_prior_m = 0.01;
 };
 
 // Where the robot starts: its centre's horizontal position and, when known, its orientation

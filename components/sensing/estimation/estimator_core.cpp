@@ -9,13 +9,14 @@
 namespace icosa::components::sensing::estimation {
 namespace {
 
-const Eigen::Vector3d kUp(0.0, 0.0, 1.0);
-// A robot counts as quiet (its IMUs comparable with each other) below these.
+// A robot counts as quiet (its IMUs' gravity and field comparable) below this rate.
 constexpr double kQuietRate_rad_s = 0.3;
-constexpr double kQuietForce_m_s2 = 1.0;
-// How much a departure of |specific force| from g inflates the gravity direction's sigma
-// (rad per unit of relative departure): an acceleration of 0.1 g may tilt it by ~6 degrees.
-constexpr double kDynamicInflation = 1.0;
+// A rod without IMUs for this many epochs takes its direction from the body again.
+constexpr int kCoastLimit = 50;
+
+double angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
 
 }  // namespace
 
@@ -32,12 +33,15 @@ EstimatorCore::EstimatorCore(const sim::model::TensegrityModel& model,
       faces_(*hull_, config.face_tolerance_rad, config.settle_s),
       odometry_(*hull_,
                 config.ground_height_m + (model.rods.empty() ? 0.0 : model.rods.front().radius_m)),
+      shape_(model, *hull_, config.shape_prior_m),
       beacon_heard_s_(config.beacons.size(), -std::numeric_limits<double>::infinity()) {
   for (std::size_t m = 0; m < model.muscles.size(); ++m) {
     const auto& muscle = model.muscles[m];
     muscle_between_[std::minmax(muscle.node_a, muscle.node_b)] = static_cast<int>(m);
+    cable_nodes_.emplace_back(muscle.node_a, muscle.node_b);
     stiffness_n_m_.push_back(muscle.stiffness_n_m);
   }
+  for (std::size_t r = 0; r < hull_->rod_count(); ++r) rods_.emplace_back(hull_->rod(r));
 }
 
 void EstimatorCore::record(const sim::sensors::EndCapSample& sample) {
@@ -59,7 +63,7 @@ void EstimatorCore::process(const Epoch& epoch) {
     for (const auto& sample : epoch.end_caps) record(sample);
     fuse_imus(epoch);
   }
-  if (!orientation_) return;  // nothing to anchor a position to before the first IMU reading
+  if (!body_ready_) return;  // nothing to anchor a position to before the first fit
   if (!epoch.end_caps.empty()) {
     update_contacts(epoch.time_s, dt);
     update_position(dt);
@@ -69,121 +73,138 @@ void EstimatorCore::process(const Epoch& epoch) {
   started_ = true;
 }
 
-void EstimatorCore::fuse_imus(const Epoch& epoch) {
-  std::vector<ImuInBody> candidates, usable;
-  for (const auto& sample : epoch.end_caps) {
-    if (sample.end_cap >= mountings_.size()) continue;
-    const SensorCondition condition = health_.health(sample.end_cap).imu;
-    if (condition != SensorCondition::ok && condition != SensorCondition::inconsistent) continue;
-    candidates.push_back(imu_in_body(sample, mountings_));
-    if (condition == SensorCondition::ok) usable.push_back(candidates.back());
-  }
-  const double dt = orientation_ ? epoch.time_s - imu_time_s_ : 0.0;
-  if (usable.empty()) {
-    // No IMU this epoch: coast on the last rate, its error growing.
-    if (orientation_) orientation_->propagate(body_rate_, dt, 0.2);
-    if (orientation_) imu_time_s_ = epoch.time_s;
-    return;
-  }
-  if (!orientation_) initialise(usable);
-  // The rods' rates differ from the body's as the robot deforms: their mean is the body's,
-  // their spread part of its error.
-  const VectorMean rate = mean_of(usable, &ImuInBody::rate);
-  const double rate_var =
-      config_.noise.gyro_rad_s * config_.noise.gyro_rad_s + rate.spread_sq / 3.0;
-  body_rate_ = rate.mean;
-  orientation_->propagate(body_rate_, dt, std::sqrt(rate_var / rate.count));
-  imu_time_s_ = epoch.time_s;
-  check_consistency(candidates, usable);
-  correct_gravity(usable);
-  if (config_.use_magnetometers) correct_field(usable);
+RodContext EstimatorCore::rod_context() const {
+  RodContext context;
+  context.noise = &config_.noise;
+  context.gravity_m_s2 = config_.gravity_m_s2;
+  context.field_world = to_eigen(config_.magnetic_field_ut);
+  context.use_magnetometers = config_.use_magnetometers;
+  if (body_ready_)
+    context.body_guess = body_;
+  else if (initial_.orientation_known)
+    context.body_guess = to_eigen(initial_.orientation);
+  return context;
 }
 
-void EstimatorCore::initialise(const std::vector<ImuInBody>& usable) {
-  Eigen::Quaterniond q = to_eigen(initial_.orientation);
-  double sigma = 0.02;
-  if (!initial_.orientation_known) {
-    // Gravity fixes the tilt; the field (or, without magnetometers, the model's x axis
-    // taken as the world's) the heading.
-    const Eigen::Vector3d up_body = mean_of(usable, &ImuInBody::force).mean;
-    const Eigen::Vector3d field_body = config_.use_magnetometers
-                                           ? mean_of(usable, &ImuInBody::field).mean
-                                           : Eigen::Vector3d::UnitX().eval();
-    const Eigen::Vector3d field_world = config_.use_magnetometers
-                                            ? to_eigen(config_.magnetic_field_ut)
-                                            : Eigen::Vector3d::UnitX().eval();
-    q = OrientationFilter::from_directions(up_body, kUp, field_body, field_world);
-    sigma = 0.1;
+void EstimatorCore::fuse_imus(const Epoch& epoch) {
+  RodImus candidates(rods_.size());
+  for (const auto& sample : epoch.end_caps) {
+    if (sample.end_cap >= mountings_.size() || hull_->rod_of_node(sample.end_cap) < 0) continue;
+    const SensorCondition condition = health_.health(sample.end_cap).imu;
+    if (condition != SensorCondition::ok && condition != SensorCondition::inconsistent) continue;
+    candidates[hull_->rod_of_node(sample.end_cap)].push_back(imu_in_body(sample, mountings_));
   }
-  orientation_.emplace(q, sigma);
-  odometry_.start(initial_.x_m, initial_.y_m, q);
+  for (std::size_t r = 0; r < rods_.size(); ++r) {
+    if (candidates[r].size() == 2) check_pair(candidates[r], r);
+  }
+  const RodContext context = rod_context();
+  for (std::size_t r = 0; r < rods_.size(); ++r) {
+    std::vector<ImuInBody> usable;
+    for (const ImuInBody& imu : candidates[r]) {
+      if (health_.imu_usable(imu.end_cap)) usable.push_back(imu);
+    }
+    rods_[r].update(epoch.time_s, usable, context);
+  }
+  imu_time_s_ = epoch.time_s;
+  fit_body_to_rods();
+}
+
+// The two IMUs of one rod measure the same rigid body: beyond k sigma apart, the one farther
+// from what the body predicts is inconsistent.
+void EstimatorCore::check_pair(const std::vector<ImuInBody>& pair, std::size_t rod) {
+  const NoiseAssumptions& noise = config_.noise;
+  const double k = config_.health.inconsistent_sigmas, g = config_.gravity_m_s2;
+  const double rate_sigma = std::sqrt(6.0) * noise.gyro_rad_s;
+  bool disagree = (pair[0].rate - pair[1].rate).norm() > k * rate_sigma;
+  const double rate = 0.5 * (pair[0].rate + pair[1].rate).norm();
+  if (rate < kQuietRate_rad_s) {
+    // The ends' centripetal accelerations differ by |w|^2 times the rod's length.
+    const double length = 2.0 * hull_->node_from_centre(hull_->rod(rod).node_a).norm();
+    const double force_sigma = std::sqrt(2.0) * noise.accelerometer_m_s2 / g;
+    const double field_sigma = std::sqrt(2.0) * noise.magnetometer_ut /
+                               std::max(1.0, to_eigen(config_.magnetic_field_ut).norm());
+    disagree = disagree ||
+               angle(pair[0].force, pair[1].force) > k * force_sigma + rate * rate * length / g;
+    if (config_.use_magnetometers)
+      disagree = disagree || angle(pair[0].field, pair[1].field) > k * field_sigma;
+  }
+  if (!disagree || !body_ready_) {
+    for (const ImuInBody& imu : pair) health_.observe_imu_agreement(imu.end_cap, false);
+    return;
+  }
+  const bool first_worse = body_residual(pair[0], rod) > body_residual(pair[1], rod);
+  health_.observe_imu_agreement(pair[0].end_cap, first_worse);
+  health_.observe_imu_agreement(pair[1].end_cap, !first_worse);
+}
+
+// How far one IMU is from the body's prediction, in what the rod's free spin leaves alone:
+// the cosines of its rod's axis with gravity and the field, and its rate.
+double EstimatorCore::body_residual(const ImuInBody& imu, std::size_t rod) const {
+  const Eigen::Vector3d axis = hull_->rod(rod).direction;
+  const Eigen::Vector3d up = body_.conjugate() * Eigen::Vector3d::UnitZ();
+  double residual = std::abs(imu.force.normalized().dot(axis) - up.dot(axis));
+  if (config_.use_magnetometers) {
+    const Eigen::Vector3d field =
+        body_.conjugate() * to_eigen(config_.magnetic_field_ut).normalized();
+    residual += std::abs(imu.field.normalized().dot(axis) - field.dot(axis));
+  }
+  const Eigen::Vector3d rate_in_rod = rods_[rod].orientation().conjugate() * body_rate_world_;
+  return residual + (imu.rate - rate_in_rod).norm();
+}
+
+void EstimatorCore::fit_body_to_rods() {
+  std::vector<RodDirection> directions;
+  std::vector<RodRate> rates;
+  for (std::size_t r = 0; r < rods_.size(); ++r) {
+    if (!rods_[r].ready()) continue;
+    // Deformation turns a rod's direction from the rest shape's: mounting_rad of noise.
+    const double sigma = std::hypot(rods_[r].direction_sigma(), config_.noise.mounting_rad);
+    directions.push_back({hull_->rod(r).direction, rods_[r].world_direction(), sigma});
+    rates.push_back(
+        {rods_[r].world_direction(), rods_[r].world_rate(), rods_[r].coasting() ? 0.01 : 1.0});
+  }
+  const BodyFit fit = fit_body(directions);
+  if (!fit.ok) return;
+  body_ = fit.orientation;
+  body_covariance_ = fit.covariance;
+  body_rate_world_ = body_rate(rates);
+  reconstruct_shape();
+  if (body_ready_) return;
+  body_ready_ = true;
+  odometry_.start(initial_.x_m, initial_.y_m, levers_);
   position_.emplace(odometry_.centre(), 0.02);
 }
 
-void EstimatorCore::check_consistency(const std::vector<ImuInBody>& candidates,
-                                      const std::vector<ImuInBody>& usable) {
-  const VectorMean force = mean_of(usable, &ImuInBody::force);
-  const double g = config_.gravity_m_s2;
-  const bool quiet =
-      body_rate_.norm() < kQuietRate_rad_s && std::abs(force.mean.norm() - g) < kQuietForce_m_s2;
-  if (!quiet || usable.size() < 4) return;
-  const NoiseAssumptions& noise = config_.noise;
-  const double k = config_.health.inconsistent_sigmas;
-  const double mount_sq = 2.0 * noise.mounting_rad * noise.mounting_rad;
-  const double field_ut = std::max(1.0, to_eigen(config_.magnetic_field_ut).norm());
-  const double force_sigma = std::sqrt(std::pow(noise.accelerometer_m_s2 / g, 2) + mount_sq);
-  const double field_sigma = std::sqrt(std::pow(noise.magnetometer_ut / field_ut, 2) + mount_sq);
-  const double rate_sigma =
-      std::sqrt(3.0) * noise.gyro_rad_s + noise.mounting_rad * body_rate_.norm();
-  for (const ImuInBody& imu : candidates) {
-    std::vector<ImuInBody> others;
-    for (const ImuInBody& other : usable) {
-      if (other.end_cap != imu.end_cap) others.push_back(other);
-    }
-    const auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-      return std::atan2(a.cross(b).norm(), a.dot(b));
-    };
-    bool disagrees = angle(imu.force, mean_of(others, &ImuInBody::force).mean) > k * force_sigma ||
-                     (imu.rate - mean_of(others, &ImuInBody::rate).mean).norm() > k * rate_sigma;
-    if (config_.use_magnetometers) {
-      disagrees =
-          disagrees || angle(imu.field, mean_of(others, &ImuInBody::field).mean) > k * field_sigma;
-    }
-    health_.observe_imu_agreement(imu.end_cap, disagrees);
+// The body as best_fit_orientation sees it: the rigid fit of the model's nodes onto the
+// current shape's (both about their centroids).
+void EstimatorCore::reconstruct_shape() {
+  std::vector<Eigen::Vector3d> directions;
+  for (std::size_t r = 0; r < rods_.size(); ++r) {
+    const bool tracked = rods_[r].ready() && rods_[r].coasting() < kCoastLimit;
+    directions.push_back(tracked ? rods_[r].world_direction() : body_ * hull_->rod(r).direction);
   }
-}
-
-void EstimatorCore::correct_gravity(const std::vector<ImuInBody>& usable) {
-  const VectorMean force = mean_of(usable, &ImuInBody::force);
-  const double magnitude = force.mean.norm();
-  if (magnitude < 1e-3) return;  // free fall: no direction
-  const NoiseAssumptions& noise = config_.noise;
-  const double g = config_.gravity_m_s2;
-  const double n = force.count;
-  // Sensor noise and the IMUs' spread (rotation about the centre, deformation) average over
-  // the IMUs; an acceleration of the whole robot does not, so |f| - g inflates the sigma.
-  const double per_axis =
-      noise.accelerometer_m_s2 * noise.accelerometer_m_s2 + force.spread_sq / 3.0;
-  const double dynamic = kDynamicInflation * std::abs(magnitude - g) / g;
-  const double sigma = std::sqrt(per_axis / n / (magnitude * magnitude) +
-                                 noise.mounting_rad * noise.mounting_rad / n + dynamic * dynamic);
-  orientation_->correct(force.mean, kUp, sigma, std::numeric_limits<double>::infinity());
-}
-
-void EstimatorCore::correct_field(const std::vector<ImuInBody>& usable) {
-  const VectorMean field = mean_of(usable, &ImuInBody::field);
-  const double magnitude = field.mean.norm();
-  const Eigen::Vector3d reference = to_eigen(config_.magnetic_field_ut);
-  if (magnitude < 1e-6 || reference.norm() < 1e-6) return;
-  const NoiseAssumptions& noise = config_.noise;
-  const double n = field.count;
-  // A field of another strength than the world's is disturbed (iron nearby): trust it less.
-  const double disturbed = std::abs(magnitude - reference.norm()) / reference.norm();
-  const double per_axis = noise.magnetometer_ut * noise.magnetometer_ut + field.spread_sq / 3.0;
-  const double sigma =
-      std::sqrt(per_axis / n / (magnitude * magnitude) +
-                noise.mounting_rad * noise.mounting_rad / n + disturbed * disturbed);
-  orientation_->correct(field.mean, reference, sigma, std::numeric_limits<double>::infinity());
+  std::vector<double> lengths;
+  for (std::size_t m = 0; m < cables_.size(); ++m) {
+    lengths.push_back(edge_length(cable_nodes_[m].first, cable_nodes_[m].second));
+  }
+  if (!config_.reconstruct_shape) {
+    levers_.clear();
+    for (std::size_t n = 0; n < hull_->node_count(); ++n)
+      levers_.push_back(body_ * hull_->node_from_centre(n));
+    return;
+  }
+  levers_ = shape_.solve(directions, lengths, body_);
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero(), model_centroid = Eigen::Vector3d::Zero();
+  for (std::size_t n = 0; n < levers_.size(); ++n) {
+    centroid += levers_[n] / levers_.size();
+    model_centroid += hull_->node_from_centre(n) / levers_.size();
+  }
+  std::vector<Eigen::Vector3d> model, world;
+  for (std::size_t n = 0; n < levers_.size(); ++n) {
+    model.push_back(hull_->node_from_centre(n) - model_centroid);
+    world.push_back(levers_[n] - centroid);
+  }
+  body_ = fit_rotation(model, world, std::vector<double>(levers_.size(), 1.0));
 }
 
 }  // namespace icosa::components::sensing::estimation

@@ -12,6 +12,7 @@ namespace {
 constexpr double kVelocityTau_s = 0.1;  // the velocity's low-pass: odometry moves are mm steps
 constexpr double kBeaconMemory_s = 1.0;
 constexpr double kRangeGateSigmas = 4.0;
+constexpr double kGroundBand_m = 0.02;  // without contacts: the end caps this near the lowest
 
 }  // namespace
 
@@ -21,7 +22,7 @@ void EstimatorCore::update_contacts(double time_s, double dt) {
   for (std::size_t n = 0; n < hull_->node_count() && n < kEndCaps; ++n) {
     usable = usable && health_.contact_usable(n);
   }
-  base_ = faces_.update(time_s, orientation_->orientation(), pressed_, usable);
+  base_ = faces_.update(time_s, body_, pressed_, usable);
   if (wanted && !usable) {
     // Some switches degraded: the base face is gravity's, the healthy switches still say
     // which end caps touch (an obstacle, a lean).
@@ -38,15 +39,11 @@ void EstimatorCore::update_contacts(double time_s, double dt) {
 void EstimatorCore::check_switches(double dt) {
   // On a face settled by gravity the pose says which end caps touch: those near the lowest.
   if (base_.gravity_face < 0) return;
-  const Eigen::Quaterniond& q = orientation_->orientation();
   double lowest = std::numeric_limits<double>::infinity();
-  for (std::size_t n = 0; n < hull_->node_count(); ++n) {
-    lowest = std::min(lowest, (q * hull_->node_from_centre(n)).z());
-  }
+  for (const Eigen::Vector3d& lever : levers_) lowest = std::min(lowest, lever.z());
   for (std::size_t n = 0; n < hull_->node_count() && n < kEndCaps; ++n) {
     if (health_.health(n).contact == SensorCondition::dead) continue;
-    const bool expected =
-        (q * hull_->node_from_centre(n)).z() - lowest < config_.health.contact_height_m;
+    const bool expected = levers_[n].z() - lowest < config_.health.contact_height_m;
     health_.observe_contact_agreement(n, expected != pressed_[n], dt);
   }
 }
@@ -61,8 +58,20 @@ double EstimatorCore::edge_length(int a, int b) const {
 }
 
 void EstimatorCore::update_position(double dt) {
-  const Eigen::Vector3d move = odometry_.update(base_.face, orientation_->orientation(),
-                                                [this](int a, int b) { return edge_length(a, b); });
+  // The end caps on the ground: the switches' (or the base face's), else the lowest.
+  std::vector<bool> touching(hull_->node_count(), false);
+  bool any = false;
+  for (std::size_t n = 0; n < touching.size() && n < kEndCaps; ++n) {
+    touching[n] = base_.node_in_contact[n];
+    any = any || touching[n];
+  }
+  if (!any) {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& lever : levers_) lowest = std::min(lowest, lever.z());
+    for (std::size_t n = 0; n < touching.size(); ++n)
+      touching[n] = levers_[n].z() - lowest < kGroundBand_m;
+  }
+  const Eigen::Vector3d move = odometry_.update(base_.face, touching, levers_);
   // The odometry's error grows with the distance rolled; a floor keeps the filter open.
   const double sigma = config_.odometry_noise_per_m * move.norm() + 1e-4 * std::sqrt(dt);
   position_->predict(move, sigma);
@@ -70,12 +79,10 @@ void EstimatorCore::update_position(double dt) {
 }
 
 void EstimatorCore::fuse_ranges(const Epoch& epoch) {
-  const Eigen::Quaterniond& q = orientation_->orientation();
-  const double tilt_sigma =
-      std::sqrt(std::max(0.0, orientation_->world_covariance().trace() / 3.0));
+  const double tilt_sigma = std::sqrt(std::max(0.0, body_covariance_.trace() / 3.0));
   for (const auto& sample : epoch.ranges) {
     if (sample.end_cap >= hull_->node_count()) continue;
-    const Eigen::Vector3d lever = q * hull_->node_from_centre(sample.end_cap);
+    const Eigen::Vector3d& lever = levers_[sample.end_cap];
     // The orientation's error moves the end cap by |lever| sigma.
     const double sigma = std::hypot(config_.noise.range_m, lever.norm() * tilt_sigma);
     for (const auto& range : sample.ranges) {
@@ -92,16 +99,16 @@ RobotEstimate EstimatorCore::estimate_at(double time_s) const {
   out.time_s = time_s;
   for (std::size_t n = 0; n < hull_->node_count() && n < kEndCaps; ++n)
     out.health[n] = health_.health(n);
-  if (!orientation_) return out;
+  if (!body_ready_) return out;
   // From the last epoch to time_s: turn on at the last rate, move at the last velocity.
   const double ahead = std::max(0.0, time_s - imu_time_s_);
-  const Eigen::Quaterniond q = orientation_->orientation() * rotation_exp(body_rate_ * ahead);
+  const Eigen::Quaterniond q = rotation_exp(body_rate_world_ * ahead) * body_;
   out.orientation = to_array(q);
-  out.orientation_covariance = to_row_major(orientation_->world_covariance());
+  out.orientation_covariance = to_row_major(body_covariance_);
   out.position_m = to_vec3(position_->position() + velocity_ * std::max(0.0, time_s - time_s_));
   out.position_covariance = to_row_major(position_->covariance());
   out.velocity_m_s = to_vec3(velocity_);
-  out.angular_velocity_rad_s = to_vec3(q * body_rate_);
+  out.angular_velocity_rad_s = to_vec3(body_rate_world_);
   out.base_face = base_.face;
   out.base_face_source = base_.source;
   out.node_in_contact = base_.node_in_contact;

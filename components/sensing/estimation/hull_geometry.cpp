@@ -29,6 +29,13 @@ Eigen::Vector3d centre_of_mass(const sim::model::TensegrityModel& model) {
 HullGeometry::HullGeometry(const sim::model::TensegrityModel& model) {
   const Eigen::Vector3d centre = centre_of_mass(model);
   for (const auto& node : model.nodes) nodes_.push_back(to_eigen(node) - centre);
+  rod_of_node_.assign(nodes_.size(), -1);
+  for (const auto& rod : model.rods) {
+    const Eigen::Vector3d a = nodes_[rod.node_a], b = nodes_[rod.node_b];
+    rod_of_node_[rod.node_a] = rod_of_node_[rod.node_b] = static_cast<int>(rods_.size());
+    rods_.push_back(
+        RodLayout{rod.node_a, rod.node_b, (b - a).normalized(), 0.5 * (a + b), rod.mass_kg});
+  }
   for (const auto& face : model.hull_faces) {
     faces_.push_back(face.nodes);
     const Eigen::Vector3d a = nodes_[face.nodes[0]], b = nodes_[face.nodes[1]],

@@ -1,36 +1,35 @@
 #pragma once
 
 #include <Eigen/Dense>
-#include <functional>
 #include <vector>
 
 #include "components/sensing/estimation/hull_geometry.hpp"
 
-// Position by the sequence of base faces (docs/estimation.md, "Odometry"). The world
-// positions of the end caps on the ground (anchors) stay where they are while the robot
-// rests and tips on them; when the settled base face changes to a face sharing an edge with
-// the last one, the robot rolled over that edge, and the new face's third end cap lies where
-// the face unfolds over the edge onto the ground. Any other change re-anchors the end caps
-// from the orientation and the last centre. The centre follows from the anchors still lowest
-// and the orientation.
+// Position by rolling (docs/estimation.md, "Odometry"): the end caps on the ground do not
+// slide, so their world positions (anchors) stay where they touched down, and the centre is
+// where the current shape puts it from them: centre = anchor - lever, with the levers the
+// nodes' offsets from the centre now (world frame, of the reconstructed shape), averaged over
+// the anchors weighted by how near the ground each end cap is (one lifting off fades out). An
+// end cap that touches down is anchored where the shape puts it from the others: for a roll
+// over an edge of the base face this is the new face unfolded over the shared edge onto the
+// ground; one that leaves the ground is let go. With no anchor left (a jump, a carried robot)
+// the end caps touching next re-anchor from the last centre.
 namespace icosa::components::sensing::estimation {
 
 class RollOdometry {
  public:
-  // The length of the edge between two nodes now (e.g. from the cable tensions); the
-  // model's distance when it returns a value <= 0.
-  using EdgeLength = std::function<double(int, int)>;
+  using Levers = std::vector<Eigen::Vector3d>;  // per node, world frame, from the centre
 
   RollOdometry(const HullGeometry& hull, double ground_z_m);
 
   // Anchors the lowest end caps of a robot whose centre is at (x, y), its height from them.
-  void start(double x_m, double y_m, const Eigen::Quaterniond& orientation);
-  // One epoch: `face` is the settled base face (-1: none). Returns the centre's move since the
-  // last epoch (zero when it re-anchored).
-  Eigen::Vector3d update(int face, const Eigen::Quaterniond& orientation,
-                         const EdgeLength& edge_length);
+  void start(double x_m, double y_m, const Levers& levers);
+  // One epoch: `touching` the end caps on the ground now, `face` the settled base face (-1:
+  // none; it counts the rolls). Returns the centre's move since the last epoch.
+  Eigen::Vector3d update(int face, const std::vector<bool>& touching, const Levers& levers);
 
   const Eigen::Vector3d& centre() const { return centre_; }
+  // Settled base faces entered over an edge of the last one.
   int rolls() const { return rolls_; }
 
  private:
@@ -38,10 +37,7 @@ class RollOdometry {
     int node = -1;
     Eigen::Vector3d position_m;
   };
-  void anchor_face(int face, const Eigen::Quaterniond& orientation);
-  void unfold(int face, const EdgeLength& edge_length);
-  Eigen::Vector3d centre_from_anchors(const Eigen::Quaterniond& orientation) const;
-  double model_distance(int a, int b) const;
+  std::vector<double> weights(const std::vector<Anchor>& anchors, const Levers& levers) const;
 
   const HullGeometry* hull_;
   double ground_z_m_;

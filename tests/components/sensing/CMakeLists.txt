@@ -1,6 +1,9 @@
 # The state estimator's algorithms are DDS-free: one binary, its cases in parallel.
 icosa_add_gtest(test_components_sensing_estimation NO_DDS
-  LIBS icosa::components_sensing_estimation
+  LIBS icosa::components_sensing_estimation icosa::sim_sensors
   SOURCES estimation/test_orientation_filter.cpp estimation/test_base_face.cpp
           estimation/test_roll_odometry.cpp estimation/test_state_estimator.cpp
-          estimation/test_health.cpp)
+          estimation/test_health.cpp estimation/test_estimation_in_world.cpp
+          estimation/test_shape_reconstruction.cpp)
+target_compile_definitions(test_components_sensing_estimation PRIVATE
+  ICOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,6 +13,15 @@
 // each a turn about the edge on the ground until the next face is down.
 namespace icosa::components::sensing::estimation::testing {
 
+// The nodes' offsets from the centre of the rigid robot turned by `orientation`.
+inline std::vector<Eigen::Vector3d> rigid_levers(const HullGeometry& hull,
+                                                 const Eigen::Quaterniond& orientation) {
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t n = 0; n < hull.node_count(); ++n)
+    out.push_back(orientation * hull.node_from_centre(n));
+  return out;
+}
+
 // Resting on `face`, turned by yaw about the vertical, the centre above (x, y).
 inline Pose resting_pose(const HullGeometry& hull, std::size_t face, double yaw, double x, double y,
                          double radius) {

@@ -29,12 +29,18 @@ TEST(RollOdometry, UnfoldingFollowsAScriptedRollExactly) {
   const double radius = model.rods[0].radius_m;
   const auto script = testing::roll_script(hull, 3, 0.4, radius, 10, Eigen::Vector3d::UnitX());
   RollOdometry odometry(hull, radius);
-  odometry.start(0.0, 0.0, script.at(0.0).orientation);
+  odometry.start(0.0, 0.0, testing::rigid_levers(hull, script.at(0.0).orientation));
   Eigen::Vector3d centre = odometry.centre();
   const double end = script.flops.back().end_s + 0.5;
   for (double t = 0.0; t < end; t += 0.01) {
     const testing::Pose truth = script.at(t);
-    centre += odometry.update(script.face_at(t), truth.orientation, {});
+    std::vector<bool> touching;
+    for (std::size_t n = 0; n < hull.node_count(); ++n) {
+      touching.push_back((truth.centre + truth.orientation * hull.node_from_centre(n)).z() <
+                         radius + 1e-9);
+    }
+    centre += odometry.update(script.face_at(t), touching,
+                              testing::rigid_levers(hull, truth.orientation));
     const double tolerance = script.face_at(t) >= 0 ? 1e-9 : 3e-3;
     ASSERT_LT((centre - truth.centre).norm(), tolerance) << "t " << t;
   }
@@ -48,12 +54,19 @@ TEST(RollOdometry, AJumpToAFarFaceReanchorsWithoutAMove) {
   const HullGeometry hull(model);
   RollOdometry odometry(hull, 0.0175);
   const auto a = testing::resting_pose(hull, 0, 0.0, 0.0, 0.0, 0.0175);
-  odometry.start(0.0, 0.0, a.orientation);
-  odometry.update(0, a.orientation, {});
+  odometry.start(0.0, 0.0, testing::rigid_levers(hull, a.orientation));
+  std::vector<bool> base(12, false);
+  for (int n : hull.face_nodes(0)) base[n] = true;
+  odometry.update(0, base, testing::rigid_levers(hull, a.orientation));
   std::size_t far = 1;
   while (hull.shared_nodes(0, far) > 0) ++far;
   const auto b = testing::resting_pose(hull, far, 0.0, 0.0, 0.0, 0.0175);
-  EXPECT_LT(odometry.update(static_cast<int>(far), b.orientation, {}).norm(), 1e-12);
+  std::vector<bool> far_base(12, false);
+  for (int n : hull.face_nodes(far)) far_base[n] = true;
+  EXPECT_LT(
+      odometry.update(static_cast<int>(far), far_base, testing::rigid_levers(hull, b.orientation))
+          .norm(),
+      1e-12);
   EXPECT_EQ(odometry.rolls(), 0);
 }
 

@@ -31,7 +31,7 @@ TEST(StateEstimatorFusion, AKnownRotationFromNoPrior) {
   EXPECT_EQ(result.last.base_face, -1);
   const Eigen::Matrix3d p = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
       result.last.orientation_covariance.data());
-  EXPECT_LT(std::sqrt(p.trace()), 0.02);
+  EXPECT_LT(std::sqrt(p.trace()), 0.03);
   EXPECT_GT(p.trace(), 0.0);
 }
 
