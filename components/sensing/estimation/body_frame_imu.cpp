@@ -37,9 +37,4 @@ VectorMean mean_of(const std::vector<ImuInBody>& imus, Eigen::Vector3d ImuInBody
   return mean_skipping(imus, quantity, imus.size());
 }
 
-VectorMean mean_without(const std::vector<ImuInBody>& imus, Eigen::Vector3d ImuInBody::*quantity,
-                        std::size_t skip) {
-  return mean_skipping(imus, quantity, skip);
-}
-
 }  // namespace icosa::components::sensing::estimation

@@ -5,9 +5,9 @@
 
 #include "sim/sensors/end_cap_sample.hpp"
 
-// The end caps' IMU readings turned into the body (model) frame through each IMU's mounting,
-// and their means: every IMU then measures the same body rate, gravity and field, apart from
-// noise and from how far its rod has turned relative to the body (the spread).
+// The end caps' IMU readings turned through each IMU's mounting into the model frame as its
+// rod sees it, and their means: both IMUs of a rod then measure the same rate and field, and
+// the same specific force at the rod's centre, apart from noise (the spread).
 namespace icosa::components::sensing::estimation {
 
 struct ImuInBody {
@@ -29,8 +29,5 @@ struct VectorMean {
   int count = 0;
 };
 VectorMean mean_of(const std::vector<ImuInBody>& imus, Eigen::Vector3d ImuInBody::*quantity);
-// The mean of the others than `skip` (an index into imus).
-VectorMean mean_without(const std::vector<ImuInBody>& imus, Eigen::Vector3d ImuInBody::*quantity,
-                        std::size_t skip);
 
 }  // namespace icosa::components::sensing::estimation

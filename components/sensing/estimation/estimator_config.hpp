@@ -54,7 +54,9 @@ struct EstimatorConfig {
   // straight down, for settle_s.
   double face_tolerance_rad = 0.35;
   double settle_s = 0.2;
-  double odometry_noise_per_m = 0.03;  // one sigma of position error per metre rolled
+  // One sigma of position error per metre rolled: the simulated flop gait's end caps slide
+  // some 10 % of the distance (docs/estimation.md, "Limits").
+  double odometry_noise_per_m = 0.1;
   // The current shape from the rods' directions and the cables' lengths (shape_reconstruction.hpp),
   // held to the rest shape with this sigma (m); false: the rest shape, turned.
   bool reconstruct_shape = true;

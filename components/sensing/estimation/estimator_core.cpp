@@ -41,7 +41,12 @@ EstimatorCore::EstimatorCore(const sim::model::TensegrityModel& model,
     cable_nodes_.emplace_back(muscle.node_a, muscle.node_b);
     stiffness_n_m_.push_back(muscle.stiffness_n_m);
   }
-  for (std::size_t r = 0; r < hull_->rod_count(); ++r) rods_.emplace_back(hull_->rod(r));
+  for (std::size_t r = 0; r < hull_->rod_count(); ++r) {
+    const RodLayout& rod = hull_->rod(r);
+    const Eigen::Vector3d span =
+        hull_->node_from_centre(rod.node_b) - hull_->node_from_centre(rod.node_a);
+    rods_.emplace_back(rod, 0.5 * span.norm());
+  }
 }
 
 void EstimatorCore::record(const sim::sensors::EndCapSample& sample) {
@@ -118,13 +123,17 @@ void EstimatorCore::check_pair(const std::vector<ImuInBody>& pair, std::size_t r
   bool disagree = (pair[0].rate - pair[1].rate).norm() > k * rate_sigma;
   const double rate = 0.5 * (pair[0].rate + pair[1].rate).norm();
   if (rate < kQuietRate_rad_s) {
-    // The ends' centripetal accelerations differ by |w|^2 times the rod's length.
-    const double length = 2.0 * hull_->node_from_centre(hull_->rod(rod).node_a).norm();
+    // The ends' accelerations differ by (|w|^2 + |a|) times the rod's length.
+    const RodLayout& layout = hull_->rod(rod);
+    const double length =
+        (hull_->node_from_centre(layout.node_b) - hull_->node_from_centre(layout.node_a)).norm();
+    const double turning =
+        rate * rate + (rods_[rod].ready() ? rods_[rod].angular_acceleration().norm() : 0.0);
     const double force_sigma = std::sqrt(2.0) * noise.accelerometer_m_s2 / g;
     const double field_sigma = std::sqrt(2.0) * noise.magnetometer_ut /
                                std::max(1.0, to_eigen(config_.magnetic_field_ut).norm());
-    disagree = disagree ||
-               angle(pair[0].force, pair[1].force) > k * force_sigma + rate * rate * length / g;
+    disagree =
+        disagree || angle(pair[0].force, pair[1].force) > k * force_sigma + turning * length / g;
     if (config_.use_magnetometers)
       disagree = disagree || angle(pair[0].field, pair[1].field) > k * field_sigma;
   }

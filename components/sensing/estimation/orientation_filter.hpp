@@ -2,9 +2,10 @@
 
 #include <Eigen/Dense>
 
-// The body orientation as a multiplicative (error-state) extended Kalman filter: the nominal
+// An orientation as a multiplicative (error-state) extended Kalman filter: the nominal
 // orientation is a unit quaternion, the state is the small rotation error in the body frame
-// (q_true = q * exp(delta)), 3 x 3 covariance. Why an EKF and not a UKF: the error stays
+// (q_true = q * exp(delta)), 3 x 3 covariance. The estimator runs one per rod
+// (rod_tracker.hpp). Why an EKF and not a UKF: the error stays
 // within a few degrees (gravity and field corrections at 100 Hz), where the linearisation's
 // error is second order in it, far below the sensors' noise; a UKF would cost seven sigma
 // points of the same propagation for the same answer (docs/estimation.md).

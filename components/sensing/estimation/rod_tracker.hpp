@@ -28,7 +28,8 @@ struct RodContext {
 
 class RodTracker {
  public:
-  explicit RodTracker(const RodLayout& layout) : layout_(layout) {}
+  RodTracker(const RodLayout& layout, double half_length_m)
+      : layout_(layout), half_length_m_(half_length_m) {}
 
   // One epoch with this rod's usable IMUs (readings turned through their mountings).
   void update(double time_s, const std::vector<ImuInBody>& imus, const RodContext& context);
@@ -37,6 +38,8 @@ class RodTracker {
   const Eigen::Quaterniond& orientation() const { return filter_->orientation(); }
   Eigen::Vector3d world_direction() const { return orientation() * layout_.direction; }
   Eigen::Vector3d world_rate() const { return orientation() * rate_; }
+  // The rod's angular acceleration at the last epoch (model frame as the rod sees it).
+  const Eigen::Vector3d& angular_acceleration() const { return angular_acceleration_; }
   // The standard deviation of the rod's direction across itself (rad, per axis).
   double direction_sigma() const;
   // Epochs since the rod last had a usable IMU.
@@ -47,8 +50,10 @@ class RodTracker {
   void correct(const std::vector<ImuInBody>& imus, const RodContext& context);
 
   RodLayout layout_;
+  double half_length_m_;
   std::optional<OrientationFilter> filter_;
   Eigen::Vector3d rate_ = Eigen::Vector3d::Zero();  // model frame as the rod sees it
+  Eigen::Vector3d angular_acceleration_ = Eigen::Vector3d::Zero();
   double time_s_ = 0.0;
   int coasting_ = 0;
 };
