@@ -18,8 +18,8 @@ struct NoiseAssumptions {
   double accelerometer_m_s2 = 0.034;
   double magnetometer_ut = 1.05;
   double range_m = 0.1;
-  // Rods turn relative to the body as the robot deforms: how far (rad, one sigma) an IMU's
-  // frame may sit from where the rest shape mounts it.
+  // Rods turn relative to the body as the robot deforms: how far (rad, one sigma) a rod's
+  // direction may sit from the rest shape's, in the fit of the body to the rods.
   double mounting_rad = 0.03;
 };
 

@@ -10,9 +10,11 @@
 #include "sim/model/tensegrity_model.hpp"
 #include "sim/sensors/end_cap_sample.hpp"
 
-// A SUPERball's state from what its end caps measure (docs/estimation.md): orientation by a
-// multiplicative EKF on the twelve IMUs, the base face from the contact switches or gravity,
-// position by rolling odometry fused with beacon ranges, and the sensors' health.
+// A SUPERball's state from what its end caps measure (docs/estimation.md): each rod's
+// orientation by a multiplicative EKF on its two IMUs, the body as the rigid fit of the shape
+// that the rods' directions and the cables' lengths give, the base face from the contact
+// switches or gravity, position by rolling odometry fused with beacon ranges, and the sensors'
+// health.
 // Deterministic: the same samples, added in the same order, with the same estimate_at calls,
 // give the same estimates bit for bit (the arrival order within one measurement instant does
 // not matter).
