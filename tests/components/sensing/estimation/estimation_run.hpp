@@ -26,6 +26,7 @@ struct RunResult {
   double orientation_rms_deg = 0.0, orientation_max_deg = 0.0;
   double position_rms_m = 0.0, position_max_m = 0.0;
   double angular_velocity_rms = 0.0;
+  double velocity_rms = 0.0;  // m/s
   RobotEstimate last;
   std::vector<RobotEstimate> estimates;
 };
@@ -37,7 +38,7 @@ inline double orientation_error_deg(const RobotEstimate& e, const Pose& truth) {
 inline RunResult run_estimation(StateEstimator& estimator, SyntheticRobot& robot,
                                 const RunOptions& options) {
   RunResult out;
-  double sum_q = 0.0, sum_p = 0.0, sum_w = 0.0;
+  double sum_q = 0.0, sum_p = 0.0, sum_w = 0.0, sum_v = 0.0;
   int scored = 0;
   const int steps = static_cast<int>(std::lround(options.duration_s * 100.0));
   for (int k = 0; k <= steps; ++k) {
@@ -65,6 +66,9 @@ inline RunResult run_estimation(StateEstimator& estimator, SyntheticRobot& robot
     sum_q += q_err * q_err;
     sum_p += p_err * p_err;
     sum_w += w_err * w_err;
+    const Eigen::Vector3d v_true =
+        (robot.pose(t + 1e-3).centre - robot.pose(t - 1e-3).centre) / 2e-3;
+    sum_v += (to_eigen(e.velocity_m_s) - v_true).squaredNorm();
     out.orientation_max_deg = std::max(out.orientation_max_deg, q_err);
     out.position_max_m = std::max(out.position_max_m, p_err);
     ++scored;
@@ -72,6 +76,7 @@ inline RunResult run_estimation(StateEstimator& estimator, SyntheticRobot& robot
   out.orientation_rms_deg = std::sqrt(sum_q / std::max(1, scored));
   out.position_rms_m = std::sqrt(sum_p / std::max(1, scored));
   out.angular_velocity_rms = std::sqrt(sum_w / std::max(1, scored));
+  out.velocity_rms = std::sqrt(sum_v / std::max(1, scored));
   return out;
 }
 

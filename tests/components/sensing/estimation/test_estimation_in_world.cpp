@@ -126,12 +126,15 @@ TEST(EstimationInWorld, RollingWithAFlopGait) {
     RecordProperty(std::string(names[i]) + "_drift_percent",
                    std::to_string(100.0 * rolling.drift(s) / rolling.rolled()));
     RecordProperty(std::string(names[i]) + "_face_agreement", std::to_string(s.face_agreement()));
+    RecordProperty(std::string(names[i]) + "_velocity_rms_m_s",
+                   std::to_string(s.velocity_rms_m_s()));
     EXPECT_LT(s.orientation_rms_deg(), 3.0) << names[i];
     EXPECT_GT(s.face_agreement(), 0.9) << names[i];
   }
   EXPECT_LT(rolling.drift(scores[0]), 0.15 * rolling.rolled());
   EXPECT_LT(rolling.drift(scores[1]), 0.15 * rolling.rolled());
   EXPECT_LT(scores[2].position_rms_m(), 0.15);
+  EXPECT_LT(scores[0].velocity_rms_m_s(), 0.3);  // measured 0.19: sliding and bouncing
 }
 
 // Rolling with an IMU dead, a switch stuck, 10 % of the packets dropped and a beacon lost:

@@ -97,6 +97,8 @@ TEST(StateEstimatorRolling, ScriptedFlopsFromSwitchesAndFromGravity) {
     EXPECT_LT(result.orientation_rms_deg, 1.0);
     EXPECT_LT(result.orientation_max_deg, 3.0);
     EXPECT_LT(result.angular_velocity_rms, 0.05);
+    RecordProperty(mode + "velocity_rms_m_s", std::to_string(result.velocity_rms));
+    EXPECT_LT(result.velocity_rms, 0.08);  // the low-pass lags: 0.056 measured
     EXPECT_EQ(result.last.base_face, script.flops.back().to_face);
   }
 }

@@ -27,11 +27,13 @@ inline std::vector<std::array<double, 4>> mountings_of(const sim::model::Tensegr
 
 struct WorldScore {
   double orientation_sum_sq = 0.0, orientation_max_deg = 0.0, position_sum_sq = 0.0;
-  double tilt_max_deg = 0.0;  // of the vertical alone: the error without the heading's
+  double tilt_max_deg = 0.0;
+  double velocity_sum_sq = 0.0;  // of the vertical alone: the error without the heading's
   int scored = 0, face_epochs = 0, face_matches = 0;
   RobotEstimate last;
   double orientation_rms_deg() const { return std::sqrt(orientation_sum_sq / std::max(1, scored)); }
   double position_rms_m() const { return std::sqrt(position_sum_sq / std::max(1, scored)); }
+  double velocity_rms_m_s() const { return std::sqrt(velocity_sum_sq / std::max(1, scored)); }
   double face_agreement() const { return face_epochs ? double(face_matches) / face_epochs : 1.0; }
 };
 
@@ -82,6 +84,7 @@ inline std::vector<WorldScore> drive_world(sim::world::World& world,
       s.tilt_max_deg =
           std::max(s.tilt_max_deg, std::acos(std::min(1.0, est_up.dot(true_up))) * 180.0 / M_PI);
       s.position_sum_sq += p * p;
+      s.velocity_sum_sq += (to_eigen(e.velocity_m_s) - to_eigen(truth.velocity_m_s)).squaredNorm();
       ++s.scored;
       if (settled_face >= 0 && t - face_since > 0.5) {
         ++s.face_epochs;
