@@ -1,5 +1,5 @@
 // Recorder throughput and player timing (issue 14). Throughput: a child process publishes
-// robot_state and muscle_state for N robots at a rate; the parent records both topics into a
+// ground_truth and muscle_state for N robots at a rate; the parent records both topics into a
 // bag, or (the baseline, alternating) only counts them with the same raw readers. Loss is
 // published minus received. Timing: the first rate's bag is played back in this process while
 // a second recorder records it; every sample's time from the bag's start is compared with the
@@ -54,11 +54,11 @@ int matched(dds::DataWriter* writer) {
   return status.current_count;
 }
 
-// The child: robot_state and muscle_state of every robot at the rate, for the duration.
+// The child: ground_truth and muscle_state of every robot at the rate, for the duration.
 int publish(const Options& options) {
   auto participant = components::runtime::Participant::get_or_create(participant_config(options));
   auto* states = participant->publisher()->create_datawriter(
-      participant->topic(components::runtime::topics::robot_state),
+      participant->topic(components::runtime::topics::ground_truth),
       components::runtime::writer_qos(components::runtime::QosPreset::sensor_data));
   auto* muscles = participant->publisher()->create_datawriter(
       participant->topic(components::runtime::topics::muscle_state),
@@ -71,7 +71,7 @@ int publish(const Options& options) {
   const auto period = std::chrono::duration<double>(1.0 / options.publish_rate_hz);
   const auto start = std::chrono::steady_clock::now();
   std::uint64_t count = 0;
-  msg::RobotState state;
+  msg::GroundTruth state;
   msg::MuscleState muscle;
   for (long step = 0; step < steps; ++step) {
     std::this_thread::sleep_until(
@@ -120,7 +120,7 @@ Run run_against_publisher(const Options& options, double rate_hz,
 
 const std::vector<const components::runtime::TopicInfo*>& recorded_topics() {
   static const std::vector<const components::runtime::TopicInfo*> topics{
-      components::runtime::find_topic("robot_state"),
+      components::runtime::find_topic("ground_truth"),
       components::runtime::find_topic("muscle_state")};
   return topics;
 }
@@ -242,7 +242,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Recorder throughput (samples/s without loss, against a counting reader) and "
       "player timing error (a replay recorded again)"};
-  app.add_option("--robots", options.robots, "Robots publishing robot_state and muscle_state")
+  app.add_option("--robots", options.robots, "Robots publishing ground_truth and muscle_state")
       ->capture_default_str();
   app.add_option("--rates", options.rates_hz, "Publishing rates per robot [Hz]")
       ->capture_default_str();

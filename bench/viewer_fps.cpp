@@ -1,6 +1,6 @@
 // Frame rate of the viewer page in headless Chromium (SwiftShader WebGL, no GPU) with N robots
 // against one robot (the baseline, alternating in the same run). Each round writes a bag of
-// robots rolling on a field (world_map, robot_state and muscle_state at 20 Hz), serves it with
+// robots rolling on a field (world_map, ground_truth and muscle_state at 20 Hz), serves it with
 // `icosa view --bag`, opens the page and counts frames over a real-time window through the
 // DevTools protocol. Results: docs/benchmarks.md.
 
@@ -77,9 +77,9 @@ components::recorder::RawSampleCodec codec_for(const char* topic) {
 void write_bag(const std::filesystem::path& file, int robots) {
   components::recorder::BagWriter bag(file, true);
   const auto map_id = bag.add_topic({0, "world_map", "icosa::msg::WorldMap", "cdr", ""});
-  const auto state_id = bag.add_topic({0, "robot_state", "icosa::msg::RobotState", "cdr", ""});
+  const auto state_id = bag.add_topic({0, "ground_truth", "icosa::msg::GroundTruth", "cdr", ""});
   const auto muscle_id = bag.add_topic({0, "muscle_state", "icosa::msg::MuscleState", "cdr", ""});
-  auto map_codec = codec_for("world_map"), state_codec = codec_for("robot_state"),
+  auto map_codec = codec_for("world_map"), state_codec = codec_for("ground_truth"),
        muscle_codec = codec_for("muscle_state");
   const Shape shape = six_bar();
   const int columns = static_cast<int>(std::ceil(std::sqrt(robots)));
@@ -110,7 +110,7 @@ void write_bag(const std::filesystem::path& file, int robots) {
     for (int r = 0; r < robots; ++r) {
       const double cx = 3.0 * (r % columns) + 0.2 * t, cy = 3.0 * (r / columns),
                    angle = 0.3 * t + r;
-      msg::RobotState state;
+      msg::GroundTruth state;
       state.robot_id(static_cast<std::uint32_t>(r));
       state.stamp().sec(static_cast<std::int32_t>(t));
       state.stamp().nanosec(static_cast<std::uint32_t>((t - std::floor(t)) * 1e9));

@@ -6,9 +6,10 @@ include(CMakePackageConfigHelpers)
 
 # Everything a user may link: the exported name drops the icosa_ prefix (icosa::components_runtime).
 set(ICOSA_EXPORTED_LIBRARIES
-  icosa_sim_config icosa_sim_geometry icosa_sim_model icosa_sim_world icosa_sim_abstract icosa_sim
+  icosa_sim_config icosa_sim_geometry icosa_sim_model icosa_sim_world icosa_sim_sensors
+  icosa_sim_abstract icosa_sim
   icosa_idl icosa_components_security icosa_components_runtime icosa_components_introspection icosa_components_recorder icosa_components_viewer
-  icosa_components_sensing_estimation icosa_components
+  icosa_components_sensing_estimation icosa_components_sensing_headless icosa_components
   icosa_coordination_domains icosa_coordination_rewards icosa_coordination_ris
   icosa_coordination_learners icosa_coordination_stateless icosa_coordination_helm
   icosa_coordination_experiments icosa_coordination_builtin icosa_coordination_coevolution icosa_coordination_locomotion

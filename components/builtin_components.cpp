@@ -11,6 +11,7 @@
 #include "components/locomotion/openloop_locomotion.hpp"
 #include "components/mission/mission_scorer.hpp"
 #include "components/router/router_component.hpp"
+#include "components/sensing/state_estimator_component.hpp"
 #include "components/world/world_component.hpp"
 
 namespace icosa::components {
@@ -22,7 +23,9 @@ void register_builtin_components(runtime::ComponentRegistry& registry) {
                                 "kinematic stand-in robots publishing robot and muscle state");
   registry.add<demo::DemoCommander>("demo_commander", "periodic muscle commands for demo robots");
   registry.add<world::WorldComponent>(
-      "world", "the Simbody world on DDS: clock, robot and muscle state; muscle commands");
+      "world",
+      "the Simbody world on DDS: clock, ground truth, end-cap sensors, muscle state; muscle "
+      "commands");
   registry.add<locomotion::OpenLoopLocomotion>(
       "openloop_locomotion",
       "plays an open-loop rolling policy (icosa learn roll) on one robot: muscle commands");
@@ -41,6 +44,10 @@ void register_builtin_components(runtime::ComponentRegistry& registry) {
       "assigns robots to POIs with a learned HELM policy: task assignments, goals");
   registry.add<router::RouterComponent>(
       "router", "routes each robot to its assigned POI around the obstacles (OMPL): paths, goals");
+  registry.add<sensing::StateEstimatorComponent>(
+      "state_estimator",
+      "estimates each robot's state from its end caps' sensors (or copies ground truth): "
+      "robot_state");
   registry.add<mission::MissionScorer>(
       "mission_scorer",
       "scores a mission (G of eq. 6.1, POIs observed): mission_score, summary, picture");

@@ -47,6 +47,11 @@ inline bool all_finite(const msg::MuscleCommand& command) {
 }
 inline bool all_finite(const msg::RobotState& state) {
   return all_finite(state.body_pose()) && all_finite(state.body_velocity()) &&
+         all_finite_each(state.position_covariance()) &&
+         all_finite_each(state.orientation_covariance());
+}
+inline bool all_finite(const msg::GroundTruth& state) {
+  return all_finite(state.body_pose()) && all_finite(state.body_velocity()) &&
          all_finite_each(state.rod_end_positions_m()) &&
          all_finite_each(state.rod_end_contact_force_n());
 }

@@ -13,6 +13,7 @@ add_executable(icosa
   ris_command.cpp
   run_command.cpp
   security_command.cpp
+  sense_command.cpp
   sim_command.cpp
   sim_policy.cpp
   policy_trials_command.cpp
@@ -25,5 +26,5 @@ target_link_libraries(icosa PRIVATE icosa::components icosa::components_introspe
                             icosa::components_security icosa::components_recorder icosa::components_viewer CLI11::CLI11)
 target_link_libraries(icosa PRIVATE icosa::coordination_ris icosa::coordination_experiments)
 target_link_libraries(icosa PRIVATE icosa::coordination_builtin icosa::coordination_locomotion
-  icosa::coordination_locomotion_mpi)
+  icosa::coordination_locomotion_mpi icosa::components_sensing_headless)
 icosa_strict(icosa)

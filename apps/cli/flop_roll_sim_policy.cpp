@@ -27,7 +27,7 @@ class FlopRollSimPolicy : public SimPolicy {
       check_fits(file_, r, [&] { flop_roll::check_policy_fits(policy_, model); });
       players_.emplace_back(flop_roll::FlopRollRobot{
           std::make_shared<flop_roll::PooledFlopPolicy>(model, policy_.lengths), route_,
-          flop_roll::actuated_mask(policy_.actuated_muscles, model.muscles.size())});
+          flop_roll::actuated_mask(policy_.actuated_muscles, model.muscles.size()), nullptr});
     }
   }
 

@@ -10,6 +10,7 @@
 #include "apps/cli/ris_command.hpp"
 #include "apps/cli/run_command.hpp"
 #include "apps/cli/security_command.hpp"
+#include "apps/cli/sense_command.hpp"
 #include "apps/cli/sim_command.hpp"
 #include "apps/cli/topic_commands.hpp"
 #include "apps/cli/view_command.hpp"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   icosa::apps::cli::add_ris_command(app);
   icosa::apps::cli::add_learn_command(app);
   icosa::apps::cli::add_policy_command(app);
+  icosa::apps::cli::add_sense_command(app);
   icosa::apps::cli::add_topic_commands(app);
   icosa::apps::cli::add_node_commands(app);
   icosa::apps::cli::add_log_command(app);

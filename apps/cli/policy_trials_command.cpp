@@ -9,9 +9,7 @@
 #include "coordination/experiments/progress_line.hpp"
 #include "coordination/locomotion/flop_roll/flop_roll_trials.hpp"
 #include "coordination/locomotion/flop_roll/flop_roll_trials_report.hpp"
-#include "coordination/locomotion/learning_run.hpp"
 #include "sim/config/config_error.hpp"
-#include "sim/world/world_file.hpp"
 
 namespace icosa::apps::cli {
 
@@ -29,17 +27,8 @@ struct TrialsOptions {
 
 int run_trials_command(const TrialsOptions& options) {
   const flop_roll::FlopRollPolicy policy = flop_roll::load_flop_roll_policy(options.policy);
-  const sim::model::TensegrityModel model = sim::world::load_model_by_name(policy.model);
-  try {
-    flop_roll::check_policy_fits(policy, model);
-  } catch (const std::invalid_argument& error) {
-    throw sim::config::ConfigError(options.policy + ": " + error.what());
-  }
-  sim::world::WorldSpec base;
-  base.robots.push_back(coordination::locomotion::learning_placement(model));
-  const std::vector<flop_roll::FlopRollTrial> trials = flop_roll::trials_in_groups(
-      flop_roll::chapter5_trials(base, policy, options.runs, options.tolerance_m), options.groups);
-  if (trials.empty()) throw sim::config::ConfigError("--group: no such trial group");
+  const std::vector<flop_roll::FlopRollTrial> trials = flop_roll::chapter5_trials_of(
+      options.policy, policy, options.runs, options.tolerance_m, options.groups);
   const std::filesystem::path out =
       options.out_dir.empty()
           ? std::filesystem::path("runs") / "trials" / std::filesystem::path(options.policy).stem()

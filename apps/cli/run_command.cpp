@@ -20,6 +20,7 @@ namespace {
 struct RunCommandOptions {
   std::string file;
   std::optional<double> duration_s;
+  std::optional<std::string> state;
   DomainOptions domain;
 };
 
@@ -33,15 +34,17 @@ int run_container(const RunCommandOptions& options) {
   components::runtime::ContainerConfig config =
       components::runtime::load_container_config(options.file);
   config.participant = resolve_participant(options.domain, config.participant);
+  if (options.state) config.state = *components::runtime::state_source_named(*options.state);
   components::runtime::ComponentRegistry registry = builtin_registry();
   components::runtime::load_plugins(config, registry);
 
   components::runtime::Container container(config, registry);
   const std::string partitions = sim::config::join_names(config.participant.partitions, ",", ",");
-  fmt::print("icosa run: {} components from {} on domain {}{}, {} clock\n",
+  fmt::print("icosa run: {} components from {} on domain {}{}, {} clock, {} state\n",
              config.components.size(), options.file, config.participant.domain_id,
              partitions.empty() ? "" : " partitions " + partitions,
-             config.clock == components::runtime::ClockSource::sim ? "sim" : "wall");
+             config.clock == components::runtime::ClockSource::sim ? "sim" : "wall",
+             components::runtime::to_string(config.state));
   // Ctrl-C while thousands of components start is honoured between components.
   int start_signal = 0;
   const auto stop_requested = [&] {
@@ -85,6 +88,11 @@ void add_run_command(CLI::App& app) {
       ->required();
   command->add_option("--duration", options->duration_s, "stop after this many seconds")
       ->check(positive());
+  command
+      ->add_option("--state", options->state,
+                   "what the state estimators publish on robot_state, whatever the file's "
+                   "`state:` says: estimated (from the robots' sensors) or ground_truth")
+      ->check(CLI::IsMember({"estimated", "ground_truth"}));
   add_domain_option(*command, options->domain);
 }
 

@@ -77,7 +77,7 @@ int list_topic_types(bool markdown) {
                  topic.key, components::runtime::to_string(topic.qos), qos.reliability,
                  qos.durability, qos.history, topic.rate, topic.description);
     } else {
-      fmt::print("{:<18} {:<16} {:<12} {:<12} {}\n", topic.name, type, topic.key,
+      fmt::print("{:<18} {:<16} {:<20} {:<12} {}\n", topic.name, type, topic.key,
                  components::runtime::to_string(topic.qos), topic.description);
     }
   }

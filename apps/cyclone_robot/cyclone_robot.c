@@ -1,6 +1,6 @@
 /* A robot that is not simulated by icosa, written against Cyclone DDS in C: it rolls at a
  * fixed speed toward the goal the mission gives it (topic "goal", its robot_id) and
- * publishes its own robot_state, stamped with the mission's clock (topic "clock": the last
+ * publishes its own ground_truth, stamped with the mission's clock (topic "clock": the last
  * sim time received plus the wall time since; at a real-time factor of 1 that is the
  * mission's time). It publishes nothing until it has seen the clock.
  *
@@ -20,7 +20,7 @@
 #include "clock.h"
 #include "dds/dds.h"
 #include "goal.h"
-#include "robot_state.h"
+#include "ground_truth.h"
 
 static volatile sig_atomic_t stop_requested = 0;
 static void on_signal(int sig) {
@@ -111,14 +111,14 @@ int main(int argc, char** argv) {
   const dds_entity_t participant = dds_create_participant((dds_domainid_t)domain, NULL, NULL);
   if (participant < 0) return fail("dds_create_participant", participant);
   const dds_entity_t state_topic =
-      dds_create_topic(participant, &icosa_msg_RobotState_desc, "robot_state", NULL, NULL);
+      dds_create_topic(participant, &icosa_msg_GroundTruth_desc, "ground_truth", NULL, NULL);
   const dds_entity_t goal_topic =
       dds_create_topic(participant, &icosa_msg_Goal_desc, "goal", NULL, NULL);
   const dds_entity_t clock_topic =
       dds_create_topic(participant, &icosa_msg_Clock_desc, "clock", NULL, NULL);
   if (state_topic < 0 || goal_topic < 0 || clock_topic < 0) return fail("dds_create_topic", -1);
 
-  /* icosa's QoS presets: sensor_data (robot_state, clock) best effort, keep last 5;
+  /* icosa's QoS presets: sensor_data (ground_truth, clock) best effort, keep last 5;
    * command (goal) reliable, keep last 10; both volatile. */
   dds_qos_t* sensor = dds_create_qos();
   dds_qset_reliability(sensor, DDS_RELIABILITY_BEST_EFFORT, 0);
@@ -180,7 +180,7 @@ int main(int argc, char** argv) {
       vy = speed * sin(heading);
     }
     if (have_clock) {
-      icosa_msg_RobotState state;
+      icosa_msg_GroundTruth state;
       memset(&state, 0, sizeof state);
       state.robot_id = robot_id;
       state.stamp = time_of(clock_s + (monotonic_s() - clock_at));

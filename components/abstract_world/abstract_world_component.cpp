@@ -39,7 +39,7 @@ void AbstractWorldComponent::on_configure(runtime::Parameters& params) {
       world::WorldStreams{10.0, 10.0, 1e-3, 1e4, std::max(kMinBatchSimS, kMinBatchSteps * step_s)});
 
   clock_out_ = create_publisher(runtime::topics::clock);
-  state_out_ = create_publisher(runtime::topics::robot_state);
+  state_out_ = create_publisher(runtime::topics::ground_truth);
   create_subscription(runtime::topics::goal, [this](const msg::Goal& goal) { on_goal(goal); });
   create_timer(runtime::from_seconds(kTickPeriodS), [this] { tick(); });
 }
@@ -100,7 +100,7 @@ void AbstractWorldComponent::publish_states() {
   const msg::Time stamp = runtime::to_message_time(runtime::from_seconds(world_->time_s()));
   const double step_s = world_->spec().step_s;
   const auto robots = world_->robots();
-  msg::RobotState state;  // rod ends, contacts and forces stay zero: no rods are simulated
+  msg::GroundTruth state;  // rod ends, contacts and forces stay zero: no rods are simulated
   state.base_face(-1);
   state.stamp(stamp);
   for (std::size_t r = 0; r < world_->size(); ++r) {

@@ -18,7 +18,7 @@ inline constexpr double kAbstractRobotRadiusM = 0.75;
 
 // The low-fidelity world on DDS (the dissertation's chapter 6 abstraction of
 // rolling locomotion): steps a sim::abstract::AbstractWorld and publishes
-// `clock` and `robot_state` (the topic and type the Simbody world publishes:
+// `clock` and `ground_truth` (the topic and type the Simbody world publishes:
 // body position at z = 0.75 m, orientation = the heading about z, velocity,
 // rod ends zeroed, base_face -1) at their rates in sim time. Each robot
 // steers toward the last `goal` addressed to it and stops inside the goal's
@@ -65,7 +65,7 @@ class AbstractWorldComponent final : public runtime::Component {
   world::WorldStepper stepper_;
   DroppedSamples dropped_goals_;
   runtime::Publisher<msg::Clock> clock_out_;
-  runtime::Publisher<msg::RobotState> state_out_;
+  runtime::Publisher<msg::GroundTruth> state_out_;
 };
 
 }  // namespace icosa::components::abstract_world

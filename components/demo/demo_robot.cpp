@@ -22,7 +22,7 @@ void DemoRobot::on_configure(runtime::Parameters& params) {
     robot.targets_m.fill(rest);
     robots_.push_back(robot);
   }
-  state_out_ = create_publisher(runtime::topics::robot_state);
+  state_out_ = create_publisher(runtime::topics::ground_truth);
   muscles_out_ = create_publisher(runtime::topics::muscle_state);
   create_subscription(runtime::topics::muscle_command,
                       [this](const msg::MuscleCommand& command) { on_command(command); });
@@ -74,7 +74,7 @@ void DemoRobot::publish_robot(const Robot& robot, double t) {
   const double lift = -lowest_z;
   const sim::geometry::Vec3 centre{radius_m_ * std::cos(angle), radius_m_ * std::sin(angle), lift};
 
-  msg::RobotState state;
+  msg::GroundTruth state;
   state.robot_id(robot.id);
   state.stamp(runtime::to_message_time(now()));
   state.body_pose().position_m().x(centre.x);

@@ -18,7 +18,8 @@ namespace icosa::components::demo {
 //
 // Parameters: robot_ids [0], rate_hz 20, circle_radius_m 2, speed_m_s 0.2,
 // motor_speed_m_s 0.2, stiffness_n_m 3000, initial_rest_length_m 0.85.
-// Publishes robot_state, muscle_state; subscribes muscle_command.
+// Publishes ground_truth (the kinematic truth: a state_estimator with source ground_truth turns
+// it into robot_state), muscle_state; subscribes muscle_command.
 class DemoRobot final : public runtime::Component {
  public:
   using Component::Component;
@@ -45,7 +46,7 @@ class DemoRobot final : public runtime::Component {
   double stiffness_n_m_ = 3000.0;
   double start_s_ = 0.0;
   bool started_ = false;
-  runtime::Publisher<msg::RobotState> state_out_;
+  runtime::Publisher<msg::GroundTruth> state_out_;
   runtime::Publisher<msg::MuscleState> muscles_out_;
   DroppedSamples dropped_commands_;  // non-finite muscle_commands, warned once per robot
 };

@@ -15,10 +15,10 @@ void FlowMonitor::on_configure(runtime::Parameters& params) {
   runtime::SubscriptionOptions options;
   if (params.has("robot_id")) options.robot_id = params.get<std::uint32_t>("robot_id", 0);
 
-  for (const char* topic : {"robot_state", "muscle_state", "muscle_command"}) flows_[topic];
+  for (const char* topic : {"ground_truth", "muscle_state", "muscle_command"}) flows_[topic];
   create_subscription(
-      runtime::topics::robot_state,
-      [this](const msg::RobotState& state) { count("robot_state", state.robot_id()); }, options);
+      runtime::topics::ground_truth,
+      [this](const msg::GroundTruth& state) { count("ground_truth", state.robot_id()); }, options);
   create_subscription(
       runtime::topics::muscle_state,
       [this](const msg::MuscleState& state) {

@@ -29,6 +29,8 @@ class FlowMonitor final : public runtime::Component {
 
  private:
   void on_configure(runtime::Parameters& params) override;
+  // It counts what the robots publish, truth included: a monitor, not a controller.
+  bool observes_ground_truth() const override { return true; }
   void on_finish() override;
   void count(const std::string& topic, std::uint32_t robot_id);
   std::string summary_line() const;

@@ -7,6 +7,7 @@
 
 #include "components/locomotion/muscle_command_sample.hpp"
 #include "components/runtime/message_time.hpp"
+#include "components/vector_message.hpp"
 #include "coordination/locomotion/flop_roll/flop_roll_policy.hpp"
 #include "sim/config/atomic_file.hpp"
 #include "sim/world/world_file.hpp"
@@ -18,8 +19,6 @@ namespace {
 
 constexpr std::size_t kCommandMuscles = 24;  // MuscleCommand's array
 constexpr std::size_t kRodEnds = 12;         // RobotState's arrays
-
-sim::geometry::Vec3 vec_of(const msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
 
@@ -123,7 +122,7 @@ void FlopRollLocomotion::on_state(const msg::RobotState& state) {
   const auto& q = state.body_pose().orientation();
   sensing.orientation = {q.w(), q.x(), q.y(), q.z()};
   sensing.position_m = vec_of(state.body_pose().position_m());
-  sensing.leaning = flop_roll::is_leaning(state.rod_end_on_obstacle(), state.robot_contacts());
+  sensing.leaning = state.leaning();
   track_.see(now_s, sensing.position_m);
   last_state_time_s_.store(now_s);
   if (driver_->has_route() && !start_distance_m_) {

@@ -56,8 +56,8 @@ void MissionScorer::on_configure(runtime::Parameters& params) {
   }
   out_ = create_publisher(runtime::topics::mission_score);
   create_subscription(runtime::topics::poi_set, [this](const msg::PoiSet& s) { on_pois(s); });
-  create_subscription(runtime::topics::robot_state,
-                      [this](const msg::RobotState& s) { on_state(s); });
+  create_subscription(runtime::topics::ground_truth,
+                      [this](const msg::GroundTruth& s) { on_state(s); });
   create_subscription(runtime::topics::path, [this](const msg::Path& p) { on_path(p); });
   create_subscription(runtime::topics::task_assignment,
                       [this](const msg::TaskAssignment& a) { on_assignment(a); });
@@ -83,7 +83,7 @@ void MissionScorer::on_pois(const msg::PoiSet& set) {
   first_observed_s_ = std::move(first);
 }
 
-void MissionScorer::on_state(const msg::RobotState& state) {
+void MissionScorer::on_state(const msg::GroundTruth& state) {
   const double t = runtime::seconds_of(state.stamp());
   // A state past the score time: the round of states before it is complete. Score times
   // with no states at all (the scorer started late, a pause) are skipped, not filled in.

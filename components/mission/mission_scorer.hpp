@@ -14,10 +14,10 @@
 
 namespace icosa::components::mission {
 
-// Scores a mission as it runs: at every score period of sim time (robot_state stamps) it
+// Scores a mission as it runs: at every score period of sim time (ground_truth stamps) it
 // publishes mission_score: G of eq. 6.1 over the robots' current positions (sum over POIs of
 // value * max(0, beta - the nearest robot's distance)) and how many POIs some robot observes
-// (is strictly within beta of). Every robot on robot_state counts, simulated or not.
+// (is strictly within beta of). Every robot on ground_truth counts, simulated or not.
 //
 // A repeated poi_set (a restarted POI source) changes nothing; a changed one keeps the
 // first-observed times of the POIs it still holds.
@@ -60,7 +60,9 @@ class MissionScorer final : public runtime::Component {
 
   void on_configure(runtime::Parameters& params) override;
   void on_finish() override;
-  void on_state(const msg::RobotState& state);
+  void on_state(const msg::GroundTruth& state);
+  // It scores where the robots really are.
+  bool observes_ground_truth() const override { return true; }
   void on_pois(const msg::PoiSet& set);
   void on_path(const msg::Path& path);
   void on_assignment(const msg::TaskAssignment& assignment);

@@ -20,6 +20,7 @@ icosa_add_library(icosa_components_runtime SOURCES
   qos_preset.cpp
   robot_ids_parameter.cpp
   sim_clock_feed.cpp
+  state_source.cpp
   sample_source.cpp
   security_properties.cpp
   status_announcer.cpp

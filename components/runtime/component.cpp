@@ -162,6 +162,13 @@ void Component::add_subscription(std::string_view topic, const MessageType& type
   if (options.robot_id && !type.has_robot_id) {
     throw std::logic_error("topic '" + std::string(topic) + "' has no robot_id to filter on");
   }
+  if (topic == topics::ground_truth.name && !observes_ground_truth()) {
+    throw sim::config::ConfigError(
+        "component '" + name() + "' (type " + context_.type +
+        ") subscribes to ground_truth, which no real robot publishes: a controller reads "
+        "robot_state (a state_estimator's output); only scorers, viewers and tests read the "
+        "truth (Component::observes_ground_truth)");
+  }
   subscriptions_.push_back(std::make_unique<Subscription>(participant(), *executor_,
                                                           participant().topic(topic, type), qos,
                                                           options, std::move(delivery)));

@@ -15,6 +15,7 @@
 #include "components/runtime/parameters.hpp"
 #include "components/runtime/publisher.hpp"
 #include "components/runtime/sample_source.hpp"
+#include "components/runtime/state_source.hpp"
 #include "components/runtime/status_level.hpp"
 #include "components/runtime/subscription_options.hpp"
 #include "components/runtime/topics.hpp"
@@ -36,6 +37,8 @@ struct ComponentContext {
   // configure() ends at the first publisher, subscription or timer
   // (sim::config::ParametersDeclared).
   bool describing = false;
+  // The mission's state source (its `state:`): what a state estimator publishes.
+  StateSource state = StateSource::estimated;
 };
 
 // The contract every component implements. A component creates its
@@ -72,6 +75,12 @@ class Component {
   bool ran() const { return ran_.load(std::memory_order_acquire); }
 
   LifecycleState state() const { return state_.load(std::memory_order_acquire); }
+  // Whether this component may subscribe to ground_truth: only what scores, shows or checks a
+  // run (a scorer, a monitor, the world, an estimator told to copy the truth). A controller
+  // reads robot_state, what a real robot's estimator publishes too; subscribing to
+  // ground_truth without saying so here is a configuration error.
+  virtual bool observes_ground_truth() const { return false; }
+
   const std::string& name() const { return context_.name; }
   const std::string& type() const { return context_.type; }
 
@@ -103,6 +112,7 @@ class Component {
   void create_timer_hz(double rate_hz, std::function<void()> callback);
 
   Timestamp now() const { return context_.clock->now(); }
+  StateSource mission_state() const { return context_.state; }
   Clock& clock() const { return *context_.clock; }
   Participant& participant() const { return *context_.participant; }
   // Prints "[name] message" to stderr and publishes it on the topic `log` (stamped with

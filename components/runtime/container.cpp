@@ -24,8 +24,8 @@ Container::Container(const ContainerConfig& config, const ComponentRegistry& reg
     clock_ = std::make_shared<WallClock>();
   }
   for (const ComponentEntry& entry : config_.components) {
-    components_.push_back(
-        registry.create(ComponentContext{entry.name, entry.type, participant_, clock_}));
+    components_.push_back(registry.create(
+        ComponentContext{entry.name, entry.type, participant_, clock_, false, config_.state}));
   }
 }
 

@@ -82,7 +82,8 @@ ContainerConfig load_container_config(const std::filesystem::path& file) {
 
 ContainerConfig parse_container_config(const sim::config::YamlField& root) {
   if (!root.defined()) root.fail("the file is empty; it needs a 'components:' list");
-  root.expect_keys({"domain_id", "partitions", "clock", "security", "plugins", "components"});
+  root.expect_keys(
+      {"domain_id", "partitions", "clock", "state", "security", "plugins", "components"});
 
   ContainerConfig config;
   config.file = root.file();
@@ -96,6 +97,12 @@ ContainerConfig parse_container_config(const sim::config::YamlField& root) {
     config.participant.security = read_security(field);
   }
   if (const auto field = root.child("clock"); field.defined()) config.clock = read_clock(field);
+  if (const auto field = root.child("state"); field.defined()) {
+    const auto value = field.as<std::string>();
+    const auto state = state_source_named(value);
+    if (!state) field.fail("unknown state '" + value + "' (expected estimated or ground_truth)");
+    config.state = *state;
+  }
   if (const auto list = root.child("plugins"); list.defined()) {
     config.plugins = read_plugins(list);
   }

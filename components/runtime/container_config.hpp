@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "components/runtime/participant.hpp"
+#include "components/runtime/state_source.hpp"
 #include "sim/config/yaml_field.hpp"
 
 namespace icosa::components::runtime {
@@ -28,6 +29,8 @@ struct PluginEntry {
 //   domain_id: 0            # optional; ICOSA_DOMAIN_ID overrides
 //   partitions: [fleet_a]   # optional; ICOSA_PARTITIONS overrides
 //   clock: wall             # wall | sim (timers follow the clock topic)
+//   state: estimated        # estimated | ground_truth: what state estimators publish on
+//                           # robot_state (runtime::StateSource; icosa run --state overrides)
 //   plugins: [lib/libmy_components.so]  # optional; shared libraries adding component types
 //   security: {dir: secure, identity: robot}  # optional; DDS Security (icosa security init)
 //   components:
@@ -38,6 +41,7 @@ struct ContainerConfig {
   std::string file;
   ParticipantConfig participant;
   ClockSource clock = ClockSource::wall;
+  StateSource state = StateSource::estimated;
   std::vector<PluginEntry> plugins;
   std::vector<ComponentEntry> components;
 };

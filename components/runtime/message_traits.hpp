@@ -15,13 +15,13 @@ namespace icosa::components::runtime {
 template <class Message>
 struct MessageTraits;  // Specialised below for every topic type.
 
-#define ICOSA_MESSAGE_TRAITS(topic, Type, idl_file, key, qos, rate, what)     \
-  template <>                                                                 \
-  struct MessageTraits<::icosa::msg::Type> {                                  \
-    using PubSubType = ::icosa::msg::Type##PubSubType;                        \
-    static constexpr bool has_robot_id = std::string_view(key) == "robot_id"; \
-    /* Registers the XTypes type object (needed by content filters). */       \
-    static void register_type_object() { register##idl_file##Types(); }       \
+#define ICOSA_MESSAGE_TRAITS(topic, Type, idl_file, key, qos, rate, what)               \
+  template <>                                                                           \
+  struct MessageTraits<::icosa::msg::Type> {                                            \
+    using PubSubType = ::icosa::msg::Type##PubSubType;                                  \
+    static constexpr bool has_robot_id = std::string_view(key).starts_with("robot_id"); \
+    /* Registers the XTypes type object (needed by content filters). */                 \
+    static void register_type_object() { register##idl_file##Types(); }                 \
   };
 ICOSA_TOPIC_TABLE(ICOSA_MESSAGE_TRAITS)
 #undef ICOSA_MESSAGE_TRAITS

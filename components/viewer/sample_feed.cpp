@@ -19,7 +19,7 @@ struct Route {
 };
 constexpr Route kRoutes[] = {
     {"world_map", &deliver<msg::WorldMap, &SceneModel::on_world_map>},
-    {"robot_state", &deliver<msg::RobotState, &SceneModel::on_robot_state>},
+    {"ground_truth", &deliver<msg::GroundTruth, &SceneModel::on_ground_truth>},
     {"muscle_state", &deliver<msg::MuscleState, &SceneModel::on_muscle_state>},
     {"poi_set", &deliver<msg::PoiSet, &SceneModel::on_poi_set>},
     {"path", &deliver<msg::Path, &SceneModel::on_path>},

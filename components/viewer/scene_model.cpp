@@ -39,7 +39,7 @@ void SceneModel::on_world_map(const msg::WorldMap& map) {
   for (const auto& robot : map.robots()) touch("robot/" + std::to_string(robot.robot_id()));
 }
 
-void SceneModel::on_robot_state(const msg::RobotState& state) {
+void SceneModel::on_ground_truth(const msg::GroundTruth& state) {
   Robot& robot = robots_[state.robot_id()];
   const msg::Vector3& position = state.body_pose().position_m();
   if (robot.track.empty() || distance_xy(robot.track.back(), position) >= kTrackStepM) {
@@ -106,7 +106,7 @@ const msg::RobotStructure* SceneModel::structure_of(std::uint32_t id) const {
 }
 
 nlohmann::json SceneModel::robot_entity(std::uint32_t id, const Robot& robot) const {
-  const msg::RobotState& state = *robot.state;
+  const msg::GroundTruth& state = *robot.state;
   nlohmann::json entity = fg::entity("robot/" + std::to_string(id), seconds(state.stamp()));
   const msg::RobotStructure* structure = structure_of(id);
   const auto& ends = state.rod_end_positions_m();

@@ -20,7 +20,7 @@ namespace icosa::components::viewer {
 class SceneModel {
  public:
   void on_world_map(const msg::WorldMap& map);
-  void on_robot_state(const msg::RobotState& state);
+  void on_ground_truth(const msg::GroundTruth& state);
   void on_muscle_state(const msg::MuscleState& muscles);
   void on_poi_set(const msg::PoiSet& pois);
   void on_task_assignment(const msg::TaskAssignment& assignment);
@@ -39,7 +39,7 @@ class SceneModel {
 
  private:
   struct Robot {
-    std::optional<msg::RobotState> state;
+    std::optional<msg::GroundTruth> state;
     std::optional<msg::MuscleState> muscles;
     std::vector<msg::Vector3> track;
     double energy_j = 0.0;  // motor work reeling cable in against its tension

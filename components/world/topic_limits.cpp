@@ -2,8 +2,8 @@
 
 #include <string>
 
+#include "icosa/msg/ground_truth.h"
 #include "icosa/msg/muscle_state.h"
-#include "icosa/msg/robot_state.h"
 #include "sim/world/world_spec.hpp"
 
 namespace icosa::components::world {
@@ -27,8 +27,8 @@ void check_models_fit_topics(const sim::world::WorldSpec& spec,
         (r < robot_ids.size() ? " (robot_id " + std::to_string(robot_ids[r]) + ")" : "");
     if (model.nodes.size() > msg::ROD_END_COUNT) {
       where.fail(robot + ": its " + model_name(model) + " has " +
-                 std::to_string(model.nodes.size()) + " nodes; robot_state carries at most " +
-                 std::to_string(msg::ROD_END_COUNT) + " rod ends (idl/robot_state.idl)");
+                 std::to_string(model.nodes.size()) + " nodes; ground_truth carries at most " +
+                 std::to_string(msg::ROD_END_COUNT) + " rod ends (idl/ground_truth.idl)");
     }
     if (model.muscles.size() > msg::MUSCLE_COUNT) {
       where.fail(robot + ": its " + model_name(model) + " has " +

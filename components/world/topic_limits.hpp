@@ -11,7 +11,7 @@ struct WorldSpec;
 
 namespace icosa::components::world {
 
-// The world publishes every robot whole or not at all: robot_state carries msg::ROD_END_COUNT
+// The world publishes every robot whole or not at all: ground_truth carries msg::ROD_END_COUNT
 // (12) rod ends and muscle_state / muscle_command msg::MUSCLE_COUNT (24) muscles, fewer than
 // the world can simulate (32 nodes, 16 rods). A robot whose model has more nodes or muscles is
 // a sim::config::ConfigError at `where` naming the robot (its index and robot_id), its model and

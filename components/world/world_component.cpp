@@ -6,10 +6,12 @@
 #include "components/runtime/message_time.hpp"
 #include "components/runtime/participant.hpp"
 #include "components/runtime/robot_ids_parameter.hpp"
+#include "components/world/ground_truth_sample.hpp"
 #include "components/world/robot_ids.hpp"
 #include "components/world/sim_pacer.hpp"
 #include "components/world/topic_limits.hpp"
 #include "components/world/world_map_sample.hpp"
+#include "sim/sensors/sensor_file.hpp"
 #include "sim/world/placement.hpp"
 #include "sim/world/world_file.hpp"
 
@@ -91,6 +93,21 @@ void WorldComponent::read_external_robots(runtime::Parameters& params) {
   }
 }
 
+void WorldComponent::read_sensors(runtime::Parameters& params, const std::filesystem::path& file,
+                                  const std::vector<std::uint32_t>& simulated) {
+  if (!params.get<bool>("sensors", true)) return;
+  std::vector<std::size_t> file_indices(simulated.begin(), simulated.end());
+  if (file_indices.empty()) {
+    for (std::size_t r = 0; r < world_->robot_count(); ++r) file_indices.push_back(r);
+  }
+  sensors_ = WorldSensors(
+      *world_, file.empty() ? sim::sensors::SensorSpec{} : sim::sensors::load_sensor_spec(file),
+      robot_ids_, file_indices);
+  sensor_out_.end_caps = create_publisher(runtime::topics::end_cap_sensors);
+  sensor_out_.batteries = create_publisher(runtime::topics::battery_state);
+  sensor_out_.beacons = create_publisher(runtime::topics::beacon_ranges);
+}
+
 void WorldComponent::on_configure(runtime::Parameters& params) {
   require_wall_clock(clock(), name());
   const auto file = params.get_input_file("world_file");
@@ -107,15 +124,16 @@ void WorldComponent::on_configure(runtime::Parameters& params) {
   read_lockstep(params, step_s);
   read_external_robots(params);
   follow_clock_ = params.get<bool>("follow_clock", false);
+  read_sensors(params, file, simulated);
 
   clock_out_ = create_publisher(runtime::topics::clock);
-  state_out_ = create_publisher(runtime::topics::robot_state);
+  state_out_ = create_publisher(runtime::topics::ground_truth);
   muscles_out_ = create_publisher(runtime::topics::muscle_state);
   map_out_ = create_publisher(runtime::topics::world_map);
   create_subscription(runtime::topics::muscle_command,
                       [this](const msg::MuscleCommand& command) { on_command(command); });
-  create_subscription(runtime::topics::robot_state,
-                      [this](const msg::RobotState& state, const runtime::SampleSource& source) {
+  create_subscription(runtime::topics::ground_truth,
+                      [this](const msg::GroundTruth& state, const runtime::SampleSource& source) {
                         on_state_seen(state, source);
                       });
   if (follow_clock_) {
@@ -126,18 +144,18 @@ void WorldComponent::on_configure(runtime::Parameters& params) {
   create_timer(runtime::from_seconds(kTickPeriodS), [this] { tick(); });
 }
 
-void WorldComponent::on_state_seen(const msg::RobotState& state,
+void WorldComponent::on_state_seen(const msg::GroundTruth& state,
                                    const runtime::SampleSource& source) {
   const std::uint32_t id = state.robot_id();
   std::string problem;
   if (index_of_.count(id)) {
     if (source == state_out_.source()) return;
     problem = "this world simulates robot " + std::to_string(id) +
-              ", and another writer publishes its robot_state too";
+              ", and another writer publishes its ground_truth too";
   } else if (std::find(external_ids_.begin(), external_ids_.end(), id) != external_ids_.end()) {
     const auto [first, fresh] = external_sources_.try_emplace(id, source);
     if (fresh || first->second == source) return;
-    problem = "external robot " + std::to_string(id) + "'s robot_state comes from two writers";
+    problem = "external robot " + std::to_string(id) + "'s ground_truth comes from two writers";
   } else {
     return;  // a robot of another world: its world checks it
   }
@@ -163,8 +181,9 @@ void WorldComponent::on_activate() {
       world_map_sample(participant().node_id() + "/" + name(), world_->spec(), robot_ids_));
   stepper_.start();
   if (stepper_.steps() == 0) {
-    publish_clock();
+    if (sensors_.enabled()) sensors_.measure_and_publish(*world_, sensor_out_);
     publish_states();
+    publish_clock();
   }
 }
 
@@ -232,10 +251,13 @@ bool WorldComponent::lockstep_ready() {
   return false;
 }
 
+// The sensors first and the clock last: a state estimator that estimates at each clock
+// instant then has that instant's samples (those without latency).
 void WorldComponent::step_and_publish(long taken) {
   world_->step();
-  if (stepper_.clock_due(taken)) publish_clock();
+  if (sensors_.due(taken)) sensors_.measure_and_publish(*world_, sensor_out_);
   if (stepper_.state_due(taken)) publish_states();
+  if (stepper_.clock_due(taken)) publish_clock();
 }
 
 void WorldComponent::publish_clock() {
@@ -248,43 +270,8 @@ void WorldComponent::publish_states() {
   const msg::Time stamp = runtime::to_message_time(runtime::from_seconds(world_->time_s()));
   for (std::size_t r = 0; r < world_->robot_count(); ++r) {
     const sim::world::RobotReading reading = world_->read(r);
-    msg::RobotState state;
-    state.robot_id(robot_ids_[r]);
-    state.stamp(stamp);
-    state.body_pose().position_m().x(reading.centre_of_mass_m.x);
-    state.body_pose().position_m().y(reading.centre_of_mass_m.y);
-    state.body_pose().position_m().z(reading.centre_of_mass_m.z);
-    state.body_pose().orientation().w(reading.orientation[0]);
-    state.body_pose().orientation().x(reading.orientation[1]);
-    state.body_pose().orientation().y(reading.orientation[2]);
-    state.body_pose().orientation().z(reading.orientation[3]);
-    state.body_velocity().linear_m_s().x(reading.velocity_m_s.x);
-    state.body_velocity().linear_m_s().y(reading.velocity_m_s.y);
-    state.body_velocity().linear_m_s().z(reading.velocity_m_s.z);
-    state.body_velocity().angular_rad_s().x(reading.angular_velocity_rad_s.x);
-    state.body_velocity().angular_rad_s().y(reading.angular_velocity_rad_s.y);
-    state.body_velocity().angular_rad_s().z(reading.angular_velocity_rad_s.z);
-    for (std::size_t n = 0; n < reading.nodes_m.size() && n < 12; ++n) {
-      state.rod_end_positions_m()[n].x(reading.nodes_m[n].x);
-      state.rod_end_positions_m()[n].y(reading.nodes_m[n].y);
-      state.rod_end_positions_m()[n].z(reading.nodes_m[n].z);
-      state.rod_end_in_contact()[n] = reading.node_in_contact[n];
-      state.rod_end_contact_force_n()[n] = reading.node_contact_force_n[n];
-      state.rod_end_on_obstacle()[n] = reading.node_on_obstacle[n];
-    }
-    state.base_face(static_cast<int16_t>(reading.base_face));
-    state.robot_contacts(static_cast<uint16_t>(std::clamp(reading.robot_contacts, 0, 0xFFFF)));
-    state_out_.publish(state);
-
-    msg::MuscleState muscles;
-    muscles.robot_id(robot_ids_[r]);
-    muscles.stamp(stamp);
-    for (std::size_t i = 0; i < reading.muscles.size() && i < 24; ++i) {
-      muscles.rest_lengths_m()[i] = reading.muscles[i].rest_length_m;
-      muscles.lengths_m()[i] = reading.muscles[i].length_m;
-      muscles.tensions_n()[i] = reading.muscles[i].tension_n;
-    }
-    muscles_out_.publish(muscles);
+    state_out_.publish(ground_truth_sample(reading, robot_ids_[r], stamp));
+    muscles_out_.publish(muscle_state_sample(reading, robot_ids_[r], stamp));
   }
 }
 

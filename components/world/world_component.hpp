@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <set>
@@ -9,6 +10,7 @@
 
 #include "components/finite_sample.hpp"
 #include "components/runtime/component.hpp"
+#include "components/world/world_sensors.hpp"
 #include "components/world/world_stepper.hpp"
 #include "sim/world/world.hpp"
 
@@ -18,14 +20,16 @@ namespace icosa::components::world {
 // on its hull face 0, centre at 0.7 m.
 sim::world::WorldSpec default_world_spec();
 
-// Puts a Simbody world on DDS: steps it, publishes clock, robot_state and
+// Puts a Simbody world on DDS: steps it, publishes clock, ground_truth and
 // muscle_state at their rates (in sim time), and applies muscle_command
 // samples to the addressed robots' motors.
 //
 // Parameters: world_file (a world YAML; default: one superball on its face
 // 0), robot_ids (the DDS robot_id of each world robot; default 0..N-1),
 // state_rate_hz 50, clock_rate_hz 100, real_time_factor 1 (0: as fast as
-// possible), duration_s 0 (0: no end; else stop stepping at that sim time).
+// possible), duration_s 0 (0: no end; else stop stepping at that sim time),
+// sensors true (the end caps' end_cap_sensors, battery_state and beacon_ranges, as the world
+// file's `sensors:` configures them: sim/sensors/sensor_file.hpp; false: none).
 // It keeps pace on the wall clock, so host it with `clock: wall`.
 //
 // Lockstep (lockstep_robot_ids, lockstep_period_s 0.1): at every multiple of the period
@@ -42,7 +46,7 @@ sim::world::WorldSpec default_world_spec();
 // clock, so the mission must too). follow_clock true: another world is the mission's one clock
 // source; this one publishes no clock and steps to the sim time it reads on `clock` (robot ids of
 // the worlds disjoint). At activation the world reports the robot ids it simulates on
-// component_status; a robot_state for one of them from another writer, or for an external
+// component_status; a ground_truth for one of them from another writer, or for an external
 // robot from a second writer, is reported as a conflict (component_status error), once per
 // robot and writer.
 //
@@ -69,7 +73,9 @@ class WorldComponent final : public runtime::Component {
   void publish_clock();
   void publish_states();
   void on_command(const msg::MuscleCommand& command);
-  void on_state_seen(const msg::RobotState& state, const runtime::SampleSource& source);
+  void on_state_seen(const msg::GroundTruth& state, const runtime::SampleSource& source);
+  // It watches ground_truth for other writers of its robots (conflicts).
+  bool observes_ground_truth() const override { return true; }
   // Lockstep: whether every listed robot has been commanded for the current step's instant.
   bool lockstep_ready();
   // on_configure's steps: the file's robots this world steps (`simulate`: their indices,
@@ -78,6 +84,8 @@ class WorldComponent final : public runtime::Component {
                                                           sim::world::WorldSpec& spec);
   void read_lockstep(runtime::Parameters& params, double step_s);
   void read_external_robots(runtime::Parameters& params);
+  void read_sensors(runtime::Parameters& params, const std::filesystem::path& file,
+                    const std::vector<std::uint32_t>& simulated);
 
   std::unique_ptr<sim::world::World> world_;
   std::vector<std::uint32_t> robot_ids_;
@@ -94,9 +102,11 @@ class WorldComponent final : public runtime::Component {
   std::set<std::pair<std::uint32_t, runtime::SampleSource>> conflicts_reported_;
   DroppedSamples dropped_commands_;
   runtime::Publisher<msg::Clock> clock_out_;
-  runtime::Publisher<msg::RobotState> state_out_;
+  runtime::Publisher<msg::GroundTruth> state_out_;
   runtime::Publisher<msg::MuscleState> muscles_out_;
   runtime::Publisher<msg::WorldMap> map_out_;
+  WorldSensors sensors_;
+  SensorPublishers sensor_out_;
 };
 
 }  // namespace icosa::components::world

@@ -33,6 +33,9 @@ components:
       real_time_factor: 5     # 0: as fast as possible
       state_rate_hz: 10
       clock_rate_hz: 10
+  - type: state_estimator     # the abstract world has no sensors: its truth
+    name: estimator
+    params: {robot_ids: [0, 1, 2, 3], source: ground_truth}
   - type: poi_source
     name: pois
     params:

@@ -5,6 +5,7 @@
 # path published on the `goal` / `path` topics for robot 0 replaces the one here.
 #   build/apps/cli/icosa run config/missions/flop_roll.yaml --duration 60
 clock: wall
+state: ground_truth
 components:
   - type: world
     name: world
@@ -15,6 +16,9 @@ components:
       duration_s: 60
       lockstep_robot_ids: [0]
       lockstep_period_s: 0.1  # the policy's control period
+  - type: state_estimator     # robot_state for the controller
+    name: estimator
+    params: {robot_ids: [0]}
   - type: flop_roll_locomotion
     name: roller
     params:

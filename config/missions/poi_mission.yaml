@@ -10,6 +10,7 @@
 # components, as fast as they answer (sim time runs faster than real time); it stops at
 # duration_s of sim time and the mission ends when the world does.
 clock: wall
+state: ground_truth
 components:
   - type: world
     name: world
@@ -23,6 +24,9 @@ components:
       clock_rate_hz: 10
       lockstep_robot_ids: [0, 1, 2, 3, 4, 5]
       lockstep_period_s: 0.1       # the flop-and-roll policy's control period
+  - type: state_estimator     # robot_state for the controllers
+    name: estimator
+    params: {robot_ids: [0, 1, 2, 3, 4, 5]}
   - type: poi_source
     name: pois
     params:

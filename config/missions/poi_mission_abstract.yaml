@@ -24,6 +24,9 @@ components:
       end_run: true
       state_rate_hz: 10
       clock_rate_hz: 10
+  - type: state_estimator     # the abstract world has no sensors: its truth
+    name: estimator
+    params: {robot_ids: [0, 1, 2, 3, 4, 5], source: ground_truth}
   - type: poi_source
     name: pois
     params:

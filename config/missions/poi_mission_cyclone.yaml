@@ -8,6 +8,7 @@
 #   build/apps/cyclone_robot/icosa_cyclone_robot --robot-id 10 --start 15,15.5 --speed 0.5
 # (the coordinator decides only once every listed robot, robot 10 too, has a state).
 clock: wall
+state: ground_truth
 components:
   - type: world
     name: world
@@ -22,6 +23,9 @@ components:
       clock_rate_hz: 10
       lockstep_robot_ids: [0, 1]
       lockstep_period_s: 0.1
+  - type: state_estimator     # robot_state for the controllers
+    name: estimator
+    params: {robot_ids: [0, 1, 10]}
   - type: poi_source
     name: pois
     params:

@@ -4,6 +4,7 @@
 # --world config/worlds/roll_openloop.yaml --time 60` has it roll headless.
 #   build/apps/cli/icosa run config/missions/roll_openloop.yaml --duration 60
 clock: wall
+state: ground_truth
 components:
   - type: world
     name: world
@@ -14,6 +15,9 @@ components:
       duration_s: 60
       lockstep_robot_ids: [0]
       lockstep_period_s: 0.1  # the policy's control period
+  - type: state_estimator     # robot_state for the controller
+    name: estimator
+    params: {robot_ids: [0]}
   - type: openloop_locomotion
     name: roller
     params:

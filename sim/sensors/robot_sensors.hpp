@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "sim/model/tensegrity_model.hpp"
 #include "sim/sensors/end_cap_sample.hpp"
 #include "sim/sensors/sensor_spec.hpp"
 

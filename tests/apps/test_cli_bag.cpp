@@ -43,20 +43,20 @@ class CliBag : public ::testing::Test {
 
 TEST_F(CliBag, RecordsForADurationAndInfoCountsEveryTopic) {
   const auto bag = dir_.path() / "demo.db3";
-  const auto result = run_icosa({"record", "--topics", "robot_state", "muscle_command", "clock",
+  const auto result = run_icosa({"record", "--topics", "ground_truth", "muscle_command", "clock",
                                  "-o", bag.string(), "--duration", "3"});
   ASSERT_EQ(result.exit_code, 0) << describe(result);
   EXPECT_TRUE(contains(result.err, "record: ")) << result.err;  // progress lines
   const auto info = bag_info(bag);
   EXPECT_TRUE(info["closed"].get<bool>());
   // Three robots at 20 Hz for about 3 s; commands at 2 Hz per robot; a 20 Hz clock.
-  EXPECT_GT(count_of(info, "robot_state"), 120u);
-  EXPECT_LT(count_of(info, "robot_state"), 200u);
+  EXPECT_GT(count_of(info, "ground_truth"), 120u);
+  EXPECT_LT(count_of(info, "ground_truth"), 200u);
   EXPECT_GT(count_of(info, "muscle_command"), 10u);
   EXPECT_GT(count_of(info, "clock"), 40u);
   EXPECT_EQ(
       info["messages"].get<std::uint64_t>(),
-      count_of(info, "robot_state") + count_of(info, "muscle_command") + count_of(info, "clock"));
+      count_of(info, "ground_truth") + count_of(info, "muscle_command") + count_of(info, "clock"));
   EXPECT_NEAR(info["duration_s"].get<double>(), 3.0, 0.6);
   // The summary line agrees with the bag.
   EXPECT_TRUE(contains(result.out,
@@ -65,8 +65,8 @@ TEST_F(CliBag, RecordsForADurationAndInfoCountsEveryTopic) {
   // The text form, as ros2 bag info prints it.
   const auto text = run_icosa({"bag", "info", bag.string()});
   ASSERT_EQ(text.exit_code, 0) << describe(text);
-  EXPECT_TRUE(contains(text.out, "Topic: robot_state | Type: icosa::msg::RobotState | Count: " +
-                                     std::to_string(count_of(info, "robot_state"))))
+  EXPECT_TRUE(contains(text.out, "Topic: ground_truth | Type: icosa::msg::GroundTruth | Count: " +
+                                     std::to_string(count_of(info, "ground_truth"))))
       << text.out;
   EXPECT_TRUE(contains(text.out, "Duration:")) << text.out;
 }
@@ -80,7 +80,7 @@ TEST_F(CliBag, ARecorderKilledWithSigkillLeavesAReadableBagShortOfAtMostOneSecon
   EXPECT_EQ(recorder.wait(), 128 + SIGKILL);
   const auto info = bag_info(bag);
   EXPECT_FALSE(info["closed"].get<bool>());
-  EXPECT_GT(count_of(info, "robot_state"), 60u);
+  EXPECT_GT(count_of(info, "ground_truth"), 60u);
   // The last stored sample arrived within a second of the kill.
   EXPECT_LT(killed_at - info["end_ns"].get<std::int64_t>(), 1'000'000'000) << info.dump();
 }

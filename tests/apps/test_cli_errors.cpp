@@ -17,7 +17,6 @@ namespace {
 
 using icosa::testing::CommandResult;
 
-
 // --- container files ----------------------------------------------------------
 
 TEST(CliContainerFileErrors, MalformedYamlNamesFileAndLine) {
@@ -84,8 +83,8 @@ struct DomainCommand {
 std::vector<DomainCommand> domain_commands() {
   return {{"run", {"run", fixture("small_demo.yaml")}},
           {"topic_list", {"topic", "list"}},
-          {"topic_echo", {"topic", "echo", "robot_state", "--timeout", "5"}},
-          {"topic_hz", {"topic", "hz", "robot_state", "--duration", "5"}},
+          {"topic_echo", {"topic", "echo", "ground_truth", "--timeout", "5"}},
+          {"topic_hz", {"topic", "hz", "ground_truth", "--duration", "5"}},
           {"node_list", {"node", "list"}}};
 }
 
@@ -119,12 +118,12 @@ TEST(CliDomainErrors, NegativeFlag) {
 
 TEST(CliTopicErrors, EchoUnknownTopicListsKnownTopics) {
   expect_user_error(run_icosa({"topic", "echo", "robot_sate", "--timeout", "5"}),
-                    {"robot_sate", "robot_state", "muscle_state", "clock"});
+                    {"robot_sate", "ground_truth", "muscle_state", "clock"});
 }
 
 TEST(CliTopicErrors, HzUnknownTopicListsKnownTopics) {
   expect_user_error(run_icosa({"topic", "hz", "robot_sate", "--duration", "5"}),
-                    {"robot_sate", "robot_state", "muscle_state", "clock"});
+                    {"robot_sate", "ground_truth", "muscle_state", "clock"});
 }
 
 TEST(CliTopicErrors, EchoRobotOnTopicWithoutRobotId) {

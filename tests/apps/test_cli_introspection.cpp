@@ -37,7 +37,7 @@ TEST_F(CliIntrospection, TopicListShowsTopicsWithTypes) {
   SCOPED_TRACE(describe(result));
   ASSERT_EQ(result.exit_code, 0);
   const std::vector<std::pair<std::string, std::string>> expected{
-      {"robot_state", "icosa::msg::RobotState"},
+      {"ground_truth", "icosa::msg::GroundTruth"},
       {"muscle_state", "icosa::msg::MuscleState"},
       {"muscle_command", "icosa::msg::MuscleCommand"},
       {"clock", "icosa::msg::Clock"}};
@@ -59,9 +59,9 @@ TEST_F(CliIntrospection, TopicListJsonParses) {
   ASSERT_TRUE(topics.is_array());
   bool found = false;
   for (const auto& t : topics) {
-    if (t.at("topic") == "robot_state") {
+    if (t.at("topic") == "ground_truth") {
       found = true;
-      EXPECT_EQ(t.at("type"), "icosa::msg::RobotState");
+      EXPECT_EQ(t.at("type"), "icosa::msg::GroundTruth");
       EXPECT_GE(t.at("writers").get<int>(), 1);
       EXPECT_GE(t.at("readers").get<int>(), 1);  // flow_monitor reads it
     }
@@ -128,8 +128,8 @@ TEST_F(CliIntrospection, NodeListSeesEverySteadyProcessEachTime) {
 }
 
 TEST_F(CliIntrospection, EchoJsonFiltersByRobot) {
-  const CommandResult result = run_icosa({"topic", "echo", "robot_state", "--robot", "1", "--count",
-                                          "3", "--json", "--timeout", "10"});
+  const CommandResult result = run_icosa({"topic", "echo", "ground_truth", "--robot", "1",
+                                          "--count", "3", "--json", "--timeout", "10"});
   SCOPED_TRACE(describe(result));
   ASSERT_EQ(result.exit_code, 0);
   const auto lines = lines_of(result.out);
@@ -173,7 +173,7 @@ double last_reported_rate_hz(const CommandResult& result) {
 }
 
 TEST_F(CliIntrospection, HzReportsTheConfiguredRate) {
-  const CommandResult result = run_icosa({"topic", "hz", "robot_state", "--duration", "3"});
+  const CommandResult result = run_icosa({"topic", "hz", "ground_truth", "--duration", "3"});
   SCOPED_TRACE(describe(result));
   ASSERT_EQ(result.exit_code, 0);
   // 3 robots at 20 Hz is 60 Hz.
@@ -183,7 +183,7 @@ TEST_F(CliIntrospection, HzReportsTheConfiguredRate) {
 
 TEST_F(CliIntrospection, HzForOneRobot) {
   const CommandResult result =
-      run_icosa({"topic", "hz", "robot_state", "--robot", "2", "--duration", "3"});
+      run_icosa({"topic", "hz", "ground_truth", "--robot", "2", "--duration", "3"});
   SCOPED_TRACE(describe(result));
   ASSERT_EQ(result.exit_code, 0);
   EXPECT_GT(last_reported_rate_hz(result), 10.0);
@@ -193,7 +193,7 @@ TEST_F(CliIntrospection, HzForOneRobot) {
 TEST_F(CliIntrospection, SigintStopsCleanlyWithSummary) {
   // Let samples flow first, so the summary has something to show.
   const CommandResult echo =
-      run_icosa({"topic", "echo", "robot_state", "--count", "1", "--timeout", "10"});
+      run_icosa({"topic", "echo", "ground_truth", "--count", "1", "--timeout", "10"});
   ASSERT_EQ(echo.exit_code, 0) << describe(echo);
   const int code = container_->stop(SIGINT);
   SCOPED_TRACE(container_->describe());
@@ -201,8 +201,8 @@ TEST_F(CliIntrospection, SigintStopsCleanlyWithSummary) {
   const std::string out = container_->stdout_text();
   EXPECT_TRUE(contains(out, "What flowed"));
   EXPECT_TRUE(contains(out, "stopped cleanly"));
-  // The robot_state row counts samples from all three robots.
-  EXPECT_TRUE(std::regex_search(out, std::regex("robot_state\\s+[1-9][0-9]*\\s+0: [1-9][0-9]*, "
+  // The ground_truth row counts samples from all three robots.
+  EXPECT_TRUE(std::regex_search(out, std::regex("ground_truth\\s+[1-9][0-9]*\\s+0: [1-9][0-9]*, "
                                                 "1: [1-9][0-9]*, 2: [1-9][0-9]*")));
 }
 
@@ -258,7 +258,7 @@ TEST(CliRun, DurationExitsAndWritesSummary) {
   std::ifstream in(summary);
   ASSERT_TRUE(in.good()) << "no summary file at " << summary;
   const auto json = nlohmann::json::parse(in);
-  for (const char* topic : {"robot_state", "muscle_state", "muscle_command"}) {
+  for (const char* topic : {"ground_truth", "muscle_state", "muscle_command"}) {
     SCOPED_TRACE(topic);
     const auto& flow = json.at("topics").at(topic);
     EXPECT_GT(flow.at("samples").get<int>(), 0);

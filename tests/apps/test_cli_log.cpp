@@ -24,10 +24,10 @@ TEST_F(CliLog, FollowsAComponentsLines) {
   const auto lines = lines_of(result.out);
   ASSERT_EQ(lines.size(), 2u) << result.out;
   for (const auto& line : lines) {
-    // "<stamp> info    <host>/<pid> monitor: robot_state: ..."
+    // "<stamp> info    <host>/<pid> monitor: ground_truth: ..."
     EXPECT_TRUE(contains(line, " info ")) << line;
     EXPECT_TRUE(contains(line, "/" + std::to_string(container_->pid()) + " monitor: ")) << line;
-    EXPECT_TRUE(contains(line, "robot_state")) << line;
+    EXPECT_TRUE(contains(line, "ground_truth")) << line;
   }
 }
 

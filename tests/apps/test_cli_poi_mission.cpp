@@ -39,7 +39,8 @@ TEST(CliPoiMission, ThreeRobotsRollToTheirAssignedPoisAroundTheObstacles) {
   const std::string policy = source("config/policies/flop_roll.yaml");
   std::vector<std::pair<std::string, std::string>> edits;
   for (int k = 0; k < 3; ++k) edits.push_back({shipped_world, "world_file: " + world});
-  for (int k = 0; k < 3; ++k)
+  // The world's, its lockstep's, the estimator's and the coordinator's.
+  for (int k = 0; k < 4; ++k)
     edits.push_back({"robot_ids: [0, 1, 2, 3, 4, 5]", "robot_ids: [0, 1, 2]"});
   for (int r = 3; r < 6; ++r) {
     edits.push_back({"  - type: flop_roll_locomotion\n    name: roller" + std::to_string(r) +

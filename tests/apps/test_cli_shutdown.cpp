@@ -81,7 +81,7 @@ FileSet run_and_terminate() {
   BackgroundContainer container(fixture("small_demo.yaml"));
   EXPECT_TRUE(container.wait_until_running()) << container.describe();
   // Samples flowing means every shared-memory segment is in use.
-  const auto echo = run_icosa({"topic", "echo", "robot_state", "--count", "1", "--timeout", "10"});
+  const auto echo = run_icosa({"topic", "echo", "ground_truth", "--count", "1", "--timeout", "10"});
   EXPECT_EQ(echo.exit_code, 0) << describe(echo);
   const FileSet used = shm_files_used_by(container.pid());
   EXPECT_EQ(container.stop(SIGTERM), 0) << container.describe();

@@ -26,18 +26,21 @@ TEST(CliTopicTable, TypesListsEveryTopicWithItsKeyAndPreset) {
   const auto listed = run_icosa({"topic", "types"});
   ASSERT_EQ(listed.exit_code, 0) << describe(listed);
   const auto lines = lines_of(listed.out);
-  EXPECT_EQ(lines.size(), 12u) << listed.out;
-  bool robot_state = false, log = false, world_map = false;
+  EXPECT_EQ(lines.size(), 16u) << listed.out;
+  bool robot_state = false, log = false, world_map = false, end_caps = false;
   for (const auto& line : lines) {
     robot_state =
         robot_state || (line.rfind("robot_state ", 0) == 0 && contains(line, "RobotState") &&
                         contains(line, "robot_id") && contains(line, "sensor_data"));
     log = log || (line.rfind("log ", 0) == 0 && contains(line, "LogEntry"));
+    end_caps = end_caps || (line.rfind("end_cap_sensors ", 0) == 0 &&
+                            contains(line, "robot_id, end_cap") && contains(line, "sensor_data"));
     world_map = world_map || (line.rfind("world_map ", 0) == 0 && contains(line, "latched"));
   }
   EXPECT_TRUE(world_map) << listed.out;
   EXPECT_TRUE(robot_state) << listed.out;
   EXPECT_TRUE(log) << listed.out;
+  EXPECT_TRUE(end_caps) << listed.out;
 }
 
 }  // namespace

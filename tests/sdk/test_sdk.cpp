@@ -23,10 +23,10 @@ const fs::path kPlainForeignRobot = kProjects / "foreign_plain" / "foreign_robot
 
 std::string domain_id() { return std::to_string(ICOSA_TEST_DOMAIN_ID); }
 
-// `icosa topic echo robot_state --robot ID` prints `count` samples, all of robot ID.
+// `icosa topic echo ground_truth --robot ID` prints `count` samples, all of robot ID.
 void expect_echo_shows_only_robot(int robot_id, int count) {
   const auto echo =
-      run_icosa({"topic", "echo", "robot_state", "--robot", std::to_string(robot_id), "--json",
+      run_icosa({"topic", "echo", "ground_truth", "--robot", std::to_string(robot_id), "--json",
                  "--count", std::to_string(count), "--timeout", "10", "--domain", domain_id()});
   ASSERT_EQ(echo.exit_code, 0) << describe(echo);
   for (const auto& line : lines_of(echo.out)) {
@@ -38,7 +38,7 @@ TEST(Sdk, InstallsTheLayoutTheDocsDescribe) {
   for (const fs::path& part :
        {fs::path("bin/icosa"), fs::path("include/icosa/components/runtime/component.hpp"),
         fs::path("include/icosa/components/runtime/plugin.hpp"),
-        fs::path("include/icosa/msg/robot_state.h"), fs::path("share/icosa/idl/robot_state.idl"),
+        fs::path("include/icosa/msg/ground_truth.h"), fs::path("share/icosa/idl/ground_truth.idl"),
         fs::path("share/icosa/config/robots/superball.yaml"),
         fs::path("share/icosa/config/missions/poi_mission.yaml"),
         fs::path("share/icosa/viewer/index.html"),
@@ -141,6 +141,9 @@ TEST(Sdk, RunHostsAPluginBesideBuiltInComponents) {
                                                 "  - type: demo_robot\n"
                                                 "    name: robots\n"
                                                 "    params: {robot_ids: [3], speed_m_s: 0.4}\n"
+                                                "  - type: state_estimator\n"
+                                                "    params: {robot_ids: [3], source: "
+                                                "ground_truth}\n"
                                                 "  - type: speed_watcher\n"
                                                 "    name: watcher\n"
                                                 "    params: {max_speed_m_s: 0.25, repeat_s: 1}\n");
@@ -175,7 +178,7 @@ TEST(Sdk, RunHostsAPluginBesideBuiltInComponents) {
 }
 
 // A plain Fast DDS program (its own generated types, its own QoS) exchanges samples with
-// icosa components: they get its robot_state, it gets their muscle_command.
+// icosa components: they get its ground_truth, it gets their muscle_command.
 TEST(Sdk, ForeignFastDdsProgramExchangesSamplesWithComponents) {
   TemporaryDirectory dir;
   const auto summary = dir.path() / "flow.json";
@@ -204,7 +207,7 @@ TEST(Sdk, ForeignFastDdsProgramExchangesSamplesWithComponents) {
   std::ifstream in(summary);
   ASSERT_TRUE(in.good()) << container.describe();
   const auto flows = nlohmann::json::parse(in);
-  EXPECT_GT(flows["topics"]["robot_state"]["per_robot"]["7"].get<int>(), 10) << flows.dump();
+  EXPECT_GT(flows["topics"]["ground_truth"]["per_robot"]["7"].get<int>(), 10) << flows.dump();
 }
 
 // Without -typeobject too, icosa's robot filter works on a foreign writer: with its type

@@ -7,6 +7,7 @@
 #   build/apps/cli/icosa run config/missions/poi_mission_split/world_b.yaml --duration 600
 # Robots of different worlds do not collide (each world only knows its own robots).
 clock: wall
+state: ground_truth
 components:
   - type: world
     name: world_a
@@ -18,6 +19,9 @@ components:
       end_run: true
       state_rate_hz: 10
       clock_rate_hz: 20
+  - type: state_estimator     # robot_state of this world's robots
+    name: estimator
+    params: {robot_ids: [0, 1, 2]}
   - type: poi_source
     name: pois
     params:

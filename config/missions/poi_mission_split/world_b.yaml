@@ -2,6 +2,7 @@
 # same world file, stepped to the sim time world_a publishes on `clock` (follow_clock), with
 # their locomotion components. It ends when it reaches duration_s of that time.
 clock: wall
+state: ground_truth
 components:
   - type: world
     name: world_b
@@ -12,6 +13,9 @@ components:
       duration_s: 120
       end_run: true
       state_rate_hz: 10
+  - type: state_estimator     # robot_state of this world's robots
+    name: estimator
+    params: {robot_ids: [3, 4, 5]}
   - type: flop_roll_locomotion
     name: roller3
     params: {policy_file: $(icosa_config)/policies/flop_roll.yaml, robot_id: 3, follow: goal}

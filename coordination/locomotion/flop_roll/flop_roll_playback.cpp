@@ -27,15 +27,15 @@ FlopRollSensing sensing_of(const sim::world::RobotReading& reading) {
 }
 
 FlopRollPlayer::FlopRollPlayer(const FlopRollRobot& robot)
-    : driver_(robot.policy), actuated_(robot.actuated) {
+    : driver_(robot.policy), actuated_(robot.actuated), senses_(robot.senses) {
   driver_.set_route(robot.route);
 }
 
 std::optional<sim::world::MotorCommand> FlopRollPlayer::control(
     const sim::world::ControlInstant& now) {
   if (driver_.reached()) return std::nullopt;  // stopped: no need to read the world
-  const sim::world::RobotReading& reading = now.reading();
-  auto targets = driver_.update(sensing_of(reading), reading.time_s);
+  const double time_s = now.reading().time_s;
+  auto targets = driver_.update(senses_ ? senses_->sense(now) : sensing_of(now.reading()), time_s);
   if (!targets) return std::nullopt;
   return sim::world::MotorCommand{std::move(*targets), actuated_};
 }

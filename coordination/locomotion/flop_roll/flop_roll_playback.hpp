@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "coordination/locomotion/flop_roll/flop_roll_driver.hpp"
+#include "coordination/locomotion/flop_roll/flop_roll_senses.hpp"
 #include "coordination/locomotion/openloop/openloop_playback.hpp"
 #include "coordination/locomotion/team_runner.hpp"
 #include "sim/world/episode.hpp"
@@ -20,6 +21,8 @@ struct FlopRollRobot {
   // The muscles commanded (the others keep their start rest length: passive, or a motor that
   // has stopped).
   std::uint32_t actuated = 0xFFFFFFu;
+  // What it senses by (nullptr: the world's truth, sensing_of a reading).
+  std::shared_ptr<FlopRollSenses> senses;
 };
 
 // A robot's flop-and-roll driver as the loop's controller: at every control instant, unless
@@ -36,6 +39,7 @@ class FlopRollPlayer : public sim::world::Controller {
  private:
   FlopRollDriver driver_;
   std::uint32_t actuated_;
+  std::shared_ptr<FlopRollSenses> senses_;
 };
 
 struct FlopRollResult {

@@ -7,9 +7,12 @@
 #include <numbers>
 
 #include "coordination/experiments/parallel_for.hpp"
+#include "coordination/locomotion/learning_run.hpp"
 #include "coordination/locomotion/openloop/openloop_playback.hpp"
+#include "sim/config/config_error.hpp"
 #include "sim/world/terrain.hpp"
 #include "sim/world/world.hpp"
+#include "sim/world/world_file.hpp"
 
 namespace icosa::coordination::locomotion::flop_roll {
 namespace {
@@ -30,7 +33,9 @@ FlopRollTrialResult run_trial(const FlopRollPolicy& policy, const FlopRollTrial&
   if (trial.check_physics) {
     checks.emplace(spec.robots[0].model, *spec.terrain, spec.step_s, world.read(0));
   }
+  out.senses = trial.senses ? trial.senses(world) : nullptr;
   const auto hook = [&](long steps) {
+    if (out.senses) out.senses->observe(world, steps);
     if (checks && steps > 0) checks->observe(world.read(0));
     if (steps % every != 0) return;
     const sim::world::RobotReading r = world.read(0);
@@ -42,7 +47,7 @@ FlopRollTrialResult run_trial(const FlopRollPolicy& policy, const FlopRollTrial&
       ++tension_count;
     }
   };
-  out.result = play_flop_roll(world, {{pool, trial.route, trial.actuated}},
+  out.result = play_flop_roll(world, {{pool, trial.route, trial.actuated, out.senses}},
                               steps_of(world, trial.time_s), policy.control_period_s, hook)[0];
   if (checks) out.checks = checks->result();
   out.mean_tension_n = tension_count ? tension_sum / static_cast<double>(tension_count) : 0.0;
@@ -198,6 +203,24 @@ std::vector<FlopRollTrial> trials_in_groups(std::vector<FlopRollTrial> trials,
     if (in) wanted.push_back(std::move(t));
   }
   return wanted;
+}
+
+std::vector<FlopRollTrial> chapter5_trials_of(const std::string& policy_file,
+                                              const FlopRollPolicy& policy, std::size_t runs,
+                                              double tolerance_m,
+                                              const std::vector<std::string>& prefixes) {
+  const sim::model::TensegrityModel model = sim::world::load_model_by_name(policy.model);
+  try {
+    check_policy_fits(policy, model);
+  } catch (const std::invalid_argument& error) {
+    throw sim::config::ConfigError(policy_file + ": " + error.what());
+  }
+  sim::world::WorldSpec base;
+  base.robots.push_back(learning_placement(model));
+  std::vector<FlopRollTrial> trials =
+      trials_in_groups(chapter5_trials(base, policy, runs, tolerance_m), prefixes);
+  if (trials.empty()) throw sim::config::ConfigError("--group: no such trial group");
+  return trials;
 }
 
 }  // namespace icosa::coordination::locomotion::flop_roll

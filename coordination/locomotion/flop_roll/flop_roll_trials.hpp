@@ -25,7 +25,8 @@ struct FlopRollTrial {
   std::uint32_t actuated = 0xFFFFFFu;
   std::vector<sim::world::ScheduledImpulse> impulses;
   double time_s = 60.0;
-  bool check_physics = false;  // PhysicalChecks over every step (a reading per step: slower)
+  bool check_physics = false;    // PhysicalChecks over every step (a reading per step: slower)
+  FlopRollSensesFactory senses;  // empty: the controller senses the world's truth
 };
 
 struct PathPoint {
@@ -37,6 +38,7 @@ struct FlopRollTrialResult {
   std::vector<PathPoint> path;                       // every path period, from 0
   double max_tension_n = 0.0, mean_tension_n = 0.0;  // over the path samples
   std::optional<PhysicalChecks> checks;              // when the trial asked for them
+  std::shared_ptr<FlopRollSenses> senses;            // the trial's, when it had any
 };
 
 // Plays every trial (`threads` at a time, 0: all cores); results in the trials' order.
@@ -59,6 +61,14 @@ std::vector<FlopRollTrialResult> run_trials(
 std::vector<FlopRollTrial> chapter5_trials(const sim::world::WorldSpec& base,
                                            const FlopRollPolicy& policy, std::size_t runs,
                                            double tolerance_m);
+
+// chapter5_trials of `policy` (read from `policy_file`) on its model where learning starts,
+// in the groups of `prefixes` (trials_in_groups). A config::ConfigError names the policy file
+// when the policy does not fit its model, and --group when no trial is in those groups.
+std::vector<FlopRollTrial> chapter5_trials_of(const std::string& policy_file,
+                                              const FlopRollPolicy& policy, std::size_t runs,
+                                              double tolerance_m,
+                                              const std::vector<std::string>& prefixes);
 
 // The trials whose group starts with one of `prefixes` ("dir" takes directions and
 // directions_far), in their order; all of them when `prefixes` is empty.

@@ -1,5 +1,5 @@
 // The rolling world component puts sim::abstract::AbstractWorld on DDS: the
-// robot_state that arrives is what the headless world computes, and goals
+// ground_truth that arrives is what the headless world computes, and goals
 // sent over DDS steer the robots there.
 #include "components/abstract_world/abstract_world_component.hpp"
 
@@ -26,8 +26,8 @@ components::runtime::Parameters params_of(const std::string& yaml) {
 }
 
 TEST(AbstractWorldComponent, StateOverDdsMatchesTheHeadlessWorld) {
-  auto watcher = components::runtime::make_component<Probe<msg::RobotState>>(
-      test_context("watcher"), components::runtime::topics::robot_state);
+  auto watcher = components::runtime::make_component<Probe<msg::GroundTruth>>(
+      test_context("watcher"), components::runtime::topics::ground_truth);
   auto clock_watcher = components::runtime::make_component<Probe<msg::Clock>>(
       test_context("clock"), components::runtime::topics::clock);
   for (auto* c : {watcher.get(), clock_watcher.get()}) {
@@ -46,7 +46,7 @@ TEST(AbstractWorldComponent, StateOverDdsMatchesTheHeadlessWorld) {
       builtin_registry());
   container.configure();
   container.activate();
-  auto& seen = static_cast<Probe<msg::RobotState>&>(*watcher);
+  auto& seen = static_cast<Probe<msg::GroundTruth>&>(*watcher);
   ASSERT_TRUE(wait_until(
       [&] {
         const auto samples = seen.received();
@@ -103,8 +103,8 @@ TEST(AbstractWorldComponent, GoalsOverDdsSteerRobotsThere) {
   auto goals = components::runtime::make_component<Probe<msg::Goal>>(
       test_context("goals"), components::runtime::topics::goal,
       components::runtime::SubscriptionOptions{}, false);
-  auto watcher = components::runtime::make_component<Probe<msg::RobotState>>(
-      test_context("watcher"), components::runtime::topics::robot_state);
+  auto watcher = components::runtime::make_component<Probe<msg::GroundTruth>>(
+      test_context("watcher"), components::runtime::topics::ground_truth);
   for (auto* c : {goals.get(), watcher.get()}) {
     c->configure();
     c->activate();
@@ -134,13 +134,13 @@ components:
     goal.tolerance_m(1.5);
     ASSERT_TRUE(out.publish(goal));
   }
-  auto& in = static_cast<Probe<msg::RobotState>&>(*watcher);
+  auto& in = static_cast<Probe<msg::GroundTruth>&>(*watcher);
   auto latest = [&](std::uint32_t id) {
     const auto samples = in.received();
     for (auto it = samples.rbegin(); it != samples.rend(); ++it) {
       if (it->robot_id() == id) return *it;
     }
-    return msg::RobotState{};
+    return msg::GroundTruth{};
   };
   auto gap = [&](std::uint32_t id) {
     const auto state = latest(id);
@@ -177,8 +177,8 @@ TEST(AbstractWorldComponent, NonFiniteGoalsAreDroppedAndTheRobotKeepsItsOwn) {
   auto goals = components::runtime::make_component<Probe<msg::Goal>>(
       test_context("goals"), components::runtime::topics::goal,
       components::runtime::SubscriptionOptions{}, false);
-  auto watcher = components::runtime::make_component<Probe<msg::RobotState>>(
-      test_context("watcher"), components::runtime::topics::robot_state);
+  auto watcher = components::runtime::make_component<Probe<msg::GroundTruth>>(
+      test_context("watcher"), components::runtime::topics::ground_truth);
   auto status = components::runtime::make_component<Probe<msg::ComponentStatus>>(
       test_context("status"), components::runtime::topics::component_status);
   for (auto* c : {goals.get(), watcher.get(), status.get()}) {
@@ -214,13 +214,13 @@ components:
   ASSERT_TRUE(out.publish(goal(1, std::nan(""), 20, 1.5)));
   ASSERT_TRUE(out.publish(goal(1, 30, 20, std::nan(""))));
   ASSERT_TRUE(out.publish(goal(2, 35, 45, 1.5)));
-  auto& in = static_cast<Probe<msg::RobotState>&>(*watcher);
+  auto& in = static_cast<Probe<msg::GroundTruth>&>(*watcher);
   auto latest = [&](std::uint32_t id) {
     const auto samples = in.received();
     for (auto it = samples.rbegin(); it != samples.rend(); ++it) {
       if (it->robot_id() == id) return *it;
     }
-    return msg::RobotState{};
+    return msg::GroundTruth{};
   };
   const auto gap = [&](std::uint32_t id, double x, double y) {
     const auto state = latest(id);

@@ -154,10 +154,10 @@ components:
   std::ifstream in(summary);
   ASSERT_TRUE(in.good()) << summary;
   const auto json = nlohmann::json::parse(in);
-  const auto& robot_state = json["topics"]["robot_state"];
-  EXPECT_GT(robot_state["samples"].get<int>(), 10);
-  EXPECT_TRUE(robot_state["per_robot"].contains("2"));
-  EXPECT_FALSE(robot_state["per_robot"].contains("1")) << "the robot filter let robot 1 through";
+  const auto& ground_truth = json["topics"]["ground_truth"];
+  EXPECT_GT(ground_truth["samples"].get<int>(), 10);
+  EXPECT_TRUE(ground_truth["per_robot"].contains("2"));
+  EXPECT_FALSE(ground_truth["per_robot"].contains("1")) << "the robot filter let robot 1 through";
   std::filesystem::remove(summary);
 }
 

@@ -38,8 +38,8 @@ nlohmann::ordered_json through_dynamic_data(Message sample, const char* topic_na
   return json;
 }
 
-TEST(DynamicJson, RobotStateKeepsEveryFieldInOrder) {
-  msg::RobotState state;
+TEST(DynamicJson, GroundTruthKeepsEveryFieldInOrder) {
+  msg::GroundTruth state;
   state.robot_id(7);
   state.stamp().sec(12);
   state.stamp().nanosec(345);
@@ -48,7 +48,7 @@ TEST(DynamicJson, RobotStateKeepsEveryFieldInOrder) {
   state.rod_end_in_contact()[4] = true;
   state.rod_end_contact_force_n()[11] = 9.5;
   state.base_face(-1);
-  const auto json = through_dynamic_data(state, "robot_state");
+  const auto json = through_dynamic_data(state, "ground_truth");
   EXPECT_EQ(json["robot_id"], 7);
   EXPECT_EQ(json["stamp"]["sec"], 12);
   EXPECT_EQ(json["stamp"]["nanosec"], 345);
@@ -61,7 +61,7 @@ TEST(DynamicJson, RobotStateKeepsEveryFieldInOrder) {
   EXPECT_EQ(json["base_face"], -1);
   EXPECT_EQ(json["rod_end_on_obstacle"].size(), 12u);
   EXPECT_EQ(json["robot_contacts"], 0);
-  // Declaration order, as in idl/robot_state.idl.
+  // Declaration order, as in idl/ground_truth.idl.
   std::vector<std::string> keys;
   for (auto it = json.begin(); it != json.end(); ++it) keys.push_back(it.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"robot_id", "stamp", "body_pose", "body_velocity",

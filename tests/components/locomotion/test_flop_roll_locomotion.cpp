@@ -1,5 +1,6 @@
 // The flop-and-roll component drives a world robot to its goal over real Fast DDS, from what
-// robot_state carries; with the world in lockstep the run is the headless run to the digit.
+// robot_state carries (a state_estimator copying ground truth); with the world in lockstep the
+// run is the headless run to the digit.
 #include "components/locomotion/flop_roll_locomotion.hpp"
 
 #include <gtest/gtest.h>
@@ -48,7 +49,8 @@ std::string mission(const Files& f, double duration_s, const std::string& roller
   return "clock: wall\ncomponents:\n  - type: world\n    params: {world_file: " + f.world.string() +
          ", robot_ids: [3], real_time_factor: 0, duration_s: " + std::to_string(duration_s) +
          ", lockstep_robot_ids: [3]}\n  - type: flop_roll_locomotion\n    params: {policy_file: " +
-         kPolicy + ", robot_id: 3, summary_file: " + f.summary.string() + roller_params + "}\n";
+         kPolicy + ", robot_id: 3, summary_file: " + f.summary.string() + roller_params +
+         "}\n  - type: state_estimator\n    params: {robot_ids: [3], source: ground_truth}\n";
 }
 
 nlohmann::json run(const Files& f, double duration_s, const std::string& roller_params,
@@ -81,7 +83,7 @@ TEST(FlopRollLocomotion, InLockstepTheRunOverDdsIsTheHeadlessRun) {
   const auto pool = std::make_shared<coordination::locomotion::flop_roll::PooledFlopPolicy>(
       headless.spec().robots[0].model, policy.lengths);
   const auto played = coordination::locomotion::flop_roll::play_flop_roll(
-      headless, {{pool, {{{{-20, 8, 0}, std::nullopt}}, 0.0}}},
+      headless, {{pool, {{{{-20, 8, 0}, std::nullopt}}, 0.0}, 0xFFFFFFu, nullptr}},
       sim::world::steps_of(headless, kDuration), policy.control_period_s);
   const auto& distance = summary.at("distance_to_goal_m");
   EXPECT_EQ(distance.at("start").get<double>(), played[0].start_distance_to_goal_m);

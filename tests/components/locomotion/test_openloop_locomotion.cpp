@@ -59,6 +59,7 @@ std::string mission(const Files& f, double duration_s, bool with_roller) {
   if (with_roller) {
     yaml += "  - type: openloop_locomotion\n    params: {policy_file: " + f.policy.string() +
             ", robot_id: 3, summary_file: " + f.summary.string() + "}\n";
+    yaml += "  - type: state_estimator\n    params: {robot_ids: [3], source: ground_truth}\n";
   }
   return yaml;
 }

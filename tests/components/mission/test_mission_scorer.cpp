@@ -34,8 +34,8 @@ msg::PoiSet poi_set(const std::vector<std::pair<double, double>>& xy) {
   return set;
 }
 
-msg::RobotState state_at(double x, double t) {
-  msg::RobotState state;
+msg::GroundTruth state_at(double x, double t) {
+  msg::GroundTruth state;
   state.robot_id(1);
   state.stamp(components::runtime::to_message_time(components::runtime::from_seconds(t)));
   state.body_pose().position_m().x(x);
@@ -62,7 +62,7 @@ class ScorerTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   Probe<msg::PoiSet>& pois() { return static_cast<Probe<msg::PoiSet>&>(*pois_); }
-  Probe<msg::RobotState>& states() { return static_cast<Probe<msg::RobotState>&>(*states_); }
+  Probe<msg::GroundTruth>& states() { return static_cast<Probe<msg::GroundTruth>&>(*states_); }
   Probe<msg::MissionScore>& scores() { return static_cast<Probe<msg::MissionScore>&>(*scores_); }
 
   // Publishes the robot at x for sim times [from, to) every 0.5 s.
@@ -74,8 +74,8 @@ class ScorerTest : public ::testing::Test {
       test_context("pois"), components::runtime::topics::poi_set,
       components::runtime::SubscriptionOptions{}, false);
   components::runtime::ComponentPtr states_ =
-      components::runtime::make_component<Probe<msg::RobotState>>(
-          test_context("states"), components::runtime::topics::robot_state,
+      components::runtime::make_component<Probe<msg::GroundTruth>>(
+          test_context("states"), components::runtime::topics::ground_truth,
           components::runtime::SubscriptionOptions{}, false);
   components::runtime::ComponentPtr scores_ =
       components::runtime::make_component<Probe<msg::MissionScore>>(

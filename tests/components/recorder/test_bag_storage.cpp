@@ -42,7 +42,7 @@ TEST_F(BagStorage, UsesRosbag2sSqliteLayout) {
   {
     BagWriter writer(file);
     const auto id =
-        writer.add_topic({0, "robot_state", "icosa::msg::RobotState", "cdr", "- preset: x\n"});
+        writer.add_topic({0, "ground_truth", "icosa::msg::GroundTruth", "cdr", "- preset: x\n"});
     writer.write(id, 5, bytes({1, 2, 3}));
     writer.close("{\"k\": 1}");
   }
@@ -59,8 +59,8 @@ TEST_F(BagStorage, UsesRosbag2sSqliteLayout) {
     return value;
   };
   // The columns rosbag2 reads, by name.
-  EXPECT_EQ(count("SELECT COUNT(*) FROM topics WHERE name = 'robot_state' AND type = "
-                  "'icosa::msg::RobotState' AND serialization_format = 'cdr' AND "
+  EXPECT_EQ(count("SELECT COUNT(*) FROM topics WHERE name = 'ground_truth' AND type = "
+                  "'icosa::msg::GroundTruth' AND serialization_format = 'cdr' AND "
                   "offered_qos_profiles LIKE '- preset%'"),
             1);
   EXPECT_EQ(count("SELECT COUNT(*) FROM messages WHERE topic_id = 1 AND timestamp = 5 AND "

@@ -43,8 +43,8 @@ void run_sql(const std::filesystem::path& bag, const std::string& statements) {
 
 std::vector<std::uint8_t> state_cdr(int face) {
   static components::recorder::RawSampleCodec codec(
-      *components::runtime::find_topic("robot_state"));
-  msg::RobotState state;
+      *components::runtime::find_topic("ground_truth"));
+  msg::GroundTruth state;
   state.robot_id(1);
   state.base_face(static_cast<std::int16_t>(face));
   const auto bytes = codec.serialize(&state);
@@ -59,10 +59,10 @@ std::vector<std::uint8_t> goal_cdr() {
   return {bytes.begin(), bytes.end()};
 }
 
-// robot_state samples at these receive times, as rows in this order.
+// ground_truth samples at these receive times, as rows in this order.
 void write_state_bag(const std::filesystem::path& bag, const std::vector<std::int64_t>& times) {
   components::recorder::BagWriter writer(bag);
-  const auto id = writer.add_topic({0, "robot_state", "icosa::msg::RobotState", "cdr", ""});
+  const auto id = writer.add_topic({0, "ground_truth", "icosa::msg::GroundTruth", "cdr", ""});
   for (std::size_t i = 0; i < times.size(); ++i) {
     writer.write(id, times[i], state_cdr(static_cast<int>(i)));
   }
@@ -111,7 +111,7 @@ TEST(PlayBadBags, HugeTimestampsPlayToTheEndPromptlyWithTheirGapsShortened) {
     if (!contains(line, "shortened to 10 s")) continue;
     ++gap_lines;
     EXPECT_TRUE(contains(line, bag.string())) << line;
-    EXPECT_TRUE(contains(line, "robot_state")) << line;
+    EXPECT_TRUE(contains(line, "ground_truth")) << line;
   }
   EXPECT_EQ(gap_lines, 2u) << played.err;
   EXPECT_TRUE(contains(played.err, "(9223372036.854775807)")) << played.err;
@@ -169,7 +169,7 @@ TEST(PlayBadBags, UndecodableSamplesAreCountedPerTopicAndWarnedOnce) {
   const std::int64_t now = unix_ns();
   {
     components::recorder::BagWriter writer(bag);
-    const auto states = writer.add_topic({0, "robot_state", "icosa::msg::RobotState", "cdr", ""});
+    const auto states = writer.add_topic({0, "ground_truth", "icosa::msg::GroundTruth", "cdr", ""});
     const auto goals = writer.add_topic({0, "goal", "icosa::msg::Goal", "cdr", ""});
     const auto lidar = writer.add_topic({0, "lidar", "sensor_msgs::msg::PointCloud2", "cdr", ""});
     const auto paths = writer.add_topic({0, "path", "icosa::msg::Path", "json", ""});
@@ -196,7 +196,7 @@ TEST(PlayBadBags, UndecodableSamplesAreCountedPerTopicAndWarnedOnce) {
   const auto played = run_icosa({"play", bag.string(), "--delay", "0"}, {}, 60s);
   ASSERT_EQ(played.exit_code, 0) << describe(played);
   EXPECT_TRUE(contains(played.out, "5 samples published")) << played.out;
-  EXPECT_TRUE(contains(played.out, "5 undecodable samples dropped (goal 1, robot_state 4)"))
+  EXPECT_TRUE(contains(played.out, "5 undecodable samples dropped (goal 1, ground_truth 4)"))
       << played.out;
   EXPECT_TRUE(contains(played.out, "5 samples of skipped topics (lidar 3, path 2)")) << played.out;
   // Warned once per topic, each line naming the bag and the topic.
@@ -211,7 +211,7 @@ TEST(PlayBadBags, UndecodableSamplesAreCountedPerTopicAndWarnedOnce) {
     }
     return n;
   };
-  EXPECT_EQ(count_lines("robot_state sample"), 1u) << played.err;
+  EXPECT_EQ(count_lines("ground_truth sample"), 1u) << played.err;
   EXPECT_EQ(count_lines("goal sample"), 1u) << played.err;
   EXPECT_EQ(count_lines("skipping lidar (sensor_msgs::msg::PointCloud2, 3 samples)"), 1u)
       << played.err;
@@ -263,15 +263,15 @@ TEST(PlayBadBags, BrokenBagsAreOneLineUsageErrorsNamingTheBag) {
       {"unknown type asked for",
        "UPDATE topics SET type = 'sensor_msgs::msg::Imu'",
        false,
-       "topic 'robot_state' has type sensor_msgs::msg::Imu, not icosa's icosa::msg::RobotState",
+       "topic 'ground_truth' has type sensor_msgs::msg::Imu, not icosa's icosa::msg::GroundTruth",
        false,
-       {"--topics", "robot_state"}},
+       {"--topics", "ground_truth"}},
       {"unknown format asked for",
        "UPDATE topics SET serialization_format = 'json'",
        false,
-       "topic 'robot_state' is serialized as 'json', not 'cdr'",
+       "topic 'ground_truth' is serialized as 'json', not 'cdr'",
        false,
-       {"--topics", "robot_state"}},
+       {"--topics", "ground_truth"}},
       {"nothing playable", "UPDATE topics SET name = 'lidar', type = 'sensor_msgs::msg::Imu'",
        false, "nothing to play: lidar (sensor_msgs::msg::Imu): not an icosa topic", false},
   };

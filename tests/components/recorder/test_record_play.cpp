@@ -28,7 +28,7 @@ namespace dds = eprosima::fastdds::dds;
 constexpr double kTimingToleranceMs = 25.0;
 
 std::vector<const runtime::TopicInfo*> recorded_topics() {
-  return {runtime::find_topic("robot_state"), runtime::find_topic("muscle_command"),
+  return {runtime::find_topic("ground_truth"), runtime::find_topic("muscle_command"),
           runtime::find_topic("poi_set")};
 }
 
@@ -78,7 +78,7 @@ TEST(RecordPlay, ReplayReproducesEverySampleByteForByteWithItsTiming) {
   std::filesystem::remove_all(dir);
   const auto first_bag = dir / "first.db3", second_bag = dir / "second.db3";
 
-  auto* states = source_writer(*participant, runtime::topics::robot_state);
+  auto* states = source_writer(*participant, runtime::topics::ground_truth);
   auto* commands = source_writer(*participant, runtime::topics::muscle_command);
   auto* pois = source_writer(*participant, runtime::topics::poi_set);
   std::uint64_t published = 0;
@@ -102,7 +102,7 @@ TEST(RecordPlay, ReplayReproducesEverySampleByteForByteWithItsTiming) {
     for (int step = 0; step < 150; ++step) {
       std::this_thread::sleep_until(start + std::chrono::milliseconds(10 * step));
       for (std::uint32_t robot = 0; robot < 3; ++robot) {
-        msg::RobotState state;
+        msg::GroundTruth state;
         state.robot_id(robot);
         state.stamp().sec(step / 100);
         state.stamp().nanosec(static_cast<std::uint32_t>((step % 100) * 10000000));
@@ -156,16 +156,16 @@ TEST(RecordPlay, ReplayReproducesEverySampleByteForByteWithItsTiming) {
   std::filesystem::remove_all(dir);
 }
 
-// A bag written directly: every 100 ms for 2 s a clock and a robot_state; the POIs at the start.
+// A bag written directly: every 100 ms for 2 s a clock and a ground_truth; the POIs at the start.
 std::filesystem::path write_timeline_bag(const std::filesystem::path& file) {
   BagWriter bag(file, true);
   const auto codec = [](const char* topic) {
     return std::make_unique<RawSampleCodec>(*runtime::find_topic(topic));
   };
-  auto clock_codec = codec("clock"), state_codec = codec("robot_state"),
+  auto clock_codec = codec("clock"), state_codec = codec("ground_truth"),
        poi_codec = codec("poi_set");
   const auto clock_id = bag.add_topic({0, "clock", "icosa::msg::Clock", "cdr", ""});
-  const auto state_id = bag.add_topic({0, "robot_state", "icosa::msg::RobotState", "cdr", ""});
+  const auto state_id = bag.add_topic({0, "ground_truth", "icosa::msg::GroundTruth", "cdr", ""});
   const auto poi_id = bag.add_topic({0, "poi_set", "icosa::msg::PoiSet", "cdr", ""});
   const std::int64_t start = receive_time_ns();
   msg::PoiSet pois;
@@ -174,7 +174,7 @@ std::filesystem::path write_timeline_bag(const std::filesystem::path& file) {
   for (int i = 0; i <= 20; ++i) {
     msg::Clock clock;
     clock.sim_time().sec(i);
-    msg::RobotState state;
+    msg::GroundTruth state;
     state.robot_id(1);
     state.base_face(static_cast<std::int16_t>(i));
     bag.write(clock_id, start + i * 100'000'000LL, clock_codec->serialize(&clock));
@@ -190,7 +190,7 @@ TEST(RecordPlay, RateOffsetAndClockShapeWhatIsPlayed) {
   std::filesystem::remove_all(dir);
   const auto bag = write_timeline_bag(dir / "timeline.db3");
   const std::vector<const runtime::TopicInfo*> topics{runtime::find_topic("clock"),
-                                                      runtime::find_topic("robot_state"),
+                                                      runtime::find_topic("ground_truth"),
                                                       runtime::find_topic("poi_set")};
   const auto replay = [&](PlayOptions options, const std::string& name) {
     {
@@ -208,12 +208,12 @@ TEST(RecordPlay, RateOffsetAndClockShapeWhatIsPlayed) {
   offset_and_rate.rate = 2.0;
   const Recorded fast = replay(offset_and_rate, "fast.db3");
   // From 1.0 s on: 11 states; the POIs (latched, before the offset) still go out; no clock.
-  ASSERT_EQ(fast.data.count("robot_state"), 1u);
-  EXPECT_EQ(fast.data.at("robot_state").size(), 11u);
+  ASSERT_EQ(fast.data.count("ground_truth"), 1u);
+  EXPECT_EQ(fast.data.at("ground_truth").size(), 11u);
   EXPECT_EQ(fast.data.at("poi_set").size(), 1u);
   EXPECT_EQ(fast.data.count("clock"), 0u);
   // The second of bag time from 1.0 s to 2.0 s plays in half a second.
-  const auto& times = fast.relative_ms.at("robot_state");
+  const auto& times = fast.relative_ms.at("ground_truth");
   EXPECT_NEAR(times.back() - times.front(), 500.0, kTimingToleranceMs);
   EXPECT_NEAR(times[1] - times[0], 50.0, kTimingToleranceMs);
 
@@ -223,7 +223,7 @@ TEST(RecordPlay, RateOffsetAndClockShapeWhatIsPlayed) {
   const Recorded clocks = replay(with_clock, "clock.db3");
   ASSERT_EQ(clocks.data.count("clock"), 1u);
   EXPECT_EQ(clocks.data.at("clock").size(), 21u);
-  EXPECT_EQ(clocks.data.count("robot_state"), 0u);
+  EXPECT_EQ(clocks.data.count("ground_truth"), 0u);
   std::filesystem::remove_all(dir);
 }
 
@@ -233,9 +233,9 @@ TEST(RecordPlay, PlaysInTimeOrderShortensLongGapsAndCountsWhatDoesNotDecode) {
       std::filesystem::temp_directory_path() / ("icosa_play_jumpy_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   const auto bag = dir / "jumpy.db3";
-  RawSampleCodec codec(*runtime::find_topic("robot_state"));
+  RawSampleCodec codec(*runtime::find_topic("ground_truth"));
   const auto state = [&](int face) {
-    msg::RobotState sample;
+    msg::GroundTruth sample;
     sample.robot_id(1);
     sample.base_face(static_cast<std::int16_t>(face));
     const auto bytes = codec.serialize(&sample);
@@ -245,7 +245,7 @@ TEST(RecordPlay, PlaysInTimeOrderShortensLongGapsAndCountsWhatDoesNotDecode) {
   const std::int64_t start = receive_time_ns();
   {
     BagWriter writer(bag, true);
-    const auto id = writer.add_topic({0, "robot_state", "icosa::msg::RobotState", "cdr", ""});
+    const auto id = writer.add_topic({0, "ground_truth", "icosa::msg::GroundTruth", "cdr", ""});
     // Faces 0..5 every 50 ms, stored out of order; 6 and 7 an hour later; two truncated samples.
     for (const int face : {3, 0, 5, 1, 4, 2})
       writer.write(id, start + face * 50 * kMs, state(face));
@@ -259,7 +259,7 @@ TEST(RecordPlay, PlaysInTimeOrderShortensLongGapsAndCountsWhatDoesNotDecode) {
   std::vector<std::string> warnings;
   PlayStats stats;
   {
-    TopicRecorder recorder(*participant, {runtime::find_topic("robot_state")}, dir / "replay.db3");
+    TopicRecorder recorder(*participant, {runtime::find_topic("ground_truth")}, dir / "replay.db3");
     PlayOptions options;
     options.delay_s = 1.0;
     options.max_gap_s = 0.3;
@@ -275,24 +275,25 @@ TEST(RecordPlay, PlaysInTimeOrderShortensLongGapsAndCountsWhatDoesNotDecode) {
         << total(recorder) << " of " << stats.published;
   }
   EXPECT_EQ(stats.undecodable, 2u);
-  EXPECT_EQ(stats.undecodable_by_topic, (std::map<std::string, std::uint64_t>{{"robot_state", 2}}));
+  EXPECT_EQ(stats.undecodable_by_topic,
+            (std::map<std::string, std::uint64_t>{{"ground_truth", 2}}));
   ASSERT_EQ(warnings.size(), 1u);  // once per topic
-  EXPECT_NE(warnings[0].find(bag.string() + ": a robot_state sample at "), std::string::npos)
+  EXPECT_NE(warnings[0].find(bag.string() + ": a ground_truth sample at "), std::string::npos)
       << warnings[0];
-  EXPECT_NE(warnings[0].find("(8 bytes) does not decode as icosa::msg::RobotState"),
+  EXPECT_NE(warnings[0].find("(8 bytes) does not decode as icosa::msg::GroundTruth"),
             std::string::npos)
       << warnings[0];
 
   const Recorded replay = read_bag(dir / "replay.db3");
-  ASSERT_EQ(replay.data.at("robot_state").size(), 8u);
+  ASSERT_EQ(replay.data.at("ground_truth").size(), 8u);
   std::vector<int> faces;
-  for (const auto& bytes : replay.data.at("robot_state")) {
-    msg::RobotState sample;
+  for (const auto& bytes : replay.data.at("ground_truth")) {
+    msg::GroundTruth sample;
     ASSERT_TRUE(codec.deserialize(bytes, &sample));
     faces.push_back(sample.base_face());
   }
   EXPECT_EQ(faces, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7}));  // time order, not row order
-  const auto& times = replay.relative_ms.at("robot_state");
+  const auto& times = replay.relative_ms.at("ground_truth");
   EXPECT_NEAR(times[1] - times[0], 50.0, kTimingToleranceMs);
   EXPECT_NEAR(times[6] - times[5], 300.0, kTimingToleranceMs);  // the hour, shortened
   EXPECT_NEAR(times[7] - times[6], 50.0, kTimingToleranceMs);
@@ -306,12 +307,12 @@ TEST(RecordPlay, PlayerRefusesTopicsTheBagLacks) {
   std::filesystem::remove(bag);
   { TopicRecorder recorder(*participant, {runtime::find_topic("goal")}, bag); }
   PlayOptions options;
-  options.topics = {"robot_state"};
+  options.topics = {"ground_truth"};
   try {
     BagPlayer player(*participant, bag, options);
     FAIL() << "no error";
   } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("has no topic 'robot_state' (it has goal)"),
+    EXPECT_NE(std::string(error.what()).find("has no topic 'ground_truth' (it has goal)"),
               std::string::npos)
         << error.what();
   }

@@ -30,6 +30,8 @@ class Probe final : public components::runtime::Component {
   }
 
  private:
+  // A test checks what the world does: it may read the truth.
+  bool observes_ground_truth() const override { return true; }
   void on_configure(components::runtime::Parameters&) override {
     out_ = create_publisher(spec_);
     if (!subscribe_) return;

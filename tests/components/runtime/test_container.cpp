@@ -81,12 +81,12 @@ components:
   EXPECT_EQ(container.components()[0]->name(), "robots");
   EXPECT_EQ(container.components()[1]->name(), "demo_commander");
 
-  auto watcher = components::runtime::make_component<Probe<msg::RobotState>>(
-      test_context("watcher"), components::runtime::topics::robot_state,
+  auto watcher = components::runtime::make_component<Probe<msg::GroundTruth>>(
+      test_context("watcher"), components::runtime::topics::ground_truth,
       components::runtime::SubscriptionOptions{8}, true);
   watcher->configure();
   watcher->activate();
-  auto& seen = static_cast<Probe<msg::RobotState>&>(*watcher);
+  auto& seen = static_cast<Probe<msg::GroundTruth>&>(*watcher);
   ASSERT_TRUE(wait_until([&] { return seen.received_count() >= 5; }));
   for (const auto& state : seen.received()) EXPECT_EQ(state.robot_id(), 8u);
 
@@ -125,8 +125,8 @@ TEST(Container, BadParameterFailsConfigureWithItsLocation) {
 // The check comes before anything runs: a bad parameter in the last entry leaves the first
 // component (a robot that would publish at 50 Hz) finalized, having published nothing.
 TEST(Container, ABadParameterAnywhereStartsNothing) {
-  auto listener = components::runtime::make_component<Probe<msg::RobotState>>(
-      test_context("listener"), components::runtime::topics::robot_state);
+  auto listener = components::runtime::make_component<Probe<msg::GroundTruth>>(
+      test_context("listener"), components::runtime::topics::ground_truth);
   listener->configure();
   listener->activate();
   const auto config = config_from(
@@ -145,7 +145,7 @@ TEST(Container, ABadParameterAnywhereStartsNothing) {
   ASSERT_TRUE(container.components().empty() ||
               container.components()[0]->state() == components::runtime::LifecycleState::finalized);
   std::this_thread::sleep_for(300ms);
-  EXPECT_EQ(static_cast<Probe<msg::RobotState>&>(*listener).received_count(), 0u);
+  EXPECT_EQ(static_cast<Probe<msg::GroundTruth>&>(*listener).received_count(), 0u);
 }
 
 TEST(Container, ShutdownGoesOnWhenAComponentFails) {

@@ -66,13 +66,13 @@ TEST(PubSub, OneWriterCarriesTwentyFourRobots) {
   }
 }
 
-TEST(PubSub, RobotStateWithNestedArraysArrivesIntact) {
-  constexpr TopicSpec<msg::RobotState> topic{"test/intact_robots", QosPreset::command};
+TEST(PubSub, GroundTruthWithNestedArraysArrivesIntact) {
+  constexpr TopicSpec<msg::GroundTruth> topic{"test/intact_robots", QosPreset::command};
   auto sender = probe("sender", topic, {}, false);
   auto receiver = probe("receiver", topic);
   start(sender);
   start(receiver);
-  msg::RobotState state;
+  msg::GroundTruth state;
   state.robot_id(9);
   state.body_pose().position_m().z(0.65);
   state.body_pose().orientation().w(0.5);
@@ -84,10 +84,10 @@ TEST(PubSub, RobotStateWithNestedArraysArrivesIntact) {
     state.rod_end_contact_force_n()[i] = i % 4 == 0 ? 10.0 + i : 0.0;
   }
   state.base_face(17);
-  auto& out = as_probe<msg::RobotState>(sender);
+  auto& out = as_probe<msg::GroundTruth>(sender);
   ASSERT_TRUE(wait_until([&] { return out.matched_readers() >= 1; }));
   ASSERT_TRUE(out.publish(state));
-  auto& in = as_probe<msg::RobotState>(receiver);
+  auto& in = as_probe<msg::GroundTruth>(receiver);
   ASSERT_TRUE(wait_until([&] { return in.received_count() == 1; }));
   EXPECT_EQ(in.received()[0], state);
 }

@@ -7,3 +7,10 @@ icosa_add_gtest(test_components_sensing_estimation NO_DDS
           estimation/test_shape_reconstruction.cpp)
 target_compile_definitions(test_components_sensing_estimation PRIVATE
   ICOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The state estimator component over real Fast DDS, and the guard that keeps controllers off
+# ground_truth.
+icosa_add_gtest(test_state_estimator_component LIBS icosa::components SOURCES
+  test_ground_truth_guard.cpp test_state_estimator_component.cpp)
+target_compile_definitions(test_state_estimator_component PRIVATE
+  ICOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -41,8 +41,8 @@ msg::WorldMap map_with_one_robot() {
   return map;
 }
 
-msg::RobotState state_at(double x, std::uint32_t id = 7) {
-  msg::RobotState state;
+msg::GroundTruth state_at(double x, std::uint32_t id = 7) {
+  msg::GroundTruth state;
   state.robot_id(id);
   state.stamp().sec(2);
   state.body_pose().position_m().x(x);
@@ -69,7 +69,7 @@ const nlohmann::json* entity_named(const nlohmann::json& update, const std::stri
 TEST(SceneModel, DrawsRodsCablesByTensionAndContacts) {
   SceneModel model;
   model.on_world_map(map_with_one_robot());
-  model.on_robot_state(state_at(1.0));
+  model.on_ground_truth(state_at(1.0));
   msg::MuscleState muscles;
   muscles.robot_id(7);
   muscles.tensions_n()[0] = 100;  // at the limit
@@ -101,18 +101,18 @@ TEST(SceneModel, DrawsRodsCablesByTensionAndContacts) {
 TEST(SceneModel, SendsOnlyWhatChanged) {
   SceneModel model;
   model.on_world_map(map_with_one_robot());
-  model.on_robot_state(state_at(0.0));
+  model.on_ground_truth(state_at(0.0));
   const auto first = model.take_scene_update();
   ASSERT_TRUE(first);
   EXPECT_NE(entity_named(*first, "terrain"), nullptr);
   EXPECT_NE(entity_named(*first, "obstacles"), nullptr);
   EXPECT_FALSE(model.take_scene_update());  // nothing new
-  model.on_robot_state(state_at(0.01));     // moved less than a track step
+  model.on_ground_truth(state_at(0.01));    // moved less than a track step
   const auto second = model.take_scene_update();
   ASSERT_TRUE(second);
   EXPECT_EQ((*second)["entities"].size(), 1u);
   EXPECT_NE(entity_named(*second, "robot/7"), nullptr);
-  model.on_robot_state(state_at(0.5));  // a new track point too
+  model.on_ground_truth(state_at(0.5));  // a new track point too
   const auto third = model.take_scene_update();
   ASSERT_TRUE(third);
   const nlohmann::json* track = entity_named(*third, "track/7");
@@ -151,7 +151,7 @@ TEST(SceneModel, KeepsOneMapPerWorld) {
   const nlohmann::json* terrain = entity_named(scene, "terrain");
   ASSERT_NE(terrain, nullptr);
   EXPECT_EQ((*terrain)["triangles"].size(), 2u);  // a's and b's, once each
-  model.on_robot_state(state_at(0.0, 8));         // robot 8's cables come from b's map
+  model.on_ground_truth(state_at(0.0, 8));        // robot 8's cables come from b's map
   const auto update = model.take_scene_update();
   ASSERT_TRUE(update);
   const nlohmann::json* robot = entity_named(*update, "robot/8");
@@ -170,7 +170,7 @@ TEST(SceneModel, PoisShowWhoObservesAndWhoIsAssigned) {
     pois.pois().push_back(poi);
   }
   model.on_poi_set(pois);
-  model.on_robot_state(state_at(0.0, 4));
+  model.on_ground_truth(state_at(0.0, 4));
   msg::TaskAssignment assignment;
   assignment.robot_id(4);
   assignment.poi_id(1);
@@ -186,7 +186,7 @@ TEST(SceneModel, PoisShowWhoObservesAndWhoIsAssigned) {
 
 TEST(SceneModel, MetricsCarrySpeedEnergyAndScore) {
   SceneModel model;
-  model.on_robot_state(state_at(0.0, 2));
+  model.on_ground_truth(state_at(0.0, 2));
   msg::MuscleState muscles;
   muscles.robot_id(2);
   muscles.rest_lengths_m()[0] = 1.0;
@@ -212,7 +212,7 @@ TEST(SceneModel, MetricsCarrySpeedEnergyAndScore) {
 TEST(SceneModel, ClearingSendsADeleteAllAndTheWholeScene) {
   SceneModel model;
   model.on_world_map(map_with_one_robot());
-  model.on_robot_state(state_at(0.0));
+  model.on_ground_truth(state_at(0.0));
   model.take_scene_update();
   model.clear_dynamic();
   const auto update = model.take_scene_update();

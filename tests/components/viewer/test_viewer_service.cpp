@@ -37,8 +37,8 @@ ViewerOptions options_for(std::optional<std::filesystem::path> bag = std::nullop
   return options;
 }
 
-msg::RobotState robot(std::uint32_t id, double x) {
-  msg::RobotState state;
+msg::GroundTruth robot(std::uint32_t id, double x) {
+  msg::GroundTruth state;
   state.robot_id(id);
   for (int n = 0; n < 12; ++n) {
     state.rod_end_positions_m()[n].x(x + n * 0.1);
@@ -59,7 +59,7 @@ std::uint32_t channel_of(const nlohmann::json& advertise, const std::string& top
 TEST(ViewerService, SpeaksFoxgloveAndSendsTheSceneOfLiveRobots) {
   auto participant = testing::test_participant();
   auto* writer = participant->publisher()->create_datawriter(
-      participant->topic(runtime::topics::robot_state),
+      participant->topic(runtime::topics::ground_truth),
       runtime::writer_qos(runtime::QosPreset::sensor_data));
   ViewerService service(options_for(), participant);
   FoxgloveClient client(service.port());
@@ -119,8 +119,8 @@ TEST(ViewerService, ServesThePageAndThreeJsButNothingOutsideIt) {
 void write_robot_bag(const std::filesystem::path& bag,
                      std::optional<std::int64_t> stray_ns = std::nullopt) {
   recorder::BagWriter writer(bag, true);
-  const auto* info = runtime::find_topic("robot_state");
-  const auto id = writer.add_topic({0, "robot_state", std::string(info->type_name), "cdr", ""});
+  const auto* info = runtime::find_topic("ground_truth");
+  const auto id = writer.add_topic({0, "ground_truth", std::string(info->type_name), "cdr", ""});
   recorder::RawSampleCodec codec(*info);
   for (int i = 0; i <= 200; ++i) {
     auto state = robot(5, i * 0.1);

@@ -25,8 +25,8 @@ namespace {
 using components::runtime::seconds_of;
 
 TEST(WorldComponent, StateOverDdsMatchesTheHeadlessWorld) {
-  auto watcher = components::runtime::make_component<Probe<msg::RobotState>>(
-      test_context("watcher"), components::runtime::topics::robot_state,
+  auto watcher = components::runtime::make_component<Probe<msg::GroundTruth>>(
+      test_context("watcher"), components::runtime::topics::ground_truth,
       components::runtime::SubscriptionOptions{7});
   watcher->configure();
   watcher->activate();
@@ -38,7 +38,7 @@ components:
                                            builtin_registry());
   container.configure();
   container.activate();
-  auto& seen = static_cast<Probe<msg::RobotState>&>(*watcher);
+  auto& seen = static_cast<Probe<msg::GroundTruth>&>(*watcher);
   ASSERT_TRUE(wait_until(
       [&] {
         const auto samples = seen.received();

@@ -1,4 +1,4 @@
-// A robot's own software on plain Fast DDS (no icosa): it publishes its robot_state and
+// A robot's own software on plain Fast DDS (no icosa): it publishes its ground_truth and
 // counts the muscle_command samples addressed to it, with the topic names, types and QoS
 // that docs/runtime.md states.
 //   foreign_robot DOMAIN ROBOT_ID SECONDS
@@ -18,11 +18,11 @@
 #include <cstdlib>
 #include <thread>
 
+#include "ground_truthPubSubTypes.h"
 #include "muscle_commandPubSubTypes.h"
-#include "robot_statePubSubTypes.h"
 #ifdef WITH_TYPE_OBJECTS
+#include "ground_truthTypeObject.h"
 #include "muscle_commandTypeObject.h"
-#include "robot_stateTypeObject.h"
 #endif
 
 using namespace eprosima::fastdds::dds;
@@ -37,12 +37,12 @@ int main(int argc, char** argv) {
   const double seconds = std::atof(argv[3]);
 
 #ifdef WITH_TYPE_OBJECTS
-  registerrobot_stateTypes();  // the type objects of -typeobject
+  registerground_truthTypes();  // the type objects of -typeobject
   registermuscle_commandTypes();
 #endif
   auto* factory = DomainParticipantFactory::get_instance();
   DomainParticipant* participant = factory->create_participant(domain, PARTICIPANT_QOS_DEFAULT);
-  TypeSupport state_type(new icosa::msg::RobotStatePubSubType());
+  TypeSupport state_type(new icosa::msg::GroundTruthPubSubType());
   TypeSupport command_type(new icosa::msg::MuscleCommandPubSubType());
   // Keep the type objects local (for filters evaluated here), out of discovery: Cyclone DDS
   // rejects readers that send type information, and Fast DDS 2.9 can crash building dynamic
@@ -54,11 +54,11 @@ int main(int argc, char** argv) {
   state_type.register_type(participant);
   command_type.register_type(participant);
   Topic* state_topic =
-      participant->create_topic("robot_state", state_type.get_type_name(), TOPIC_QOS_DEFAULT);
+      participant->create_topic("ground_truth", state_type.get_type_name(), TOPIC_QOS_DEFAULT);
   Topic* command_topic =
       participant->create_topic("muscle_command", command_type.get_type_name(), TOPIC_QOS_DEFAULT);
 
-  // robot_state: sensor_data = best effort, volatile, keep last 5.
+  // ground_truth: sensor_data = best effort, volatile, keep last 5.
   DataWriterQos writer_qos = DATAWRITER_QOS_DEFAULT;
   writer_qos.reliability().kind = BEST_EFFORT_RELIABILITY_QOS;
   writer_qos.durability().kind = VOLATILE_DURABILITY_QOS;
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  icosa::msg::RobotState state;
+  icosa::msg::GroundTruth state;
   state.robot_id(robot_id);
   state.body_velocity().linear_m_s().x(0.5);
   state.base_face(-1);
@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  std::printf("foreign_robot: published %d robot_state, received %d muscle_command for robot %u\n",
+  std::printf("foreign_robot: published %d ground_truth, received %d muscle_command for robot %u\n",
               published, commands, robot_id);
   participant->delete_contained_entities();
   factory->delete_participant(participant);

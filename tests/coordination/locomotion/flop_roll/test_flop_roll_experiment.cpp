@@ -58,7 +58,10 @@ TEST(FlopRollExperiment, AShortRunLearnsToRollTowardItsGoal) {
   std::vector<FlopRollRobot> robots;
   for (const double degrees : {20.0, 140.0, 260.0}) {
     const double a = degrees * std::numbers::pi / 180.0;
-    robots.push_back({pool, {{{{20 * std::cos(a), 20 * std::sin(a), 0}, std::nullopt}}, 0.0}});
+    robots.push_back({pool,
+                      {{{{20 * std::cos(a), 20 * std::sin(a), 0}, std::nullopt}}, 0.0},
+                      0xFFFFFFu,
+                      nullptr});
   }
   const auto results = play_flop_roll(world, robots, 20000, best.control_period_s);
   for (std::size_t r = 0; r < 3; ++r) {
