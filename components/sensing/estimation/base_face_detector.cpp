@@ -1,11 +1,13 @@
 #include "components/sensing/estimation/base_face_detector.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace icosa::components::sensing::estimation {
 
-BaseFaceDetector::BaseFaceDetector(const HullGeometry& hull, double tolerance_rad, double settle_s)
-    : hull_(&hull), tolerance_rad_(tolerance_rad), settle_s_(settle_s) {}
+BaseFaceDetector::BaseFaceDetector(const HullGeometry& hull, double tolerance_rad, double settle_s,
+                                   double lean_after_s)
+    : hull_(&hull), tolerance_rad_(tolerance_rad), settle_s_(settle_s), lean_(lean_after_s) {}
 
 int BaseFaceDetector::settled_by_gravity(double time_s, const Eigen::Quaterniond& orientation) {
   const auto [face, angle] = hull_->lowest_face(orientation);
@@ -20,23 +22,23 @@ int BaseFaceDetector::settled_by_gravity(double time_s, const Eigen::Quaterniond
   return time_s - candidate_since_s_ >= settle_s_ - 1e-9 ? face : -1;
 }
 
-int BaseFaceDetector::face_from_switches(const std::array<bool, kEndCaps>& pressed,
+int BaseFaceDetector::face_from_contacts(const EndCapFlags& touching, bool leaning,
                                          const Eigen::Quaterniond& orientation) const {
   std::array<int, 3> nodes{};
   int count = 0;
   for (std::size_t n = 0; n < hull_->node_count() && n < kEndCaps; ++n) {
-    if (!pressed[n]) continue;
+    if (!touching[n]) continue;
     if (count < 3) nodes[count] = static_cast<int>(n);
     ++count;
   }
   if (count == 3) return hull_->face_of(nodes);
-  if (count < 3) return -1;
-  // Leaning: of the faces whose three end caps are pressed, the one facing the ground.
+  if (count < 3 || !leaning) return -1;  // more than three, briefly: landing mid-flop
+  // Leaning: of the faces whose three end caps touch, the one facing the ground.
   int best = -1;
   double lowest = -std::cos(tolerance_rad_);
   for (std::size_t f = 0; f < hull_->face_count(); ++f) {
     const auto& v = hull_->face_nodes(f);
-    if (!pressed[v[0]] || !pressed[v[1]] || !pressed[v[2]]) continue;
+    if (!touching[v[0]] || !touching[v[1]] || !touching[v[2]]) continue;
     const double z = (orientation * hull_->face_normal(f)).z();
     if (z < lowest) {
       lowest = z;
@@ -47,23 +49,37 @@ int BaseFaceDetector::face_from_switches(const std::array<bool, kEndCaps>& press
 }
 
 BaseFaceReading BaseFaceDetector::update(double time_s, const Eigen::Quaterniond& orientation,
-                                         const std::array<bool, kEndCaps>& pressed,
-                                         bool switches_usable) {
+                                         const EndCapFlags& pressed, const EndCapFlags& usable) {
   BaseFaceReading out;
   out.gravity_face = settled_by_gravity(time_s, orientation);
-  if (switches_usable) {
-    out.face = face_from_switches(pressed, orientation);
-    out.source = out.face >= 0 ? BaseFaceSource::contacts : BaseFaceSource::none;
-    out.node_in_contact = pressed;
-    out.leaning = std::count(pressed.begin(), pressed.end(), true) > 3;
+  out.gravity_face_s = out.gravity_face >= 0 ? time_s - candidate_since_s_ : 0.0;
+  EndCapFlags by_gravity{};
+  if (out.gravity_face >= 0) {
+    for (int n : hull_->face_nodes(out.gravity_face)) by_gravity[n] = true;
+  }
+  if (std::none_of(usable.begin(), usable.end(), [](bool u) { return u; })) {
+    out.face = out.gravity_face;
+    out.source = out.face >= 0 ? BaseFaceSource::gravity : BaseFaceSource::none;
+    out.node_in_contact = by_gravity;
+    lean_.update(time_s, 0);
     return out;
   }
-  out.face = out.gravity_face;
-  out.source = out.face >= 0 ? BaseFaceSource::gravity : BaseFaceSource::none;
-  if (out.face >= 0) {
-    for (int n : hull_->face_nodes(out.face)) out.node_in_contact[n] = true;
-  }
+  // A degraded switch says nothing: its end cap touches when gravity's face holds it.
+  for (std::size_t n = 0; n < kEndCaps; ++n)
+    out.node_in_contact[n] = usable[n] ? pressed[n] : by_gravity[n];
+  const int touching =
+      static_cast<int>(std::count(out.node_in_contact.begin(), out.node_in_contact.end(), true));
+  out.leaning = lean_.update(time_s, touching);
+  out.face = face_from_contacts(out.node_in_contact, out.leaning, orientation);
+  out.source = out.face >= 0 ? BaseFaceSource::contacts : BaseFaceSource::none;
   return out;
+}
+
+BaseFaceReading BaseFaceDetector::update(double time_s, const Eigen::Quaterniond& orientation,
+                                         const EndCapFlags& pressed, bool switches_usable) {
+  EndCapFlags usable{};
+  usable.fill(switches_usable);
+  return update(time_s, orientation, pressed, usable);
 }
 
 }  // namespace icosa::components::sensing::estimation

@@ -31,6 +31,9 @@ struct HealthRules {
   int inconsistent_after_samples = 10;
   double contact_height_m = 0.08;   // a switch pressed this high above the base, or released
   double contact_disagree_s = 1.0;  // on a settled base, for this long: stuck
+  // The base counts as settled for the switch check once gravity has held its face this long
+  // (longer than the base face's settle_s: a flop in progress must not mark a switch).
+  double contact_settle_s = 0.3;
 };
 
 struct Beacon {
@@ -51,9 +54,14 @@ struct EstimatorConfig {
   NoiseAssumptions noise;
   HealthRules health;
   // Base face from gravity: a face counts when its outward normal lies within this angle of
-  // straight down, for settle_s.
-  double face_tolerance_rad = 0.35;
-  double settle_s = 0.2;
+  // straight down, for settle_s. The shipped gait lands and leaves a face within 0.1-0.3 s, so
+  // the settle is short; the tolerance is above half the dihedral's supplement (0.365 rad), so
+  // a face counts from the moment the robot has tipped past the edge (docs/estimation.md).
+  double face_tolerance_rad = 0.45;
+  double settle_s = 0.05;
+  // More than three end caps touching for this long: leaning (a flop lands on four for up to
+  // 0.16 s).
+  double lean_after_s = 0.5;
   // One sigma of position error per metre rolled: the simulated flop gait's end caps slide
   // some 10 % of the distance (docs/estimation.md, "Limits").
   double odometry_noise_per_m = 0.1;

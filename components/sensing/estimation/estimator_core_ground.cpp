@@ -17,28 +17,17 @@ constexpr double kGroundBand_m = 0.02;  // without contacts: the end caps this n
 }  // namespace
 
 void EstimatorCore::update_contacts(double time_s, double dt) {
-  const bool wanted = config_.use_contact_switches;
-  bool usable = wanted;
-  for (std::size_t n = 0; n < hull_->node_count() && n < kEndCaps; ++n) {
-    usable = usable && health_.contact_usable(n);
-  }
+  // A degraded switch is left out; the healthy ones still say which end caps touch.
+  EndCapFlags usable{};
+  for (std::size_t n = 0; n < hull_->node_count() && n < kEndCaps; ++n)
+    usable[n] = config_.use_contact_switches && health_.contact_usable(n);
   base_ = faces_.update(time_s, body_, pressed_, usable);
-  if (wanted && !usable) {
-    // Some switches degraded: the base face is gravity's, the healthy switches still say
-    // which end caps touch (an obstacle, a lean).
-    int count = 0;
-    for (std::size_t n = 0; n < hull_->node_count() && n < kEndCaps; ++n) {
-      if (health_.contact_usable(n)) base_.node_in_contact[n] = pressed_[n];
-      count += base_.node_in_contact[n] ? 1 : 0;
-    }
-    base_.leaning = count > 3;
-  }
-  if (wanted) check_switches(dt);
+  if (config_.use_contact_switches) check_switches(dt);
 }
 
 void EstimatorCore::check_switches(double dt) {
   // On a face settled by gravity the pose says which end caps touch: those near the lowest.
-  if (base_.gravity_face < 0) return;
+  if (base_.gravity_face < 0 || base_.gravity_face_s < config_.health.contact_settle_s) return;
   double lowest = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& lever : levers_) lowest = std::min(lowest, lever.z());
   for (std::size_t n = 0; n < hull_->node_count() && n < kEndCaps; ++n) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "components/sensing/estimation/base_face_detector.hpp"
 #include "components/sensing/estimation/state_estimator.hpp"
 #include "estimation_run.hpp"
@@ -46,10 +48,10 @@ TEST(BaseFaceDetector, GravityWaitsForTheFaceToSettle) {
   EXPECT_EQ(detector.update(0.3, tipped, none, false).face, -1);
 }
 
-TEST(BaseFaceDetector, SwitchesNameTheFaceAndALean) {
+TEST(BaseFaceDetector, SwitchesNameTheFaceAndASustainedLean) {
   const auto model = superball();
   const HullGeometry hull(model);
-  BaseFaceDetector detector(hull, 0.35, 0.2);
+  BaseFaceDetector detector(hull, 0.45, 0.05, 0.5);
   const auto pose = resting_pose(hull, 7, 0.0, 0.0, 0.0, 0.0175);
   std::array<bool, kEndCaps> pressed{};
   for (int n : hull.face_nodes(7)) pressed[n] = true;
@@ -57,7 +59,8 @@ TEST(BaseFaceDetector, SwitchesNameTheFaceAndALean) {
   EXPECT_EQ(reading.face, 7);
   EXPECT_EQ(reading.source, BaseFaceSource::contacts);
   EXPECT_FALSE(reading.leaning);
-  // A fourth end cap pressed (against an obstacle): leaning, the face that faces down.
+  // A fourth end cap pressed (against an obstacle): a flop landing at first, no face; held for
+  // longer than a flop takes, leaning, and the face that faces down.
   for (std::size_t n = 0; n < kEndCaps; ++n) {
     if (!pressed[n]) {
       pressed[n] = true;
@@ -65,11 +68,75 @@ TEST(BaseFaceDetector, SwitchesNameTheFaceAndALean) {
     }
   }
   reading = detector.update(0.1, pose.orientation, pressed, true);
+  EXPECT_FALSE(reading.leaning);
+  EXPECT_EQ(reading.face, -1);
+  reading = detector.update(0.6, pose.orientation, pressed, true);
   EXPECT_TRUE(reading.leaning);
   EXPECT_EQ(reading.face, 7);
   pressed = {};
   pressed[hull.face_nodes(7)[0]] = pressed[hull.face_nodes(7)[1]] = true;
-  EXPECT_EQ(detector.update(0.2, pose.orientation, pressed, true).face, -1) << "two: mid-flop";
+  reading = detector.update(0.7, pose.orientation, pressed, true);
+  EXPECT_EQ(reading.face, -1) << "two: mid-flop";
+  EXPECT_FALSE(reading.leaning);
+}
+
+// A flop over an edge as the switches see it: the new face's third end cap lands before the
+// old one's lifts, four pressed for 0.15 s (the shipped gait's longest is 0.16 s). Not a lean:
+// no base face until three remain, and then the new one.
+TEST(BaseFaceDetector, AFlopLandingOnFourIsNotALean) {
+  const auto model = superball();
+  const HullGeometry hull(model);
+  BaseFaceDetector detector(hull, 0.45, 0.05, 0.5);
+  std::size_t to = 0;
+  for (std::size_t f = 1; f < hull.face_count(); ++f) {
+    if (hull.shared_nodes(0, f) == 2) to = f;
+  }
+  ASSERT_GT(to, 0u);
+  const auto from_pose = resting_pose(hull, 0, 0.0, 0.0, 0.0, 0.0175);
+  const auto to_pose = resting_pose(hull, to, 0.0, 0.0, 0.0, 0.0175);
+  std::array<bool, kEndCaps> from{}, both{}, onto{};
+  for (int n : hull.face_nodes(0)) from[n] = both[n] = true;
+  for (int n : hull.face_nodes(to)) onto[n] = both[n] = true;
+  ASSERT_EQ(std::count(both.begin(), both.end(), true), 4);
+  double t = 0.0;
+  for (; t < 1.0; t += 0.01) {
+    EXPECT_EQ(detector.update(t, from_pose.orientation, from, true).face, 0);
+  }
+  for (const double end = t + 0.15; t < end; t += 0.01) {
+    const BaseFaceReading reading = detector.update(t, to_pose.orientation, both, true);
+    EXPECT_FALSE(reading.leaning) << t;
+    EXPECT_EQ(reading.face, -1) << t;
+  }
+  const BaseFaceReading landed = detector.update(t, to_pose.orientation, onto, true);
+  EXPECT_EQ(landed.face, static_cast<int>(to));
+  EXPECT_FALSE(landed.leaning);
+}
+
+// A switch left out (stuck): the others and gravity's face say which end caps touch.
+TEST(BaseFaceDetector, ADegradedSwitchIsLeftOut) {
+  const auto model = superball();
+  const HullGeometry hull(model);
+  BaseFaceDetector detector(hull, 0.45, 0.05, 0.5);
+  const auto pose = resting_pose(hull, 5, 0.0, 0.0, 0.0, 0.0175);
+  const auto& face = hull.face_nodes(5);
+  std::size_t off = 0;
+  while (std::count(face.begin(), face.end(), static_cast<int>(off))) ++off;
+  for (const std::size_t victim : {static_cast<std::size_t>(face[0]), off}) {
+    std::array<bool, kEndCaps> pressed{}, usable{};
+    usable.fill(true);
+    for (int n : face) pressed[n] = true;
+    pressed[victim] = !pressed[victim];  // stuck the wrong way
+    usable[victim] = false;
+    BaseFaceReading reading{};
+    for (double t = 0.0; t < 0.2; t += 0.01)
+      reading = detector.update(t, pose.orientation, pressed, usable);
+    EXPECT_EQ(reading.face, 5) << victim;
+    EXPECT_EQ(reading.source, BaseFaceSource::contacts);
+    for (std::size_t n = 0; n < kEndCaps; ++n) {
+      EXPECT_EQ(reading.node_in_contact[n], std::count(face.begin(), face.end(), int(n)) > 0);
+    }
+    EXPECT_FALSE(reading.leaning);
+  }
 }
 
 // A resting robot on each of the 20 faces, any heading: the face, from the switches and, with

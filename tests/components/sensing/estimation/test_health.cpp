@@ -113,8 +113,9 @@ TEST(EstimatorHealth, AnImuThatDisagreesIsInconsistent) {
   EXPECT_LT(result.orientation_rms_deg, 2.0);
 }
 
-// A switch stuck pressed (never under the robot after the first face) and one stuck released.
-TEST(EstimatorHealth, StuckSwitchesAreNamedAndTheBaseComesFromGravity) {
+// A switch stuck pressed (never under the robot after the first face) and one stuck released:
+// named, and left out (the others and gravity's face say which end caps touch).
+TEST(EstimatorHealth, StuckSwitchesAreNamedAndLeftOut) {
   const Rolling rolling;
   for (bool pressed : {true, false}) {
     // A node of the first base face for the released case; one far above it for the pressed.
@@ -133,7 +134,10 @@ TEST(EstimatorHealth, StuckSwitchesAreNamedAndTheBaseComesFromGravity) {
     const auto result = run_rolling(rolling, EstimatorConfig{}, options);
     EXPECT_EQ(result.last.health[victim].contact, SensorCondition::stuck) << "pressed " << pressed;
     EXPECT_EQ(result.last.base_face, rolling.script.flops.back().to_face);
-    EXPECT_EQ(result.last.base_face_source, BaseFaceSource::gravity);
+    EXPECT_EQ(result.last.base_face_source, BaseFaceSource::contacts);
+    const auto& last = rolling.hull.face_nodes(rolling.script.flops.back().to_face);
+    EXPECT_EQ(result.last.node_in_contact[victim],
+              std::count(last.begin(), last.end(), static_cast<int>(victim)) > 0);
     EXPECT_LT(final_position_error(rolling, result), 0.05);
   }
 }
