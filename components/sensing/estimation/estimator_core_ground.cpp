@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "components/sensing/estimation/estimator_core.hpp"
 #include "components/sensing/estimation/rotation_math.hpp"
@@ -88,7 +89,15 @@ RobotEstimate EstimatorCore::estimate_at(double time_s) const {
   out.time_s = time_s;
   for (std::size_t n = 0; n < hull_->node_count() && n < kEndCaps; ++n)
     out.health[n] = health_.health(n);
-  if (!body_ready_) return out;
+  if (!body_ready_) {
+    // Nothing measured yet (the first samples are still on their way): the orientation is the
+    // initial pose's if known, otherwise unknown, which its covariance says (pi^2 per axis).
+    if (initial_.orientation_known) out.orientation = to_array(to_eigen(initial_.orientation));
+    const double sigma = initial_.orientation_known ? 0.1 : std::numbers::pi;
+    out.orientation_covariance = to_row_major(Eigen::Matrix3d::Identity() * sigma * sigma);
+    out.position_m = {initial_.x_m, initial_.y_m, 0.0};
+    return out;
+  }
   // From the last epoch to time_s: turn on at the last rate, move at the last velocity.
   const double ahead = std::max(0.0, time_s - imu_time_s_);
   const Eigen::Quaterniond q = rotation_exp(body_rate_world_ * ahead) * body_;

@@ -35,6 +35,22 @@ TEST(StateEstimatorFusion, AKnownRotationFromNoPrior) {
   EXPECT_GT(p.trace(), 0.0);
 }
 
+// Before the first sample has arrived: the initial pose, and an orientation covariance that
+// says it is unknown (the headless trials' t = 0 estimate, 125 degrees off, is this one).
+TEST(StateEstimatorFusion, BeforeAnySampleTheOrientationIsUnknown) {
+  const auto model = model_for_fusion();
+  const HullGeometry hull(model);
+  testing::SyntheticRobot robot(
+      model, [](double) { return testing::Pose{}; }, 3);
+  StateEstimator estimator(model, robot.mountings(), EstimatorConfig{}, InitialPose{1.5, -2.0});
+  const RobotEstimate e = estimator.estimate_at(0.0);
+  EXPECT_NEAR(e.orientation_covariance[0], M_PI * M_PI, 1e-12);
+  EXPECT_NEAR(e.orientation_covariance[8], M_PI * M_PI, 1e-12);
+  EXPECT_EQ(e.position_m.x, 1.5);
+  EXPECT_EQ(e.position_m.y, -2.0);
+  EXPECT_EQ(e.base_face, -1);
+}
+
 // Beacons pull a start half a metre off in; RMS within 0.15 m while rolling.
 TEST(StateEstimatorFusion, BeaconsCorrectAWrongStartWhileRolling) {
   const auto model = model_for_fusion();
