@@ -14,6 +14,9 @@
 namespace icosa::components::sensing {
 namespace {
 
+// Two seconds of 100 Hz samples: enough that a few lost ones do not read as 5 % missing.
+constexpr double kHealthGraceS = 2.0;
+
 estimation::StateEstimator make_estimator(const headless::EstimatorSetup& setup) {
   return estimation::StateEstimator(setup.model, setup.mountings, setup.config, setup.initial);
 }
@@ -29,7 +32,10 @@ void StateEstimatorComponent::on_configure(runtime::Parameters& params) {
     params.fields().child("source").fail("source is sensors or ground_truth, not '" + source + "'");
   }
   copy_truth_ = source == "ground_truth";
-  if (!copy_truth_) configure_estimators(params, ids);
+  // Its sensor settings are read (and checked) either way: `icosa run --state ground_truth`
+  // runs a mission file written for estimates.
+  configure_estimators(params, ids);
+  if (copy_truth_) estimators_.clear();
   out_ = create_publisher(runtime::topics::robot_state);
   if (copy_truth_) {
     create_subscription(runtime::topics::ground_truth,
@@ -53,6 +59,7 @@ void StateEstimatorComponent::configure_estimators(runtime::Parameters& params,
                                                    const std::vector<std::uint32_t>& ids) {
   const bool switches = params.get<bool>("contact_switches", true);
   const auto file = params.get_input_file("world_file");
+  if (file.empty() && copy_truth_ && !params.has("start_m")) return;  // nothing to estimate from
   if (file.empty()) {
     const auto model =
         sim::world::load_model_by_name(params.get<std::string>("model", "superball"));
@@ -64,7 +71,7 @@ void StateEstimatorComponent::configure_estimators(runtime::Parameters& params,
     for (std::size_t i = 0; i < ids.size(); ++i) {
       const headless::EstimatorSetup setup = headless::estimator_setup(
           model, sim::sensors::SensorSpec{}, start[2 * i], start[2 * i + 1], switches, 9.81);
-      estimators_.emplace(ids[i], Robot{make_estimator(setup), std::nullopt, ""});
+      estimators_.emplace(ids[i], Robot{make_estimator(setup), std::nullopt, "", std::nullopt});
     }
     return;
   }
@@ -83,7 +90,7 @@ void StateEstimatorComponent::configure_estimators(runtime::Parameters& params,
     const headless::EstimatorSetup setup = headless::estimator_setup(
         placement.model, sensors, placement.position_m.x, placement.position_m.y, switches,
         world.gravity ? world.gravity_m_s2 : 0.0);
-    estimators_.emplace(ids[i], Robot{make_estimator(setup), std::nullopt, ""});
+    estimators_.emplace(ids[i], Robot{make_estimator(setup), std::nullopt, "", std::nullopt});
   }
 }
 
@@ -110,6 +117,9 @@ void StateEstimatorComponent::publish_estimate(std::uint32_t id, Robot& robot, d
   robot.last->stamp(stamp);
   out_.publish(*robot.last);
   ++published_;
+  // Health is judged once the sensors have had time to speak: before, every end cap is silent.
+  if (!robot.first_s) robot.first_s = time_s;
+  if (time_s - *robot.first_s < kHealthGraceS) return;
   std::string health = describe_health(estimate);
   if (health == robot.health) return;
   robot.health = std::move(health);

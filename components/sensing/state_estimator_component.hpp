@@ -42,7 +42,8 @@ class StateEstimatorComponent final : public runtime::Component {
   struct Robot {
     estimation::StateEstimator estimator;
     std::optional<msg::RobotState> last;
-    std::string health;  // describe_health of the last estimate
+    std::string health;             // describe_health of the last estimate
+    std::optional<double> first_s;  // the first estimate's time
   };
 
   void on_configure(runtime::Parameters& params) override;

@@ -10,6 +10,9 @@
 # components, as fast as they answer (sim time runs faster than real time); it stops at
 # duration_s of sim time and the mission ends when the world does.
 clock: wall
+# The controllers read the truth for now: on DDS the estimator loses end-cap samples when the
+# machine is loaded (docs/results.md, "Sensing"); `icosa run FILE --state estimated` runs this
+# mission on the state estimators' estimates.
 state: ground_truth
 components:
   - type: world
@@ -26,7 +29,7 @@ components:
       lockstep_period_s: 0.1       # the flop-and-roll policy's control period
   - type: state_estimator     # robot_state for the controllers
     name: estimator
-    params: {robot_ids: [0, 1, 2, 3, 4, 5]}
+    params: {robot_ids: [0, 1, 2, 3, 4, 5], world_file: $(icosa_config)/worlds/poi_field.yaml}
   - type: poi_source
     name: pois
     params:

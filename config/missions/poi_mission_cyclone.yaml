@@ -8,6 +8,9 @@
 #   build/apps/cyclone_robot/icosa_cyclone_robot --robot-id 10 --start 15,15.5 --speed 0.5
 # (the coordinator decides only once every listed robot, robot 10 too, has a state).
 clock: wall
+# The controllers read the truth for now: on DDS the estimator loses end-cap samples when the
+# machine is loaded (docs/results.md, "Sensing"); `icosa run FILE --state estimated` runs this
+# mission on the state estimators' estimates.
 state: ground_truth
 components:
   - type: world
@@ -23,9 +26,12 @@ components:
       clock_rate_hz: 10
       lockstep_robot_ids: [0, 1]
       lockstep_period_s: 0.1
-  - type: state_estimator     # robot_state for the controllers
+  - type: state_estimator     # robot_state of the simulated robots, from their sensors
     name: estimator
-    params: {robot_ids: [0, 1, 10]}
+    params: {robot_ids: [0, 1], world_file: $(icosa_config)/worlds/poi_field.yaml}
+  - type: state_estimator     # the Cyclone robot publishes its own kinematic ground_truth
+    name: cyclone_estimator
+    params: {robot_ids: [10], source: ground_truth}
   - type: poi_source
     name: pois
     params:

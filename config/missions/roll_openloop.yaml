@@ -4,6 +4,9 @@
 # --world config/worlds/roll_openloop.yaml --time 60` has it roll headless.
 #   build/apps/cli/icosa run config/missions/roll_openloop.yaml --duration 60
 clock: wall
+# The controllers read the truth for now: on DDS the estimator loses end-cap samples when the
+# machine is loaded (docs/results.md, "Sensing"); `icosa run FILE --state estimated` runs this
+# mission on the state estimators' estimates.
 state: ground_truth
 components:
   - type: world
@@ -17,7 +20,7 @@ components:
       lockstep_period_s: 0.1  # the policy's control period
   - type: state_estimator     # robot_state for the controller
     name: estimator
-    params: {robot_ids: [0]}
+    params: {robot_ids: [0], world_file: $(icosa_config)/worlds/roll_openloop.yaml}
   - type: openloop_locomotion
     name: roller
     params:

@@ -47,5 +47,6 @@ icosa_add_cli_test(test_results_openloop SOURCES test_results_openloop.cpp TIMEO
 icosa_add_cli_test(test_results_flop_roll SOURCES test_results_flop_roll.cpp TIMEOUT 900 COST 17)
 # The POI mission's figures in three binaries (three domains), so that they run side by side.
 icosa_add_cli_test(test_results_poi_mission SOURCES test_results_poi_mission.cpp TIMEOUT 900 COST 65)
+icosa_add_cli_test(test_results_sensing SOURCES test_results_sensing.cpp TIMEOUT 900 COST 30)
 icosa_add_cli_test(test_results_poi_noise SOURCES test_results_poi_noise.cpp TIMEOUT 900 COST 40)
 icosa_add_cli_test(test_results_poi_step SOURCES test_results_poi_step.cpp TIMEOUT 900 COST 45)

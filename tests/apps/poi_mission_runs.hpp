@@ -23,9 +23,11 @@ struct MissionFigures {
 };
 
 // The shipped mission `name` with its seeds set to `seed` (and its world file `world` instead
-// of config/worlds/poi_field.yaml, when given), run to its end in `dir` (made here).
+// of config/worlds/poi_field.yaml, when given), run to its end in `dir` (made here), on the
+// state `state` says (`icosa run --state`; empty: the file's, estimated).
 inline MissionFigures run_mission(const std::string& name, int seed,
-                                  const std::filesystem::path& dir, const std::string& world = "") {
+                                  const std::filesystem::path& dir, const std::string& world = "",
+                                  const std::string& state = "") {
   std::filesystem::create_directories(dir);
   const auto summary = dir / "summary.json";
   std::vector<std::pair<std::string, std::string>> edits{
@@ -38,15 +40,17 @@ inline MissionFigures run_mission(const std::string& name, int seed,
                      "summary_file: " + (dir / "router.json").string()});
   }
   if (!world.empty()) {
-    // Each edit replaces the first use left: the world's, the router's, the scorer's.
-    for (int component = 0; component < 3; ++component) {
+    // Each edit replaces the first use left: the world's, the estimator's, the router's, the
+    // scorer's.
+    for (int component = 0; component < 4; ++component) {
       edits.push_back(
           {"world_file: " + source("config/worlds/poi_field.yaml"), "world_file: " + world});
     }
   }
   const std::string mission = shipped_mission(name, dir, summary, edits);
-  const icosa::testing::CommandResult run =
-      run_icosa({"run", mission, "--duration", "900"}, {}, std::chrono::minutes(15));
+  std::vector<std::string> args{"run", mission, "--duration", "900"};
+  if (!state.empty()) args.insert(args.end(), {"--state", state});
+  const icosa::testing::CommandResult run = run_icosa(args, {}, std::chrono::minutes(15));
   EXPECT_EQ(run.exit_code, 0) << describe(run);
   const auto json = nlohmann::json::parse(icosa::testing::read_text(summary));
   MissionFigures f;
@@ -103,7 +107,8 @@ inline std::string mean_range(const std::vector<MissionFigures>& runs) {
   return fixed(low->mean_observed, 2) + "-" + fixed(high->mean_observed, 2);
 }
 
-// "How robust these figures are": the Simbody mission, its world file
+// "How robust these figures are": the Simbody mission on the ground-truth state (the physics'
+// robustness, apart from the estimator's), its world file
 // (config/worlds/poi_field.yaml) with `from` replaced by `to`, and seeds `seed` (the
 // coordinator's and the router's).
 struct Variant {
@@ -126,7 +131,7 @@ inline std::vector<MissionFigures> expect_variant_rows(const std::vector<Variant
     EXPECT_NE(at, std::string::npos) << variants[v].from;
     if (at != std::string::npos) world.replace(at, variants[v].from.size(), variants[v].to);
     runs.push_back(run_mission("poi_mission", variants[v].seed, variant_dir,
-                               write_file(variant_dir / "poi_field.yaml", world)));
+                               write_file(variant_dir / "poi_field.yaml", world), "ground_truth"));
     doc.expect_states(variant_row(variants[v].label, runs.back()));
   }
   return runs;

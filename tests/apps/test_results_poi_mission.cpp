@@ -8,14 +8,21 @@
 namespace icosa::cli_testing {
 namespace {
 
-TEST(ResultsPoiMission, SimbodyOverThreeSeeds) {
+// The shipped mission on its file's state (ground truth for now; --state otherwise).
+std::vector<MissionFigures> simbody_runs(const std::string& state) {
   TemporaryDirectory dir;
   std::vector<MissionFigures> runs;
   for (const int seed : {1, 2, 3}) {
-    runs.push_back(run_mission("poi_mission", seed, dir.path() / ("seed" + std::to_string(seed))));
+    runs.push_back(
+        run_mission("poi_mission", seed, dir.path() / ("seed" + std::to_string(seed)), "", state));
   }
+  return runs;
+}
+
+TEST(ResultsPoiMission, SimbodyOverThreeSeeds) {
+  const std::vector<MissionFigures> runs = simbody_runs("");
   const ResultsDoc doc;
-  doc.expect_states(table_row("Simbody, calibrated, seeds 1 / 2 / 3", runs, true));
+  doc.expect_states(table_row("Simbody, ground-truth state, seeds 1 / 2 / 3", runs, true));
   doc.expect_states(variant_row("shipped (step 1 ms, no noise)", runs[0]));
   doc.expect_states("against " + mean_range(runs) + " for the three seeds at the shipped step");
   doc.expect_states("against " + fixed(runs[0].mean_observed, 2) + " and " +

@@ -43,10 +43,15 @@ EstimatedSenses::EstimatedSenses(const sim::world::World& world,
 void EstimatedSenses::observe(const sim::world::World& world, long steps_done) {
   if (steps_done % every_steps_ == 0) {
     sensors_.measure(world, 0);
-    for (const auto& sample : sensors_.take_end_caps(world.time_s())) estimator_.add(sample);
+    for (const auto& sample : sensors_.take_end_caps(world.time_s())) {
+      estimator_.add(sample);
+      heard_ = true;
+    }
     for (const auto& sample : sensors_.take_beacon_ranges(world.time_s())) estimator_.add(sample);
   }
-  if (steps_done % accuracy_every_steps_ == 0) record(world);
+  // Scored once samples arrive: before the first (they are due a latency after they are
+  // measured) the estimate knows nothing yet and says so (its covariance).
+  if (heard_ && steps_done % accuracy_every_steps_ == 0) record(world);
 }
 
 void EstimatedSenses::record(const sim::world::World& world) {

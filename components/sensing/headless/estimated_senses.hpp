@@ -36,6 +36,7 @@ class EstimatedSenses final : public coordination::locomotion::flop_roll::FlopRo
   sim::sensors::RobotSensors sensors_;
   estimation::StateEstimator estimator_;
   long every_steps_ = 1, accuracy_every_steps_ = 1;
+  bool heard_ = false;  // a sample has reached the estimator
   std::vector<AccuracySample> samples_;
   // The truth so far: its last centre, the face it rests on and since when.
   std::optional<sim::geometry::Vec3> last_true_m_;

@@ -7,6 +7,9 @@
 #   build/apps/cli/icosa run config/missions/poi_mission_split/world_b.yaml --duration 600
 # Robots of different worlds do not collide (each world only knows its own robots).
 clock: wall
+# The controllers read the truth for now: on DDS the estimator loses end-cap samples when the
+# machine is loaded (docs/results.md, "Sensing"); `icosa run FILE --state estimated` runs this
+# mission on the state estimators' estimates.
 state: ground_truth
 components:
   - type: world
@@ -21,7 +24,7 @@ components:
       clock_rate_hz: 20
   - type: state_estimator     # robot_state of this world's robots
     name: estimator
-    params: {robot_ids: [0, 1, 2]}
+    params: {robot_ids: [0, 1, 2], world_file: $(icosa_config)/worlds/poi_field.yaml}
   - type: poi_source
     name: pois
     params:

@@ -2,6 +2,9 @@
 # same world file, stepped to the sim time world_a publishes on `clock` (follow_clock), with
 # their locomotion components. It ends when it reaches duration_s of that time.
 clock: wall
+# The controllers read the truth for now: on DDS the estimator loses end-cap samples when the
+# machine is loaded (docs/results.md, "Sensing"); `icosa run FILE --state estimated` runs this
+# mission on the state estimators' estimates.
 state: ground_truth
 components:
   - type: world
@@ -15,7 +18,7 @@ components:
       state_rate_hz: 10
   - type: state_estimator     # robot_state of this world's robots
     name: estimator
-    params: {robot_ids: [3, 4, 5]}
+    params: {robot_ids: [3, 4, 5], world_file: $(icosa_config)/worlds/poi_field.yaml}
   - type: flop_roll_locomotion
     name: roller3
     params: {policy_file: $(icosa_config)/policies/flop_roll.yaml, robot_id: 3, follow: goal}
