@@ -73,3 +73,10 @@ target_link_libraries(bench_viewer_fps PRIVATE icosa::components_recorder icosa_
 target_compile_definitions(bench_viewer_fps PRIVATE ICOSA_CLI="$<TARGET_FILE:icosa>")
 add_dependencies(bench_viewer_fps icosa)
 icosa_strict(bench_viewer_fps)
+
+# What sensing costs: world speed with the sensor models on and off, the estimator per robot
+# update, 24 robots' sensing on one core (issue 24).
+add_executable(bench_sensing_cost sensing_cost.cpp)
+target_link_libraries(bench_sensing_cost PRIVATE icosa::components_sensing_headless
+                                                 icosa_bench_support CLI11::CLI11 fmt::fmt)
+icosa_strict(bench_sensing_cost)

@@ -13,18 +13,22 @@ out="$root/runs/missions"
 cd "$root"
 mkdir -p "$out"
 echo "variant,seed,pois_observed_at_end,pois_ever_observed,mean_pois_observed,replans,distance_m" > "$out/missions.csv"
-for variant in poi_mission poi_mission_abstract; do
+# poi_mission_truth: the Simbody mission on the ground-truth state (--state ground_truth).
+for variant in poi_mission poi_mission_truth poi_mission_abstract; do
+  file="${variant%_truth}"
+  state=()
+  [[ "$variant" == *_truth ]] && state=(--state ground_truth)
   for seed in 1 2 3; do
     dir="$out/${variant}_seed$seed"
     mkdir -p "$dir"
     # The shipped file with its seeds and output paths changed (the coordinator's tie
     # breaking, the router's sampling).
-    sed -e "s|runs/$variant/|$dir/|g" \
+    sed -e "s|runs/$file/|$dir/|g" \
         -e "s|      decision_period_s: 10|      decision_period_s: 10\n      seed: $seed|" \
         -e "s|      seed: 1$|      seed: $seed|" \
-        "config/missions/$variant.yaml" > "$dir/mission.yaml"
+        "config/missions/$file.yaml" > "$dir/mission.yaml"
     echo "== $variant seed $seed"
-    "$icosa" run "$dir/mission.yaml" --duration 900 > "$dir/run.log" 2>&1
+    "$icosa" run "$dir/mission.yaml" --duration 900 "${state[@]}" > "$dir/run.log" 2>&1
     timeline="$dir/summary_timeline.csv"
     awk -F, -v v="$variant" -v s="$seed" 'NR > 1 { n++; sum += $2; last = $2; ever = $3 }
       END { printf "%s,%s,%d,%d,%.2f", v, s, last, ever, sum / n }' "$timeline" >> "$out/missions.csv"
@@ -45,7 +49,8 @@ set ylabel 'POIs observed'
 set yrange [0:8.5]
 set key outside right top
 set datafile separator ','
-plot for [s=1:3] sprintf('poi_mission_seed%d/summary_timeline.csv', s) using 1:2 every ::1 with steps lw 2 lc rgb '#1f77b4' dt s title sprintf('Simbody, seed %d', s), \
+plot for [s=1:3] sprintf('poi_mission_seed%d/summary_timeline.csv', s) using 1:2 every ::1 with steps lw 2 lc rgb '#1f77b4' dt s title sprintf('Simbody on estimates, seed %d', s), \
+     for [s=1:3] sprintf('poi_mission_truth_seed%d/summary_timeline.csv', s) using 1:2 every ::1 with steps lw 2 lc rgb '#2ca02c' dt s title sprintf('Simbody on the truth, seed %d', s), \
      for [s=1:3] sprintf('poi_mission_abstract_seed%d/summary_timeline.csv', s) using 1:2 every ::1 with steps lw 2 lc rgb '#ff7f0e' dt s title sprintf('abstraction, seed %d', s)
 PLOT
   echo "wrote $out/pois_over_time.png"

@@ -5,10 +5,8 @@
 # path published on the `goal` / `path` topics for robot 0 replaces the one here.
 #   build/apps/cli/icosa run config/missions/flop_roll.yaml --duration 60
 clock: wall
-# The controllers read the truth for now: on DDS the estimator loses end-cap samples when the
-# machine is loaded (docs/results.md, "Sensing"); `icosa run FILE --state estimated` runs this
-# mission on the state estimators' estimates.
-state: ground_truth
+# The controllers read robot_state, the state estimators' estimate from the end caps' sensors
+# (`icosa run FILE --state ground_truth`: the truth copied instead).
 components:
   - type: world
     name: world

@@ -10,10 +10,8 @@
 # components, as fast as they answer (sim time runs faster than real time); it stops at
 # duration_s of sim time and the mission ends when the world does.
 clock: wall
-# The controllers read the truth for now: on DDS the estimator loses end-cap samples when the
-# machine is loaded (docs/results.md, "Sensing"); `icosa run FILE --state estimated` runs this
-# mission on the state estimators' estimates.
-state: ground_truth
+# The controllers read robot_state, the state estimators' estimate from the end caps' sensors
+# (`icosa run FILE --state ground_truth`: the truth copied instead).
 components:
   - type: world
     name: world

@@ -8,10 +8,8 @@
 #   build/apps/cyclone_robot/icosa_cyclone_robot --robot-id 10 --start 15,15.5 --speed 0.5
 # (the coordinator decides only once every listed robot, robot 10 too, has a state).
 clock: wall
-# The controllers read the truth for now: on DDS the estimator loses end-cap samples when the
-# machine is loaded (docs/results.md, "Sensing"); `icosa run FILE --state estimated` runs this
-# mission on the state estimators' estimates.
-state: ground_truth
+# The controllers read robot_state, the state estimators' estimate from the end caps' sensors
+# (`icosa run FILE --state ground_truth`: the truth copied instead).
 components:
   - type: world
     name: world

@@ -4,10 +4,8 @@
 # --world config/worlds/roll_openloop.yaml --time 60` has it roll headless.
 #   build/apps/cli/icosa run config/missions/roll_openloop.yaml --duration 60
 clock: wall
-# The controllers read the truth for now: on DDS the estimator loses end-cap samples when the
-# machine is loaded (docs/results.md, "Sensing"); `icosa run FILE --state estimated` runs this
-# mission on the state estimators' estimates.
-state: ground_truth
+# The controllers read robot_state, the state estimators' estimate from the end caps' sensors
+# (`icosa run FILE --state ground_truth`: the truth copied instead).
 components:
   - type: world
     name: world

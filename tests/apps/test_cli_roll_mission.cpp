@@ -1,6 +1,8 @@
 // `icosa run config/missions/roll_openloop.yaml`: the shipped policy rolls the robot over DDS
 // (world component in lockstep with the openloop_locomotion component), and the distance seen
-// on robot_state is the headless `icosa sim --policy` distance, to the last digit.
+// on robot_state is the headless `icosa sim --policy` distance, to the last digit (on
+// --state ground_truth: the headless run reads the truth; docs/results.md's Sensing section
+// compares the two).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -23,8 +25,8 @@ TEST(CliRollMission, TheShippedPolicyRollsOverDdsAsItDoesHeadless) {
   const std::string file =
       shipped_mission("roll_openloop", dir.path(), summary, {{"duration_s: 60", "duration_s: 10"}});
 
-  const CommandResult ran =
-      run_icosa({"run", file, "--duration", "15"}, {}, std::chrono::seconds(60));
+  const CommandResult ran = run_icosa({"run", file, "--duration", "15", "--state", "ground_truth"},
+                                      {}, std::chrono::seconds(60));
   ASSERT_EQ(ran.exit_code, 0) << describe(ran);
   const auto seen = nlohmann::json::parse(read_text(summary));
   ASSERT_EQ(seen.at("end_time_s").get<double>(), 10.0) << "the world reached 10 s within 15 s";
@@ -47,8 +49,8 @@ TEST(CliRollMission, FlopAndRollReachesItsGoalOverDdsAsItDoesHeadless) {
       "flop_roll", dir.path(), summary,
       {{"duration_s: 60", "duration_s: 12"}, {"goal_m: [12, 6]", "goal_m: [5, -2]"}});
 
-  const CommandResult ran =
-      run_icosa({"run", file, "--duration", "18"}, {}, std::chrono::seconds(60));
+  const CommandResult ran = run_icosa({"run", file, "--duration", "18", "--state", "ground_truth"},
+                                      {}, std::chrono::seconds(60));
   ASSERT_EQ(ran.exit_code, 0) << describe(ran);
   const auto seen = nlohmann::json::parse(read_text(summary));
   ASSERT_EQ(seen.at("end_time_s").get<double>(), 12.0) << "the world reached 12 s within 18 s";

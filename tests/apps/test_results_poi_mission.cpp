@@ -8,7 +8,7 @@
 namespace icosa::cli_testing {
 namespace {
 
-// The shipped mission on its file's state (ground truth for now; --state otherwise).
+// The shipped mission on `state` (empty: its file's, estimated).
 std::vector<MissionFigures> simbody_runs(const std::string& state) {
   TemporaryDirectory dir;
   std::vector<MissionFigures> runs;
@@ -19,8 +19,16 @@ std::vector<MissionFigures> simbody_runs(const std::string& state) {
   return runs;
 }
 
+// The shipped mission: its controllers on the state estimators' estimates.
+TEST(ResultsPoiMission, SimbodyOnEstimatesOverThreeSeeds) {
+  const ResultsDoc doc;
+  doc.expect_states(
+      table_row("Simbody, estimated state (shipped), seeds 1 / 2 / 3", simbody_runs(""), true));
+}
+
+// The same on the truth (what the robustness table varies).
 TEST(ResultsPoiMission, SimbodyOverThreeSeeds) {
-  const std::vector<MissionFigures> runs = simbody_runs("");
+  const std::vector<MissionFigures> runs = simbody_runs("ground_truth");
   const ResultsDoc doc;
   doc.expect_states(table_row("Simbody, ground-truth state, seeds 1 / 2 / 3", runs, true));
   doc.expect_states(variant_row("shipped (step 1 ms, no noise)", runs[0]));

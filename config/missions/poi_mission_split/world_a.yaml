@@ -7,10 +7,8 @@
 #   build/apps/cli/icosa run config/missions/poi_mission_split/world_b.yaml --duration 600
 # Robots of different worlds do not collide (each world only knows its own robots).
 clock: wall
-# The controllers read the truth for now: on DDS the estimator loses end-cap samples when the
-# machine is loaded (docs/results.md, "Sensing"); `icosa run FILE --state estimated` runs this
-# mission on the state estimators' estimates.
-state: ground_truth
+# The controllers read robot_state, the state estimators' estimate from the end caps' sensors
+# (`icosa run FILE --state ground_truth`: the truth copied instead).
 components:
   - type: world
     name: world_a

@@ -2,10 +2,8 @@
 # same world file, stepped to the sim time world_a publishes on `clock` (follow_clock), with
 # their locomotion components. It ends when it reaches duration_s of that time.
 clock: wall
-# The controllers read the truth for now: on DDS the estimator loses end-cap samples when the
-# machine is loaded (docs/results.md, "Sensing"); `icosa run FILE --state estimated` runs this
-# mission on the state estimators' estimates.
-state: ground_truth
+# The controllers read robot_state, the state estimators' estimate from the end caps' sensors
+# (`icosa run FILE --state ground_truth`: the truth copied instead).
 components:
   - type: world
     name: world_b
