@@ -55,6 +55,18 @@ inline bool all_finite(const msg::GroundTruth& state) {
          all_finite_each(state.rod_end_positions_m()) &&
          all_finite_each(state.rod_end_contact_force_n());
 }
+// Every measured number of an end cap's sample (its stamp aside).
+inline bool all_finite(const msg::EndCapSensors& s) {
+  return all_finite(s.specific_force_m_s2()) && all_finite(s.angular_rate_rad_s()) &&
+         all_finite(s.magnetic_field_ut()) && all_finite_each(s.tension_n()) &&
+         all_finite_each(s.rest_length_m()) && all_finite_each(s.motor_torque_n_m());
+}
+inline bool all_finite(const msg::BeaconRanges& s) {
+  for (const auto& range : s.ranges()) {
+    if (!std::isfinite(range.range_m())) return false;
+  }
+  return true;
+}
 inline bool all_finite(const msg::Goal& goal) {
   return all_finite(goal.target_m()) && std::isfinite(goal.tolerance_m());
 }

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "components/finite_sample.hpp"
 #include "components/runtime/message_time.hpp"
 #include "components/runtime/robot_ids_parameter.hpp"
 #include "components/sensing/estimate_message.hpp"
@@ -42,16 +43,10 @@ void StateEstimatorComponent::on_configure(runtime::Parameters& params) {
                         [this](const msg::GroundTruth& truth) { on_truth(truth); });
     return;
   }
-  create_subscription(runtime::topics::end_cap_sensors, [this](const msg::EndCapSensors& s) {
-    if (const auto found = estimators_.find(s.robot_id()); found != estimators_.end()) {
-      found->second.estimator.add(end_cap_sample(s));
-    }
-  });
-  create_subscription(runtime::topics::beacon_ranges, [this](const msg::BeaconRanges& s) {
-    if (const auto found = estimators_.find(s.robot_id()); found != estimators_.end()) {
-      found->second.estimator.add(beacon_sample(s));
-    }
-  });
+  create_subscription(runtime::topics::end_cap_sensors,
+                      [this](const msg::EndCapSensors& s) { on_sample(s, end_cap_sample(s)); });
+  create_subscription(runtime::topics::beacon_ranges,
+                      [this](const msg::BeaconRanges& s) { on_sample(s, beacon_sample(s)); });
   create_subscription(runtime::topics::clock, [this](const msg::Clock& c) { on_clock(c); });
 }
 
@@ -91,6 +86,20 @@ void StateEstimatorComponent::configure_estimators(runtime::Parameters& params,
         placement.model, sensors, placement.position_m.x, placement.position_m.y, switches,
         world.gravity ? world.gravity_m_s2 : 0.0);
     estimators_.emplace(ids[i], Robot{make_estimator(setup), std::nullopt, "", std::nullopt});
+  }
+}
+
+template <class Message, class Sample>
+void StateEstimatorComponent::on_sample(const Message& message, const Sample& sample) {
+  const auto found = estimators_.find(message.robot_id());
+  if (found == estimators_.end()) return;  // another estimator's robot
+  if (all_finite(message)) {
+    found->second.estimator.add(sample);
+  } else if (dropped_.count(message.robot_id())) {
+    report(runtime::StatusLevel::warning,
+           "dropped a sensor sample for robot " + std::to_string(message.robot_id()) +
+               " with a number that is not finite (NaN or infinity); later ones are dropped and "
+               "counted silently");
   }
 }
 

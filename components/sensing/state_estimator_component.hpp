@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "components/finite_sample.hpp"
 #include "components/runtime/component.hpp"
 #include "components/sensing/estimation/state_estimator.hpp"
 
@@ -29,6 +30,9 @@ namespace icosa::components::sensing {
 // (a preset, default superball) and start_m [x, y] per robot; contact_switches true (false:
 // the base face from the IMUs and the geometry alone).
 //
+// Untrusted input (any program may publish sensor samples): a sample with a number that is
+// not finite is dropped, counted and reported (component_status warning) at its robot's first.
+//
 // Health: when a robot's sensors degrade (a dead, stuck or inconsistent sensor, more than
 // 5 % of an end cap's samples missing), or recover, it reports which on component_status
 // (warning; ok again once all are fine) and marks the end caps in degraded_end_caps.
@@ -37,6 +41,8 @@ class StateEstimatorComponent final : public runtime::Component {
   using Component::Component;
 
   long states_published() const { return published_.load(); }
+  // Sensor samples dropped as not finite (any thread).
+  long dropped_samples() const { return dropped_.total(); }
 
  private:
   struct Robot {
@@ -51,6 +57,10 @@ class StateEstimatorComponent final : public runtime::Component {
   void configure_estimators(runtime::Parameters& params, const std::vector<std::uint32_t>& ids);
   void on_truth(const msg::GroundTruth& truth);
   void on_clock(const msg::Clock& clock);
+  // Adds a sensor sample to its robot's estimator; one with a number that is not finite is
+  // dropped, counted, and reported at its robot's first (any program may publish them).
+  template <class Message, class Sample>
+  void on_sample(const Message& message, const Sample& sample);
   void publish_estimate(std::uint32_t id, Robot& robot, double time_s);
   // component_status: every robot's degraded sensors, or ok.
   void report_health();
@@ -59,6 +69,7 @@ class StateEstimatorComponent final : public runtime::Component {
   std::map<std::uint32_t, Robot> estimators_;
   bool copy_truth_ = false;
   std::atomic<long> published_{0};
+  DroppedSamples dropped_;
   runtime::Publisher<msg::RobotState> out_;
 };
 

@@ -159,5 +159,53 @@ TEST(StateEstimatorComponent, HealthNamesADeadImuAndItsEndCap) {
             MissionRun::as<msg::GroundTruth>(run.truth).received().back().base_face());
 }
 
+TEST(StateEstimatorComponent, ASampleWithANanIsDroppedAndTheEstimateStaysFinite) {
+  components::runtime::Container container(
+      container_config("components:\n  - type: state_estimator\n    params: {robot_ids: [4], "
+                       "model: superball, start_m: [1, 2]}\n"),
+      builtin_registry());
+  container.configure();
+  container.activate();
+  const auto& estimator =
+      static_cast<const components::sensing::StateEstimatorComponent&>(*container.components()[0]);
+  auto samples = components::runtime::make_component<Probe<msg::EndCapSensors>>(
+      test_context("samples"), components::runtime::topics::end_cap_sensors,
+      components::runtime::SubscriptionOptions{}, false);
+  auto clocks = components::runtime::make_component<Probe<msg::Clock>>(
+      test_context("clocks"), components::runtime::topics::clock,
+      components::runtime::SubscriptionOptions{}, false);
+  auto states = components::runtime::make_component<Probe<msg::RobotState>>(
+      test_context("states"), components::runtime::topics::robot_state);
+  for (auto* c : {samples.get(), clocks.get(), states.get()}) {
+    c->configure();
+    c->activate();
+  }
+  msg::EndCapSensors poisoned;
+  poisoned.robot_id(4);
+  poisoned.end_cap(3);
+  poisoned.specific_force_m_s2().z(std::nan(""));
+  auto& sample_out = static_cast<Probe<msg::EndCapSensors>&>(*samples);
+  ASSERT_TRUE(wait_until(
+      [&] {
+        sample_out.publish(poisoned);
+        return estimator.dropped_samples() >= 1;
+      },
+      std::chrono::seconds(30)));
+  msg::Clock tick;
+  tick.sim_time(components::runtime::to_message_time(components::runtime::from_seconds(0.5)));
+  auto& state_in = static_cast<Probe<msg::RobotState>&>(*states);
+  ASSERT_TRUE(wait_until(
+      [&] {
+        static_cast<Probe<msg::Clock>&>(*clocks).publish(tick);
+        return state_in.received_count() > 0;
+      },
+      std::chrono::seconds(30)));
+  const msg::RobotState state = state_in.received().back();
+  EXPECT_EQ(state.robot_id(), 4u);
+  EXPECT_TRUE(std::isfinite(state.body_pose().orientation().w()));
+  EXPECT_DOUBLE_EQ(state.body_pose().position_m().x(), 1.0) << "it sits at its start";
+  container.shutdown();
+}
+
 }  // namespace
 }  // namespace icosa::testing
