@@ -1,9 +1,12 @@
 #pragma once
 
+#include <array>
+
 #include "icosa/msg/common.h"
 #include "sim/geometry/icosahedron.hpp"
 
-// A sim vector as a message's Vector3 and back: the one conversion every component uses.
+// A sim vector (or quaternion) as a message's and back: the one conversion every component
+// uses.
 namespace icosa::components {
 
 inline msg::Vector3 vector_message(const sim::geometry::Vec3& v) {
@@ -11,6 +14,16 @@ inline msg::Vector3 vector_message(const sim::geometry::Vec3& v) {
   out.x(v.x);
   out.y(v.y);
   out.z(v.z);
+  return out;
+}
+
+// A unit quaternion (w, x, y, z) as a message's Quaternion.
+inline msg::Quaternion quaternion_message(const std::array<double, 4>& q) {
+  msg::Quaternion out;
+  out.w(q[0]);
+  out.x(q[1]);
+  out.y(q[2]);
+  out.z(q[3]);
   return out;
 }
 

@@ -60,10 +60,7 @@ msg::RobotState state_message(std::uint32_t robot_id, const estimation::RobotEst
   state.robot_id(robot_id);
   state.stamp(runtime::to_message_time(runtime::from_seconds(estimate.time_s)));
   state.body_pose().position_m() = vector_message(estimate.position_m);
-  state.body_pose().orientation().w(estimate.orientation[0]);
-  state.body_pose().orientation().x(estimate.orientation[1]);
-  state.body_pose().orientation().y(estimate.orientation[2]);
-  state.body_pose().orientation().z(estimate.orientation[3]);
+  state.body_pose().orientation() = quaternion_message(estimate.orientation);
   state.body_velocity().linear_m_s() = vector_message(estimate.velocity_m_s);
   state.body_velocity().angular_rad_s() = vector_message(estimate.angular_velocity_rad_s);
   state.position_covariance(estimate.position_covariance);

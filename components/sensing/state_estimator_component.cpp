@@ -36,7 +36,6 @@ void StateEstimatorComponent::on_configure(runtime::Parameters& params) {
   // Its sensor settings are read (and checked) either way: `icosa run --state ground_truth`
   // runs a mission file written for estimates.
   configure_estimators(params, ids);
-  if (copy_truth_) estimators_.clear();
   out_ = create_publisher(runtime::topics::robot_state);
   if (copy_truth_) {
     create_subscription(runtime::topics::ground_truth,
@@ -66,7 +65,7 @@ void StateEstimatorComponent::configure_estimators(runtime::Parameters& params,
     for (std::size_t i = 0; i < ids.size(); ++i) {
       const headless::EstimatorSetup setup = headless::estimator_setup(
           model, sim::sensors::SensorSpec{}, start[2 * i], start[2 * i + 1], switches, 9.81);
-      estimators_.emplace(ids[i], Robot{make_estimator(setup), std::nullopt, "", std::nullopt});
+      add_estimator(ids[i], setup);
     }
     return;
   }
@@ -85,7 +84,7 @@ void StateEstimatorComponent::configure_estimators(runtime::Parameters& params,
     const headless::EstimatorSetup setup = headless::estimator_setup(
         placement.model, sensors, placement.position_m.x, placement.position_m.y, switches,
         world.gravity ? world.gravity_m_s2 : 0.0);
-    estimators_.emplace(ids[i], Robot{make_estimator(setup), std::nullopt, "", std::nullopt});
+    add_estimator(ids[i], setup);
   }
 }
 
@@ -101,6 +100,12 @@ void StateEstimatorComponent::on_sample(const Message& message, const Sample& sa
                " with a number that is not finite (NaN or infinity); later ones are dropped and "
                "counted silently");
   }
+}
+
+void StateEstimatorComponent::add_estimator(std::uint32_t id,
+                                            const headless::EstimatorSetup& setup) {
+  if (copy_truth_) return;  // the settings were read and checked; nothing is estimated
+  estimators_.emplace(id, Robot{make_estimator(setup), std::nullopt, "", std::nullopt});
 }
 
 void StateEstimatorComponent::on_truth(const msg::GroundTruth& truth) {

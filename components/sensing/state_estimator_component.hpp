@@ -11,6 +11,7 @@
 #include "components/finite_sample.hpp"
 #include "components/runtime/component.hpp"
 #include "components/sensing/estimation/state_estimator.hpp"
+#include "components/sensing/headless/estimator_setup.hpp"
 
 namespace icosa::components::sensing {
 
@@ -55,6 +56,7 @@ class StateEstimatorComponent final : public runtime::Component {
   void on_configure(runtime::Parameters& params) override;
   bool observes_ground_truth() const override { return copy_truth_; }
   void configure_estimators(runtime::Parameters& params, const std::vector<std::uint32_t>& ids);
+  void add_estimator(std::uint32_t id, const headless::EstimatorSetup& setup);
   void on_truth(const msg::GroundTruth& truth);
   void on_clock(const msg::Clock& clock);
   // Adds a sensor sample to its robot's estimator; one with a number that is not finite is

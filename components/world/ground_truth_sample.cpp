@@ -11,10 +11,7 @@ msg::GroundTruth ground_truth_sample(const sim::world::RobotReading& reading,
   state.robot_id(robot_id);
   state.stamp(stamp);
   state.body_pose().position_m() = vector_message(reading.centre_of_mass_m);
-  state.body_pose().orientation().w(reading.orientation[0]);
-  state.body_pose().orientation().x(reading.orientation[1]);
-  state.body_pose().orientation().y(reading.orientation[2]);
-  state.body_pose().orientation().z(reading.orientation[3]);
+  state.body_pose().orientation() = quaternion_message(reading.orientation);
   state.body_velocity().linear_m_s() = vector_message(reading.velocity_m_s);
   state.body_velocity().angular_rad_s() = vector_message(reading.angular_velocity_rad_s);
   for (std::size_t n = 0; n < reading.nodes_m.size() && n < 12; ++n) {

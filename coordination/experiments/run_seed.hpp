@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "sim/config/seed_mix.hpp"
+
 namespace icosa::coordination::experiments {
 
 // The seed of run `run_index` of `variant`: a fixed mix (splitmix64 over FNV-1a of the
@@ -11,8 +13,7 @@ namespace icosa::coordination::experiments {
 std::uint64_t derive_run_seed(std::uint64_t experiment_seed, std::string_view variant,
                               int run_index);
 
-// splitmix64's finaliser: a well-mixed 64-bit value of x (decorrelated sub-seeds).
-std::uint64_t splitmix64(std::uint64_t x);
+using sim::config::splitmix64;
 
 // FNV-1a, 64 bit: a stable hash of text (fingerprints, seeds).
 std::uint64_t fnv1a64(std::string_view text);

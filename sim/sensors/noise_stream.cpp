@@ -5,13 +5,6 @@
 
 namespace icosa::sim::sensors {
 
-std::uint64_t splitmix64(std::uint64_t z) {
-  z += 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
 std::uint64_t channel_seed(std::uint64_t seed, std::uint64_t end_cap, std::uint64_t channel) {
   return splitmix64(splitmix64(splitmix64(seed) ^ end_cap) ^ channel);
 }

@@ -3,14 +3,14 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "sim/config/seed_mix.hpp"
+
 // Seeded random streams for the sensor models, one per (seed, end cap, channel), so that adding
-// a channel or an end cap never reshuffles another's draws. Self-contained (splitmix64 and
-// Box-Muller), so the draws are the same bit for bit on every standard library.
+// a channel or an end cap never reshuffles another's draws. Self-contained (sim/config's splitmix64
+// and Box-Muller), so the draws are the same bit for bit on every standard library.
 namespace icosa::sim::sensors {
 
-// splitmix64's finaliser (the same mix as coordination/experiments/run_seed.hpp's, which sim/
-// cannot link: it sits below coordination/).
-std::uint64_t splitmix64(std::uint64_t x);
+using config::splitmix64;
 
 // The seed of one channel's stream.
 std::uint64_t channel_seed(std::uint64_t seed, std::uint64_t end_cap, std::uint64_t channel);

@@ -7,6 +7,8 @@ namespace icosa::sim::world {
 ControlInstant::ControlInstant(const World& world, std::size_t robot, long index)
     : world_(world), robot_(robot), index_(index) {}
 
+double ControlInstant::time_s() const { return world_.time_s(); }
+
 const RobotReading& ControlInstant::reading() const {
   if (!reading_) reading_ = world_.read(robot_);
   return *reading_;

@@ -26,6 +26,8 @@ class ControlInstant {
   ControlInstant(const World& world, std::size_t robot, long index);
 
   long index() const { return index_; }
+  // The world's time now (free: no reading taken).
+  double time_s() const;
   std::size_t robot() const { return robot_; }
   const RobotReading& reading() const;
 

@@ -3,35 +3,37 @@
 #include <algorithm>
 
 namespace icosa::components::sensing::estimation {
+namespace {
+
+// Sorted by end cap, so the arrival order within an epoch changes nothing; a repeat of an
+// end cap's sample is ignored.
+template <class Sample>
+void insert_once(std::vector<Sample>& samples, const Sample& sample) {
+  const auto at =
+      std::lower_bound(samples.begin(), samples.end(), sample.end_cap,
+                       [](const Sample& s, std::uint32_t cap) { return s.end_cap < cap; });
+  if (at != samples.end() && at->end_cap == sample.end_cap) return;
+  samples.insert(at, sample);
+}
+
+}  // namespace
+
+Epoch* EpochBuffer::epoch_at(double time_s) {
+  if (time_s <= committed_s_) {
+    ++dropped_late_;
+    return nullptr;
+  }
+  Epoch& epoch = epochs_[time_s];
+  epoch.time_s = time_s;
+  return &epoch;
+}
 
 void EpochBuffer::add(const sim::sensors::EndCapSample& sample) {
-  if (sample.time_s <= committed_s_) {
-    ++dropped_late_;
-    return;
-  }
-  Epoch& epoch = epochs_[sample.time_s];
-  epoch.time_s = sample.time_s;
-  // Sorted by end cap, so the arrival order within an epoch changes nothing; a repeat of an
-  // end cap's sample is ignored.
-  const auto at = std::lower_bound(
-      epoch.end_caps.begin(), epoch.end_caps.end(), sample.end_cap,
-      [](const sim::sensors::EndCapSample& s, std::uint32_t cap) { return s.end_cap < cap; });
-  if (at != epoch.end_caps.end() && at->end_cap == sample.end_cap) return;
-  epoch.end_caps.insert(at, sample);
+  if (Epoch* epoch = epoch_at(sample.time_s)) insert_once(epoch->end_caps, sample);
 }
 
 void EpochBuffer::add(const sim::sensors::BeaconRangeSample& sample) {
-  if (sample.time_s <= committed_s_) {
-    ++dropped_late_;
-    return;
-  }
-  Epoch& epoch = epochs_[sample.time_s];
-  epoch.time_s = sample.time_s;
-  const auto at = std::lower_bound(
-      epoch.ranges.begin(), epoch.ranges.end(), sample.end_cap,
-      [](const sim::sensors::BeaconRangeSample& s, std::uint32_t cap) { return s.end_cap < cap; });
-  if (at != epoch.ranges.end() && at->end_cap == sample.end_cap) return;
-  epoch.ranges.insert(at, sample);
+  if (Epoch* epoch = epoch_at(sample.time_s)) insert_once(epoch->ranges, sample);
 }
 
 std::vector<Epoch> EpochBuffer::take_until(double time_s) {

@@ -28,6 +28,8 @@ class EpochBuffer {
   long dropped_late() const { return dropped_late_; }
 
  private:
+  // The epoch of samples measured at time_s; nullptr (counted as late) once it is committed.
+  Epoch* epoch_at(double time_s);
   std::map<double, Epoch> epochs_;
   double committed_s_ = -1e300;
   long dropped_late_ = 0;

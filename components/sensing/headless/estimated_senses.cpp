@@ -81,7 +81,7 @@ void EstimatedSenses::record(const sim::world::World& world) {
 
 coordination::locomotion::flop_roll::FlopRollSensing EstimatedSenses::sense(
     const sim::world::ControlInstant& now) {
-  const estimation::RobotEstimate estimate = estimator_.estimate_at(now.reading().time_s);
+  const estimation::RobotEstimate estimate = estimator_.estimate_at(now.time_s());
   coordination::locomotion::flop_roll::FlopRollSensing sensing;
   sensing.node_in_contact.assign(estimate.node_in_contact.begin(), estimate.node_in_contact.end());
   sensing.orientation = estimate.orientation;

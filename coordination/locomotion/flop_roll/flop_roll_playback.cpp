@@ -34,8 +34,8 @@ FlopRollPlayer::FlopRollPlayer(const FlopRollRobot& robot)
 std::optional<sim::world::MotorCommand> FlopRollPlayer::control(
     const sim::world::ControlInstant& now) {
   if (driver_.reached()) return std::nullopt;  // stopped: no need to read the world
-  const double time_s = now.reading().time_s;
-  auto targets = driver_.update(senses_ ? senses_->sense(now) : sensing_of(now.reading()), time_s);
+  auto targets =
+      driver_.update(senses_ ? senses_->sense(now) : sensing_of(now.reading()), now.time_s());
   if (!targets) return std::nullopt;
   return sim::world::MotorCommand{std::move(*targets), actuated_};
 }
