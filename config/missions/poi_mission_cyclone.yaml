@@ -1,7 +1,10 @@
 # A robot from another DDS vendor joins the POI mission: two simulated SUPERballs (robots 0
 # and 1 of config/worlds/poi_field.yaml) and robot 10, a separate C program on Cyclone DDS
-# (apps/cyclone_robot) that publishes its own robot_state and rolls at a fixed speed toward
-# its goal. The coordinator assigns it a POI, the router plans for it, the scorer counts it.
+# (apps/cyclone_robot): a kinematic SUPERball that rolls by flops toward its goal and publishes
+# its end caps' end_cap_sensors (100 Hz) and battery_state, as a real one would, and its
+# ground_truth as a lab's motion capture would (for the scorer and the viewer only). The
+# cyclone_estimator turns its sensors into its robot_state; the coordinator assigns it a POI,
+# the router plans for it, the scorer counts it.
 # External robots move on the wall clock, so the world runs at a real-time factor of 1 (it
 # refuses anything else with external_robot_ids set). Start both, in either order:
 #   build/apps/cli/icosa run config/missions/poi_mission_cyclone.yaml --duration 120
@@ -27,9 +30,9 @@ components:
   - type: state_estimator     # robot_state of the simulated robots, from their sensors
     name: estimator
     params: {robot_ids: [0, 1], world_file: $(icosa_config)/worlds/poi_field.yaml}
-  - type: state_estimator     # the Cyclone robot publishes its own kinematic ground_truth
-    name: cyclone_estimator
-    params: {robot_ids: [10], source: ground_truth}
+  - type: state_estimator     # robot_state of the Cyclone robot, from its end_cap_sensors:
+    name: cyclone_estimator   # no world simulates it, so its model and its --start are given
+    params: {robot_ids: [10], model: superball, start_m: [15, 15.5]}
   - type: poi_source
     name: pois
     params:
