@@ -25,6 +25,7 @@ struct SenseTrialsOptions {
   std::vector<std::string> variants;  // empty: all
   std::vector<std::string> groups{"directions"};
   double tolerance_m = 1.0;
+  double start_jitter_mm = 1000.0 * headless::kDefaultStartJitterM;
   unsigned threads = 0;
 };
 
@@ -34,24 +35,43 @@ std::vector<headless::SensingTrial> build_trials(const SenseTrialsOptions& optio
       flop_roll::chapter5_trials_of(options.policy, policy, 1, options.tolerance_m, options.groups);
   try {
     return headless::sensing_trials(headless::sensing_variants_named(options.variants),
-                                    options.seeds, rolls);
+                                    options.seeds, rolls, options.start_jitter_mm / 1000.0);
   } catch (const std::invalid_argument& error) {
     throw sim::config::ConfigError(std::string("--variant: ") + error.what());
   }
 }
 
+// "0.71/1.04" against `reference`, or blanks when the variant was not compared with it.
+std::string speed_cell(const headless::VariantSummary& v, const std::string& reference) {
+  for (const headless::SpeedComparison& c : v.speed) {
+    if (c.reference == reference && !c.ratio.empty())
+      return fmt::format("{:.2f}/{:.2f}", c.min, c.mean);
+  }
+  return "";
+}
+
 void print_summary(const headless::SensingReport& report) {
-  fmt::print("{:<13} {:>6} {:>9} {:>9} {:>7} {:>8} {:>8} {:>7} {:>7}\n", "variant", "trials",
-             "speed min", "mean", "goals", "face ok", "orient", "drift", "pos rms");
+  fmt::print("speed: distance over the reference's, per direction over the seeds: min/mean\n");
+  fmt::print("{:<13} {:>6} {:>6} {:>11} {:>13} {:>8} {:>8} {:>7} {:>7}\n", "variant", "trials",
+             "goals", "vs truth", "vs sampled", "face ok", "orient", "drift", "pos rms");
   for (const headless::VariantSummary& v : report.variants) {
-    fmt::print("{:<13} {:>6} {:>9.3f} {:>9.3f} {:>3}/{:<3}", v.variant, v.trials, v.min_speed_ratio,
-               v.mean_speed_ratio, v.reached, v.reached_by_truth);
+    fmt::print("{:<13} {:>6} {:>6} {:>11} {:>13}", v.variant, v.trials, v.reached,
+               speed_cell(v, "truth"), speed_cell(v, "truth_sampled"));
     if (v.accuracy) {
       fmt::print(" {:>7.2f}% {:>6.2f}deg {:>6.2f}% {:>6.3f}m",
                  100.0 * v.accuracy->base_face_right_fraction(), v.accuracy->orientation_rms_deg,
                  100.0 * v.accuracy->drift_fraction(), v.accuracy->position_rms_m);
     }
     fmt::print("\n");
+  }
+  for (const headless::VariantSummary& v : report.variants) {
+    for (const headless::SpeedComparison& c : v.speed) {
+      if (c.ratio.empty()) continue;
+      fmt::print("{} over {} per direction (+- standard error):", v.variant, c.reference);
+      for (std::size_t d = 0; d < c.ratio.size(); ++d)
+        fmt::print(" {:.2f}+-{:.2f}", c.ratio[d], c.error[d]);
+      fmt::print("\n");
+    }
   }
 }
 
@@ -88,14 +108,24 @@ void add_sense_command(CLI::App& app) {
       "truth: speed, goals reached, estimate accuracy",
       run_sense_trials);
   command->footer(
-      "Variants: truth, estimated, no_switches, beacons, imu_dead, switch_stuck, drops, "
+      "Variants: truth, truth_sampled, estimated, no_switches, beacons, imu_dead, switch_stuck, "
+      "drops, "
       "beacon_lost. Groups: directions (20 m goals: reached), directions_far (100 m: speed). "
-      "Writes sensing_trials.csv, estimates.csv, summary.json and sensing.gp (paths.png, "
-      "orientation.png). Example: icosa sense trials config/policies/flop_roll.yaml --group "
-      "directions_far --variant truth --variant estimated --seeds 1 2 3");
+      "Writes sensing_trials.csv, estimates.csv, speed.csv, summary.json and sensing.gp "
+      "(speed.png, paths.png, orientation.png). Example: icosa sense trials "
+      "config/policies/flop_roll.yaml --group "
+      "directions_far --variant truth --variant estimated --seeds 1 2 3. Speed per direction "
+      "is the variant's mean distance over the truth's mean over the same seeds (starts): flop "
+      "and roll is chaotic, a start 0.1 mm off changes a run's distance by up to a quarter.");
   command->add_option("file", options->policy, "policy file (kind: flop_roll)")->required();
   command->add_option("--out", options->out_dir, "output folder (default: runs/sensing)");
-  command->add_option("--seeds", options->seeds, "sensor noise seeds (default 1 2 3)");
+  command->add_option("--seeds", options->seeds,
+                      "seeds of the sensors' noise and of the start's jitter (default 1 2 3)");
+  command
+      ->add_option("--start-jitter", options->start_jitter_mm,
+                   "each seed moves the start this far sideways, every variant and the truth "
+                   "alike, mm (default 1; 0: the truth runs once, from the nominal start)")
+      ->check(CLI::NonNegativeNumber);
   command->add_option("--variant", options->variants, "only these variants (repeatable)");
   command->add_option("--group", options->groups,
                       "trial groups: directions, directions_far (repeatable; default directions)");

@@ -48,6 +48,20 @@ int BaseFaceDetector::face_from_contacts(const EndCapFlags& touching, bool leani
   return best;
 }
 
+void BaseFaceDetector::fill_in_from_gravity(BaseFaceReading& out, int touching) const {
+  // The switches name no face, but two of gravity's settled face press and at most one other
+  // does: its third switch missed a light contact (or is stuck released), or one other touches
+  // an obstacle (or is stuck pressed). The face is gravity's, its end caps the contacts.
+  const auto& nodes = hull_->face_nodes(out.gravity_face);
+  const int on = static_cast<int>(
+      std::count_if(nodes.begin(), nodes.end(), [&](int n) { return out.node_in_contact[n]; }));
+  if (on < 2 || touching - on > 1) return;
+  out.face = out.gravity_face;
+  out.source = BaseFaceSource::gravity;
+  out.node_in_contact = EndCapFlags{};
+  for (int n : nodes) out.node_in_contact[n] = true;
+}
+
 BaseFaceReading BaseFaceDetector::update(double time_s, const Eigen::Quaterniond& orientation,
                                          const EndCapFlags& pressed, const EndCapFlags& usable) {
   BaseFaceReading out;
@@ -72,6 +86,7 @@ BaseFaceReading BaseFaceDetector::update(double time_s, const Eigen::Quaterniond
   out.leaning = lean_.update(time_s, touching);
   out.face = face_from_contacts(out.node_in_contact, out.leaning, orientation);
   out.source = out.face >= 0 ? BaseFaceSource::contacts : BaseFaceSource::none;
+  if (out.face < 0 && out.gravity_face >= 0) fill_in_from_gravity(out, touching);
   return out;
 }
 

@@ -42,6 +42,7 @@ class BaseFaceDetector {
 
  private:
   int settled_by_gravity(double time_s, const Eigen::Quaterniond& orientation);
+  void fill_in_from_gravity(BaseFaceReading& out, int touching) const;
   int face_from_contacts(const EndCapFlags& touching, bool leaning,
                          const Eigen::Quaterniond& orientation) const;
 

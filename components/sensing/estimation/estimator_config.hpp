@@ -29,8 +29,15 @@ struct HealthRules {
   int stuck_after_samples = 25;      // bit-identical readings in a row: stuck
   double inconsistent_sigmas = 5.0;  // disagreeing with the other IMUs by more: inconsistent
   int inconsistent_after_samples = 10;
-  double contact_height_m = 0.08;   // a switch pressed this high above the base, or released
-  double contact_disagree_s = 1.0;  // on a settled base, for this long: stuck
+  // On a settled base, for contact_disagree_s: a switch of the base released within
+  // contact_height_m of the lowest end cap while the base's other two press, or one pressed
+  // in the robot's top (above contact_top_fraction of its height: no obstacle beside it
+  // reaches there): stuck. Pressed beside the base (higher than contact_height_m, under the
+  // top: a wall may press it) on contact_aside_faces distinct faces in a row: stuck.
+  double contact_height_m = 0.08;
+  double contact_top_fraction = 0.9;
+  double contact_disagree_s = 1.0;
+  int contact_aside_faces = 3;
   // The base counts as settled for the switch check once gravity has held its face this long
   // (longer than the base face's settle_s: a flop in progress must not mark a switch).
   double contact_settle_s = 0.3;

@@ -9,8 +9,17 @@
 namespace icosa::components::sensing::estimation {
 namespace {
 
-// A robot counts as quiet (its IMUs' gravity and field comparable) below this rate.
+// A robot counts as quiet (its IMUs' gravity and field comparable) below this rate, and
+// while both accelerometers of a rod read gravity within this share: an impact (a landing,
+// a bump into a rock or another robot) jerks one end before the rate shows it.
 constexpr double kQuietRate_rad_s = 0.3;
+constexpr double kQuietForceShare = 0.2;
+// The rods vibrate (the world's cables are stiff springs): at 0.02 rad/s the two ends' specific
+// forces were 10 degrees apart, and good IMUs were flagged inconsistent in the POI field. The
+// ends are compared on their forces averaged over this time constant while quiet (restarted
+// by any motion, compared once one constant old), which a knocked IMU's offset survives and
+// the vibration does not.
+constexpr double kForceAverageTau_s = 0.5;
 // A rod without IMUs for this many epochs takes its direction from the body again.
 constexpr int kCoastLimit = 50;
 
@@ -100,7 +109,7 @@ void EstimatorCore::fuse_imus(const Epoch& epoch) {
     candidates[hull_->rod_of_node(sample.end_cap)].push_back(imu_in_body(sample, mountings_));
   }
   for (std::size_t r = 0; r < rods_.size(); ++r) {
-    if (candidates[r].size() == 2) check_pair(candidates[r], r);
+    if (candidates[r].size() == 2) check_pair(candidates[r], r, epoch.time_s - imu_time_s_);
   }
   const RodContext context = rod_context();
   for (std::size_t r = 0; r < rods_.size(); ++r) {
@@ -114,26 +123,46 @@ void EstimatorCore::fuse_imus(const Epoch& epoch) {
   fit_body_to_rods();
 }
 
+void EstimatorCore::average_force(const ImuInBody& imu, double dt, bool quiet, double allowance) {
+  QuietForce& average = quiet_force_.at(imu.end_cap);
+  if (!quiet || average.age_s < 0.0) {
+    average = quiet ? QuietForce{imu.force, allowance, 0.0} : QuietForce{};
+    return;
+  }
+  const double share = std::min(1.0, dt / kForceAverageTau_s);
+  average.mean += share * (imu.force - average.mean);
+  average.allowance += share * (allowance - average.allowance);
+  average.age_s += dt;
+}
+
 // The two IMUs of one rod measure the same rigid body: beyond k sigma apart, the one farther
 // from what the body predicts is inconsistent.
-void EstimatorCore::check_pair(const std::vector<ImuInBody>& pair, std::size_t rod) {
+void EstimatorCore::check_pair(const std::vector<ImuInBody>& pair, std::size_t rod, double dt) {
   const NoiseAssumptions& noise = config_.noise;
   const double k = config_.health.inconsistent_sigmas, g = config_.gravity_m_s2;
   const double rate_sigma = std::sqrt(6.0) * noise.gyro_rad_s;
   bool disagree = (pair[0].rate - pair[1].rate).norm() > k * rate_sigma;
   const double rate = 0.5 * (pair[0].rate + pair[1].rate).norm();
-  if (rate < kQuietRate_rad_s) {
-    // The ends' accelerations differ by (|w|^2 + |a|) times the rod's length.
-    const RodLayout& layout = hull_->rod(rod);
-    const double length =
-        (hull_->node_from_centre(layout.node_b) - hull_->node_from_centre(layout.node_a)).norm();
-    const double turning =
-        rate * rate + (rods_[rod].ready() ? rods_[rod].angular_acceleration().norm() : 0.0);
+  const auto reads_gravity = [g](const ImuInBody& imu) {
+    return std::abs(imu.force.norm() - g) < kQuietForceShare * g;
+  };
+  const bool quiet = rate < kQuietRate_rad_s && reads_gravity(pair[0]) && reads_gravity(pair[1]);
+  // The ends' accelerations differ by (|w|^2 + |a|) times the rod's length.
+  const RodLayout& layout = hull_->rod(rod);
+  const double length =
+      (hull_->node_from_centre(layout.node_b) - hull_->node_from_centre(layout.node_a)).norm();
+  const double turning =
+      rate * rate + (rods_[rod].ready() ? rods_[rod].angular_acceleration().norm() : 0.0);
+  for (const ImuInBody& imu : pair) average_force(imu, dt, quiet, turning * length / g);
+  if (quiet) {
     const double force_sigma = std::sqrt(2.0) * noise.accelerometer_m_s2 / g;
     const double field_sigma = std::sqrt(2.0) * noise.magnetometer_ut /
                                std::max(1.0, to_eigen(config_.magnetic_field_ut).norm());
-    disagree =
-        disagree || angle(pair[0].force, pair[1].force) > k * force_sigma + turning * length / g;
+    const QuietForce& force_0 = quiet_force_.at(pair[0].end_cap);
+    const QuietForce& force_1 = quiet_force_.at(pair[1].end_cap);
+    const bool averaged = std::min(force_0.age_s, force_1.age_s) >= kForceAverageTau_s;
+    disagree = disagree || (averaged && angle(force_0.mean, force_1.mean) >
+                                            k * force_sigma + force_0.allowance);
     if (config_.use_magnetometers)
       disagree = disagree || angle(pair[0].field, pair[1].field) > k * field_sigma;
   }

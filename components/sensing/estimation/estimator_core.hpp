@@ -42,7 +42,10 @@ class EstimatorCore {
   using RodImus = std::vector<std::vector<ImuInBody>>;  // per rod
   void record(const sim::sensors::EndCapSample& sample);
   void fuse_imus(const Epoch& epoch);
-  void check_pair(const std::vector<ImuInBody>& pair, std::size_t rod);
+  void check_pair(const std::vector<ImuInBody>& pair, std::size_t rod, double dt);
+  // Updates the end cap's quiet specific force (restarted when not quiet).
+  // `allowance`: how far apart (rad) the rod's turning may set its ends' forces now.
+  void average_force(const ImuInBody& imu, double dt, bool quiet, double allowance);
   double body_residual(const ImuInBody& imu, std::size_t rod) const;
   void fit_body_to_rods();
   void reconstruct_shape();
@@ -77,6 +80,14 @@ class EstimatorCore {
   std::array<bool, kEndCaps> pressed_{};
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
   double imu_time_s_ = 0.0;
+  // An end cap's specific force (body frame) averaged while the robot is quiet, and for how
+  // long (negative: not quiet).
+  struct QuietForce {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    double allowance = 0.0;  // the turning's allowance, averaged the same way
+    double age_s = -1.0;
+  };
+  std::array<QuietForce, kEndCaps> quiet_force_{};
   double time_s_ = 0.0;
   bool started_ = false;
   std::vector<double> beacon_heard_s_;

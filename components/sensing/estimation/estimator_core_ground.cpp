@@ -27,14 +27,36 @@ void EstimatorCore::update_contacts(double time_s, double dt) {
 }
 
 void EstimatorCore::check_switches(double dt) {
-  // On a face settled by gravity the pose says which end caps touch: those near the lowest.
+  // On a face settled by gravity the pose says which end caps must touch: its three. One of
+  // them released, among the lowest, while the other two press disagrees (not while leaning,
+  // nor with fewer pressed: the robot may rest on an obstacle or another robot, tilted off the
+  // face gravity names). A pressed end cap above the
+  // base may touch an obstacle (a wall, a rock, a robot): it disagrees only in the top of the
+  // robot, where nothing beside it reaches.
   if (base_.gravity_face < 0 || base_.gravity_face_s < config_.health.contact_settle_s) return;
   double lowest = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& lever : levers_) lowest = std::min(lowest, lever.z());
+  double highest = -lowest;
+  for (const Eigen::Vector3d& lever : levers_) {
+    lowest = std::min(lowest, lever.z());
+    highest = std::max(highest, lever.z());
+  }
+  const double top = lowest + config_.health.contact_top_fraction * (highest - lowest);
+  const auto& base = hull_->face_nodes(base_.gravity_face);
+  const auto in_base = [&base](std::size_t n) {
+    return std::count(base.begin(), base.end(), static_cast<int>(n)) > 0;
+  };
+  const auto base_pressed =
+      std::count_if(base.begin(), base.end(), [this](int n) { return pressed_[n]; });
   for (std::size_t n = 0; n < hull_->node_count() && n < kEndCaps; ++n) {
     if (health_.health(n).contact == SensorCondition::dead) continue;
-    const bool expected = levers_[n].z() - lowest < config_.health.contact_height_m;
-    health_.observe_contact_agreement(n, expected != pressed_[n], dt);
+    const bool low = levers_[n].z() - lowest < config_.health.contact_height_m;
+    SwitchEvidence evidence = SwitchEvidence::agrees;
+    if (pressed_[n] && !low) {
+      evidence = levers_[n].z() > top ? SwitchEvidence::disagrees : SwitchEvidence::aside;
+    } else if (!pressed_[n] && low && in_base(n) && base_pressed == 2 && !base_.leaning) {
+      evidence = SwitchEvidence::disagrees;
+    }
+    health_.observe_contact(n, evidence, base_.gravity_face, dt);
   }
 }
 

@@ -57,11 +57,23 @@ void SensorHealth::observe_imu_agreement(std::size_t end_cap, bool disagrees) {
   if (cap.imu_agreements >= rules_.inconsistent_after_samples) cap.imu_inconsistent = false;
 }
 
-void SensorHealth::observe_contact_agreement(std::size_t end_cap, bool disagrees, double dt) {
+void SensorHealth::observe_contact(std::size_t end_cap, SwitchEvidence evidence, int face,
+                                   double dt) {
   Cap& cap = caps_[end_cap];
-  cap.contact_disagree_s = disagrees ? cap.contact_disagree_s + dt : 0.0;
+  cap.contact_disagree_s =
+      evidence == SwitchEvidence::disagrees ? cap.contact_disagree_s + dt : 0.0;
+  if (evidence == SwitchEvidence::agrees) cap.aside_faces.clear();
+  // Distinct faces: a robot rocking against a wall between two faces is one obstacle.
+  if (evidence == SwitchEvidence::aside &&
+      std::find(cap.aside_faces.begin(), cap.aside_faces.end(), face) == cap.aside_faces.end()) {
+    cap.aside_faces.push_back(face);
+  }
   // Latched: a switch that stays as it is while the pose says otherwise tells nothing later.
-  if (cap.contact_disagree_s > rules_.contact_disagree_s) cap.contact_stuck = true;
+  // Pressed beside the base, one obstacle may hold it on a face or two; on more, it is stuck.
+  if (cap.contact_disagree_s > rules_.contact_disagree_s ||
+      static_cast<int>(cap.aside_faces.size()) >= rules_.contact_aside_faces) {
+    cap.contact_stuck = true;
+  }
 }
 
 bool SensorHealth::silent(const Cap& cap) const {

@@ -13,6 +13,13 @@
 // others), and the share of samples that never came.
 namespace icosa::components::sensing::estimation {
 
+// What a settled pose says of one switch.
+enum class SwitchEvidence {
+  agrees,     // pressed under the base, or released above it
+  disagrees,  // released under the base, or pressed in the robot's top: nothing reaches there
+  aside,      // pressed beside the base: an obstacle, or stuck
+};
+
 class SensorHealth {
  public:
   SensorHealth(std::size_t end_caps, const HealthRules& rules, double rate_hz);
@@ -23,8 +30,8 @@ class SensorHealth {
   void observe(const sim::sensors::EndCapSample& sample);
   // An IMU's disagreement with the others at one quiet epoch (true: beyond the rule's sigmas).
   void observe_imu_agreement(std::size_t end_cap, bool disagrees);
-  // A switch compared with the settled pose's geometry over dt.
-  void observe_contact_agreement(std::size_t end_cap, bool disagrees, double dt);
+  // A switch compared with the settled pose's geometry over dt, on base face `face`.
+  void observe_contact(std::size_t end_cap, SwitchEvidence evidence, int face, double dt);
 
   bool imu_usable(std::size_t end_cap) const;
   bool contact_usable(std::size_t end_cap) const;
@@ -45,6 +52,7 @@ class SensorHealth {
     int imu_disagreements = 0, imu_agreements = 0;
     bool imu_inconsistent = false;
     double contact_disagree_s = 0.0;
+    std::vector<int> aside_faces;  // the distinct faces it was pressed beside, in a row
     bool contact_stuck = false;
   };
   bool silent(const Cap& cap) const;

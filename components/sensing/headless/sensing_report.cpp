@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -63,49 +64,117 @@ std::string estimates_csv(const std::vector<SensingTrial>& trials,
   return csv;
 }
 
-// The truth's result of each trial, by group and name.
-std::map<TrialKey, const SensingTrialResult*> truth_by_trial(
-    const std::vector<SensingTrial>& trials, const std::vector<SensingTrialResult>& results) {
-  std::map<TrialKey, const SensingTrialResult*> out;
+// A reference variant's result of each trial, by group, name and seed.
+using SeededKey = std::pair<TrialKey, std::uint64_t>;
+using ReferenceRuns = std::map<SeededKey, const SensingTrialResult*>;
+
+ReferenceRuns runs_of(const std::string& reference, const std::vector<SensingTrial>& trials,
+                      const std::vector<SensingTrialResult>& results) {
+  ReferenceRuns out;
   for (std::size_t i = 0; i < trials.size(); ++i) {
-    if (trials[i].variant == "truth") out[key_of(trials[i])] = &results[i];
+    if (trials[i].variant == reference) out[{key_of(trials[i]), trials[i].seed}] = &results[i];
   }
+  return out;
+}
+
+// The reference's run paired with a trial: same direction and seed (start), else its only run.
+const SensingTrialResult* paired_run(const ReferenceRuns& runs, const SensingTrial& trial) {
+  for (const std::uint64_t seed : {trial.seed, std::uint64_t{0}}) {
+    if (const auto found = runs.find({key_of(trial), seed}); found != runs.end()) {
+      return found->second;
+    }
+  }
+  return nullptr;
+}
+
+struct MeanAndSpread {
+  double mean = 0.0, variance_of_mean = 0.0;  // the sample mean and its variance
+};
+
+MeanAndSpread mean_and_spread(const std::vector<double>& values) {
+  MeanAndSpread out;
+  const double n = static_cast<double>(values.size());
+  for (const double v : values) out.mean += v / n;
+  if (values.size() < 2) return out;
+  double squares = 0.0;
+  for (const double v : values) squares += (v - out.mean) * (v - out.mean);
+  out.variance_of_mean = squares / (n - 1.0) / n;
+  return out;
+}
+
+// Distances gained, the variant's and its reference's, per direction (in the trials' order).
+using PairedDistances = std::vector<std::pair<std::vector<double>, std::vector<double>>>;
+
+// Per direction: the variant's mean distance over the reference's, over the same seeds, and
+// the ratio's standard error (first order, both means' sampling errors).
+void summarise_speed(const PairedDistances& distances, SpeedComparison& out) {
+  for (const auto& [variant_m, reference_m] : distances) {
+    const MeanAndSpread variant = mean_and_spread(variant_m);
+    const MeanAndSpread reference = mean_and_spread(reference_m);
+    const double ratio = variant.mean / reference.mean;
+    const double relative =
+        (variant.mean > 0.0 ? variant.variance_of_mean / (variant.mean * variant.mean) : 0.0) +
+        reference.variance_of_mean / (reference.mean * reference.mean);
+    out.ratio.push_back(ratio);
+    out.error.push_back(ratio * std::sqrt(relative));
+    out.reference_spread.push_back(
+        std::sqrt(reference.variance_of_mean * static_cast<double>(reference_m.size())) /
+        reference.mean);
+  }
+  if (out.ratio.empty()) return;
+  out.min = *std::min_element(out.ratio.begin(), out.ratio.end());
+  out.mean = mean_and_spread(out.ratio).mean;
+}
+
+SpeedComparison compare(const std::string& variant, const std::string& reference,
+                        const std::vector<SensingTrial>& trials,
+                        const std::vector<SensingTrialResult>& results) {
+  SpeedComparison out;
+  out.reference = reference;
+  const ReferenceRuns runs = runs_of(reference, trials, results);
+  std::vector<TrialKey> order;
+  PairedDistances distances;
+  std::vector<double> values;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    if (trials[i].variant != variant) continue;
+    const SensingTrialResult* paired = paired_run(runs, trials[i]);
+    if (!paired) continue;
+    const auto& mine = results[i].roll.result;
+    const auto& theirs = paired->roll.result;
+    if (trials[i].roll.group == kGoalGroup) out.reached_by_reference += theirs.reached ? 1 : 0;
+    if (trials[i].roll.group != kSpeedGroup || theirs.outcome.score_m <= 0.0) continue;
+    const auto index = static_cast<std::size_t>(
+        std::find(order.begin(), order.end(), key_of(trials[i])) - order.begin());
+    if (index == order.size()) {
+      order.push_back(key_of(trials[i]));
+      distances.emplace_back();
+      values.push_back(trials[i].roll.value);
+    }
+    auto& pair = distances[index];
+    pair.first.push_back(mine.outcome.score_m);
+    pair.second.push_back(theirs.outcome.score_m);
+  }
+  summarise_speed(distances, out);
+  out.direction_deg = values;
   return out;
 }
 
 VariantSummary summarise(const std::string& variant, const std::vector<SensingTrial>& trials,
                          const std::vector<SensingTrialResult>& results,
-                         const std::map<TrialKey, const SensingTrialResult*>& truth) {
+                         const std::vector<std::string>& references) {
   VariantSummary out;
   out.variant = variant;
-  std::map<TrialKey, std::vector<double>> ratios;
   std::vector<EstimationAccuracy> accuracies;
   for (std::size_t i = 0; i < trials.size(); ++i) {
     if (trials[i].variant != variant) continue;
     ++out.trials;
-    const auto reference = truth.find(key_of(trials[i]));
-    const auto& result = results[i].roll.result;
     if (results[i].accuracy) accuracies.push_back(*results[i].accuracy);
-    if (reference == truth.end()) continue;
-    const auto& truth_result = reference->second->roll.result;
-    if (trials[i].roll.group == kSpeedGroup && truth_result.outcome.score_m > 0.0) {
-      ratios[key_of(trials[i])].push_back(result.outcome.score_m / truth_result.outcome.score_m);
-    } else if (trials[i].roll.group == kGoalGroup) {
-      ++out.goal_trials;
-      out.reached += result.reached ? 1 : 0;
-      out.reached_by_truth += truth_result.reached ? 1 : 0;
-    }
+    if (trials[i].roll.group != kGoalGroup) continue;
+    ++out.goal_trials;
+    out.reached += results[i].roll.result.reached ? 1 : 0;
   }
-  for (const auto& [key, values] : ratios) {
-    double sum = 0.0;
-    for (const double v : values) sum += v;
-    out.speed_ratio.push_back(sum / static_cast<double>(values.size()));
-  }
-  if (!out.speed_ratio.empty()) {
-    out.min_speed_ratio = *std::min_element(out.speed_ratio.begin(), out.speed_ratio.end());
-    double sum = 0.0;
-    for (const double v : out.speed_ratio) sum += v;
-    out.mean_speed_ratio = sum / static_cast<double>(out.speed_ratio.size());
+  for (const std::string& reference : references) {
+    if (reference != variant) out.speed.push_back(compare(variant, reference, trials, results));
   }
   if (!accuracies.empty()) out.accuracy = pooled(accuracies);
   return out;
@@ -116,13 +185,16 @@ nlohmann::ordered_json summary_json(const std::string& policy_file,
   nlohmann::ordered_json json;
   json["policy_file"] = policy_file;
   for (const VariantSummary& v : variants) {
-    nlohmann::ordered_json entry{{"trials", v.trials},
-                                 {"speed_ratio_per_direction", v.speed_ratio},
-                                 {"min_speed_ratio", v.min_speed_ratio},
-                                 {"mean_speed_ratio", v.mean_speed_ratio},
-                                 {"goal_trials", v.goal_trials},
-                                 {"goals_reached", v.reached},
-                                 {"goals_reached_by_truth", v.reached_by_truth}};
+    nlohmann::ordered_json entry{
+        {"trials", v.trials}, {"goal_trials", v.goal_trials}, {"goals_reached", v.reached}};
+    for (const SpeedComparison& c : v.speed) {
+      entry["against"][c.reference] = {{"speed_ratio_per_direction", c.ratio},
+                                       {"speed_ratio_error_per_direction", c.error},
+                                       {"reference_spread_per_direction", c.reference_spread},
+                                       {"min_speed_ratio", c.min},
+                                       {"mean_speed_ratio", c.mean},
+                                       {"goals_reached_by_reference", c.reached_by_reference}};
+    }
     if (v.accuracy) {
       const EstimationAccuracy& a = *v.accuracy;
       entry["accuracy"] = {{"samples", a.samples},
@@ -137,6 +209,45 @@ nlohmann::ordered_json summary_json(const std::string& policy_file,
     json["variants"][v.variant] = entry;
   }
   return json;
+}
+
+std::string speed_csv(const std::vector<VariantSummary>& variants) {
+  std::string csv = "variant,reference,direction_deg,speed_ratio,standard_error,reference_spread\n";
+  for (const VariantSummary& v : variants) {
+    for (const SpeedComparison& c : v.speed) {
+      for (std::size_t d = 0; d < c.ratio.size(); ++d) {
+        csv += fmt::format("{},{},{},{:.4f},{:.4f},{:.4f}\n", v.variant, c.reference,
+                           c.direction_deg[d], c.ratio[d], c.error[d], c.reference_spread[d]);
+      }
+    }
+  }
+  return csv;
+}
+
+// speed.png: per direction, the estimate over the truth and over the sampled truth, and the
+// sampled truth over the truth (what the sensors' timing alone does).
+void plot_speed(coordination::experiments::GnuplotScript& gp) {
+  namespace ex = coordination::experiments;
+  const auto series = [](const std::string& variant, const std::string& reference) {
+    return "using (strcol(1) eq '" + variant + "' && strcol(2) eq '" + reference +
+           "' ? $3 : 1/0):4:5 skip 1 with yerrorlines";
+  };
+  gp.output("speed.png")
+      .set_text("title", "distance gained over the reference's, mean over the seeds (+- s.e.)")
+      .set_text("xlabel", "goal direction [deg]")
+      .set_text("ylabel", "speed ratio")
+      .set("xrange [-15:345]")
+      .set("xtics 30")
+      .plot(
+          {ex::PlotSeries::file("speed.csv", series("estimated", "truth"))
+               .titled("estimated / truth"),
+           ex::PlotSeries::same_file(series("estimated", "truth_sampled"))
+               .titled("estimated / truth sampled"),
+           ex::PlotSeries::same_file(series("truth_sampled", "truth"))
+               .titled("truth sampled / truth"),
+           ex::PlotSeries::same_file(series("no_switches", "truth")).titled("no switches / truth"),
+           ex::PlotSeries::expression("0.9", "with lines dt 2 lc rgb 'gray'").titled("0.9")});
+  gp.unset("xrange").set("xtics autofreq");
 }
 
 std::string plot_script() {
@@ -169,6 +280,7 @@ std::string plot_script() {
                  "using (strcol(1) eq 'estimated' && strcol(2) eq 'directions_far' ? $4 : 1/0):9 "
                  "skip 1 with points pt 7 ps 0.2")
                  .titled("estimated (12 directions)")});
+  plot_speed(gp);
   return gp.text();
 }
 
@@ -180,16 +292,22 @@ SensingReport write_sensing_report(const std::filesystem::path& out, const std::
   sim::config::write_file_atomically(out / "sensing_trials.csv", trials_csv(trials, results));
   sim::config::write_file_atomically(out / "estimates.csv", estimates_csv(trials, results));
   SensingReport report;
-  const auto truth = truth_by_trial(trials, results);
   std::vector<std::string> names;
   for (const SensingTrial& t : trials) {
     if (std::find(names.begin(), names.end(), t.variant) == names.end()) names.push_back(t.variant);
   }
+  std::vector<std::string> references;
+  for (const char* reference : {"truth", "truth_sampled"}) {
+    if (std::find(names.begin(), names.end(), reference) != names.end()) {
+      references.push_back(reference);
+    }
+  }
   for (const std::string& name : names) {
-    report.variants.push_back(summarise(name, trials, results, truth));
+    report.variants.push_back(summarise(name, trials, results, references));
   }
   sim::config::write_file_atomically(out / "summary.json",
                                      summary_json(policy_file, report.variants).dump(2) + "\n");
+  sim::config::write_file_atomically(out / "speed.csv", speed_csv(report.variants));
   const coordination::experiments::PlotFiles files{out / "estimates.csv", out / "sensing.gp",
                                                    out / "paths.png"};
   if (auto problem = coordination::experiments::draw_plot(files, plot_script());

@@ -17,9 +17,19 @@ namespace icosa::components::sensing::headless {
 
 struct SensingTrial {
   std::string variant;
-  std::uint64_t seed = 0;  // of the sensors' noise (the truth has none: seed 0)
+  // Of the sensors' noise and of the start's jitter (the truth without jitter: seed 0).
+  std::uint64_t seed = 0;
   coordination::locomotion::flop_roll::FlopRollTrial roll;
 };
+
+// Flop and roll is chaotic: a start 0.1 mm higher changes the distance gained in 60 s by up to
+// a quarter. One truth run per direction is then no reference for a 10 % comparison, so each
+// seed also moves the start this far sideways, in a direction of its own, for every variant
+// and the truth alike: the speed per direction is a mean over seeds on both sides, paired.
+inline constexpr double kDefaultStartJitterM = 0.001;
+
+// The sideways offset of seed `seed`'s start, `jitter_m` long (zero when `jitter_m` is).
+sim::geometry::Vec3 start_jitter(std::uint64_t seed, double jitter_m);
 
 struct SensingTrialResult {
   coordination::locomotion::flop_roll::FlopRollTrialResult roll;
@@ -27,10 +37,12 @@ struct SensingTrialResult {
   std::vector<AccuracySample> samples;         // estimated variants: every 0.1 s
 };
 
-// Every (variant, seed, trial of `roll_trials`); the truth variant once (it has no noise).
+// Every (variant, seed, trial of `roll_trials`), each seed's start moved by start_jitter; with
+// no jitter the truth runs once (it has no noise), as seed 0.
 std::vector<SensingTrial> sensing_trials(
     const std::vector<SensingVariant>& variants, const std::vector<std::uint64_t>& seeds,
-    const std::vector<coordination::locomotion::flop_roll::FlopRollTrial>& roll_trials);
+    const std::vector<coordination::locomotion::flop_roll::FlopRollTrial>& roll_trials,
+    double start_jitter_m = kDefaultStartJitterM);
 
 // Plays them (`threads` at a time, 0: all cores); results in the trials' order.
 std::vector<SensingTrialResult> run_sensing_trials(

@@ -37,6 +37,9 @@ std::vector<SensingVariant> sensing_variants() {
   SensingVariant truth = estimated("truth");
   truth.truth = true;
   out.push_back(truth);
+  SensingVariant sampled = estimated("truth_sampled");
+  sampled.sampled_truth = true;
+  out.push_back(sampled);
   out.push_back(estimated("estimated"));
   SensingVariant no_switches = estimated("no_switches");
   no_switches.use_contact_switches = false;

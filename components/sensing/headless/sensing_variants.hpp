@@ -10,14 +10,17 @@ namespace icosa::components::sensing::headless {
 // One way a flop-and-roll robot senses itself in a trial (docs/results.md, "Sensing").
 struct SensingVariant {
   std::string name;
-  bool truth = false;                 // the world's truth (no sensors, no estimator): the reference
+  bool truth = false;  // the world's truth (no sensors, no estimator): the reference
+  // The truth as late as the sensors' packets (SampledTruthSenses): a perfect estimator.
+  bool sampled_truth = false;
   sim::sensors::SensorSpec measured;  // what the world's sensors do
   sim::sensors::SensorSpec expected;  // what the estimator is told (beacons, rate, field)
   bool use_contact_switches = true;
 };
 
 // The variants of the figures, on the default sensors (sensor_spec.hpp):
-//   truth, estimated, no_switches (IMUs and tensions only), beacons (eight on a 30 m ring),
+//   truth, truth_sampled (the truth when the end caps sample it, as late as their packets),
+//   estimated, no_switches (IMUs and tensions only), beacons (eight on a 30 m ring),
 //   imu_dead (end cap 0's IMU from 5 s), switch_stuck (end cap 1's switch from 5 s),
 //   drops (10 % of packets lost), beacon_lost (the ring, beacon 0 never answers).
 std::vector<SensingVariant> sensing_variants();

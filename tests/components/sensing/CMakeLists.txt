@@ -14,3 +14,8 @@ icosa_add_gtest(test_state_estimator_component LIBS icosa::components SOURCES
   test_ground_truth_guard.cpp test_state_estimator_component.cpp)
 target_compile_definitions(test_state_estimator_component PRIVATE
   ICOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The headless sensing trials' report and trial set, without physics.
+icosa_add_gtest(test_components_sensing_headless NO_DDS
+  LIBS icosa::components_sensing_headless nlohmann_json::nlohmann_json
+  SOURCES headless/test_sensing_report.cpp headless/test_sampled_truth_senses.cpp)

@@ -59,8 +59,8 @@ TEST(BaseFaceDetector, SwitchesNameTheFaceAndASustainedLean) {
   EXPECT_EQ(reading.face, 7);
   EXPECT_EQ(reading.source, BaseFaceSource::contacts);
   EXPECT_FALSE(reading.leaning);
-  // A fourth end cap pressed (against an obstacle): a flop landing at first, no face; held for
-  // longer than a flop takes, leaning, and the face that faces down.
+  // A fourth end cap pressed (against an obstacle): gravity's settled face holds three of the
+  // four, so it is the face at once; held for longer than a flop takes, leaning too.
   for (std::size_t n = 0; n < kEndCaps; ++n) {
     if (!pressed[n]) {
       pressed[n] = true;
@@ -69,20 +69,41 @@ TEST(BaseFaceDetector, SwitchesNameTheFaceAndASustainedLean) {
   }
   reading = detector.update(0.1, pose.orientation, pressed, true);
   EXPECT_FALSE(reading.leaning);
-  EXPECT_EQ(reading.face, -1);
+  EXPECT_EQ(reading.face, 7);
+  EXPECT_EQ(reading.source, BaseFaceSource::gravity);
+  EXPECT_EQ(std::count(reading.node_in_contact.begin(), reading.node_in_contact.end(), true), 3)
+      << "the controller sees the face's three end caps";
   reading = detector.update(0.6, pose.orientation, pressed, true);
   EXPECT_TRUE(reading.leaning);
   EXPECT_EQ(reading.face, 7);
+  // Two of the face's switches (the third missed a light contact): gravity's face.
   pressed = {};
   pressed[hull.face_nodes(7)[0]] = pressed[hull.face_nodes(7)[1]] = true;
   reading = detector.update(0.7, pose.orientation, pressed, true);
-  EXPECT_EQ(reading.face, -1) << "two: mid-flop";
+  EXPECT_EQ(reading.face, 7);
   EXPECT_FALSE(reading.leaning);
+  // Two pressed, tipped past the tolerance (mid-flop): no face.
+  const Eigen::Quaterniond tipped =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitX())) * pose.orientation;
+  EXPECT_EQ(detector.update(0.8, tipped, pressed, true).face, -1);
+  // Two pressed and two others: nothing says which face.
+  BaseFaceDetector fresh(hull, 0.45, 0.05, 0.5);
+  int others = 0;
+  for (std::size_t n = 0; n < kEndCaps && others < 2; ++n) {
+    const auto& v = hull.face_nodes(7);
+    if (std::count(v.begin(), v.end(), static_cast<int>(n)) == 0) {
+      pressed[n] = true;
+      ++others;
+    }
+  }
+  fresh.update(0.0, pose.orientation, pressed, true);
+  EXPECT_EQ(fresh.update(0.1, pose.orientation, pressed, true).face, -1);
 }
 
 // A flop over an edge as the switches see it: the new face's third end cap lands before the
 // old one's lifts, four pressed for 0.15 s (the shipped gait's longest is 0.16 s). Not a lean:
-// no base face until three remain, and then the new one.
+// the face is the new one as soon as gravity has settled on it (never the old one, never a
+// face the four do not share), and stays so once three remain.
 TEST(BaseFaceDetector, AFlopLandingOnFourIsNotALean) {
   const auto model = superball();
   const HullGeometry hull(model);
@@ -102,10 +123,11 @@ TEST(BaseFaceDetector, AFlopLandingOnFourIsNotALean) {
   for (; t < 1.0; t += 0.01) {
     EXPECT_EQ(detector.update(t, from_pose.orientation, from, true).face, 0);
   }
+  const double landed_s = t;
   for (const double end = t + 0.15; t < end; t += 0.01) {
     const BaseFaceReading reading = detector.update(t, to_pose.orientation, both, true);
     EXPECT_FALSE(reading.leaning) << t;
-    EXPECT_EQ(reading.face, -1) << t;
+    EXPECT_EQ(reading.face, t - landed_s < 0.05 - 1e-9 ? -1 : static_cast<int>(to)) << t;
   }
   const BaseFaceReading landed = detector.update(t, to_pose.orientation, onto, true);
   EXPECT_EQ(landed.face, static_cast<int>(to));

@@ -113,6 +113,25 @@ TEST(EstimatorHealth, AnImuThatDisagreesIsInconsistent) {
   EXPECT_LT(result.orientation_rms_deg, 2.0);
 }
 
+// A rod that vibrates (the world's stiff cables ring): its ends' specific forces swing 2 m/s^2
+// apart at 23 Hz, aliased by the 100 Hz samples. Both IMUs are good: neither is inconsistent.
+TEST(EstimatorHealth, ARingingRodIsNotAnInconsistentImu) {
+  const Rolling rolling;
+  ASSERT_EQ(rolling.hull.rod_of_node(6), rolling.hull.rod_of_node(7));
+  testing::RunOptions options;
+  options.tamper = [](sim::sensors::EndCapSample& s) {
+    if (s.end_cap != 7 && s.end_cap != 6) return true;
+    const double swing = 2.0 * std::sin(2.0 * M_PI * 23.0 * s.time_s);
+    s.imu.specific_force_m_s2.y += s.end_cap == 7 ? swing : -swing;
+    return true;
+  };
+  const auto result = run_rolling(rolling, EstimatorConfig{}, options);
+  for (const RobotEstimate& e : result.estimates) {
+    ASSERT_NE(e.health[6].imu, SensorCondition::inconsistent) << e.time_s;
+    ASSERT_NE(e.health[7].imu, SensorCondition::inconsistent) << e.time_s;
+  }
+}
+
 // A switch stuck pressed (never under the robot after the first face) and one stuck released:
 // named, and left out (the others and gravity's face say which end caps touch).
 TEST(EstimatorHealth, StuckSwitchesAreNamedAndLeftOut) {
@@ -139,6 +158,44 @@ TEST(EstimatorHealth, StuckSwitchesAreNamedAndLeftOut) {
     EXPECT_EQ(result.last.node_in_contact[victim],
               std::count(last.begin(), last.end(), static_cast<int>(victim)) > 0);
     EXPECT_LT(final_position_error(rolling, result), 0.05);
+  }
+}
+
+// Resting against a wall: a switch pressed beside the base is the wall, not a fault, however
+// long it lasts; one pressed in the robot's top, where nothing beside it reaches, is stuck.
+TEST(EstimatorHealth, ASwitchPressedBesideTheBaseIsAnObstacleNotAFault) {
+  const Rolling rolling;
+  testing::RollScript resting;
+  resting.start =
+      testing::resting_pose(rolling.hull, 1, 0.3, 0.0, 0.0, rolling.model.rods[0].radius_m);
+  const auto levers = testing::rigid_levers(rolling.hull, resting.start.orientation);
+  double lowest = 1e9, highest = -1e9;
+  for (const auto& lever : levers) {
+    lowest = std::min(lowest, lever.z());
+    highest = std::max(highest, lever.z());
+  }
+  std::uint32_t beside = 12, top = 12;
+  for (std::uint32_t n = 0; n < 12; ++n) {
+    const double height = (levers[n].z() - lowest) / (highest - lowest);
+    if (height > 0.2 && height < 0.5) beside = n;
+    if (height > 0.9) top = n;
+  }
+  ASSERT_LT(beside, 12u);
+  ASSERT_LT(top, 12u);
+  for (const std::uint32_t victim : {beside, top}) {
+    testing::SyntheticRobot robot(rolling.model, resting.trajectory(), 21);
+    StateEstimator estimator(rolling.model, robot.mountings(), EstimatorConfig{});
+    testing::RunOptions options;
+    options.duration_s = 10.0;
+    options.tamper = [victim](sim::sensors::EndCapSample& s) {
+      if (s.end_cap == victim) s.contact = true;
+      return true;
+    };
+    const auto result = testing::run_estimation(estimator, robot, options);
+    EXPECT_EQ(result.last.health[victim].contact,
+              victim == top ? SensorCondition::stuck : SensorCondition::ok)
+        << "end cap " << victim;
+    EXPECT_EQ(result.last.base_face, 1);
   }
 }
 
