@@ -146,7 +146,8 @@ void FlopRollLocomotion::on_state(const msg::RobotState& state) {
 }
 
 void FlopRollLocomotion::publish(std::int64_t stamp_ns) {
-  out_.publish(muscle_command_sample(robot_id_, runtime::Timestamp(stamp_ns), targets_, mask_));
+  out_.publish(muscle_command_sample(robot_id_, runtime::Timestamp(stamp_ns), targets_, mask_,
+                                     policy_->model().name));
   last_stamp_ns_ = stamp_ns;
   ++commands_;
 }

@@ -7,6 +7,7 @@
 #include "components/runtime/message_time.hpp"
 #include "coordination/locomotion/openloop/openloop_policy.hpp"
 #include "sim/config/atomic_file.hpp"
+#include "sim/world/world_file.hpp"
 
 namespace icosa::components::locomotion {
 
@@ -23,6 +24,7 @@ void OpenLoopLocomotion::on_configure(runtime::Parameters& params) {
                                    " signals; muscle_command carries at most 24");
   }
   player_.emplace(policy.signals, policy.control_period_s);
+  model_name_ = sim::world::load_model_by_name(policy.model).name;
   mask_ = static_cast<std::uint32_t>((1ull << policy.signals.size()) - 1);
   out_ = create_publisher(runtime::topics::muscle_command);
   create_subscription(runtime::topics::clock, [this](const msg::Clock& c) { on_clock(c); });
@@ -59,7 +61,7 @@ void OpenLoopLocomotion::on_clock(const msg::Clock& clock) {
 void OpenLoopLocomotion::command(long instant) {
   out_.publish(muscle_command_sample(
       robot_id_, runtime::from_seconds(static_cast<double>(instant) * player_->control_period_s()),
-      player_->targets_at(instant), mask_));
+      player_->targets_at(instant), mask_, model_name_));
   ++commands_;
 }
 

@@ -41,6 +41,7 @@ class OpenLoopLocomotion final : public runtime::Component {
 
   std::optional<coordination::locomotion::openloop::OpenLoopPlayer> player_;
   std::string policy_file_;
+  std::string model_name_;  // the policy's model: its commands say so
   std::string summary_file_;
   std::uint32_t robot_id_ = 0;
   std::uint32_t mask_ = 0;

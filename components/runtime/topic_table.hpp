@@ -34,7 +34,7 @@
   X(muscle_command, MuscleCommand, muscle_command, "robot_id", command,                           \
     "locomotion: per control step (open loop: every clock instant; flop-and-roll: on each "       \
     "face change)",                                                                               \
-    "24 target rest lengths + active mask")                                                       \
+    "24 target rest lengths + active mask + the model they are for")                              \
   X(goal, Goal, goal, "robot_id", command,                                                        \
     "router/coordinator: on a new assignment, waypoint or replan", "target point and tolerance")  \
   X(path, Path, path, "robot_id", command, "router: on each plan", "waypoints")                   \

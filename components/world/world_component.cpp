@@ -199,6 +199,7 @@ void WorldComponent::on_command(const msg::MuscleCommand& command) {
     }
     return;
   }
+  if (!model_fits(command, found->second)) return;
   if (const auto locked = lockstep_commanded_ns_.find(command.robot_id());
       locked != lockstep_commanded_ns_.end()) {
     const std::int64_t stamp = runtime::from_message_time(command.stamp()).count();
@@ -208,6 +209,20 @@ void WorldComponent::on_command(const msg::MuscleCommand& command) {
   const auto& targets = command.target_rest_lengths_m();
   world_->set_targets(found->second, std::vector<double>(targets.begin(), targets.end()),
                       command.active_mask());
+}
+
+bool WorldComponent::model_fits(const msg::MuscleCommand& command, std::size_t robot) {
+  const std::string said = command.model().to_string();
+  const std::string& model = world_->spec().robots[robot].model.name;
+  if (said.empty() || said == model) return true;
+  // Another model's rest lengths drive this robot's muscles wrong: one error per robot.
+  if (mismatched_commands_.count(command.robot_id())) {
+    report(runtime::StatusLevel::error,
+           "dropped muscle_command for robot " + std::to_string(command.robot_id()) +
+               ": it was made for model " + said + ", the robot is " + model +
+               " (check the locomotion's policy file: its model must be the robot's)");
+  }
+  return false;
 }
 
 void WorldComponent::tick() {

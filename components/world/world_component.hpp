@@ -73,6 +73,9 @@ class WorldComponent final : public runtime::Component {
   void publish_clock();
   void publish_states();
   void on_command(const msg::MuscleCommand& command);
+  // Whether a command's model (when it says one) is robot `robot`'s; reports the first
+  // mismatch per robot.
+  bool model_fits(const msg::MuscleCommand& command, std::size_t robot);
   void on_state_seen(const msg::GroundTruth& state, const runtime::SampleSource& source);
   // It watches ground_truth for other writers of its robots (conflicts).
   bool observes_ground_truth() const override { return true; }
@@ -101,6 +104,7 @@ class WorldComponent final : public runtime::Component {
   std::map<std::uint32_t, runtime::SampleSource> external_sources_;  // first writer of each
   std::set<std::pair<std::uint32_t, runtime::SampleSource>> conflicts_reported_;
   DroppedSamples dropped_commands_;
+  DroppedSamples mismatched_commands_;  // made for another model
   runtime::Publisher<msg::Clock> clock_out_;
   runtime::Publisher<msg::GroundTruth> state_out_;
   runtime::Publisher<msg::MuscleState> muscles_out_;

@@ -200,5 +200,70 @@ TEST(WorldComponent, NonFiniteMuscleCommandsAreDroppedAndTheWorldStepsOn) {
   EXPECT_NE(warnings[0].find("finite"), std::string::npos) << warnings[0];
 }
 
+// Issue 25: a policy made for another model drove a robot's muscles without a word. A command
+// says its model; the world drops one for a robot of another model, with one error naming both.
+TEST(WorldComponent, ACommandMadeForAnotherModelIsDroppedWithAnError) {
+  auto commander = components::runtime::make_component<Probe<msg::MuscleCommand>>(
+      test_context("commander"), components::runtime::topics::muscle_command,
+      components::runtime::SubscriptionOptions{}, false);
+  auto watcher = components::runtime::make_component<Probe<msg::MuscleState>>(
+      test_context("watcher"), components::runtime::topics::muscle_state,
+      components::runtime::SubscriptionOptions{3});
+  auto status = components::runtime::make_component<Probe<msg::ComponentStatus>>(
+      test_context("status"), components::runtime::topics::component_status);
+  for (auto* c : {commander.get(), watcher.get(), status.get()}) {
+    c->configure();
+    c->activate();
+  }
+  components::runtime::Container container(
+      container_config("components:\n  - type: world\n    name: world\n    params: "
+                       "{robot_ids: [3], real_time_factor: 0, state_rate_hz: 50}\n"),
+      builtin_registry());
+  container.configure();
+  auto& out = static_cast<Probe<msg::MuscleCommand>&>(*commander);
+  ASSERT_TRUE(wait_until([&] { return out.matched_readers() >= 1; }));
+  container.activate();
+  const auto command = [](const std::string& model) {
+    msg::MuscleCommand c;
+    c.robot_id(3);
+    c.target_rest_lengths_m()[2] = 0.8;
+    c.active_mask(1u << 2);
+    c.model(model);
+    return c;
+  };
+  // The distinct error messages (the status is a state: later samples repeat it).
+  const auto errors = [&] {
+    std::vector<std::string> out;
+    for (const auto& s : static_cast<Probe<msg::ComponentStatus>&>(*status).received()) {
+      const std::string message = s.message().to_string();
+      if (s.component_name() == "world" && s.level() == msg::StatusLevel::STATUS_ERROR &&
+          std::find(out.begin(), out.end(), message) == out.end()) {
+        out.push_back(message);
+      }
+    }
+    return out;
+  };
+  auto& in = static_cast<Probe<msg::MuscleState>&>(*watcher);
+  const auto latest = [&] {
+    const auto samples = in.received();
+    return samples.empty() ? msg::MuscleState{} : samples.back();
+  };
+  ASSERT_TRUE(out.publish(command("superball-openloop")));
+  ASSERT_TRUE(out.publish(command("superball-openloop")));
+  ASSERT_TRUE(wait_until([&] { return !errors().empty() && seconds_of(latest().stamp()) > 1.0; },
+                         std::chrono::seconds(60)));
+  EXPECT_DOUBLE_EQ(latest().rest_lengths_m()[2], 0.9) << "the robot kept its target";
+  ASSERT_TRUE(out.publish(command("superball")));  // its own model (empty would do as well)
+  ASSERT_TRUE(wait_until([&] { return std::abs(latest().rest_lengths_m()[2] - 0.8) < 1e-9; },
+                         std::chrono::seconds(60)));
+  container.shutdown();
+  const auto said = errors();
+  ASSERT_EQ(said.size(), 1u) << "one error per robot";
+  EXPECT_NE(said[0].find("robot 3"), std::string::npos) << said[0];
+  EXPECT_NE(said[0].find("made for model superball-openloop, the robot is superball"),
+            std::string::npos)
+      << said[0];
+}
+
 }  // namespace
 }  // namespace icosa::testing

@@ -69,6 +69,26 @@ TEST(FlopRollPolicy, MistakesNameTheirField) {
                std::invalid_argument);
 }
 
+// Issue 25: an open-loop policy given where a flop-and-roll one is needed is named as the
+// wrong kind, not as a flop-and-roll policy with an unknown field.
+TEST(FlopRollPolicy, AnotherKindOfPolicyIsNamedByItsKind) {
+  const auto openloop = write("openloop",
+                              "kind: openloop\nmodel: superball\nperiod_s: 1.0\n"
+                              "signals: []\n");
+  try {
+    load_flop_roll_policy(openloop);
+    ADD_FAILURE() << "read an open-loop policy as flop and roll";
+  } catch (const sim::config::ConfigError& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("kind is openloop, but a flop_roll policy is needed here"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("kind"), std::string::npos) << what;
+    EXPECT_EQ(what.find("period_s"), std::string::npos) << what;
+  }
+  std::filesystem::remove(openloop);
+}
+
 // Issue 22: a controller divides sim time by the control period in nanoseconds: 1e-10 s was
 // 0 ns (SIGFPE on the first state). Periods outside [1e-4, 1e4] s name their field.
 TEST(FlopRollPolicy, AControlPeriodOutsideItsRangeNamesTheField) {
