@@ -61,9 +61,20 @@ TEST(ResultsFlopRoll, TwelveDirections) {
   const Trials trials = run_trials(dir.path(), {"directions"});
   const ResultsDoc doc;
   std::string gained = "| gained in 60 s (m) |", reached = "| 20 m goal reached at (s) |";
+  // Issue 25: learning scores the gain toward the goal (5.2); Figures 5.5-5.7 measure the
+  // distance from start to end. Both.
+  std::string travelled = "| start to end in 60 s (m) |";
+  double travelled_sum = 0.0, travelled_min = 1e9;
   for (const auto& row : trials.table.group("directions_far")) {
     gained += " " + fixed(row.number("gained_toward_goal_m"), 1) + " |";
+    const double distance = row.number("distance_m");
+    travelled += " " + fixed(distance, 1) + " |";
+    travelled_sum += distance / 12.0;
+    travelled_min = std::min(travelled_min, distance);
   }
+  doc.expect_states(travelled);
+  doc.expect_states("start to end " + fixed(travelled_sum, 1) + " m/min on average (weakest " +
+                    fixed(travelled_min, 1) + ")");
   int missed = 0;
   for (const auto& row : trials.table.group("directions")) {
     const bool hit = row.number("reached") == 1.0;
