@@ -53,6 +53,10 @@ std::array<double, 4> with_yaw(const std::array<double, 4>& q, double yaw_rad) {
   return multiply({std::cos(yaw_rad / 2), 0.0, 0.0, std::sin(yaw_rad / 2)}, q);
 }
 
+std::array<double, 4> onto_ground(const std::array<double, 4>& q, const geometry::Vec3& up) {
+  return multiply(rotation_between(geometry::Vec3{0.0, 0.0, 1.0}, up), q);
+}
+
 std::size_t first_equilateral_face(const model::TensegrityModel& model) {
   for (std::size_t f = 0; f < model.hull_faces.size(); ++f) {
     if (model.hull_faces[f].muscle_edges == 3) return f;

@@ -19,4 +19,8 @@ std::size_t first_equilateral_face(const model::TensegrityModel& model);
 // `q` followed by a turn of `yaw_rad` about the vertical.
 std::array<double, 4> with_yaw(const std::array<double, 4>& q, double yaw_rad);
 
+// `q` followed by the shortest turn taking the vertical to `up` (a unit vector): a face turned
+// straight down by `q` then lies against ground whose normal is `up` (a slope under the robot).
+std::array<double, 4> onto_ground(const std::array<double, 4>& q, const geometry::Vec3& up);
+
 }  // namespace icosa::sim::world

@@ -154,10 +154,12 @@ std::shared_ptr<const Terrain> with_obstacles(std::shared_ptr<const Terrain> ter
 }
 
 // face: the hull face turned down (an index, or `equilateral` for the first
-// equilateral face, where learners start), then yaw_deg about the vertical;
-// without a face the model frame as given, turned by yaw_deg.
+// equilateral face, where learners start), then yaw_deg about the vertical, then tilted
+// onto the terrain under position_m so the face lies against a slope; without a face the
+// model frame as given, turned by yaw_deg.
 std::array<double, 4> parse_orientation(const config::YamlField& entry,
-                                        const model::TensegrityModel& model) {
+                                        const model::TensegrityModel& model,
+                                        const geometry::Vec3& ground_up) {
   const auto yaw = entry.child("yaw_deg");
   const auto face = entry.child("face");
   if (!face.defined()) {
@@ -177,10 +179,11 @@ std::array<double, 4> parse_orientation(const config::YamlField& entry,
     index = static_cast<std::size_t>(number);
   }
   const std::array<double, 4> down = face_down_orientation(model, index);
-  return yaw.defined() ? with_yaw(down, yaw.as<double>() * M_PI / 180.0) : down;
+  return onto_ground(yaw.defined() ? with_yaw(down, yaw.as<double>() * M_PI / 180.0) : down,
+                     ground_up);
 }
 
-RobotPlacement parse_robot(const config::YamlField& entry) {
+RobotPlacement parse_robot(const config::YamlField& entry, const Terrain& terrain) {
   entry.expect_keys({"model", "position_m", "face", "yaw_deg", "model_overrides"});
   RobotPlacement placement;
   const config::YamlField model = entry.child("model");
@@ -197,7 +200,8 @@ RobotPlacement parse_robot(const config::YamlField& entry) {
     if (xyz.size() != 3) position.fail("expected [x, y, z]");
     placement.position_m = {xyz[0], xyz[1], xyz[2]};
   }
-  placement.orientation = parse_orientation(entry, placement.model);
+  placement.orientation = parse_orientation(
+      entry, placement.model, terrain.normal(placement.position_m.x, placement.position_m.y));
   return placement;
 }
 
@@ -219,7 +223,7 @@ WorldSpec parse_world(const config::YamlField& root) {
   if (!robots.defined()) root.fail("missing 'robots:' list");
   robots.expect_sequence();
   for (std::size_t i = 0; i < robots.size(); ++i)
-    spec.robots.push_back(parse_robot(robots.item(i)));
+    spec.robots.push_back(parse_robot(robots.item(i), *spec.terrain));
   if (spec.robots.empty()) robots.fail("a world needs at least one robot");
   return spec;
 }

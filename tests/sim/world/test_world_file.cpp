@@ -2,8 +2,10 @@
 // test_terrain.cpp, which test world files beside episodes and terrain).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
+#include "sim/geometry/vec3_math.hpp"
 #include "sim/world/placement.hpp"
 #include "sim/world/world_file.hpp"
 
@@ -57,6 +59,33 @@ TEST(WorldFile, FaceTurnsAHullFaceDownAndYawTurnsAfterIt) {
           << error.what();
     }
   }
+}
+
+// Issue 25: a face turned "down" stood vertically on a slope, so a robot could not be set down
+// flat on one. On terrain the face lies against the ground under the robot.
+TEST(WorldFile, OnASlopeTheFaceLiesAgainstTheGround) {
+  const WorldSpec spec = parse(
+      "terrain: {type: incline, angle_deg: 11.31}\n"
+      "robots:\n  - {model: superball, position_m: [0, 0, 0.8], face: 2, yaw_deg: 30}\n");
+  const model::TensegrityModel& model = spec.robots[0].model;
+  const auto& q = spec.robots[0].orientation;
+  // The face's outward direction (its centroid from the centre), turned by the orientation.
+  geometry::Vec3 c;
+  for (const int n : model.hull_faces[2].nodes) {
+    c.x += model.nodes[n].x / 3.0;
+    c.y += model.nodes[n].y / 3.0;
+    c.z += model.nodes[n].z / 3.0;
+  }
+  const double length = std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z);
+  const geometry::Vec3 out = rotate(q, geometry::Vec3{c.x / length, c.y / length, c.z / length});
+  const geometry::Vec3 up = spec.terrain->normal(0.0, 0.0);
+  EXPECT_GT(up.x * up.x + up.y * up.y, 0.01) << "the incline tilts the ground";
+  EXPECT_NEAR(out.x, -up.x, 1e-12);
+  EXPECT_NEAR(out.y, -up.y, 1e-12);
+  EXPECT_NEAR(out.z, -up.z, 1e-12);
+  // On flat ground, exactly the face turned down (every shipped world is flat).
+  EXPECT_EQ(parse("robots:\n  - {model: superball, face: 2}\n").robots[0].orientation,
+            face_down_orientation(model, 2));
 }
 
 }  // namespace
