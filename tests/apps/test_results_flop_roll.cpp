@@ -73,6 +73,12 @@ TEST(ResultsFlopRoll, TwelveDirections) {
     travelled_min = std::min(travelled_min, distance);
   }
   doc.expect_states(travelled);
+  // Issue 25: what the gait costs (motor work, electrical energy per metre, battery range).
+  const auto& energy = trials.summary.at("energy").at("directions_far");
+  doc.expect_states("motor work " + fixed(energy.at("motor_work_j_per_m").get<double>(), 1) +
+                    " J/m, electrical energy " +
+                    fixed(energy.at("electrical_j_per_m").get<double>(), 1) + " J/m");
+  doc.expect_states("rolls " + fixed(energy.at("range_km").get<double>(), 1) + " km on one charge");
   doc.expect_states("start to end " + fixed(travelled_sum, 1) + " m/min on average (weakest " +
                     fixed(travelled_min, 1) + ")");
   int missed = 0;

@@ -15,7 +15,8 @@ icosa_add_gtest(test_sim_world NO_DDS LIBS icosa::sim_world SOURCES
 target_compile_definitions(test_sim_world PRIVATE ICOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 icosa_add_gtest(test_sim_sensors NO_DDS LIBS icosa::sim_sensors SOURCES
   sensors/test_battery_and_beacons.cpp sensors/test_imu.cpp sensors/test_mounting.cpp
-  sensors/test_noisy_channel.cpp sensors/test_robot_sensors.cpp sensors/test_sensor_file.cpp)
+  sensors/test_noisy_channel.cpp sensors/test_robot_sensors.cpp sensors/test_sensor_file.cpp
+  sensors/test_energy_meter.cpp)
 icosa_add_gtest(test_sim_abstract NO_DDS LIBS icosa::sim_abstract SOURCES
   abstract/test_abstract_world.cpp)
 

@@ -10,6 +10,7 @@
 #include "coordination/locomotion/learning_run.hpp"
 #include "coordination/locomotion/openloop/openloop_playback.hpp"
 #include "sim/config/config_error.hpp"
+#include "sim/sensors/energy_meter.hpp"
 #include "sim/world/terrain.hpp"
 #include "sim/world/world.hpp"
 #include "sim/world/world_file.hpp"
@@ -34,8 +35,11 @@ FlopRollTrialResult run_trial(const FlopRollPolicy& policy, const FlopRollTrial&
     checks.emplace(spec.robots[0].model, *spec.terrain, spec.step_s, world.read(0));
   }
   out.senses = trial.senses ? trial.senses(world) : nullptr;
+  sim::sensors::EnergyMeter energy(spec.robots[0].model, sim::sensors::BatterySpec{});
+  const long energy_every = std::max(1L, steps_of(world, 0.01));
   const auto hook = [&](long steps) {
     if (out.senses) out.senses->observe(world, steps);
+    if (steps % energy_every == 0) energy.observe(world.read(0));
     if (checks && steps > 0) checks->observe(world.read(0));
     if (steps % every != 0) return;
     const sim::world::RobotReading r = world.read(0);
@@ -50,6 +54,9 @@ FlopRollTrialResult run_trial(const FlopRollPolicy& policy, const FlopRollTrial&
   out.result = play_flop_roll(world, {{pool, trial.route, trial.actuated, out.senses}},
                               steps_of(world, trial.time_s), policy.control_period_s, hook)[0];
   if (checks) out.checks = checks->result();
+  out.motor_work_j = energy.motor_work_j();
+  out.electrical_j = energy.electrical_j();
+  out.battery_capacity_j = energy.capacity_j();
   out.mean_tension_n = tension_count ? tension_sum / static_cast<double>(tension_count) : 0.0;
   return out;
 }

@@ -37,8 +37,11 @@ struct FlopRollTrialResult {
   FlopRollResult result;
   std::vector<PathPoint> path;                       // every path period, from 0
   double max_tension_n = 0.0, mean_tension_n = 0.0;  // over the path samples
-  std::optional<PhysicalChecks> checks;              // when the trial asked for them
-  std::shared_ptr<FlopRollSenses> senses;            // the trial's, when it had any
+  // What it cost (sim/sensors/energy_meter.hpp, every 10 ms): the motors' positive work and
+  // the end caps' electrical draw, J.
+  double motor_work_j = 0.0, electrical_j = 0.0, battery_capacity_j = 0.0;
+  std::optional<PhysicalChecks> checks;    // when the trial asked for them
+  std::shared_ptr<FlopRollSenses> senses;  // the trial's, when it had any
 };
 
 // Plays every trial (`threads` at a time, 0: all cores); results in the trials' order.

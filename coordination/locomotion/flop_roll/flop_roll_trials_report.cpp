@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "coordination/experiments/gnuplot_run.hpp"
@@ -180,7 +181,8 @@ std::string trials_csv(const std::vector<FlopRollTrial>& trials,
   csv.precision(8);
   csv << "trial,group,name,value,time_s,gained_toward_goal_m,distance_m,start_distance_to_goal_m,"
          "end_distance_to_goal_m,reached,reached_time_s,waypoints_passed,faces_entered,"
-         "infeasible,mean_tension_n,max_tension_n\n";
+         "infeasible,mean_tension_n,max_tension_n,motor_work_j,electrical_j,"
+         "electrical_j_per_m\n";
   for (std::size_t i = 0; i < trials.size(); ++i) {
     const auto& t = trials[i];
     const auto& r = results[i].result;
@@ -188,7 +190,10 @@ std::string trials_csv(const std::vector<FlopRollTrial>& trials,
         << gained_m(r) << ',' << r.outcome.distance_m << ',' << r.start_distance_to_goal_m << ','
         << r.end_distance_to_goal_m << ',' << (r.reached ? 1 : 0) << ',' << r.reached_time_s << ','
         << r.waypoints_passed << ',' << r.faces_entered << ',' << (r.outcome.infeasible ? 1 : 0)
-        << ',' << results[i].mean_tension_n << ',' << results[i].max_tension_n << '\n';
+        << ',' << results[i].mean_tension_n << ',' << results[i].max_tension_n << ','
+        << results[i].motor_work_j << ',' << results[i].electrical_j << ','
+        << (r.outcome.distance_m > 0.0 ? results[i].electrical_j / r.outcome.distance_m : 0.0)
+        << '\n';
   }
   return csv.str();
 }
@@ -207,6 +212,30 @@ std::string paths_csv(const std::vector<FlopRollTrial>& trials,
   return csv.str();
 }
 
+namespace {
+
+// A group's energy: motor work and electrical energy per metre from start to end (their
+// sums over the sums of distances), and the range on one charge of every end cap.
+std::optional<nlohmann::ordered_json> energy_of(const std::vector<FlopRollTrial>& trials,
+                                                const std::vector<FlopRollTrialResult>& results,
+                                                const std::string& group) {
+  double motor = 0.0, electrical = 0.0, metres = 0.0, capacity = 0.0;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    if (trials[i].group != group) continue;
+    motor += results[i].motor_work_j;
+    electrical += results[i].electrical_j;
+    metres += results[i].result.outcome.distance_m;
+    capacity = results[i].battery_capacity_j;
+  }
+  if (metres <= 0.0) return std::nullopt;
+  return nlohmann::ordered_json{{"motor_work_j_per_m", motor / metres},
+                                {"electrical_j_per_m", electrical / metres},
+                                {"battery_capacity_j", capacity},
+                                {"range_km", capacity / (electrical / metres) / 1000.0}};
+}
+
+}  // namespace
+
 nlohmann::ordered_json trials_summary(const std::string& policy_file,
                                       const std::vector<FlopRollTrial>& trials,
                                       const std::vector<FlopRollTrialResult>& results) {
@@ -217,6 +246,9 @@ nlohmann::ordered_json trials_summary(const std::string& policy_file,
                                             {"min", g.min_m_per_min},
                                             {"max", g.max_m_per_min},
                                             {"trials", g.trials}};
+  }
+  if (const auto energy = energy_of(trials, results, "directions_far")) {
+    summary["energy"]["directions_far"] = *energy;
   }
   for (std::size_t i = 0; i < trials.size(); ++i) {
     if (!results[i].checks) continue;
