@@ -80,3 +80,10 @@ add_executable(bench_sensing_cost sensing_cost.cpp)
 target_link_libraries(bench_sensing_cost PRIVATE icosa::components_sensing_headless
                                                  icosa_bench_support CLI11::CLI11 fmt::fmt)
 icosa_strict(bench_sensing_cost)
+
+# 24 robots' end_cap_sensors over real Fast DDS into a state_estimator component, one process
+# pinned to one core, against publishing alone in the same run (issue 24).
+add_executable(bench_sensing_dds sensing_dds.cpp)
+target_link_libraries(bench_sensing_dds PRIVATE icosa::components icosa_bench_support CLI11::CLI11
+                                                nlohmann_json::nlohmann_json fmt::fmt)
+icosa_strict(bench_sensing_dds)
