@@ -49,6 +49,13 @@ int run_trials_command(const TrialsOptions& options) {
         "{:<15} {:>3} trials: gained toward the goal {:6.1f} m/min (min {:.1f}, max {:.1f})\n",
         g.group, g.trials, g.mean_m_per_min, g.min_m_per_min, g.max_m_per_min);
   }
+  if (report.energy) {
+    fmt::print(
+        "directions_far  energy: motor work {:.1f} J/m, electrical {:.1f} J/m; {:.1f} km "
+        "on one charge of every end cap\n",
+        report.energy->motor_work_j_per_m, report.energy->electrical_j_per_m,
+        report.energy->range_km);
+  }
   fmt::print("results in {}\n", out.string());
   return kExitOk;
 }

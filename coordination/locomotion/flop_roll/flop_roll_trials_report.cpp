@@ -212,29 +212,24 @@ std::string paths_csv(const std::vector<FlopRollTrial>& trials,
   return csv.str();
 }
 
-namespace {
-
-// A group's energy: motor work and electrical energy per metre from start to end (their
-// sums over the sums of distances), and the range on one charge of every end cap.
-std::optional<nlohmann::ordered_json> energy_of(const std::vector<FlopRollTrial>& trials,
-                                                const std::vector<FlopRollTrialResult>& results,
-                                                const std::string& group) {
-  double motor = 0.0, electrical = 0.0, metres = 0.0, capacity = 0.0;
+std::optional<GroupEnergy> energy_of(const std::vector<FlopRollTrial>& trials,
+                                     const std::vector<FlopRollTrialResult>& results,
+                                     const std::string& group) {
+  double motor = 0.0, electrical = 0.0, metres = 0.0;
+  GroupEnergy out;
   for (std::size_t i = 0; i < trials.size(); ++i) {
     if (trials[i].group != group) continue;
     motor += results[i].motor_work_j;
     electrical += results[i].electrical_j;
     metres += results[i].result.outcome.distance_m;
-    capacity = results[i].battery_capacity_j;
+    out.battery_capacity_j = results[i].battery_capacity_j;
   }
-  if (metres <= 0.0) return std::nullopt;
-  return nlohmann::ordered_json{{"motor_work_j_per_m", motor / metres},
-                                {"electrical_j_per_m", electrical / metres},
-                                {"battery_capacity_j", capacity},
-                                {"range_km", capacity / (electrical / metres) / 1000.0}};
+  if (metres <= 0.0 || electrical <= 0.0) return std::nullopt;
+  out.motor_work_j_per_m = motor / metres;
+  out.electrical_j_per_m = electrical / metres;
+  out.range_km = out.battery_capacity_j / out.electrical_j_per_m / 1000.0;
+  return out;
 }
-
-}  // namespace
 
 nlohmann::ordered_json trials_summary(const std::string& policy_file,
                                       const std::vector<FlopRollTrial>& trials,
@@ -248,7 +243,10 @@ nlohmann::ordered_json trials_summary(const std::string& policy_file,
                                             {"trials", g.trials}};
   }
   if (const auto energy = energy_of(trials, results, "directions_far")) {
-    summary["energy"]["directions_far"] = *energy;
+    summary["energy"]["directions_far"] = {{"motor_work_j_per_m", energy->motor_work_j_per_m},
+                                           {"electrical_j_per_m", energy->electrical_j_per_m},
+                                           {"battery_capacity_j", energy->battery_capacity_j},
+                                           {"range_km", energy->range_km}};
   }
   for (std::size_t i = 0; i < trials.size(); ++i) {
     if (!results[i].checks) continue;
@@ -277,6 +275,7 @@ TrialsReport write_trials_report(const std::filesystem::path& out, const std::st
                                      trials_summary(policy_file, trials, results).dump(2) + "\n");
   TrialsReport report;
   report.gains = gained_per_minute(trials, results);
+  report.energy = energy_of(trials, results, "directions_far");
   const std::string script = trials_plot_script(trials);
   // The first figure the script draws tells whether gnuplot succeeded; without one (only
   // the checks ran) there is nothing to draw.

@@ -43,8 +43,21 @@ nlohmann::ordered_json trials_summary(const std::string& policy_file,
 // drawn from trials.csv and paths.csv in its folder.
 std::string trials_plot_script(const std::vector<FlopRollTrial>& trials);
 
+// A group's cost per metre from start to end (sums over sums of distances), and the range on
+// one charge of every end cap's battery.
+struct GroupEnergy {
+  double motor_work_j_per_m = 0.0, electrical_j_per_m = 0.0;
+  double battery_capacity_j = 0.0, range_km = 0.0;
+};
+
+// The energy of `group`'s trials; none when they went nowhere.
+std::optional<GroupEnergy> energy_of(const std::vector<FlopRollTrial>& trials,
+                                     const std::vector<FlopRollTrialResult>& results,
+                                     const std::string& group);
+
 struct TrialsReport {
   std::vector<GroupGain> gains;
+  std::optional<GroupEnergy> energy;        // of directions_far, when it ran
   std::optional<std::string> plot_problem;  // what went wrong drawing the figures, if anything
 };
 

@@ -37,6 +37,30 @@ TEST(FlopRollTrialsReport, GainPerMinuteByGroup) {
   EXPECT_FALSE(summary.contains("physical"));  // no trial checked physics
 }
 
+// Energy per metre is the group's sums over its sum of distances (start to end), not a mean of
+// ratios; the range is the batteries' capacity over it.
+TEST(FlopRollTrialsReport, EnergyPerMetreAndRangeOfAGroup) {
+  const std::vector<FlopRollTrial> trials = {trial("directions_far", 60.0),
+                                             trial("directions_far", 60.0), trial("noise", 60.0)};
+  std::vector<FlopRollTrialResult> results(3);
+  const double metres[3] = {10.0, 30.0, 5.0}, electrical[3] = {2000.0, 2000.0, 9e9};
+  for (int i = 0; i < 3; ++i) {
+    results[i].result.outcome.distance_m = metres[i];
+    results[i].electrical_j = electrical[i];
+    results[i].motor_work_j = 0.25 * electrical[i];
+    results[i].battery_capacity_j = 3.024e6;
+  }
+  const auto energy = energy_of(trials, results, "directions_far");
+  ASSERT_TRUE(energy.has_value());
+  EXPECT_DOUBLE_EQ(energy->electrical_j_per_m, 4000.0 / 40.0);
+  EXPECT_DOUBLE_EQ(energy->motor_work_j_per_m, 1000.0 / 40.0);
+  EXPECT_DOUBLE_EQ(energy->range_km, 3.024e6 / 100.0 / 1000.0);
+  EXPECT_FALSE(energy_of(trials, results, "targets").has_value()) << "a group that did not run";
+  EXPECT_DOUBLE_EQ(trials_summary("p.yaml", trials, results)["energy"]["directions_far"]["range_km"]
+                       .get<double>(),
+                   30.24);
+}
+
 TEST(FlopRollTrialsReport, DrawsOnlyTheGroupsThatRan) {
   const std::string script = trials_plot_script({trial("targets", 60.0)});
   EXPECT_NE(script.find("set output 'targets.png'"), std::string::npos);
