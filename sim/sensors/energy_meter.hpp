@@ -3,12 +3,13 @@
 #include <array>
 #include <vector>
 
+#include "sim/sensors/battery.hpp"
 #include "sim/sensors/sensor_spec.hpp"
 #include "sim/world/robot_reading.hpp"
 
-// What a gait costs (issue 25): one robot's motor work and the electrical energy its end caps
-// draw, integrated over readings (the trapezoid rule), by the battery model's rules
-// (end_cap_power_w: drive efficiency, holding loss, idle draw; sensor_spec.hpp).
+// What a gait costs (issue 25): one robot's motor work, and the electrical energy its end caps
+// draw, each end cap's integrated by its own Battery (end_cap_power_w: drive efficiency,
+// holding loss, idle draw; the trapezoid rule over the readings).
 namespace icosa::sim::sensors {
 
 class EnergyMeter {
@@ -20,7 +21,7 @@ class EnergyMeter {
   // Mechanical: the motors' positive work (reeling in under tension), J.
   double motor_work_j() const { return motor_work_j_; }
   // Electrical: every end cap's draw, idle included, J.
-  double electrical_j() const { return electrical_j_; }
+  double electrical_j() const;
   // What all the end caps' batteries hold when full, J.
   double capacity_j() const;
 
@@ -28,9 +29,9 @@ class EnergyMeter {
   BatterySpec battery_;
   double spool_radius_m_;
   std::vector<std::array<int, 2>> carried_;
+  std::vector<Battery> batteries_;  // one per end cap
   bool started_ = false;
-  double time_s_ = 0.0, motor_w_ = 0.0, electrical_w_ = 0.0;
-  double motor_work_j_ = 0.0, electrical_j_ = 0.0;
+  double time_s_ = 0.0, motor_w_ = 0.0, motor_work_j_ = 0.0;
 };
 
 }  // namespace icosa::sim::sensors

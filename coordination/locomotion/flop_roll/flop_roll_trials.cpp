@@ -39,10 +39,13 @@ FlopRollTrialResult run_trial(const FlopRollPolicy& policy, const FlopRollTrial&
   const long energy_every = std::max(1L, steps_of(world, 0.01));
   const auto hook = [&](long steps) {
     if (out.senses) out.senses->observe(world, steps);
-    if (steps % energy_every == 0) energy.observe(world.read(0));
-    if (checks && steps > 0) checks->observe(world.read(0));
-    if (steps % every != 0) return;
-    const sim::world::RobotReading r = world.read(0);
+    const bool metered = steps % energy_every == 0, checked = checks && steps > 0;
+    const bool sampled = steps % every == 0;
+    if (!metered && !checked && !sampled) return;
+    const sim::world::RobotReading r = world.read(0);  // one reading for all of them
+    if (metered) energy.observe(r);
+    if (checked) checks->observe(r);
+    if (!sampled) return;
     out.path.push_back(
         {r.time_s, r.centre_of_mass_m.x, r.centre_of_mass_m.y, r.centre_of_mass_m.z});
     for (const auto& m : r.muscles) {

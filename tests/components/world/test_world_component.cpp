@@ -116,6 +116,46 @@ components:
   }
 }
 
+// A world in a container beside three probes, ready to be commanded: a commander on
+// muscle_command, a watcher on muscle_state (`watched`: its robot filter) and one on
+// component_status. `params`: the world's parameters, a YAML flow map.
+struct CommandedWorld {
+  CommandedWorld(const std::string& params, components::runtime::SubscriptionOptions watched)
+      : commander(components::runtime::make_component<Probe<msg::MuscleCommand>>(
+            test_context("commander"), components::runtime::topics::muscle_command,
+            components::runtime::SubscriptionOptions{}, false)),
+        watcher(components::runtime::make_component<Probe<msg::MuscleState>>(
+            test_context("watcher"), components::runtime::topics::muscle_state, watched)),
+        status(components::runtime::make_component<Probe<msg::ComponentStatus>>(
+            test_context("status"), components::runtime::topics::component_status)),
+        container(container_config("components:\n  - type: world\n    name: world\n    params: " +
+                                   params + "\n"),
+                  builtin_registry()) {
+    for (auto* c : {commander.get(), watcher.get(), status.get()}) {
+      c->configure();
+      c->activate();
+    }
+    container.configure();
+    EXPECT_TRUE(wait_until([&] { return out().matched_readers() >= 1; }));
+    container.activate();
+  }
+  Probe<msg::MuscleCommand>& out() { return static_cast<Probe<msg::MuscleCommand>&>(*commander); }
+  Probe<msg::MuscleState>& in() { return static_cast<Probe<msg::MuscleState>&>(*watcher); }
+  // The world's status messages at `level`, every sample's.
+  std::vector<std::string> said(msg::StatusLevel level) {
+    std::vector<std::string> out;
+    for (const auto& s : static_cast<Probe<msg::ComponentStatus>&>(*status).received()) {
+      if (s.component_name() == "world" && s.level() == level) {
+        out.push_back(s.message().to_string());
+      }
+    }
+    return out;
+  }
+
+  components::runtime::ComponentPtr commander, watcher, status;
+  components::runtime::Container container;
+};
+
 // Issue 22: one NaN muscle_command (from any program) used to stop the whole world for every
 // robot (std::clamp let it through, every later step threw "unstable"). It is dropped at the
 // edge, counted and reported once per robot; the world steps on, every robot still obeys.
@@ -125,27 +165,11 @@ TEST(WorldComponent, NonFiniteMuscleCommandsAreDroppedAndTheWorldStepsOn) {
       ("icosa_two_robots_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(world_file) << "robots:\n  - {model: superball, position_m: [0, 0, 0.7]}\n"
                                "  - {model: superball, position_m: [5, 0, 0.7]}\n";
-  auto commander = components::runtime::make_component<Probe<msg::MuscleCommand>>(
-      test_context("commander"), components::runtime::topics::muscle_command,
-      components::runtime::SubscriptionOptions{}, false);
-  auto watcher = components::runtime::make_component<Probe<msg::MuscleState>>(
-      test_context("watcher"), components::runtime::topics::muscle_state);
-  auto status = components::runtime::make_component<Probe<msg::ComponentStatus>>(
-      test_context("status"), components::runtime::topics::component_status);
-  for (auto* c : {commander.get(), watcher.get(), status.get()}) {
-    c->configure();
-    c->activate();
-  }
-  components::runtime::Container container(
-      container_config("components:\n  - type: world\n    name: world\n    params: "
-                       "{world_file: '" +
-                       world_file.string() +
-                       "', robot_ids: [3, 5], real_time_factor: 0, state_rate_hz: 50}\n"),
-      builtin_registry());
-  container.configure();
-  auto& out = static_cast<Probe<msg::MuscleCommand>&>(*commander);
-  ASSERT_TRUE(wait_until([&] { return out.matched_readers() >= 1; }));
-  container.activate();
+  CommandedWorld rig("{world_file: '" + world_file.string() +
+                         "', robot_ids: [3, 5], real_time_factor: 0, state_rate_hz: 50}",
+                     components::runtime::SubscriptionOptions{});
+  auto& container = rig.container;
+  auto& out = rig.out();
   const auto& world =
       dynamic_cast<const components::world::WorldComponent&>(*container.components()[0]);
   const auto command = [](std::uint32_t id, double target, double other) {
@@ -160,7 +184,7 @@ TEST(WorldComponent, NonFiniteMuscleCommandsAreDroppedAndTheWorldStepsOn) {
   ASSERT_TRUE(out.publish(command(3, std::nan(""), 0.9)));
   ASSERT_TRUE(out.publish(command(3, 0.8, HUGE_VAL)));
   ASSERT_TRUE(out.publish(command(5, 0.8, 0.9)));
-  auto& in = static_cast<Probe<msg::MuscleState>&>(*watcher);
+  auto& in = rig.in();
   const auto latest = [&](std::uint32_t id) {
     const auto samples = in.received();
     for (auto s = samples.rbegin(); s != samples.rend(); ++s) {
@@ -187,12 +211,7 @@ TEST(WorldComponent, NonFiniteMuscleCommandsAreDroppedAndTheWorldStepsOn) {
   ASSERT_TRUE(wait_until([&] { return std::abs(latest(3).rest_lengths_m()[2] - 0.8) < 1e-9; },
                          std::chrono::seconds(60)));
   // One warning, naming the robot and what was wrong.
-  std::vector<std::string> warnings;
-  for (const auto& s : static_cast<Probe<msg::ComponentStatus>&>(*status).received()) {
-    if (s.component_name() == "world" && s.level() == msg::StatusLevel::STATUS_WARNING) {
-      warnings.push_back(s.message().to_string());
-    }
-  }
+  const std::vector<std::string> warnings = rig.said(msg::StatusLevel::STATUS_WARNING);
   container.shutdown();
   std::filesystem::remove(world_file);
   ASSERT_EQ(warnings.size(), 1u);
@@ -203,26 +222,9 @@ TEST(WorldComponent, NonFiniteMuscleCommandsAreDroppedAndTheWorldStepsOn) {
 // Issue 25: a policy made for another model drove a robot's muscles without a word. A command
 // says its model; the world drops one for a robot of another model, with one error naming both.
 TEST(WorldComponent, ACommandMadeForAnotherModelIsDroppedWithAnError) {
-  auto commander = components::runtime::make_component<Probe<msg::MuscleCommand>>(
-      test_context("commander"), components::runtime::topics::muscle_command,
-      components::runtime::SubscriptionOptions{}, false);
-  auto watcher = components::runtime::make_component<Probe<msg::MuscleState>>(
-      test_context("watcher"), components::runtime::topics::muscle_state,
-      components::runtime::SubscriptionOptions{3});
-  auto status = components::runtime::make_component<Probe<msg::ComponentStatus>>(
-      test_context("status"), components::runtime::topics::component_status);
-  for (auto* c : {commander.get(), watcher.get(), status.get()}) {
-    c->configure();
-    c->activate();
-  }
-  components::runtime::Container container(
-      container_config("components:\n  - type: world\n    name: world\n    params: "
-                       "{robot_ids: [3], real_time_factor: 0, state_rate_hz: 50}\n"),
-      builtin_registry());
-  container.configure();
-  auto& out = static_cast<Probe<msg::MuscleCommand>&>(*commander);
-  ASSERT_TRUE(wait_until([&] { return out.matched_readers() >= 1; }));
-  container.activate();
+  CommandedWorld rig("{robot_ids: [3], real_time_factor: 0, state_rate_hz: 50}",
+                     components::runtime::SubscriptionOptions{3});
+  auto& out = rig.out();
   const auto command = [](const std::string& model) {
     msg::MuscleCommand c;
     c.robot_id(3);
@@ -234,18 +236,13 @@ TEST(WorldComponent, ACommandMadeForAnotherModelIsDroppedWithAnError) {
   // The distinct error messages (the status is a state: later samples repeat it).
   const auto errors = [&] {
     std::vector<std::string> out;
-    for (const auto& s : static_cast<Probe<msg::ComponentStatus>&>(*status).received()) {
-      const std::string message = s.message().to_string();
-      if (s.component_name() == "world" && s.level() == msg::StatusLevel::STATUS_ERROR &&
-          std::find(out.begin(), out.end(), message) == out.end()) {
-        out.push_back(message);
-      }
+    for (const std::string& message : rig.said(msg::StatusLevel::STATUS_ERROR)) {
+      if (std::find(out.begin(), out.end(), message) == out.end()) out.push_back(message);
     }
     return out;
   };
-  auto& in = static_cast<Probe<msg::MuscleState>&>(*watcher);
   const auto latest = [&] {
-    const auto samples = in.received();
+    const auto samples = rig.in().received();
     return samples.empty() ? msg::MuscleState{} : samples.back();
   };
   ASSERT_TRUE(out.publish(command("superball-openloop")));
@@ -256,7 +253,7 @@ TEST(WorldComponent, ACommandMadeForAnotherModelIsDroppedWithAnError) {
   ASSERT_TRUE(out.publish(command("superball")));  // its own model (empty would do as well)
   ASSERT_TRUE(wait_until([&] { return std::abs(latest().rest_lengths_m()[2] - 0.8) < 1e-9; },
                          std::chrono::seconds(60)));
-  container.shutdown();
+  rig.container.shutdown();
   const auto said = errors();
   ASSERT_EQ(said.size(), 1u) << "one error per robot";
   EXPECT_NE(said[0].find("robot 3"), std::string::npos) << said[0];
