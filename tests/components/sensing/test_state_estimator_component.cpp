@@ -8,7 +8,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "components/runtime/message_time.hpp"
 #include "components/world/world_component.hpp"
@@ -86,6 +88,16 @@ struct MissionRun {
     return std::nullopt;
   }
 
+  // The latest estimate stamped at or after `from_s` whose truth sample arrived, with that sample.
+  std::pair<msg::RobotState, std::optional<msg::GroundTruth>> latest_state_with_truth(
+      double from_s) const {
+    const auto got = as<msg::RobotState>(states).received();
+    for (auto it = got.rbegin(); it != got.rend() && seconds_of(it->stamp()) >= from_s; ++it) {
+      if (auto t = truth_at(*it)) return {*it, t};
+    }
+    return {got.empty() ? msg::RobotState{} : got.back(), std::nullopt};
+  }
+
   components::runtime::Container container;
   components::runtime::ComponentPtr states, truth;
   bool finished = false;
@@ -117,9 +129,11 @@ TEST(StateEstimatorComponent, EstimatesARestingRobotFromItsSensorsAlone) {
   ASSERT_TRUE(run.finished);
   const auto states = MissionRun::as<msg::RobotState>(run.states).received();
   ASSERT_FALSE(states.empty());
-  const msg::RobotState& last = states.back();
-  const auto truth = run.truth_at(last);
-  ASSERT_TRUE(truth) << "no ground_truth stamped " << seconds_of(last.stamp());
+  // ground_truth is best effort (sensor_data): a loaded machine may lose the last instant's sample,
+  // so the check takes the latest estimate of the last half second whose truth arrived.
+  const auto [last, truth] = run.latest_state_with_truth(kDurationS - 0.5);
+  ASSERT_TRUE(truth) << "no ground_truth arrived for any estimate after "
+                     << seconds_of(states.back().stamp()) - 0.5 << " s";
   EXPECT_EQ(last.source(), 0);
   EXPECT_EQ(last.base_face_source(), 1) << "from the contact switches";
   EXPECT_EQ(last.base_face(), truth->base_face());
