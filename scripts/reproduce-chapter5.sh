@@ -8,14 +8,18 @@
 #                         episodes (seed 1: the main runs here and in runs/chapter4/)
 #   muscles12/, muscles8/, hills/        config/experiments/chapter5/*.yaml
 #   superball/            flop and roll on 5.3's robot (the superball preset), 1,500 episodes
+#   superball_text/sS/, superball_500n/sS/   5.3's robot learned as 5.3 describes it
+#                         (config/experiments/chapter5/flop_roll_superball*.yaml), seeds 1-3,
+#                         5,000 episodes each
 #   trials/NAME/          icosa policy trials of each best policy (5.3.1-5.3.5)
 #   fig5_4.csv/.gp/.png   the learning curves side by side
 # Every run checkpoints each generation: running the script again resumes where it stopped.
-# Usage: scripts/reproduce-chapter5.sh [main|seeds|variants|trials|summary]...
+# Usage: scripts/reproduce-chapter5.sh [main|seeds|variants|superball|trials|summary]...
 #        (default: all of them, in that order)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-# ICOSA: the executable to use (a copy keeps long runs going while the build tree relinks)
+# ICOSA: the executable to use (a copy keeps long runs going while the build tree relinks; with
+# LD_LIBRARY_PATH on a copy of build/lib, its libraries too)
 icosa="${ICOSA:-${ICOSA_BUILD_DIR:-$root/build}/apps/cli/icosa}"
 out="$root/runs/chapter5"
 cd "$root"
@@ -25,8 +29,8 @@ mkdir -p "$out/variants"
 # variant BASE NAME KEY=VALUE...: BASE with those keys replaced, as runs/chapter5/variants/NAME.yaml
 variant() { local base="$1"; shift; experiment_variant "$base" "$out/variants" "$@"; }
 
-learn() {  # learn FILE DIR
-  "$icosa" learn roll "$1" --out "$2" --resume
+learn() {  # learn FILE DIR (THREADS: threads per run, default the file's)
+  "$icosa" learn roll "$1" --out "$2" --resume ${THREADS:+--threads "$THREADS"}
 }
 
 main_run() { learn config/experiments/flop_roll.yaml "$out/flop_roll"; }
@@ -49,6 +53,17 @@ variant_runs() {
   # 5.3's robot (config/robots/superball.yaml: 3 kg struts, 0.3 m/s motors, 0.5-1.1 m).
   learn "$(variant config/experiments/flop_roll.yaml superball episodes=1500 model=superball)" \
     "$out/superball"
+}
+
+# 5.3's robot at 100 Hz: the text's lengths and limit (0.65-1.1 m, 150 N) and the public code's
+# with the hardware's limit (0.6-1.1 m, 500 N), seeds 1-3 of each.
+superball_runs() {
+  for seed in 1 2 3; do
+    for name in text:flop_roll_superball 500n:flop_roll_superball_500n; do
+      learn "$(variant "config/experiments/chapter5/${name#*:}.yaml" "superball_${name%%:*}_s$seed" \
+        seed=$seed)" "$out/superball_${name%%:*}/s$seed"
+    done
+  done
 }
 
 trial_runs() {
@@ -98,8 +113,9 @@ for step in "${steps[@]}"; do
     main) main_run ;;
     seeds) seed_runs ;;
     variants) variant_runs ;;
+    superball) superball_runs ;;
     trials) trial_runs ;;
     summary) summary ;;
-    *) echo "unknown step '$step' (main, seeds, variants, trials, summary)" >&2; exit 2 ;;
+    *) echo "unknown step '$step' (main, seeds, variants, superball, trials, summary)" >&2; exit 2 ;;
   esac
 done
