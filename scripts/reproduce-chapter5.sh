@@ -11,10 +11,12 @@
 #   superball_text/sS/, superball_500n/sS/   5.3's robot learned as 5.3 describes it
 #                         (config/experiments/chapter5/flop_roll_superball*.yaml), seeds 1-3,
 #                         5,000 episodes each
+#   superball_hills/sS/   the same on fresh random hills every episode
+#                         (flop_roll_superball_hills.yaml), seeds 1-3
 #   trials/NAME/          icosa policy trials of each best policy (5.3.1-5.3.5)
 #   fig5_4.csv/.gp/.png   the learning curves side by side
 # Every run checkpoints each generation: running the script again resumes where it stopped.
-# Usage: scripts/reproduce-chapter5.sh [main|seeds|variants|superball|trials|summary]...
+# Usage: scripts/reproduce-chapter5.sh [main|seeds|variants|superball|superball_hills|trials|summary]...
 #        (default: all of them, in that order)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -66,6 +68,13 @@ superball_runs() {
   done
 }
 
+superball_hills_runs() {
+  for seed in 1 2 3; do
+    learn "$(variant config/experiments/chapter5/flop_roll_superball_hills.yaml \
+      "superball_hills_s$seed" seed=$seed)" "$out/superball_hills/s$seed"
+  done
+}
+
 trial_runs() {
   "$icosa" policy trials config/policies/flop_roll.yaml --out "$out/trials/shipped"
   for name in flop_roll muscles12 muscles8 hills superball; do
@@ -114,8 +123,9 @@ for step in "${steps[@]}"; do
     seeds) seed_runs ;;
     variants) variant_runs ;;
     superball) superball_runs ;;
+    superball_hills) superball_hills_runs ;;
     trials) trial_runs ;;
     summary) summary ;;
-    *) echo "unknown step '$step' (main, seeds, variants, superball, trials, summary)" >&2; exit 2 ;;
+    *) echo "unknown step '$step' (main, seeds, variants, superball, superball_hills, trials, summary)" >&2; exit 2 ;;
   esac
 done

@@ -4,14 +4,17 @@
 #include <string>
 #include <utility>
 
+#include "coordination/experiments/parallel_for.hpp"
 #include "coordination/locomotion/batch_worlds.hpp"
+#include "coordination/locomotion/team_draws.hpp"
 #include "coordination/locomotion/team_runner.hpp"
 
 namespace icosa::coordination::locomotion {
 
 // What the local batch evaluators (open loop, flop and roll) share: their setup, its batch
 // size, and the reset world of a batch share. A subclass turns genomes into robots and plays
-// them in that world (play_teams).
+// them in that world (play_teams). On fresh hills (setup().fresh_hills) each team plays alone
+// in a world of its own, the teams on the setup's threads.
 template <class Setup>
 class BatchWorldScorer : public BatchScorer {
  public:
@@ -31,6 +34,7 @@ class BatchWorldScorer : public BatchScorer {
       throw std::invalid_argument(name_ + ": " + std::to_string(genomes.size()) +
                                   " teams for a batch of " + std::to_string(setup_.batch));
     }
+    if (setup_.fresh_hills) return play_on_fresh_hills(genomes, first_stream);
     return play_teams(worlds_.reset_world(genomes.size(), first_stream), genomes);
   }
 
@@ -42,6 +46,17 @@ class BatchWorldScorer : public BatchScorer {
   Setup setup_;
 
  private:
+  std::vector<TeamOutcome> play_on_fresh_hills(const TeamGenomes& genomes,
+                                               std::size_t first_stream) {
+    std::vector<TeamOutcome> out(genomes.size());
+    experiments::parallel_for(genomes.size(), static_cast<int>(setup_.threads), [&](std::size_t t) {
+      const auto world =
+          fresh_hills_world(setup_, terrain_seed_of(genomes[t], setup_.seed), first_stream + t);
+      out[t] = play_teams(*world, TeamGenomes{genomes[t]}).front();
+    });
+    return out;
+  }
+
   BatchWorlds worlds_;
   std::string name_;
 };

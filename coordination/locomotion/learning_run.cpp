@@ -107,6 +107,11 @@ void read_robot(ParameterReader& root, std::size_t genes, LearningExperiment& e)
       terrain.defined()) {
     e.terrain = sim::world::parse_terrain(terrain);
   }
+  read(root, "terrain_per_episode", e.terrain_per_episode);
+  if (e.terrain_per_episode && !dynamic_cast<const sim::world::HillsTerrain*>(e.terrain.get())) {
+    root.field("terrain_per_episode")
+        .fail("terrain_per_episode needs a terrain of type hills (without obstacles)");
+  }
   e.robot = sim::world::load_model_by_name(e.model);
   if (const auto overrides = root.get_field("model_overrides", "a mapping of model overrides");
       overrides.defined()) {
@@ -127,13 +132,6 @@ void read_robot(ParameterReader& root, std::size_t genes, LearningExperiment& e)
 
 std::string experiment_kind_of(const std::filesystem::path& file) {
   return kind_of_file(file, "openloop_roll or flop_roll");
-}
-
-sim::world::RobotPlacement learning_placement(const sim::model::TensegrityModel& model,
-                                              const sim::world::Terrain& terrain) {
-  return sim::world::RobotPlacement{
-      model, sim::geometry::Vec3{0.0, 0.0, 0.7 + terrain.height(0.0, 0.0)},
-      sim::world::face_down_orientation(model, sim::world::first_equilateral_face(model))};
 }
 
 LearningExperiment read_learning_experiment(const std::filesystem::path& file,
@@ -162,6 +160,9 @@ BatchEpisodeSetup batch_setup_of(const LearningExperiment& e) {
   BatchEpisodeSetup setup;
   setup.robot = learning_placement(e.robot, *e.terrain);
   setup.terrain = e.terrain;
+  if (e.terrain_per_episode) {
+    setup.fresh_hills = dynamic_cast<const sim::world::HillsTerrain&>(*e.terrain).spec();
+  }
   setup.episode_s = e.episode_s;
   setup.control_period_s = e.control_period_s;
   setup.step_s = e.step_s;

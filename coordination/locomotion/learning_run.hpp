@@ -22,6 +22,8 @@
 //   model_overrides: {...}           as in world files (sim::model::apply_overrides); a policy
 //                                    learned with them plays only on a robot that has them
 //   terrain: {type: hills, ...}     as in world files (default flat); the robot starts on it
+//   terrain_per_episode: false       true: every episode on hills of its own (the terrain's
+//                                    settings, a seed the team draws; 5.3.4's random hills)
 //   episode_s: 60
 //   control_period_s: 0.1
 //   step_s: 0.001
@@ -44,6 +46,7 @@ struct LearningExperiment {
   std::string model = "superball-openloop";
   sim::model::TensegrityModel robot;  // the model, overrides applied
   std::shared_ptr<const sim::world::Terrain> terrain = std::make_shared<sim::world::FlatTerrain>();
+  bool terrain_per_episode = false;
   double episode_s = 60.0;
   double control_period_s = 0.1;
   double step_s = 0.001;
@@ -68,12 +71,6 @@ LearningExperiment read_learning_experiment(const std::filesystem::path& file,
 // The episodes the experiment asks for, from learning_placement (every backend scores teams
 // with them).
 BatchEpisodeSetup batch_setup_of(const LearningExperiment& experiment);
-
-// Where every episode starts: centre 0.7 m above the ground at the origin, on the model's
-// first equilateral face (config/worlds/roll_openloop.yaml is the same as a world file).
-sim::world::RobotPlacement learning_placement(
-    const sim::model::TensegrityModel& model,
-    const sim::world::Terrain& terrain = sim::world::FlatTerrain());
 
 struct GenerationLine {
   std::size_t generation = 0;

@@ -25,7 +25,8 @@ icosa_add_coordination_test(learners SOURCES learners/test_sarsa.cpp learners/te
 icosa_add_coordination_test(locomotion COST 20 SOURCES
   locomotion/openloop/test_openloop_evaluator.cpp locomotion/openloop/test_openloop_experiment.cpp
   locomotion/openloop/test_openloop_player.cpp locomotion/openloop/test_periodic_signal.cpp
-  locomotion/openloop/test_policy_analysis.cpp
+  locomotion/openloop/test_policy_analysis.cpp locomotion/test_batch_worlds.cpp
+  locomotion/test_team_draws.cpp
   locomotion/flop_roll/test_flop_roll_controller.cpp
   locomotion/flop_roll/test_flop_roll_experiment.cpp
   locomotion/flop_roll/test_flop_roll_policy.cpp locomotion/flop_roll/test_flop_roll_trials.cpp

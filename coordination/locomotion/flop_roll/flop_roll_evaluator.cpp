@@ -1,12 +1,9 @@
 #include "coordination/locomotion/flop_roll/flop_roll_evaluator.hpp"
 
-#include <bit>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
-#include "coordination/experiments/run_seed.hpp"
 #include "coordination/locomotion/flop_roll/flop_roll_playback.hpp"
 
 namespace icosa::coordination::locomotion::flop_roll {
@@ -23,14 +20,6 @@ std::array<std::vector<double>, 2> pooled_lengths_of(
     lengths[1].push_back((*genome)[1]);
   }
   return lengths;
-}
-
-double goal_angle_of(const std::vector<const coevolution::Genome*>& team, std::uint64_t seed) {
-  std::uint64_t h = experiments::splitmix64(seed);
-  for (const coevolution::Genome* genome : team) {
-    for (double gene : *genome) h = experiments::splitmix64(h ^ std::bit_cast<std::uint64_t>(gene));
-  }
-  return 2.0 * std::numbers::pi * static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 
 FlopRollEvaluator::FlopRollEvaluator(FlopRollSetup setup)

@@ -6,14 +6,13 @@
 #include "coordination/locomotion/batch_world_scorer.hpp"
 #include "coordination/locomotion/flop_roll/flop_roll_policy.hpp"
 #include "coordination/locomotion/flop_roll/pooled_flop_policy.hpp"
+#include "coordination/locomotion/team_draws.hpp"
 
 // Scores teams of pooled flop policies (dissertation 5.3) on the Simbody world: agent m's
 // genome is role m's preferred rest length on the canonical equilateral and isosceles states
 // (2 genes), and a team's score is the distance its robot gains toward a goal in one episode
 // (0 when the episode turns infeasible). Each episode's goal lies goal_distance_m away in a
-// direction drawn from the seed and the team itself (a hash of its genes): every backend,
-// rank count and resume gives an episode the same goal without passing episode numbers
-// around, and the directions are uniform over the learning run.
+// direction the team draws (goal_angle_of, team_draws.hpp).
 namespace icosa::coordination::locomotion::flop_roll {
 
 struct FlopRollSetup : BatchEpisodeSetup {
@@ -33,7 +32,5 @@ class FlopRollEvaluator final : public BatchWorldScorer<FlopRollSetup> {
 // The pooled policy a team stands for.
 std::array<std::vector<double>, 2> pooled_lengths_of(
     const std::vector<const coevolution::Genome*>& team);
-// The angle (radians, 0-2 pi) of the goal direction the team's episode draws.
-double goal_angle_of(const std::vector<const coevolution::Genome*>& team, std::uint64_t seed);
 
 }  // namespace icosa::coordination::locomotion::flop_roll

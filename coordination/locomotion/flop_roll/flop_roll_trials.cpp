@@ -121,20 +121,24 @@ void add_directions(TrialSet& set, double tolerance_m) {
           0.0});
 }
 
+// A trial on `terrain`, the robot set down on it as learning sets it down (its face against
+// the ground under it).
+void on_terrain(FlopRollTrial& trial, std::shared_ptr<const sim::world::Terrain> terrain) {
+  trial.world.terrain = std::move(terrain);
+  trial.world.robots[0] = learning_placement(trial.world.robots[0].model, *trial.world.terrain);
+  trial.check_physics = true;
+}
+
 void add_terrain(TrialSet& set) {
   set.ahead("terrain", "flat", 0.0)->check_physics = true;
-  auto* incline = set.ahead("terrain", "incline 20 % uphill", 0.20);
-  incline->world.terrain = std::make_shared<sim::world::InclineTerrain>(std::atan(0.20));
-  incline->check_physics = true;
+  on_terrain(*set.ahead("terrain", "incline 20 % uphill", 0.20),
+             std::make_shared<sim::world::InclineTerrain>(std::atan(0.20)));
   sim::world::HillsSpec hills;
   hills.max_grade_rad = std::atan(0.33);
   hills.extent_m = 100.0;
   hills.seed = 2;  // not the map config/experiments/chapter5/flop_roll_hills.yaml learns on
-  auto* hilly = set.ahead("terrain", "hills up to 33 %", 0.33);
-  hilly->world.terrain = std::make_shared<sim::world::HillsTerrain>(hills);
-  // The start stands on the hills as it stands on flat ground.
-  hilly->world.robots[0].position_m.z += hilly->world.terrain->height(0.0, 0.0);
-  hilly->check_physics = true;
+  on_terrain(*set.ahead("terrain", "hills up to 33 %", 0.33),
+             std::make_shared<sim::world::HillsTerrain>(hills));
 }
 
 // Whether the gait is physical, not an artefact of this world: grippier ground (sliding

@@ -83,6 +83,16 @@ TEST(FlopRollExperiment, MistakesNameTheirField) {
   }
   std::ofstream(file) << "kind: flop_roll\ngoal_distance_m: -3\n";
   EXPECT_THROW(load_flop_roll_experiment(file), sim::config::ConfigError);
+  std::ofstream(file) << "kind: flop_roll\nterrain_per_episode: true\n";
+  try {
+    load_flop_roll_experiment(file);
+    ADD_FAILURE() << "fresh terrain needs hills";
+  } catch (const sim::config::ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("terrain_per_episode needs a terrain of type hills"),
+              std::string::npos)
+        << error.what();
+    EXPECT_NE(std::string(error.what()).find(":2"), std::string::npos) << "its line";
+  }
   std::ofstream(file) << "kind: openloop_roll\n";
   EXPECT_THROW(load_flop_roll_experiment(file), sim::config::ConfigError);
   std::filesystem::remove(file);
