@@ -45,6 +45,10 @@ inline bool all_finite(const msg::Twist& twist) {
 inline bool all_finite(const msg::MuscleCommand& command) {
   return all_finite_each(command.target_rest_lengths_m());
 }
+inline bool all_finite(const msg::MuscleState& muscles) {
+  return all_finite_each(muscles.rest_lengths_m()) && all_finite_each(muscles.lengths_m()) &&
+         all_finite_each(muscles.tensions_n());
+}
 inline bool all_finite(const msg::RobotState& state) {
   return all_finite(state.body_pose()) && all_finite(state.body_velocity()) &&
          all_finite_each(state.position_covariance()) &&

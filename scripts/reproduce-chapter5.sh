@@ -60,8 +60,8 @@ variant_runs() {
 # 5.3's robot at 100 Hz: the text's lengths and limit (0.65-1.1 m, 150 N) and the public code's
 # with the hardware's limit (0.6-1.1 m, 500 N), seeds 1-3 of each.
 superball_runs() {
-  for seed in 1 2 3; do
-    for name in text:flop_roll_superball 500n:flop_roll_superball_500n; do
+  for name in text:flop_roll_superball 500n:flop_roll_superball_500n; do
+    for seed in 1 2 3; do
       learn "$(variant "config/experiments/chapter5/${name#*:}.yaml" "superball_${name%%:*}_s$seed" \
         seed=$seed)" "$out/superball_${name%%:*}/s$seed"
     done

@@ -62,6 +62,8 @@ void FlopRollLocomotion::on_configure(runtime::Parameters& params) {
   mine.robot_id = robot_id_;
   create_subscription(
       runtime::topics::robot_state, [this](const msg::RobotState& s) { on_state(s); }, mine);
+  create_subscription(
+      runtime::topics::muscle_state, [this](const msg::MuscleState& m) { on_muscles(m); }, mine);
   if (follow_goal_) {
     create_subscription(
         runtime::topics::goal, [this](const msg::Goal& g) { on_goal(g); }, mine);
@@ -112,8 +114,33 @@ void FlopRollLocomotion::on_path(const msg::Path& path) {
   route_to(std::move(route));
 }
 
+void FlopRollLocomotion::on_muscles(const msg::MuscleState& muscles) {
+  if (!trusted(muscles, dropped_muscles_, "muscle_state")) return;
+  const std::size_t count = policy_->model().muscles.size();
+  rest_lengths_m_.assign(muscles.rest_lengths_m().begin(),
+                         muscles.rest_lengths_m().begin() + static_cast<long>(count));
+  muscles_stamp_ns_ = runtime::from_message_time(muscles.stamp()).count();
+  if (pending_state_ &&
+      runtime::from_message_time(pending_state_->stamp()).count() == muscles_stamp_ns_) {
+    const msg::RobotState state = *pending_state_;
+    pending_state_.reset();
+    control(state);
+  }
+}
+
 void FlopRollLocomotion::on_state(const msg::RobotState& state) {
   if (!trusted(state, dropped_states_, "robot_state")) return;
+  // A robot that publishes muscle_state is controlled on the state and the encoders of one
+  // instant, whichever of the two arrives first (as the headless run reads them together).
+  if (muscles_stamp_ns_ >= 0 &&
+      runtime::from_message_time(state.stamp()).count() != muscles_stamp_ns_) {
+    pending_state_ = state;
+    return;
+  }
+  control(state);
+}
+
+void FlopRollLocomotion::control(const msg::RobotState& state) {
   const std::int64_t now_ns = runtime::from_message_time(state.stamp()).count();
   const double now_s = runtime::seconds_of(state.stamp());
   flop_roll::FlopRollSensing sensing;
@@ -123,6 +150,7 @@ void FlopRollLocomotion::on_state(const msg::RobotState& state) {
   sensing.orientation = {q.w(), q.x(), q.y(), q.z()};
   sensing.position_m = vec_of(state.body_pose().position_m());
   sensing.leaning = state.leaning();
+  sensing.rest_lengths_m = rest_lengths_m_;
   track_.see(now_s, sensing.position_m);
   last_state_time_s_.store(now_s);
   if (driver_->has_route() && !start_distance_m_) {

@@ -20,8 +20,11 @@ namespace icosa::components::locomotion {
 // commands muscle_command once per control period of robot_state's sim time (stamped with
 // the state's time, resent for a repeated state: a world in lockstep waiting for it, whose
 // run then is the headless run); with no route, or before it has seen its robot rest on a
-// face, it commands nothing new (mask 0). At the route's end, within tolerance, it commands
-// the model's rest lengths once and stops; a new goal or path starts it again.
+// face, it commands nothing new (mask 0). Near the route's end it makes the final approach
+// (coordination/locomotion/flop_roll/final_approach.hpp); landed within tolerance it holds its
+// motors where muscle_state's rest lengths (the motors' encoders) say they are, or, before any
+// muscle_state, at the model's rest lengths, and once settled there it stops; a new goal or
+// path starts it again.
 //
 // Parameters: policy_file (required), robot_id 0, goal_m [x, y] (optional),
 // follow "any" (goal and path topics; "goal": only goal, as behind a router that moves the
@@ -31,8 +34,9 @@ namespace icosa::components::locomotion {
 // summary_file "" (else written at shutdown: start and end, distance_to_goal_m at the start
 // and the end, reached and when, commands, faces entered).
 //
-// Untrusted input (any program may publish goal, path and robot_state): a goal, a path or a
-// robot_state with a number that is not finite (a NaN target or waypoint, a NaN pose) is
+// Untrusted input (any program may publish goal, path, robot_state and muscle_state): a goal,
+// a path, a robot_state or a muscle_state with a number that is not finite (a NaN target or
+// waypoint, a NaN pose) is
 // dropped (the robot keeps its route and last command), counted, and reported as a
 // component_status warning at the first of each topic.
 class FlopRollLocomotion final : public runtime::Component {
@@ -43,15 +47,18 @@ class FlopRollLocomotion final : public runtime::Component {
   long commands_sent() const { return commands_.load(); }
   double last_state_time_s() const { return last_state_time_s_.load(); }
   bool reached() const { return reached_.load(); }
-  // Goal, path and robot_state samples dropped as not finite.
+  // Goal, path, robot_state and muscle_state samples dropped as not finite.
   long dropped_samples() const {
-    return dropped_goals_.total() + dropped_paths_.total() + dropped_states_.total();
+    return dropped_goals_.total() + dropped_paths_.total() + dropped_states_.total() +
+           dropped_muscles_.total();
   }
 
  private:
   void on_configure(runtime::Parameters& params) override;
   void on_finish() override;
   void on_state(const msg::RobotState& state);
+  void on_muscles(const msg::MuscleState& muscles);
+  void control(const msg::RobotState& state);
   void on_goal(const msg::Goal& goal);
   void on_path(const msg::Path& path);
   void route_to(coordination::locomotion::flop_roll::FlopRollRoute route);
@@ -70,7 +77,10 @@ class FlopRollLocomotion final : public runtime::Component {
   std::int64_t period_ns_ = 100'000'000;
   long last_instant_ = -1;
   std::int64_t last_stamp_ns_ = -1;
-  std::vector<double> targets_;  // the last command (empty: none yet)
+  std::vector<double> targets_;                   // the last command (empty: none yet)
+  std::vector<double> rest_lengths_m_;            // the newest muscle_state's (empty: none yet)
+  std::int64_t muscles_stamp_ns_ = -1;            // its stamp (-1: none yet)
+  std::optional<msg::RobotState> pending_state_;  // waiting for its instant's muscle_state
   std::uint32_t mask_ = 0;
   std::uint32_t actuated_ = 0;              // the policy's actuated muscles
   RobotTrack track_;                        // every state, in the order they come
@@ -78,7 +88,7 @@ class FlopRollLocomotion final : public runtime::Component {
   std::atomic<long> commands_{0};
   std::atomic<double> last_state_time_s_{-1.0};
   std::atomic<bool> reached_{false};
-  DroppedSamples dropped_goals_, dropped_paths_, dropped_states_;
+  DroppedSamples dropped_goals_, dropped_paths_, dropped_states_, dropped_muscles_;
   runtime::Publisher<msg::MuscleCommand> out_;
 };
 

@@ -3,35 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/geometry/quaternion.hpp"
+
 namespace icosa::sim::world {
-namespace {
 
-using Quaternion = std::array<double, 4>;
-
-Quaternion multiply(const Quaternion& a, const Quaternion& b) {
-  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
-}
-
-// The shortest rotation taking unit vector `from` to unit vector `to`.
-Quaternion rotation_between(const geometry::Vec3& from, const geometry::Vec3& to) {
-  const double dot = from.x * to.x + from.y * to.y + from.z * to.z;
-  if (dot < -1.0 + 1e-12) {  // opposite: half a turn about any perpendicular axis
-    const geometry::Vec3 axis = std::abs(from.x) < 0.9 ? geometry::Vec3{0.0, -from.z, from.y}
-                                                       : geometry::Vec3{-from.z, 0.0, from.x};
-    const double n = std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
-    return {0.0, axis.x / n, axis.y / n, axis.z / n};
-  }
-  Quaternion q{1.0 + dot, from.y * to.z - from.z * to.y, from.z * to.x - from.x * to.z,
-               from.x * to.y - from.y * to.x};
-  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  for (double& c : q) c /= n;
-  return q;
-}
-
-}  // namespace
+using geometry::multiply;
+using geometry::rotation_between;
 
 std::array<double, 4> face_down_orientation(const model::TensegrityModel& model, std::size_t face) {
   if (face >= model.hull_faces.size()) {

@@ -27,11 +27,13 @@ icosa_add_coordination_test(locomotion COST 20 SOURCES
   locomotion/openloop/test_openloop_player.cpp locomotion/openloop/test_periodic_signal.cpp
   locomotion/openloop/test_policy_analysis.cpp locomotion/test_batch_worlds.cpp
   locomotion/test_team_draws.cpp
-  locomotion/flop_roll/test_flop_roll_controller.cpp
-  locomotion/flop_roll/test_flop_roll_experiment.cpp
+  locomotion/flop_roll/test_final_approach.cpp locomotion/flop_roll/test_flop_roll_controller.cpp
+  locomotion/flop_roll/test_flop_roll_evaluator.cpp locomotion/flop_roll/test_flop_roll_experiment.cpp
   locomotion/flop_roll/test_flop_roll_policy.cpp locomotion/flop_roll/test_flop_roll_trials.cpp
   locomotion/flop_roll/test_flop_roll_trials_report.cpp locomotion/flop_roll/test_flop_state.cpp
   locomotion/flop_roll/test_model_symmetry.cpp locomotion/flop_roll/test_pooled_flop_policy.cpp)
+# The evaluator's test compares its motor work with the trials' energy meter.
+target_link_libraries(test_coordination_locomotion PRIVATE icosa::sim_sensors)
 icosa_add_coordination_test(rewards SOURCES
   rewards/test_bar_rewards.cpp rewards/test_information_mask.cpp rewards/test_poi_rewards.cpp)
 icosa_add_coordination_test(ris SOURCES

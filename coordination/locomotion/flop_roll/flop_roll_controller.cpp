@@ -18,14 +18,18 @@ FlopRollController::FlopRollController(std::shared_ptr<const PooledFlopPolicy> p
   if (!policy_) throw std::invalid_argument("flop-and-roll controller: no policy");
 }
 
-std::optional<std::vector<double>> FlopRollController::update(const FlopRollSensing& now,
-                                                              const sim::geometry::Vec3& goal_m) {
+int FlopRollController::base_face(const FlopRollSensing& now) const {
   const sim::model::TensegrityModel& model = policy_->model();
   // Leaning, the face is found from the orientation; on open ground from the contacts alone
   // (the orientation fallback there picked a face mid-flop and cut the gait by a third).
-  const int face = now.leaning
-                       ? base_face_from_contacts(model, now.node_in_contact, now.orientation)
-                       : base_face_from_contacts(model, now.node_in_contact);
+  return now.leaning ? base_face_from_contacts(model, now.node_in_contact, now.orientation)
+                     : base_face_from_contacts(model, now.node_in_contact);
+}
+
+std::optional<std::vector<double>> FlopRollController::update(const FlopRollSensing& now,
+                                                              const sim::geometry::Vec3& goal_m) {
+  const sim::model::TensegrityModel& model = policy_->model();
+  const int face = base_face(now);
   const bool goal_moved = !goal_ || goal_->x != goal_m.x || goal_->y != goal_m.y;
   if (face >= 0 && (face != face_ || goal_moved)) {
     const FlopState next = flop_state_toward(

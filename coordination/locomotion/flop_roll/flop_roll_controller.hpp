@@ -24,6 +24,9 @@ struct FlopRollSensing {
   // A rod end on an obstacle, or a rod against another robot's. Only then do more than three
   // contacts mean "resting on a face and leaning": on open ground they mean mid-flop.
   bool leaning = false;
+  // The motors' rest lengths now (their encoders), one per muscle; empty when unknown. A
+  // robot that stops holds them.
+  std::vector<double> rest_lengths_m;
 };
 
 // Whether a robot leans (FlopRollSensing::leaning), from its rod ends' obstacle flags (any
@@ -46,6 +49,8 @@ class FlopRollController {
   // keeps what it had).
   std::optional<std::vector<double>> update(const FlopRollSensing& now,
                                             const sim::geometry::Vec3& goal_m);
+  // The face the robot rests on now, by the rule update() uses; -1 mid-flop.
+  int base_face(const FlopRollSensing& now) const;
 
   const std::optional<FlopState>& state() const { return state_; }
   int face() const { return face_; }

@@ -6,39 +6,55 @@
 namespace icosa::coordination::locomotion::flop_roll {
 
 FlopRollDriver::FlopRollDriver(std::shared_ptr<const PooledFlopPolicy> policy)
-    : policy_(policy), controller_(policy) {}
+    : policy_(policy), controller_(policy), approach_(policy) {}
 
 void FlopRollDriver::set_route(FlopRollRoute route) {
   if (route.waypoints.empty())
     throw std::invalid_argument("flop and roll: a route without waypoints");
   if (!(route.tolerance_m >= 0.0)) throw std::invalid_argument("flop and roll: negative tolerance");
+  if (!(route.approach_radius_m >= 0.0)) {
+    throw std::invalid_argument("flop and roll: negative approach radius");
+  }
   route_ = std::move(route);
   next_ = 0;
   reached_time_s_ = -1.0;
+  approaching_ = false;
+  approach_.restart();
 }
 
 std::optional<std::vector<double>> FlopRollDriver::update(const FlopRollSensing& now,
                                                           double time_s) {
   if (route_.waypoints.empty()) return std::nullopt;
-  if (reached()) return std::nullopt;  // stopped: the rest lengths were commanded
+  if (reached()) return std::nullopt;  // stopped: the hold was commanded
   const auto& waypoints = route_.waypoints;
-  // Move on past every waypoint that is reached or whose time is up.
-  for (;;) {
+  // Move on past every waypoint before the last that is reached or whose time is up.
+  while (next_ + 1 < waypoints.size()) {
     const FlopRollWaypoint& w = waypoints[next_];
-    const bool last = next_ + 1 == waypoints.size();
     const bool close = route_.tolerance_m > 0.0 &&
                        horizontal_distance(now.position_m, w.goal_m) <= route_.tolerance_m;
-    if (close && last) {
-      reached_time_s_ = time_s;
-      std::vector<double> rest;
-      for (const auto& muscle : policy_->model().muscles) rest.push_back(muscle.rest_length_m);
-      return rest;
-    }
     const bool time_up = w.until_s && time_s >= *w.until_s;
-    if (last || !(close || time_up)) break;
+    if (!(close || time_up)) break;
     ++next_;
   }
-  return controller_.update(now, waypoints[next_].goal_m);
+  const FlopRollWaypoint& target = waypoints[next_];
+  const bool last = next_ + 1 == waypoints.size();
+  if (!last || route_.tolerance_m <= 0.0) return controller_.update(now, target.goal_m);
+  const double distance = horizontal_distance(now.position_m, target.goal_m);
+  const double radius = std::max(route_.approach_radius_m, route_.tolerance_m);
+  approaching_ = distance <= radius || (approaching_ && approach_.holding());
+  if (!approaching_) return controller_.update(now, target.goal_m);
+  if (route_.approach_radius_m <= 0.0) {
+    // No approach: stop where it is once on a face within the tolerance.
+    approach_.restart();
+    if (controller_.base_face(now) < 0 || distance > route_.tolerance_m) {
+      approaching_ = false;
+      return controller_.update(now, target.goal_m);
+    }
+  }
+  auto targets =
+      approach_.update(now, controller_.base_face(now), time_s, target.goal_m, route_.tolerance_m);
+  if (route_.approach_radius_m <= 0.0 || approach_.arrived()) reached_time_s_ = time_s;
+  return targets;
 }
 
 }  // namespace icosa::coordination::locomotion::flop_roll

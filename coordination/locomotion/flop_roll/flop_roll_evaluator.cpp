@@ -46,7 +46,12 @@ std::vector<TeamOutcome> FlopRollEvaluator::play_teams(sim::world::World& world,
   const auto results = play_flop_roll(world, robots, std::lround(setup_.episode_s / setup_.step_s),
                                       setup_.control_period_s);
   std::vector<TeamOutcome> out;
-  for (const auto& result : results) out.push_back(result.outcome);
+  for (const auto& result : results) {
+    out.push_back(result.outcome);
+    if (!result.outcome.infeasible) {
+      out.back().score_m -= setup_.energy_weight_m_per_kj * result.motor_work_j / 1000.0;
+    }
+  }
   return out;
 }
 

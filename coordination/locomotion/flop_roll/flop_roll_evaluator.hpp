@@ -11,13 +11,17 @@
 // Scores teams of pooled flop policies (dissertation 5.3) on the Simbody world: agent m's
 // genome is role m's preferred rest length on the canonical equilateral and isosceles states
 // (2 genes), and a team's score is the distance its robot gains toward a goal in one episode
-// (0 when the episode turns infeasible). Each episode's goal lies goal_distance_m away in a
-// direction the team draws (goal_angle_of, team_draws.hpp).
+// (0 when the episode turns infeasible), less what its motor work costs when energy counts. Each
+// episode's goal lies goal_distance_m away in a direction the team draws (goal_angle_of,
+// team_draws.hpp).
 namespace icosa::coordination::locomotion::flop_roll {
 
 struct FlopRollSetup : BatchEpisodeSetup {
   double goal_distance_m = 100.0;             // far enough that no episode reaches it
   std::vector<std::size_t> actuated_muscles;  // empty: all (see FlopRollPolicy)
+  // > 0: the score is the gain less this many metres per kJ of the motors' work (an
+  // energy-aware learner: distance and energy folded into one score).
+  double energy_weight_m_per_kj = 0.0;
 };
 
 class FlopRollEvaluator final : public BatchWorldScorer<FlopRollSetup> {

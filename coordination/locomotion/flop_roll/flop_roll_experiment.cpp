@@ -13,6 +13,8 @@ FlopRollExperiment load_flop_roll_experiment(const std::filesystem::path& file) 
       actuated.defined()) {
     e.actuated_muscles = read_actuated_muscles(actuated, e.robot.muscles.size());
   }
+  e.energy_weight_m_per_kj =
+      root.get_at_least("energy_weight_m_per_kj", e.energy_weight_m_per_kj, 0.0);
   root.reject_unread("this experiment");
   return e;
 }
@@ -22,6 +24,7 @@ FlopRollSetup flop_roll_setup_of(const FlopRollExperiment& e) {
   static_cast<BatchEpisodeSetup&>(setup) = batch_setup_of(e);
   setup.goal_distance_m = e.goal_distance_m;
   setup.actuated_muscles = e.actuated_muscles;
+  setup.energy_weight_m_per_kj = e.energy_weight_m_per_kj;
   return setup;
 }
 
@@ -35,7 +38,10 @@ LearningReport run_flop_roll_experiment(const FlopRollExperiment& e,
   };
   return run_learning_on(
       e, [&e] { return std::make_unique<FlopRollEvaluator>(flop_roll_setup_of(e)); }, write_policy,
-      "distance gained toward the goal in one episode (m)", options);
+      e.energy_weight_m_per_kj > 0.0
+          ? "distance gained toward the goal less its motor work's cost in one episode (m)"
+          : "distance gained toward the goal in one episode (m)",
+      options);
 }
 
 }  // namespace icosa::coordination::locomotion::flop_roll

@@ -7,7 +7,8 @@
 namespace icosa::coordination::locomotion::flop_roll {
 namespace {
 
-FlopRollResult result_of(const TeamOutcome& outcome, const FlopRollDriver& driver) {
+FlopRollResult result_of(const TeamOutcome& outcome, const FlopRollPlayer& player) {
+  const FlopRollDriver& driver = player.driver();
   FlopRollResult result;
   result.outcome = outcome;
   result.start_distance_to_goal_m = outcome.start_distance_to_goal_m;
@@ -16,14 +17,20 @@ FlopRollResult result_of(const TeamOutcome& outcome, const FlopRollDriver& drive
   result.reached_time_s = driver.reached_time_s();
   result.waypoints_passed = driver.waypoints_passed();
   result.faces_entered = driver.controller().faces_entered();
+  result.motor_work_j = player.motor_work_j();
   return result;
 }
 
 }  // namespace
 
 FlopRollSensing sensing_of(const sim::world::RobotReading& reading) {
-  return FlopRollSensing{reading.node_in_contact, reading.orientation, reading.centre_of_mass_m,
-                         is_leaning(reading.node_on_obstacle, reading.robot_contacts)};
+  FlopRollSensing out{reading.node_in_contact,
+                      reading.orientation,
+                      reading.centre_of_mass_m,
+                      is_leaning(reading.node_on_obstacle, reading.robot_contacts),
+                      {}};
+  for (const auto& muscle : reading.muscles) out.rest_lengths_m.push_back(muscle.rest_length_m);
+  return out;
 }
 
 FlopRollPlayer::FlopRollPlayer(const FlopRollRobot& robot)
@@ -34,10 +41,21 @@ FlopRollPlayer::FlopRollPlayer(const FlopRollRobot& robot)
 std::optional<sim::world::MotorCommand> FlopRollPlayer::control(
     const sim::world::ControlInstant& now) {
   if (driver_.reached()) return std::nullopt;  // stopped: no need to read the world
-  auto targets =
-      driver_.update(senses_ ? senses_->sense(now) : sensing_of(now.reading()), now.time_s());
+  const sim::world::RobotReading& reading = now.reading();
+  meter(reading);
+  auto targets = driver_.update(senses_ ? senses_->sense(now) : sensing_of(reading), now.time_s());
   if (!targets) return std::nullopt;
   return sim::world::MotorCommand{std::move(*targets), actuated_};
+}
+
+void FlopRollPlayer::meter(const sim::world::RobotReading& reading) {
+  double motor_w = 0.0;
+  for (const auto& m : reading.muscles) motor_w += std::max(0.0, m.motor_power_w);
+  if (last_time_s_ >= 0.0) {
+    motor_work_j_ += 0.5 * (last_motor_w_ + motor_w) * (reading.time_s - last_time_s_);
+  }
+  last_motor_w_ = motor_w;
+  last_time_s_ = reading.time_s;
 }
 
 std::optional<sim::geometry::Vec3> FlopRollPlayer::goal_m() const {
@@ -59,8 +77,7 @@ std::vector<FlopRollResult> play_flop_roll(sim::world::World& world,
   const sim::world::EpisodeSpec spec{steps, sim::world::control_steps(world, control_period_s)};
   const auto outcomes = sim::world::run_episode(world, controllers, spec, hook);
   std::vector<FlopRollResult> out;
-  for (std::size_t r = 0; r < count; ++r)
-    out.push_back(result_of(outcomes[r], players[r].driver()));
+  for (std::size_t r = 0; r < count; ++r) out.push_back(result_of(outcomes[r], players[r]));
   return out;
 }
 

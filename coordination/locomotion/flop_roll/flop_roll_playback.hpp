@@ -35,9 +35,15 @@ class FlopRollPlayer : public sim::world::Controller {
   std::optional<sim::world::MotorCommand> control(const sim::world::ControlInstant& now) override;
   std::optional<sim::geometry::Vec3> goal_m() const override;
   const FlopRollDriver& driver() const { return driver_; }
+  // The motors' positive work (reeling in under tension), J: the trapezoid rule over the
+  // readings of its control instants (none once it has stopped: it holds still).
+  double motor_work_j() const { return motor_work_j_; }
 
  private:
+  void meter(const sim::world::RobotReading& reading);
+
   FlopRollDriver driver_;
+  double motor_work_j_ = 0.0, last_motor_w_ = 0.0, last_time_s_ = -1.0;
   std::uint32_t actuated_;
   std::shared_ptr<FlopRollSenses> senses_;
 };
@@ -49,6 +55,7 @@ struct FlopRollResult {
   bool reached = false;              // the last waypoint, within the tolerance
   double reached_time_s = -1.0;      // when (-1: not reached)
   std::size_t faces_entered = 0;     // faces the robot rested on, the first landing included
+  double motor_work_j = 0.0;         // FlopRollPlayer::motor_work_j
 };
 
 // Plays `steps` steps from the world's current state; robot r is robots[r], a control instant

@@ -35,18 +35,21 @@ int base_face_from_contacts(const sim::model::TensegrityModel& model,
   for (std::size_t f = 0; f < model.hull_faces.size(); ++f) {
     const auto& v = model.hull_faces[f].nodes;
     if (!contact[v[0]] || !contact[v[1]] || !contact[v[2]]) continue;
-    sim::geometry::Vec3 normal =
-        cross(model.nodes[v[1]] - model.nodes[v[0]], model.nodes[v[2]] - model.nodes[v[0]]);
-    const sim::geometry::Vec3 centre =
-        (1.0 / 3.0) * (model.nodes[v[0]] + model.nodes[v[1]] + model.nodes[v[2]]);
-    if (dot(normal, centre) < 0.0) normal = -1.0 * normal;  // outward (origin at the centre)
-    const double z = rotate(orientation, (1.0 / norm(normal)) * normal).z;
+    const double z = rotate(orientation, hull_face_normal(model, static_cast<int>(f))).z;
     if (z < lowest) {
       lowest = z;
       best = static_cast<int>(f);
     }
   }
   return best;
+}
+
+sim::geometry::Vec3 hull_face_normal(const sim::model::TensegrityModel& model, int face) {
+  const auto& v = model.hull_faces.at(static_cast<std::size_t>(face)).nodes;
+  sim::geometry::Vec3 normal =
+      cross(model.nodes[v[1]] - model.nodes[v[0]], model.nodes[v[2]] - model.nodes[v[0]]);
+  if (dot(normal, model.nodes[v[0]]) < 0.0) normal = -1.0 * normal;  // outward
+  return (1.0 / norm(normal)) * normal;
 }
 
 FlopState flop_state_toward(const sim::model::TensegrityModel& model, int face,

@@ -25,6 +25,9 @@ int base_face_from_contacts(const sim::model::TensegrityModel& model,
                             const std::vector<bool>& contact,
                             const std::array<double, 4>& orientation);
 
+// The outward unit normal of hull face `face`, model frame (the model's centre inside the hull).
+sim::geometry::Vec3 hull_face_normal(const sim::model::TensegrityModel& model, int face);
+
 // The flop state on hull face `face` toward `goal_direction` (model frame; only its part in
 // the face's plane counts): the side of the face, among those a flop may go over (the three
 // sides of an equilateral face, the two muscle sides of an isosceles one: never the open

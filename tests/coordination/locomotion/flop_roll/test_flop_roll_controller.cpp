@@ -1,5 +1,6 @@
 // Flop and roll's controller: the state from what a robot senses, chosen on landing and held
-// mid-flop; and the driver that takes it along a route and stops at its end.
+// mid-flop; and the driver that takes it along a route and stops at its end (settled, or at
+// once without an approach).
 #include "coordination/locomotion/flop_roll/flop_roll_controller.hpp"
 
 #include <gtest/gtest.h>
@@ -146,19 +147,43 @@ TEST(FlopRollDriver, FollowsItsWaypointsAndStopsAtTheLast) {
   EXPECT_TRUE(driver.update(s, 1.0));
   EXPECT_EQ(driver.waypoints_passed(), 1u);
   EXPECT_FALSE(driver.reached());
-  s.position_m = {5.1, 4.8, 0.7};
-  const auto stop = driver.update(s, 2.0);
-  ASSERT_TRUE(stop);
-  for (std::size_t m = 0; m < model.muscles.size(); ++m) {
-    EXPECT_EQ((*stop)[m], model.muscles[m].rest_length_m) << "it stops in its rest shape";
-  }
+  s.position_m = {5.1, 4.8, 0.7};                      // resting on a face within 0.5 m of the last
+  s.rest_lengths_m.assign(model.muscles.size(), 0.8);  // the motors' encoders
+  const auto hold = driver.update(s, 2.0);
+  ASSERT_TRUE(hold);
+  EXPECT_EQ(*hold, s.rest_lengths_m) << "it holds its motors where they are";
+  EXPECT_FALSE(driver.reached()) << "not before it has settled";
+  EXPECT_EQ(driver.update(s, 2.2), hold);
+  EXPECT_FALSE(driver.reached());
+  EXPECT_EQ(driver.update(s, 2.35), hold) << "still for 0.3 s: settled";
   EXPECT_TRUE(driver.reached());
-  EXPECT_EQ(driver.reached_time_s(), 2.0);
+  EXPECT_EQ(driver.reached_time_s(), 2.35);
   EXPECT_EQ(driver.waypoints_passed(), 2u);
-  EXPECT_FALSE(driver.update(s, 2.1)) << "stopped: nothing more";
+  EXPECT_FALSE(driver.update(s, 2.4)) << "stopped: nothing more";
   driver.set_route({{{{-5, 0, 0}, std::nullopt}}, 0.5});
   EXPECT_FALSE(driver.reached()) << "a new goal starts it again";
-  EXPECT_TRUE(driver.update(s, 2.2));
+  EXPECT_TRUE(driver.update(s, 2.5));
+}
+
+TEST(FlopRollDriver, WithoutAnApproachItStopsOnTheFirstFaceWithinTheTolerance) {
+  const auto model = sim::model::load_model_preset("superball");
+  FlopRollDriver driver(test_policy(model));
+  FlopRollRoute route{{{{5, 0, 0}, std::nullopt}}, 0.5};
+  route.approach_radius_m = 0.0;
+  driver.set_route(route);
+  FlopRollSensing s = on_face(model, 0);
+  s.position_m = {4.8, 0.1, 0.7};
+  FlopRollSensing mid_flop = s;
+  mid_flop.node_in_contact.assign(12, false);
+  driver.update(mid_flop, 1.0);
+  EXPECT_FALSE(driver.reached()) << "mid-flop it rolls on";
+  const auto stop = driver.update(s, 1.1);
+  ASSERT_TRUE(stop);
+  for (std::size_t m = 0; m < model.muscles.size(); ++m) {
+    EXPECT_EQ((*stop)[m], model.muscles[m].rest_length_m) << "no encoders: the rest shape";
+  }
+  EXPECT_TRUE(driver.reached());
+  EXPECT_EQ(driver.reached_time_s(), 1.1);
 }
 
 TEST(FlopRollDriver, TimedWaypointsMoveOnWhenTheirTimeIsUp) {
