@@ -13,10 +13,11 @@
 #                         5,000 episodes each
 #   superball_hills/sS/   the same on fresh random hills every episode
 #                         (flop_roll_superball_hills.yaml), seeds 1-3
+#   superball_curves.csv/.gp/.png   their learning curves (superball_summary)
 #   trials/NAME/          icosa policy trials of each best policy (5.3.1-5.3.5)
 #   fig5_4.csv/.gp/.png   the learning curves side by side
 # Every run checkpoints each generation: running the script again resumes where it stopped.
-# Usage: scripts/reproduce-chapter5.sh [main|seeds|variants|superball|superball_hills|trials|summary]...
+# Usage: scripts/reproduce-chapter5.sh [main|seeds|variants|superball|superball_hills|superball_summary|trials|summary]...
 #        (default: all of them, in that order)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -115,6 +116,35 @@ GP
   echo "wrote $out/fig5_4.csv (and .png)"
 }
 
+# 5.3's robot: the best team of each generation, every seed of both length ranges.
+superball_summary() {
+  {
+    echo "variant,seed,generation,episodes,best_m,mean_m,infeasible_fraction"
+    for variant in text 500n hills; do
+      for seed in 1 2 3; do
+        dir="$out/superball_$variant/s$seed"
+        [ "$variant" = hills ] && dir="$out/superball_hills/s$seed"
+        [ -f "$dir/curve.csv" ] && tail -n +2 "$dir/curve.csv" |
+          awk -F, -v v=$variant -v s=$seed '{print v "," s "," $1 "," $2 "," $3 "," $4 "," $5}'
+      done
+    done
+  } > "$out/superball_curves.csv"
+  cat > "$out/superball_curves.gp" <<'GP'
+set terminal pngcairo size 1000,650
+set output 'superball_curves.png'
+set datafile separator ','
+set title "5.3's robot at 100 Hz: best team of each generation (m gained toward the goal in 60 s)"
+set xlabel 'episodes'
+set ylabel 'metres in one 60 s episode'
+set key bottom right
+plot for [s=1:3] 'superball_curves.csv' using (strcol(1) eq "text" && $2 == s ? $4 : 1/0):5 skip 1 with lines lw 2 title sprintf('0.65-1.1 m, 150 N, seed %d', s), \
+     for [s=1:3] 'superball_curves.csv' using (strcol(1) eq "500n" && $2 == s ? $4 : 1/0):5 skip 1 with lines dt 2 title sprintf('0.6-1.1 m, 500 N, seed %d', s), \
+     for [s=1:3] 'superball_curves.csv' using (strcol(1) eq "hills" && $2 == s ? $4 : 1/0):5 skip 1 with lines dt 3 title sprintf('hills, seed %d', s)
+GP
+  if command -v gnuplot > /dev/null; then (cd "$out" && gnuplot superball_curves.gp); fi
+  echo "wrote $out/superball_curves.csv (and .png)"
+}
+
 steps=("$@")
 [ ${#steps[@]} -eq 0 ] && steps=(main seeds variants trials summary)
 for step in "${steps[@]}"; do
@@ -124,8 +154,9 @@ for step in "${steps[@]}"; do
     variants) variant_runs ;;
     superball) superball_runs ;;
     superball_hills) superball_hills_runs ;;
+    superball_summary) superball_summary ;;
     trials) trial_runs ;;
     summary) summary ;;
-    *) echo "unknown step '$step' (main, seeds, variants, superball, superball_hills, trials, summary)" >&2; exit 2 ;;
+    *) echo "unknown step '$step' (main, seeds, variants, superball, superball_hills, superball_summary, trials, summary)" >&2; exit 2 ;;
   esac
 done
