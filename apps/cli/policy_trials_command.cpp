@@ -23,12 +23,14 @@ struct TrialsOptions {
   double tolerance_m = 1.0;
   unsigned threads = 0;
   std::vector<std::string> groups;  // empty: all
+  std::string model_overrides;      // YAML, as in world files
 };
 
 int run_trials_command(const TrialsOptions& options) {
   const flop_roll::FlopRollPolicy policy = flop_roll::load_flop_roll_policy(options.policy);
-  const std::vector<flop_roll::FlopRollTrial> trials = flop_roll::chapter5_trials_of(
-      options.policy, policy, options.runs, options.tolerance_m, options.groups);
+  const std::vector<flop_roll::FlopRollTrial> trials =
+      flop_roll::chapter5_trials_of(options.policy, policy, options.runs, options.tolerance_m,
+                                    options.groups, options.model_overrides);
   const std::filesystem::path out =
       options.out_dir.empty()
           ? std::filesystem::path("runs") / "trials" / std::filesystem::path(options.policy).stem()
@@ -84,6 +86,10 @@ void add_policy_trials_command(CLI::App& policy) {
                    "a 20 m goal counts as reached this close, m (default 1)")
       ->check(CLI::PositiveNumber);
   command->add_option("--threads", options->threads, "trials at a time, 0 = all cores (default)");
+  command->add_option("--model-overrides", options->model_overrides,
+                      "the robot changed as a world file's model_overrides, in YAML, e.g. "
+                      "'{contact: {friction_at: surface, static_friction: 0.5, "
+                      "dynamic_friction: 0.5}}' (Bullet-like contact)");
   command->add_option("--group", options->groups,
                       "only these trial groups (directions, targets, terrain, checks, motor_speed, "
                       "impulses, disabled, noise; repeatable)");

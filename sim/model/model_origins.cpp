@@ -52,7 +52,7 @@ void read_motor(TensegrityModel& model, const config::YamlField& motor) {
 
 void read_contact(TensegrityModel& model, const config::YamlField& contact) {
   contact.expect_keys({"stiffness_n_m", "dissipation_s_m", "static_friction", "dynamic_friction",
-                       "friction_stiffness_n_m", "friction_damping_n_s_m"});
+                       "friction_stiffness_n_m", "friction_damping_n_s_m", "friction_at"});
   ContactSpec& spec = model.contact;
   read_number(model, "contact.stiffness_n_m", contact, "stiffness_n_m", spec.stiffness_n_m);
   read_number(model, "contact.dissipation_s_m", contact, "dissipation_s_m", spec.dissipation_s_m);
@@ -63,6 +63,15 @@ void read_contact(TensegrityModel& model, const config::YamlField& contact) {
               spec.friction_stiffness_n_m);
   read_number(model, "contact.friction_damping_n_s_m", contact, "friction_damping_n_s_m",
               spec.friction_damping_n_s_m);
+  if (const config::YamlField at = contact.child("friction_at"); at.defined()) {
+    const std::string where = at.as<std::string>();
+    if (where != "axis" && where != "surface") {
+      at.fail("friction_at must be axis or surface, not '" + where + "'");
+    }
+    spec.friction_at =
+        where == "surface" ? ContactSpec::FrictionAt::surface : ContactSpec::FrictionAt::axis;
+    record_origin(model, "contact.friction_at", at);
+  }
 }
 
 }  // namespace icosa::sim::model::detail

@@ -55,6 +55,11 @@ struct ContactSpec {
   double dynamic_friction = 0.8;
   double friction_stiffness_n_m = 1e5;    // tangential anchor spring
   double friction_damping_n_s_m = 600.0;  // tangential anchor damper
+  // Where terrain friction acts: on the rod's axis (default: a rod's spin about its own axis
+  // is left free, so an end cap cannot roll on it), or at the contact point on the capsule's
+  // surface, as Bullet's contacts in NTRT do (rods may roll; docs/sim.md, "Friction").
+  enum class FrictionAt { axis, surface };
+  FrictionAt friction_at = FrictionAt::axis;
 };
 
 // A face of the convex hull of the nodes, and how many of its edges are muscles

@@ -174,9 +174,14 @@ class RobotForces final : public SimTK::Force::Custom::Implementation {
   // on its axis). Friction there leaves out the spin of a rod about its own
   // axis: the cables pull on the axis, so nothing else resists that spin, and
   // an end cap free to roll on it would let the base of a robot spread
-  // without any cable stretching.
-  void terrain_contact(Evaluation& e, std::size_t slot, int rod, const SimTK::Vec3& centre,
+  // without any cable stretching. With friction at the surface (Bullet-like)
+  // both act at the contact point instead, and the rod may roll.
+  void terrain_contact(Evaluation& e, std::size_t slot, int rod, const SimTK::Vec3& axis_point,
                        const SurfaceContact& surface) const {
+    const SimTK::Vec3 centre =
+        model_.contact.friction_at == model::ContactSpec::FrictionAt::surface
+            ? axis_point - model_.rods[rod].radius_m * to_simtk(surface.normal)
+            : axis_point;
     if (surface.depth <= 0.0) {
       clear_slot(slot);
       return;

@@ -222,8 +222,13 @@ std::vector<FlopRollTrial> trials_in_groups(std::vector<FlopRollTrial> trials,
 std::vector<FlopRollTrial> chapter5_trials_of(const std::string& policy_file,
                                               const FlopRollPolicy& policy, std::size_t runs,
                                               double tolerance_m,
-                                              const std::vector<std::string>& prefixes) {
-  const sim::model::TensegrityModel model = sim::world::load_model_by_name(policy.model);
+                                              const std::vector<std::string>& prefixes,
+                                              const std::string& model_overrides) {
+  sim::model::TensegrityModel model = sim::world::load_model_by_name(policy.model);
+  if (!model_overrides.empty()) {
+    sim::model::apply_overrides(
+        model, sim::config::YamlField::load_string(model_overrides, "--model-overrides"));
+  }
   try {
     check_policy_fits(policy, model);
   } catch (const std::invalid_argument& error) {

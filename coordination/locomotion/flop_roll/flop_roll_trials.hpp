@@ -65,13 +65,16 @@ std::vector<FlopRollTrial> chapter5_trials(const sim::world::WorldSpec& base,
                                            const FlopRollPolicy& policy, std::size_t runs,
                                            double tolerance_m);
 
-// chapter5_trials of `policy` (read from `policy_file`) on its model where learning starts,
-// in the groups of `prefixes` (trials_in_groups). A config::ConfigError names the policy file
-// when the policy does not fit its model, and --group when no trial is in those groups.
+// chapter5_trials of `policy` (read from `policy_file`) on its model, `model_overrides`
+// applied (YAML text as in world files, "" for none: another friction model, a motor limit),
+// where learning starts, in the groups of `prefixes` (trials_in_groups). A
+// config::ConfigError names the policy file when the policy does not fit its model,
+// --model-overrides when they are wrong, and --group when no trial is in those groups.
 std::vector<FlopRollTrial> chapter5_trials_of(const std::string& policy_file,
                                               const FlopRollPolicy& policy, std::size_t runs,
                                               double tolerance_m,
-                                              const std::vector<std::string>& prefixes);
+                                              const std::vector<std::string>& prefixes,
+                                              const std::string& model_overrides = "");
 
 // The trials whose group starts with one of `prefixes` ("dir" takes directions and
 // directions_far), in their order; all of them when `prefixes` is empty.

@@ -401,6 +401,19 @@ TEST(TensegrityModel, RejectsBadContactValues) {
                {"contact.friction_stiffness_n_m", "must be positive"});
   expect_error(replaced(base, "friction_damping_n_s_m: 300", "friction_damping_n_s_m: -1"),
                {"contact.friction_damping_n_s_m", "zero or positive"});
+  expect_error(
+      replaced(base, "friction_damping_n_s_m: 300",
+               "friction_damping_n_s_m: 300\n  friction_at: rolling"),
+      {at_line(base, "friction_damping_n_s_m", 1), "friction_at", "must be axis or surface"});
+}
+
+TEST(TensegrityModel, FrictionActsOnTheAxisUnlessTheContactSaysSurface) {
+  EXPECT_EQ(load_model_preset("superball").contact.friction_at, ContactSpec::FrictionAt::axis);
+  const auto surface =
+      load_model_from_string(replaced(base_yaml(), "friction_damping_n_s_m: 300",
+                                      "friction_damping_n_s_m: 300\n  friction_at: surface"),
+                             "surface.yaml");
+  EXPECT_EQ(surface.contact.friction_at, ContactSpec::FrictionAt::surface);
 }
 
 TEST(TensegrityModel, RejectsUnknownKeys) {

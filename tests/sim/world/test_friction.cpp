@@ -128,4 +128,47 @@ TEST(Friction, StaticFrictionHoldsARodWhereSlidingFrictionCouldNot) {
 }
 
 }  // namespace
+// Across the fall line of a 20 degree incline (tan 20 = 0.36 < mu_s), a rod whose friction
+// acts on its axis is held (the spin about its axis is free, but nothing drives it), while
+// with Bullet-like friction at the contact point (one coefficient, 0.5) it rolls down
+// without slipping: its contact point stands still, so its centre moves at its spin times
+// its radius.
+struct RollOutcome {
+  double moved_m = 0.0;           // down the slope in 2 s
+  double rolling_mismatch = 0.0;  // |v - omega r| / v at the end
+};
+
+RollOutcome rod_across_an_incline(model::ContactSpec::FrictionAt at) {
+  const double angle = 20.0 * M_PI / 180.0;
+  model::TensegrityModel rod = testing::single_rod();
+  rod.contact.friction_at = at;
+  rod.contact.static_friction = rod.contact.dynamic_friction = 0.5;
+  const double radius = rod.rods[0].radius_m;
+  const double sink =
+      rod.rods[0].mass_kg * 9.81 * std::cos(angle) / (2.0 * rod.contact.stiffness_n_m);
+  WorldSpec spec;
+  spec.terrain = std::make_shared<InclineTerrain>(angle);
+  spec.robots.push_back(RobotPlacement{rod, along_normal(angle, radius - sink),
+                                       tilted_with(angle, axis_angle(0, 0, 1, M_PI / 2))});
+  World world(spec);
+  const geometry::Vec3 start = world.read(0).centre_of_mass_m;
+  world.advance(2.0);
+  const geometry::Vec3 down{-std::cos(angle), 0.0, -std::sin(angle)};
+  const RodState r = world.rods(0)[0];
+  RollOutcome out;
+  const geometry::Vec3 moved = world.read(0).centre_of_mass_m - start;
+  out.moved_m = moved.x * down.x + moved.y * down.y + moved.z * down.z;
+  const double v = norm(r.velocity_m_s), spin = norm(r.angular_velocity_rad_s);
+  out.rolling_mismatch = v > 0.0 ? std::abs(v - spin * radius) / v : 1.0;
+  return out;
+}
+
+TEST(Friction, OnTheAxisARodAcrossASlopeIsHeldAtTheSurfaceItRollsDown) {
+  const RollOutcome axis = rod_across_an_incline(model::ContactSpec::FrictionAt::axis);
+  EXPECT_LT(std::abs(axis.moved_m), 1e-3) << "friction on the axis holds it";
+  const RollOutcome surface = rod_across_an_incline(model::ContactSpec::FrictionAt::surface);
+  EXPECT_GT(surface.moved_m, 1.0) << "friction at the contact point lets it roll";
+  EXPECT_LT(surface.rolling_mismatch, 0.05) << "rolling, not sliding: v = omega r";
+}
+
 }  // namespace icosa::sim::world
