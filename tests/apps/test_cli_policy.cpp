@@ -135,6 +135,28 @@ TEST(CliPolicy, TrialsWriteOneRowPerTrialAndTheirPaths) {
   EXPECT_TRUE(contains(ran.out, "results in"));
 }
 
+TEST(CliPolicy, TrialsOnAChangedRobot) {
+  TemporaryDirectory dir;
+  const auto run_on = [&](const std::string& overrides, const std::string& name) {
+    return run_icosa({"policy", "trials", shipped("flop_roll.yaml"), "--group", "targets",
+                      "--model-overrides", overrides, "--out", (dir.path() / name).string()},
+                     {}, std::chrono::seconds(120));
+  };
+  expect_user_error(run_on("{contact: {friction_at: rolling}}", "bad"),
+                    {"--model-overrides", "friction_at must be axis or surface"});
+  const CommandResult as_is = run_on("{}", "as_is"),
+                      slow = run_on("{motor: {speed_m_s: 0.05}}", "slow");
+  ASSERT_EQ(slow.exit_code, 0) << describe(slow);
+  const auto gained = [&](const std::string& name) {
+    return nlohmann::json::parse(read_text(dir.path() / name / "summary.json"))
+        .at("gained_m_per_min")
+        .at("targets")
+        .at("mean")
+        .get<double>();
+  };
+  EXPECT_LT(gained("slow"), 0.5 * gained("as_is")) << "a quarter of the motor speed rolls slower";
+}
+
 TEST(CliPolicy, FlopAndRollNeedsAGoalAndOpenLoopRefusesOne) {
   expect_user_error(run_icosa({"sim", "--policy", shipped("flop_roll.yaml"), "--time", "1"}),
                     {"flop_roll.yaml", "--goal"});
