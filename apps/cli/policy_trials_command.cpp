@@ -58,6 +58,12 @@ int run_trials_command(const TrialsOptions& options) {
         report.energy->motor_work_j_per_m, report.energy->electrical_j_per_m,
         report.energy->range_km);
   }
+  for (const flop_roll::PathFollowing& p : report.paths) {
+    fmt::print(
+        "path            {}: cross-track {:.2f} m mean, {:.2f} m max; {} of {} waypoints{}\n",
+        p.name, p.cross_track.mean_m, p.cross_track.max_m, p.waypoints_passed, p.waypoints,
+        p.reached ? fmt::format(", reached at {:.1f} s", p.reached_time_s) : "");
+  }
   fmt::print("results in {}\n", out.string());
   return kExitOk;
 }
@@ -90,9 +96,10 @@ void add_policy_trials_command(CLI::App& policy) {
                       "the robot changed as a world file's model_overrides, in YAML, e.g. "
                       "'{contact: {friction_at: surface, static_friction: 0.5, "
                       "dynamic_friction: 0.5}}' (Bullet-like contact)");
-  command->add_option("--group", options->groups,
-                      "only these trial groups (directions, targets, terrain, checks, motor_speed, "
-                      "impulses, disabled, noise; repeatable)");
+  command->add_option(
+      "--group", options->groups,
+      "only these trial groups (directions, targets, path, terrain, checks, motor_speed, "
+      "impulses, disabled, noise; repeatable)");
 }
 
 }  // namespace icosa::apps::cli

@@ -1,6 +1,6 @@
 # Locomotion learning (dissertation chapters 4-5): open-loop signals and flop and roll, and
 # their evaluation on the Simbody world for the coevolution of coordination/coevolution.
-icosa_add_library(icosa_coordination_locomotion SOURCES batch_worlds.cpp flop_roll/final_approach.cpp flop_roll/flop_roll_controller.cpp flop_roll/flop_roll_driver.cpp flop_roll/flop_roll_evaluator.cpp
+icosa_add_library(icosa_coordination_locomotion SOURCES batch_worlds.cpp flop_roll/cross_track.cpp flop_roll/final_approach.cpp flop_roll/flop_roll_controller.cpp flop_roll/flop_roll_driver.cpp flop_roll/flop_roll_evaluator.cpp
   flop_roll/flop_roll_experiment.cpp flop_roll/flop_roll_playback.cpp flop_roll/flop_roll_policy.cpp flop_roll/flop_state.cpp
   learning_run.cpp flop_roll/model_symmetry.cpp openloop/openloop_evaluator.cpp openloop/openloop_experiment.cpp
   openloop/openloop_playback.cpp openloop/openloop_player.cpp openloop/openloop_policy.cpp openloop/periodic_signal.cpp physical_checks.cpp

@@ -27,7 +27,7 @@ icosa_add_coordination_test(locomotion COST 20 SOURCES
   locomotion/openloop/test_openloop_player.cpp locomotion/openloop/test_periodic_signal.cpp
   locomotion/openloop/test_policy_analysis.cpp locomotion/test_batch_worlds.cpp
   locomotion/test_team_draws.cpp
-  locomotion/flop_roll/test_final_approach.cpp locomotion/flop_roll/test_flop_roll_controller.cpp
+  locomotion/flop_roll/test_cross_track.cpp locomotion/flop_roll/test_final_approach.cpp locomotion/flop_roll/test_flop_roll_controller.cpp
   locomotion/flop_roll/test_flop_roll_evaluator.cpp locomotion/flop_roll/test_flop_roll_experiment.cpp
   locomotion/flop_roll/test_flop_roll_policy.cpp locomotion/flop_roll/test_flop_roll_trials.cpp
   locomotion/flop_roll/test_flop_roll_trials_report.cpp locomotion/flop_roll/test_flop_state.cpp

@@ -17,9 +17,19 @@ void FlopRollDriver::set_route(FlopRollRoute route) {
   }
   route_ = std::move(route);
   next_ = 0;
+  route_start_.reset();
   reached_time_s_ = -1.0;
   approaching_ = false;
   approach_.restart();
+}
+
+bool FlopRollDriver::passed(const FlopRollWaypoint& w, double distance,
+                            const sim::geometry::Vec3& position) const {
+  if (route_.tolerance_m <= 0.0 || distance > kPassedWithin * route_.tolerance_m) return false;
+  const sim::geometry::Vec3 from = next_ == 0 ? *route_start_ : route_.waypoints[next_ - 1].goal_m;
+  const double along = (position.x - w.goal_m.x) * (w.goal_m.x - from.x) +
+                       (position.y - w.goal_m.y) * (w.goal_m.y - from.y);
+  return along > 0.0;
 }
 
 std::optional<std::vector<double>> FlopRollDriver::update(const FlopRollSensing& now,
@@ -27,13 +37,14 @@ std::optional<std::vector<double>> FlopRollDriver::update(const FlopRollSensing&
   if (route_.waypoints.empty()) return std::nullopt;
   if (reached()) return std::nullopt;  // stopped: the hold was commanded
   const auto& waypoints = route_.waypoints;
-  // Move on past every waypoint before the last that is reached or whose time is up.
+  if (!route_start_) route_start_ = now.position_m;
+  // Move on past every waypoint before the last that is reached, passed, or whose time is up.
   while (next_ + 1 < waypoints.size()) {
     const FlopRollWaypoint& w = waypoints[next_];
-    const bool close = route_.tolerance_m > 0.0 &&
-                       horizontal_distance(now.position_m, w.goal_m) <= route_.tolerance_m;
+    const double distance = horizontal_distance(now.position_m, w.goal_m);
+    const bool close = route_.tolerance_m > 0.0 && distance <= route_.tolerance_m;
     const bool time_up = w.until_s && time_s >= *w.until_s;
-    if (!(close || time_up)) break;
+    if (!(close || time_up || passed(w, distance, now.position_m))) break;
     ++next_;
   }
   const FlopRollWaypoint& target = waypoints[next_];

@@ -16,10 +16,14 @@ namespace icosa::coordination::locomotion::flop_roll {
 
 struct FlopRollWaypoint {
   sim::geometry::Vec3 goal_m;  // only x and y count
-  // The robot moves on to the next waypoint once this one is within the tolerance, or (when
-  // set) at this time, reached or not (the timed targets of Figure 5.15).
+  // The robot moves on to the next waypoint once this one is within the tolerance, or it has
+  // passed it (beyond it along the leg that leads there, within kPassedWithin tolerances: a
+  // robot that flops in half-metre steps would otherwise circle every waypoint it misses by
+  // a little), or (when set) at this time, reached or not (the timed targets of Figure 5.15).
   std::optional<double> until_s;
 };
+
+constexpr double kPassedWithin = 3.0;
 
 // Within this distance of its last waypoint a robot makes the final approach
 // (final_approach.hpp): about four flops.
@@ -64,7 +68,12 @@ class FlopRollDriver {
   FinalApproach approach_;
   bool approaching_ = false;  // within the approach radius of the last waypoint (it stays so)
   FlopRollRoute route_;
-  std::size_t next_ = 0;  // the waypoint it rolls toward
+  // Whether the robot, `distance` from waypoint w (the next), has passed it.
+  bool passed(const FlopRollWaypoint& w, double distance,
+              const sim::geometry::Vec3& position) const;
+
+  std::size_t next_ = 0;                            // the waypoint it rolls toward
+  std::optional<sim::geometry::Vec3> route_start_;  // where it was when the route began
   double reached_time_s_ = -1.0;
 };
 

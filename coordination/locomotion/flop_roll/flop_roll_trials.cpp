@@ -129,6 +129,16 @@ void on_terrain(FlopRollTrial& trial, std::shared_ptr<const sim::world::Terrain>
   trial.check_physics = true;
 }
 
+// A router's path: a staircase of 8 m legs, each waypoint passed within the tolerance.
+void add_path(TrialSet& set, double tolerance_m) {
+  set.add("path", "staircase of 8 m legs", 0.0,
+          FlopRollRoute{{{{8.0, 0.0, 0.0}, std::nullopt},
+                         {{8.0, 8.0, 0.0}, std::nullopt},
+                         {{16.0, 8.0, 0.0}, std::nullopt},
+                         {{16.0, 16.0, 0.0}, std::nullopt}},
+                        tolerance_m});
+}
+
 void add_terrain(TrialSet& set) {
   set.ahead("terrain", "flat", 0.0)->check_physics = true;
   on_terrain(*set.ahead("terrain", "incline 20 % uphill", 0.20),
@@ -202,6 +212,7 @@ std::vector<FlopRollTrial> chapter5_trials(const sim::world::WorldSpec& base,
                                            double tolerance_m) {
   TrialSet set(base, policy);
   add_directions(set, tolerance_m);
+  add_path(set, tolerance_m);
   add_terrain(set);
   add_checks(set);
   add_disturbances(set, base.robots.at(0).model.muscles.size(), runs);

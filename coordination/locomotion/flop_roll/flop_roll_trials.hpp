@@ -54,6 +54,8 @@ std::vector<FlopRollTrialResult> run_trials(
 //   directions: goals 20 m away in 12 directions from the start heading (Figures 5.5-5.7),
 //     reached within `tolerance_m`; and 100 m away, for the distance gained in 60 s.
 //   targets: three targets, 20 s each (Figure 5.15).
+//   path: a router's path, a staircase of four 8 m legs, each waypoint passed within
+//     `tolerance_m` (its cross-track error: flop_roll_trials_report.hpp).
 //   terrain: a 20 % incline, climbed; random hills up to 33 % (Figure 5.17).
 //   motor_speed: 0.2 down to 0.02 m/s (Figure 5.18).
 //   impulses: two sideways pushes (Figure 5.19).

@@ -231,6 +231,26 @@ std::optional<GroupEnergy> energy_of(const std::vector<FlopRollTrial>& trials,
   return out;
 }
 
+std::vector<PathFollowing> path_following(const std::vector<FlopRollTrial>& trials,
+                                          const std::vector<FlopRollTrialResult>& results) {
+  std::vector<PathFollowing> out;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    if (trials[i].group != "path") continue;
+    const FlopRollResult& r = results[i].result;
+    std::vector<sim::geometry::Vec3> polyline{trials[i].world.robots.at(0).position_m};
+    for (const auto& w : trials[i].route.waypoints) polyline.push_back(w.goal_m);
+    std::vector<sim::geometry::Vec3> positions;
+    for (const PathPoint& p : results[i].path) {
+      if (r.reached && p.time_s > r.reached_time_s) break;
+      positions.push_back({p.x, p.y, p.z});
+    }
+    out.push_back(PathFollowing{trials[i].name, cross_track(polyline, positions),
+                                trials[i].route.waypoints.size(), r.waypoints_passed, r.reached,
+                                r.reached_time_s});
+  }
+  return out;
+}
+
 nlohmann::ordered_json trials_summary(const std::string& policy_file,
                                       const std::vector<FlopRollTrial>& trials,
                                       const std::vector<FlopRollTrialResult>& results) {
@@ -247,6 +267,14 @@ nlohmann::ordered_json trials_summary(const std::string& policy_file,
                                            {"electrical_j_per_m", energy->electrical_j_per_m},
                                            {"battery_capacity_j", energy->battery_capacity_j},
                                            {"range_km", energy->range_km}};
+  }
+  for (const PathFollowing& p : path_following(trials, results)) {
+    summary["path_following"][p.name] = {{"cross_track_mean_m", p.cross_track.mean_m},
+                                         {"cross_track_max_m", p.cross_track.max_m},
+                                         {"waypoints", p.waypoints},
+                                         {"waypoints_passed", p.waypoints_passed},
+                                         {"reached", p.reached},
+                                         {"reached_time_s", p.reached_time_s}};
   }
   for (std::size_t i = 0; i < trials.size(); ++i) {
     if (!results[i].checks) continue;
@@ -276,6 +304,7 @@ TrialsReport write_trials_report(const std::filesystem::path& out, const std::st
   TrialsReport report;
   report.gains = gained_per_minute(trials, results);
   report.energy = energy_of(trials, results, "directions_far");
+  report.paths = path_following(trials, results);
   const std::string script = trials_plot_script(trials);
   // The first figure the script draws tells whether gnuplot succeeded; without one (only
   // the checks ran) there is nothing to draw.

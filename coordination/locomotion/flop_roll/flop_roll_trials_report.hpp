@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "coordination/locomotion/flop_roll/cross_track.hpp"
 #include "coordination/locomotion/flop_roll/flop_roll_trials.hpp"
 
 // What `icosa policy trials` reports of the chapter 5 trials (flop_roll_trials.hpp): the
@@ -55,9 +56,23 @@ std::optional<GroupEnergy> energy_of(const std::vector<FlopRollTrial>& trials,
                                      const std::vector<FlopRollTrialResult>& results,
                                      const std::string& group);
 
+// How a path trial followed its route: the cross-track error of its centre of mass (every
+// path sample until it reached the last waypoint, or to the end) from the polyline through
+// its start and waypoints, and how far along it got.
+struct PathFollowing {
+  std::string name;
+  CrossTrack cross_track;
+  std::size_t waypoints = 0, waypoints_passed = 0;
+  bool reached = false;
+  double reached_time_s = -1.0;
+};
+std::vector<PathFollowing> path_following(const std::vector<FlopRollTrial>& trials,
+                                          const std::vector<FlopRollTrialResult>& results);
+
 struct TrialsReport {
   std::vector<GroupGain> gains;
   std::optional<GroupEnergy> energy;        // of directions_far, when it ran
+  std::vector<PathFollowing> paths;         // of the path trials that ran
   std::optional<std::string> plot_problem;  // what went wrong drawing the figures, if anything
 };
 

@@ -165,6 +165,25 @@ TEST(FlopRollDriver, FollowsItsWaypointsAndStopsAtTheLast) {
   EXPECT_TRUE(driver.update(s, 2.5));
 }
 
+TEST(FlopRollDriver, AWaypointOvershotByALittleIsPassed) {
+  const auto model = sim::model::load_model_preset("superball");
+  FlopRollDriver driver(test_policy(model));
+  driver.set_route({{{{5, 0, 0}, std::nullopt}, {{5, 5, 0}, std::nullopt}}, 0.5});
+  FlopRollSensing s = on_face(model, 0);
+  driver.update(s, 0.0);           // the route starts at the origin
+  s.position_m = {4.2, 0.9, 0.7};  // 1.2 m short of it, to the side: not yet
+  driver.update(s, 1.0);
+  EXPECT_EQ(driver.waypoints_passed(), 0u);
+  s.position_m = {5.9, -0.6, 0.7};  // 1.1 m away but beyond it along the leg
+  driver.update(s, 2.0);
+  EXPECT_EQ(driver.waypoints_passed(), 1u);
+  driver.set_route({{{{5, 0, 0}, std::nullopt}, {{5, 5, 0}, std::nullopt}}, 0.5});
+  driver.update(on_face(model, 0), 3.0);
+  s.position_m = {7.0, 0.0, 0.7};  // beyond, but 2 m away: more than three tolerances
+  driver.update(s, 4.0);
+  EXPECT_EQ(driver.waypoints_passed(), 0u);
+}
+
 TEST(FlopRollDriver, WithoutAnApproachItStopsOnTheFirstFaceWithinTheTolerance) {
   const auto model = sim::model::load_model_preset("superball");
   FlopRollDriver driver(test_policy(model));

@@ -61,6 +61,27 @@ TEST(FlopRollTrialsReport, EnergyPerMetreAndRangeOfAGroup) {
                    30.24);
 }
 
+// A path trial's cross-track error runs over its samples until it reached the last waypoint.
+TEST(FlopRollTrialsReport, PathFollowingUntilTheLastWaypoint) {
+  FlopRollTrial path = trial("path", 60.0);
+  path.world.robots.push_back(sim::world::RobotPlacement{});  // starts at the origin
+  path.route = FlopRollRoute{{{{10, 0, 0}, std::nullopt}, {{10, 10, 0}, std::nullopt}}, 1.0};
+  FlopRollTrialResult r = gained(0.0);
+  r.path = {
+      {0.0, 0.0, 0.0, 0.5}, {1.0, 5.0, 1.0, 0.5}, {2.0, 10.0, 9.5, 0.5}, {3.0, 30.0, 9.5, 0.5}};
+  r.result.reached = true;
+  r.result.reached_time_s = 2.0;
+  r.result.waypoints_passed = 2;
+  const auto paths = path_following({trial("noise", 60.0), path}, {gained(1.0), r});
+  ASSERT_EQ(paths.size(), 1u);
+  EXPECT_EQ(paths[0].cross_track.samples, 3u) << "the sample after it reached is left out";
+  EXPECT_DOUBLE_EQ(paths[0].cross_track.max_m, 1.0);
+  EXPECT_DOUBLE_EQ(paths[0].cross_track.mean_m, 1.0 / 3.0);
+  EXPECT_EQ(paths[0].waypoints, 2u);
+  const auto summary = trials_summary("p.yaml", {path}, {r});
+  EXPECT_EQ(summary["path_following"]["path trial"]["waypoints_passed"], 2);
+}
+
 TEST(FlopRollTrialsReport, DrawsOnlyTheGroupsThatRan) {
   const std::string script = trials_plot_script({trial("targets", 60.0)});
   EXPECT_NE(script.find("set output 'targets.png'"), std::string::npos);
