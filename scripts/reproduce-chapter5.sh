@@ -13,11 +13,12 @@
 #                         5,000 episodes each
 #   superball_hills/sS/   the same on fresh random hills every episode
 #                         (flop_roll_superball_hills.yaml), seeds 1-3
+#   superball_energy/wW/  5.3's robot with energy in the score, weights 2, 1, 4 m/kJ
 #   superball_curves.csv/.gp/.png   their learning curves (superball_summary)
 #   trials/NAME/          icosa policy trials of each best policy (5.3.1-5.3.5)
 #   fig5_4.csv/.gp/.png   the learning curves side by side
 # Every run checkpoints each generation: running the script again resumes where it stopped.
-# Usage: scripts/reproduce-chapter5.sh [main|seeds|variants|superball|superball_hills|superball_summary|trials|summary]...
+# Usage: scripts/reproduce-chapter5.sh [main|seeds|variants|superball|superball_hills|superball_energy|superball_summary|trials|summary]...
 #        (default: all of them, in that order)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -66,6 +67,15 @@ superball_runs() {
       learn "$(variant "config/experiments/chapter5/${name#*:}.yaml" "superball_${name%%:*}_s$seed" \
         seed=$seed)" "$out/superball_${name%%:*}/s$seed"
     done
+  done
+}
+
+# The speed-energy front: 5.3's robot learned with energy in the score at several weights
+# (flop_roll_superball_energy.yaml; weight 0 is superball_text/s1).
+superball_energy_runs() {
+  for weight in 2 1 4; do
+    learn "$(variant config/experiments/chapter5/flop_roll_superball_energy.yaml \
+      "superball_energy_w$weight" energy_weight_m_per_kj=$weight)" "$out/superball_energy/w$weight"
   done
 }
 
@@ -154,9 +164,10 @@ for step in "${steps[@]}"; do
     variants) variant_runs ;;
     superball) superball_runs ;;
     superball_hills) superball_hills_runs ;;
+    superball_energy) superball_energy_runs ;;
     superball_summary) superball_summary ;;
     trials) trial_runs ;;
     summary) summary ;;
-    *) echo "unknown step '$step' (main, seeds, variants, superball, superball_hills, superball_summary, trials, summary)" >&2; exit 2 ;;
+    *) echo "unknown step '$step' (main, seeds, variants, superball, superball_hills, superball_energy, superball_summary, trials, summary)" >&2; exit 2 ;;
   esac
 done
