@@ -13,7 +13,7 @@
 #                         5,000 episodes each
 #   superball_hills/sS/   the same on fresh random hills every episode
 #                         (flop_roll_superball_hills.yaml), seeds 1-3
-#   superball_energy/wW/  5.3's robot with energy in the score, weights 2, 1, 4 m/kJ
+#   superball_energy/bB/  5.3's robot with an energy budget, 6, 8, 4 kJ per 60 s episode
 #   superball_curves.csv/.gp/.png   their learning curves (superball_summary)
 #   trials/NAME/          icosa policy trials of each best policy (5.3.1-5.3.5)
 #   fig5_4.csv/.gp/.png   the learning curves side by side
@@ -70,12 +70,12 @@ superball_runs() {
   done
 }
 
-# The speed-energy front: 5.3's robot learned with energy in the score at several weights
-# (flop_roll_superball_energy.yaml; weight 0 is superball_text/s1).
+# The speed-energy front: 5.3's robot learned with an energy budget per episode at several
+# budgets (flop_roll_superball_energy.yaml; no budget is superball_text/s1).
 superball_energy_runs() {
-  for weight in 2 1 4; do
+  for budget in 6 8 4; do
     learn "$(variant config/experiments/chapter5/flop_roll_superball_energy.yaml \
-      "superball_energy_w$weight" energy_weight_m_per_kj=$weight)" "$out/superball_energy/w$weight"
+      "superball_energy_b$budget" energy_budget_kj=$budget)" "$out/superball_energy/b$budget"
   done
 }
 

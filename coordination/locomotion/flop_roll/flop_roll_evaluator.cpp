@@ -48,8 +48,11 @@ std::vector<TeamOutcome> FlopRollEvaluator::play_teams(sim::world::World& world,
   std::vector<TeamOutcome> out;
   for (const auto& result : results) {
     out.push_back(result.outcome);
-    if (!result.outcome.infeasible) {
-      out.back().score_m -= setup_.energy_weight_m_per_kj * result.motor_work_j / 1000.0;
+    const double work_kj = result.motor_work_j / 1000.0;
+    // Only a gain is scaled: a loss scaled down would reward the work that made it.
+    if (setup_.energy_budget_kj > 0.0 && work_kj > setup_.energy_budget_kj &&
+        out.back().score_m > 0.0) {
+      out.back().score_m *= setup_.energy_budget_kj / work_kj;
     }
   }
   return out;

@@ -11,17 +11,19 @@
 // Scores teams of pooled flop policies (dissertation 5.3) on the Simbody world: agent m's
 // genome is role m's preferred rest length on the canonical equilateral and isosceles states
 // (2 genes), and a team's score is the distance its robot gains toward a goal in one episode
-// (0 when the episode turns infeasible), less what its motor work costs when energy counts. Each
-// episode's goal lies goal_distance_m away in a direction the team draws (goal_angle_of,
+// (0 when the episode turns infeasible), scaled down when its motor work is over an energy budget.
+// Each episode's goal lies goal_distance_m away in a direction the team draws (goal_angle_of,
 // team_draws.hpp).
 namespace icosa::coordination::locomotion::flop_roll {
 
 struct FlopRollSetup : BatchEpisodeSetup {
   double goal_distance_m = 100.0;             // far enough that no episode reaches it
   std::vector<std::size_t> actuated_muscles;  // empty: all (see FlopRollPolicy)
-  // > 0: the score is the gain less this many metres per kJ of the motors' work (an
-  // energy-aware learner: distance and energy folded into one score).
-  double energy_weight_m_per_kj = 0.0;
+  // > 0: an energy budget per episode, kJ of the motors' work (an energy-aware learner, a
+  // constrained score): within it the score is the gain, over it a gain times budget / work
+  // (a loss stays as it is), so an over-budget team is scored by its metres per kJ. An
+  // infeasible team still scores 0, below every team that gains.
+  double energy_budget_kj = 0.0;
 };
 
 class FlopRollEvaluator final : public BatchWorldScorer<FlopRollSetup> {

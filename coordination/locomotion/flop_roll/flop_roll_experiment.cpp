@@ -13,8 +13,7 @@ FlopRollExperiment load_flop_roll_experiment(const std::filesystem::path& file) 
       actuated.defined()) {
     e.actuated_muscles = read_actuated_muscles(actuated, e.robot.muscles.size());
   }
-  e.energy_weight_m_per_kj =
-      root.get_at_least("energy_weight_m_per_kj", e.energy_weight_m_per_kj, 0.0);
+  e.energy_budget_kj = root.get_at_least("energy_budget_kj", e.energy_budget_kj, 0.0);
   root.reject_unread("this experiment");
   return e;
 }
@@ -24,7 +23,7 @@ FlopRollSetup flop_roll_setup_of(const FlopRollExperiment& e) {
   static_cast<BatchEpisodeSetup&>(setup) = batch_setup_of(e);
   setup.goal_distance_m = e.goal_distance_m;
   setup.actuated_muscles = e.actuated_muscles;
-  setup.energy_weight_m_per_kj = e.energy_weight_m_per_kj;
+  setup.energy_budget_kj = e.energy_budget_kj;
   return setup;
 }
 
@@ -38,8 +37,9 @@ LearningReport run_flop_roll_experiment(const FlopRollExperiment& e,
   };
   return run_learning_on(
       e, [&e] { return std::make_unique<FlopRollEvaluator>(flop_roll_setup_of(e)); }, write_policy,
-      e.energy_weight_m_per_kj > 0.0
-          ? "distance gained toward the goal less its motor work's cost in one episode (m)"
+      e.energy_budget_kj > 0.0
+          ? "distance gained toward the goal in one episode, scaled by energy budget / motor "
+            "work when over it (m)"
           : "distance gained toward the goal in one episode (m)",
       options);
 }

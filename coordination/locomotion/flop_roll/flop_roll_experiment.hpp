@@ -13,14 +13,15 @@
 //   goal_distance_m: 100             how far away each episode's goal lies
 //   actuated_muscles: [0, 5, ...]    optional (all): the muscles with a motor, the others
 //                                    passive (underactuated robots, 7.4: SUPERball has 12)
-//   energy_weight_m_per_kj: 0        > 0: an episode scores its gain less this many metres
-//                                    per kJ of motor work (speed traded for energy)
+//   energy_budget_kj: 0              > 0: the motor work an episode may spend; over it, its
+//                                    gain is scaled by budget / work (speed traded for
+//                                    energy: a constrained score)
 namespace icosa::coordination::locomotion::flop_roll {
 
 struct FlopRollExperiment : LearningExperiment {
   double goal_distance_m = 100.0;
   std::vector<std::size_t> actuated_muscles;  // empty: all
-  double energy_weight_m_per_kj = 0.0;
+  double energy_budget_kj = 0.0;
 };
 
 // Reads and checks an experiment file; every problem is a sim::config::ConfigError naming file,

@@ -1,5 +1,6 @@
-// The flop-and-roll evaluator's energy-aware score: the gain less the weight times the motor
-// work its player metered, which is the work the trials' energy meter measures.
+// The flop-and-roll evaluator's energy-aware score: over its budget, the gain times budget /
+// motor work, the work its player metered, which is the work the trials' energy meter
+// measures.
 #include "coordination/locomotion/flop_roll/flop_roll_evaluator.hpp"
 
 #include <gtest/gtest.h>
@@ -13,27 +14,54 @@
 namespace icosa::coordination::locomotion::flop_roll {
 namespace {
 
-FlopRollSetup setup_with(double weight) {
+FlopRollSetup setup_with(double budget_kj) {
   FlopRollSetup setup;
   setup.robot = learning_placement(sim::model::load_model_preset("superball"));
   setup.episode_s = 4.0;
   setup.control_period_s = 0.01;
   setup.batch = 2;
   setup.threads = 1;
-  setup.energy_weight_m_per_kj = weight;
+  setup.energy_budget_kj = budget_kj;
   return setup;
 }
 
-TEST(FlopRollEvaluator, EnergyCountsAsItsWeightTimesTheMotorWork) {
-  std::mt19937_64 rng(4);
+// A random team of 24 roles, two lengths each in 0.75-1.05 m.
+std::vector<coevolution::Genome> random_roles(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
   std::vector<coevolution::Genome> genomes(24, coevolution::Genome(2));
   for (auto& g : genomes) {
     for (double& x : g) x = 0.75 + 0.3 * static_cast<double>(rng() >> 11) * 0x1.0p-53;
   }
+  return genomes;
+}
+
+std::vector<const coevolution::Genome*> pointers_to(const std::vector<coevolution::Genome>& g) {
   std::vector<const coevolution::Genome*> team;
-  for (const auto& g : genomes) team.push_back(&g);
-  FlopRollEvaluator plain(setup_with(0.0)), thrifty(setup_with(2.5));
-  const TeamOutcome a = plain.run({team}).front(), b = thrifty.run({team}).front();
+  for (const auto& genome : g) team.push_back(&genome);
+  return team;
+}
+
+TEST(FlopRollEvaluator, OverItsEnergyBudgetALossStaysALoss) {
+  const auto genomes = random_roles(4);  // this team loses ground in its 4 s
+  FlopRollEvaluator plain(setup_with(0.0)), thrifty(setup_with(0.01));
+  const TeamOutcome a = plain.run({pointers_to(genomes)}).front();
+  ASSERT_LT(a.score_m, 0.0);
+  EXPECT_EQ(thrifty.run({pointers_to(genomes)}).front().score_m, a.score_m);
+}
+
+TEST(FlopRollEvaluator, OverItsEnergyBudgetAGainIsScaledByBudgetOverWork) {
+  FlopRollEvaluator plain(setup_with(0.0)), thrifty(setup_with(0.01)), lavish(setup_with(1e3));
+  // The first of these random teams that gains toward its goal.
+  std::vector<coevolution::Genome> genomes;
+  TeamOutcome a;
+  for (std::uint64_t seed = 5; seed < 25 && !(a.score_m > 0.0); ++seed) {
+    genomes = random_roles(seed);
+    a = plain.run({pointers_to(genomes)}).front();
+  }
+  ASSERT_GT(a.score_m, 0.0) << "no team of 20 gained";
+  const auto team = pointers_to(genomes);
+  const TeamOutcome b = thrifty.run({team}).front();
+  EXPECT_EQ(lavish.run({team}).front().score_m, a.score_m) << "within the budget: the gain";
   ASSERT_FALSE(a.infeasible);
   EXPECT_EQ(a.distance_toward_goal_m, b.distance_toward_goal_m) << "the same episode";
   EXPECT_EQ(a.score_m, a.distance_toward_goal_m);
@@ -59,7 +87,7 @@ TEST(FlopRollEvaluator, EnergyCountsAsItsWeightTimesTheMotorWork) {
   EXPECT_EQ(result.outcome.distance_toward_goal_m, a.distance_toward_goal_m);
   EXPECT_GT(result.motor_work_j, 10.0) << "rolling costs work";
   EXPECT_NEAR(result.motor_work_j, meter.motor_work_j(), 0.02 * meter.motor_work_j());
-  EXPECT_NEAR(b.score_m, a.score_m - 2.5 * result.motor_work_j / 1000.0, 1e-12);
+  EXPECT_NEAR(b.score_m, a.score_m * 0.01 / (result.motor_work_j / 1000.0), 1e-12);
 }
 
 }  // namespace

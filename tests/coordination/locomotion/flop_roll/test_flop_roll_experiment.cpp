@@ -83,10 +83,10 @@ TEST(FlopRollExperiment, MistakesNameTheirField) {
   }
   std::ofstream(file) << "kind: flop_roll\ngoal_distance_m: -3\n";
   EXPECT_THROW(load_flop_roll_experiment(file), sim::config::ConfigError);
-  std::ofstream(file) << "kind: flop_roll\nenergy_weight_m_per_kj: -1\n";
+  std::ofstream(file) << "kind: flop_roll\nenergy_budget_kj: -1\n";
   EXPECT_THROW(load_flop_roll_experiment(file), sim::config::ConfigError);
-  std::ofstream(file) << "kind: flop_roll\nenergy_weight_m_per_kj: 2\n";
-  EXPECT_EQ(load_flop_roll_experiment(file).energy_weight_m_per_kj, 2.0);
+  std::ofstream(file) << "kind: flop_roll\nenergy_budget_kj: 6\n";
+  EXPECT_EQ(load_flop_roll_experiment(file).energy_budget_kj, 6.0);
   std::ofstream(file) << "kind: flop_roll\nterrain_per_episode: true\n";
   try {
     load_flop_roll_experiment(file);
