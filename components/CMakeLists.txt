@@ -12,7 +12,7 @@ icosa_add_library(icosa_components SOURCES
   demo/demo_commander.cpp
   demo/demo_robot.cpp
   demo/flow_monitor.cpp
-  locomotion/flop_roll_locomotion.cpp
+  locomotion/flop_roll_locomotion.cpp locomotion/instant_pairing.cpp
   locomotion/muscle_command_sample.cpp
   locomotion/openloop_locomotion.cpp
   locomotion/robot_track.cpp

@@ -119,25 +119,14 @@ void FlopRollLocomotion::on_muscles(const msg::MuscleState& muscles) {
   const std::size_t count = policy_->model().muscles.size();
   rest_lengths_m_.assign(muscles.rest_lengths_m().begin(),
                          muscles.rest_lengths_m().begin() + static_cast<long>(count));
-  muscles_stamp_ns_ = runtime::from_message_time(muscles.stamp()).count();
-  if (pending_state_ &&
-      runtime::from_message_time(pending_state_->stamp()).count() == muscles_stamp_ns_) {
-    const msg::RobotState state = *pending_state_;
-    pending_state_.reset();
-    control(state);
+  if (const auto state = pairing_.on_muscles(runtime::from_message_time(muscles.stamp()).count())) {
+    control(*state);
   }
 }
 
 void FlopRollLocomotion::on_state(const msg::RobotState& state) {
   if (!trusted(state, dropped_states_, "robot_state")) return;
-  // A robot that publishes muscle_state is controlled on the state and the encoders of one
-  // instant, whichever of the two arrives first (as the headless run reads them together).
-  if (muscles_stamp_ns_ >= 0 &&
-      runtime::from_message_time(state.stamp()).count() != muscles_stamp_ns_) {
-    pending_state_ = state;
-    return;
-  }
-  control(state);
+  if (const auto ready = pairing_.on_state(state)) control(*ready);
 }
 
 void FlopRollLocomotion::control(const msg::RobotState& state) {

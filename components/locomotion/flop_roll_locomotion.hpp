@@ -7,6 +7,7 @@
 #include <string>
 
 #include "components/finite_sample.hpp"
+#include "components/locomotion/instant_pairing.hpp"
 #include "components/locomotion/robot_track.hpp"
 #include "components/runtime/component.hpp"
 #include "coordination/locomotion/flop_roll/flop_roll_driver.hpp"
@@ -77,10 +78,9 @@ class FlopRollLocomotion final : public runtime::Component {
   std::int64_t period_ns_ = 100'000'000;
   long last_instant_ = -1;
   std::int64_t last_stamp_ns_ = -1;
-  std::vector<double> targets_;                   // the last command (empty: none yet)
-  std::vector<double> rest_lengths_m_;            // the newest muscle_state's (empty: none yet)
-  std::int64_t muscles_stamp_ns_ = -1;            // its stamp (-1: none yet)
-  std::optional<msg::RobotState> pending_state_;  // waiting for its instant's muscle_state
+  std::vector<double> targets_;         // the last command (empty: none yet)
+  std::vector<double> rest_lengths_m_;  // the newest muscle_state's (empty: none yet)
+  InstantPairing pairing_;              // robot_state with the muscle_state of its instant
   std::uint32_t mask_ = 0;
   std::uint32_t actuated_ = 0;              // the policy's actuated muscles
   RobotTrack track_;                        // every state, in the order they come
