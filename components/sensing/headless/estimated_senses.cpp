@@ -87,6 +87,11 @@ coordination::locomotion::flop_roll::FlopRollSensing EstimatedSenses::sense(
   sensing.orientation = estimate.orientation;
   sensing.position_m = estimate.position_m;
   sensing.leaning = estimate.leaning;
+  // The motors' encoders: what its own motors report (here exactly), as muscle_state carries
+  // them over DDS; a robot that stops holds them.
+  for (const auto& muscle : now.reading().muscles) {
+    sensing.rest_lengths_m.push_back(muscle.rest_length_m);
+  }
   return sensing;
 }
 

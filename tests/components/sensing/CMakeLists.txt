@@ -18,4 +18,5 @@ target_compile_definitions(test_state_estimator_component PRIVATE
 # The headless sensing trials' report and trial set, without physics.
 icosa_add_gtest(test_components_sensing_headless NO_DDS
   LIBS icosa::components_sensing_headless nlohmann_json::nlohmann_json
-  SOURCES headless/test_sensing_report.cpp headless/test_sampled_truth_senses.cpp)
+  SOURCES headless/test_sensing_report.cpp headless/test_sampled_truth_senses.cpp
+  headless/test_estimated_senses.cpp)
