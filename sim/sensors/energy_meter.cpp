@@ -1,7 +1,5 @@
 #include "sim/sensors/energy_meter.hpp"
 
-#include <algorithm>
-
 #include "sim/sensors/mounting.hpp"
 
 namespace icosa::sim::sensors {
@@ -14,12 +12,7 @@ EnergyMeter::EnergyMeter(const model::TensegrityModel& model, const BatterySpec&
       batteries_(carried_.size(), Battery(battery)) {}
 
 void EnergyMeter::observe(const world::RobotReading& reading) {
-  double motor_w = 0.0;
-  for (const world::MuscleReading& m : reading.muscles) motor_w += std::max(0.0, m.motor_power_w);
-  if (started_) motor_work_j_ += 0.5 * (motor_w_ + motor_w) * (reading.time_s - time_s_);
-  started_ = true;
-  time_s_ = reading.time_s;
-  motor_w_ = motor_w;
+  motor_work_.observe(reading);
   for (std::size_t cap = 0; cap < carried_.size(); ++cap) {
     batteries_[cap].add(reading.time_s,
                         end_cap_power_w(battery_, spool_radius_m_, reading.muscles, carried_[cap]));

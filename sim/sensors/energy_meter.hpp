@@ -5,6 +5,7 @@
 
 #include "sim/sensors/battery.hpp"
 #include "sim/sensors/sensor_spec.hpp"
+#include "sim/world/motor_work.hpp"
 #include "sim/world/robot_reading.hpp"
 
 // What a gait costs (issue 25): one robot's motor work, and the electrical energy its end caps
@@ -19,7 +20,7 @@ class EnergyMeter {
 
   void observe(const world::RobotReading& reading);
   // Mechanical: the motors' positive work (reeling in under tension), J.
-  double motor_work_j() const { return motor_work_j_; }
+  double motor_work_j() const { return motor_work_.joules(); }
   // Electrical: every end cap's draw, idle included, J.
   double electrical_j() const;
   // What all the end caps' batteries hold when full, J.
@@ -30,8 +31,7 @@ class EnergyMeter {
   double spool_radius_m_;
   std::vector<std::array<int, 2>> carried_;
   std::vector<Battery> batteries_;  // one per end cap
-  bool started_ = false;
-  double time_s_ = 0.0, motor_w_ = 0.0, motor_work_j_ = 0.0;
+  world::MotorWork motor_work_;
 };
 
 }  // namespace icosa::sim::sensors

@@ -4,7 +4,7 @@ icosa_add_library(icosa_sim_world
   SOURCES body_orientation.cpp capsule_contact.hpp controller.cpp episode.cpp muscle_motors.cpp
           node_attachment.cpp placement.cpp reading_json.cpp robot_collisions.cpp robot_forces.cpp
           shaft_contact.cpp shard.cpp step_pool.cpp stick_slip_friction.cpp terrain.cpp world.cpp
-          world_file.cpp world_reading.cpp world_state.cpp
+          motor_work.cpp world_file.cpp world_reading.cpp world_state.cpp
   PUBLIC icosa::sim_model nlohmann_json::nlohmann_json
   PRIVATE SimTKsimbody SimTKmath SimTKcommon)
 # Simbody's headers are not warning-clean under C++20: include them as SYSTEM.

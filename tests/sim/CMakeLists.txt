@@ -9,7 +9,7 @@ icosa_add_gtest(test_sim_model NO_DDS LIBS icosa::sim_model SOURCES
   model/test_rod_inertia.cpp model/test_tensegrity_model.cpp)
 icosa_add_gtest(test_sim_world NO_DDS LIBS icosa::sim_world SOURCES
   world/test_body_orientation.cpp world/test_collisions.cpp world/test_episode.cpp
-  world/test_faults.cpp world/test_friction.cpp world/test_stick_slip_friction.cpp
+  world/test_faults.cpp world/test_friction.cpp world/test_motor_work.cpp world/test_stick_slip_friction.cpp
   world/test_terrain.cpp world/test_world.cpp world/test_world_file.cpp
   world/test_world_state.cpp)
 target_compile_definitions(test_sim_world PRIVATE ICOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -130,26 +130,24 @@ FinalApproach::FinalApproach(std::shared_ptr<const PooledFlopPolicy> policy)
 
 void FinalApproach::restart() {
   phase_ = Phase::rolling;
-  started_ = false;
+  face_ = -1;
   flops_ = 0;
+  targets_.clear();
 }
 
-void FinalApproach::begin() {
-  started_ = true;
-  face_ = -1;
-  targets_.clear();
+std::vector<double> hold_targets(const sim::model::TensegrityModel& model,
+                                 const FlopRollSensing& now) {
+  if (now.rest_lengths_m.size() == model.muscles.size()) return now.rest_lengths_m;
+  std::vector<double> rest;  // no encoders: the rest shape
+  for (const auto& muscle : model.muscles) rest.push_back(muscle.rest_length_m);
+  return rest;
 }
 
 void FinalApproach::settle(const FlopRollSensing& now, double time_s) {
   phase_ = Phase::settling;
   settle_start_s_ = still_since_s_ = time_s;
   still_at_ = now.position_m;
-  // Hold the motors where they are (or, without encoders, go to the rest shape).
-  targets_ = now.rest_lengths_m;
-  if (targets_.size() != policy_->model().muscles.size()) {
-    targets_.clear();
-    for (const auto& muscle : policy_->model().muscles) targets_.push_back(muscle.rest_length_m);
-  }
+  targets_ = hold_targets(policy_->model(), now);
 }
 
 bool FinalApproach::settled(const FlopRollSensing& now, double time_s) {
@@ -172,7 +170,6 @@ void FinalApproach::plan(const FlopRollSensing& now, int face, const Vec3& goal_
 std::optional<std::vector<double>> FinalApproach::update(const FlopRollSensing& now, int face,
                                                          double time_s, const Vec3& goal_m,
                                                          double tolerance_m) {
-  if (!started_) begin();
   const bool within = sim::geometry::horizontal_distance(now.position_m, goal_m) <= tolerance_m;
   if (phase_ == Phase::rolling && face >= 0 && face != face_) {
     face_ = face;  // landed: stop within the tolerance, otherwise the next flop

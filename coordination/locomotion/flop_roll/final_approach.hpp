@@ -55,6 +55,11 @@ ApproachChoice approach_flop(const sim::model::TensegrityModel& model, int face,
                              const HullPose& pose, const sim::geometry::Vec3& goal_m,
                              double tolerance_m, int depth = 4);
 
+// What a robot that stops commands: its motors held where their encoders say they are
+// (now.rest_lengths_m), or, without encoders, the model's rest shape.
+std::vector<double> hold_targets(const sim::model::TensegrityModel& model,
+                                 const FlopRollSensing& now);
+
 // The approach as a robot runs it, one instant at a time (FlopRollDriver runs it near the last
 // waypoint of a route).
 class FinalApproach {
@@ -75,7 +80,6 @@ class FinalApproach {
 
  private:
   enum class Phase { rolling, settling, arrived };
-  void begin();
   void settle(const FlopRollSensing& now, double time_s);
   bool settled(const FlopRollSensing& now, double time_s);
   void plan(const FlopRollSensing& now, int face, const sim::geometry::Vec3& goal_m,
@@ -83,7 +87,6 @@ class FinalApproach {
 
   std::shared_ptr<const PooledFlopPolicy> policy_;
   Phase phase_ = Phase::rolling;
-  bool started_ = false;
   int face_ = -1;  // the face of the last landing
   std::size_t flops_ = 0;
   std::vector<double> targets_;  // what it commands: the flop's, or the hold

@@ -51,20 +51,20 @@ std::optional<std::vector<double>> FlopRollDriver::update(const FlopRollSensing&
   const bool last = next_ + 1 == waypoints.size();
   if (!last || route_.tolerance_m <= 0.0) return controller_.update(now, target.goal_m);
   const double distance = horizontal_distance(now.position_m, target.goal_m);
+  if (route_.approach_radius_m <= 0.0) {
+    // No approach: stop where it is once on a face within the tolerance.
+    if (distance > route_.tolerance_m || controller_.base_face(now) < 0) {
+      return controller_.update(now, target.goal_m);
+    }
+    reached_time_s_ = time_s;
+    return hold_targets(policy_->model(), now);
+  }
   const double radius = std::max(route_.approach_radius_m, route_.tolerance_m);
   approaching_ = distance <= radius || (approaching_ && approach_.holding());
   if (!approaching_) return controller_.update(now, target.goal_m);
-  if (route_.approach_radius_m <= 0.0) {
-    // No approach: stop where it is once on a face within the tolerance.
-    approach_.restart();
-    if (controller_.base_face(now) < 0 || distance > route_.tolerance_m) {
-      approaching_ = false;
-      return controller_.update(now, target.goal_m);
-    }
-  }
   auto targets =
       approach_.update(now, controller_.base_face(now), time_s, target.goal_m, route_.tolerance_m);
-  if (route_.approach_radius_m <= 0.0 || approach_.arrived()) reached_time_s_ = time_s;
+  if (approach_.arrived()) reached_time_s_ = time_s;
   return targets;
 }
 

@@ -42,20 +42,10 @@ std::optional<sim::world::MotorCommand> FlopRollPlayer::control(
     const sim::world::ControlInstant& now) {
   if (driver_.reached()) return std::nullopt;  // stopped: no need to read the world
   const sim::world::RobotReading& reading = now.reading();
-  meter(reading);
+  motor_work_.observe(reading);
   auto targets = driver_.update(senses_ ? senses_->sense(now) : sensing_of(reading), now.time_s());
   if (!targets) return std::nullopt;
   return sim::world::MotorCommand{std::move(*targets), actuated_};
-}
-
-void FlopRollPlayer::meter(const sim::world::RobotReading& reading) {
-  double motor_w = 0.0;
-  for (const auto& m : reading.muscles) motor_w += std::max(0.0, m.motor_power_w);
-  if (last_time_s_ >= 0.0) {
-    motor_work_j_ += 0.5 * (last_motor_w_ + motor_w) * (reading.time_s - last_time_s_);
-  }
-  last_motor_w_ = motor_w;
-  last_time_s_ = reading.time_s;
 }
 
 std::optional<sim::geometry::Vec3> FlopRollPlayer::goal_m() const {

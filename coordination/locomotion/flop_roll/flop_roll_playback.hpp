@@ -9,6 +9,7 @@
 #include "coordination/locomotion/openloop/openloop_playback.hpp"
 #include "coordination/locomotion/team_runner.hpp"
 #include "sim/world/episode.hpp"
+#include "sim/world/motor_work.hpp"
 #include "sim/world/world.hpp"
 
 // Flop-and-roll drivers in the episode loop (sim/world/episode.hpp): what the learner's
@@ -37,13 +38,11 @@ class FlopRollPlayer : public sim::world::Controller {
   const FlopRollDriver& driver() const { return driver_; }
   // The motors' positive work (reeling in under tension), J: the trapezoid rule over the
   // readings of its control instants (none once it has stopped: it holds still).
-  double motor_work_j() const { return motor_work_j_; }
+  double motor_work_j() const { return motor_work_.joules(); }
 
  private:
-  void meter(const sim::world::RobotReading& reading);
-
   FlopRollDriver driver_;
-  double motor_work_j_ = 0.0, last_motor_w_ = 0.0, last_time_s_ = -1.0;
+  sim::world::MotorWork motor_work_;
   std::uint32_t actuated_;
   std::shared_ptr<FlopRollSenses> senses_;
 };

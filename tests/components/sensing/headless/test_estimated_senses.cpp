@@ -4,19 +4,15 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/model/tensegrity_model.hpp"
-#include "sim/world/placement.hpp"
 #include "sim/world/world.hpp"
+#include "tests/components/sensing/headless/superball_on_a_face.hpp"
 
 namespace icosa::components::sensing::headless {
 namespace {
 
 TEST(EstimatedSenses, TheEncodersAreTheMotorsRestLengths) {
-  const auto model = sim::model::load_model_preset("superball");
-  sim::world::WorldSpec spec;
-  spec.robots.push_back(sim::world::RobotPlacement{model, sim::geometry::Vec3{0, 0, 0.7},
-                                                   sim::world::face_down_orientation(model, 0)});
-  sim::world::World world(spec);
+  sim::world::World world(superball_on_a_face());
+  const auto& model = world.spec().robots[0].model;
   world.set_targets(0, std::vector<double>(24, 0.8));
   const sim::sensors::SensorSpec sensors;
   EstimatedSenses senses(world, sensors, sensors, 1, true);

@@ -5,20 +5,15 @@
 #include <map>
 
 #include "components/sensing/headless/sampled_truth_senses.hpp"
-#include "sim/model/tensegrity_model.hpp"
-#include "sim/world/placement.hpp"
 #include "sim/world/world.hpp"
+#include "tests/components/sensing/headless/superball_on_a_face.hpp"
 
 namespace icosa::components::sensing::headless {
 namespace {
 
 TEST(SampledTruthSenses, TheControllerSensesTheLastSampleThatHasArrived) {
-  const auto model = sim::model::load_model_preset("superball");
-  sim::world::WorldSpec spec;
-  spec.robots.push_back(sim::world::RobotPlacement{model, sim::geometry::Vec3{0, 0, 0.7},
-                                                   sim::world::face_down_orientation(model, 0)});
-  sim::world::World world(spec);
-  ASSERT_NEAR(spec.step_s, 0.001, 1e-12);
+  sim::world::World world(superball_on_a_face());
+  ASSERT_NEAR(world.spec().step_s, 0.001, 1e-12);
   SampledTruthSenses senses(world, 100.0, 0.005);  // every 10 steps, due 5 steps later
   std::map<long, double> height_at;                // the centre's height at each step
   EXPECT_TRUE(senses.sense(sim::world::ControlInstant(world, 0, 0)).node_in_contact.empty())

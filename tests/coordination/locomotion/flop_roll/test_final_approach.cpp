@@ -12,6 +12,7 @@
 #include "sim/geometry/quaternion.hpp"
 #include "sim/geometry/vec3_math.hpp"
 #include "sim/world/placement.hpp"
+#include "tests/coordination/locomotion/flop_roll/distinct_policy.hpp"
 
 namespace icosa::coordination::locomotion::flop_roll {
 namespace {
@@ -79,15 +80,6 @@ TEST(ApproachFlop, StartsTheShortestSequenceThatEndsOnTheGoal) {
   EXPECT_EQ(to_one.state, first[2].state);
   EXPECT_EQ(to_one.flops, 1);
   EXPECT_THROW(approach_flop(model, face, pose, {}, 0.1, 0), std::invalid_argument);
-}
-
-std::shared_ptr<const PooledFlopPolicy> distinct_policy(const sim::model::TensegrityModel& model) {
-  std::array<std::vector<double>, 2> lengths;
-  for (std::size_t m = 0; m < 24; ++m) {
-    lengths[0].push_back(0.6 + 0.01 * static_cast<double>(m));
-    lengths[1].push_back(1.05 - 0.01 * static_cast<double>(m));
-  }
-  return std::make_shared<PooledFlopPolicy>(model, lengths);
 }
 
 // What the robot at `pose` on `face` senses (or mid-flop: no contacts), its encoders at 0.85 m.

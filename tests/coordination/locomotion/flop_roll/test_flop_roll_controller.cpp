@@ -10,18 +10,10 @@
 #include "coordination/locomotion/flop_roll/flop_roll_driver.hpp"
 #include "sim/geometry/vec3_math.hpp"
 #include "sim/world/placement.hpp"
+#include "tests/coordination/locomotion/flop_roll/distinct_policy.hpp"
 
 namespace icosa::coordination::locomotion::flop_roll {
 namespace {
-
-std::shared_ptr<const PooledFlopPolicy> test_policy(const sim::model::TensegrityModel& model) {
-  std::array<std::vector<double>, 2> lengths;
-  for (std::size_t m = 0; m < 24; ++m) {
-    lengths[0].push_back(0.6 + 0.01 * static_cast<double>(m));
-    lengths[1].push_back(1.05 - 0.01 * static_cast<double>(m));
-  }
-  return std::make_shared<PooledFlopPolicy>(model, lengths);
-}
 
 // A robot at the origin resting on `face` (turned face down).
 FlopRollSensing on_face(const sim::model::TensegrityModel& model, int face) {
@@ -46,7 +38,7 @@ sim::geometry::Vec3 goal_over(const sim::model::TensegrityModel& model, int face
 
 TEST(FlopRollController, NothingIsCommandedBeforeTheRobotRestsOnAFace) {
   const auto model = sim::model::load_model_preset("superball");
-  FlopRollController controller(test_policy(model));
+  FlopRollController controller(distinct_policy(model));
   FlopRollSensing airborne;
   airborne.node_in_contact.assign(12, false);
   EXPECT_FALSE(controller.update(airborne, {10, 0, 0}));
@@ -55,7 +47,7 @@ TEST(FlopRollController, NothingIsCommandedBeforeTheRobotRestsOnAFace) {
 
 TEST(FlopRollController, TheStateIsChosenOnLandingAndHeldUntilTheNextFace) {
   const auto model = sim::model::load_model_preset("superball");
-  const auto policy = test_policy(model);
+  const auto policy = distinct_policy(model);
   FlopRollController controller(policy);
   const int face = static_cast<int>(sim::world::first_equilateral_face(model));
   const sim::geometry::Vec3 goal = goal_over(model, face, 0);
@@ -110,7 +102,7 @@ TEST(FlopRollController, FourContactsChooseAFaceOnlyWhenTheRobotLeans) {
     }
   }
   for (const bool leaning : {false, true}) {
-    FlopRollController controller(test_policy(model));
+    FlopRollController controller(distinct_policy(model));
     controller.update(on_face(model, face), goal_over(model, face, 0));
     const FlopState before = *controller.state();
     four.leaning = leaning;
@@ -137,7 +129,7 @@ TEST(FlopRollController, TheGoalIsTurnedIntoTheRobotsFrame) {
 
 TEST(FlopRollDriver, FollowsItsWaypointsAndStopsAtTheLast) {
   const auto model = sim::model::load_model_preset("superball");
-  FlopRollDriver driver(test_policy(model));
+  FlopRollDriver driver(distinct_policy(model));
   EXPECT_FALSE(driver.update(on_face(model, 0), 0.0)) << "no route yet";
   driver.set_route({{{{5, 0, 0}, std::nullopt}, {{5, 5, 0}, std::nullopt}}, 0.5});
   FlopRollSensing s = on_face(model, 0);
@@ -167,7 +159,7 @@ TEST(FlopRollDriver, FollowsItsWaypointsAndStopsAtTheLast) {
 
 TEST(FlopRollDriver, AWaypointOvershotByALittleIsPassed) {
   const auto model = sim::model::load_model_preset("superball");
-  FlopRollDriver driver(test_policy(model));
+  FlopRollDriver driver(distinct_policy(model));
   driver.set_route({{{{5, 0, 0}, std::nullopt}, {{5, 5, 0}, std::nullopt}}, 0.5});
   FlopRollSensing s = on_face(model, 0);
   driver.update(s, 0.0);           // the route starts at the origin
@@ -186,7 +178,7 @@ TEST(FlopRollDriver, AWaypointOvershotByALittleIsPassed) {
 
 TEST(FlopRollDriver, WithoutAnApproachItStopsOnTheFirstFaceWithinTheTolerance) {
   const auto model = sim::model::load_model_preset("superball");
-  FlopRollDriver driver(test_policy(model));
+  FlopRollDriver driver(distinct_policy(model));
   FlopRollRoute route{{{{5, 0, 0}, std::nullopt}}, 0.5};
   route.approach_radius_m = 0.0;
   driver.set_route(route);
@@ -207,7 +199,7 @@ TEST(FlopRollDriver, WithoutAnApproachItStopsOnTheFirstFaceWithinTheTolerance) {
 
 TEST(FlopRollDriver, TimedWaypointsMoveOnWhenTheirTimeIsUp) {
   const auto model = sim::model::load_model_preset("superball");
-  FlopRollDriver driver(test_policy(model));
+  FlopRollDriver driver(distinct_policy(model));
   driver.set_route({{{{50, 0, 0}, 20.0}, {{0, 50, 0}, 40.0}, {{-50, 0, 0}, std::nullopt}}, 0.0});
   const FlopRollSensing s = on_face(model, 0);
   driver.update(s, 19.9);
